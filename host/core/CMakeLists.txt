@@ -1,0 +1,1 @@
+tamarin_add_module(core SOURCES diagnostic.cpp)

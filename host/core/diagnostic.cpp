@@ -1,0 +1,52 @@
+#include "core/diagnostic.h"
+
+namespace tamarin {
+
+Diagnostic Diagnostic::error(std::string file, int line, int column, std::string message) {
+    return Diagnostic{Severity::error, std::move(file), line, column, std::move(message)};
+}
+
+Diagnostic Diagnostic::error(std::string message) {
+    return Diagnostic{Severity::error, {}, 0, 0, std::move(message)};
+}
+
+Diagnostic Diagnostic::warning(std::string file, int line, int column, std::string message) {
+    return Diagnostic{Severity::warning, std::move(file), line, column, std::move(message)};
+}
+
+const char* severity_name(Severity severity) {
+    switch (severity) {
+        case Severity::note: return "note";
+        case Severity::warning: return "warning";
+        case Severity::error: return "error";
+    }
+    return "error";
+}
+
+std::string format_diagnostic(const Diagnostic& d) {
+    std::string out;
+    if (!d.file.empty()) {
+        out += d.file;
+        if (d.line > 0) {
+            out += ':' + std::to_string(d.line);
+            if (d.column > 0) out += ':' + std::to_string(d.column);
+        }
+        out += ": ";
+    }
+    out += severity_name(d.severity);
+    out += ": ";
+    out += d.message;
+    return out;
+}
+
+void Diagnostics::append(const Diagnostics& other) {
+    m_items.insert(m_items.end(), other.m_items.begin(), other.m_items.end());
+}
+
+bool Diagnostics::has_errors() const {
+    for (const auto& d : m_items)
+        if (d.severity == Severity::error) return true;
+    return false;
+}
+
+}  // namespace tamarin

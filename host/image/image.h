@@ -1,0 +1,71 @@
+// Images in memory, and the only module that includes OpenImageIO: loading textures, writing
+// frames atomically, comparing frames with golden images, and generating test images.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "core/expected.h"
+
+namespace tamarin {
+
+enum class PixelType { u8, f32 };
+// u8 images are sRGB-encoded colour unless marked linear; f32 images are always linear.
+enum class ColorEncoding { srgb, linear };
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 0;                   // 1 … 4
+    PixelType type = PixelType::u8;
+    ColorEncoding encoding = ColorEncoding::srgb;
+    std::vector<std::uint8_t> pixels;   // rows top to bottom, tightly packed, native-endian floats
+
+    std::size_t bytes_per_channel() const { return type == PixelType::u8 ? 1 : 4; }
+    std::size_t bytes_per_pixel() const { return bytes_per_channel() * channels; }
+    std::size_t byte_size() const { return bytes_per_pixel() * width * height; }
+    bool empty() const { return width == 0 || height == 0; }
+};
+
+Image make_image(int width, int height, int channels, PixelType type, ColorEncoding encoding);
+void flip_rows(Image& image);  // GL reads bottom row first
+
+struct ImageLimits {
+    int max_dimension = 16384;              // per side
+    std::uint64_t max_pixels = 64ull << 20; // 64 Mpixel
+};
+
+// PNG, JPEG, EXR, HDR, TGA, TIFF … through OpenImageIO. 8-bit files stay u8 sRGB; 16-bit and
+// float files become f32 linear (16-bit integers are decoded from sRGB). A missing, corrupt,
+// truncated or oversized file is an error naming the file and what was wrong.
+Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits& limits = {});
+
+// Writes by extension: .png (8-bit; f32 is encoded to sRGB first) or .exr (half float, linear;
+// u8 is decoded from sRGB first). Writes a temporary file beside the target and renames it over,
+// so readers never see a half-written image. The same image always gives the same bytes.
+Status save_image(const Image& image, const std::filesystem::path& file);
+
+struct ImageComparison {
+    double max_error = 0.0;       // largest per-channel absolute difference, in [0, 1] units
+    double rmse = 0.0;
+    double psnr = 0.0;            // dB; +inf when identical
+    std::uint64_t failing_pixels = 0;  // pixels with any channel differing by more than tolerance
+    std::uint64_t pixel_count = 0;
+    int max_error_x = 0, max_error_y = 0;
+};
+
+// Compares with OpenImageIO's ImageBufAlgo::compare on values in [0, 1] units (u8 / 255, f32
+// as is). Images of different sizes or channel counts are an error, not a comparison.
+Expected<ImageComparison> compare_images(const Image& actual, const Image& expected,
+                                         double tolerance);
+
+// |actual − expected| amplified so small differences are visible, as an 8-bit RGB image.
+Expected<Image> difference_image(const Image& actual, const Image& expected);
+
+// Deterministic generated images (8-bit sRGB RGBA), so no test depends on a download.
+Image generate_checker(int size, int cells);
+Image generate_gradient(int size);
+
+}  // namespace tamarin

@@ -1,0 +1,61 @@
+// The one interface behind which the platform backends live: EGL headless (surfaceless on
+// Mesa, device platform on NVIDIA) and a GLFW window. Only platform/ includes GLFW or EGL.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/expected.h"
+
+namespace tamarin {
+
+enum class GlProfile { core, compatibility };
+
+struct GlContextRequest {
+    GlProfile profile = GlProfile::core;  // compatibility for legacy GLSL (gl_Vertex, ftransform…)
+    int major = 4;
+    int minor = 5;
+    bool debug = false;
+};
+
+// The keys the host reacts to; the backend translates its own codes to these.
+enum class Key { escape, space, left, right, r, s, other };
+
+struct WindowCallbacks {
+    std::function<void(Key)> on_key;              // key pressed
+    std::function<void()> on_refresh;             // window damaged or resized: redraw
+};
+
+class GlBackend {
+public:
+    virtual ~GlBackend() = default;
+    GlBackend() = default;
+    GlBackend(const GlBackend&) = delete;
+    GlBackend& operator=(const GlBackend&) = delete;
+
+    // e.g. "EGL surfaceless: llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6"
+    virtual std::string description() const = 0;
+    virtual GlProfile profile() const = 0;
+    virtual void make_current() = 0;
+
+    // Window-only behaviour; the headless backend has no window and these do nothing.
+    virtual bool has_window() const = 0;
+    virtual void framebuffer_size(int& width, int& height) const = 0;  // 0×0 when headless
+    virtual void present() = 0;                                        // swap buffers
+    virtual bool should_close() const = 0;
+    virtual void wait_events(double timeout_seconds) = 0;  // blocks; < 0 waits without limit
+    virtual void set_title(const std::string& title) = 0;
+    virtual void set_callbacks(WindowCallbacks callbacks) = 0;
+};
+
+// EGL without any X server: EGL_MESA_platform_surfaceless, else EGL_EXT_platform_device.
+// Renders into framebuffer objects only. Fails with a one-line reason when no GL is available.
+Expected<std::unique_ptr<GlBackend>> create_headless_backend(const GlContextRequest& request);
+
+// A GLFW window (needs $DISPLAY or Wayland), vsync on.
+Expected<std::unique_ptr<GlBackend>> create_window_backend(const GlContextRequest& request,
+                                                           int width, int height,
+                                                           const std::string& title);
+
+}  // namespace tamarin

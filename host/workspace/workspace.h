@@ -1,0 +1,127 @@
+// The workspace: a folder with a hand-edited workspace.toml that names the scene, the
+// techniques to render and how to replay them. Parsing turns every problem into a Diagnostic
+// that names the file, line and column and says what was expected.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/expected.h"
+
+namespace tamarin {
+
+struct SourceLocation {
+    std::string file;  // the manifest path as given by the user (for diagnostics)
+    int line = 0;
+    int column = 0;
+};
+
+enum class MeshKind { plane, cube, uv_sphere, torus };
+
+struct MeshDesc {
+    MeshKind kind = MeshKind::uv_sphere;
+    int segments = 64;          // around (sphere, torus major circle); plane: grid cells per side
+    int rings = 32;             // pole to pole (sphere), around the tube (torus)
+    double radius = 1.0;        // sphere radius, torus major radius, half the cube/plane size
+    double minor_radius = 0.35; // torus tube radius
+};
+
+struct TransformDesc {
+    glm::dvec3 translate{0.0};
+    glm::dvec3 rotate_degrees{0.0};       // Euler angles, applied X, then Y, then Z
+    glm::dvec3 scale{1.0};
+    glm::dvec3 spin_degrees_per_second{0.0}; // added to rotate_degrees × time: animation
+};
+
+struct CameraDesc {
+    glm::dvec3 eye{0.0, 0.0, 3.0};
+    glm::dvec3 target{0.0};
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    double fov_y_degrees = 45.0;
+    double near_plane = 0.1;
+    double far_plane = 100.0;
+};
+
+struct SceneDesc {
+    MeshDesc mesh;
+    TransformDesc transform;
+    CameraDesc camera;
+    glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
+};
+
+enum class TextureFilter { trilinear, bilinear, nearest };
+enum class TextureWrap { repeat, clamp, mirror };
+
+// A sampler bound to an image file or to a generated image.
+struct TextureBinding {
+    std::string sampler;                 // GLSL sampler name
+    std::optional<std::filesystem::path> file;  // resolved, inside the workspace
+    std::string generator;               // "checker" | "gradient" when file is empty
+    int generator_size = 256;            // generated image is size × size
+    int generator_cells = 8;             // checker squares per side
+    std::optional<TextureFilter> filter; // unset = the plugin's default
+    std::optional<TextureWrap> wrap;
+    SourceLocation where;
+};
+
+struct UniformSetting {
+    std::string name;
+    std::vector<double> values;          // a number, or an array of numbers (column-major)
+    SourceLocation where;
+};
+
+// Binds a uniform name the shader uses to a host semantic (RenderMonkey's predefined variables).
+struct SemanticBinding {
+    std::string uniform;
+    std::string semantic;                // e.g. "model", "camera_position"; checked by the renderer
+    SourceLocation where;
+};
+
+struct TechniqueDesc {
+    std::string name;                    // label for outputs; defaults to the plugin name
+    std::string plugin;                  // plugin name, found on the plugin path
+    std::optional<std::filesystem::path> vertex;   // overrides of the first pass, resolved
+    std::optional<std::filesystem::path> fragment;
+    std::vector<TextureBinding> textures;
+    std::vector<UniformSetting> uniforms;
+    std::vector<SemanticBinding> semantics;
+    SourceLocation where;
+};
+
+enum class ImageFormat { png, exr };
+
+struct ReplayDesc {
+    int width = 512;
+    int height = 512;
+    int frames = 1;
+    double time_step = 1.0 / 60.0;
+    ImageFormat format = ImageFormat::png;
+};
+
+struct Workspace {
+    std::filesystem::path root;          // canonical folder
+    std::filesystem::path manifest;      // root / "workspace.toml"
+    std::string name;                    // the folder's name
+    SceneDesc scene;
+    std::vector<TechniqueDesc> techniques;  // at least one
+    ReplayDesc replay;
+};
+
+// Reads `folder/workspace.toml` (or the .toml file itself when given one).
+Expected<Workspace> load_workspace(const std::filesystem::path& folder_or_manifest);
+
+// Resolves `relative` against `root`, rejecting absolute paths, `..` that leave the folder and
+// symlinks that point outside it. The file need not exist yet. Errors are reported at `where`.
+Expected<std::filesystem::path> resolve_inside(const std::filesystem::path& root,
+                                               const std::string& relative,
+                                               const SourceLocation& where);
+
+// Levenshtein-nearest of `candidates` to `word`, or "" when none is close enough to suggest.
+std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace tamarin
