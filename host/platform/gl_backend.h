@@ -53,6 +53,13 @@ public:
 // Renders into framebuffer objects only. Fails with a one-line reason when no GL is available.
 Expected<std::unique_ptr<GlBackend>> create_headless_backend(const GlContextRequest& request);
 
+// Which EGL platform the headless backend may use. automatic: a hardware EGL device first
+// (where glvnd also loads Mesa, surfaceless is offered on NVIDIA machines too and would
+// render with llvmpipe), then Mesa surfaceless, then any other EGL device (Mesa's software one).
+enum class HeadlessPlatform { automatic, surfaceless, device };
+Expected<std::unique_ptr<GlBackend>> create_headless_backend(const GlContextRequest& request,
+                                                             HeadlessPlatform platform);
+
 // A GLFW window (needs $DISPLAY or Wayland), vsync on.
 Expected<std::unique_ptr<GlBackend>> create_window_backend(const GlContextRequest& request,
                                                            int width, int height,

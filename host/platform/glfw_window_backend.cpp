@@ -1,0 +1,202 @@
+// The windowed backend: a GLFW window with its OpenGL context, vsync on. GL calls go through
+// libepoxy, so GLFW must not pull in any GL header of its own.
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdlib>
+#include <string>
+#include <utility>
+
+#include "platform/gl_backend.h"
+#include "platform/current_context.h"
+#include "platform/gl_context_check.h"
+
+namespace tamarin {
+namespace {
+
+// GLFW reports failures through a callback only; keep the last one for the Diagnostic.
+std::string& last_glfw_error() {
+    static std::string message;
+    return message;
+}
+
+void on_glfw_error(int, const char* description) {
+    std::string message = description != nullptr ? description : "unknown GLFW error";
+    for (char& c : message) {
+        if (c == '\n' || c == '\r') c = ' ';  // diagnostics are one line
+    }
+    last_glfw_error() = std::move(message);
+}
+
+std::string take_glfw_error() {
+    std::string message = std::exchange(last_glfw_error(), {});
+    return message.empty() ? "unknown GLFW error" : message;
+}
+
+bool env_set(const char* name) {
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0';
+}
+
+// GLFW is initialised while at least one window lives (GLFW is main-thread only, so no lock).
+int g_live_windows = 0;
+
+Status acquire_glfw() {
+    if (g_live_windows > 0) {
+        ++g_live_windows;
+        return ok_status();
+    }
+    // Fail fast: without a display server glfwInit would only say so less clearly.
+    if (!env_set("DISPLAY") && !env_set("WAYLAND_DISPLAY")) {
+        return Diagnostic::error("cannot open a window: no display ($DISPLAY is not set)");
+    }
+    glfwSetErrorCallback(on_glfw_error);
+    last_glfw_error().clear();
+    if (glfwInit() != GLFW_TRUE) {
+        return Diagnostic::error("cannot open a window: " + take_glfw_error());
+    }
+    ++g_live_windows;
+    return ok_status();
+}
+
+void release_glfw() {
+    if (--g_live_windows == 0) glfwTerminate();
+}
+
+Key translate_key(int key) {
+    switch (key) {
+    case GLFW_KEY_ESCAPE: return Key::escape;
+    case GLFW_KEY_SPACE: return Key::space;
+    case GLFW_KEY_LEFT: return Key::left;
+    case GLFW_KEY_RIGHT: return Key::right;
+    case GLFW_KEY_R: return Key::r;
+    case GLFW_KEY_S: return Key::s;
+    default: return Key::other;
+    }
+}
+
+class GlfwWindowBackend final : public GlBackend {
+public:
+    // Takes over one reference on the initialised GLFW library.
+    explicit GlfwWindowBackend(GlProfile profile) : m_profile(profile) {}
+
+    ~GlfwWindowBackend() override {
+        if (m_window != nullptr) {
+            if (glfwGetCurrentContext() == m_window) glfwMakeContextCurrent(nullptr);
+            glfwDestroyWindow(m_window);
+        }
+        release_glfw();
+    }
+
+    Status open(const GlContextRequest& request, int width, int height,
+                const std::string& title) {
+        const std::string failure = "cannot open a window with " + context_name(request) + ": ";
+        glfwDefaultWindowHints();
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_API);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, request.major);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, request.minor);
+        const bool core = request.profile == GlProfile::core;
+        if (has_profiles(request)) {
+            glfwWindowHint(GLFW_OPENGL_PROFILE,
+                           core ? GLFW_OPENGL_CORE_PROFILE : GLFW_OPENGL_COMPAT_PROFILE);
+            // Forward compatibility removes the deprecated API, which compatibility keeps.
+            glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, core ? GLFW_TRUE : GLFW_FALSE);
+        }
+        glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, request.debug ? GLFW_TRUE : GLFW_FALSE);
+
+        // GLFW makes the new context current while creating it, which an EGL one would block.
+        release_current_egl_context();
+        last_glfw_error().clear();
+        m_window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+        if (m_window == nullptr) return Diagnostic::error(failure + take_glfw_error());
+        glfwSetWindowUserPointer(m_window, this);
+        make_current();
+        glfwSwapInterval(1);
+
+        if (const std::string problem = check_current_context(request); !problem.empty()) {
+            return Diagnostic::error(failure + problem);
+        }
+        m_description = "GLFW window: " + current_gl_string(GL_RENDERER) + ", OpenGL " +
+                        current_gl_string(GL_VERSION);
+
+        glfwSetKeyCallback(m_window, on_key);
+        glfwSetWindowRefreshCallback(m_window, on_refresh);
+        glfwSetFramebufferSizeCallback(m_window, on_framebuffer_size);
+        return ok_status();
+    }
+
+    std::string description() const override { return m_description; }
+    GlProfile profile() const override { return m_profile; }
+    void make_current() override {
+        release_current_egl_context();
+        glfwMakeContextCurrent(m_window);
+    }
+
+    bool has_window() const override { return true; }
+    void framebuffer_size(int& width, int& height) const override {
+        glfwGetFramebufferSize(m_window, &width, &height);
+    }
+    void present() override { glfwSwapBuffers(m_window); }
+    bool should_close() const override { return glfwWindowShouldClose(m_window) == GLFW_TRUE; }
+
+    void wait_events(double timeout_seconds) override {
+        if (timeout_seconds < 0.0) {
+            glfwWaitEvents();
+        } else if (timeout_seconds == 0.0) {
+            glfwPollEvents();
+        } else {
+            glfwWaitEventsTimeout(timeout_seconds);
+        }
+    }
+
+    void set_title(const std::string& title) override {
+        glfwSetWindowTitle(m_window, title.c_str());
+    }
+    void set_callbacks(WindowCallbacks callbacks) override { m_callbacks = std::move(callbacks); }
+
+private:
+    static GlfwWindowBackend& self(GLFWwindow* window) {
+        return *static_cast<GlfwWindowBackend*>(glfwGetWindowUserPointer(window));
+    }
+
+    // Presses only: auto-repeat would re-trigger reloads and screenshots. Escape does not
+    // close the window here; the host decides what each key means.
+    static void on_key(GLFWwindow* window, int key, int, int action, int) {
+        auto& backend = self(window);
+        if (action == GLFW_PRESS && backend.m_callbacks.on_key) {
+            backend.m_callbacks.on_key(translate_key(key));
+        }
+    }
+
+    static void on_refresh(GLFWwindow* window) {
+        auto& backend = self(window);
+        if (backend.m_callbacks.on_refresh) backend.m_callbacks.on_refresh();
+    }
+
+    static void on_framebuffer_size(GLFWwindow* window, int, int) { on_refresh(window); }
+
+    GLFWwindow* m_window = nullptr;
+    GlProfile m_profile;
+    std::string m_description;
+    WindowCallbacks m_callbacks;
+};
+
+}  // namespace
+
+void release_current_window_context() {
+    if (g_live_windows > 0 && glfwGetCurrentContext() != nullptr) glfwMakeContextCurrent(nullptr);
+}
+
+Expected<std::unique_ptr<GlBackend>> create_window_backend(const GlContextRequest& request,
+                                                           int width, int height,
+                                                           const std::string& title) {
+    if (Status status = acquire_glfw(); !status) return status.error();
+    auto backend = std::make_unique<GlfwWindowBackend>(request.profile);
+    if (Status status = backend->open(request, width, height, title); !status) {
+        return status.error();
+    }
+    return std::unique_ptr<GlBackend>(std::move(backend));
+}
+
+}  // namespace tamarin
