@@ -1,0 +1,100 @@
+#include "gl/program_reflection.h"
+
+namespace tamarin::gl {
+namespace {
+
+std::string strip_array_suffix(std::string name) {
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0) name.resize(name.size() - 3);
+    return name;
+}
+
+std::string resource_name(GLuint program, GLenum interface, GLuint index, GLint length) {
+    std::string name(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    GLsizei written = 0;
+    glGetProgramResourceName(program, interface, index, static_cast<GLsizei>(name.size()), &written,
+                             name.data());
+    name.resize(static_cast<std::size_t>(written));
+    return name;
+}
+
+}  // namespace
+
+const ActiveUniform* ProgramReflection::find_uniform(const std::string& name) const {
+    for (const auto& u : uniforms)
+        if (u.name == name) return &u;
+    return nullptr;
+}
+
+bool ProgramReflection::uses_builtin(const std::string& prefix) const {
+    for (const auto& i : inputs)
+        if (i.name.rfind(prefix, 0) == 0) return true;
+    for (const auto& u : uniforms)
+        if (u.name.rfind(prefix, 0) == 0) return true;
+    return false;
+}
+
+ProgramReflection reflect_program(GLuint program) {
+    ProgramReflection out;
+    GLint count = 0;
+    glGetProgramInterfaceiv(program, GL_PROGRAM_INPUT, GL_ACTIVE_RESOURCES, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const GLenum props[] = {GL_NAME_LENGTH, GL_TYPE, GL_LOCATION};
+        GLint values[3] = {0, 0, -1};
+        glGetProgramResourceiv(program, GL_PROGRAM_INPUT, static_cast<GLuint>(i), 3, props, 3,
+                               nullptr, values);
+        out.inputs.push_back({strip_array_suffix(resource_name(program, GL_PROGRAM_INPUT,
+                                                               static_cast<GLuint>(i), values[0])),
+                              static_cast<GLenum>(values[1]), values[2]});
+    }
+    glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const GLenum props[] = {GL_NAME_LENGTH, GL_TYPE, GL_ARRAY_SIZE, GL_LOCATION, GL_BLOCK_INDEX};
+        GLint values[5] = {0, 0, 1, -1, -1};
+        glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 5, props, 5, nullptr,
+                               values);
+        if (values[4] != -1) continue;  // uniform blocks are bound as blocks, not here
+        out.uniforms.push_back({strip_array_suffix(resource_name(program, GL_UNIFORM,
+                                                                 static_cast<GLuint>(i), values[0])),
+                                static_cast<GLenum>(values[1]), values[2], values[3]});
+    }
+    return out;
+}
+
+bool is_sampler_type(GLenum type) {
+    switch (type) {
+        case GL_SAMPLER_1D: case GL_SAMPLER_2D: case GL_SAMPLER_3D: case GL_SAMPLER_CUBE:
+        case GL_SAMPLER_2D_SHADOW: case GL_SAMPLER_2D_ARRAY: case GL_SAMPLER_CUBE_MAP_ARRAY:
+        case GL_SAMPLER_2D_RECT: case GL_INT_SAMPLER_2D: case GL_UNSIGNED_INT_SAMPLER_2D:
+        case GL_SAMPLER_CUBE_SHADOW: case GL_SAMPLER_2D_MULTISAMPLE:
+            return true;
+        default: return false;
+    }
+}
+
+bool is_cube_sampler_type(GLenum type) {
+    return type == GL_SAMPLER_CUBE || type == GL_SAMPLER_CUBE_SHADOW ||
+           type == GL_SAMPLER_CUBE_MAP_ARRAY;
+}
+
+const char* glsl_type_name(GLenum type) {
+    switch (type) {
+        case GL_FLOAT: return "float";
+        case GL_FLOAT_VEC2: return "vec2";
+        case GL_FLOAT_VEC3: return "vec3";
+        case GL_FLOAT_VEC4: return "vec4";
+        case GL_INT: return "int";
+        case GL_INT_VEC2: return "ivec2";
+        case GL_INT_VEC3: return "ivec3";
+        case GL_INT_VEC4: return "ivec4";
+        case GL_BOOL: return "bool";
+        case GL_FLOAT_MAT2: return "mat2";
+        case GL_FLOAT_MAT3: return "mat3";
+        case GL_FLOAT_MAT4: return "mat4";
+        case GL_SAMPLER_2D: return "sampler2D";
+        case GL_SAMPLER_CUBE: return "samplerCube";
+        case GL_SAMPLER_3D: return "sampler3D";
+        default: return "unknown";
+    }
+}
+
+}  // namespace tamarin::gl

@@ -1,0 +1,42 @@
+// What a linked program actually uses, read with the program-interface queries. The renderer
+// supplies exactly these inputs, uniforms and samplers and nothing else.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+
+namespace tamarin::gl {
+
+struct ActiveInput {
+    std::string name;   // "a_position", or a built-in such as "gl_Vertex"
+    GLenum type = 0;
+    GLint location = -1;  // -1 for built-ins
+    bool is_builtin() const { return name.rfind("gl_", 0) == 0; }
+};
+
+struct ActiveUniform {
+    std::string name;   // array suffix "[0]" removed
+    GLenum type = 0;
+    GLint array_size = 1;
+    GLint location = -1;  // -1 for built-in state (gl_ModelViewMatrix …)
+    bool is_builtin() const { return name.rfind("gl_", 0) == 0; }
+};
+
+struct ProgramReflection {
+    std::vector<ActiveInput> inputs;
+    std::vector<ActiveUniform> uniforms;  // default uniform block only
+    const ActiveUniform* find_uniform(const std::string& name) const;
+    bool uses_builtin(const std::string& prefix) const;  // any input or uniform starting so
+};
+
+ProgramReflection reflect_program(GLuint program);
+
+bool is_sampler_type(GLenum type);
+bool is_cube_sampler_type(GLenum type);
+// "vec3", "mat4", "sampler2D" …; "unknown" otherwise.
+const char* glsl_type_name(GLenum type);
+
+}  // namespace tamarin::gl

@@ -1,0 +1,64 @@
+#include "plugin/plugin_instance.h"
+
+namespace tamarin {
+
+
+Expected<std::unique_ptr<PluginInstance>> PluginInstance::create(
+    std::shared_ptr<PluginLibrary> library, const TechniqueDescription& description) {
+    std::unique_ptr<PluginInstance> instance(new PluginInstance());
+    instance->m_library = std::move(library);
+    instance->m_description = &description;
+    const tam_plugin& table = instance->m_library->table();
+    if (table.create) {
+        const tam_result result = table.create(&instance->m_library->host(), &instance->m_state);
+        if (result != TAM_OK)
+            return Diagnostic::error(instance->m_library->path().string(), 0, 0,
+                                     "plugin '" + instance->m_library->name() +
+                                         "': create failed with result " +
+                                         std::to_string(static_cast<int>(result)));
+    }
+    return instance;
+}
+
+PluginInstance::~PluginInstance() {
+    const tam_plugin& table = m_library->table();
+    if (table.destroy) table.destroy(m_state);
+}
+
+tam_result PluginInstance::set_floats(tam_uniform_sink* sink, const char* name,
+                                      const float* values, uint32_t count) {
+    auto* self = reinterpret_cast<PluginInstance*>(sink);
+    const tam_host& host = self->m_library->host();
+    const UniformDescription* uniform = name ? self->m_description->find_uniform(name) : nullptr;
+    if (!uniform || uniform->semantic != TAM_SEMANTIC_NONE) {
+        host.log(host.log_user, TAM_LOG_ERROR,
+                 (std::string("update: set_floats('") + (name ? name : "NULL") +
+                  "'): not a value uniform declared by describe()").c_str());
+        return TAM_ERROR_INVALID_ARGUMENT;
+    }
+    if (values == nullptr || count != component_count(uniform->type)) {
+        host.log(host.log_user, TAM_LOG_ERROR,
+                 ("update: set_floats('" + uniform->name + "'): expected " +
+                  std::to_string(component_count(uniform->type)) + " values for a " +
+                  uniform_type_name(uniform->type) + ", got " + std::to_string(count))
+                     .c_str());
+        return TAM_ERROR_INVALID_ARGUMENT;
+    }
+    self->m_values[uniform->name].assign(values, values + count);
+    return TAM_OK;
+}
+
+Status PluginInstance::update(const tam_frame& frame) {
+    const tam_plugin& table = m_library->table();
+    if (!table.update) return ok_status();
+    static const tam_uniform_sink_api api{&PluginInstance::set_floats};
+    const tam_result result =
+        table.update(m_state, &frame, &api, reinterpret_cast<tam_uniform_sink*>(this));
+    if (result != TAM_OK)
+        return Diagnostic::error(m_library->path().string(), 0, 0,
+                                 "plugin '" + m_library->name() + "': update failed with result " +
+                                     std::to_string(static_cast<int>(result)));
+    return ok_status();
+}
+
+}  // namespace tamarin

@@ -1,0 +1,100 @@
+#include "plugin/plugin_library.h"
+
+#include <dlfcn.h>
+
+namespace tamarin {
+
+PluginLibrary::~PluginLibrary() {
+    if (m_handle) dlclose(m_handle);
+}
+
+void PluginLibrary::log_trampoline(void* user, tam_log_level level, const char* message) {
+    const auto* self = static_cast<const PluginLibrary*>(user);
+    Diagnostic d;
+    d.severity = level == TAM_LOG_ERROR     ? Severity::error
+                 : level == TAM_LOG_WARNING ? Severity::warning
+                                            : Severity::note;
+    d.file = self->m_path.string();
+    d.message = "plugin '" + self->m_name + "': " + (message ? message : "(null)");
+    if (self->m_log) self->m_log(d);
+}
+
+Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesystem::path& file,
+                                                             const std::string& expected_name,
+                                                             PluginLogSink log) {
+    const std::string where = file.string();
+    dlerror();
+    void* handle = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* why = dlerror();
+        return Diagnostic::error(where, 0, 0,
+                                 std::string("cannot load plugin: ") + (why ? why : "dlopen failed"));
+    }
+    std::shared_ptr<PluginLibrary> library(new PluginLibrary());
+    library->m_handle = handle;
+    library->m_path = file;
+    library->m_log = std::move(log);
+    library->m_name = expected_name.empty() ? file.stem().string() : expected_name;
+
+    auto entry = reinterpret_cast<tam_get_plugin_fn>(dlsym(handle, TAM_ENTRY_POINT_NAME));
+    if (!entry)
+        return Diagnostic::error(where, 0, 0,
+                                 "not a Tamarin plugin: it does not export '" TAM_ENTRY_POINT_NAME "'");
+    const tam_plugin* table = entry(TAM_PLUGIN_ABI_VERSION);
+    if (!table)
+        return Diagnostic::error(where, 0, 0,
+                                 "plugin refused host ABI version " +
+                                     std::to_string(TAM_PLUGIN_ABI_VERSION) +
+                                     " (" TAM_ENTRY_POINT_NAME " returned NULL)");
+    if (table->abi_version != TAM_PLUGIN_ABI_VERSION)
+        return Diagnostic::error(where, 0, 0,
+                                 "plugin ABI version " + std::to_string(table->abi_version) +
+                                     " does not match host ABI version " +
+                                     std::to_string(TAM_PLUGIN_ABI_VERSION));
+    if (table->struct_size < sizeof(tam_plugin))
+        return Diagnostic::error(where, 0, 0,
+                                 "plugin table struct_size " + std::to_string(table->struct_size) +
+                                     " is smaller than the " + std::to_string(sizeof(tam_plugin)) +
+                                     " bytes of ABI version " +
+                                     std::to_string(TAM_PLUGIN_ABI_VERSION));
+    if (!is_identifier(table->name))
+        return Diagnostic::error(where, 0, 0, "plugin table name: expected [a-z0-9_]+, got " +
+                                                  std::string(table->name ? table->name : "NULL"));
+    for (const char* p = table->name; *p; ++p)
+        if (std::isupper(static_cast<unsigned char>(*p)))
+            return Diagnostic::error(where, 0, 0, "plugin table name: expected [a-z0-9_]+, got '" +
+                                                      std::string(table->name) + "'");
+    if (!expected_name.empty() && expected_name != table->name)
+        return Diagnostic::error(where, 0, 0,
+                                 "plugin file is named '" + expected_name + "' but its table says '" +
+                                     table->name + "'");
+    library->m_name = table->name;
+    if (!table->describe)
+        return Diagnostic::error(where, 0, 0,
+                                 "plugin '" + library->m_name + "': describe: expected a function, got NULL");
+    const int lifecycle = (table->create != nullptr) + (table->destroy != nullptr) +
+                          (table->update != nullptr);
+    if (lifecycle != 0 && lifecycle != 3)
+        return Diagnostic::error(where, 0, 0,
+                                 "plugin '" + library->m_name +
+                                     "': create, destroy and update: expected all three or none");
+    library->m_table = table;
+    library->m_host.struct_size = sizeof(tam_host);
+    library->m_host.abi_version = TAM_PLUGIN_ABI_VERSION;
+    library->m_host.log = &PluginLibrary::log_trampoline;
+    library->m_host.log_user = library.get();
+    return library;
+}
+
+Expected<TechniqueDescription> PluginLibrary::describe() const {
+    tam_technique_desc desc{};
+    desc.struct_size = sizeof(tam_technique_desc);
+    const tam_result result = m_table->describe(&m_host, &desc);
+    if (result != TAM_OK)
+        return Diagnostic::error(m_path.string(), 0, 0,
+                                 "plugin '" + m_name + "': describe failed with result " +
+                                     std::to_string(static_cast<int>(result)));
+    return validate_description(desc, m_name, m_path.string());
+}
+
+}  // namespace tamarin

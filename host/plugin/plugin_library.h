@@ -1,0 +1,51 @@
+// One loaded plugin shared library: dlopen, the entry point, the ABI checks. Move-only; the
+// library is closed when the last owner lets go.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/expected.h"
+#include "plugin/technique_description.h"
+#include "tamarin/plugin.h"
+
+namespace tamarin {
+
+// Where plugin log messages go; the default prints diagnostics to stderr.
+using PluginLogSink = std::function<void(const Diagnostic&)>;
+
+class PluginLibrary {
+public:
+    // Opens `file`, finds tam_get_plugin, checks abi_version, struct_size and the table's
+    // required fields. `expected_name`, when not empty, must equal the table's name.
+    static Expected<std::shared_ptr<PluginLibrary>> open(const std::filesystem::path& file,
+                                                         const std::string& expected_name,
+                                                         PluginLogSink log);
+    ~PluginLibrary();
+    PluginLibrary(const PluginLibrary&) = delete;
+    PluginLibrary& operator=(const PluginLibrary&) = delete;
+
+    const std::string& name() const { return m_name; }
+    const std::filesystem::path& path() const { return m_path; }
+    const tam_plugin& table() const { return *m_table; }
+    const tam_host& host() const { return m_host; }
+    bool has_update() const { return m_table->update != nullptr; }
+
+    // Calls describe() and validates what it returns.
+    Expected<TechniqueDescription> describe() const;
+
+private:
+    PluginLibrary() = default;
+    static void log_trampoline(void* user, tam_log_level level, const char* message);
+
+    void* m_handle = nullptr;
+    const tam_plugin* m_table = nullptr;
+    std::string m_name;
+    std::filesystem::path m_path;
+    PluginLogSink m_log;
+    tam_host m_host{};
+};
+
+}  // namespace tamarin

@@ -1,0 +1,58 @@
+#include "plugin/plugin_registry.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+PluginRegistry::PluginRegistry(std::vector<fs::path> search_path, PluginLogSink log)
+    : m_search_path(std::move(search_path)), m_log(std::move(log)) {}
+
+std::vector<fs::path> PluginRegistry::default_search_path() {
+    std::vector<fs::path> path{fs::path(TAMARIN_BUILD_PLUGIN_DIR)};
+    if (const char* env = std::getenv("TAMARIN_PLUGIN_PATH")) {
+        std::string list = env;
+        std::size_t start = 0;
+        while (start <= list.size()) {
+            const std::size_t end = std::min(list.find(':', start), list.size());
+            if (end > start) path.emplace_back(list.substr(start, end - start));
+            start = end + 1;
+        }
+    }
+    return path;
+}
+
+Expected<std::shared_ptr<PluginLibrary>> PluginRegistry::load(const std::string& name) {
+    if (auto it = m_loaded.find(name); it != m_loaded.end()) return it->second;
+    std::string searched;
+    for (const auto& dir : m_search_path) {
+        const fs::path file = dir / (name + ".so");
+        std::error_code ec;
+        if (fs::is_regular_file(file, ec)) {
+            auto library = PluginLibrary::open(file, name, m_log);
+            if (!library) return library.error();
+            m_loaded[name] = *library;
+            return library;
+        }
+        searched += (searched.empty() ? "" : ", ") + dir.string();
+    }
+    std::string known;
+    for (const auto& n : available()) known += (known.empty() ? "" : ", ") + n;
+    return Diagnostic::error("plugin '" + name + "' not found (searched " + searched +
+                             "; available: " + (known.empty() ? "none" : known) + ")");
+}
+
+std::vector<std::string> PluginRegistry::available() const {
+    std::set<std::string> names;
+    for (const auto& dir : m_search_path) {
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(dir, ec))
+            if (entry.path().extension() == ".so") names.insert(entry.path().stem().string());
+    }
+    return {names.begin(), names.end()};
+}
+
+}  // namespace tamarin

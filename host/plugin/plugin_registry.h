@@ -1,0 +1,35 @@
+// Finds plugins by name on the plugin path: the build's plugin folder, then each folder of
+// $TAMARIN_PLUGIN_PATH (colon-separated). A folder given on the command line comes first.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugin/plugin_library.h"
+
+namespace tamarin {
+
+class PluginRegistry {
+public:
+    PluginRegistry(std::vector<std::filesystem::path> search_path, PluginLogSink log);
+
+    // The build's plugin folder, then $TAMARIN_PLUGIN_PATH.
+    static std::vector<std::filesystem::path> default_search_path();
+
+    // Loads `<name>.so` from the first folder that has it; loaded libraries are cached.
+    Expected<std::shared_ptr<PluginLibrary>> load(const std::string& name);
+
+    // Names of every plugin file on the path, sorted, without loading them.
+    std::vector<std::string> available() const;
+    const std::vector<std::filesystem::path>& search_path() const { return m_search_path; }
+
+private:
+    std::vector<std::filesystem::path> m_search_path;
+    PluginLogSink m_log;
+    std::map<std::string, std::shared_ptr<PluginLibrary>> m_loaded;
+};
+
+}  // namespace tamarin

@@ -1,0 +1,271 @@
+#include "plugin/technique_description.h"
+
+#include <cmath>
+#include <cstring>
+#include <set>
+
+namespace tamarin {
+namespace {
+
+struct SemanticInfo {
+    tam_semantic semantic;
+    const char* name;
+};
+
+constexpr SemanticInfo k_semantics[] = {
+    {TAM_SEMANTIC_NONE, "none"},
+    {TAM_SEMANTIC_MODEL, "model"},
+    {TAM_SEMANTIC_VIEW, "view"},
+    {TAM_SEMANTIC_PROJECTION, "projection"},
+    {TAM_SEMANTIC_MODEL_VIEW, "model_view"},
+    {TAM_SEMANTIC_VIEW_PROJECTION, "view_projection"},
+    {TAM_SEMANTIC_MODEL_VIEW_PROJECTION, "model_view_projection"},
+    {TAM_SEMANTIC_NORMAL_MATRIX, "normal_matrix"},
+    {TAM_SEMANTIC_MODEL_NORMAL_MATRIX, "model_normal_matrix"},
+    {TAM_SEMANTIC_CAMERA_POSITION, "camera_position"},
+    {TAM_SEMANTIC_TIME, "time"},
+    {TAM_SEMANTIC_TIME_DELTA, "time_delta"},
+    {TAM_SEMANTIC_FRAME, "frame"},
+    {TAM_SEMANTIC_RESOLUTION, "resolution"},
+};
+static_assert(std::size(k_semantics) == TAM_SEMANTIC_COUNT_);
+
+class Validator {
+public:
+    Validator(const std::string& plugin, const std::string& file) : m_plugin(plugin), m_file(file) {}
+
+    Diagnostic fail(const std::string& field, const std::string& expected) const {
+        return Diagnostic::error(m_file, 0, 0, "plugin '" + m_plugin + "': " + field + ": " + expected);
+    }
+
+private:
+    const std::string& m_plugin;
+    const std::string& m_file;
+};
+
+std::string indexed(const char* array, uint32_t i, const char* field) {
+    return std::string(array) + "[" + std::to_string(i) + "]." + field;
+}
+
+template <class E>
+bool in_range(E value, int count) {
+    const int v = static_cast<int>(value);
+    return v >= 0 && v < count;
+}
+
+}  // namespace
+
+bool is_identifier(const char* text) {
+    if (text == nullptr || *text == '\0') return false;
+    if (!(std::isalpha(static_cast<unsigned char>(*text)) || *text == '_')) return false;
+    for (const char* p = text; *p; ++p)
+        if (!(std::isalnum(static_cast<unsigned char>(*p)) || *p == '_')) return false;
+    return true;
+}
+
+unsigned component_count(tam_uniform_type type) {
+    switch (type) {
+        case TAM_TYPE_FLOAT: case TAM_TYPE_INT: return 1;
+        case TAM_TYPE_VEC2: case TAM_TYPE_IVEC2: return 2;
+        case TAM_TYPE_VEC3: case TAM_TYPE_IVEC3: return 3;
+        case TAM_TYPE_VEC4: case TAM_TYPE_IVEC4: return 4;
+        case TAM_TYPE_MAT3: return 9;
+        case TAM_TYPE_MAT4: return 16;
+        default: return 0;
+    }
+}
+
+const char* uniform_type_name(tam_uniform_type type) {
+    switch (type) {
+        case TAM_TYPE_FLOAT: return "float";
+        case TAM_TYPE_VEC2: return "vec2";
+        case TAM_TYPE_VEC3: return "vec3";
+        case TAM_TYPE_VEC4: return "vec4";
+        case TAM_TYPE_INT: return "int";
+        case TAM_TYPE_IVEC2: return "ivec2";
+        case TAM_TYPE_IVEC3: return "ivec3";
+        case TAM_TYPE_IVEC4: return "ivec4";
+        case TAM_TYPE_MAT3: return "mat3";
+        case TAM_TYPE_MAT4: return "mat4";
+        default: return "invalid";
+    }
+}
+
+const char* semantic_name(tam_semantic semantic) {
+    for (const auto& s : k_semantics)
+        if (s.semantic == semantic) return s.name;
+    return "invalid";
+}
+
+std::optional<tam_semantic> semantic_from_name(const std::string& name) {
+    for (const auto& s : k_semantics)
+        if (name == s.name && s.semantic != TAM_SEMANTIC_NONE) return s.semantic;
+    return std::nullopt;
+}
+
+std::vector<std::string> semantic_names() {
+    std::vector<std::string> names;
+    for (const auto& s : k_semantics)
+        if (s.semantic != TAM_SEMANTIC_NONE) names.emplace_back(s.name);
+    return names;
+}
+
+bool semantic_accepts(tam_semantic semantic, tam_uniform_type type) {
+    switch (semantic) {
+        case TAM_SEMANTIC_NONE: return true;
+        case TAM_SEMANTIC_MODEL: case TAM_SEMANTIC_VIEW: case TAM_SEMANTIC_PROJECTION:
+        case TAM_SEMANTIC_MODEL_VIEW: case TAM_SEMANTIC_VIEW_PROJECTION:
+        case TAM_SEMANTIC_MODEL_VIEW_PROJECTION:
+            return type == TAM_TYPE_MAT4;
+        case TAM_SEMANTIC_NORMAL_MATRIX: case TAM_SEMANTIC_MODEL_NORMAL_MATRIX:
+            return type == TAM_TYPE_MAT3;
+        case TAM_SEMANTIC_CAMERA_POSITION: return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
+        case TAM_SEMANTIC_TIME: case TAM_SEMANTIC_TIME_DELTA: return type == TAM_TYPE_FLOAT;
+        case TAM_SEMANTIC_FRAME: return type == TAM_TYPE_INT || type == TAM_TYPE_FLOAT;
+        case TAM_SEMANTIC_RESOLUTION: return type == TAM_TYPE_VEC2;
+        default: return false;
+    }
+}
+
+const UniformDescription* TechniqueDescription::find_uniform(const std::string& name) const {
+    for (const auto& u : uniforms)
+        if (u.name == name) return &u;
+    return nullptr;
+}
+
+const TextureDescription* TechniqueDescription::find_texture(const std::string& sampler) const {
+    for (const auto& t : textures)
+        if (t.sampler == sampler) return &t;
+    return nullptr;
+}
+
+Expected<TechniqueDescription> validate_description(const tam_technique_desc& desc,
+                                                    const std::string& plugin,
+                                                    const std::string& file) {
+    const Validator v(plugin, file);
+    TechniqueDescription out;
+    out.plugin = plugin;
+    if (desc.description) out.description = desc.description;
+
+    if (desc.pass_count == 0) return v.fail("pass_count", "expected at least one pass, got 0");
+    if (desc.passes == nullptr)
+        return v.fail("passes", "expected an array of " + std::to_string(desc.pass_count) +
+                                    " passes, got NULL");
+    if (desc.uniform_count > 0 && desc.uniforms == nullptr)
+        return v.fail("uniforms", "expected an array of " + std::to_string(desc.uniform_count) +
+                                      " uniforms, got NULL");
+    if (desc.texture_count > 0 && desc.textures == nullptr)
+        return v.fail("textures", "expected an array of " + std::to_string(desc.texture_count) +
+                                      " textures, got NULL");
+    if (desc.pass_count > 64 || desc.uniform_count > 1024 || desc.texture_count > 32)
+        return v.fail("counts", "expected at most 64 passes, 1024 uniforms and 32 textures");
+
+    for (uint32_t i = 0; i < desc.pass_count; ++i) {
+        const tam_pass_desc& p = desc.passes[i];
+        PassDescription pass;
+        pass.name = p.name ? p.name : "pass" + std::to_string(i);
+        if (p.vertex_shader == nullptr || *p.vertex_shader == '\0')
+            return v.fail(indexed("passes", i, "vertex_shader"), "expected a shader path, got NULL");
+        if (p.fragment_shader == nullptr || *p.fragment_shader == '\0')
+            return v.fail(indexed("passes", i, "fragment_shader"),
+                          "expected a shader path, got NULL");
+        pass.vertex_shader = p.vertex_shader;
+        pass.fragment_shader = p.fragment_shader;
+        if (!in_range(p.clear, TAM_CLEAR_COLOR_DEPTH + 1))
+            return v.fail(indexed("passes", i, "clear"), "expected a tam_clear value, got " +
+                                                             std::to_string(static_cast<int>(p.clear)));
+        if (!in_range(p.depth, TAM_DEPTH_OFF + 1))
+            return v.fail(indexed("passes", i, "depth"), "expected a tam_depth value, got " +
+                                                             std::to_string(static_cast<int>(p.depth)));
+        if (!in_range(p.blend, TAM_BLEND_MULTIPLY + 1))
+            return v.fail(indexed("passes", i, "blend"), "expected a tam_blend value, got " +
+                                                             std::to_string(static_cast<int>(p.blend)));
+        if (!in_range(p.cull, TAM_CULL_NONE + 1))
+            return v.fail(indexed("passes", i, "cull"), "expected a tam_cull value, got " +
+                                                            std::to_string(static_cast<int>(p.cull)));
+        pass.clear = p.clear == TAM_CLEAR_DEFAULT ? TAM_CLEAR_COLOR_DEPTH : p.clear;
+        pass.depth = p.depth == TAM_DEPTH_DEFAULT ? TAM_DEPTH_LESS_WRITE : p.depth;
+        pass.blend = p.blend == TAM_BLEND_DEFAULT ? TAM_BLEND_OPAQUE : p.blend;
+        pass.cull = p.cull == TAM_CULL_DEFAULT ? TAM_CULL_BACK : p.cull;
+        const float* c = p.clear_color;
+        if (c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f || c[3] != 0.0f)
+            pass.clear_color = std::array<float, 4>{c[0], c[1], c[2], c[3]};
+        out.passes.push_back(std::move(pass));
+    }
+
+    std::set<std::string> names;
+    for (uint32_t i = 0; i < desc.uniform_count; ++i) {
+        const tam_uniform_desc& u = desc.uniforms[i];
+        if (!is_identifier(u.name))
+            return v.fail(indexed("uniforms", i, "name"), "expected a GLSL identifier, got " +
+                                                              std::string(u.name ? "'" + std::string(u.name) + "'" : "NULL"));
+        const std::string field = std::string("uniforms[") + std::to_string(i) + "] '" + u.name + "'";
+        if (!names.insert(u.name).second)
+            return v.fail(field + ".name", "expected a unique name, it is declared twice");
+        if (u.type <= TAM_TYPE_INVALID || u.type >= TAM_TYPE_COUNT_)
+            return v.fail(field + ".type", "expected a tam_uniform_type, got " +
+                                               std::to_string(static_cast<int>(u.type)));
+        if (!in_range(u.semantic, TAM_SEMANTIC_COUNT_))
+            return v.fail(field + ".semantic", "expected a tam_semantic, got " +
+                                                   std::to_string(static_cast<int>(u.semantic)));
+        if (!semantic_accepts(u.semantic, u.type))
+            return v.fail(field + ".semantic",
+                          std::string("semantic '") + semantic_name(u.semantic) +
+                              "' cannot feed a " + uniform_type_name(u.type));
+        for (float value : u.default_value)
+            if (!std::isfinite(value))
+                return v.fail(field + ".default_value", "expected finite numbers");
+        if (!std::isfinite(u.min_value) || !std::isfinite(u.max_value) || u.min_value > u.max_value)
+            return v.fail(field + ".min_value/max_value", "expected finite min <= max");
+        UniformDescription uniform;
+        uniform.name = u.name;
+        uniform.type = u.type;
+        uniform.semantic = u.semantic;
+        std::memcpy(uniform.default_value.data(), u.default_value, sizeof(u.default_value));
+        uniform.min_value = u.min_value;
+        uniform.max_value = u.max_value;
+        if (uniform.semantic == TAM_SEMANTIC_NONE && uniform.has_range())
+            for (unsigned k = 0; k < component_count(u.type); ++k)
+                if (u.default_value[k] < u.min_value || u.default_value[k] > u.max_value)
+                    return v.fail(field + ".default_value",
+                                  "expected values within [" + std::to_string(u.min_value) + ", " +
+                                      std::to_string(u.max_value) + "]");
+        out.uniforms.push_back(std::move(uniform));
+    }
+
+    for (uint32_t i = 0; i < desc.texture_count; ++i) {
+        const tam_texture_desc& t = desc.textures[i];
+        if (!is_identifier(t.sampler))
+            return v.fail(indexed("textures", i, "sampler"), "expected a GLSL identifier, got " +
+                                                                 std::string(t.sampler ? "'" + std::string(t.sampler) + "'" : "NULL"));
+        const std::string field = std::string("textures[") + std::to_string(i) + "] '" + t.sampler + "'";
+        if (!names.insert(t.sampler).second)
+            return v.fail(field + ".sampler", "expected a name not used by another uniform or texture");
+        if (!in_range(t.kind, TAM_TEXTURE_CUBE + 1))
+            return v.fail(field + ".kind", "expected TAM_TEXTURE_2D or TAM_TEXTURE_CUBE, got " +
+                                               std::to_string(static_cast<int>(t.kind)));
+        if (!in_range(t.filter, TAM_FILTER_TRILINEAR + 1))
+            return v.fail(field + ".filter", "expected a tam_filter, got " +
+                                                 std::to_string(static_cast<int>(t.filter)));
+        if (!in_range(t.wrap, TAM_WRAP_MIRROR + 1))
+            return v.fail(field + ".wrap", "expected a tam_wrap, got " +
+                                               std::to_string(static_cast<int>(t.wrap)));
+        TextureDescription texture;
+        texture.sampler = t.sampler;
+        texture.kind = t.kind;
+        if (t.default_image) {
+            const std::string image = t.default_image;
+            if (image != "generate:checker" && image != "generate:gradient")
+                return v.fail(field + ".default_image",
+                              "expected NULL, \"generate:checker\" or \"generate:gradient\", got '" +
+                                  image + "'");
+            texture.default_image = image;
+        }
+        texture.filter = t.filter == TAM_FILTER_DEFAULT ? TAM_FILTER_TRILINEAR : t.filter;
+        texture.wrap = t.wrap == TAM_WRAP_DEFAULT ? TAM_WRAP_REPEAT : t.wrap;
+        out.textures.push_back(std::move(texture));
+    }
+    return out;
+}
+
+}  // namespace tamarin

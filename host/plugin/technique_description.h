@@ -1,0 +1,73 @@
+// A plugin's description copied out of its C structs into owned C++ values, after every field
+// was validated. Nothing here points into the plugin, so it outlives a reload.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/expected.h"
+#include "tamarin/plugin.h"
+
+namespace tamarin {
+
+struct PassDescription {
+    std::string name;
+    std::string vertex_shader;    // relative to the shader library
+    std::string fragment_shader;
+    tam_clear clear = TAM_CLEAR_COLOR_DEPTH;         // defaults resolved
+    std::optional<std::array<float, 4>> clear_color; // unset = the workspace's
+    tam_depth depth = TAM_DEPTH_LESS_WRITE;
+    tam_blend blend = TAM_BLEND_OPAQUE;
+    tam_cull cull = TAM_CULL_BACK;
+};
+
+struct UniformDescription {
+    std::string name;
+    tam_uniform_type type = TAM_TYPE_FLOAT;
+    tam_semantic semantic = TAM_SEMANTIC_NONE;
+    std::array<float, 16> default_value{};
+    float min_value = 0.0f;
+    float max_value = 0.0f;
+    bool has_range() const { return min_value != 0.0f || max_value != 0.0f; }
+};
+
+struct TextureDescription {
+    std::string sampler;
+    tam_texture_kind kind = TAM_TEXTURE_2D;
+    std::string default_image;    // "" = the workspace must bind one
+    tam_filter filter = TAM_FILTER_TRILINEAR;
+    tam_wrap wrap = TAM_WRAP_REPEAT;
+};
+
+struct TechniqueDescription {
+    std::string plugin;
+    std::string description;
+    std::vector<PassDescription> passes;
+    std::vector<UniformDescription> uniforms;
+    std::vector<TextureDescription> textures;
+    const UniformDescription* find_uniform(const std::string& name) const;
+    const TextureDescription* find_texture(const std::string& sampler) const;
+};
+
+// Checks every field and copies it. Errors name `file`, the plugin and the field, e.g.
+// "plugin 'x': passes[0].vertex_shader: expected a shader path, got NULL".
+Expected<TechniqueDescription> validate_description(const tam_technique_desc& desc,
+                                                    const std::string& plugin,
+                                                    const std::string& file);
+
+// Number of floats (or ints) a value of this type holds; 0 for TAM_TYPE_INVALID.
+unsigned component_count(tam_uniform_type type);
+const char* uniform_type_name(tam_uniform_type type);
+
+// Semantic names as the workspace spells them: "model", "model_view_projection", "time" …
+const char* semantic_name(tam_semantic semantic);
+std::optional<tam_semantic> semantic_from_name(const std::string& name);
+std::vector<std::string> semantic_names();
+// Whether a uniform of `type` can receive `semantic` (e.g. model → mat4 only).
+bool semantic_accepts(tam_semantic semantic, tam_uniform_type type);
+
+bool is_identifier(const char* text);  // [A-Za-z_][A-Za-z0-9_]*
+
+}  // namespace tamarin

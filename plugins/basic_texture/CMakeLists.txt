@@ -1,0 +1,1 @@
+tamarin_add_plugin(basic_texture SOURCES basic_texture.c)

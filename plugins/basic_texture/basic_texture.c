@@ -1,0 +1,45 @@
+/* Basic texturing (seed thesis §2.1): one sampler2D read at the surface's texture coordinates.
+ * The GLSL 4.50 version lives in shaders/basic_texture/; a workspace can swap in the thesis's
+ * own GLSL 1.10 shaders, which read the same sampler, `tex`. */
+#include "tamarin/plugin.h"
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "main",
+     .vertex_shader = "basic_texture/basic_texture.vert",
+     .fragment_shader = "basic_texture/basic_texture.frag"},
+};
+
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    /* What gl_TextureMatrix[0] did for the thesis: scale (xy) and offset (zw) of (u, v). */
+    {.name = "u_texcoord_transform", .type = TAM_TYPE_VEC4,
+     .default_value = {1.0f, 1.0f, 0.0f, 0.0f}, .min_value = -1024.0f, .max_value = 1024.0f},
+};
+
+static const tam_texture_desc k_textures[] = {
+    {.sampler = "tex", .default_image = "generate:checker"},
+};
+
+static tam_result describe(const tam_host* host, tam_technique_desc* out) {
+    (void)host;
+    out->description = "Basic texturing: one 2D texture (seed §2.1)";
+    out->passes = k_passes;
+    out->pass_count = sizeof k_passes / sizeof k_passes[0];
+    out->uniforms = k_uniforms;
+    out->uniform_count = sizeof k_uniforms / sizeof k_uniforms[0];
+    out->textures = k_textures;
+    out->texture_count = sizeof k_textures / sizeof k_textures[0];
+    return TAM_OK;
+}
+
+static const tam_plugin k_plugin = {
+    .struct_size = sizeof(tam_plugin),
+    .abi_version = TAM_PLUGIN_ABI_VERSION,
+    .name = "basic_texture",
+    .describe = describe,
+};
+
+TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t host_abi_version) {
+    return host_abi_version == TAM_PLUGIN_ABI_VERSION ? &k_plugin : 0;
+}

@@ -1,0 +1,128 @@
+// Descriptor validation, field by field: each rule refuses with the plugin, the field and what
+// was expected; zeroed fields take their documented defaults.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "plugin/technique_description.h"
+
+namespace tamarin {
+namespace {
+
+struct DescriptorFixture : ::testing::Test {
+    tam_pass_desc pass{};
+    tam_uniform_desc uniforms[2]{};
+    tam_texture_desc texture{};
+    tam_technique_desc desc{};
+
+    void SetUp() override {
+        pass.vertex_shader = "a.vert";
+        pass.fragment_shader = "a.frag";
+        desc.struct_size = sizeof desc;
+        desc.passes = &pass;
+        desc.pass_count = 1;
+    }
+    std::string error() {
+        auto result = validate_description(desc, "p", "p.so");
+        EXPECT_FALSE(result.ok());
+        return result.ok() ? "" : result.error().message;
+    }
+};
+
+using PluginDescriptor = DescriptorFixture;
+
+TEST_F(PluginDescriptor, ZeroMeansDefault) {
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok());
+    const PassDescription& p = result->passes[0];
+    EXPECT_EQ(p.name, "pass0");
+    EXPECT_EQ(p.clear, TAM_CLEAR_COLOR_DEPTH);
+    EXPECT_EQ(p.depth, TAM_DEPTH_LESS_WRITE);
+    EXPECT_EQ(p.blend, TAM_BLEND_OPAQUE);
+    EXPECT_EQ(p.cull, TAM_CULL_BACK);
+    EXPECT_FALSE(p.clear_color.has_value());
+}
+
+TEST_F(PluginDescriptor, NoPasses) {
+    desc.pass_count = 0;
+    EXPECT_EQ(error(), "plugin 'p': pass_count: expected at least one pass, got 0");
+}
+
+TEST_F(PluginDescriptor, NullPassArray) {
+    desc.passes = nullptr;
+    EXPECT_EQ(error(), "plugin 'p': passes: expected an array of 1 passes, got NULL");
+}
+
+TEST_F(PluginDescriptor, MissingVertexShader) {
+    pass.vertex_shader = "";
+    EXPECT_EQ(error(), "plugin 'p': passes[0].vertex_shader: expected a shader path, got NULL");
+}
+
+TEST_F(PluginDescriptor, OutOfRangeEnum) {
+    int bogus = 42;
+    std::memcpy(&pass.blend, &bogus, sizeof bogus);  // what a buggy C plugin can hand over
+    EXPECT_EQ(error(), "plugin 'p': passes[0].blend: expected a tam_blend value, got 42");
+}
+
+TEST_F(PluginDescriptor, UniformNeedsIdentifierAndType) {
+    uniforms[0].name = "2bad";
+    uniforms[0].type = TAM_TYPE_FLOAT;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0].name: expected a GLSL identifier, got '2bad'");
+    uniforms[0].name = "u_x";
+    uniforms[0].type = TAM_TYPE_INVALID;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_x'.type: expected a tam_uniform_type, got 0");
+}
+
+TEST_F(PluginDescriptor, SemanticMustFitType) {
+    uniforms[0] = {};
+    uniforms[0].name = "u_model";
+    uniforms[0].type = TAM_TYPE_VEC3;
+    uniforms[0].semantic = TAM_SEMANTIC_MODEL;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_model'.semantic: semantic 'model' cannot feed a vec3");
+}
+
+TEST_F(PluginDescriptor, DuplicateNames) {
+    uniforms[0].name = "u_x";
+    uniforms[0].type = TAM_TYPE_FLOAT;
+    uniforms[1] = uniforms[0];
+    desc.uniforms = uniforms;
+    desc.uniform_count = 2;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[1] 'u_x'.name: expected a unique name, it is declared twice");
+}
+
+TEST_F(PluginDescriptor, DefaultOutsideRange) {
+    uniforms[0].name = "u_gain";
+    uniforms[0].type = TAM_TYPE_FLOAT;
+    uniforms[0].default_value[0] = 5.0f;
+    uniforms[0].min_value = 0.0f;
+    uniforms[0].max_value = 4.0f;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    EXPECT_NE(error().find("'u_gain'.default_value: expected values within [0"), std::string::npos);
+}
+
+TEST_F(PluginDescriptor, TextureDefaultImageMustBeKnown) {
+    texture.sampler = "tex";
+    texture.default_image = "http://example.invalid/x.png";
+    desc.textures = &texture;
+    desc.texture_count = 1;
+    EXPECT_NE(error().find("textures[0] 'tex'.default_image: expected NULL, \"generate:checker\""),
+              std::string::npos);
+}
+
+TEST(PluginSemantics, NamesRoundTrip) {
+    for (const auto& name : semantic_names()) {
+        auto semantic = semantic_from_name(name);
+        ASSERT_TRUE(semantic.has_value()) << name;
+        EXPECT_EQ(semantic_name(*semantic), name);
+    }
+    EXPECT_FALSE(semantic_from_name("none").has_value());
+    EXPECT_FALSE(semantic_from_name("modle").has_value());
+}
+
+}  // namespace
+}  // namespace tamarin
