@@ -1,0 +1,768 @@
+// Reads workspace.toml into a Workspace. Each problem becomes a Diagnostic at the offending
+// TOML node; the reader keeps going after one so that it can return the problem nearest the top
+// of the file, which is the one the user meets first when reading the manifest.
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "workspace/workspace.h"
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Pos {
+    int line = 0;
+    int column = 0;
+};
+
+Pos pos_of(const toml::source_region& region) {
+    return {static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
+}
+
+const char* type_name(const toml::node& node) {
+    switch (node.type()) {
+        case toml::node_type::string: return "string";
+        case toml::node_type::integer: return "integer";
+        case toml::node_type::floating_point: return "float";
+        case toml::node_type::boolean: return "boolean";
+        case toml::node_type::table: return "table";
+        case toml::node_type::array: return "array";
+        case toml::node_type::date: return "date";
+        case toml::node_type::time: return "time";
+        case toml::node_type::date_time: return "date-time";
+        case toml::node_type::none: break;
+    }
+    return "nothing";
+}
+
+// Shortest text that reads back as the same double: "0.1", not "0.100000".
+std::string format_number(double value) {
+    char buffer[64];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    if (ec != std::errc{}) return std::to_string(value);
+    return std::string(buffer, end);
+}
+
+// A number node as the user wrote it, for "got …" in messages.
+std::string number_text(const toml::node& node) {
+    if (const auto* i = node.as_integer()) return std::to_string(i->get());
+    if (const auto* f = node.as_floating_point()) return format_number(f->get());
+    return type_name(node);
+}
+
+std::string join(const std::vector<std::string>& words) {
+    std::string out;
+    for (const auto& word : words) {
+        if (!out.empty()) out += ", ";
+        out += word;
+    }
+    return out;
+}
+
+std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
+    const std::string nearest = nearest_word(word, candidates);
+    return nearest.empty() ? std::string{} : "; did you mean '" + nearest + "'?";
+}
+
+bool matches(std::string_view text, bool (*allowed)(char)) {
+    return !text.empty() && std::all_of(text.begin(), text.end(), allowed);
+}
+
+bool plugin_char(char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; }
+bool name_char(char c) { return plugin_char(c) || (c >= 'A' && c <= 'Z') || c == '-'; }
+
+struct Entry {
+    const toml::key* key;
+    const toml::node* node;
+};
+
+// toml::table is ordered by key; the manifest's own order is what users expect for lists
+// (textures, uniforms) and for which unknown key is reported first.
+std::vector<Entry> in_file_order(const toml::table& table) {
+    std::vector<Entry> entries;
+    for (auto&& [key, node] : table) entries.push_back({&key, &node});
+    std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+        const Pos pa = pos_of(a.key->source());
+        const Pos pb = pos_of(b.key->source());
+        return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+    });
+    return entries;
+}
+
+template <class E>
+using Choices = std::initializer_list<std::pair<std::string_view, E>>;
+
+class ManifestReader {
+public:
+    ManifestReader(std::string file, fs::path root) : m_file(std::move(file)), m_root(std::move(root)) {}
+
+    void read(const toml::table& document, Workspace& workspace);
+
+    // The problem nearest the top of the file; problems without a position come last.
+    std::optional<Diagnostic> first_error() const {
+        const auto key = [](const Diagnostic& d) {
+            return std::pair(d.line > 0 ? d.line : INT_MAX, d.column);
+        };
+        const auto it = std::min_element(m_errors.begin(), m_errors.end(),
+            [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
+        if (it == m_errors.end()) return std::nullopt;
+        return *it;
+    }
+
+private:
+    SourceLocation location(Pos at) const { return {m_file, at.line, at.column}; }
+    void error(Pos at, std::string message) {
+        m_errors.push_back(Diagnostic::error(m_file, at.line, at.column, std::move(message)));
+    }
+    void error(const toml::node& node, std::string message) { error(pos_of(node.source()), std::move(message)); }
+    void error(const toml::key& key, std::string message) { error(pos_of(key.source()), std::move(message)); }
+
+    void check_keys(const toml::table& table, const std::string& context,
+                    const std::vector<std::string>& known);
+    const toml::table* table_value(const toml::node& node, std::string_view key);
+
+    std::optional<std::string> string_value(const toml::node& node, std::string_view key);
+    std::optional<int> integer_in(const toml::node& node, std::string_view key, int low, int high);
+    std::optional<double> number_value(const toml::node& node, std::string_view key);
+    std::optional<double> positive(const toml::node& node, std::string_view key);
+    std::optional<std::vector<double>> numbers(const toml::node& node, std::string_view key,
+                                               std::size_t min_count, std::size_t max_count,
+                                               bool booleans = false);
+    std::optional<glm::dvec3> vec3(const toml::node& node, std::string_view key);
+    template <class E>
+    std::optional<E> choice(const toml::node& node, std::string_view key, Choices<E> choices);
+    std::optional<fs::path> existing_file(const toml::node& node, std::string_view key);
+
+    void read_scene(const toml::table& table, SceneDesc& scene);
+    void read_mesh(const toml::table& table, MeshDesc& mesh);
+    void read_transform(const toml::table& table, TransformDesc& transform);
+    void read_camera(const toml::table& table, CameraDesc& camera);
+    void read_techniques(const toml::node& node, std::vector<TechniqueDesc>& techniques);
+    bool read_technique(const toml::table& table, TechniqueDesc& technique, const toml::node*& name_node);
+    void read_textures(const toml::table& table, std::vector<TextureBinding>& textures);
+    void read_texture(const toml::key& key, const toml::node& node, TextureBinding& binding);
+    void read_uniforms(const toml::table& table, std::vector<UniformSetting>& uniforms);
+    void read_semantics(const toml::table& table, std::vector<SemanticBinding>& semantics);
+    void read_replay(const toml::table& table, ReplayDesc& replay);
+    void read_size(const toml::node& node, ReplayDesc& replay);
+
+    std::string m_file;
+    fs::path m_root;
+    std::vector<Diagnostic> m_errors;
+};
+
+void ManifestReader::check_keys(const toml::table& table, const std::string& context,
+                                const std::vector<std::string>& known) {
+    for (const auto& [key, node] : in_file_order(table)) {
+        const std::string word(key->str());
+        if (std::find(known.begin(), known.end(), word) != known.end()) continue;
+        std::string hint = suggestion(word, known);
+        if (hint.empty()) hint = "; expected one of " + join(known);
+        error(*key, "unknown key '" + word + "' " + context + hint);
+    }
+}
+
+const toml::table* ManifestReader::table_value(const toml::node& node, std::string_view key) {
+    if (const auto* table = node.as_table()) return table;
+    error(node, "'" + std::string(key) + "' must be a table, got " + type_name(node));
+    return nullptr;
+}
+
+std::optional<std::string> ManifestReader::string_value(const toml::node& node, std::string_view key) {
+    if (const auto* s = node.as_string()) return s->get();
+    error(node, "'" + std::string(key) + "' must be a string, got " + type_name(node));
+    return std::nullopt;
+}
+
+std::optional<int> ManifestReader::integer_in(const toml::node& node, std::string_view key, int low,
+                                              int high) {
+    const auto* i = node.as_integer();
+    if (!i) {
+        error(node, "'" + std::string(key) + "' must be an integer, got " + type_name(node));
+        return std::nullopt;
+    }
+    if (i->get() < low || i->get() > high) {
+        error(node, "'" + std::string(key) + "' must be in " + std::to_string(low) + ".." +
+                        std::to_string(high) + ", got " + std::to_string(i->get()));
+        return std::nullopt;
+    }
+    return static_cast<int>(i->get());
+}
+
+std::optional<double> ManifestReader::number_value(const toml::node& node, std::string_view key) {
+    std::optional<double> value;
+    if (const auto* i = node.as_integer()) value = static_cast<double>(i->get());
+    if (const auto* f = node.as_floating_point()) value = f->get();
+    if (!value) {
+        error(node, "'" + std::string(key) + "' must be a number, got " + type_name(node));
+        return std::nullopt;
+    }
+    // TOML spells inf and nan; neither makes sense anywhere in a scene.
+    if (!std::isfinite(*value)) {
+        error(node, "'" + std::string(key) + "' must be a finite number, got " + number_text(node));
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::optional<double> ManifestReader::positive(const toml::node& node, std::string_view key) {
+    const auto value = number_value(node, key);
+    if (value && *value <= 0.0) {
+        error(node, "'" + std::string(key) + "' must be > 0, got " + number_text(node));
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::optional<std::vector<double>> ManifestReader::numbers(const toml::node& node, std::string_view key,
+                                                           std::size_t min_count, std::size_t max_count,
+                                                           bool booleans) {
+    std::string expected = "'" + std::string(key) + "' must be an array of " + std::to_string(min_count);
+    if (max_count == min_count + 1) expected += " or " + std::to_string(max_count);
+    else if (max_count > min_count) expected += " to " + std::to_string(max_count);
+    expected += " numbers";
+
+    const auto* array = node.as_array();
+    if (!array) {
+        error(node, expected + ", got " + type_name(node));
+        return std::nullopt;
+    }
+    if (array->size() < min_count || array->size() > max_count) {
+        error(node, expected + ", got " + std::to_string(array->size()));
+        return std::nullopt;
+    }
+    std::vector<double> values;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+        const toml::node& element = *array->get(i);
+        const std::string at = " at element " + std::to_string(i + 1);
+        if (const auto* n = element.as_integer()) values.push_back(static_cast<double>(n->get()));
+        else if (const auto* f = element.as_floating_point()) values.push_back(f->get());
+        else if (const auto* b = element.as_boolean(); b && booleans) values.push_back(b->get() ? 1.0 : 0.0);
+        else {
+            error(element, expected + "; got " + type_name(element) + at);
+            return std::nullopt;
+        }
+        if (!std::isfinite(values.back())) {
+            error(element, expected + "; got " + number_text(element) + at);
+            return std::nullopt;
+        }
+    }
+    return values;
+}
+
+std::optional<glm::dvec3> ManifestReader::vec3(const toml::node& node, std::string_view key) {
+    const auto values = numbers(node, key, 3, 3);
+    if (!values) return std::nullopt;
+    return glm::dvec3((*values)[0], (*values)[1], (*values)[2]);
+}
+
+template <class E>
+std::optional<E> ManifestReader::choice(const toml::node& node, std::string_view key, Choices<E> choices) {
+    std::vector<std::string> names;
+    for (const auto& option : choices) names.emplace_back(option.first);
+    const std::string expected = "'" + std::string(key) + "' must be one of " + join(names);
+    const auto* s = node.as_string();
+    if (!s) {
+        error(node, expected + "; got " + type_name(node));
+        return std::nullopt;
+    }
+    for (const auto& [name, value] : choices)
+        if (name == s->get()) return value;
+    error(node, expected + "; got '" + s->get() + "'" + suggestion(s->get(), names));
+    return std::nullopt;
+}
+
+std::optional<fs::path> ManifestReader::existing_file(const toml::node& node, std::string_view key) {
+    const auto relative = string_value(node, key);
+    if (!relative) return std::nullopt;
+    auto resolved = resolve_inside(m_root, *relative, location(pos_of(node.source())));
+    if (!resolved) {
+        m_errors.push_back(resolved.error());
+        return std::nullopt;
+    }
+    std::error_code ec;
+    const auto status = fs::status(*resolved, ec);
+    if (!fs::exists(status)) {
+        error(node, "file '" + *relative + "' does not exist");
+        return std::nullopt;
+    }
+    if (fs::is_directory(status)) {
+        error(node, "'" + *relative + "' is a folder, not a file");
+        return std::nullopt;
+    }
+    return std::move(resolved).value();
+}
+
+void ManifestReader::read(const toml::table& document, Workspace& workspace) {
+    check_keys(document, "at the top level", {"scene", "technique", "replay"});
+    if (const auto* node = document.get("scene"))
+        if (const auto* table = table_value(*node, "scene")) read_scene(*table, workspace.scene);
+    if (const auto* node = document.get("technique")) read_techniques(*node, workspace.techniques);
+    if (const auto* node = document.get("replay"))
+        if (const auto* table = table_value(*node, "replay")) read_replay(*table, workspace.replay);
+
+    // Only worth saying when nothing more precise was found.
+    if (workspace.techniques.empty() && m_errors.empty()) {
+        const auto* node = document.get("technique");
+        error(node ? pos_of(node->source()) : Pos{1, 1},
+              "expected at least one [[technique]] with a 'plugin' key");
+    }
+}
+
+void ManifestReader::read_scene(const toml::table& table, SceneDesc& scene) {
+    check_keys(table, "in [scene]", {"clear_color", "mesh", "transform", "camera"});
+    if (const auto* node = table.get("clear_color")) {
+        if (const auto values = numbers(*node, "clear_color", 3, 4))
+            scene.clear_color = glm::dvec4((*values)[0], (*values)[1], (*values)[2],
+                                           values->size() == 4 ? (*values)[3] : 1.0);
+    }
+    if (const auto* node = table.get("mesh"))
+        if (const auto* t = table_value(*node, "mesh")) read_mesh(*t, scene.mesh);
+    if (const auto* node = table.get("transform"))
+        if (const auto* t = table_value(*node, "transform")) read_transform(*t, scene.transform);
+    if (const auto* node = table.get("camera"))
+        if (const auto* t = table_value(*node, "camera")) read_camera(*t, scene.camera);
+}
+
+// Enough for any mesh a GPU can draw in one go, small enough that vertex counts stay in int.
+constexpr int max_mesh_divisions = 65536;
+
+void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
+    check_keys(table, "in [scene.mesh]", {"kind", "segments", "rings", "radius", "minor_radius"});
+    if (const auto* node = table.get("kind")) {
+        const Choices<MeshKind> kinds = {{"plane", MeshKind::plane},
+                                         {"cube", MeshKind::cube},
+                                         {"uv_sphere", MeshKind::uv_sphere},
+                                         {"torus", MeshKind::torus}};
+        if (const auto kind = choice(*node, "kind", kinds)) mesh.kind = *kind;
+    }
+    if (const auto* node = table.get("segments"))
+        if (const auto v = integer_in(*node, "segments", 3, max_mesh_divisions)) mesh.segments = *v;
+    if (const auto* node = table.get("rings"))
+        if (const auto v = integer_in(*node, "rings", 2, max_mesh_divisions)) mesh.rings = *v;
+    if (const auto* node = table.get("radius"))
+        if (const auto v = positive(*node, "radius")) mesh.radius = *v;
+    if (const auto* node = table.get("minor_radius"))
+        if (const auto v = positive(*node, "minor_radius")) mesh.minor_radius = *v;
+}
+
+void ManifestReader::read_transform(const toml::table& table, TransformDesc& transform) {
+    check_keys(table, "in [scene.transform]", {"translate", "rotate", "scale", "spin"});
+    if (const auto* node = table.get("translate"))
+        if (const auto v = vec3(*node, "translate")) transform.translate = *v;
+    if (const auto* node = table.get("rotate"))
+        if (const auto v = vec3(*node, "rotate")) transform.rotate_degrees = *v;
+    if (const auto* node = table.get("scale")) {
+        if (const auto v = vec3(*node, "scale")) {
+            // A zero scale flattens the mesh and makes the normal matrix singular.
+            bool nonzero = true;
+            for (glm::length_t i = 0; i < 3 && nonzero; ++i) {
+                if ((*v)[i] != 0.0) continue;
+                error(*node->as_array()->get(static_cast<std::size_t>(i)),
+                      "'scale' components must be nonzero; got 0 at element " + std::to_string(i + 1));
+                nonzero = false;
+            }
+            if (nonzero) transform.scale = *v;
+        }
+    }
+    if (const auto* node = table.get("spin"))
+        if (const auto v = vec3(*node, "spin")) transform.spin_degrees_per_second = *v;
+}
+
+void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
+    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far"});
+    const auto* eye = table.get("eye");
+    const auto* target = table.get("target");
+    const auto* up = table.get("up");
+    const auto* near_node = table.get("near");
+    const auto* far_node = table.get("far");
+    bool valid = true;  // only compare values that were read successfully
+    const auto read_vec = [&](const toml::node* node, std::string_view key, glm::dvec3& out) {
+        if (!node) return;
+        if (const auto v = vec3(*node, key)) out = *v;
+        else valid = false;
+    };
+    read_vec(eye, "eye", camera.eye);
+    read_vec(target, "target", camera.target);
+    read_vec(up, "up", camera.up);
+    if (const auto* node = table.get("fov_y")) {
+        if (const auto v = number_value(*node, "fov_y")) {
+            if (*v > 0.0 && *v < 180.0) camera.fov_y_degrees = *v;
+            else error(*node, "'fov_y' must be in (0, 180) degrees, got " + number_text(*node));
+        }
+    }
+    if (near_node) {
+        if (const auto v = positive(*near_node, "near")) camera.near_plane = *v;
+        else valid = false;
+    }
+    if (far_node) {
+        if (const auto v = positive(*far_node, "far")) camera.far_plane = *v;
+        else valid = false;
+    }
+    if (!valid) return;
+
+    if (camera.far_plane <= camera.near_plane) {
+        if (far_node)
+            error(*far_node, "'far' must be greater than 'near' (" + format_number(camera.near_plane) +
+                                 "), got " + number_text(*far_node));
+        else
+            error(*near_node, "'near' must be less than 'far' (" + format_number(camera.far_plane) +
+                                  "), got " + number_text(*near_node));
+    }
+    // A degenerate view would give the renderer a NaN view matrix and a black frame.
+    const glm::dvec3 forward = camera.target - camera.eye;
+    const toml::node* view_node = target ? target : eye;
+    if (glm::length(forward) == 0.0) {
+        if (view_node) error(*view_node, "'target' must differ from 'eye'");
+    } else if (glm::length(camera.up) == 0.0) {
+        if (up) error(*up, "'up' must not be zero");
+    } else if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(camera.up))) < 1e-9) {
+        const toml::node* at = up ? up : view_node;
+        if (at) error(*at, "'up' must not be parallel to the view direction (target - eye)");
+    }
+}
+
+void ManifestReader::read_techniques(const toml::node& node, std::vector<TechniqueDesc>& techniques) {
+    const auto* array = node.as_array();
+    // An empty array is left for the "at least one [[technique]]" error in read().
+    if (!array || (!array->empty() && !array->is_array_of_tables())) {
+        error(node, std::string("'technique' must be an array of tables, written [[technique]]; got ") +
+                        type_name(node));
+        return;
+    }
+    std::map<std::string, Pos> names;  // name -> where it was first used
+    for (const auto& element : *array) {
+        TechniqueDesc technique;
+        const toml::node* name_node = nullptr;
+        if (!read_technique(*element.as_table(), technique, name_node)) continue;
+        const Pos at = pos_of((name_node ? name_node : &element)->source());
+        if (const auto [it, fresh] = names.emplace(technique.name, at); !fresh) {
+            error(at, "technique name '" + technique.name + "' is already used by the technique at line " +
+                          std::to_string(it->second.line) + "; give each technique a unique 'name'");
+            continue;
+        }
+        techniques.push_back(std::move(technique));
+    }
+}
+
+// False when the technique has no usable plugin or name, so it cannot be kept.
+bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& technique,
+                                    const toml::node*& name_node) {
+    check_keys(table, "in [[technique]]",
+               {"plugin", "name", "vertex", "fragment", "textures", "uniforms", "semantics"});
+    technique.where = location(pos_of(table.source()));
+    bool usable = true;
+
+    const auto* plugin = table.get("plugin");
+    if (!plugin) {
+        error(table, "[[technique]] is missing the required key 'plugin'");
+        usable = false;
+    } else if (const auto value = string_value(*plugin, "plugin")) {
+        if (matches(*value, plugin_char)) technique.plugin = *value;
+        else {
+            error(*plugin, "'plugin' must be made of lowercase letters, digits and '_' ([a-z0-9_]+), got '" +
+                               *value + "'");
+            usable = false;
+        }
+    } else {
+        usable = false;
+    }
+    name_node = table.get("name");
+    if (name_node) {
+        if (const auto value = string_value(*name_node, "name")) {
+            if (matches(*value, name_char)) technique.name = *value;
+            else {
+                error(*name_node, "'name' must be made of letters, digits, '_' and '-' ([A-Za-z0-9_-]+), got '" +
+                                      *value + "'");
+                usable = false;
+            }
+        } else {
+            usable = false;
+        }
+    } else {
+        technique.name = technique.plugin;
+        name_node = plugin;
+    }
+
+    if (const auto* node = table.get("vertex")) technique.vertex = existing_file(*node, "vertex");
+    if (const auto* node = table.get("fragment")) technique.fragment = existing_file(*node, "fragment");
+    if (const auto* node = table.get("textures"))
+        if (const auto* t = table_value(*node, "textures")) read_textures(*t, technique.textures);
+    if (const auto* node = table.get("uniforms"))
+        if (const auto* t = table_value(*node, "uniforms")) read_uniforms(*t, technique.uniforms);
+    if (const auto* node = table.get("semantics"))
+        if (const auto* t = table_value(*node, "semantics")) read_semantics(*t, technique.semantics);
+    return usable;
+}
+
+void ManifestReader::read_textures(const toml::table& table, std::vector<TextureBinding>& textures) {
+    for (const auto& [key, node] : in_file_order(table)) {
+        TextureBinding binding;
+        read_texture(*key, *node, binding);
+        textures.push_back(std::move(binding));
+    }
+}
+
+void ManifestReader::read_texture(const toml::key& key, const toml::node& node, TextureBinding& binding) {
+    binding.sampler = std::string(key.str());
+    binding.where = location(pos_of(key.source()));
+    const std::string texture = "texture '" + binding.sampler + "'";
+    if (binding.sampler.empty()) error(key, "a texture's sampler name must not be empty");
+
+    if (node.is_string()) {
+        binding.file = existing_file(node, binding.sampler);
+        return;
+    }
+    const auto* table = node.as_table();
+    if (!table) {
+        error(node, texture + " must be a file path or a table such as { file = \"x.png\" } or "
+                              "{ generate = \"checker\" }, got " + type_name(node));
+        return;
+    }
+    check_keys(*table, "in " + texture, {"file", "generate", "size", "cells", "filter", "wrap"});
+    const auto* file = table->get("file");
+    const auto* generate = table->get("generate");
+    const auto* size = table->get("size");
+    const auto* cells = table->get("cells");
+    if (file && generate) {
+        error(*generate, texture + " has both 'file' and 'generate'; keep one");
+    } else if (file) {
+        binding.file = existing_file(*file, "file");
+        // Silently ignoring these would leave the user wondering why the image did not change.
+        if (size) error(*size, "'size' only applies to generated textures");
+        if (cells) error(*cells, "'cells' only applies to generated textures");
+    } else if (generate) {
+        const Choices<std::string_view> generators = {{"checker", "checker"}, {"gradient", "gradient"}};
+        if (const auto g = choice(*generate, "generate", generators)) binding.generator = std::string(*g);
+        bool size_ok = true;
+        if (size) {
+            if (const auto v = integer_in(*size, "size", 1, 4096)) binding.generator_size = *v;
+            else size_ok = false;
+        }
+        if (cells) {
+            if (const auto v = integer_in(*cells, "cells", 1, 4096)) {
+                if (size_ok && *v > binding.generator_size)
+                    error(*cells, "'cells' must be in 1.." + std::to_string(binding.generator_size) +
+                                      " (the size), got " + std::to_string(*v));
+                else binding.generator_cells = *v;
+            }
+        } else if (size_ok && binding.generator_cells > binding.generator_size) {
+            binding.generator_cells = binding.generator_size;  // the default 8 must fit a tiny image
+        }
+    } else {
+        error(key, texture + " needs a 'file' or a 'generate' key");
+    }
+    if (const auto* node_filter = table->get("filter")) {
+        const Choices<TextureFilter> filters = {{"nearest", TextureFilter::nearest},
+                                                {"bilinear", TextureFilter::bilinear},
+                                                {"trilinear", TextureFilter::trilinear}};
+        binding.filter = choice(*node_filter, "filter", filters);
+    }
+    if (const auto* node_wrap = table->get("wrap")) {
+        const Choices<TextureWrap> wraps = {{"repeat", TextureWrap::repeat},
+                                            {"clamp", TextureWrap::clamp},
+                                            {"mirror", TextureWrap::mirror}};
+        binding.wrap = choice(*node_wrap, "wrap", wraps);
+    }
+}
+
+void ManifestReader::read_uniforms(const toml::table& table, std::vector<UniformSetting>& uniforms) {
+    for (const auto& [key, node] : in_file_order(table)) {
+        UniformSetting uniform;
+        uniform.name = std::string(key->str());
+        uniform.where = location(pos_of(key->source()));
+        if (uniform.name.empty()) {
+            error(*key, "a uniform name must not be empty");
+            continue;
+        }
+        if (const auto* i = node->as_integer()) uniform.values = {static_cast<double>(i->get())};
+        else if (const auto* f = node->as_floating_point()) uniform.values = {f->get()};
+        else if (const auto* b = node->as_boolean()) uniform.values = {b->get() ? 1.0 : 0.0};
+        else if (node->is_array()) {
+            const auto values = numbers(*node, uniform.name, 1, 16, true);
+            if (!values) continue;
+            uniform.values = *values;
+        } else {
+            error(*node, "'" + uniform.name + "' must be a number, a boolean or an array of 1 to 16 numbers, got " +
+                             type_name(*node));
+            continue;
+        }
+        if (!std::isfinite(uniform.values.front())) {
+            error(*node, "'" + uniform.name + "' must be a finite number, got " + number_text(*node));
+            continue;
+        }
+        uniforms.push_back(std::move(uniform));
+    }
+}
+
+void ManifestReader::read_semantics(const toml::table& table, std::vector<SemanticBinding>& semantics) {
+    for (const auto& [key, node] : in_file_order(table)) {
+        SemanticBinding binding;
+        binding.uniform = std::string(key->str());
+        binding.where = location(pos_of(key->source()));
+        if (binding.uniform.empty()) {
+            error(*key, "a uniform name must not be empty");
+            continue;
+        }
+        const auto semantic = string_value(*node, binding.uniform);
+        if (!semantic) continue;
+        if (semantic->empty()) {
+            error(*node, "'" + binding.uniform + "' must name a semantic, got an empty string");
+            continue;
+        }
+        binding.semantic = *semantic;
+        semantics.push_back(std::move(binding));
+    }
+}
+
+void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
+    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format"});
+    if (const auto* node = table.get("size")) read_size(*node, replay);
+    if (const auto* node = table.get("frames"))
+        if (const auto v = integer_in(*node, "frames", 1, 100000)) replay.frames = *v;
+    if (const auto* node = table.get("time_step"))
+        if (const auto v = positive(*node, "time_step")) replay.time_step = *v;
+    if (const auto* node = table.get("format")) {
+        const Choices<ImageFormat> formats = {{"png", ImageFormat::png}, {"exr", ImageFormat::exr}};
+        if (const auto v = choice(*node, "format", formats)) replay.format = *v;
+    }
+}
+
+constexpr int max_image_side = 8192;
+
+void ManifestReader::read_size(const toml::node& node, ReplayDesc& replay) {
+    const auto side_error = [&](const toml::node& at, const char* side, const std::string& got) {
+        error(at, std::string("'size' ") + side + " must be in 1.." + std::to_string(max_image_side) +
+                      ", got " + got);
+    };
+    if (const auto* s = node.as_string()) {
+        // "512x384": digits, one 'x', digits.
+        const std::string& text = s->get();
+        const auto x = text.find('x');
+        const auto digits = [](std::string_view part) {
+            return !part.empty() && std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+        };
+        const std::string_view view(text);
+        if (x == std::string::npos || !digits(view.substr(0, x)) || !digits(view.substr(x + 1))) {
+            error(node, "'size' must be \"WIDTHxHEIGHT\" such as \"512x384\", got '" + text + "'");
+            return;
+        }
+        int sides[2] = {0, 0};
+        const std::string_view parts[2] = {view.substr(0, x), view.substr(x + 1)};
+        const char* names[2] = {"width", "height"};
+        for (int i = 0; i < 2; ++i) {
+            const auto [end, ec] = std::from_chars(parts[i].data(), parts[i].data() + parts[i].size(), sides[i]);
+            if (ec != std::errc{} || sides[i] < 1 || sides[i] > max_image_side) {
+                side_error(node, names[i], std::string(parts[i]));
+                return;
+            }
+        }
+        replay.width = sides[0];
+        replay.height = sides[1];
+        return;
+    }
+    const auto* array = node.as_array();
+    if (!array) {
+        error(node, std::string("'size' must be [width, height] or \"WIDTHxHEIGHT\", got ") + type_name(node));
+        return;
+    }
+    if (array->size() != 2) {
+        error(node, "'size' must be [width, height], got an array of " + std::to_string(array->size()));
+        return;
+    }
+    int sides[2] = {0, 0};
+    const char* names[2] = {"width", "height"};
+    for (std::size_t i = 0; i < 2; ++i) {
+        const toml::node& element = *array->get(i);
+        const auto* value = element.as_integer();
+        if (!value) {
+            error(element, std::string("'size' ") + names[i] + " must be an integer, got " + type_name(element));
+            return;
+        }
+        if (value->get() < 1 || value->get() > max_image_side) {
+            side_error(element, names[i], std::to_string(value->get()));
+            return;
+        }
+        sides[i] = static_cast<int>(value->get());
+    }
+    replay.width = sides[0];
+    replay.height = sides[1];
+}
+
+}  // namespace
+
+Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
+    std::error_code ec;
+    const auto given_status = fs::status(folder_or_manifest, ec);
+    // A folder, or something that is not there and does not look like a .toml file, names the
+    // folder; diagnostics then point at folder/workspace.toml.
+    const bool names_folder = fs::is_directory(given_status) ||
+                              (!fs::exists(given_status) && folder_or_manifest.extension() != ".toml");
+    const fs::path manifest = names_folder ? folder_or_manifest / "workspace.toml" : folder_or_manifest;
+    const std::string file = manifest.string();
+
+    if (fs::is_directory(manifest, ec))
+        return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: it is a folder, not a file");
+    errno = 0;
+    std::ifstream in(manifest, std::ios::binary);
+    if (!in) {
+        const int error_number = errno;  // ifstream leaves open()'s reason in errno
+        std::string reason = error_number ? std::generic_category().message(error_number) : "cannot read";
+        if (names_folder && !fs::exists(given_status)) reason = "no such folder '" + folder_or_manifest.string() + "'";
+        return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: " + reason);
+    }
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: read failed");
+
+    toml::table document;
+#if TOML_EXCEPTIONS
+    try {
+        document = toml::parse(std::string_view(text), std::string_view(file));
+    } catch (const toml::parse_error& e) {
+        const Pos at = pos_of(e.source());
+        return Diagnostic::error(file, at.line, at.column, "malformed TOML: " + std::string(e.description()));
+    }
+#else
+    toml::parse_result result = toml::parse(std::string_view(text), std::string_view(file));
+    if (!result) {
+        const Pos at = pos_of(result.error().source());
+        return Diagnostic::error(file, at.line, at.column,
+                                 "malformed TOML: " + std::string(result.error().description()));
+    }
+    document = std::move(result).table();
+#endif
+
+    Workspace workspace;
+    fs::path folder = manifest.parent_path();
+    if (folder.empty()) folder = ".";
+    workspace.root = fs::canonical(folder, ec);
+    if (ec) return Diagnostic::error(file, 0, 0, "cannot open workspace folder: " + ec.message());
+    workspace.manifest = workspace.root / manifest.filename();
+    workspace.name = workspace.root.filename().string();
+
+    ManifestReader reader(file, workspace.root);
+    reader.read(document, workspace);
+    if (auto problem = reader.first_error()) return std::move(*problem);
+    return workspace;
+}
+
+}  // namespace tamarin

@@ -1,0 +1,613 @@
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "temp_folder.h"
+#include "workspace/workspace.h"
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+Expected<Workspace> load(const testing::TempFolder& folder, std::string_view manifest) {
+    folder.write("workspace.toml", manifest);
+    return load_workspace(folder.path());
+}
+
+// Fixtures below are written so that their first line is line 1; the expected positions are
+// counted by hand from them, so a reader moving a node by one column breaks the test.
+void expect_error(const testing::TempFolder& folder, const Expected<Workspace>& result, int line, int column,
+                  const std::string& message) {
+    ASSERT_FALSE(result.ok()) << "expected: " << message;
+    const Diagnostic& d = result.error();
+    EXPECT_EQ(d.severity, Severity::error);
+    EXPECT_EQ(d.file, (folder.path() / "workspace.toml").string());
+    EXPECT_EQ(d.message, message);
+    EXPECT_EQ(d.line, line) << d.message;
+    EXPECT_EQ(d.column, column) << d.message;
+}
+
+constexpr std::string_view one_technique = "[[technique]]\nplugin = \"basic\"\n";
+
+TEST(WorkspaceManifest, FullManifestWithEveryKey) {
+    testing::TempFolder folder;
+    folder.write("shaders/my.vert", "void main() {}");
+    folder.write("shaders/my.frag", "void main() {}");
+    folder.write("textures/wood.png", "png");
+    folder.write("env.hdr", "hdr");
+    const auto result = load(folder, R"(
+[scene]
+clear_color = [0.1, 0.1, 0.12, 0.5]
+
+[scene.mesh]
+kind = "torus"
+segments = 48
+rings = 24
+radius = 2
+minor_radius = 0.5
+
+[scene.transform]
+translate = [1, 2, 3]
+rotate = [0, 30, 0]
+scale = [1, 2.5, 1]
+spin = [0, 45, 0]
+
+[scene.camera]
+eye = [0, 0.5, 3]
+target = [0, 0.25, 0]
+up = [0, 1, 0]
+fov_y = 60
+near = 0.5
+far = 50
+
+[[technique]]
+plugin = "basic_texture"
+name = "checker-1"
+vertex = "shaders/my.vert"
+fragment = "shaders/my.frag"
+
+[technique.textures]
+tex = "textures/wood.png"
+env = { file = "env.hdr", filter = "bilinear", wrap = "clamp" }
+chk = { generate = "checker", size = 128, cells = 4, filter = "nearest", wrap = "mirror" }
+
+[technique.uniforms]
+tint = [1.0, 0.8, 0.6]
+shininess = 32
+enabled = true
+
+[technique.semantics]
+ModelWorld4x4 = "model"
+eye_pos = "camera_position"
+
+[[technique]]
+plugin = "phong"
+
+[replay]
+size = [640, 360]
+frames = 120
+time_step = 0.02
+format = "exr"
+)");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    const Workspace& ws = *result;
+    EXPECT_EQ(ws.root, folder.path());
+    EXPECT_EQ(ws.manifest, folder.path() / "workspace.toml");
+    EXPECT_EQ(ws.name, folder.path().filename().string());
+
+    EXPECT_EQ(ws.scene.clear_color, glm::dvec4(0.1, 0.1, 0.12, 0.5));
+    EXPECT_EQ(ws.scene.mesh.kind, MeshKind::torus);
+    EXPECT_EQ(ws.scene.mesh.segments, 48);
+    EXPECT_EQ(ws.scene.mesh.rings, 24);
+    EXPECT_EQ(ws.scene.mesh.radius, 2.0);
+    EXPECT_EQ(ws.scene.mesh.minor_radius, 0.5);
+    EXPECT_EQ(ws.scene.transform.translate, glm::dvec3(1, 2, 3));
+    EXPECT_EQ(ws.scene.transform.rotate_degrees, glm::dvec3(0, 30, 0));
+    EXPECT_EQ(ws.scene.transform.scale, glm::dvec3(1, 2.5, 1));
+    EXPECT_EQ(ws.scene.transform.spin_degrees_per_second, glm::dvec3(0, 45, 0));
+    EXPECT_EQ(ws.scene.camera.eye, glm::dvec3(0, 0.5, 3));
+    EXPECT_EQ(ws.scene.camera.target, glm::dvec3(0, 0.25, 0));
+    EXPECT_EQ(ws.scene.camera.up, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(ws.scene.camera.fov_y_degrees, 60.0);
+    EXPECT_EQ(ws.scene.camera.near_plane, 0.5);
+    EXPECT_EQ(ws.scene.camera.far_plane, 50.0);
+
+    ASSERT_EQ(ws.techniques.size(), 2u);
+    const TechniqueDesc& t = ws.techniques[0];
+    EXPECT_EQ(t.plugin, "basic_texture");
+    EXPECT_EQ(t.name, "checker-1");
+    EXPECT_EQ(t.where.line, 25);
+    EXPECT_EQ(t.where.column, 1);
+    EXPECT_EQ(t.vertex, folder.path() / "shaders" / "my.vert");
+    EXPECT_EQ(t.fragment, folder.path() / "shaders" / "my.frag");
+
+    // Bindings keep the manifest's order, not the alphabetical order of TOML tables.
+    ASSERT_EQ(t.textures.size(), 3u);
+    EXPECT_EQ(t.textures[0].sampler, "tex");
+    EXPECT_EQ(t.textures[0].file, folder.path() / "textures" / "wood.png");
+    EXPECT_FALSE(t.textures[0].filter.has_value());
+    EXPECT_FALSE(t.textures[0].wrap.has_value());
+    EXPECT_EQ(t.textures[0].where.line, 32);
+    EXPECT_EQ(t.textures[0].where.column, 1);
+    EXPECT_EQ(t.textures[1].sampler, "env");
+    EXPECT_EQ(t.textures[1].file, folder.path() / "env.hdr");
+    EXPECT_EQ(t.textures[1].filter, TextureFilter::bilinear);
+    EXPECT_EQ(t.textures[1].wrap, TextureWrap::clamp);
+    EXPECT_EQ(t.textures[2].sampler, "chk");
+    EXPECT_FALSE(t.textures[2].file.has_value());
+    EXPECT_EQ(t.textures[2].generator, "checker");
+    EXPECT_EQ(t.textures[2].generator_size, 128);
+    EXPECT_EQ(t.textures[2].generator_cells, 4);
+    EXPECT_EQ(t.textures[2].filter, TextureFilter::nearest);
+    EXPECT_EQ(t.textures[2].wrap, TextureWrap::mirror);
+
+    ASSERT_EQ(t.uniforms.size(), 3u);
+    EXPECT_EQ(t.uniforms[0].name, "tint");
+    EXPECT_EQ(t.uniforms[0].values, (std::vector<double>{1.0, 0.8, 0.6}));
+    EXPECT_EQ(t.uniforms[0].where.line, 37);
+    EXPECT_EQ(t.uniforms[1].name, "shininess");
+    EXPECT_EQ(t.uniforms[1].values, (std::vector<double>{32.0}));
+    EXPECT_EQ(t.uniforms[2].name, "enabled");
+    EXPECT_EQ(t.uniforms[2].values, (std::vector<double>{1.0}));
+
+    ASSERT_EQ(t.semantics.size(), 2u);
+    EXPECT_EQ(t.semantics[0].uniform, "ModelWorld4x4");
+    EXPECT_EQ(t.semantics[0].semantic, "model");
+    EXPECT_EQ(t.semantics[0].where.line, 42);
+    EXPECT_EQ(t.semantics[1].uniform, "eye_pos");
+    EXPECT_EQ(t.semantics[1].semantic, "camera_position");
+
+    EXPECT_EQ(ws.techniques[1].plugin, "phong");
+    EXPECT_EQ(ws.techniques[1].name, "phong");
+    EXPECT_FALSE(ws.techniques[1].vertex.has_value());
+    EXPECT_EQ(ws.techniques[1].where.line, 45);
+
+    EXPECT_EQ(ws.replay.width, 640);
+    EXPECT_EQ(ws.replay.height, 360);
+    EXPECT_EQ(ws.replay.frames, 120);
+    EXPECT_EQ(ws.replay.time_step, 0.02);
+    EXPECT_EQ(ws.replay.format, ImageFormat::exr);
+}
+
+TEST(WorkspaceManifest, DefaultsWhenSectionsAreAbsent) {
+    testing::TempFolder folder;
+    const auto result = load(folder, one_technique);
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    const Workspace defaults;
+    const Workspace& ws = *result;
+    EXPECT_EQ(ws.scene.clear_color, glm::dvec4(0, 0, 0, 1));
+    EXPECT_EQ(ws.scene.mesh.kind, defaults.scene.mesh.kind);
+    EXPECT_EQ(ws.scene.mesh.segments, defaults.scene.mesh.segments);
+    EXPECT_EQ(ws.scene.mesh.rings, defaults.scene.mesh.rings);
+    EXPECT_EQ(ws.scene.mesh.radius, defaults.scene.mesh.radius);
+    EXPECT_EQ(ws.scene.mesh.minor_radius, defaults.scene.mesh.minor_radius);
+    EXPECT_EQ(ws.scene.transform.translate, defaults.scene.transform.translate);
+    EXPECT_EQ(ws.scene.transform.scale, defaults.scene.transform.scale);
+    EXPECT_EQ(ws.scene.camera.eye, defaults.scene.camera.eye);
+    EXPECT_EQ(ws.scene.camera.fov_y_degrees, defaults.scene.camera.fov_y_degrees);
+    EXPECT_EQ(ws.scene.camera.far_plane, defaults.scene.camera.far_plane);
+    ASSERT_EQ(ws.techniques.size(), 1u);
+    EXPECT_EQ(ws.techniques[0].name, "basic");
+    EXPECT_TRUE(ws.techniques[0].textures.empty());
+    EXPECT_TRUE(ws.techniques[0].uniforms.empty());
+    EXPECT_EQ(ws.replay.width, defaults.replay.width);
+    EXPECT_EQ(ws.replay.height, defaults.replay.height);
+    EXPECT_EQ(ws.replay.frames, 1);
+    EXPECT_EQ(ws.replay.time_step, 1.0 / 60.0);
+    EXPECT_EQ(ws.replay.format, ImageFormat::png);
+}
+
+TEST(WorkspaceManifest, PartialSectionsKeepOtherDefaults) {
+    testing::TempFolder folder;
+    const auto result = load(folder, R"(
+scene.mesh.kind = "cube"
+scene.clear_color = [1, 0.5, 0]
+[[technique]]
+plugin = "basic"
+)");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    EXPECT_EQ(result->scene.mesh.kind, MeshKind::cube);
+    EXPECT_EQ(result->scene.mesh.segments, 64);
+    EXPECT_EQ(result->scene.clear_color, glm::dvec4(1, 0.5, 0, 1));  // alpha defaults to 1
+}
+
+TEST(WorkspaceManifest, AcceptsTheManifestFileItself) {
+    testing::TempFolder folder;
+    const auto file = folder.write("other.toml", one_technique);
+    const auto result = load_workspace(file);
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    EXPECT_EQ(result->root, folder.path());
+    EXPECT_EQ(result->manifest, folder.path() / "other.toml");
+}
+
+TEST(WorkspaceManifest, MissingFolderOrManifest) {
+    testing::TempFolder folder;
+    const auto missing_manifest = load_workspace(folder.path());
+    ASSERT_FALSE(missing_manifest.ok());
+    EXPECT_EQ(missing_manifest.error().file, (folder.path() / "workspace.toml").string());
+    EXPECT_EQ(missing_manifest.error().line, 0);
+    EXPECT_EQ(missing_manifest.error().message, "cannot open workspace manifest: No such file or directory");
+
+    const auto missing_folder = load_workspace(folder.path() / "nope");
+    ASSERT_FALSE(missing_folder.ok());
+    EXPECT_EQ(missing_folder.error().file, (folder.path() / "nope" / "workspace.toml").string());
+    EXPECT_EQ(missing_folder.error().line, 0);
+    EXPECT_EQ(missing_folder.error().message.rfind("cannot open workspace manifest: ", 0), 0u);
+
+    const auto missing_file = load_workspace(folder.path() / "nope.toml");
+    ASSERT_FALSE(missing_file.ok());
+    EXPECT_EQ(missing_file.error().file, (folder.path() / "nope.toml").string());
+}
+
+TEST(WorkspaceManifest, MalformedToml) {
+    testing::TempFolder folder;
+    const auto result = load(folder, R"(
+[scene]
+clear_color = = [0, 0, 0]
+)");
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(result.error().file, (folder.path() / "workspace.toml").string());
+    EXPECT_EQ(result.error().line, 2);
+    EXPECT_EQ(result.error().column, 15);
+    EXPECT_EQ(result.error().message.rfind("malformed TOML: ", 0), 0u) << result.error().message;
+}
+
+TEST(WorkspaceManifest, MalformedTomlDuplicateKey) {
+    testing::TempFolder folder;
+    const auto result = load(folder, "[[technique]]\nplugin = \"a\"\nplugin = \"b\"\n");
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(result.error().line, 3);
+    EXPECT_EQ(result.error().message.rfind("malformed TOML: ", 0), 0u) << result.error().message;
+}
+
+TEST(WorkspaceManifest, UnknownKeyWithSuggestion) {
+    testing::TempFolder folder;
+    const auto result = load(folder, R"(
+[scene.mesh]
+kind = "cube"
+  segmnts = 12
+[[technique]]
+plugin = "basic"
+)");
+    expect_error(folder, result, 3, 3, "unknown key 'segmnts' in [scene.mesh]; did you mean 'segments'?");
+}
+
+TEST(WorkspaceManifest, UnknownKeyWithoutSuggestionListsTheKnownKeys) {
+    testing::TempFolder folder;
+    const auto result = load(folder, R"(
+[replay]
+colour = 3
+[[technique]]
+plugin = "basic"
+)");
+    expect_error(folder, result, 2, 1,
+                 "unknown key 'colour' in [replay]; expected one of size, frames, time_step, format");
+}
+
+TEST(WorkspaceManifest, UnknownKeyAtEveryLevel) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "sene = 1\n[[technique]]\nplugin = \"basic\"\n"), 1, 1,
+                 "unknown key 'sene' at the top level; did you mean 'scene'?");
+    expect_error(folder, load(folder, "[scene]\nclear_colour = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
+                 "unknown key 'clear_colour' in [scene]; did you mean 'clear_color'?");
+    expect_error(folder, load(folder, "[scene.camera]\nfov = 40\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
+                 "unknown key 'fov' in [scene.camera]; expected one of eye, target, up, fov_y, near, far");
+    expect_error(folder, load(folder, "[scene.transform]\ntarnslate = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"),
+                 2, 1, "unknown key 'tarnslate' in [scene.transform]; did you mean 'translate'?");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nfragmnet = \"a.frag\"\n"), 3, 1,
+                 "unknown key 'fragmnet' in [[technique]]; did you mean 'fragment'?");
+    expect_error(folder, load(folder, R"(
+[[technique]]
+plugin = "basic"
+[technique.textures]
+chk = { generate = "checker", filtr = "nearest" }
+)"),
+                 4, 31, "unknown key 'filtr' in texture 'chk'; did you mean 'filter'?");
+}
+
+TEST(WorkspaceManifest, WrongValueTypes) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[scene.mesh]\nsegments = \"many\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 12,
+                 "'segments' must be an integer, got string");
+    expect_error(folder, load(folder, "[scene.mesh]\nrings = 2.5\n[[technique]]\nplugin = \"basic\"\n"), 2, 9,
+                 "'rings' must be an integer, got float");
+    expect_error(folder, load(folder, "[scene.mesh]\nradius = \"big\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 10,
+                 "'radius' must be a number, got string");
+    expect_error(folder, load(folder, "[scene.camera]\neye = [0, 1]\n[[technique]]\nplugin = \"basic\"\n"), 2, 7,
+                 "'eye' must be an array of 3 numbers, got 2");
+    expect_error(folder, load(folder, "[scene.camera]\neye = 3\n[[technique]]\nplugin = \"basic\"\n"), 2, 7,
+                 "'eye' must be an array of 3 numbers, got integer");
+    expect_error(folder, load(folder, "[scene.camera]\neye = [0, \"1\", 2]\n[[technique]]\nplugin = \"basic\"\n"), 2, 11,
+                 "'eye' must be an array of 3 numbers; got string at element 2");
+    expect_error(folder, load(folder, "[scene]\nclear_color = [1, 1]\n[[technique]]\nplugin = \"basic\"\n"), 2, 15,
+                 "'clear_color' must be an array of 3 or 4 numbers, got 2");
+    expect_error(folder, load(folder, "scene = 5\n[[technique]]\nplugin = \"basic\"\n"), 1, 9,
+                 "'scene' must be a table, got integer");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = 7\n"), 2, 10, "'plugin' must be a string, got integer");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nuniforms = [1]\n"), 3, 12,
+                 "'uniforms' must be a table, got array");
+}
+
+TEST(WorkspaceManifest, EnumValues) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[scene.mesh]\nkind = \"sphere\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
+                 "'kind' must be one of plane, cube, uv_sphere, torus; got 'sphere'; did you mean 'uv_sphere'?");
+    expect_error(folder, load(folder, "[scene.mesh]\nkind = \"blob\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
+                 "'kind' must be one of plane, cube, uv_sphere, torus; got 'blob'");
+    expect_error(folder, load(folder, "[scene.mesh]\nkind = 1\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
+                 "'kind' must be one of plane, cube, uv_sphere, torus; got integer");
+    expect_error(folder, load(folder, "[replay]\nformat = \"jpg\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 10,
+                 "'format' must be one of png, exr; got 'jpg'");
+}
+
+TEST(WorkspaceManifest, OutOfRangeValues) {
+    testing::TempFolder folder;
+    const auto bad = [&](std::string_view table, std::string_view line) {
+        return load(folder, "[" + std::string(table) + "]\n" + std::string(line) + "\n" + std::string(one_technique));
+    };
+    expect_error(folder, bad("scene.camera", "fov_y = 200"), 2, 9, "'fov_y' must be in (0, 180) degrees, got 200");
+    expect_error(folder, bad("scene.camera", "fov_y = 0.0"), 2, 9, "'fov_y' must be in (0, 180) degrees, got 0");
+    expect_error(folder, bad("scene.camera", "near = -0.5"), 2, 8, "'near' must be > 0, got -0.5");
+    expect_error(folder, bad("scene.camera", "far = 0.05"), 2, 7, "'far' must be greater than 'near' (0.1), got 0.05");
+    expect_error(folder, bad("scene.camera", "near = 200"), 2, 8, "'near' must be less than 'far' (100), got 200");
+    expect_error(folder, bad("scene.camera", "target = [0, 0, 3]"), 2, 10, "'target' must differ from 'eye'");
+    expect_error(folder, bad("scene.camera", "up = [0, 0, -2]"), 2, 6,
+                 "'up' must not be parallel to the view direction (target - eye)");
+    expect_error(folder, bad("scene.mesh", "segments = 2"), 2, 12, "'segments' must be in 3..65536, got 2");
+    expect_error(folder, bad("scene.mesh", "rings = 1"), 2, 9, "'rings' must be in 2..65536, got 1");
+    expect_error(folder, bad("scene.mesh", "radius = 0"), 2, 10, "'radius' must be > 0, got 0");
+    expect_error(folder, bad("scene.mesh", "minor_radius = -1"), 2, 16, "'minor_radius' must be > 0, got -1");
+    expect_error(folder, bad("scene.mesh", "radius = nan"), 2, 10, "'radius' must be a finite number, got nan");
+    expect_error(folder, bad("scene.transform", "scale = [1, 0, 1]"), 2, 13,
+                 "'scale' components must be nonzero; got 0 at element 2");
+    expect_error(folder, bad("scene.transform", "spin = [0, inf, 0]"), 2, 12,
+                 "'spin' must be an array of 3 numbers; got inf at element 2");
+    expect_error(folder, bad("replay", "frames = 0"), 2, 10, "'frames' must be in 1..100000, got 0");
+    expect_error(folder, bad("replay", "frames = 100001"), 2, 10, "'frames' must be in 1..100000, got 100001");
+    expect_error(folder, bad("replay", "time_step = 0"), 2, 13, "'time_step' must be > 0, got 0");
+}
+
+TEST(WorkspaceManifest, IntegersAcceptedWhereFloatsAreExpected) {
+    testing::TempFolder folder;
+    const auto result = load(folder, "[replay]\ntime_step = 1\n[scene.camera]\nfov_y = 90.5\nfar = 1000\n" +
+                                         std::string(one_technique));
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    EXPECT_EQ(result->replay.time_step, 1.0);
+    EXPECT_EQ(result->scene.camera.fov_y_degrees, 90.5);
+    EXPECT_EQ(result->scene.camera.far_plane, 1000.0);
+}
+
+TEST(WorkspaceManifest, ReplaySizeAsString) {
+    testing::TempFolder folder;
+    const auto good = load(folder, "[replay]\nsize = \"512x384\"\n" + std::string(one_technique));
+    ASSERT_TRUE(good.ok()) << format_diagnostic(good.error());
+    EXPECT_EQ(good->replay.width, 512);
+    EXPECT_EQ(good->replay.height, 384);
+
+    expect_error(folder, load(folder, "[replay]\nsize = \"512by384\"\n" + std::string(one_technique)), 2, 8,
+                 "'size' must be \"WIDTHxHEIGHT\" such as \"512x384\", got '512by384'");
+    expect_error(folder, load(folder, "[replay]\nsize = \"x384\"\n" + std::string(one_technique)), 2, 8,
+                 "'size' must be \"WIDTHxHEIGHT\" such as \"512x384\", got 'x384'");
+    expect_error(folder, load(folder, "[replay]\nsize = \"0x384\"\n" + std::string(one_technique)), 2, 8,
+                 "'size' width must be in 1..8192, got 0");
+    expect_error(folder, load(folder, "[replay]\nsize = \"512x99999999999\"\n" + std::string(one_technique)), 2, 8,
+                 "'size' height must be in 1..8192, got 99999999999");
+}
+
+TEST(WorkspaceManifest, ReplaySizeAsArray) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[replay]\nsize = [512, 8193]\n" + std::string(one_technique)), 2, 14,
+                 "'size' height must be in 1..8192, got 8193");
+    expect_error(folder, load(folder, "[replay]\nsize = [512.0, 384]\n" + std::string(one_technique)), 2, 9,
+                 "'size' width must be an integer, got float");
+    expect_error(folder, load(folder, "[replay]\nsize = [512]\n" + std::string(one_technique)), 2, 8,
+                 "'size' must be [width, height], got an array of 1");
+    expect_error(folder, load(folder, "[replay]\nsize = 512\n" + std::string(one_technique)), 2, 8,
+                 "'size' must be [width, height] or \"WIDTHxHEIGHT\", got integer");
+}
+
+TEST(WorkspaceManifest, NoTechnique) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[scene.mesh]\nkind = \"cube\"\n"), 1, 1,
+                 "expected at least one [[technique]] with a 'plugin' key");
+    expect_error(folder, load(folder, ""), 1, 1, "expected at least one [[technique]] with a 'plugin' key");
+    expect_error(folder, load(folder, "technique = []\n"), 1, 13,
+                 "expected at least one [[technique]] with a 'plugin' key");
+}
+
+TEST(WorkspaceManifest, TechniqueWithoutPlugin) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, R"(
+[[technique]]
+plugin = "basic"
+
+[[technique]]
+name = "second"
+)"),
+                 4, 1, "[[technique]] is missing the required key 'plugin'");
+}
+
+TEST(WorkspaceManifest, TechniqueMustBeAnArrayOfTables) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[technique]\nplugin = \"basic\"\n"), 1, 1,
+                 "'technique' must be an array of tables, written [[technique]]; got table");
+    expect_error(folder, load(folder, "technique = [1]\n"), 1, 13,
+                 "'technique' must be an array of tables, written [[technique]]; got array");
+}
+
+TEST(WorkspaceManifest, PluginAndNameSpelling) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"Basic-Tex\"\n"), 2, 10,
+                 "'plugin' must be made of lowercase letters, digits and '_' ([a-z0-9_]+), got 'Basic-Tex'");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nname = \"my tech\"\n"), 3, 8,
+                 "'name' must be made of letters, digits, '_' and '-' ([A-Za-z0-9_-]+), got 'my tech'");
+}
+
+TEST(WorkspaceManifest, DuplicateTechniqueNames) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, R"(
+[[technique]]
+plugin = "basic"
+name = "checker"
+
+[[technique]]
+plugin = "phong"
+name = "checker"
+)"),
+                 7, 8,
+                 "technique name 'checker' is already used by the technique at line 3; "
+                 "give each technique a unique 'name'");
+    // A defaulted name counts too; the error then points at the plugin.
+    expect_error(folder, load(folder, R"(
+[[technique]]
+plugin = "basic"
+
+[[technique]]
+plugin = "basic"
+)"),
+                 5, 10,
+                 "technique name 'basic' is already used by the technique at line 2; "
+                 "give each technique a unique 'name'");
+    // Same plugin twice is fine under different names.
+    EXPECT_TRUE(load(folder, "[[technique]]\nplugin = \"basic\"\n[[technique]]\nplugin = \"basic\"\nname = \"b2\"\n").ok());
+}
+
+TEST(WorkspaceManifest, MissingTextureAndShaderFiles) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, R"(
+[[technique]]
+plugin = "basic"
+[technique.textures]
+tex = "x.png"
+)"),
+                 4, 7, "file 'x.png' does not exist");
+    expect_error(folder, load(folder, R"(
+[[technique]]
+plugin = "basic"
+[technique.textures]
+env = { file = "env.hdr" }
+)"),
+                 4, 16, "file 'env.hdr' does not exist");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nvertex = \"shaders/a.vert\"\n"), 3, 10,
+                 "file 'shaders/a.vert' does not exist");
+    fs::create_directories(folder.path() / "shaders");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nfragment = \"shaders\"\n"), 3, 12,
+                 "'shaders' is a folder, not a file");
+}
+
+TEST(WorkspaceManifest, PathsThatLeaveTheWorkspace) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nvertex = \"../a.vert\"\n"), 3, 10,
+                 "'../a.vert' leaves the workspace folder");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nfragment = \"/etc/passwd\"\n"), 3, 12,
+                 "'/etc/passwd' is absolute; paths are relative to the workspace folder");
+    expect_error(folder, load(folder, R"(
+[[technique]]
+plugin = "basic"
+[technique.textures]
+tex = "a/../../x.png"
+)"),
+                 4, 7, "'a/../../x.png' leaves the workspace folder");
+}
+
+TEST(WorkspaceManifest, TextureTableForms) {
+    testing::TempFolder folder;
+    folder.write("a.png", "png");
+    const auto texture = [&](std::string_view binding) {
+        return load(folder, std::string(one_technique) + "[technique.textures]\n" + std::string(binding) + "\n");
+    };
+    expect_error(folder, texture("t = { file = \"a.png\", generate = \"checker\" }"), 4, 34,
+                 "texture 't' has both 'file' and 'generate'; keep one");
+    expect_error(folder, texture("t = { filter = \"nearest\" }"), 4, 1, "texture 't' needs a 'file' or a 'generate' key");
+    expect_error(folder, texture("t = { file = \"a.png\", size = 64 }"), 4, 30,
+                 "'size' only applies to generated textures");
+    expect_error(folder, texture("t = { generate = \"noise\" }"), 4, 18,
+                 "'generate' must be one of checker, gradient; got 'noise'");
+    expect_error(folder, texture("t = { generate = \"checker\", size = 4096, cells = 4097 }"), 4, 50,
+                 "'cells' must be in 1..4096, got 4097");
+    expect_error(folder, texture("t = { generate = \"checker\", size = 16, cells = 32 }"), 4, 48,
+                 "'cells' must be in 1..16 (the size), got 32");
+    expect_error(folder, texture("t = { generate = \"gradient\", size = 5000 }"), 4, 37, "'size' must be in 1..4096, got 5000");
+    expect_error(folder, texture("t = { file = \"a.png\", filter = \"linear\" }"), 4, 32,
+                 "'filter' must be one of nearest, bilinear, trilinear; got 'linear'; did you mean 'bilinear'?");
+    expect_error(folder, texture("t = { file = \"a.png\", wrap = \"clamp_to_edge\" }"), 4, 30,
+                 "'wrap' must be one of repeat, clamp, mirror; got 'clamp_to_edge'");
+    expect_error(folder, texture("t = 3"), 4, 5,
+                 "texture 't' must be a file path or a table such as { file = \"x.png\" } or "
+                 "{ generate = \"checker\" }, got integer");
+
+    // A small generated image shrinks the default cell count to fit.
+    const auto tiny = texture("t = { generate = \"gradient\", size = 4 }");
+    ASSERT_TRUE(tiny.ok()) << format_diagnostic(tiny.error());
+    EXPECT_EQ(tiny->techniques[0].textures[0].generator, "gradient");
+    EXPECT_EQ(tiny->techniques[0].textures[0].generator_size, 4);
+    EXPECT_EQ(tiny->techniques[0].textures[0].generator_cells, 4);
+
+    // The sub-table form works like the inline one.
+    const auto sub_table = load(folder, std::string(one_technique) + "[technique.textures.t]\nfile = \"a.png\"\nwrap = \"repeat\"\n");
+    ASSERT_TRUE(sub_table.ok()) << format_diagnostic(sub_table.error());
+    EXPECT_EQ(sub_table->techniques[0].textures[0].file, folder.path() / "a.png");
+    EXPECT_EQ(sub_table->techniques[0].textures[0].wrap, TextureWrap::repeat);
+}
+
+TEST(WorkspaceManifest, UniformValues) {
+    testing::TempFolder folder;
+    const auto uniform = [&](std::string_view line) {
+        return load(folder, std::string(one_technique) + "[technique.uniforms]\n" + std::string(line) + "\n");
+    };
+    const auto mixed = uniform("m = [1, 2.5, false, true]");
+    ASSERT_TRUE(mixed.ok()) << format_diagnostic(mixed.error());
+    EXPECT_EQ(mixed->techniques[0].uniforms[0].values, (std::vector<double>{1, 2.5, 0, 1}));
+
+    expect_error(folder, uniform("tint = \"red\""), 4, 8,
+                 "'tint' must be a number, a boolean or an array of 1 to 16 numbers, got string");
+    expect_error(folder, uniform("m = []"), 4, 5, "'m' must be an array of 1 to 16 numbers, got 0");
+    expect_error(folder, uniform("m = [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17]"), 4, 5,
+                 "'m' must be an array of 1 to 16 numbers, got 17");
+    expect_error(folder, uniform("m = [1, [2]]"), 4, 9, "'m' must be an array of 1 to 16 numbers; got array at element 2");
+    expect_error(folder, uniform("m = -inf"), 4, 5, "'m' must be a finite number, got -inf");
+}
+
+TEST(WorkspaceManifest, SemanticValues) {
+    testing::TempFolder folder;
+    const auto semantic = [&](std::string_view line) {
+        return load(folder, std::string(one_technique) + "[technique.semantics]\n" + std::string(line) + "\n");
+    };
+    expect_error(folder, semantic("World = 4"), 4, 9, "'World' must be a string, got integer");
+    expect_error(folder, semantic("World = \"\""), 4, 9, "'World' must name a semantic, got an empty string");
+}
+
+TEST(WorkspaceManifest, ReportsTheErrorNearestTheTop) {
+    // [replay] is read after [scene], but its error comes first in the file.
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, R"(
+[replay]
+frames = 0
+[scene.mesh]
+segments = "many"
+[[technique]]
+plugin = "basic"
+)"),
+                 2, 10, "'frames' must be in 1..100000, got 0");
+    expect_error(folder, load(folder, R"(
+[scene.mesh]
+zzz = 1
+aaa = 2
+[[technique]]
+plugin = "basic"
+)"),
+                 2, 1, "unknown key 'zzz' in [scene.mesh]; expected one of kind, segments, rings, radius, minor_radius");
+}
+
+TEST(WorkspaceManifest, FormattedDiagnosticJumpsToTheNode) {
+    testing::TempFolder folder;
+    const auto result = load(folder, "[scene.mesh]\nsegments = \"many\"\n" + std::string(one_technique));
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(format_diagnostic(result.error()),
+              (folder.path() / "workspace.toml").string() + ":2:12: error: 'segments' must be an integer, got string");
+}
+
+}  // namespace
+}  // namespace tamarin
