@@ -21,17 +21,27 @@ struct FrameMatrices {
 };
 
 // T · Rz · Ry · Rx · S, where the rotation angles are rotate + spin · time (degrees).
+// Angles are reduced modulo 360 in double before conversion, so precision holds for long runs.
 glm::dmat4 model_matrix(const TransformDesc& transform, double time);
 
 // Right-handed look-at. When `up` is parallel to the view direction (or zero) another up is
-// chosen so the view never degenerates to NaN.
+// chosen so the view never degenerates to NaN: looking mostly vertically, screen-up is −Z
+// looking down and +Z looking up (+X stays right); otherwise +Y. eye == target looks down −Z.
 glm::dmat4 view_matrix(const CameraDesc& camera);
 
-// OpenGL clip space (z in [-1, 1]), vertical field of view in degrees.
+// OpenGL clip space (z in [-1, 1]), vertical field of view in degrees, like glm::perspective.
+// aspect ≤ 0 counts as 1; a field of view outside (0, 180) counts as 45, near ≤ 0 as 0.1 and
+// far ≤ near as 1000 · near, so the matrix is always finite.
 glm::dmat4 projection_matrix(const CameraDesc& camera, double aspect);
 
 // The inverse-transpose of m's upper 3×3, computed with cofactors (no division by a tiny
 // determinant before normalisation matters; scale-invariant up to a positive factor).
+// Whenever it is representable well inside float range the result is exactly cof / det, the
+// true inverse-transpose (a pure rotation comes back unchanged). When det vanishes (a scale of
+// 0 flattens the mesh) or cof / det would leave that range, the result is cof · sign(det)
+// scaled so its largest entry is 1: parallel to the true inverse-transpose with a positive
+// factor, so transformed normals keep their orientation. Shaders must normalise the product.
+// A rank ≤ 1 or non-finite matrix gives the identity.
 glm::dmat3 normal_matrix(const glm::dmat4& m);
 
 FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double aspect);

@@ -29,6 +29,17 @@ struct Mesh {
 //            and each pole has one vertex per segment (u at the segment's middle).
 // torus: major radius around Y, minor_radius tube; segments × rings.
 // Counts below 3 (rings below 2) or non-positive radii are clamped to the smallest valid mesh.
+//
+// Parameterisations (φ is longitude around +Y, from +Z towards +X; seen from outside u grows
+// to the right and v upwards; every tangent w is +1):
+// plane:     u = (x + r) / 2r, v = (r − z) / 2r (seen from above with screen-up −Z); t = +X.
+// cube:      side faces v up (+Y); top v along −Z, bottom v along +Z, u along +X on both.
+// uv_sphere: P = r (sin θ sin φ, cos θ, sin θ cos φ), θ from the north pole; u = φ / 2π,
+//            v = 1 − θ / π; t = (cos φ, 0, −sin φ), also at the poles (segment's middle φ).
+// torus:     P = R e + r n, e = (sin φ, 0, cos φ), n = cos ψ e + sin ψ Y; u = φ / 2π,
+//            v = ψ / 2π with ψ = 0 on the outer equator, rising over the top.
+// Clamping: segments < 3 → 3 (plane too); sphere rings < 2 → 2, torus rings < 3 → 3;
+// radius ≤ 0 → 1; minor_radius ≤ 0 → radius / 4. The cube ignores segments and rings.
 Mesh build_mesh(const MeshDesc& desc);
 
 }  // namespace tamarin

@@ -1,0 +1,146 @@
+// Per-frame matrices in double precision. Everything here must stay finite for any scene the
+// manifest can describe: degenerate cameras and scales get a well-defined fallback, not NaN.
+#include "scene/frame_matrices.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace tamarin {
+namespace {
+
+// rotate + spin · time, reduced modulo 360 before the conversion to radians: after a long run
+// (time ~ 1e7 s) the unreduced angle in radians would lose ~1e-9 of its precision to the
+// magnitude alone. fmod is exact, and fma recovers the rounding error of spin · time.
+double animated_degrees(double rotate, double spin, double time) {
+    const double product = spin * time;
+    const double product_error = std::fma(spin, time, -product);
+    return std::fmod(std::fmod(rotate, 360.0) + std::fmod(product, 360.0) + product_error, 360.0);
+}
+
+// The largest |entry|; NaN if any entry is NaN (std::max would silently skip it).
+double max_abs(const glm::dmat3& m) {
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            if (!(std::abs(m[c][r]) <= largest)) largest = std::abs(m[c][r]);
+    return largest;
+}
+
+}  // namespace
+
+glm::dmat4 model_matrix(const TransformDesc& transform, double time) {
+    const glm::dvec3& rotate = transform.rotate_degrees;
+    const glm::dvec3& spin = transform.spin_degrees_per_second;
+    const glm::dvec3 radians{glm::radians(animated_degrees(rotate.x, spin.x, time)),
+                             glm::radians(animated_degrees(rotate.y, spin.y, time)),
+                             glm::radians(animated_degrees(rotate.z, spin.z, time))};
+    // glm::rotate/scale multiply on the right, so this builds T · Rz · Ry · Rx · S.
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), transform.translate);
+    m = glm::rotate(m, radians.z, glm::dvec3(0.0, 0.0, 1.0));
+    m = glm::rotate(m, radians.y, glm::dvec3(0.0, 1.0, 0.0));
+    m = glm::rotate(m, radians.x, glm::dvec3(1.0, 0.0, 0.0));
+    return glm::scale(m, transform.scale);
+}
+
+glm::dmat4 view_matrix(const CameraDesc& camera) {
+    const glm::dvec3 eye = camera.eye;
+    glm::dvec3 forward = camera.target - eye;
+    const double distance = glm::length(forward);
+    // Relative threshold: eye and target equal up to rounding count as equal.
+    const double reference = std::max({1.0, glm::length(eye), glm::length(camera.target)});
+    forward = distance > 1e-12 * reference ? forward / distance : glm::dvec3(0.0, 0.0, -1.0);
+
+    const double up_length = glm::length(camera.up);
+    glm::dvec3 side{0.0};
+    if (up_length > 0.0 && std::isfinite(up_length)) {
+        side = glm::cross(forward, camera.up / up_length);
+    }
+    if (!(glm::length(side) > 1e-9)) {
+        // up is zero or (nearly) parallel to the view direction. Looking mostly vertically,
+        // screen-up becomes −Z when looking down and +Z when looking up, so +X stays to the
+        // right either way; otherwise +Y. Both are at least 45° away from `forward`.
+        const glm::dvec3 a = glm::abs(forward);
+        const glm::dvec3 fallback = a.y >= std::max(a.x, a.z)
+                                        ? glm::dvec3(0.0, 0.0, forward.y < 0.0 ? -1.0 : 1.0)
+                                        : glm::dvec3(0.0, 1.0, 0.0);
+        side = glm::cross(forward, fallback);
+    }
+    side = glm::normalize(side);
+    const glm::dvec3 up = glm::cross(side, forward);
+
+    // Same layout as glm::lookAtRH: rows are side, up, −forward.
+    glm::dmat4 m(1.0);
+    for (int c = 0; c < 3; ++c) {
+        m[c][0] = side[c];
+        m[c][1] = up[c];
+        m[c][2] = -forward[c];
+    }
+    m[3][0] = -glm::dot(side, eye);
+    m[3][1] = -glm::dot(up, eye);
+    m[3][2] = glm::dot(forward, eye);
+    return m;
+}
+
+glm::dmat4 projection_matrix(const CameraDesc& camera, double aspect) {
+    if (!(aspect > 0.0) || !std::isfinite(aspect)) aspect = 1.0;
+    // Keep the frustum valid even for nonsense inputs (the manifest parser should reject them).
+    double fov = camera.fov_y_degrees;
+    if (!(fov > 0.0 && fov < 180.0)) fov = 45.0;
+    const double near_plane = camera.near_plane > 0.0 ? camera.near_plane : 0.1;
+    const double far_plane =
+        camera.far_plane > near_plane ? camera.far_plane : near_plane * 1000.0;
+
+    // glm::perspectiveRH_NO: z_ndc = −1 at the near plane, +1 at the far plane.
+    const double f = 1.0 / std::tan(glm::radians(fov) / 2.0);
+    glm::dmat4 m(0.0);
+    m[0][0] = f / aspect;
+    m[1][1] = f;
+    m[2][2] = -(far_plane + near_plane) / (far_plane - near_plane);
+    m[2][3] = -1.0;
+    m[3][2] = -2.0 * far_plane * near_plane / (far_plane - near_plane);
+    return m;
+}
+
+glm::dmat3 normal_matrix(const glm::dmat4& m) {
+    glm::dmat3 a(m);
+    // Pre-scale so the largest entry is 1: the cofactors below can then neither overflow nor
+    // underflow whatever the model's scale (1e-200 or 1e200 alike).
+    const double k = max_abs(a);
+    if (!(k > 0.0) || !std::isfinite(k)) return glm::dmat3(1.0);
+    a /= k;
+
+    // cof(A) = det(A) · A^-T; its columns are the cross products of A's columns.
+    const glm::dmat3 cof(glm::cross(a[1], a[2]), glm::cross(a[2], a[0]), glm::cross(a[0], a[1]));
+    const double det = glm::dot(a[0], cof[0]);
+    const double largest = max_abs(cof);
+    if (!(largest > 0.0)) return glm::dmat3(1.0);  // rank ≤ 1: no normal direction survives
+
+    // Prefer the exact inverse-transpose, A^-T = cof / (det · k) for the unscaled A, so that
+    // rotations come out unchanged and uniform scales behave as textbooks expect.
+    if (det != 0.0) {
+        const double result_scale = largest / (std::abs(det) * k);
+        if (result_scale > 1e-30 && result_scale < 1e30) return cof / (det * k);
+    }
+    // The determinant vanished (e.g. a flattening scale of 0) or the inverse-transpose would
+    // leave float range: keep the direction, scaled so the largest entry is ±1; the sign of
+    // det keeps normals on the same side as the true inverse-transpose would.
+    return cof * ((det < 0.0 ? -1.0 : 1.0) / largest);
+}
+
+FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double aspect) {
+    FrameMatrices f;
+    f.model = model_matrix(scene.transform, time);
+    f.view = view_matrix(scene.camera);
+    f.projection = projection_matrix(scene.camera, aspect);
+    f.model_view = f.view * f.model;
+    f.view_projection = f.projection * f.view;
+    f.model_view_projection = f.projection * f.model_view;
+    f.normal = normal_matrix(f.model_view);
+    f.model_normal = normal_matrix(f.model);
+    f.camera_position = scene.camera.eye;
+    return f;
+}
+
+}  // namespace tamarin

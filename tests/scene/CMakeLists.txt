@@ -1,0 +1,2 @@
+tamarin_add_test(scene_test SOURCES mesh_test.cpp frame_matrices_test.cpp
+  LIBS tamarin::scene LABEL unit)
