@@ -29,17 +29,24 @@ struct Image {
     bool empty() const { return width == 0 || height == 0; }
 };
 
+// Zero-filled; f32 images are marked linear whatever `encoding` says.
 Image make_image(int width, int height, int channels, PixelType type, ColorEncoding encoding);
 void flip_rows(Image& image);  // GL reads bottom row first
+
+// The exact piecewise sRGB transfer functions (IEC 61966-2-1), on values in [0, 1].
+float srgb_to_linear(float encoded);
+float linear_to_srgb(float linear);
 
 struct ImageLimits {
     int max_dimension = 16384;              // per side
     std::uint64_t max_pixels = 64ull << 20; // 64 Mpixel
 };
 
-// PNG, JPEG, EXR, HDR, TGA, TIFF … through OpenImageIO. 8-bit files stay u8 sRGB; 16-bit and
-// float files become f32 linear (16-bit integers are decoded from sRGB). A missing, corrupt,
-// truncated or oversized file is an error naming the file and what was wrong.
+// PNG, JPEG, EXR, HDR, TGA, TIFF … through OpenImageIO. 8-bit files stay u8 sRGB (u8 linear
+// when the file's colour space says linear); 16-bit and float files become f32 linear (16-bit
+// integers are decoded from sRGB). A missing, corrupt, truncated or oversized file is an error
+// naming the file and what was wrong. Alpha is kept as the file stores it (straight for PNG, not
+// premultiplied) and never sRGB-decoded; only the first 4 channels are kept.
 Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits& limits = {});
 
 // Writes by extension: .png (8-bit; f32 is encoded to sRGB first) or .exr (half float, linear;
@@ -57,7 +64,9 @@ struct ImageComparison {
 };
 
 // Compares with OpenImageIO's ImageBufAlgo::compare on values in [0, 1] units (u8 / 255, f32
-// as is). Images of different sizes or channel counts are an error, not a comparison.
+// as is). Images of different sizes or channel counts are an error, not a comparison. When one
+// image is u8 sRGB and the other f32 linear, the f32 one is encoded to sRGB (unquantised) so both
+// are compared in the encoding of the u8 image, which is what a golden PNG holds.
 Expected<ImageComparison> compare_images(const Image& actual, const Image& expected,
                                          double tolerance);
 

@@ -1,0 +1,44 @@
+// Image basics that need no OpenImageIO: allocation, row flipping and the sRGB transfer functions.
+#include "image/image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace tamarin {
+
+Image make_image(int width, int height, int channels, PixelType type, ColorEncoding encoding) {
+    Image image;
+    // Negative sizes would wrap around in byte_size(); treat them as empty instead.
+    image.width = std::max(width, 0);
+    image.height = std::max(height, 0);
+    image.channels = std::clamp(channels, 0, 4);
+    image.type = type;
+    image.encoding = type == PixelType::f32 ? ColorEncoding::linear : encoding;
+    image.pixels.assign(image.byte_size(), 0);
+    return image;
+}
+
+void flip_rows(Image& image) {
+    const std::size_t row = image.bytes_per_pixel() * static_cast<std::size_t>(image.width);
+    if (row == 0 || image.height < 2 || image.pixels.size() < row * image.height) return;
+    std::uint8_t* top = image.pixels.data();
+    std::uint8_t* bottom = top + row * (image.height - 1);
+    for (; top < bottom; top += row, bottom -= row) std::swap_ranges(top, top + row, bottom);
+}
+
+float srgb_to_linear(float encoded) {
+    if (!(encoded > 0.0f)) return 0.0f;  // also maps NaN to 0
+    if (encoded >= 1.0f) return 1.0f;
+    if (encoded <= 0.04045f) return encoded / 12.92f;
+    return std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+}
+
+float linear_to_srgb(float linear) {
+    if (!(linear > 0.0f)) return 0.0f;
+    if (linear >= 1.0f) return 1.0f;
+    if (linear <= 0.0031308f) return linear * 12.92f;
+    return 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
+}  // namespace tamarin

@@ -1,0 +1,7 @@
+# The tests write JPEG, HDR and 16-bit PNG fixtures with OpenImageIO directly, since the module
+# itself only writes PNG and EXR; they link it explicitly for that.
+tamarin_add_test(image_test
+  SOURCES image_basics_test.cpp image_generators_test.cpp image_io_test.cpp
+          image_compare_test.cpp
+  LIBS tamarin::image OpenImageIO::OpenImageIO
+  LABEL unit)
