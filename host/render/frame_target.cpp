@@ -1,0 +1,44 @@
+#include "render/frame_target.h"
+
+namespace tamarin {
+
+FrameTarget::FrameTarget(int width, int height, FramePrecision precision)
+    : m_width(width), m_height(height), m_precision(precision),
+      m_framebuffer(gl::Framebuffer::create()), m_color(gl::Renderbuffer::create()),
+      m_depth(gl::Renderbuffer::create()) {
+    glNamedRenderbufferStorage(m_color.name(),
+                               precision == FramePrecision::srgb8 ? GL_SRGB8_ALPHA8 : GL_RGBA32F,
+                               width, height);
+    glNamedRenderbufferStorage(m_depth.name(), GL_DEPTH_COMPONENT32F, width, height);
+    glNamedFramebufferRenderbuffer(m_framebuffer.name(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                   m_color.name());
+    glNamedFramebufferRenderbuffer(m_framebuffer.name(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                   m_depth.name());
+}
+
+void FrameTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.name());
+    glViewport(0, 0, m_width, m_height);
+    // Shaders write linear colour; the sRGB target encodes it, like a real swap chain.
+    glEnable(GL_FRAMEBUFFER_SRGB);
+}
+
+Image FrameTarget::read() const {
+    const bool u8 = m_precision == FramePrecision::srgb8;
+    Image image = make_image(m_width, m_height, 3, u8 ? PixelType::u8 : PixelType::f32,
+                             u8 ? ColorEncoding::srgb : ColorEncoding::linear);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_framebuffer.name());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, m_width, m_height, GL_RGB, u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
+                 image.pixels.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    flip_rows(image);
+    return image;
+}
+
+void FrameTarget::blit_to_default(int window_width, int window_height) const {
+    glBlitNamedFramebuffer(m_framebuffer.name(), 0, 0, 0, m_width, m_height, 0, 0, window_width,
+                           window_height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+}  // namespace tamarin

@@ -1,0 +1,32 @@
+// The offscreen frame every technique renders into: colour (sRGB 8-bit for PNG output, float
+// for EXR) and depth, read back as an Image. The window blits it to the screen.
+#pragma once
+
+#include "gl/gl_handle.h"
+#include "image/image.h"
+
+namespace tamarin {
+
+enum class FramePrecision { srgb8, float32 };
+
+class FrameTarget {
+public:
+    FrameTarget(int width, int height, FramePrecision precision);
+
+    void bind() const;  // binds the framebuffer, sets the viewport, enables sRGB encoding
+    Image read() const; // RGB, top row first
+    void blit_to_default(int window_width, int window_height) const;
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    FramePrecision precision() const { return m_precision; }
+
+private:
+    int m_width, m_height;
+    FramePrecision m_precision;
+    gl::Framebuffer m_framebuffer;
+    gl::Renderbuffer m_color;
+    gl::Renderbuffer m_depth;
+};
+
+}  // namespace tamarin

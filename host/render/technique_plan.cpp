@@ -1,0 +1,126 @@
+#include "render/technique_plan.h"
+
+#include <cstdlib>
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+ShaderLibrary ShaderLibrary::default_library() {
+    ShaderLibrary library{{fs::path(TAMARIN_SHADER_DIR)}};
+    if (const char* env = std::getenv("TAMARIN_SHADER_PATH")) {
+        std::string list = env;
+        std::size_t start = 0;
+        while (start <= list.size()) {
+            const std::size_t end = std::min(list.find(':', start), list.size());
+            if (end > start) library.dirs.emplace_back(list.substr(start, end - start));
+            start = end + 1;
+        }
+    }
+    return library;
+}
+
+std::string display_path(const fs::path& file) {
+    std::error_code ec;
+    const fs::path relative = fs::relative(file, fs::current_path(ec), ec);
+    if (!ec && !relative.empty() && *relative.begin() != "..") return relative.string();
+    return file.string();
+}
+
+bool TechniquePlan::needs_compatibility() const {
+    for (const auto& pass : passes)
+        if (pass.vertex.compatibility || pass.fragment.compatibility) return true;
+    return false;
+}
+
+std::vector<fs::path> TechniquePlan::dependencies() const {
+    std::vector<fs::path> files;
+    for (const auto& pass : passes) {
+        files.insert(files.end(), pass.vertex.dependencies.begin(), pass.vertex.dependencies.end());
+        files.insert(files.end(), pass.fragment.dependencies.begin(), pass.fragment.dependencies.end());
+    }
+    return files;
+}
+
+namespace {
+
+Expected<fs::path> find_library_shader(const ShaderLibrary& library, const std::string& relative,
+                                       const std::string& plugin_file, const std::string& field) {
+    std::string searched;
+    for (const auto& dir : library.dirs) {
+        std::error_code ec;
+        if (fs::is_regular_file(dir / relative, ec)) return dir / relative;
+        searched += (searched.empty() ? "" : ", ") + dir.string();
+    }
+    return Diagnostic::error(plugin_file, 0, 0,
+                             field + ": shader '" + relative + "' not found in the shader library (" +
+                                 searched + ")");
+}
+
+}  // namespace
+
+Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistry& plugins,
+                                       const ShaderLibrary& library) {
+    auto plugin = plugins.load(entry.plugin);
+    if (!plugin) {
+        Diagnostic d = plugin.error();
+        // A plugin that is not found is the manifest's problem: point at its entry.
+        if (d.file.empty()) {
+            d.file = entry.where.file;
+            d.line = entry.where.line;
+            d.column = entry.where.column;
+        }
+        return d;
+    }
+    auto description = (*plugin)->describe();
+    if (!description) return description.error();
+
+    TechniquePlan plan;
+    plan.entry = entry;
+    plan.plugin = *plugin;
+    plan.description = std::move(*description);
+
+    for (const auto& binding : entry.semantics) {
+        if (!semantic_from_name(binding.semantic)) {
+            std::string names;
+            for (const auto& n : semantic_names()) names += (names.empty() ? "" : ", ") + n;
+            const std::string suggestion = nearest_word(binding.semantic, semantic_names());
+            return Diagnostic::error(binding.where.file, binding.where.line, binding.where.column,
+                                     "unknown semantic '" + binding.semantic + "' for uniform '" +
+                                         binding.uniform + "'" +
+                                         (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
+                                         " (known: " + names + ")");
+        }
+    }
+
+    const std::string plugin_file = plan.plugin->path().string();
+    for (std::size_t i = 0; i < plan.description.passes.size(); ++i) {
+        const PassDescription& pass = plan.description.passes[i];
+        PassPlan pass_plan{pass, {}, {}};
+        const auto load = [&](const std::optional<fs::path>& override_file,
+                              const std::string& library_file, const char* field,
+                              gl::ShaderSource& out) -> Status {
+            fs::path file;
+            if (i == 0 && override_file) {
+                file = *override_file;
+            } else {
+                auto found = find_library_shader(library, library_file, plugin_file,
+                                                 "passes[" + std::to_string(i) + "]." + field);
+                if (!found) return found.error();
+                file = *found;
+            }
+            auto source = gl::load_shader_source(file, display_path(file), library.dirs);
+            if (!source) return source.error();
+            out = std::move(*source);
+            return ok_status();
+        };
+        if (auto s = load(entry.vertex, pass.vertex_shader, "vertex_shader", pass_plan.vertex); !s)
+            return s.error();
+        if (auto s = load(entry.fragment, pass.fragment_shader, "fragment_shader", pass_plan.fragment); !s)
+            return s.error();
+        plan.passes.push_back(std::move(pass_plan));
+    }
+    return plan;
+}
+
+}  // namespace tamarin

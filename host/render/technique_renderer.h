@@ -1,0 +1,61 @@
+// A technique ready to draw: its passes compiled and linked, then reflected, and every active
+// input, uniform and sampler given a source (a semantic, a value, the plugin's update(), a
+// texture). What the programs do not use is neither computed nor uploaded, and a uniform whose
+// value did not change since the last upload is not uploaded again.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugin/plugin_instance.h"
+#include "render/frame_target.h"
+#include "render/gpu_mesh.h"
+#include "render/technique_plan.h"
+#include "render/texture_library.h"
+
+namespace tamarin {
+
+struct FrameInfo {
+    std::uint32_t index = 0;
+    double time = 0.0;
+    double time_delta = 0.0;
+};
+
+class TechniqueRenderer {
+public:
+    // Null when a pass fails to compile or link, or a binding is wrong; `report` says why and
+    // also receives the warnings (declared uniforms that are not active, active uniforms and
+    // samplers without a source).
+    static std::unique_ptr<TechniqueRenderer> create(TechniquePlan plan, const Workspace& workspace,
+                                                     const GpuMesh& mesh, TextureLibrary& textures,
+                                                     Diagnostics& report);
+    ~TechniqueRenderer();
+
+    Status render(const FrameInfo& frame, const FrameTarget& target);
+
+    const std::string& name() const { return m_plan.entry.name; }
+    const TechniquePlan& plan() const { return m_plan; }
+    // True when some frame could differ from frame 0: a time-driven semantic, an animated
+    // model matrix feeding the program, or a plugin update() hook.
+    bool is_time_dependent() const { return m_time_dependent; }
+    std::size_t uniform_uploads() const { return m_uniform_uploads; }
+
+    struct UniformSlot;
+    struct SamplerSlot;
+    struct Pass;
+
+private:
+    TechniqueRenderer() = default;
+
+    TechniquePlan m_plan;
+    const Workspace* m_workspace = nullptr;
+    const GpuMesh* m_mesh = nullptr;
+    std::vector<std::unique_ptr<Pass>> m_passes;
+    std::unique_ptr<PluginInstance> m_instance;
+    bool m_time_dependent = false;
+    std::size_t m_uniform_uploads = 0;
+};
+
+}  // namespace tamarin

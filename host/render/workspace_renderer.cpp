@@ -1,0 +1,62 @@
+#include "render/workspace_renderer.h"
+
+#include "scene/mesh.h"
+
+namespace tamarin {
+
+bool WorkspacePlan::needs_compatibility() const {
+    for (const auto& t : techniques)
+        if (t.needs_compatibility()) return true;
+    return false;
+}
+
+Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plugins,
+                                       const ShaderLibrary& library, const std::string& only) {
+    WorkspacePlan plan;
+    for (const auto& entry : workspace.techniques) {
+        if (!only.empty() && entry.name != only) continue;
+        auto technique = plan_technique(entry, plugins, library);
+        if (!technique) return technique.error();
+        plan.techniques.push_back(std::move(*technique));
+    }
+    if (!only.empty() && plan.techniques.empty()) {
+        std::vector<std::string> names;
+        std::string list;
+        for (const auto& t : workspace.techniques) {
+            names.push_back(t.name);
+            list += (list.empty() ? "" : ", ") + t.name;
+        }
+        const std::string suggestion = nearest_word(only, names);
+        return Diagnostic::error(workspace.manifest.string(), 0, 0,
+                                 "no technique named '" + only + "'" +
+                                     (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
+                                     " (techniques: " + list + ")");
+    }
+    plan.workspace = std::move(workspace);
+    return plan;
+}
+
+std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan, int width,
+                                                             int height, FramePrecision precision,
+                                                             Diagnostics& report) {
+    std::unique_ptr<WorkspaceRenderer> renderer(new WorkspaceRenderer());
+    renderer->m_workspace = std::move(plan.workspace);
+    renderer->m_mesh = std::make_unique<GpuMesh>(build_mesh(renderer->m_workspace.scene.mesh));
+    renderer->m_target = std::make_unique<FrameTarget>(width, height, precision);
+    bool ok = true;
+    for (auto& technique : plan.techniques) {
+        auto t = TechniqueRenderer::create(std::move(technique), renderer->m_workspace,
+                                           *renderer->m_mesh, renderer->m_textures, report);
+        if (!t) ok = false;
+        else renderer->m_techniques.push_back(std::move(t));
+    }
+    if (!ok) return nullptr;
+    return renderer;
+}
+
+Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& frame) {
+    if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
+    return m_target->read();
+}
+
+}  // namespace tamarin

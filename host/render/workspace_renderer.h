@@ -1,0 +1,47 @@
+// A whole workspace ready to draw: one mesh, one texture library and one frame target shared
+// by every technique. Planning (no GL) comes first so the caller can pick the context profile.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/technique_renderer.h"
+
+namespace tamarin {
+
+struct WorkspacePlan {
+    Workspace workspace;
+    std::vector<TechniquePlan> techniques;
+    bool needs_compatibility() const;
+};
+
+// Plans every technique, or only the one named `only` (error when there is none by that name).
+Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plugins,
+                                       const ShaderLibrary& library, const std::string& only);
+
+class WorkspaceRenderer {
+public:
+    // Needs a current context. Null when any technique fails; `report` says why.
+    static std::unique_ptr<WorkspaceRenderer> create(WorkspacePlan plan, int width, int height,
+                                                     FramePrecision precision, Diagnostics& report);
+
+    std::size_t technique_count() const { return m_techniques.size(); }
+    TechniqueRenderer& technique(std::size_t i) { return *m_techniques[i]; }
+    const Workspace& workspace() const { return m_workspace; }
+    const FrameTarget& target() const { return *m_target; }
+    const TextureLibrary& textures() const { return m_textures; }
+
+    // Renders technique `i` into the frame target and reads it back.
+    Expected<Image> render_image(std::size_t i, const FrameInfo& frame);
+
+private:
+    WorkspaceRenderer() = default;
+    Workspace m_workspace;
+    std::unique_ptr<GpuMesh> m_mesh;
+    TextureLibrary m_textures;
+    std::unique_ptr<FrameTarget> m_target;
+    std::vector<std::unique_ptr<TechniqueRenderer>> m_techniques;
+};
+
+}  // namespace tamarin
