@@ -1,0 +1,97 @@
+// tamarin: shader hot-reload plugin host. Subcommands: replay (headless images), run (window),
+// plugins (list what the plugin path offers).
+#include <cstdio>
+#include <regex>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+
+namespace {
+
+bool parse_size(const std::string& text, int& width, int& height) {
+    static const std::regex size_re(R"((\d{1,5})x(\d{1,5}))");
+    std::smatch m;
+    if (!std::regex_match(text, m, size_re)) return false;
+    width = std::stoi(m[1]);
+    height = std::stoi(m[2]);
+    return width > 0 && height > 0 && width <= 8192 && height <= 8192;
+}
+
+void add_session_options(CLI::App& command, tamarin::SessionOptions& session, std::string& size) {
+    command.add_option("workspace", session.workspace, "Workspace folder (with workspace.toml)")
+        ->required();
+    command.add_option("--technique,-t", session.technique, "Only this technique (by name)");
+    command.add_option("--size", size, "Output size WxH (overrides [replay] size)");
+    command.add_option("--plugin-path", session.plugin_dirs,
+                       "Folder searched for plugins before the default path");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Tamarin: a shader hot-reload plugin host"};
+    app.require_subcommand(1);
+    bool verbose = false;
+    app.add_flag("--verbose,-v", verbose, "Also print notes");
+
+    tamarin::ReplayOptions replay;
+    std::string replay_size;
+    CLI::App* replay_cmd = app.add_subcommand("replay", "Render a workspace offscreen to images");
+    add_session_options(*replay_cmd, replay.session, replay_size);
+    replay_cmd->add_option("--out,-o", replay.out, "Output folder (default out/<workspace>)");
+    replay_cmd->add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")
+        ->check(CLI::Range(1, 100000));
+    replay_cmd->add_option("--compare", replay.compare, "Folder of golden images to compare with");
+    replay_cmd->add_option("--tolerance", replay.tolerance,
+                           "Largest per-channel difference allowed, in [0, 1] (default 1.5/255)")
+        ->check(CLI::Range(0.0, 1.0));
+
+    tamarin::RunOptions run;
+    std::string run_size;
+    CLI::App* run_cmd = app.add_subcommand("run", "Show a workspace in a window");
+    add_session_options(*run_cmd, run.session, run_size);
+    run_cmd->add_option("--screenshots", run.screenshot_dir, "Folder for screenshots (key S)");
+
+    std::vector<std::filesystem::path> list_dirs;
+    CLI::App* plugins_cmd = app.add_subcommand("plugins", "List the plugins on the plugin path");
+    plugins_cmd->add_option("--plugin-path", list_dirs, "Extra folder searched first");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : tamarin::k_exit_error;
+    }
+
+    tamarin::set_verbose(verbose);
+    for (auto [command, size, session] :
+         {std::tuple{replay_cmd, &replay_size, &replay.session},
+          std::tuple{run_cmd, &run_size, &run.session}}) {
+        if (command->parsed() && !size->empty() && !parse_size(*size, session->width, session->height)) {
+            std::fprintf(stderr, "tamarin: error: --size: expected WxH with each side 1..8192, got '%s'\n",
+                         size->c_str());
+            return tamarin::k_exit_error;
+        }
+    }
+    if (replay_cmd->parsed()) return tamarin::replay_command(replay);
+    if (run_cmd->parsed()) return tamarin::run_command(run);
+
+    std::vector<std::filesystem::path> path = list_dirs;
+    for (auto& dir : tamarin::PluginRegistry::default_search_path()) path.push_back(dir);
+    tamarin::PluginRegistry registry(path, [](const tamarin::Diagnostic& d) {
+        tamarin::print_diagnostic(d);
+    });
+    for (const auto& name : registry.available()) {
+        auto library = registry.load(name);
+        if (!library) {
+            tamarin::print_diagnostic(library.error());
+            continue;
+        }
+        auto description = (*library)->describe();
+        std::printf("%-20s %s\n", name.c_str(),
+                    description ? description->description.c_str()
+                                : tamarin::format_diagnostic(description.error()).c_str());
+    }
+    return tamarin::k_exit_ok;
+}

@@ -1,0 +1,45 @@
+// What every command does first: read the workspace, load its plugins, plan its techniques,
+// then open a context of the profile they need (headless or a window) and build the renderer.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "platform/gl_backend.h"
+#include "render/workspace_renderer.h"
+
+namespace tamarin {
+
+// Exit codes shared by all commands.
+constexpr int k_exit_ok = 0;
+constexpr int k_exit_mismatch = 1;
+constexpr int k_exit_error = 2;
+
+struct SessionOptions {
+    std::filesystem::path workspace;
+    std::vector<std::filesystem::path> plugin_dirs;  // searched before the default path
+    std::string technique;                           // "" = all
+    int width = 0, height = 0;                       // 0 = the workspace's [replay] size
+    bool window = false;
+};
+
+struct Session {
+    std::unique_ptr<PluginRegistry> plugins;  // outlives the renderer: it owns the libraries
+    std::unique_ptr<GlBackend> backend;
+    std::unique_ptr<WorkspaceRenderer> renderer;
+};
+
+// Prints every diagnostic to stderr; returns null after printing the errors.
+std::unique_ptr<Session> open_session(const SessionOptions& options);
+
+// Builds a new renderer for the same backend (reload); null and printed errors on failure.
+std::unique_ptr<WorkspaceRenderer> rebuild_renderer(Session& session, const SessionOptions& options);
+
+void print_diagnostics(const Diagnostics& diagnostics);
+// Notes (e.g. plugin declarations that overriding shaders do not use) print only when verbose.
+void set_verbose(bool verbose);
+void print_diagnostic(const Diagnostic& diagnostic);
+
+}  // namespace tamarin
