@@ -1,0 +1,11 @@
+# End-to-end: the tamarin executable as a user runs it.
+foreach(suite replay_golden replay_cli)
+  if(suite STREQUAL replay_golden)
+    set(label golden)
+  else()
+    set(label gl)
+  endif()
+  tamarin_add_test(${suite}_test SOURCES ${suite}_test.cpp LIBS tamarin::image LABEL ${label})
+  target_compile_definitions(${suite}_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>")
+  add_dependencies(${suite}_test tamarin basic_texture test_plugin_wrong_abi)
+endforeach()

@@ -1,0 +1,139 @@
+// Bad input through the command line: each gets one clear error with file and line where
+// there is one, exit code 2, no crash, and no output folder left behind.
+#include "run_tamarin.h"
+
+#include "image/image.h"
+
+namespace tamarin::testing {
+namespace {
+
+constexpr const char* k_scene = "[scene.mesh]\nkind = \"plane\"\n[replay]\nsize = [32, 32]\n";
+
+class ReplayCli : public ScratchFolder {
+protected:
+    // Replays workspace `ws` (inside the scratch folder) into scratch/out.
+    RunResult replay(const std::string& extra = "", const std::string& environment = "") {
+        return run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " " +
+                               extra,
+                           environment);
+    }
+    void expect_error(const RunResult& r, const std::string& text) {
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        EXPECT_NE(r.output.find(text), std::string::npos) << "expected «" << text << "» in:\n" << r.output;
+        EXPECT_FALSE(fs::exists(m_dir / "out")) << "partial output left behind";
+    }
+    void technique(const std::string& body) {
+        write("ws/workspace.toml", std::string(k_scene) + "[[technique]]\nplugin = \"basic_texture\"\n" + body);
+    }
+};
+
+TEST_F(ReplayCli, GoodWorkspacePrintsTheImagesItWrote) {
+    technique("");
+    const auto r = replay();
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find((m_dir / "out/basic_texture/frame_0000.png").string()), std::string::npos);
+    // Atomic writes leave no temporary files behind.
+    for (const auto& entry : fs::recursive_directory_iterator(m_dir / "out"))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+TEST_F(ReplayCli, MalformedToml) {
+    write("ws/workspace.toml", "[scene\nkind = 1\n");
+    expect_error(replay(), "workspace.toml:1:");
+}
+
+TEST_F(ReplayCli, UnknownKeySuggestsTheNearest) {
+    write("ws/workspace.toml", std::string(k_scene) + "[[technique]]\nplugin = \"basic_texture\"\nfragmnet = \"x.frag\"\n");
+    expect_error(replay(), "workspace.toml:7:1: error: unknown key 'fragmnet'");
+    EXPECT_NE(replay().output.find("did you mean 'fragment'?"), std::string::npos);
+}
+
+TEST_F(ReplayCli, WrongValueType) {
+    write("ws/workspace.toml", "[scene.mesh]\nsegments = \"many\"\n[[technique]]\nplugin = \"basic_texture\"\n");
+    expect_error(replay(), "workspace.toml:2:");
+}
+
+TEST_F(ReplayCli, PathEscapingTheWorkspace) {
+    technique("fragment = \"../../etc/passwd\"\n");
+    expect_error(replay(), "workspace.toml:7:");
+}
+
+TEST_F(ReplayCli, MissingShaderFile) {
+    technique("fragment = \"missing.frag\"\n");
+    expect_error(replay(), "workspace.toml:7:");
+}
+
+TEST_F(ReplayCli, BrokenShaderPointsAtItsLine) {
+    write("ws/broken.frag", "#version 450 core\nout vec4 c;\nvoid main() {\n    c = nope;\n}\n");
+    technique("fragment = \"broken.frag\"\n");
+    expect_error(replay(), "broken.frag:4:");
+}
+
+TEST_F(ReplayCli, MissingTextureFile) {
+    technique("[technique.textures]\ntex = \"gone.png\"\n");
+    expect_error(replay(), "workspace.toml:8:");
+}
+
+TEST_F(ReplayCli, CorruptTextureFile) {
+    write("ws/noise.png", "definitely not a png");
+    technique("[technique.textures]\ntex = \"noise.png\"\n");
+    expect_error(replay(), "noise.png");
+}
+
+TEST_F(ReplayCli, TruncatedTextureFile) {
+    Image checker = generate_checker(64, 8);
+    ASSERT_TRUE(save_image(checker, m_dir / "ws/whole.png").ok());
+    const std::string bytes = read_bytes(m_dir / "ws/whole.png");
+    write("ws/half.png", bytes.substr(0, bytes.size() / 2));
+    technique("[technique.textures]\ntex = \"half.png\"\n");
+    expect_error(replay(), "half.png");
+}
+
+TEST_F(ReplayCli, TextureLargerThanTheLimit) {
+    // 16385 × 1 is tiny on disk but over the stated limit of 16384 pixels per side.
+    ASSERT_TRUE(save_image(make_image(16385, 1, 3, PixelType::u8, ColorEncoding::srgb), m_dir / "ws/wide.png").ok());
+    technique("[technique.textures]\ntex = \"wide.png\"\n");
+    expect_error(replay(), "larger than the limit");
+}
+
+TEST_F(ReplayCli, PluginNotFound) {
+    write("ws/workspace.toml", std::string(k_scene) + "[[technique]]\nplugin = \"no_such_plugin\"\n");
+    expect_error(replay(), "workspace.toml:5:1: error: plugin 'no_such_plugin' not found");
+}
+
+TEST_F(ReplayCli, PluginWithTheWrongAbi) {
+    write("ws/workspace.toml", std::string(k_scene) + "[[technique]]\nplugin = \"wrong_abi\"\n");
+    expect_error(replay("--plugin-path " + quoted(TAMARIN_TEST_PLUGIN_DIR)),
+                 "plugin ABI version 99 does not match host ABI version 1");
+}
+
+TEST_F(ReplayCli, PluginWithoutTheEntryPoint) {
+    write("ws/workspace.toml", std::string(k_scene) + "[[technique]]\nplugin = \"no_entry\"\n");
+    expect_error(replay("--plugin-path " + quoted(TAMARIN_TEST_PLUGIN_DIR)),
+                 "does not export 'tam_get_plugin'");
+}
+
+TEST_F(ReplayCli, NoWorkspace) {
+    expect_error(replay(), "cannot open workspace manifest");
+}
+
+TEST_F(ReplayCli, UnknownTechniqueSuggestsTheNearest) {
+    technique("");
+    expect_error(replay("--technique basic_textur"), "did you mean 'basic_texture'?");
+}
+
+TEST_F(ReplayCli, BadSizeOption) {
+    technique("");
+    expect_error(replay("--size 12by4"), "--size: expected WxH");
+}
+
+TEST_F(ReplayCli, NoOpenGlIsOneLineAndExitCode2) {
+    technique("");
+    // glvnd finds no EGL vendor library: exactly what a machine without GL looks like.
+    const auto r = replay("", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json");
+    expect_error(r, "tamarin: error: no headless OpenGL");
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+}  // namespace
+}  // namespace tamarin::testing

@@ -1,0 +1,73 @@
+// Golden images: the basic_texture workspace replays to its committed images. The tolerance,
+// 1.5/255 per channel, admits the one-step rounding differences other llvmpipe/LLVM builds
+// make in filtered texels, and nothing more: a changed texel of the checker is 0.6 or larger.
+#include "run_tamarin.h"
+
+#include "image/image.h"
+
+namespace tamarin::testing {
+namespace {
+
+const fs::path k_workspace = k_source_dir / "workspaces/basic_texture";
+const fs::path k_golden = k_source_dir / "tests/golden/basic_texture";
+
+using ReplayGolden = ScratchFolder;
+
+TEST_F(ReplayGolden, BasicTextureMatchesItsGoldenImages) {
+    const auto r = run_tamarin("replay " + quoted(k_workspace) + " --out " + quoted(m_dir / "out") +
+                               " --compare " + quoted(k_golden));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("basic_texture/frame_0000.png: max"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("basic_texture_glsl110/frame_0000.png: max"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("MISMATCH"), std::string::npos) << r.output;
+}
+
+TEST_F(ReplayGolden, OneChangedTexelIsAMismatchWithADiffImage) {
+    fs::copy(k_golden, m_dir / "golden", fs::copy_options::recursive);
+    const fs::path golden_file = m_dir / "golden/basic_texture/frame_0000.png";
+    auto golden = load_image(golden_file);
+    ASSERT_TRUE(golden.ok());
+    const std::size_t texel = (static_cast<std::size_t>(golden->height / 2) * golden->width + golden->width / 2) *
+                              golden->bytes_per_pixel();
+    golden->pixels[texel] = static_cast<std::uint8_t>(golden->pixels[texel] ^ 0x80);
+    ASSERT_TRUE(save_image(*golden, golden_file).ok());
+
+    const auto r = run_tamarin("replay " + quoted(k_workspace) + " --out " + quoted(m_dir / "out") +
+                               " --compare " + quoted(m_dir / "golden"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("1 of 65536 pixels over"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("MISMATCH"), std::string::npos) << r.output;
+    const fs::path diff = m_dir / "out/basic_texture/frame_0000.diff.png";
+    ASSERT_TRUE(fs::exists(diff)) << r.output;
+    auto diff_image = load_image(diff);
+    ASSERT_TRUE(diff_image.ok());
+    // The untouched technique still matches and gets no diff image.
+    EXPECT_FALSE(fs::exists(m_dir / "out/basic_texture_glsl110/frame_0000.diff.png"));
+}
+
+TEST_F(ReplayGolden, MissingGoldenImageIsAnError) {
+    fs::create_directories(m_dir / "empty");
+    const auto r = run_tamarin("replay " + quoted(k_workspace) + " --out " + quoted(m_dir / "out") +
+                               " --compare " + quoted(m_dir / "empty"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("error: cannot open image"), std::string::npos) << r.output;
+}
+
+TEST_F(ReplayGolden, ReplayingTwiceWritesIdenticalBytes) {
+    for (const char* run : {"a", "b"}) {
+        const auto r = run_tamarin("replay " + quoted(k_workspace) + " --frames 3 --out " +
+                                   quoted(m_dir / run));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    int compared = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(m_dir / "a")) {
+        if (!entry.is_regular_file()) continue;
+        const fs::path twin = m_dir / "b" / fs::relative(entry.path(), m_dir / "a");
+        EXPECT_EQ(read_bytes(entry.path()), read_bytes(twin)) << entry.path();
+        ++compared;
+    }
+    EXPECT_EQ(compared, 6);  // 2 techniques × 3 frames
+}
+
+}  // namespace
+}  // namespace tamarin::testing
