@@ -1,0 +1,181 @@
+#include "reload/plugin_shadow_copy.h"
+
+#include <elf.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <bit>
+#include <cerrno>
+#include <cstdint>
+#include <string>
+#include <system_error>
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string errno_message(int error) { return std::generic_category().message(error); }
+
+// Closes on every path out.
+class FileDescriptor {
+public:
+    explicit FileDescriptor(int fd) : m_fd(fd) {}
+    ~FileDescriptor() {
+        if (m_fd >= 0) ::close(m_fd);
+    }
+    FileDescriptor(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(const FileDescriptor&) = delete;
+    int get() const { return m_fd; }
+    // Closes now, reporting the error (a failed close may mean a failed write).
+    bool close() {
+        const int fd = m_fd;
+        m_fd = -1;
+        return ::close(fd) == 0;
+    }
+
+private:
+    int m_fd;
+};
+
+bool read_at(int fd, void* out, std::size_t size, std::uint64_t offset) {
+    auto* bytes = static_cast<char*>(out);
+    while (size > 0) {
+        const ssize_t n = ::pread(fd, bytes, size, static_cast<off_t>(offset));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        bytes += n;
+        size -= static_cast<std::size_t>(n);
+        offset += static_cast<std::uint64_t>(n);
+    }
+    return true;
+}
+
+// [offset, offset + count * entry) lies inside a file of `size` bytes, without overflow.
+bool fits(std::uint64_t offset, std::uint64_t count, std::uint64_t entry, std::uint64_t size) {
+    if (offset > size) return false;
+    if (entry == 0 || count == 0) return true;
+    return count <= (size - offset) / entry;
+}
+
+template <class Ehdr, class Phdr, class Shdr>
+bool covers_tables(int fd, std::uint64_t size) {
+    Ehdr header{};
+    if (!read_at(fd, &header, sizeof header, 0)) return false;
+    if (header.e_ehsize < sizeof(Ehdr)) return false;
+    if (header.e_phnum > 0) {
+        if (header.e_phentsize < sizeof(Phdr)) return false;
+        if (!fits(header.e_phoff, header.e_phnum, header.e_phentsize, size)) return false;
+        for (std::uint64_t i = 0; i < header.e_phnum; ++i) {
+            Phdr segment{};
+            if (!read_at(fd, &segment, sizeof segment, header.e_phoff + i * header.e_phentsize))
+                return false;
+            if (!fits(segment.p_offset, segment.p_filesz, 1, size)) return false;
+        }
+    }
+    if (header.e_shoff == 0) return header.e_phnum > 0;  // no sections: the segments must do
+    if (header.e_shentsize < sizeof(Shdr)) return false;
+    std::uint64_t sections = header.e_shnum;
+    if (sections == 0) {
+        // More than 0xff00 sections: the count is in section 0's sh_size.
+        Shdr first{};
+        if (!read_at(fd, &first, sizeof first, header.e_shoff)) return false;
+        sections = first.sh_size;
+    }
+    return fits(header.e_shoff, sections, header.e_shentsize, size);
+}
+
+bool write_all(int fd, const char* bytes, std::size_t size) {
+    while (size > 0) {
+        const ssize_t n = ::write(fd, bytes, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        bytes += n;
+        size -= static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+}  // namespace
+
+bool is_complete_elf(const fs::path& file) {
+    FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
+    if (fd.get() < 0) return false;
+    struct stat info {};
+    if (::fstat(fd.get(), &info) != 0 || !S_ISREG(info.st_mode)) return false;
+    const auto size = static_cast<std::uint64_t>(info.st_size);
+    unsigned char ident[EI_NIDENT] = {};
+    if (!read_at(fd.get(), ident, sizeof ident, 0)) return false;
+    if (ident[EI_MAG0] != ELFMAG0 || ident[EI_MAG1] != ELFMAG1 || ident[EI_MAG2] != ELFMAG2 ||
+        ident[EI_MAG3] != ELFMAG3)
+        return false;
+    // A foreign byte order could not be loaded anyway, and its fields would read wrong.
+    const unsigned char native =
+        std::endian::native == std::endian::little ? ELFDATA2LSB : ELFDATA2MSB;
+    if (ident[EI_DATA] != native) return false;
+    if (ident[EI_CLASS] == ELFCLASS64)
+        return covers_tables<Elf64_Ehdr, Elf64_Phdr, Elf64_Shdr>(fd.get(), size);
+    if (ident[EI_CLASS] == ELFCLASS32)
+        return covers_tables<Elf32_Ehdr, Elf32_Phdr, Elf32_Shdr>(fd.get(), size);
+    return false;
+}
+
+Expected<fs::path> make_shadow_copy(const fs::path& library, const fs::path& shadow_dir) {
+    const std::string where = library.string();
+    std::error_code ec;
+    fs::create_directories(shadow_dir, ec);
+    if (ec)
+        return Diagnostic::error(where, 0, 0, "cannot create shadow folder " + shadow_dir.string() +
+                                                  ": " + ec.message());
+
+    // Reading through one descriptor: a linker that replaces the file meanwhile does not mix
+    // two builds into the copy.
+    FileDescriptor source(::open(library.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
+    if (source.get() < 0)
+        return Diagnostic::error(where, 0, 0, "cannot read plugin: " + errno_message(errno));
+    struct stat info {};
+    if (::fstat(source.get(), &info) != 0 || !S_ISREG(info.st_mode))
+        return Diagnostic::error(where, 0, 0, "cannot read plugin: not a regular file");
+
+    static std::atomic<std::uint64_t> counter{0};
+    const std::string suffix = "-" + std::to_string(::getpid()) + ".so";
+    fs::path target;
+    int target_fd = -1;
+    // O_EXCL: a leftover of an earlier process with the same pid is never overwritten.
+    for (int attempt = 0; attempt < 1000 && target_fd < 0; ++attempt) {
+        target = shadow_dir / (library.stem().string() + "." + std::to_string(++counter) + suffix);
+        target_fd = ::open(target.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0700);
+        if (target_fd < 0 && errno != EEXIST)
+            return Diagnostic::error(where, 0, 0, "cannot create shadow copy " + target.string() +
+                                                      ": " + errno_message(errno));
+    }
+    if (target_fd < 0)
+        return Diagnostic::error(where, 0, 0, "cannot create shadow copy in " + shadow_dir.string() +
+                                                  ": every name is taken");
+    FileDescriptor copy(target_fd);
+
+    auto fail = [&](const std::string& message) -> Diagnostic {
+        std::error_code ignored;
+        fs::remove(target, ignored);
+        return Diagnostic::error(where, 0, 0, message);
+    };
+    static thread_local char buffer[64 * 1024];
+    for (;;) {
+        const ssize_t n = ::read(source.get(), buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return fail("cannot read plugin: " + errno_message(errno));
+        if (n == 0) break;
+        if (!write_all(copy.get(), buffer, static_cast<std::size_t>(n)))
+            return fail("cannot write shadow copy " + target.string() + ": " + errno_message(errno));
+    }
+    if (!copy.close())
+        return fail("cannot write shadow copy " + target.string() + ": " + errno_message(errno));
+    // Checked on the copy, which is what will be loaded.
+    if (!is_complete_elf(target))
+        return fail("plugin is not a complete ELF file yet (still being written?)");
+    return target;
+}
+
+}  // namespace tamarin
