@@ -1,2 +1,3 @@
 tamarin_add_test(scene_test SOURCES mesh_test.cpp frame_matrices_test.cpp
+  procedural_environment_test.cpp
   LIBS tamarin::scene LABEL unit)
