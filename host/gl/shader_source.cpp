@@ -103,23 +103,33 @@ private:
 
 Expected<ShaderSource> preprocess_shader_text(const std::string& text, const std::string& display,
                                               const fs::path& folder,
-                                              const std::vector<fs::path>& include_dirs) {
+                                              const std::vector<fs::path>& include_dirs,
+                                              int assumed_version) {
+    static const std::regex version_re(R"((^|\n)\s*#\s*version\s)");
     ShaderSource out;
     out.compatibility = true;  // no #version means GLSL 1.10
+    const bool versionless = !std::regex_search(text, version_re);
+    if (versionless && assumed_version > 0) out.version = assumed_version;
     std::vector<fs::path> stack;
     Preprocessor preprocessor(out, include_dirs);
     auto status = preprocessor.expand(text, display, folder, stack);
     if (!status) return status.error();
+    if (versionless && assumed_version > 0) {
+        out.text = "#version " + std::to_string(assumed_version) + "\n" +
+                   line_directive(1, 0, assumed_version) + out.text;
+        out.compatibility = assumed_version < 150;
+    }
     return out;
 }
 
 Expected<ShaderSource> load_shader_source(const fs::path& file, const std::string& display,
-                                          const std::vector<fs::path>& include_dirs) {
+                                          const std::vector<fs::path>& include_dirs,
+                                          int assumed_version) {
     auto text = read_file(file);
     std::error_code ec;
     if (!text || !fs::is_regular_file(file, ec))
         return Diagnostic::error(display, 0, 0, "cannot read shader file");
-    auto source = preprocess_shader_text(*text, display, file.parent_path(), include_dirs);
+    auto source = preprocess_shader_text(*text, display, file.parent_path(), include_dirs, assumed_version);
     if (!source) return source.error();
     source->dependencies.insert(source->dependencies.begin(), fs::weakly_canonical(file));
     return source;

@@ -22,13 +22,18 @@ struct ShaderSource {
 // Reads `file`, resolving `#include "name"` against the including file's folder, then each of
 // `include_dirs`. `display` is how diagnostics name the root file. A missing include or an
 // include cycle is an error at the directive's line and column.
+//
+// `assumed_version` (when not 0) is the #version put in front of a file that has none, with a
+// #line so line numbers stay the file's own; the file's text itself is never changed.
 Expected<ShaderSource> load_shader_source(const std::filesystem::path& file,
                                           const std::string& display,
-                                          const std::vector<std::filesystem::path>& include_dirs);
+                                          const std::vector<std::filesystem::path>& include_dirs,
+                                          int assumed_version = 0);
 
 // The same from text already in memory (tests, generated shaders).
 Expected<ShaderSource> preprocess_shader_text(const std::string& text, const std::string& display,
                                               const std::filesystem::path& folder,
-                                              const std::vector<std::filesystem::path>& include_dirs);
+                                              const std::vector<std::filesystem::path>& include_dirs,
+                                              int assumed_version = 0);
 
 }  // namespace tamarin::gl

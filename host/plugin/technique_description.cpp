@@ -27,6 +27,15 @@ constexpr SemanticInfo k_semantics[] = {
     {TAM_SEMANTIC_TIME_DELTA, "time_delta"},
     {TAM_SEMANTIC_FRAME, "frame"},
     {TAM_SEMANTIC_RESOLUTION, "resolution"},
+    {TAM_SEMANTIC_INVERSE_VIEW_PROJECTION, "inverse_view_projection"},
+    {TAM_SEMANTIC_LIGHT_POSITION, "light_position"},
+    {TAM_SEMANTIC_LIGHT_AMBIENT, "light_ambient"},
+    {TAM_SEMANTIC_LIGHT_DIFFUSE, "light_diffuse"},
+    {TAM_SEMANTIC_LIGHT_SPECULAR, "light_specular"},
+    {TAM_SEMANTIC_MATERIAL_AMBIENT, "material_ambient"},
+    {TAM_SEMANTIC_MATERIAL_DIFFUSE, "material_diffuse"},
+    {TAM_SEMANTIC_MATERIAL_SPECULAR, "material_specular"},
+    {TAM_SEMANTIC_MATERIAL_SHININESS, "material_shininess"},
 };
 static_assert(std::size(k_semantics) == TAM_SEMANTIC_COUNT_);
 
@@ -115,16 +124,28 @@ bool semantic_accepts(tam_semantic semantic, tam_uniform_type type) {
         case TAM_SEMANTIC_NONE: return true;
         case TAM_SEMANTIC_MODEL: case TAM_SEMANTIC_VIEW: case TAM_SEMANTIC_PROJECTION:
         case TAM_SEMANTIC_MODEL_VIEW: case TAM_SEMANTIC_VIEW_PROJECTION:
-        case TAM_SEMANTIC_MODEL_VIEW_PROJECTION:
+        case TAM_SEMANTIC_MODEL_VIEW_PROJECTION: case TAM_SEMANTIC_INVERSE_VIEW_PROJECTION:
             return type == TAM_TYPE_MAT4;
         case TAM_SEMANTIC_NORMAL_MATRIX: case TAM_SEMANTIC_MODEL_NORMAL_MATRIX:
             return type == TAM_TYPE_MAT3;
-        case TAM_SEMANTIC_CAMERA_POSITION: return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
-        case TAM_SEMANTIC_TIME: case TAM_SEMANTIC_TIME_DELTA: return type == TAM_TYPE_FLOAT;
+        case TAM_SEMANTIC_CAMERA_POSITION: case TAM_SEMANTIC_LIGHT_POSITION:
+            return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
+        case TAM_SEMANTIC_LIGHT_AMBIENT: case TAM_SEMANTIC_LIGHT_DIFFUSE:
+        case TAM_SEMANTIC_LIGHT_SPECULAR: case TAM_SEMANTIC_MATERIAL_AMBIENT:
+        case TAM_SEMANTIC_MATERIAL_DIFFUSE: case TAM_SEMANTIC_MATERIAL_SPECULAR:
+            return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
+        case TAM_SEMANTIC_TIME: case TAM_SEMANTIC_TIME_DELTA: case TAM_SEMANTIC_MATERIAL_SHININESS:
+            return type == TAM_TYPE_FLOAT;
         case TAM_SEMANTIC_FRAME: return type == TAM_TYPE_INT || type == TAM_TYPE_FLOAT;
         case TAM_SEMANTIC_RESOLUTION: return type == TAM_TYPE_VEC2;
         default: return false;
     }
+}
+
+const RenderTargetDescription* TechniqueDescription::find_target(const std::string& name) const {
+    for (const auto& t : render_targets)
+        if (t.name == name) return &t;
+    return nullptr;
 }
 
 const UniformDescription* TechniqueDescription::find_uniform(const std::string& name) const {
@@ -187,10 +208,54 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
         pass.depth = p.depth == TAM_DEPTH_DEFAULT ? TAM_DEPTH_LESS_WRITE : p.depth;
         pass.blend = p.blend == TAM_BLEND_DEFAULT ? TAM_BLEND_OPAQUE : p.blend;
         pass.cull = p.cull == TAM_CULL_DEFAULT ? TAM_CULL_BACK : p.cull;
+        if (!in_range(p.geometry, TAM_GEOMETRY_FULLSCREEN + 1))
+            return v.fail(indexed("passes", i, "geometry"), "expected a tam_geometry value, got " +
+                                                                std::to_string(static_cast<int>(p.geometry)));
+        pass.geometry = p.geometry;
+        if (p.target) pass.target = p.target;  // checked against the targets below
         const float* c = p.clear_color;
         if (c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f || c[3] != 0.0f)
             pass.clear_color = std::array<float, 4>{c[0], c[1], c[2], c[3]};
         out.passes.push_back(std::move(pass));
+    }
+
+    // Only fields this host's header knows are read; a plugin built against an older,
+    // shorter tam_technique_desc has its render targets left at zero by the host.
+    if (desc.render_target_count > 0 && desc.render_targets == nullptr)
+        return v.fail("render_targets", "expected an array of " + std::to_string(desc.render_target_count) +
+                                            " render targets, got NULL");
+    if (desc.render_target_count > 16) return v.fail("render_target_count", "expected at most 16");
+    for (uint32_t i = 0; i < desc.render_target_count; ++i) {
+        const tam_render_target_desc& t = desc.render_targets[i];
+        if (!is_identifier(t.name))
+            return v.fail(indexed("render_targets", i, "name"), "expected a GLSL identifier, got " +
+                                                                    std::string(t.name ? "'" + std::string(t.name) + "'" : "NULL"));
+        const std::string field = std::string("render_targets[") + std::to_string(i) + "] '" + t.name + "'";
+        for (const auto& other : out.render_targets)
+            if (other.name == t.name) return v.fail(field + ".name", "expected a unique name");
+        if (!in_range(t.kind, TAM_TARGET_CUBE + 1))
+            return v.fail(field + ".kind", "expected TAM_TARGET_2D or TAM_TARGET_CUBE, got " +
+                                               std::to_string(static_cast<int>(t.kind)));
+        if (!in_range(t.format, TAM_FORMAT_RGBA32F + 1))
+            return v.fail(field + ".format", "expected a tam_target_format, got " +
+                                                 std::to_string(static_cast<int>(t.format)));
+        if (t.width > 8192 || t.height > 8192)
+            return v.fail(field + ".width/height", "expected at most 8192 pixels");
+        if (t.kind == TAM_TARGET_CUBE && t.height != 0 && t.height != t.width)
+            return v.fail(field + ".height", "a cube target's faces are square: leave height 0 or equal to width");
+        RenderTargetDescription target;
+        target.name = t.name;
+        target.kind = t.kind;
+        target.width = t.kind == TAM_TARGET_CUBE && t.width == 0 ? 256 : t.width;
+        target.height = t.kind == TAM_TARGET_CUBE ? target.width : t.height;
+        target.format = t.format == TAM_FORMAT_DEFAULT ? TAM_FORMAT_RGBA16F : t.format;
+        out.render_targets.push_back(std::move(target));
+    }
+    for (std::size_t i = 0; i < out.passes.size(); ++i) {
+        const std::string& target = out.passes[i].target;
+        if (!target.empty() && !out.find_target(target))
+            return v.fail(indexed("passes", static_cast<uint32_t>(i), "target"),
+                          "expected the name of a render target, got '" + target + "'");
     }
 
     std::set<std::string> names;
@@ -255,11 +320,27 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
         texture.kind = t.kind;
         if (t.default_image) {
             const std::string image = t.default_image;
-            if (image != "generate:checker" && image != "generate:gradient")
+            if (image != "generate:checker" && image != "generate:gradient" &&
+                image != "generate:environment")
                 return v.fail(field + ".default_image",
-                              "expected NULL, \"generate:checker\" or \"generate:gradient\", got '" +
-                                  image + "'");
+                              "expected NULL, \"generate:checker\", \"generate:gradient\" or "
+                              "\"generate:environment\", got '" + image + "'");
+            if (t.kind == TAM_TEXTURE_CUBE && image != "generate:environment")
+                return v.fail(field + ".default_image",
+                              "a cube slot's default image must be \"generate:environment\"");
             texture.default_image = image;
+        }
+        if (t.render_target) {
+            const RenderTargetDescription* target = out.find_target(t.render_target);
+            if (!target)
+                return v.fail(field + ".render_target", "expected the name of a render target, got '" +
+                                                            std::string(t.render_target) + "'");
+            if ((target->kind == TAM_TARGET_CUBE) != (t.kind == TAM_TEXTURE_CUBE))
+                return v.fail(field + ".render_target",
+                              "target '" + target->name + "' is " +
+                                  (target->kind == TAM_TARGET_CUBE ? "a cube" : "2D") +
+                                  " but the slot is " + (t.kind == TAM_TEXTURE_CUBE ? "a cube" : "2D"));
+            texture.render_target = t.render_target;
         }
         texture.filter = t.filter == TAM_FILTER_DEFAULT ? TAM_FILTER_TRILINEAR : t.filter;
         texture.wrap = t.wrap == TAM_WRAP_DEFAULT ? TAM_WRAP_REPEAT : t.wrap;

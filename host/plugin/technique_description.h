@@ -21,6 +21,8 @@ struct PassDescription {
     tam_depth depth = TAM_DEPTH_LESS_WRITE;
     tam_blend blend = TAM_BLEND_OPAQUE;
     tam_cull cull = TAM_CULL_BACK;
+    std::string target;           // "" = the frame
+    tam_geometry geometry = TAM_GEOMETRY_MESH;
 };
 
 struct UniformDescription {
@@ -39,6 +41,15 @@ struct TextureDescription {
     std::string default_image;    // "" = the workspace must bind one
     tam_filter filter = TAM_FILTER_TRILINEAR;
     tam_wrap wrap = TAM_WRAP_REPEAT;
+    std::string render_target;    // "" = an image
+};
+
+struct RenderTargetDescription {
+    std::string name;
+    tam_target_kind kind = TAM_TARGET_2D;
+    uint32_t width = 0;           // 0 = the frame's (2D); cube: face size, default resolved
+    uint32_t height = 0;
+    tam_target_format format = TAM_FORMAT_RGBA16F;
 };
 
 struct TechniqueDescription {
@@ -47,6 +58,8 @@ struct TechniqueDescription {
     std::vector<PassDescription> passes;
     std::vector<UniformDescription> uniforms;
     std::vector<TextureDescription> textures;
+    std::vector<RenderTargetDescription> render_targets;
+    const RenderTargetDescription* find_target(const std::string& name) const;
     const UniformDescription* find_uniform(const std::string& name) const;
     const TextureDescription* find_texture(const std::string& sampler) const;
 };

@@ -36,6 +36,17 @@ AttributeLayout layout_of(Attribute a) {
 
 }  // namespace
 
+Mesh fullscreen_triangle() {
+    Mesh mesh;
+    const glm::vec3 n(0.0f, 0.0f, 1.0f);
+    const glm::vec4 t(1.0f, 0.0f, 0.0f, 1.0f);
+    mesh.vertices = {{{-1.0f, -1.0f, 0.0f}, n, t, {0.0f, 0.0f}},
+                     {{3.0f, -1.0f, 0.0f}, n, t, {2.0f, 0.0f}},
+                     {{-1.0f, 3.0f, 0.0f}, n, t, {0.0f, 2.0f}}};
+    mesh.indices = {0, 1, 2};
+    return mesh;
+}
+
 const char* GpuMesh::supplied_inputs() {
     return "a_position, a_normal, a_tangent, a_texcoord (a_texcoord0, a_texcoord1), gl_Vertex, "
            "gl_Normal, gl_MultiTexCoord0…7";

@@ -12,6 +12,10 @@
 
 namespace tamarin {
 
+// One triangle covering clip space: positions (−1,−1), (3,−1), (−1,3) at z = 0, texcoords
+// that reach (0,0)…(1,1) over the visible part, normals +Z.
+Mesh fullscreen_triangle();
+
 class GpuMesh {
 public:
     explicit GpuMesh(const Mesh& mesh);

@@ -109,7 +109,8 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
                 if (!found) return found.error();
                 file = *found;
             }
-            auto source = gl::load_shader_source(file, display_path(file), library.dirs);
+            auto source = gl::load_shader_source(file, display_path(file), library.dirs,
+                                                 entry.assume_version);
             if (!source) return source.error();
             out = std::move(*source);
             return ok_status();

@@ -3,7 +3,9 @@
 // [SECTION] Drawing
 #include "render/technique_renderer.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -34,6 +36,17 @@ struct TechniqueRenderer::SamplerSlot {
     GLint location = -1;
     GLuint texture = 0;
     GLint unit = 0;
+    std::shared_ptr<const gl::Texture> keep_alive;  // library textures; targets are owned here
+};
+
+// A plugin's offscreen target: a colour texture (2D, or a cube with six faces) with mipmaps
+// regenerated after each write, and a depth buffer.
+struct TechniqueRenderer::RenderTarget {
+    RenderTargetDescription desc;
+    int width = 0, height = 0;
+    gl::Texture color;
+    gl::Renderbuffer depth;
+    std::vector<gl::Framebuffer> framebuffers;  // one per face
 };
 
 struct TechniqueRenderer::Pass {
@@ -45,6 +58,9 @@ struct TechniqueRenderer::Pass {
     std::vector<UniformSlot> uniforms;
     std::vector<SamplerSlot> samplers;
     bool legacy_matrices = false;  // reads gl_ModelViewMatrix & co. (or calls ftransform)
+    bool legacy_lighting = false;  // reads gl_LightSource / gl_FrontMaterial
+    RenderTarget* target = nullptr;  // null = the frame
+    const GpuMesh* geometry = nullptr;
 };
 
 namespace {
@@ -91,9 +107,25 @@ void copy_matrix(const M& m, std::array<float, 16>& out) {
     for (std::size_t i = 0; i < sizeof(M) / sizeof(double); ++i) out[i] = static_cast<float>(p[i]);
 }
 
-void semantic_value(tam_semantic semantic, const FrameMatrices& m, const FrameInfo& frame,
-                    const FrameTarget& target, std::array<float, 16>& out) {
+void colour_value(const glm::dvec3& c, std::array<float, 16>& out) {
+    out[0] = static_cast<float>(c.r);
+    out[1] = static_cast<float>(c.g);
+    out[2] = static_cast<float>(c.b);
+    out[3] = 1.0f;
+}
+
+struct SemanticContext {
+    const FrameMatrices& matrices;
+    const FrameInfo& frame;
+    int width, height;
+    const LightDesc& light;
+    const MaterialDesc& material;
+};
+
+void semantic_value(tam_semantic semantic, const SemanticContext& c, std::array<float, 16>& out) {
     out = {};
+    const FrameMatrices& m = c.matrices;
+    const FrameInfo& frame = c.frame;
     switch (semantic) {
         case TAM_SEMANTIC_MODEL: copy_matrix(m.model, out); break;
         case TAM_SEMANTIC_VIEW: copy_matrix(m.view, out); break;
@@ -113,9 +145,18 @@ void semantic_value(tam_semantic semantic, const FrameMatrices& m, const FrameIn
         case TAM_SEMANTIC_TIME_DELTA: out[0] = static_cast<float>(frame.time_delta); break;
         case TAM_SEMANTIC_FRAME: out[0] = static_cast<float>(frame.index); break;
         case TAM_SEMANTIC_RESOLUTION:
-            out[0] = static_cast<float>(target.width());
-            out[1] = static_cast<float>(target.height());
+            out[0] = static_cast<float>(c.width);
+            out[1] = static_cast<float>(c.height);
             break;
+        case TAM_SEMANTIC_INVERSE_VIEW_PROJECTION: copy_matrix(glm::inverse(m.view_projection), out); break;
+        case TAM_SEMANTIC_LIGHT_POSITION: colour_value(c.light.position, out); break;
+        case TAM_SEMANTIC_LIGHT_AMBIENT: colour_value(c.light.ambient, out); break;
+        case TAM_SEMANTIC_LIGHT_DIFFUSE: colour_value(c.light.diffuse, out); break;
+        case TAM_SEMANTIC_LIGHT_SPECULAR: colour_value(c.light.specular, out); break;
+        case TAM_SEMANTIC_MATERIAL_AMBIENT: colour_value(c.material.ambient, out); break;
+        case TAM_SEMANTIC_MATERIAL_DIFFUSE: colour_value(c.material.diffuse, out); break;
+        case TAM_SEMANTIC_MATERIAL_SPECULAR: colour_value(c.material.specular, out); break;
+        case TAM_SEMANTIC_MATERIAL_SHININESS: out[0] = static_cast<float>(c.material.shininess); break;
         default: break;
     }
 }
@@ -268,19 +309,100 @@ bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
 
 TechniqueRenderer::~TechniqueRenderer() = default;
 
+namespace {
+
+GLenum target_format(tam_target_format format) {
+    switch (format) {
+        case TAM_FORMAT_RGBA8_SRGB: return GL_SRGB8_ALPHA8;
+        case TAM_FORMAT_RGBA32F: return GL_RGBA32F;
+        default: return GL_RGBA16F;
+    }
+}
+
+// The GL cube-map face conventions: rendering face f with this view and a 90° projection
+// gives the image that sampling direction f expects, with no flips.
+glm::dmat4 cube_face_view(int face, const glm::dvec3& center) {
+    static const glm::dvec3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::dvec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    CameraDesc camera;
+    camera.eye = center;
+    camera.target = center + dirs[face];
+    camera.up = ups[face];
+    return view_matrix(camera);
+}
+
+// Where a sampler's texture comes from, as the workspace (or the plugin's default) says.
+TextureSource texture_source(const TextureBinding* bound, const TextureDescription* declared,
+                             const Workspace& workspace) {
+    TextureSource source;
+    const std::string generator =
+        bound ? bound->generator : declared->default_image.substr(std::string("generate:").size());
+    if (bound) {
+        if (bound->file) source.file = *bound->file;
+        source.faces = bound->cube_faces;
+        if (bound->cross) source.cross = *bound->cross;
+        if (bound->equirect) source.equirect = *bound->equirect;
+        source.size = bound->generator_size;
+        source.cells = bound->generator_cells;
+        if (bound->face_size > 0) source.face_size = bound->face_size;
+        source.layout = bound->layout;
+    }
+    source.generator = source.file.empty() && source.faces.empty() && source.cross.empty() &&
+                               source.equirect.empty()
+                           ? generator
+                           : "";
+    if (source.generator == "environment" && source.layout.empty())
+        source.layout = declared && declared->kind == TAM_TEXTURE_CUBE ? "cube" : "sphere";
+    // A sphere map is the environment seen by this camera: eye space → world is the inverse
+    // (transpose) of the view's rotation.
+    source.eye_to_world = glm::transpose(glm::dmat3(view_matrix(workspace.scene.camera)));
+    return source;
+}
+
+}  // namespace
+
 std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                                                              const Workspace& workspace,
-                                                             const GpuMesh& mesh,
-                                                             TextureLibrary& textures,
+                                                             SharedResources shared,
                                                              Diagnostics& report) {
     std::unique_ptr<TechniqueRenderer> renderer(new TechniqueRenderer());
     renderer->m_workspace = &workspace;
-    renderer->m_mesh = &mesh;
     renderer->m_plan = std::move(plan);
     const TechniquePlan& p = renderer->m_plan;
     const bool animated_model = workspace.scene.transform.spin_degrees_per_second != glm::dvec3(0.0);
     bool ok = true;
     GLint next_unit = 0;
+
+    for (const auto& desc : p.description.render_targets) {
+        auto target = std::make_unique<RenderTarget>();
+        target->desc = desc;
+        target->width = desc.width > 0 ? static_cast<int>(desc.width) : shared.frame_width;
+        target->height = desc.height > 0 ? static_cast<int>(desc.height) : shared.frame_height;
+        const bool cube = desc.kind == TAM_TARGET_CUBE;
+        const int levels = std::bit_width(static_cast<unsigned>(std::max(target->width, target->height)));
+        target->color = gl::Texture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+        glTextureStorage2D(target->color.name(), levels, target_format(desc.format), target->width,
+                           target->height);
+        glTextureParameteri(target->color.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTextureParameteri(target->color.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+            glTextureParameteri(target->color.name(), wrap, GL_CLAMP_TO_EDGE);
+        target->depth = gl::Renderbuffer::create();
+        glNamedRenderbufferStorage(target->depth.name(), GL_DEPTH_COMPONENT32F, target->width, target->height);
+        for (int face = 0; face < (cube ? 6 : 1); ++face) {
+            gl::Framebuffer fbo = gl::Framebuffer::create();
+            if (cube) glNamedFramebufferTextureLayer(fbo.name(), GL_COLOR_ATTACHMENT0, target->color.name(), 0, face);
+            else glNamedFramebufferTexture(fbo.name(), GL_COLOR_ATTACHMENT0, target->color.name(), 0);
+            glNamedFramebufferRenderbuffer(fbo.name(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth.name());
+            target->framebuffers.push_back(std::move(fbo));
+        }
+        renderer->m_targets.push_back(std::move(target));
+    }
+    const auto find_target = [&](const std::string& name) -> RenderTarget* {
+        for (auto& t : renderer->m_targets)
+            if (t->desc.name == name) return t.get();
+        return nullptr;
+    };
 
     for (const auto& pass_plan : p.passes) {
         auto build = gl::build_program({{GL_VERTEX_SHADER, pass_plan.vertex},
@@ -295,10 +417,16 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         pass->display = pass_plan.fragment.files.empty() ? "" : pass_plan.fragment.files[0];
         pass->program = std::move(build.program);
         pass->reflection = gl::reflect_program(pass->program.name());
-        pass->vao = mesh.make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report);
+        pass->target = pass->desc.target.empty() ? nullptr : find_target(pass->desc.target);
+        pass->geometry = pass->desc.geometry == TAM_GEOMETRY_FULLSCREEN ? &shared.fullscreen : &shared.mesh;
+        pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report);
         // ftransform() reads gl_ModelViewProjectionMatrix without listing it; compatibility
         // shaders get the fixed-function matrices whenever they read any gl_ state.
         pass->legacy_matrices = pass_plan.vertex.compatibility || pass->reflection.uses_builtin("gl_");
+        pass->legacy_lighting = pass->reflection.uses_builtin("gl_LightSource") ||
+                                pass->reflection.uses_builtin("gl_FrontMaterial") ||
+                                pass->reflection.uses_builtin("gl_FrontLightProduct") ||
+                                pass->reflection.uses_builtin("gl_LightModel");
         if (pass->legacy_matrices && animated_model) renderer->m_time_dependent = true;
 
         for (const auto& active : pass->reflection.uniforms) {
@@ -306,44 +434,65 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
             if (gl::is_sampler_type(active.type)) {
                 const TextureDescription* declared = p.description.find_texture(active.name);
                 const TextureBinding* bound = find_texture_binding(p.entry, active.name);
-                const bool cube = gl::is_cube_sampler_type(active.type) ||
-                                  (declared && declared->kind == TAM_TEXTURE_CUBE);
-                if (!bound && !(declared && !declared->default_image.empty())) {
+                const bool cube_sampler = gl::is_cube_sampler_type(active.type);
+                const SourceLocation where = bound ? bound->where : p.entry.where;
+                GLuint texture = 0;
+                std::shared_ptr<const gl::Texture> keep_alive;
+                std::string what;
+                if (!bound && declared && !declared->render_target.empty()) {
+                    RenderTarget* target = find_target(declared->render_target);
+                    if (target == pass->target) {
+                        report.add(Diagnostic::error(pass->display, 0, 0,
+                                                     "pass '" + pass->desc.name + "' samples render target '" +
+                                                         target->desc.name + "' while drawing into it"));
+                        ok = false;
+                        continue;
+                    }
+                    if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
+                        report.add(Diagnostic::error(pass->display, 0, 0,
+                                                     "sampler '" + active.name + "' is a " +
+                                                         gl::glsl_type_name(active.type) + " but render target '" +
+                                                         target->desc.name + "' is " +
+                                                         (cube_sampler ? "2D" : "a cube")));
+                        ok = false;
+                        continue;
+                    }
+                    texture = target->color.name();
+                } else if (bound || (declared && !declared->default_image.empty())) {
+                    const TextureSource source = texture_source(bound, declared, workspace);
+                    what = source.describe();
+                    if (source.is_cube() != cube_sampler) {
+                        report.add(at(where, "sampler '" + active.name + "' is a " +
+                                                 gl::glsl_type_name(active.type) + " in " + pass->display +
+                                                 " but " + what + " is " +
+                                                 (source.is_cube() ? "a cube map" : "a 2D image") +
+                                                 (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
+                                                                 "{ equirect = \"…\" } or { generate = \"environment\", "
+                                                                 "layout = \"cube\" }"
+                                                               : "")));
+                        ok = false;
+                        continue;
+                    }
+                    SamplerState sampler;
+                    if (declared) sampler = {declared->filter, declared->wrap};
+                    if (bound && bound->filter) sampler.filter = to_tam(*bound->filter);
+                    if (bound && bound->wrap) sampler.wrap = to_tam(*bound->wrap);
+                    auto bound_texture = shared.textures.get(source, sampler);
+                    if (!bound_texture) {
+                        report.add(at(where, "texture '" + active.name + "': " +
+                                                 format_diagnostic(bound_texture.error())));
+                        ok = false;
+                        continue;
+                    }
+                    texture = bound_texture->name();
+                    keep_alive = bound_texture->texture;
+                } else {
                     report.add(Diagnostic::warning(pass->display, 0, 0,
                                                    "active sampler '" + active.name +
                                                        "' has no texture: bind one in [technique.textures]"));
                     continue;
                 }
-                if (cube) {
-                    const SourceLocation where = bound ? bound->where : p.entry.where;
-                    report.add(at(where, "sampler '" + active.name +
-                                             "' is a samplerCube; cube-map textures are not "
-                                             "supported by this host yet, only 2D images"));
-                    ok = false;
-                    continue;
-                }
-                TextureSource source;
-                SamplerState sampler;
-                if (declared) sampler = {declared->filter, declared->wrap};
-                if (bound) {
-                    if (bound->file) source.file = *bound->file;
-                    source.generator = bound->generator;
-                    source.size = bound->generator_size;
-                    source.cells = bound->generator_cells;
-                    if (bound->filter) sampler.filter = to_tam(*bound->filter);
-                    if (bound->wrap) sampler.wrap = to_tam(*bound->wrap);
-                } else {
-                    source.generator = declared->default_image.substr(std::string("generate:").size());
-                }
-                auto texture = textures.get(source, sampler);
-                if (!texture) {
-                    Diagnostic d = texture.error();
-                    const SourceLocation where = bound ? bound->where : p.entry.where;
-                    report.add(at(where, "texture '" + active.name + "': " + format_diagnostic(d)));
-                    ok = false;
-                    continue;
-                }
-                pass->samplers.push_back({active.name, active.location, *texture, next_unit});
+                pass->samplers.push_back({active.name, active.location, texture, next_unit, keep_alive});
                 glProgramUniform1i(pass->program.name(), active.location, next_unit);
                 ++next_unit;
                 continue;
@@ -405,6 +554,99 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
 
 // [SECTION] Drawing
 
+namespace {
+
+void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear) {
+    if (d.clear != TAM_CLEAR_NONE) {
+        const auto c = d.clear_color.value_or(std::array<float, 4>{
+            static_cast<float>(scene_clear.r), static_cast<float>(scene_clear.g),
+            static_cast<float>(scene_clear.b), static_cast<float>(scene_clear.a)});
+        glClearColor(c[0], c[1], c[2], c[3]);
+        glDepthMask(GL_TRUE);
+        const GLbitfield bits = d.clear == TAM_CLEAR_COLOR   ? GL_COLOR_BUFFER_BIT
+                                : d.clear == TAM_CLEAR_DEPTH ? GL_DEPTH_BUFFER_BIT
+                                                             : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT;
+        glClear(bits);
+    }
+    if (d.depth == TAM_DEPTH_OFF) {
+        glDisable(GL_DEPTH_TEST);
+    } else {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(d.depth == TAM_DEPTH_LESS_WRITE ? GL_LESS : GL_LEQUAL);
+        glDepthMask(d.depth == TAM_DEPTH_TEST_ONLY ? GL_FALSE : GL_TRUE);
+    }
+    if (d.cull == TAM_CULL_NONE) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(d.cull == TAM_CULL_FRONT ? GL_FRONT : GL_BACK);
+    }
+    if (d.blend == TAM_BLEND_OPAQUE) {
+        glDisable(GL_BLEND);
+    } else {
+        glEnable(GL_BLEND);
+        if (d.blend == TAM_BLEND_ALPHA) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        else if (d.blend == TAM_BLEND_ADDITIVE) glBlendFunc(GL_ONE, GL_ONE);
+        else glBlendFunc(GL_DST_COLOR, GL_ZERO);
+    }
+}
+
+void load_legacy_state(const FrameMatrices& m, const LightDesc& light, const MaterialDesc& material,
+                       bool lighting) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(glm::value_ptr(m.projection));
+    glMatrixMode(GL_MODELVIEW);
+    if (lighting) {
+        // GL transforms the light position by the modelview current at the call: the view
+        // alone, so the world-space position lands in eye space as gl_LightSource expects.
+        glLoadMatrixd(glm::value_ptr(m.view));
+        const auto rgba = [](const glm::dvec3& c) {
+            return std::array<float, 4>{static_cast<float>(c.r), static_cast<float>(c.g),
+                                        static_cast<float>(c.b), 1.0f};
+        };
+        const auto position = rgba(light.position);
+        glLightfv(GL_LIGHT0, GL_POSITION, position.data());
+        glLightfv(GL_LIGHT0, GL_AMBIENT, rgba(light.ambient).data());
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, rgba(light.diffuse).data());
+        glLightfv(GL_LIGHT0, GL_SPECULAR, rgba(light.specular).data());
+        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, rgba(material.ambient).data());
+        glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, rgba(material.diffuse).data());
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, rgba(material.specular).data());
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, static_cast<float>(material.shininess));
+    }
+    glLoadMatrixd(glm::value_ptr(m.model_view));
+}
+
+}  // namespace
+
+void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, const FrameInfo& frame,
+                                  int width, int height) {
+    apply_pass_state(pass.desc, m_workspace->scene.clear_color);
+    if (pass.legacy_matrices)
+        load_legacy_state(matrices, m_workspace->scene.light, m_plan.entry.material, pass.legacy_lighting);
+    const SemanticContext context{matrices, frame, width, height, m_workspace->scene.light,
+                                  m_plan.entry.material};
+    for (auto& slot : pass.uniforms) {
+        std::array<float, 16> value = slot.value;
+        if (slot.source == UniformSlot::Source::semantic) {
+            semantic_value(slot.semantic, context, value);
+        } else if (slot.plugin_driven) {
+            const auto& set = m_instance->values();
+            if (auto it = set.find(slot.name); it != set.end())
+                std::copy(it->second.begin(), it->second.end(), value.begin());
+        }
+        if (slot.uploaded && value == slot.last) continue;
+        upload(pass.program.name(), slot, value);
+        slot.last = value;
+        slot.uploaded = true;
+        ++m_uniform_uploads;
+    }
+    for (const auto& sampler : pass.samplers)
+        glBindTextureUnit(static_cast<GLuint>(sampler.unit), sampler.texture);
+    glUseProgram(pass.program.name());
+    pass.geometry->draw(pass.vao);
+}
+
 Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& target) {
     if (m_instance->has_update()) {
         tam_frame f{};
@@ -418,76 +660,49 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
     }
     const double aspect = static_cast<double>(target.width()) / target.height();
     const FrameMatrices matrices = compute_frame_matrices(m_workspace->scene, frame.time, aspect);
-    const glm::dvec4& clear = m_workspace->scene.clear_color;
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 
-    target.bind();
-    for (std::size_t i = 0; i < m_passes.size(); ++i) {
-        Pass& pass = *m_passes[i];
-        const PassDescription& d = pass.desc;
-        if (d.clear != TAM_CLEAR_NONE) {
-            const auto c = d.clear_color.value_or(std::array<float, 4>{
-                static_cast<float>(clear.r), static_cast<float>(clear.g),
-                static_cast<float>(clear.b), static_cast<float>(clear.a)});
-            glClearColor(c[0], c[1], c[2], c[3]);
-            glDepthMask(GL_TRUE);
-            const GLbitfield bits =
-                (d.clear == TAM_CLEAR_COLOR ? GL_COLOR_BUFFER_BIT
-                 : d.clear == TAM_CLEAR_DEPTH ? GL_DEPTH_BUFFER_BIT
-                                               : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            glClear(bits);
+    for (auto& pass_ptr : m_passes) {
+        Pass& pass = *pass_ptr;
+        if (!pass.target) {
+            target.bind();
+            draw_pass(pass, matrices, frame, target.width(), target.height());
+            continue;
         }
-        if (d.depth == TAM_DEPTH_OFF) {
-            glDisable(GL_DEPTH_TEST);
-        } else {
-            glEnable(GL_DEPTH_TEST);
-            glDepthFunc(d.depth == TAM_DEPTH_LESS_WRITE ? GL_LESS : GL_LEQUAL);
-            glDepthMask(d.depth == TAM_DEPTH_TEST_ONLY ? GL_FALSE : GL_TRUE);
-        }
-        if (d.cull == TAM_CULL_NONE) {
-            glDisable(GL_CULL_FACE);
-        } else {
-            glEnable(GL_CULL_FACE);
-            glCullFace(d.cull == TAM_CULL_FRONT ? GL_FRONT : GL_BACK);
-        }
-        if (d.blend == TAM_BLEND_OPAQUE) {
-            glDisable(GL_BLEND);
-        } else {
-            glEnable(GL_BLEND);
-            if (d.blend == TAM_BLEND_ALPHA) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-            else if (d.blend == TAM_BLEND_ADDITIVE) glBlendFunc(GL_ONE, GL_ONE);
-            else glBlendFunc(GL_DST_COLOR, GL_ZERO);
-        }
-
-        if (pass.legacy_matrices) {
-            glMatrixMode(GL_PROJECTION);
-            glLoadMatrixd(glm::value_ptr(matrices.projection));
-            glMatrixMode(GL_MODELVIEW);
-            glLoadMatrixd(glm::value_ptr(matrices.model_view));
-        }
-        for (auto& slot : pass.uniforms) {
-            std::array<float, 16> value = slot.value;
-            if (slot.source == UniformSlot::Source::semantic) {
-                semantic_value(slot.semantic, matrices, frame, target, value);
-            } else if (slot.plugin_driven) {
-                const auto& set = m_instance->values();
-                if (auto it = set.find(slot.name); it != set.end())
-                    std::copy(it->second.begin(), it->second.end(), value.begin());
+        RenderTarget& rt = *pass.target;
+        glViewport(0, 0, rt.width, rt.height);
+        glEnable(GL_FRAMEBUFFER_SRGB);
+        if (rt.desc.kind == TAM_TARGET_CUBE) {
+            // The surroundings as seen from the object's centre, one face at a time.
+            FrameMatrices face = matrices;
+            const glm::dvec3 center(matrices.model[3]);
+            CameraDesc cube_camera;
+            cube_camera.fov_y_degrees = 90.0;
+            cube_camera.near_plane = m_workspace->scene.camera.near_plane;
+            cube_camera.far_plane = m_workspace->scene.camera.far_plane;
+            face.projection = projection_matrix(cube_camera, 1.0);
+            face.camera_position = center;
+            for (int f = 0; f < 6; ++f) {
+                glBindFramebuffer(GL_FRAMEBUFFER, rt.framebuffers[static_cast<std::size_t>(f)].name());
+                face.view = cube_face_view(f, center);
+                face.model_view = face.view * face.model;
+                face.view_projection = face.projection * face.view;
+                face.model_view_projection = face.view_projection * face.model;
+                face.normal = normal_matrix(face.model_view);
+                draw_pass(pass, face, frame, rt.width, rt.height);
             }
-            if (slot.uploaded && value == slot.last) continue;
-            upload(pass.program.name(), slot, value);
-            slot.last = value;
-            slot.uploaded = true;
-            ++m_uniform_uploads;
+        } else {
+            glBindFramebuffer(GL_FRAMEBUFFER, rt.framebuffers[0].name());
+            draw_pass(pass, matrices, frame, rt.width, rt.height);
         }
-        for (const auto& sampler : pass.samplers)
-            glBindTextureUnit(static_cast<GLuint>(sampler.unit), sampler.texture);
-        glUseProgram(pass.program.name());
-        m_mesh->draw(pass.vao);
+        glGenerateTextureMipmap(rt.color.name());
     }
     glUseProgram(0);
-    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
-        return Diagnostic::error("technique '" + name() + "': OpenGL error 0x" +
-                                 [&] { char b[16]; std::snprintf(b, sizeof b, "%04X", error); return std::string(b); }());
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+        char code[16];
+        std::snprintf(code, sizeof code, "0x%04X", error);
+        return Diagnostic::error("technique '" + name() + "': OpenGL error " + code);
+    }
     return ok_status();
 }
 

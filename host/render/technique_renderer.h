@@ -14,6 +14,7 @@
 #include "render/gpu_mesh.h"
 #include "render/technique_plan.h"
 #include "render/texture_library.h"
+#include "scene/frame_matrices.h"
 
 namespace tamarin {
 
@@ -23,14 +24,21 @@ struct FrameInfo {
     double time_delta = 0.0;
 };
 
+// What every technique of a workspace shares.
+struct SharedResources {
+    const GpuMesh& mesh;        // the scene's mesh
+    const GpuMesh& fullscreen;  // one triangle covering the target (TAM_GEOMETRY_FULLSCREEN)
+    TextureLibrary& textures;
+    int frame_width = 0, frame_height = 0;
+};
+
 class TechniqueRenderer {
 public:
     // Null when a pass fails to compile or link, or a binding is wrong; `report` says why and
     // also receives the warnings (declared uniforms that are not active, active uniforms and
     // samplers without a source).
     static std::unique_ptr<TechniqueRenderer> create(TechniquePlan plan, const Workspace& workspace,
-                                                     const GpuMesh& mesh, TextureLibrary& textures,
-                                                     Diagnostics& report);
+                                                     SharedResources shared, Diagnostics& report);
     ~TechniqueRenderer();
 
     Status render(const FrameInfo& frame, const FrameTarget& target);
@@ -44,14 +52,17 @@ public:
 
     struct UniformSlot;
     struct SamplerSlot;
+    struct RenderTarget;
     struct Pass;
 
 private:
     TechniqueRenderer() = default;
+    void draw_pass(Pass& pass, const FrameMatrices& matrices, const FrameInfo& frame, int width,
+                   int height);
 
     TechniquePlan m_plan;
     const Workspace* m_workspace = nullptr;
-    const GpuMesh* m_mesh = nullptr;
+    std::vector<std::unique_ptr<RenderTarget>> m_targets;
     std::vector<std::unique_ptr<Pass>> m_passes;
     std::unique_ptr<PluginInstance> m_instance;
     bool m_time_dependent = false;

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cstring>
 
+#include "scene/procedural_environment.h"
+
 namespace tamarin {
 namespace {
 
@@ -39,9 +41,34 @@ GLint gl_wrap(tam_wrap wrap) {
 
 }  // namespace
 
+bool TextureSource::is_cube() const {
+    return !faces.empty() || !cross.empty() || !equirect.empty() ||
+           (generator == "environment" && layout == "cube");
+}
+
+std::string TextureSource::describe() const {
+    if (!file.empty()) return "'" + file.string() + "'";
+    if (!cross.empty()) return "cross '" + cross.string() + "'";
+    if (!equirect.empty()) return "equirectangular '" + equirect.string() + "'";
+    if (!faces.empty()) return "cube faces '" + faces[0].string() + "' …";
+    return "generated " + generator + (layout.empty() ? "" : " (" + layout + ")");
+}
+
 std::string TextureSource::key() const {
     if (!file.empty()) return "file:" + file.string();
-    return "generate:" + generator + ":" + std::to_string(size) + ":" + std::to_string(cells);
+    if (!cross.empty()) return "cross:" + cross.string();
+    if (!equirect.empty()) return "equirect:" + equirect.string() + ":" + std::to_string(face_size);
+    if (!faces.empty()) {
+        std::string k = "faces";
+        for (const auto& f : faces) k += ":" + f.string();
+        return k;
+    }
+    std::string k = "generate:" + generator + ":" + layout + ":" + std::to_string(size) + ":" +
+                    std::to_string(cells);
+    if (layout == "sphere")  // the sphere map depends on the camera's orientation
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) k += ":" + std::to_string(eye_to_world[c][r]);
+    return k;
 }
 
 gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) {
@@ -70,12 +97,80 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) 
     return texture;
 }
 
-Expected<GLuint> TextureLibrary::get(const TextureSource& source, const SamplerState& sampler) {
+gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampler) {
+    const int size = cube.size();
+    const bool mipmaps = sampler.filter == TAM_FILTER_TRILINEAR;
+    const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(size)) : 1;
+    const Image& first = cube.faces[0];
+    const bool is_u8 = first.type == PixelType::u8;
+    const GLenum internal = is_u8 ? (first.encoding == ColorEncoding::srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8)
+                                  : GL_RGBA32F;
+    gl::Texture texture = gl::Texture::create(GL_TEXTURE_CUBE_MAP);
+    glTextureStorage2D(texture.name(), levels, internal, size, size);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int face = 0; face < 6; ++face) {
+        const Image rgba = to_rgba(cube.faces[static_cast<std::size_t>(face)]);
+        // No row flip: the cube-map table's t runs down the face image.
+        glTextureSubImage3D(texture.name(), 0, 0, 0, face, size, size, 1, GL_RGBA,
+                            is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT, rgba.pixels.data());
+    }
+    if (mipmaps) glGenerateTextureMipmap(texture.name());
+    const GLint min_filter = sampler.filter == TAM_FILTER_NEAREST    ? GL_NEAREST
+                             : sampler.filter == TAM_FILTER_BILINEAR ? GL_LINEAR
+                                                                     : GL_LINEAR_MIPMAP_LINEAR;
+    glTextureParameteri(texture.name(), GL_TEXTURE_MIN_FILTER, min_filter);
+    glTextureParameteri(texture.name(), GL_TEXTURE_MAG_FILTER,
+                        sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(texture.name(), wrap, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+void TextureLibrary::invalidate_file(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    for (auto it = m_textures.begin(); it != m_textures.end();) {
+        // Keys spell every source path out ("file:/a.png|…", "faces:/px.png:/nx.png…").
+        if (it->first.find(name) != std::string::npos) it = m_textures.erase(it);
+        else ++it;
+    }
+}
+
+Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const SamplerState& sampler) {
     const std::string key = source.key() + "|" + std::to_string(static_cast<int>(sampler.filter)) +
                             "|" + std::to_string(static_cast<int>(sampler.wrap));
-    if (auto it = m_textures.find(key); it != m_textures.end()) return it->second.name();
+    if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second};
+    const ProceduralEnvironment environment;
+    const RadianceFn radiance = [&](const glm::dvec3& d) { return environment.radiance(d); };
+    if (source.is_cube()) {
+        CubeImage cube;
+        if (!source.faces.empty()) {
+            std::array<std::filesystem::path, 6> files;
+            std::copy_n(source.faces.begin(), 6, files.begin());
+            auto loaded = load_cube_faces(files);
+            if (!loaded) return loaded.error();
+            cube = std::move(*loaded);
+        } else if (!source.cross.empty() || !source.equirect.empty()) {
+            const auto& file = source.cross.empty() ? source.equirect : source.cross;
+            auto image = load_image(file, m_limits);
+            if (!image) return image.error();
+            auto converted = source.cross.empty()
+                                 ? cube_from_equirect(*image, source.face_size, file.string())
+                                 : cube_from_cross(*image, file.string());
+            if (!converted) return converted.error();
+            cube = std::move(*converted);
+        } else {
+            cube = generate_cube(radiance, source.face_size);
+        }
+        auto [it, inserted] =
+            m_textures.emplace(key, std::make_shared<const gl::Texture>(upload_texture_cube(cube, sampler)));
+        ++m_uploads;
+        return BoundTexture{it->second};
+    }
     Image image;
-    if (!source.file.empty()) {
+    if (source.generator == "environment") {
+        image = source.layout == "equirect" ? generate_equirect(radiance, 2 * source.size)
+                                            : generate_sphere_map(radiance, source.eye_to_world, source.size);
+    } else if (!source.file.empty()) {
         auto loaded = load_image(source.file, m_limits);
         if (!loaded) return loaded.error();
         image = std::move(*loaded);
@@ -85,11 +180,12 @@ Expected<GLuint> TextureLibrary::get(const TextureSource& source, const SamplerS
         image = generate_gradient(source.size);
     } else {
         return Diagnostic::error("unknown image generator '" + source.generator +
-                                 "'; expected checker or gradient");
+                                 "'; expected checker, gradient or environment");
     }
-    auto [it, inserted] = m_textures.emplace(key, upload_texture_2d(image, sampler));
+    auto [it, inserted] =
+        m_textures.emplace(key, std::make_shared<const gl::Texture>(upload_texture_2d(image, sampler)));
     ++m_uploads;
-    return it->second.name();
+    return BoundTexture{it->second};
 }
 
 }  // namespace tamarin

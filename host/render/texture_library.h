@@ -10,18 +10,39 @@
 
 #include "core/expected.h"
 #include "gl/gl_handle.h"
+#include <glm/glm.hpp>
+
+#include "image/cube_map.h"
 #include "image/image.h"
 #include "tamarin/plugin.h"
 
 namespace tamarin {
 
-// Where a texture's pixels come from.
+// Where a texture's pixels come from: one of a file, six face files, a cross, an
+// equirectangular image (resampled to cube faces), or a generator.
 struct TextureSource {
-    std::filesystem::path file;  // empty for generated images
-    std::string generator;       // "checker" | "gradient"
+    std::filesystem::path file;                // a 2D image
+    std::vector<std::filesystem::path> faces;  // +X −X +Y −Y +Z −Z
+    std::filesystem::path cross;
+    std::filesystem::path equirect;
+    std::string generator;       // "checker" | "gradient" | "environment"
+    std::string layout;          // environment: "cube" | "sphere" | "equirect"
     int size = 256;
     int cells = 8;
+    int face_size = 256;
+    glm::dmat3 eye_to_world{1.0};  // sphere maps are made for one camera orientation
+
+    bool is_cube() const;
+    std::string describe() const;  // for messages: the file(s) or the generator
     std::string key() const;
+};
+
+// Shared: a technique keeps the textures it samples alive, so a reload that drops a texture
+// from the library never pulls it from under a technique that is still drawing.
+struct BoundTexture {
+    std::shared_ptr<const gl::Texture> texture;
+    GLuint name() const { return texture ? texture->name() : 0; }
+    GLenum target() const { return texture ? texture->target() : GL_TEXTURE_2D; }
 };
 
 struct SamplerState {
@@ -35,17 +56,23 @@ public:
 
     // The GL texture for `source` with `sampler` applied; the same source and sampler give the
     // same texture. Errors come from the image module and name the file.
-    Expected<GLuint> get(const TextureSource& source, const SamplerState& sampler);
+    Expected<BoundTexture> get(const TextureSource& source, const SamplerState& sampler);
 
     std::size_t uploads() const { return m_uploads; }
+    // Drops every texture made from `file` (a 2D image, a face, a cross or an equirect).
+    void invalidate_file(const std::filesystem::path& file);
 
 private:
     ImageLimits m_limits;
-    std::map<std::string, gl::Texture> m_textures;
+    std::map<std::string, std::shared_ptr<const gl::Texture>> m_textures;
     std::size_t m_uploads = 0;
 };
 
 // Uploads an image as a 2D texture with a full mip chain (top row of the image at v = 1).
 gl::Texture upload_texture_2d(const Image& image, const SamplerState& sampler);
+
+// Uploads six faces (top row first, as the GL cube-map table expects) with a full mip chain,
+// clamped, for seamless filtering.
+gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampler);
 
 }  // namespace tamarin

@@ -42,16 +42,30 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
     std::unique_ptr<WorkspaceRenderer> renderer(new WorkspaceRenderer());
     renderer->m_workspace = std::move(plan.workspace);
     renderer->m_mesh = std::make_unique<GpuMesh>(build_mesh(renderer->m_workspace.scene.mesh));
+    renderer->m_fullscreen = std::make_unique<GpuMesh>(fullscreen_triangle());
     renderer->m_target = std::make_unique<FrameTarget>(width, height, precision);
+    renderer->m_width = width;
+    renderer->m_height = height;
     bool ok = true;
     for (auto& technique : plan.techniques) {
-        auto t = TechniqueRenderer::create(std::move(technique), renderer->m_workspace,
-                                           *renderer->m_mesh, renderer->m_textures, report);
+        auto t = TechniqueRenderer::create(
+            std::move(technique), renderer->m_workspace,
+            SharedResources{*renderer->m_mesh, *renderer->m_fullscreen, renderer->m_textures, width, height},
+            report);
         if (!t) ok = false;
         else renderer->m_techniques.push_back(std::move(t));
     }
     if (!ok) return nullptr;
     return renderer;
+}
+
+bool WorkspaceRenderer::replace_technique(std::size_t i, TechniquePlan plan, Diagnostics& report) {
+    auto t = TechniqueRenderer::create(
+        std::move(plan), m_workspace, SharedResources{*m_mesh, *m_fullscreen, m_textures, m_width, m_height},
+        report);
+    if (!t) return false;
+    m_techniques[i] = std::move(t);
+    return true;
 }
 
 Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& frame) {

@@ -35,12 +35,22 @@ public:
     // Renders technique `i` into the frame target and reads it back.
     Expected<Image> render_image(std::size_t i, const FrameInfo& frame);
 
+    // Hot reload: builds technique `i` anew from `plan`; on failure the old one stays in use
+    // (a bad shader never blanks the view) and `report` says why. Returns whether it changed.
+    bool replace_technique(std::size_t i, TechniquePlan plan, Diagnostics& report);
+    // Forgets uploaded textures read from `file`, so the next build reloads them.
+    void invalidate_texture_file(const std::filesystem::path& file) { m_textures.invalidate_file(file); }
+    // The orbit camera of a window; generated sphere maps keep the workspace camera's view.
+    void set_camera(const CameraDesc& camera) { m_workspace.scene.camera = camera; }
+
 private:
     WorkspaceRenderer() = default;
     Workspace m_workspace;
     std::unique_ptr<GpuMesh> m_mesh;
+    std::unique_ptr<GpuMesh> m_fullscreen;
     TextureLibrary m_textures;
     std::unique_ptr<FrameTarget> m_target;
+    int m_width = 0, m_height = 0;
     std::vector<std::unique_ptr<TechniqueRenderer>> m_techniques;
 };
 

@@ -156,6 +156,9 @@ private:
     void read_mesh(const toml::table& table, MeshDesc& mesh);
     void read_transform(const toml::table& table, TransformDesc& transform);
     void read_camera(const toml::table& table, CameraDesc& camera);
+    void read_light(const toml::table& table, LightDesc& light);
+    void read_material(const toml::table& table, MaterialDesc& material);
+    std::optional<glm::dvec3> colour(const toml::node& node, std::string_view key);
     void read_techniques(const toml::node& node, std::vector<TechniqueDesc>& techniques);
     bool read_technique(const toml::table& table, TechniqueDesc& technique, const toml::node*& name_node);
     void read_textures(const toml::table& table, std::vector<TextureBinding>& textures);
@@ -329,7 +332,7 @@ void ManifestReader::read(const toml::table& document, Workspace& workspace) {
 }
 
 void ManifestReader::read_scene(const toml::table& table, SceneDesc& scene) {
-    check_keys(table, "in [scene]", {"clear_color", "mesh", "transform", "camera"});
+    check_keys(table, "in [scene]", {"clear_color", "mesh", "transform", "camera", "light"});
     if (const auto* node = table.get("clear_color")) {
         if (const auto values = numbers(*node, "clear_color", 3, 4))
             scene.clear_color = glm::dvec4((*values)[0], (*values)[1], (*values)[2],
@@ -341,6 +344,54 @@ void ManifestReader::read_scene(const toml::table& table, SceneDesc& scene) {
         if (const auto* t = table_value(*node, "transform")) read_transform(*t, scene.transform);
     if (const auto* node = table.get("camera"))
         if (const auto* t = table_value(*node, "camera")) read_camera(*t, scene.camera);
+    if (const auto* node = table.get("light"))
+        if (const auto* t = table_value(*node, "light")) read_light(*t, scene.light);
+}
+
+// A colour: one number (grey) or three.
+std::optional<glm::dvec3> ManifestReader::colour(const toml::node& node, std::string_view key) {
+    if (node.is_number()) {
+        const auto grey = number_value(node, key);
+        return grey ? std::optional(glm::dvec3(*grey)) : std::nullopt;
+    }
+    const auto values = numbers(node, key, 1, 3);
+    if (!values) return std::nullopt;
+    if (values->size() == 2) {
+        error(node, "'" + std::string(key) + "' must be a number or an array of 3 numbers, got 2 numbers");
+        return std::nullopt;
+    }
+    if (values->size() == 1) return glm::dvec3((*values)[0]);
+    return glm::dvec3((*values)[0], (*values)[1], (*values)[2]);
+}
+
+void ManifestReader::read_light(const toml::table& table, LightDesc& light) {
+    check_keys(table, "in [scene.light]", {"position", "ambient", "diffuse", "specular"});
+    if (const auto* node = table.get("position"))
+        if (const auto v = vec3(*node, "position")) light.position = *v;
+    if (const auto* node = table.get("ambient"))
+        if (const auto v = colour(*node, "ambient")) light.ambient = *v;
+    if (const auto* node = table.get("diffuse"))
+        if (const auto v = colour(*node, "diffuse")) light.diffuse = *v;
+    if (const auto* node = table.get("specular"))
+        if (const auto v = colour(*node, "specular")) light.specular = *v;
+}
+
+void ManifestReader::read_material(const toml::table& table, MaterialDesc& material) {
+    check_keys(table, "in [technique.material]", {"ambient", "diffuse", "specular", "shininess"});
+    if (const auto* node = table.get("ambient"))
+        if (const auto v = colour(*node, "ambient")) material.ambient = *v;
+    if (const auto* node = table.get("diffuse"))
+        if (const auto v = colour(*node, "diffuse")) material.diffuse = *v;
+    if (const auto* node = table.get("specular"))
+        if (const auto v = colour(*node, "specular")) material.specular = *v;
+    if (const auto* node = table.get("shininess")) {
+        if (const auto v = number_value(*node, "shininess")) {
+            // GL's fixed-function limit; larger exponents belong to the hard cases, not manifests.
+            if (*v < 0.0 || *v > 128.0)
+                error(*node, "'shininess' must be in [0, 128], got " + format_number(*v));
+            else material.shininess = *v;
+        }
+    }
 }
 
 // Enough for any mesh a GPU can draw in one go, small enough that vertex counts stay in int.
@@ -468,7 +519,8 @@ void ManifestReader::read_techniques(const toml::node& node, std::vector<Techniq
 bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& technique,
                                     const toml::node*& name_node) {
     check_keys(table, "in [[technique]]",
-               {"plugin", "name", "vertex", "fragment", "textures", "uniforms", "semantics"});
+               {"plugin", "name", "vertex", "fragment", "assume_version", "textures", "uniforms",
+                "semantics", "material"});
     technique.where = location(pos_of(table.source()));
     bool usable = true;
 
@@ -505,12 +557,24 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
 
     if (const auto* node = table.get("vertex")) technique.vertex = existing_file(*node, "vertex");
     if (const auto* node = table.get("fragment")) technique.fragment = existing_file(*node, "fragment");
+    if (const auto* node = table.get("assume_version")) {
+        if (node->is_integer()) {
+            const auto v = node->value<int64_t>().value_or(0);
+            if (v == 110 || v == 120) technique.assume_version = static_cast<int>(v);
+            else error(*node, "'assume_version' must be 110 or 120 (legacy GLSL without #version), got " +
+                                  std::to_string(v));
+        } else {
+            error(*node, std::string("'assume_version' must be an integer, got ") + type_name(*node));
+        }
+    }
     if (const auto* node = table.get("textures"))
         if (const auto* t = table_value(*node, "textures")) read_textures(*t, technique.textures);
     if (const auto* node = table.get("uniforms"))
         if (const auto* t = table_value(*node, "uniforms")) read_uniforms(*t, technique.uniforms);
     if (const auto* node = table.get("semantics"))
         if (const auto* t = table_value(*node, "semantics")) read_semantics(*t, technique.semantics);
+    if (const auto* node = table.get("material"))
+        if (const auto* t = table_value(*node, "material")) read_material(*t, technique.material);
     return usable;
 }
 
@@ -538,28 +602,74 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
                               "{ generate = \"checker\" }, got " + type_name(node));
         return;
     }
-    check_keys(*table, "in " + texture, {"file", "generate", "size", "cells", "filter", "wrap"});
+    check_keys(*table, "in " + texture,
+               {"file", "cube", "cross", "equirect", "face_size", "generate", "layout", "size", "cells",
+                "filter", "wrap"});
     const auto* file = table->get("file");
+    const auto* cube = table->get("cube");
+    const auto* cross = table->get("cross");
+    const auto* equirect = table->get("equirect");
     const auto* generate = table->get("generate");
     const auto* size = table->get("size");
     const auto* cells = table->get("cells");
-    if (file && generate) {
-        error(*generate, texture + " has both 'file' and 'generate'; keep one");
-    } else if (file) {
-        binding.file = existing_file(*file, "file");
-        // Silently ignoring these would leave the user wondering why the image did not change.
+    const auto* layout = table->get("layout");
+    const auto* face_size = table->get("face_size");
+    int sources = 0;
+    for (const auto* n : {file, cube, cross, equirect, generate}) {
+        if (!n) continue;
+        if (++sources == 2) {  // point at the second source: the one to delete, most likely
+            error(*n, texture + " has more than one of 'file', 'cube', 'cross', 'equirect' and 'generate'; keep one");
+            return;
+        }
+    }
+    if (sources == 0) {
+        error(key, texture + " needs a 'file', 'cube', 'cross', 'equirect' or 'generate' key");
+        return;
+    }
+    // Silently ignoring these would leave the user wondering why the image did not change.
+    if (!generate) {
         if (size) error(*size, "'size' only applies to generated textures");
         if (cells) error(*cells, "'cells' only applies to generated textures");
-    } else if (generate) {
-        const Choices<std::string_view> generators = {{"checker", "checker"}, {"gradient", "gradient"}};
+        if (layout) error(*layout, "'layout' only applies to generated textures");
+    }
+    if (face_size && !equirect && !generate)
+        error(*face_size, "'face_size' only applies to 'equirect' and generated cube maps");
+    if (face_size)
+        if (const auto v = integer_in(*face_size, "face_size", 1, 8192)) binding.face_size = *v;
+    if (file) {
+        binding.file = existing_file(*file, "file");
+    } else if (cross) {
+        binding.cross = existing_file(*cross, "cross");
+    } else if (equirect) {
+        binding.equirect = existing_file(*equirect, "equirect");
+    } else if (cube) {
+        const auto* faces = cube->as_array();
+        if (!faces || faces->size() != 6) {
+            error(*cube, "'cube' must be an array of 6 image paths (+X, -X, +Y, -Y, +Z, -Z), got " +
+                             (faces ? std::to_string(faces->size()) + " entries" : std::string(type_name(*cube))));
+        } else {
+            for (const auto& face : *faces)
+                if (auto path = existing_file(face, "cube")) binding.cube_faces.push_back(*path);
+            if (binding.cube_faces.size() != 6) binding.cube_faces.clear();
+        }
+    } else {
+        const Choices<std::string_view> generators = {
+            {"checker", "checker"}, {"gradient", "gradient"}, {"environment", "environment"}};
         if (const auto g = choice(*generate, "generate", generators)) binding.generator = std::string(*g);
+        if (layout) {
+            const Choices<std::string_view> layouts = {{"cube", "cube"}, {"sphere", "sphere"}, {"equirect", "equirect"}};
+            if (binding.generator != "environment" && !binding.generator.empty())
+                error(*layout, "'layout' only applies to generate = \"environment\"");
+            else if (const auto l = choice(*layout, "layout", layouts)) binding.layout = std::string(*l);
+        }
         bool size_ok = true;
         if (size) {
             if (const auto v = integer_in(*size, "size", 1, 4096)) binding.generator_size = *v;
             else size_ok = false;
         }
         if (cells) {
-            if (const auto v = integer_in(*cells, "cells", 1, 4096)) {
+            if (binding.generator != "checker") error(*cells, "'cells' only applies to generate = \"checker\"");
+            else if (const auto v = integer_in(*cells, "cells", 1, 4096)) {
                 if (size_ok && *v > binding.generator_size)
                     error(*cells, "'cells' must be in 1.." + std::to_string(binding.generator_size) +
                                       " (the size), got " + std::to_string(*v));
@@ -568,8 +678,6 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
         } else if (size_ok && binding.generator_cells > binding.generator_size) {
             binding.generator_cells = binding.generator_size;  // the default 8 must fit a tiny image
         }
-    } else {
-        error(key, texture + " needs a 'file' or a 'generate' key");
     }
     if (const auto* node_filter = table->get("filter")) {
         const Choices<TextureFilter> filters = {{"nearest", TextureFilter::nearest},

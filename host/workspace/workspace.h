@@ -47,26 +47,44 @@ struct CameraDesc {
     double far_plane = 100.0;
 };
 
+// One point light, the thesis's gl_LightSource[0]: I = Ia·ka + Id·kd·(L·N) + Is·ks·(R·V)^n.
+struct LightDesc {
+    glm::dvec3 position{3.0, 4.0, 5.0};  // world space
+    glm::dvec3 ambient{0.2};             // Ia
+    glm::dvec3 diffuse{0.8};             // Id
+    glm::dvec3 specular{1.0};            // Is
+};
+
 struct SceneDesc {
     MeshDesc mesh;
     TransformDesc transform;
     CameraDesc camera;
+    LightDesc light;
     glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
 };
 
 enum class TextureFilter { trilinear, bilinear, nearest };
 enum class TextureWrap { repeat, clamp, mirror };
 
-// A sampler bound to an image file or to a generated image.
+// A sampler bound to an image file, a cube map (six faces, a cross, or an equirectangular
+// image resampled to faces), or a generated image.
 struct TextureBinding {
     std::string sampler;                 // GLSL sampler name
     std::optional<std::filesystem::path> file;  // resolved, inside the workspace
-    std::string generator;               // "checker" | "gradient" when file is empty
+    std::vector<std::filesystem::path> cube_faces;  // +X −X +Y −Y +Z −Z, or empty
+    std::optional<std::filesystem::path> cross;     // a horizontal (4:3) or vertical (3:4) cross
+    std::optional<std::filesystem::path> equirect;  // 2:1, resampled to cube faces on load
+    int face_size = 0;                   // equirect and generated cube faces; 0 = 256
+    std::string generator;               // "checker" | "gradient" | "environment"
+    std::string layout;                  // environment: "cube" | "sphere" | "equirect"; "" = by slot
     int generator_size = 256;            // generated image is size × size
     int generator_cells = 8;             // checker squares per side
     std::optional<TextureFilter> filter; // unset = the plugin's default
     std::optional<TextureWrap> wrap;
     SourceLocation where;
+    bool is_cube() const {
+        return !cube_faces.empty() || cross || equirect || (generator == "environment" && layout == "cube");
+    }
 };
 
 struct UniformSetting {
@@ -82,14 +100,26 @@ struct SemanticBinding {
     SourceLocation where;
 };
 
+// ka, kd, ks and n of the Phong equation; gl_FrontMaterial for the thesis's shaders.
+struct MaterialDesc {
+    glm::dvec3 ambient{1.0};
+    glm::dvec3 diffuse{1.0};
+    glm::dvec3 specular{1.0};
+    double shininess = 32.0;
+};
+
 struct TechniqueDesc {
     std::string name;                    // label for outputs; defaults to the plugin name
     std::string plugin;                  // plugin name, found on the plugin path
     std::optional<std::filesystem::path> vertex;   // overrides of the first pass, resolved
     std::optional<std::filesystem::path> fragment;
+    // The #version assumed for shader files that have none (0 = GLSL's own rule: 110). The
+    // thesis's cube-map shader divides a vec3 by the int 2, which 1.10 forbids and 1.20 allows.
+    int assume_version = 0;
     std::vector<TextureBinding> textures;
     std::vector<UniformSetting> uniforms;
     std::vector<SemanticBinding> semantics;
+    MaterialDesc material;
     SourceLocation where;
 };
 

@@ -519,12 +519,12 @@ TEST(WorkspaceManifest, TextureTableForms) {
         return load(folder, std::string(one_technique) + "[technique.textures]\n" + std::string(binding) + "\n");
     };
     expect_error(folder, texture("t = { file = \"a.png\", generate = \"checker\" }"), 4, 34,
-                 "texture 't' has both 'file' and 'generate'; keep one");
-    expect_error(folder, texture("t = { filter = \"nearest\" }"), 4, 1, "texture 't' needs a 'file' or a 'generate' key");
+                 "texture 't' has more than one of 'file', 'cube', 'cross', 'equirect' and 'generate'; keep one");
+    expect_error(folder, texture("t = { filter = \"nearest\" }"), 4, 1, "texture 't' needs a 'file', 'cube', 'cross', 'equirect' or 'generate' key");
     expect_error(folder, texture("t = { file = \"a.png\", size = 64 }"), 4, 30,
                  "'size' only applies to generated textures");
     expect_error(folder, texture("t = { generate = \"noise\" }"), 4, 18,
-                 "'generate' must be one of checker, gradient; got 'noise'");
+                 "'generate' must be one of checker, gradient, environment; got 'noise'");
     expect_error(folder, texture("t = { generate = \"checker\", size = 4096, cells = 4097 }"), 4, 50,
                  "'cells' must be in 1..4096, got 4097");
     expect_error(folder, texture("t = { generate = \"checker\", size = 16, cells = 32 }"), 4, 48,
@@ -607,6 +607,69 @@ TEST(WorkspaceManifest, FormattedDiagnosticJumpsToTheNode) {
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(format_diagnostic(result.error()),
               (folder.path() / "workspace.toml").string() + ":2:12: error: 'segments' must be an integer, got string");
+}
+
+}  // namespace
+}  // namespace tamarin
+
+namespace tamarin {
+namespace {
+
+TEST(WorkspaceManifest, CubeMapBindings) {
+    testing::TempFolder folder;
+    for (const char* f : {"px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png", "cross.png", "sky.hdr"})
+        folder.write(f, "x");
+    auto result = load(folder, std::string(one_technique) +
+                                   "[technique.textures]\n"
+                                   "a = { cube = [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] }\n"
+                                   "b = { cross = \"cross.png\" }\n"
+                                   "c = { equirect = \"sky.hdr\", face_size = 128 }\n"
+                                   "d = { generate = \"environment\", layout = \"sphere\", size = 64 }\n");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    const auto& t = result->techniques[0].textures;
+    ASSERT_EQ(t.size(), 4u);
+    ASSERT_EQ(t[0].cube_faces.size(), 6u);
+    EXPECT_EQ(t[0].cube_faces[4].filename(), "pz.png");
+    EXPECT_TRUE(t[0].is_cube());
+    EXPECT_TRUE(t[1].cross.has_value());
+    EXPECT_EQ(t[2].face_size, 128);
+    EXPECT_TRUE(t[2].is_cube());
+    EXPECT_EQ(t[3].generator, "environment");
+    EXPECT_EQ(t[3].layout, "sphere");
+    EXPECT_FALSE(t[3].is_cube());
+}
+
+TEST(WorkspaceManifest, CubeMapBindingErrors) {
+    testing::TempFolder folder;
+    folder.write("px.png", "x");
+    const auto texture = [&](std::string_view binding) {
+        return load(folder, std::string(one_technique) + "[technique.textures]\n" + std::string(binding) + "\n");
+    };
+    expect_error(folder, texture("t = { cube = [\"px.png\", \"px.png\"] }"), 4, 14,
+                 "'cube' must be an array of 6 image paths (+X, -X, +Y, -Y, +Z, -Z), got 2 entries");
+    expect_error(folder, texture("t = { cube = [\"px.png\", \"px.png\", \"px.png\", \"px.png\", \"px.png\", \"nz.png\"] }"),
+                 4, 65, "file 'nz.png' does not exist");
+    expect_error(folder, texture("t = { cross = \"px.png\", face_size = 64 }"), 4, 37,
+                 "'face_size' only applies to 'equirect' and generated cube maps");
+    expect_error(folder, texture("t = { generate = \"checker\", layout = \"cube\" }"), 4, 38,
+                 "'layout' only applies to generate = \"environment\"");
+}
+
+TEST(WorkspaceManifest, LightAndMaterial) {
+    testing::TempFolder folder;
+    auto result = load(folder, "[scene.light]\nposition = [1, 2, 3]\nambient = 0.1\ndiffuse = [0.5, 0.6, 0.7]\n" +
+                                   std::string(one_technique) +
+                                   "[technique.material]\nspecular = 0.25\nshininess = 64\n");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    EXPECT_EQ(result->scene.light.position, glm::dvec3(1, 2, 3));
+    EXPECT_EQ(result->scene.light.ambient, glm::dvec3(0.1));
+    EXPECT_EQ(result->scene.light.diffuse, glm::dvec3(0.5, 0.6, 0.7));
+    EXPECT_EQ(result->techniques[0].material.specular, glm::dvec3(0.25));
+    EXPECT_EQ(result->techniques[0].material.shininess, 64.0);
+    expect_error(folder, load(folder, std::string(one_technique) + "[technique.material]\nshininess = 500\n"),
+                 4, 13, "'shininess' must be in [0, 128], got 500");
+    expect_error(folder, load(folder, "[scene.light]\nambient = [1, 2]\n" + std::string(one_technique)),
+                 2, 11, "'ambient' must be a number or an array of 3 numbers, got 2 numbers");
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
  *
  * [SECTION] Overview
  * [SECTION] Result codes and logging
- * [SECTION] Descriptors (passes, uniforms, textures)
+ * [SECTION] Descriptors (passes, uniforms, textures, render targets)
  * [SECTION] Per-frame update
  * [SECTION] The plugin table and its entry point
  * [SECTION] ABI changes log
@@ -99,6 +99,15 @@ typedef enum tam_semantic {
     TAM_SEMANTIC_TIME_DELTA,        /* float: seconds since the previous frame */
     TAM_SEMANTIC_FRAME,             /* int or float: frame index from 0 */
     TAM_SEMANTIC_RESOLUTION,        /* vec2: size of the pass's target in pixels */
+    TAM_SEMANTIC_INVERSE_VIEW_PROJECTION, /* mat4: clip → world (sky and fullscreen passes) */
+    TAM_SEMANTIC_LIGHT_POSITION,    /* vec3 or vec4 (w = 1): the scene light in world space */
+    TAM_SEMANTIC_LIGHT_AMBIENT,     /* vec3: Ia */
+    TAM_SEMANTIC_LIGHT_DIFFUSE,     /* vec3: Id */
+    TAM_SEMANTIC_LIGHT_SPECULAR,    /* vec3: Is */
+    TAM_SEMANTIC_MATERIAL_AMBIENT,  /* vec3: ka, from the workspace's [technique.material] */
+    TAM_SEMANTIC_MATERIAL_DIFFUSE,  /* vec3: kd */
+    TAM_SEMANTIC_MATERIAL_SPECULAR, /* vec3: ks */
+    TAM_SEMANTIC_MATERIAL_SHININESS, /* float: n */
     TAM_SEMANTIC_COUNT_
 } tam_semantic;
 
@@ -133,12 +142,40 @@ typedef enum tam_wrap {
 typedef struct tam_texture_desc {
     const char* sampler;        /* required: the GLSL sampler uniform name */
     tam_texture_kind kind;      /* 0 = 2D */
-    /* Image used when the workspace binds none: "generate:checker", "generate:gradient", or NULL
-     * (then the workspace must bind one). */
+    /* Image used when the workspace binds none, or NULL (then the workspace must bind one):
+     * "generate:checker", "generate:gradient" (2D), "generate:environment" (the procedural
+     * environment: a cube map for cube slots, a sphere map for the scene's camera on 2D slots). */
     const char* default_image;
     tam_filter filter;          /* 0 = trilinear */
-    tam_wrap wrap;              /* 0 = repeat */
+    tam_wrap wrap;              /* 0 = repeat (cube maps always clamp, with seamless filtering) */
+    /* Sample this technique's render target (by name) instead of an image; 0 = an image. */
+    const char* render_target;
 } tam_texture_desc;
+
+typedef enum tam_target_kind {
+    TAM_TARGET_2D = 0,          /* default */
+    TAM_TARGET_CUBE = 1         /* six faces; a pass drawing into it runs once per face */
+} tam_target_kind;
+
+typedef enum tam_target_format {
+    TAM_FORMAT_DEFAULT = 0,     /* = TAM_FORMAT_RGBA16F */
+    TAM_FORMAT_RGBA8_SRGB,
+    TAM_FORMAT_RGBA16F,
+    TAM_FORMAT_RGBA32F
+} tam_target_format;
+
+/* An offscreen colour (+ depth) target that passes draw into and later passes sample. */
+typedef struct tam_render_target_desc {
+    const char* name;           /* required: identifier used by passes and texture slots */
+    tam_target_kind kind;       /* 0 = 2D */
+    uint32_t width, height;     /* 2D: 0 = the frame's size. Cube: width = face size, 0 = 256 */
+    tam_target_format format;   /* 0 = RGBA16F */
+} tam_render_target_desc;
+
+typedef enum tam_geometry {
+    TAM_GEOMETRY_MESH = 0,      /* default: the scene's mesh with its model matrix */
+    TAM_GEOMETRY_FULLSCREEN = 1 /* one triangle covering the target; a_position is clip-space */
+} tam_geometry;
 
 typedef enum tam_clear {
     TAM_CLEAR_DEFAULT = 0,      /* = TAM_CLEAR_COLOR_DEPTH */
@@ -182,6 +219,8 @@ typedef struct tam_pass_desc {
     tam_depth depth;             /* 0 = less, with depth writes */
     tam_blend blend;             /* 0 = opaque */
     tam_cull cull;               /* 0 = cull back faces */
+    const char* target;          /* 0 = the frame; else a render target's name */
+    tam_geometry geometry;       /* 0 = the scene's mesh */
 } tam_pass_desc;
 
 /* Filled by describe(). The host zeroes it and sets struct_size before the call. Arrays and
@@ -195,6 +234,8 @@ typedef struct tam_technique_desc {
     uint32_t uniform_count;
     const tam_texture_desc* textures;
     uint32_t texture_count;
+    const tam_render_target_desc* render_targets;
+    uint32_t render_target_count;
 } tam_technique_desc;
 
 /* [SECTION] Per-frame update */
@@ -240,8 +281,20 @@ typedef struct tam_plugin {
 /* The one exported symbol. Return NULL to refuse a host whose ABI the plugin cannot serve. */
 typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
 
+/* Conveniences for the common case of a static plugin without state: the table and the entry
+ * point, refusing any other ABI version. */
+#define TAM_ARRAY_COUNT(array) ((uint32_t)(sizeof(array) / sizeof((array)[0])))
+#define TAM_DEFINE_PLUGIN(NAME, DESCRIBE)                                                     \
+    static const tam_plugin tam_plugin_table_ = {sizeof(tam_plugin), TAM_PLUGIN_ABI_VERSION, \
+                                                 NAME, DESCRIBE, 0, 0, 0};                   \
+    TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t host_abi_version) {                 \
+        return host_abi_version == TAM_PLUGIN_ABI_VERSION ? &tam_plugin_table_ : 0;          \
+    }
+
 /* [SECTION] ABI changes log
- * 2026-12-12  v1: first version.
+ * 2026-12-12  v1: first version. Before its first release it gained render targets (2D and
+ *             cube), pass targets and geometry, texture slots that sample targets, and light,
+ *             material and inverse view-projection semantics.
  */
 
 #ifdef __cplusplus
