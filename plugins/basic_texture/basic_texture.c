@@ -25,21 +25,12 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
     out->description = "Basic texturing: one 2D texture (seed §2.1)";
     out->passes = k_passes;
-    out->pass_count = sizeof k_passes / sizeof k_passes[0];
+    out->pass_count = TAM_ARRAY_COUNT(k_passes);
     out->uniforms = k_uniforms;
-    out->uniform_count = sizeof k_uniforms / sizeof k_uniforms[0];
+    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
     out->textures = k_textures;
-    out->texture_count = sizeof k_textures / sizeof k_textures[0];
+    out->texture_count = TAM_ARRAY_COUNT(k_textures);
     return TAM_OK;
 }
 
-static const tam_plugin k_plugin = {
-    .struct_size = sizeof(tam_plugin),
-    .abi_version = TAM_PLUGIN_ABI_VERSION,
-    .name = "basic_texture",
-    .describe = describe,
-};
-
-TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t host_abi_version) {
-    return host_abi_version == TAM_PLUGIN_ABI_VERSION ? &k_plugin : 0;
-}
+TAM_DEFINE_PLUGIN("basic_texture", describe)

@@ -1,0 +1,36 @@
+/* Cube mapping (seed thesis §2.4): world-space reflection into a samplerCube with seamless
+ * filtering; colour = (base + cube) / 2. */
+#include "tamarin/plugin.h"
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "main",
+     .vertex_shader = "cube_map/cube_map.vert",
+     .fragment_shader = "cube_map/cube_map.frag"},
+};
+
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    {.name = "u_model", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL},
+    {.name = "u_model_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_MODEL_NORMAL_MATRIX},
+    {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION},
+};
+
+static const tam_texture_desc k_textures[] = {
+    {.sampler = "baseMap", .default_image = "generate:checker"},
+    {.sampler = "cubeMap", .kind = TAM_TEXTURE_CUBE, .default_image = "generate:environment"},
+};
+
+static tam_result describe(const tam_host* host, tam_technique_desc* out) {
+    (void)host;
+    out->description = "Cube mapping: world-space reflection, seamless filtering (seed §2.4)";
+    out->passes = k_passes;
+    out->pass_count = TAM_ARRAY_COUNT(k_passes);
+    out->uniforms = k_uniforms;
+    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
+    out->textures = k_textures;
+    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN("cube_map", describe)

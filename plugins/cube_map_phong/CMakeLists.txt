@@ -1,0 +1,1 @@
+tamarin_add_plugin(cube_map_phong SOURCES cube_map_phong.c)

@@ -1,0 +1,44 @@
+/* Cube mapping with Phong lighting (seed thesis §2.4), in world space:
+ *     colour = (base · (Ia·ka + Id·kd·(L·N)) + cube) / 2 + Is·ks·(R·V)^n */
+#include "tamarin/plugin.h"
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "main",
+     .vertex_shader = "cube_map/cube_map_phong.vert",
+     .fragment_shader = "cube_map/cube_map_phong.frag"},
+};
+
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    {.name = "u_model", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL},
+    {.name = "u_model_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_MODEL_NORMAL_MATRIX},
+    {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION},
+    {.name = "u_light_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_POSITION},
+    {.name = "u_light_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_AMBIENT},
+    {.name = "u_light_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_DIFFUSE},
+    {.name = "u_light_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_SPECULAR},
+    {.name = "u_material_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_AMBIENT},
+    {.name = "u_material_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_DIFFUSE},
+    {.name = "u_material_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_SPECULAR},
+    {.name = "u_material_shininess", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_MATERIAL_SHININESS},
+};
+
+static const tam_texture_desc k_textures[] = {
+    {.sampler = "baseMap", .default_image = "generate:checker"},
+    {.sampler = "cubeMap", .kind = TAM_TEXTURE_CUBE, .default_image = "generate:environment"},
+};
+
+static tam_result describe(const tam_host* host, tam_technique_desc* out) {
+    (void)host;
+    out->description = "Cube mapping with Phong lighting (seed §2.4)";
+    out->passes = k_passes;
+    out->pass_count = TAM_ARRAY_COUNT(k_passes);
+    out->uniforms = k_uniforms;
+    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
+    out->textures = k_textures;
+    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN("cube_map_phong", describe)

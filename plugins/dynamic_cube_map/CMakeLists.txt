@@ -1,0 +1,1 @@
+tamarin_add_plugin(dynamic_cube_map SOURCES dynamic_cube_map.c)

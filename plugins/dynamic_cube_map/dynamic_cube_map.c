@@ -1,0 +1,57 @@
+/* A two-pass dynamic cube map, to prove passes and render targets: pass 1 renders the
+ * surroundings (a procedural sky whose sun circles over time) into the six faces of a cube
+ * render target centred on the object; pass 2 draws the object sampling it as in §2.4; pass 3
+ * fills the frame's background with the same surroundings. */
+#include "tamarin/plugin.h"
+
+static const tam_render_target_desc k_targets[] = {
+    {.name = "surroundings", .kind = TAM_TARGET_CUBE, .width = 128},
+};
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "surroundings", .target = "surroundings", .geometry = TAM_GEOMETRY_FULLSCREEN,
+     .vertex_shader = "dynamic_cube_map/surroundings.vert",
+     .fragment_shader = "dynamic_cube_map/surroundings.frag",
+     .depth = TAM_DEPTH_OFF, .cull = TAM_CULL_NONE},
+    {.name = "object",
+     .vertex_shader = "cube_map/cube_map.vert",
+     .fragment_shader = "cube_map/cube_map.frag"},
+    {.name = "backdrop", .geometry = TAM_GEOMETRY_FULLSCREEN, .clear = TAM_CLEAR_NONE,
+     .vertex_shader = "dynamic_cube_map/surroundings.vert",
+     .fragment_shader = "dynamic_cube_map/surroundings.frag",
+     .depth = TAM_DEPTH_TEST_ONLY, .cull = TAM_CULL_NONE},
+};
+
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    {.name = "u_model", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL},
+    {.name = "u_model_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_MODEL_NORMAL_MATRIX},
+    {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION},
+    {.name = "u_inverse_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_INVERSE_VIEW_PROJECTION},
+    {.name = "u_time", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_TIME},
+    {.name = "u_sun_speed", .type = TAM_TYPE_FLOAT, .default_value = {0.5f},
+     .min_value = -10.0f, .max_value = 10.0f},
+};
+
+static const tam_texture_desc k_textures[] = {
+    {.sampler = "baseMap", .default_image = "generate:checker"},
+    {.sampler = "cubeMap", .kind = TAM_TEXTURE_CUBE, .render_target = "surroundings"},
+};
+
+static tam_result describe(const tam_host* host, tam_technique_desc* out) {
+    (void)host;
+    out->description = "Dynamic cube map: surroundings rendered into a cube target, then sampled";
+    out->passes = k_passes;
+    out->pass_count = TAM_ARRAY_COUNT(k_passes);
+    out->uniforms = k_uniforms;
+    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
+    out->textures = k_textures;
+    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    out->render_targets = k_targets;
+    out->render_target_count = TAM_ARRAY_COUNT(k_targets);
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN("dynamic_cube_map", describe)

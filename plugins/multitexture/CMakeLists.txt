@@ -1,0 +1,1 @@
+tamarin_add_plugin(multitexture SOURCES multitexture.c)

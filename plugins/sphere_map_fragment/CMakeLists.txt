@@ -1,0 +1,1 @@
+tamarin_add_plugin(sphere_map_fragment SOURCES sphere_map_fragment.c)

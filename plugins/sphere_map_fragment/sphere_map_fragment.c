@@ -1,0 +1,38 @@
+/* Sphere mapping, per fragment with bounded texture gradients: base colour plus the reflected environment from a sphere map. */
+#include "tamarin/plugin.h"
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "main",
+     .vertex_shader = "sphere_map/sphere_map_fragment.vert",
+     .fragment_shader = "sphere_map/sphere_map_fragment.frag"},
+};
+
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    {.name = "u_model_view", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL_VIEW},
+    {.name = "u_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_NORMAL_MATRIX},
+    /* The thesis's `const float reflection = 0.4`. */
+    {.name = "u_reflection", .type = TAM_TYPE_FLOAT, .default_value = {0.4f},
+     .min_value = 0.0f, .max_value = 1.0f},
+};
+
+static const tam_texture_desc k_textures[] = {
+    {.sampler = "colorMap", .default_image = "generate:checker"},
+    /* Made for the workspace's camera from the same environment as the cube maps. */
+    {.sampler = "envMap", .default_image = "generate:environment", .wrap = TAM_WRAP_CLAMP},
+};
+
+static tam_result describe(const tam_host* host, tam_technique_desc* out) {
+    (void)host;
+    out->description = "Sphere mapping, per fragment with bounded texture gradients";
+    out->passes = k_passes;
+    out->pass_count = TAM_ARRAY_COUNT(k_passes);
+    out->uniforms = k_uniforms;
+    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
+    out->textures = k_textures;
+    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN("sphere_map_fragment", describe)

@@ -1,0 +1,1 @@
+tamarin_add_plugin(sphere_map_phong SOURCES sphere_map_phong.c)

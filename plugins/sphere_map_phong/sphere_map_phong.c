@@ -1,0 +1,46 @@
+/* Sphere mapping with Phong lighting (seed thesis §2.3):
+ *     colour = base · (Ia·ka + Id·kd·(L·N)) + Is·ks·(R·V)^n + env · reflection */
+#include "tamarin/plugin.h"
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "main",
+     .vertex_shader = "sphere_map/sphere_map_phong.vert",
+     .fragment_shader = "sphere_map/sphere_map_phong.frag"},
+};
+
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    {.name = "u_model_view", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL_VIEW},
+    {.name = "u_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_NORMAL_MATRIX},
+    {.name = "u_view", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_VIEW},
+    {.name = "u_light_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_POSITION},
+    {.name = "u_light_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_AMBIENT},
+    {.name = "u_light_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_DIFFUSE},
+    {.name = "u_light_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_SPECULAR},
+    {.name = "u_material_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_AMBIENT},
+    {.name = "u_material_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_DIFFUSE},
+    {.name = "u_material_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_SPECULAR},
+    {.name = "u_material_shininess", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_MATERIAL_SHININESS},
+    {.name = "u_reflection", .type = TAM_TYPE_FLOAT, .default_value = {0.4f},
+     .min_value = 0.0f, .max_value = 1.0f},
+};
+
+static const tam_texture_desc k_textures[] = {
+    {.sampler = "colorMap", .default_image = "generate:checker"},
+    {.sampler = "envMap", .default_image = "generate:environment", .wrap = TAM_WRAP_CLAMP},
+};
+
+static tam_result describe(const tam_host* host, tam_technique_desc* out) {
+    (void)host;
+    out->description = "Sphere mapping with Phong lighting (seed §2.3)";
+    out->passes = k_passes;
+    out->pass_count = TAM_ARRAY_COUNT(k_passes);
+    out->uniforms = k_uniforms;
+    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
+    out->textures = k_textures;
+    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN("sphere_map_phong", describe)
