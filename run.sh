@@ -6,7 +6,7 @@ cd "$(dirname "$0")"
 source .ci/setup.sh
 tamarin_install_missing
 tamarin_build
-workspace="${1:-workspaces/basic_texture}"
+workspace="${1:-workspaces/gallery}"
 if [ -n "${DISPLAY:-}" ]; then
   exec ./build/tamarin run "$workspace"
 else

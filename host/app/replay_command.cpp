@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "image/contact_sheet.h"
 
 namespace tamarin {
 
@@ -68,6 +69,7 @@ int replay_command(const ReplayOptions& options) {
     const double step = workspace.replay.time_step;
 
     bool all_match = true;
+    std::vector<LabeledImage> first_frames;
     for (std::size_t t = 0; t < renderer.technique_count(); ++t) {
         TechniqueRenderer& technique = renderer.technique(t);
         // Nothing the programs read changes with time: every frame equals frame 0.
@@ -82,6 +84,7 @@ int replay_command(const ReplayOptions& options) {
                     return k_exit_error;
                 }
                 image = std::move(*rendered);
+                if (f == 0) first_frames.push_back({technique.name(), *image});
             }
             const fs::path file = out / technique.name() / frame_file_name(f, workspace.replay.format);
             if (auto saved = save_image(*image, file); !saved) {
@@ -97,6 +100,20 @@ int replay_command(const ReplayOptions& options) {
             if (!match) return k_exit_error;
             all_match = all_match && *match;
         }
+    }
+    // Side by side, every technique of the workspace on its first frame.
+    if (first_frames.size() > 1) {
+        auto sheet = make_contact_sheet(first_frames);
+        if (!sheet) {
+            print_diagnostic(sheet.error());
+            return k_exit_error;
+        }
+        const fs::path file = out / "contact_sheet.png";
+        if (auto saved = save_image(*sheet, file); !saved) {
+            print_diagnostic(saved.error());
+            return k_exit_error;
+        }
+        std::printf("%s\n", file.string().c_str());
     }
     return all_match ? k_exit_ok : k_exit_mismatch;
 }

@@ -7,5 +7,7 @@ foreach(suite replay_golden replay_cli)
   endif()
   tamarin_add_test(${suite}_test SOURCES ${suite}_test.cpp LIBS tamarin::image LABEL ${label})
   target_compile_definitions(${suite}_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>")
-  add_dependencies(${suite}_test tamarin basic_texture test_plugin_wrong_abi)
+  add_dependencies(${suite}_test tamarin basic_texture multitexture sphere_map sphere_map_fragment
+                   sphere_map_phong cube_map cube_map_phong dynamic_cube_map test_plugin_wrong_abi
+                   test_plugin_no_entry)
 endforeach()

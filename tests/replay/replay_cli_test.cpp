@@ -135,5 +135,67 @@ TEST_F(ReplayCli, NoOpenGlIsOneLineAndExitCode2) {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
+// Cube maps: a wrong kind or shape of image is an error naming the binding and the file, never
+// a black frame without explanation.
+class ReplayCliCube : public ReplayCli {
+protected:
+    void cube_technique(const std::string& binding) {
+        write("ws/workspace.toml", std::string(k_scene) + "[[technique]]\nplugin = \"cube_map\"\n"
+                                   "[technique.textures]\ncubeMap = " + binding + "\n");
+    }
+    void image(const std::string& name, int width, int height) {
+        ASSERT_TRUE(save_image(make_image(width, height, 3, PixelType::u8, ColorEncoding::srgb), m_dir / "ws" / name).ok());
+    }
+};
+
+TEST_F(ReplayCliCube, TwoDimensionalImageOnACubeSlot) {
+    image("flat.png", 64, 64);
+    cube_technique("\"flat.png\"");
+    expect_error(replay(), "workspace.toml:8:1: error: sampler 'cubeMap' is a samplerCube");
+    EXPECT_NE(replay().output.find("flat.png' is a 2D image"), std::string::npos);
+}
+
+TEST_F(ReplayCliCube, FacesOfDifferentSizes) {
+    for (const char* face : {"px.png", "nx.png", "py.png", "pz.png", "nz.png"}) image(face, 32, 32);
+    image("ny.png", 16, 16);
+    cube_technique("{ cube = [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] }");
+    expect_error(replay(), "face -Y 'ny.png' is 16x16 but face +X 'px.png' is 32x32");
+}
+
+TEST_F(ReplayCliCube, MissingFace) {
+    for (const char* face : {"px.png", "nx.png", "py.png", "ny.png", "pz.png"}) image(face, 32, 32);
+    cube_technique("{ cube = [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] }");
+    expect_error(replay(), "file 'nz.png' does not exist");
+}
+
+TEST_F(ReplayCliCube, NonSquareFace) {
+    for (const char* face : {"nx.png", "py.png", "ny.png", "pz.png", "nz.png"}) image(face, 32, 32);
+    image("px.png", 32, 16);
+    cube_technique("{ cube = [\"px.png\", \"nx.png\", \"py.png\", \"ny.png\", \"pz.png\", \"nz.png\"] }");
+    expect_error(replay(), "face +X 'px.png' is 32x16; cube faces must be square");
+}
+
+TEST_F(ReplayCliCube, EquirectangularImageWithTheWrongAspectRatio) {
+    image("sky.png", 300, 200);
+    cube_technique("{ equirect = \"sky.png\" }");
+    expect_error(replay(), "an equirectangular image must be 2:1");
+}
+
+TEST_F(ReplayCliCube, CrossWithTheWrongAspectRatio) {
+    image("cross.png", 500, 300);
+    cube_technique("{ cross = \"cross.png\" }");
+    expect_error(replay(), "a cube cross must be 4:3 (horizontal) or 3:4 (vertical)");
+}
+
+TEST_F(ReplayCliCube, ValidCrossAndEquirectRender) {
+    image("cross.png", 128, 96);
+    image("sky.png", 128, 64);
+    cube_technique("{ cross = \"cross.png\" }");
+    EXPECT_EQ(replay().exit_code, 0);
+    cube_technique("{ equirect = \"sky.png\", face_size = 32 }");
+    fs::remove_all(m_dir / "out");
+    EXPECT_EQ(replay().exit_code, 0);
+}
+
 }  // namespace
 }  // namespace tamarin::testing

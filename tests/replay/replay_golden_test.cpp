@@ -1,6 +1,6 @@
-// Golden images: the basic_texture workspace replays to its committed images. The tolerance,
-// 1.5/255 per channel, admits the one-step rounding differences other llvmpipe/LLVM builds
-// make in filtered texels, and nothing more: a changed texel of the checker is 0.6 or larger.
+// Golden images: each seed workspace replays to its committed images. The tolerance, 1.5/255
+// per channel, admits the one-step rounding differences other llvmpipe/LLVM builds make in
+// filtered texels, and nothing more: a changed texel of the checker is 0.6 or larger.
 #include "run_tamarin.h"
 
 #include "image/image.h"
@@ -13,13 +13,45 @@ const fs::path k_golden = k_source_dir / "tests/golden/basic_texture";
 
 using ReplayGolden = ScratchFolder;
 
-TEST_F(ReplayGolden, BasicTextureMatchesItsGoldenImages) {
-    const auto r = run_tamarin("replay " + quoted(k_workspace) + " --out " + quoted(m_dir / "out") +
-                               " --compare " + quoted(k_golden));
+class ReplayGoldenWorkspace : public ScratchFolder,
+                              public ::testing::WithParamInterface<std::vector<std::string>> {};
+
+TEST_P(ReplayGoldenWorkspace, MatchesItsGoldenImages) {
+    const std::string name = GetParam()[0];
+    const auto r = run_tamarin("replay " + quoted(k_source_dir / "workspaces" / name) + " --out " +
+                               quoted(m_dir / "out") + " --compare " +
+                               quoted(k_source_dir / "tests/golden" / name));
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("basic_texture/frame_0000.png: max"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("basic_texture_glsl110/frame_0000.png: max"), std::string::npos) << r.output;
+    for (std::size_t i = 1; i < GetParam().size(); ++i)
+        EXPECT_NE(r.output.find("/" + GetParam()[i] + "/frame_0000.png: max"), std::string::npos)
+            << GetParam()[i] << " was not compared:\n" << r.output;
     EXPECT_EQ(r.output.find("MISMATCH"), std::string::npos) << r.output;
+}
+
+// Workspace, then every technique it must render.
+INSTANTIATE_TEST_SUITE_P(
+    Seed, ReplayGoldenWorkspace,
+    ::testing::Values(
+        std::vector<std::string>{"basic_texture", "basic_texture", "basic_texture_glsl110"},
+        std::vector<std::string>{"multitexture", "multitexture", "multitexture_glsl110"},
+        std::vector<std::string>{"sphere_map", "sphere_map", "sphere_map_glsl110", "sphere_map_fragment",
+                                 "sphere_map_phong", "sphere_map_phong_glsl110"},
+        std::vector<std::string>{"cube_map", "cube_map", "cube_map_glsl110", "cube_map_phong",
+                                 "cube_map_phong_glsl110", "dynamic_cube_map"}),
+    [](const auto& param_info) { return param_info.param[0]; });
+
+TEST_F(ReplayGolden, GalleryWritesALabelledContactSheetOfEveryTechnique) {
+    const auto r = run_tamarin("replay " + quoted(k_source_dir / "workspaces/gallery") + " --out " +
+                               quoted(m_dir / "out"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto sheet = load_image(m_dir / "out/contact_sheet.png");
+    ASSERT_TRUE(sheet.ok()) << r.output;
+    // Eight 256² frames in ceil(sqrt(8)) = 3 columns and 3 rows, with padding and labels.
+    EXPECT_GT(sheet->width, 3 * 256);
+    EXPECT_GT(sheet->height, 3 * 256);
+    for (const char* technique : {"basic_texture", "multitexture", "sphere_map", "sphere_map_fragment",
+                                  "sphere_map_phong", "cube_map", "cube_map_phong", "dynamic_cube_map"})
+        EXPECT_TRUE(fs::exists(m_dir / "out" / technique / "frame_0000.png")) << technique;
 }
 
 TEST_F(ReplayGolden, OneChangedTexelIsAMismatchWithADiffImage) {
@@ -66,7 +98,7 @@ TEST_F(ReplayGolden, ReplayingTwiceWritesIdenticalBytes) {
         EXPECT_EQ(read_bytes(entry.path()), read_bytes(twin)) << entry.path();
         ++compared;
     }
-    EXPECT_EQ(compared, 6);  // 2 techniques × 3 frames
+    EXPECT_EQ(compared, 7);  // 2 techniques × 3 frames, and the contact sheet
 }
 
 }  // namespace
