@@ -47,10 +47,12 @@ function(tamarin_add_plugin name)
     set(P_OUTPUT_DIR ${TAMARIN_PLUGIN_DIR})
   endif()
   add_library(${name} MODULE ${P_SOURCES})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/host/include)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/host/include
+                                             ${PROJECT_SOURCE_DIR}/plugins/common)
   set_target_properties(${name} PROPERTIES PREFIX "" C_STANDARD 99 C_STANDARD_REQUIRED ON
     C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${P_OUTPUT_DIR})
+  target_link_libraries(${name} PRIVATE m)  # reference shading uses libm
   tamarin_set_warnings(${name})
 endfunction()
 

@@ -51,10 +51,12 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
                                  "plugin ABI version " + std::to_string(table->abi_version) +
                                      " does not match host ABI version " +
                                      std::to_string(TAM_PLUGIN_ABI_VERSION));
-    if (table->struct_size < sizeof(tam_plugin))
+    // Fields are only ever appended: a table as old as v1's first fields is fine, and the
+    // host reads an appended field only where struct_size covers it.
+    if (table->struct_size < TAM_PLUGIN_V1_BASE_SIZE)
         return Diagnostic::error(where, 0, 0,
                                  "plugin table struct_size " + std::to_string(table->struct_size) +
-                                     " is smaller than the " + std::to_string(sizeof(tam_plugin)) +
+                                     " is smaller than the " + std::to_string(TAM_PLUGIN_V1_BASE_SIZE) +
                                      " bytes of ABI version " +
                                      std::to_string(TAM_PLUGIN_ABI_VERSION));
     if (!is_identifier(table->name))
@@ -79,6 +81,8 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
                                  "plugin '" + library->m_name +
                                      "': create, destroy and update: expected all three or none");
     library->m_table = table;
+    if (table->struct_size >= offsetof(tam_plugin, shade_reference) + sizeof(tam_shade_reference_fn))
+        library->m_shade_reference = table->shade_reference;
     library->m_host.struct_size = sizeof(tam_host);
     library->m_host.abi_version = TAM_PLUGIN_ABI_VERSION;
     library->m_host.log = &PluginLibrary::log_trampoline;

@@ -32,6 +32,8 @@ public:
     const tam_plugin& table() const { return *m_table; }
     const tam_host& host() const { return m_host; }
     bool has_update() const { return m_table->update != nullptr; }
+    // Null when the plugin has no reference shading or predates the field.
+    tam_shade_reference_fn shade_reference() const { return m_shade_reference; }
 
     // Calls describe() and validates what it returns.
     Expected<TechniqueDescription> describe() const;
@@ -42,6 +44,7 @@ private:
 
     void* m_handle = nullptr;
     const tam_plugin* m_table = nullptr;
+    tam_shade_reference_fn m_shade_reference = nullptr;
     std::string m_name;
     std::filesystem::path m_path;
     PluginLogSink m_log;

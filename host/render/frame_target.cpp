@@ -7,7 +7,9 @@ FrameTarget::FrameTarget(int width, int height, FramePrecision precision)
       m_framebuffer(gl::Framebuffer::create()), m_color(gl::Renderbuffer::create()),
       m_depth(gl::Renderbuffer::create()) {
     glNamedRenderbufferStorage(m_color.name(),
-                               precision == FramePrecision::srgb8 ? GL_SRGB8_ALPHA8 : GL_RGBA32F,
+                               precision == FramePrecision::srgb8     ? GL_SRGB8_ALPHA8
+                               : precision == FramePrecision::float16 ? GL_RGBA16F
+                                                                      : GL_RGBA32F,
                                width, height);
     glNamedRenderbufferStorage(m_depth.name(), GL_DEPTH_COMPONENT32F, width, height);
     glNamedFramebufferRenderbuffer(m_framebuffer.name(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,

@@ -7,7 +7,7 @@
 
 namespace tamarin {
 
-enum class FramePrecision { srgb8, float32 };
+enum class FramePrecision { srgb8, float16, float32 };
 
 class FrameTarget {
 public:

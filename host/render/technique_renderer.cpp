@@ -309,6 +309,12 @@ bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
 
 TechniqueRenderer::~TechniqueRenderer() = default;
 
+std::size_t TechniqueRenderer::uniform_slot_count() const {
+    std::size_t n = 0;
+    for (const auto& pass : m_passes) n += pass->uniforms.size();
+    return n;
+}
+
 namespace {
 
 GLenum target_format(tam_target_format format) {
@@ -331,10 +337,15 @@ glm::dmat4 cube_face_view(int face, const glm::dvec3& center) {
     return view_matrix(camera);
 }
 
-// Where a sampler's texture comes from, as the workspace (or the plugin's default) says.
-TextureSource texture_source(const TextureBinding* bound, const TextureDescription* declared,
-                             const Workspace& workspace) {
-    TextureSource source;
+}  // namespace
+
+std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan, const std::string& sampler,
+                                                      const Workspace& workspace) {
+    const TextureDescription* declared = plan.description.find_texture(sampler);
+    const TextureBinding* bound = find_texture_binding(plan.entry, sampler);
+    if (!bound && !(declared && !declared->default_image.empty())) return std::nullopt;
+    SamplerBinding out;
+    TextureSource& source = out.source;
     const std::string generator =
         bound ? bound->generator : declared->default_image.substr(std::string("generate:").size());
     if (bound) {
@@ -347,19 +358,19 @@ TextureSource texture_source(const TextureBinding* bound, const TextureDescripti
         if (bound->face_size > 0) source.face_size = bound->face_size;
         source.layout = bound->layout;
     }
-    source.generator = source.file.empty() && source.faces.empty() && source.cross.empty() &&
-                               source.equirect.empty()
-                           ? generator
-                           : "";
+    const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cross.empty() ||
+                           !source.equirect.empty();
+    source.generator = from_file ? "" : generator;
     if (source.generator == "environment" && source.layout.empty())
         source.layout = declared && declared->kind == TAM_TEXTURE_CUBE ? "cube" : "sphere";
     // A sphere map is the environment seen by this camera: eye space → world is the inverse
     // (transpose) of the view's rotation.
     source.eye_to_world = glm::transpose(glm::dmat3(view_matrix(workspace.scene.camera)));
-    return source;
+    if (declared) out.sampler = {declared->filter, declared->wrap};
+    if (bound && bound->filter) out.sampler.filter = to_tam(*bound->filter);
+    if (bound && bound->wrap) out.sampler.wrap = to_tam(*bound->wrap);
+    return out;
 }
-
-}  // namespace
 
 std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                                                              const Workspace& workspace,
@@ -458,8 +469,8 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                         continue;
                     }
                     texture = target->color.name();
-                } else if (bound || (declared && !declared->default_image.empty())) {
-                    const TextureSource source = texture_source(bound, declared, workspace);
+                } else if (auto binding = resolve_sampler_binding(p, active.name, workspace)) {
+                    const TextureSource& source = binding->source;
                     what = source.describe();
                     if (source.is_cube() != cube_sampler) {
                         report.add(at(where, "sampler '" + active.name + "' is a " +
@@ -473,11 +484,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                         ok = false;
                         continue;
                     }
-                    SamplerState sampler;
-                    if (declared) sampler = {declared->filter, declared->wrap};
-                    if (bound && bound->filter) sampler.filter = to_tam(*bound->filter);
-                    if (bound && bound->wrap) sampler.wrap = to_tam(*bound->wrap);
-                    auto bound_texture = shared.textures.get(source, sampler);
+                    auto bound_texture = shared.textures.get(source, binding->sampler);
                     if (!bound_texture) {
                         report.add(at(where, "texture '" + active.name + "': " +
                                                  format_diagnostic(bound_texture.error())));

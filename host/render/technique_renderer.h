@@ -24,6 +24,15 @@ struct FrameInfo {
     double time_delta = 0.0;
 };
 
+// The image a sampler reads, as the workspace binds it or the plugin defaults it, with its
+// filter and wrap. nullopt when neither gives one (render targets are not images).
+struct SamplerBinding {
+    TextureSource source;
+    SamplerState sampler;
+};
+std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan, const std::string& sampler,
+                                                      const Workspace& workspace);
+
 // What every technique of a workspace shares.
 struct SharedResources {
     const GpuMesh& mesh;        // the scene's mesh
@@ -49,6 +58,9 @@ public:
     // model matrix feeding the program, or a plugin update() hook.
     bool is_time_dependent() const { return m_time_dependent; }
     std::size_t uniform_uploads() const { return m_uniform_uploads; }
+    // Uniforms the host supplies over all passes: what a host without change tracking uploads
+    // every frame.
+    std::size_t uniform_slot_count() const;
 
     struct UniformSlot;
     struct SamplerSlot;

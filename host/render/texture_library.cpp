@@ -135,55 +135,52 @@ void TextureLibrary::invalidate_file(const std::filesystem::path& file) {
     }
 }
 
+Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits) {
+    if (!source.faces.empty()) {
+        std::array<std::filesystem::path, 6> files;
+        std::copy_n(source.faces.begin(), 6, files.begin());
+        return load_cube_faces(files);
+    }
+    if (!source.cross.empty() || !source.equirect.empty()) {
+        const auto& file = source.cross.empty() ? source.equirect : source.cross;
+        auto image = load_image(file, limits);
+        if (!image) return image.error();
+        return source.cross.empty() ? cube_from_equirect(*image, source.face_size, file.string())
+                                    : cube_from_cross(*image, file.string());
+    }
+    const ProceduralEnvironment environment;
+    return generate_cube([&](const glm::dvec3& d) { return environment.radiance(d); }, source.face_size);
+}
+
+Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits) {
+    if (source.generator == "environment") {
+        const ProceduralEnvironment environment;
+        const RadianceFn radiance = [&](const glm::dvec3& d) { return environment.radiance(d); };
+        return source.layout == "equirect" ? generate_equirect(radiance, 2 * source.size)
+                                           : generate_sphere_map(radiance, source.eye_to_world, source.size);
+    }
+    if (!source.file.empty()) return load_image(source.file, limits);
+    if (source.generator == "checker") return generate_checker(source.size, source.cells);
+    if (source.generator == "gradient") return generate_gradient(source.size);
+    return Diagnostic::error("unknown image generator '" + source.generator +
+                             "'; expected checker, gradient or environment");
+}
+
 Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const SamplerState& sampler) {
     const std::string key = source.key() + "|" + std::to_string(static_cast<int>(sampler.filter)) +
                             "|" + std::to_string(static_cast<int>(sampler.wrap));
     if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second};
-    const ProceduralEnvironment environment;
-    const RadianceFn radiance = [&](const glm::dvec3& d) { return environment.radiance(d); };
+    gl::Texture texture;
     if (source.is_cube()) {
-        CubeImage cube;
-        if (!source.faces.empty()) {
-            std::array<std::filesystem::path, 6> files;
-            std::copy_n(source.faces.begin(), 6, files.begin());
-            auto loaded = load_cube_faces(files);
-            if (!loaded) return loaded.error();
-            cube = std::move(*loaded);
-        } else if (!source.cross.empty() || !source.equirect.empty()) {
-            const auto& file = source.cross.empty() ? source.equirect : source.cross;
-            auto image = load_image(file, m_limits);
-            if (!image) return image.error();
-            auto converted = source.cross.empty()
-                                 ? cube_from_equirect(*image, source.face_size, file.string())
-                                 : cube_from_cross(*image, file.string());
-            if (!converted) return converted.error();
-            cube = std::move(*converted);
-        } else {
-            cube = generate_cube(radiance, source.face_size);
-        }
-        auto [it, inserted] =
-            m_textures.emplace(key, std::make_shared<const gl::Texture>(upload_texture_cube(cube, sampler)));
-        ++m_uploads;
-        return BoundTexture{it->second};
-    }
-    Image image;
-    if (source.generator == "environment") {
-        image = source.layout == "equirect" ? generate_equirect(radiance, 2 * source.size)
-                                            : generate_sphere_map(radiance, source.eye_to_world, source.size);
-    } else if (!source.file.empty()) {
-        auto loaded = load_image(source.file, m_limits);
-        if (!loaded) return loaded.error();
-        image = std::move(*loaded);
-    } else if (source.generator == "checker") {
-        image = generate_checker(source.size, source.cells);
-    } else if (source.generator == "gradient") {
-        image = generate_gradient(source.size);
+        auto cube = load_cube_source(source, m_limits);
+        if (!cube) return cube.error();
+        texture = upload_texture_cube(*cube, sampler);
     } else {
-        return Diagnostic::error("unknown image generator '" + source.generator +
-                                 "'; expected checker, gradient or environment");
+        auto image = load_image_source(source, m_limits);
+        if (!image) return image.error();
+        texture = upload_texture_2d(*image, sampler);
     }
-    auto [it, inserted] =
-        m_textures.emplace(key, std::make_shared<const gl::Texture>(upload_texture_2d(image, sampler)));
+    auto [it, inserted] = m_textures.emplace(key, std::make_shared<const gl::Texture>(std::move(texture)));
     ++m_uploads;
     return BoundTexture{it->second};
 }

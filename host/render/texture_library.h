@@ -68,6 +68,11 @@ private:
     std::size_t m_uploads = 0;
 };
 
+// The pixels of a source, without GL: what the textures are made of, and what the reference
+// renderer samples.
+Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits = {});
+Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits = {});
+
 // Uploads an image as a 2D texture with a full mip chain (top row of the image at v = 1).
 gl::Texture upload_texture_2d(const Image& image, const SamplerState& sampler);
 

@@ -1,6 +1,7 @@
 /* Basic texturing (seed thesis §2.1): one sampler2D read at the surface's texture coordinates.
  * The GLSL 4.50 version lives in shaders/basic_texture/; a workspace can swap in the thesis's
  * own GLSL 1.10 shaders, which read the same sampler, `tex`. */
+#include "tam_reference_math.h"
 #include "tamarin/plugin.h"
 
 static const tam_pass_desc k_passes[] = {
@@ -33,4 +34,17 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     return TAM_OK;
 }
 
-TAM_DEFINE_PLUGIN("basic_texture", describe)
+/* The texel at the exact (u, v), through the same scale and offset. */
+static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
+                                  tam_reference_context* ctx, double out[3]) {
+    double transform[4];
+    if (api->uniform(ctx, "u_texcoord_transform", transform, 4) != TAM_OK) return TAM_ERROR_FAILED;
+    const double st[2] = {s->texcoord[0] * transform[0] + transform[2],
+                          s->texcoord[1] * transform[1] + transform[3]};
+    double texel[4];
+    if (api->sample_2d(ctx, "tex", st, texel) != TAM_OK) return TAM_ERROR_FAILED;
+    for (int k = 0; k < 3; ++k) out[k] = texel[k];
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN_WITH_REFERENCE("basic_texture", describe, shade_reference)

@@ -1,5 +1,6 @@
 /* Cube mapping (seed thesis §2.4): world-space reflection into a samplerCube with seamless
  * filtering; colour = (base + cube) / 2. */
+#include "tam_reference_math.h"
 #include "tamarin/plugin.h"
 
 static const tam_pass_desc k_passes[] = {
@@ -33,4 +34,14 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     return TAM_OK;
 }
 
-TAM_DEFINE_PLUGIN("cube_map", describe)
+static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
+                                  tam_reference_context* ctx, double out[3]) {
+    double r[3], env[3], base[4];
+    tam_view_reflection(s, r);
+    if (api->sample_2d(ctx, "baseMap", s->texcoord, base) != TAM_OK || api->environment(ctx, r, env) != TAM_OK)
+        return TAM_ERROR_FAILED;
+    for (int k = 0; k < 3; ++k) out[k] = (base[k] + env[k]) / 2.0;
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN_WITH_REFERENCE("cube_map", describe, shade_reference)

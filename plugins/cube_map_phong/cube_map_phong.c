@@ -1,5 +1,6 @@
 /* Cube mapping with Phong lighting (seed thesis §2.4), in world space:
  *     colour = (base · (Ia·ka + Id·kd·(L·N)) + cube) / 2 + Is·ks·(R·V)^n */
+#include "tam_reference_math.h"
 #include "tamarin/plugin.h"
 
 static const tam_pass_desc k_passes[] = {
@@ -41,4 +42,15 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     return TAM_OK;
 }
 
-TAM_DEFINE_PLUGIN("cube_map_phong", describe)
+static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
+                                  tam_reference_context* ctx, double out[3]) {
+    double r[3], env[3], base[4], ad[3], spec[3];
+    tam_view_reflection(s, r);
+    if (api->sample_2d(ctx, "baseMap", s->texcoord, base) != TAM_OK || api->environment(ctx, r, env) != TAM_OK)
+        return TAM_ERROR_FAILED;
+    tam_phong_reference(s, ad, spec);
+    for (int k = 0; k < 3; ++k) out[k] = (base[k] * ad[k] + env[k]) / 2.0 + spec[k];
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN_WITH_REFERENCE("cube_map_phong", describe, shade_reference)

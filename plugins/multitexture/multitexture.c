@@ -1,4 +1,5 @@
 /* Multitexturing (seed thesis §2.2): two samplers on two texture units, colour = tex1 · tex2. */
+#include "tam_reference_math.h"
 #include "tamarin/plugin.h"
 
 static const tam_pass_desc k_passes[] = {
@@ -33,4 +34,18 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     return TAM_OK;
 }
 
-TAM_DEFINE_PLUGIN("multitexture", describe)
+static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
+                                  tam_reference_context* ctx, double out[3]) {
+    double t0[4], t1[4], a[4], b[4];
+    if (api->uniform(ctx, "u_texcoord_transform0", t0, 4) != TAM_OK ||
+        api->uniform(ctx, "u_texcoord_transform1", t1, 4) != TAM_OK)
+        return TAM_ERROR_FAILED;
+    const double st0[2] = {s->texcoord[0] * t0[0] + t0[2], s->texcoord[1] * t0[1] + t0[3]};
+    const double st1[2] = {s->texcoord[0] * t1[0] + t1[2], s->texcoord[1] * t1[1] + t1[3]};
+    if (api->sample_2d(ctx, "tex1", st0, a) != TAM_OK || api->sample_2d(ctx, "tex2", st1, b) != TAM_OK)
+        return TAM_ERROR_FAILED;
+    for (int k = 0; k < 3; ++k) out[k] = a[k] * b[k];
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN_WITH_REFERENCE("multitexture", describe, shade_reference)

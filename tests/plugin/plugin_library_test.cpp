@@ -35,7 +35,7 @@ TEST_F(PluginLoad, WrongAbiVersionNamesBothVersions) {
 
 TEST_F(PluginLoad, TooSmallTableIsRefused) {
     const std::string error = load_error("small_struct");
-    EXPECT_NE(error.find("struct_size 8 is smaller than the " + std::to_string(sizeof(tam_plugin))),
+    EXPECT_NE(error.find("struct_size 8 is smaller than the " + std::to_string(TAM_PLUGIN_V1_BASE_SIZE)),
               std::string::npos) << error;
 }
 
@@ -108,6 +108,22 @@ TEST_F(PluginLoad, BasicTextureDescribesItself) {
     EXPECT_EQ(description->passes[0].clear, TAM_CLEAR_COLOR_DEPTH);  // zero became the default
     ASSERT_NE(description->find_texture("tex"), nullptr);
     EXPECT_EQ(description->find_texture("tex")->filter, TAM_FILTER_TRILINEAR);
+}
+
+TEST_F(PluginLoad, TableFromBeforeAnAppendedFieldStillLoads) {
+    auto library = registry.load("before_reference");
+    ASSERT_TRUE(library.ok()) << format_diagnostic(library.error());
+    EXPECT_EQ((*library)->shade_reference(), nullptr);  // beyond its struct_size: never read
+    EXPECT_TRUE((*library)->describe().ok());
+}
+
+TEST_F(PluginLoad, SeedPluginsProvideReferenceShading) {
+    for (const char* name : {"basic_texture", "multitexture", "sphere_map", "sphere_map_fragment",
+                             "sphere_map_phong", "cube_map", "cube_map_phong"}) {
+        auto library = registry.load(name);
+        ASSERT_TRUE(library.ok()) << name;
+        EXPECT_NE((*library)->shade_reference(), nullptr) << name;
+    }
 }
 
 TEST_F(PluginLoad, RegistryCachesLoadedLibraries) {

@@ -46,11 +46,12 @@ TEST_F(ReplayGolden, GalleryWritesALabelledContactSheetOfEveryTechnique) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     auto sheet = load_image(m_dir / "out/contact_sheet.png");
     ASSERT_TRUE(sheet.ok()) << r.output;
-    // Eight 256² frames in ceil(sqrt(8)) = 3 columns and 3 rows, with padding and labels.
+    // Nine 256² frames in ceil(sqrt(9)) = 3 columns and 3 rows, with padding and labels.
     EXPECT_GT(sheet->width, 3 * 256);
     EXPECT_GT(sheet->height, 3 * 256);
     for (const char* technique : {"basic_texture", "multitexture", "sphere_map", "sphere_map_fragment",
-                                  "sphere_map_phong", "cube_map", "cube_map_phong", "dynamic_cube_map"})
+                                  "sphere_map_phong", "cube_map", "cube_map_phong", "equirect_map",
+                                  "dynamic_cube_map"})
         EXPECT_TRUE(fs::exists(m_dir / "out" / technique / "frame_0000.png")) << technique;
 }
 

@@ -4,6 +4,7 @@
  * [SECTION] Result codes and logging
  * [SECTION] Descriptors (passes, uniforms, textures, render targets)
  * [SECTION] Per-frame update
+ * [SECTION] Reference shading (optional)
  * [SECTION] The plugin table and its entry point
  * [SECTION] ABI changes log
  *
@@ -259,6 +260,43 @@ typedef struct tam_uniform_sink_api {
                              uint32_t count);
 } tam_uniform_sink_api;
 
+/* [SECTION] Reference shading (optional)
+ * What the technique SHOULD produce at one point of the analytic surface, in double precision
+ * and linear colour, for `tamarin bench`'s speed-against-error report. The host finds the point
+ * by ray casting the exact surface; the plugin writes the colour. */
+
+typedef struct tam_reference_sample {
+    uint32_t struct_size;        /* = sizeof(tam_reference_sample) of the host */
+    double position[3];          /* world space, on the analytic surface */
+    double normal[3];            /* world space, unit, the analytic normal */
+    double texcoord[2];          /* the surface's exact (u, v) */
+    double camera_position[3];   /* world space */
+    double light_position[3];    /* world space */
+    double light_ambient[3], light_diffuse[3], light_specular[3];
+    double material_ambient[3], material_diffuse[3], material_specular[3];
+    double material_shininess;
+} tam_reference_sample;
+
+typedef struct tam_reference_context tam_reference_context;  /* opaque, the host's */
+
+typedef struct tam_reference_api {
+    uint32_t struct_size;
+    /* A bound 2D texture at (s, t), filtered by GL's rules for this pixel's footprint, in linear
+     * colour. TAM_ERROR_INVALID_ARGUMENT for an unknown sampler. */
+    tam_result (*sample_2d)(tam_reference_context* ctx, const char* sampler, const double st[2],
+                            double out_rgba[4]);
+    /* The environment seen in a world direction, evaluated exactly (not through any map). */
+    tam_result (*environment)(tam_reference_context* ctx, const double direction[3],
+                              double out_rgb[3]);
+    /* A value uniform as the technique runs it: the plugin's default, then the workspace's. */
+    tam_result (*uniform)(tam_reference_context* ctx, const char* name, double* out,
+                          uint32_t count);
+} tam_reference_api;
+
+typedef tam_result (*tam_shade_reference_fn)(const tam_reference_sample* sample,
+                                             const tam_reference_api* api,
+                                             tam_reference_context* ctx, double out_rgb[3]);
+
 /* [SECTION] The plugin table and its entry point */
 
 typedef struct tam_plugin {
@@ -276,7 +314,14 @@ typedef struct tam_plugin {
     void (*destroy)(void* state);
     tam_result (*update)(void* state, const tam_frame* frame, const tam_uniform_sink_api* api,
                          tam_uniform_sink* sink);
+
+    /* Appended (read only when struct_size covers it, so plugins built before it still load).
+     * Optional: the technique's reference shading; 0 = the technique is timed but not scored. */
+    tam_shade_reference_fn shade_reference;
 } tam_plugin;
+
+/* The size of the table as ABI v1 first shipped it: the smallest struct_size the host takes. */
+#define TAM_PLUGIN_V1_BASE_SIZE offsetof(tam_plugin, shade_reference)
 
 /* The one exported symbol. Return NULL to refuse a host whose ABI the plugin cannot serve. */
 typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
@@ -284,17 +329,20 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
 /* Conveniences for the common case of a static plugin without state: the table and the entry
  * point, refusing any other ABI version. */
 #define TAM_ARRAY_COUNT(array) ((uint32_t)(sizeof(array) / sizeof((array)[0])))
-#define TAM_DEFINE_PLUGIN(NAME, DESCRIBE)                                                     \
+#define TAM_DEFINE_PLUGIN_WITH_REFERENCE(NAME, DESCRIBE, REFERENCE)                          \
     static const tam_plugin tam_plugin_table_ = {sizeof(tam_plugin), TAM_PLUGIN_ABI_VERSION, \
-                                                 NAME, DESCRIBE, 0, 0, 0};                   \
+                                                 NAME, DESCRIBE, 0, 0, 0, REFERENCE};        \
     TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t host_abi_version) {                 \
         return host_abi_version == TAM_PLUGIN_ABI_VERSION ? &tam_plugin_table_ : 0;          \
     }
+#define TAM_DEFINE_PLUGIN(NAME, DESCRIBE) TAM_DEFINE_PLUGIN_WITH_REFERENCE(NAME, DESCRIBE, 0)
 
 /* [SECTION] ABI changes log
  * 2026-12-12  v1: first version. Before its first release it gained render targets (2D and
  *             cube), pass targets and geometry, texture slots that sample targets, and light,
  *             material and inverse view-projection semantics.
+ * 2026-12-12  v1, appended: tam_plugin.shade_reference (optional). Before/after: a plugin whose
+ *             struct_size is TAM_PLUGIN_V1_BASE_SIZE still loads, without a reference.
  */
 
 #ifdef __cplusplus

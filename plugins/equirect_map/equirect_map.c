@@ -1,0 +1,48 @@
+/* Equirectangular environment lookup: the third way to store an environment, compared with
+ * sphere and cube mapping in `tamarin bench`. Per-fragment world-space reflection into a
+ * latitude-longitude image; colour = (base + env) / 2, as cube mapping. */
+#include "tam_reference_math.h"
+#include "tamarin/plugin.h"
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "main",
+     .vertex_shader = "equirect_map/equirect_map.vert",
+     .fragment_shader = "equirect_map/equirect_map.frag"},
+};
+
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
+     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    {.name = "u_model", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL},
+    {.name = "u_model_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_MODEL_NORMAL_MATRIX},
+    {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION},
+};
+
+static const tam_texture_desc k_textures[] = {
+    {.sampler = "baseMap", .default_image = "generate:checker"},
+    {.sampler = "envMap", .default_image = "generate:environment"},
+};
+
+static tam_result describe(const tam_host* host, tam_technique_desc* out) {
+    (void)host;
+    out->description = "Equirectangular environment lookup, per fragment";
+    out->passes = k_passes;
+    out->pass_count = TAM_ARRAY_COUNT(k_passes);
+    out->uniforms = k_uniforms;
+    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
+    out->textures = k_textures;
+    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    return TAM_OK;
+}
+
+static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
+                                  tam_reference_context* ctx, double out[3]) {
+    double r[3], env[3], base[4];
+    tam_view_reflection(s, r);
+    if (api->sample_2d(ctx, "baseMap", s->texcoord, base) != TAM_OK || api->environment(ctx, r, env) != TAM_OK)
+        return TAM_ERROR_FAILED;
+    for (int k = 0; k < 3; ++k) out[k] = (base[k] + env[k]) / 2.0;
+    return TAM_OK;
+}
+
+TAM_DEFINE_PLUGIN_WITH_REFERENCE("equirect_map", describe, shade_reference)
