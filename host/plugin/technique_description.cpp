@@ -282,7 +282,14 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                 return v.fail(field + ".default_value", "expected finite numbers");
         if (!std::isfinite(u.min_value) || !std::isfinite(u.max_value) || u.min_value > u.max_value)
             return v.fail(field + ".min_value/max_value", "expected finite min <= max");
+        if (!std::isfinite(u.period) || u.period < 0.0f)
+            return v.fail(field + ".period", "expected a finite period >= 0 (0 = none)");
+        if (u.period > 0.0f && !(u.semantic == TAM_SEMANTIC_TIME ||
+                                 (u.semantic == TAM_SEMANTIC_NONE && u.type >= TAM_TYPE_FLOAT &&
+                                  u.type <= TAM_TYPE_VEC4)))
+            return v.fail(field + ".period", "a period applies to TIME or to float value uniforms only");
         UniformDescription uniform;
+        uniform.period = u.period;
         uniform.name = u.name;
         uniform.type = u.type;
         uniform.semantic = u.semantic;

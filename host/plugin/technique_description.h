@@ -32,6 +32,7 @@ struct UniformDescription {
     std::array<float, 16> default_value{};
     float min_value = 0.0f;
     float max_value = 0.0f;
+    double period = 0.0;          // 0 = none
     bool has_range() const { return min_value != 0.0f || max_value != 0.0f; }
 };
 

@@ -27,6 +27,8 @@ struct TechniqueRenderer::UniformSlot {
     tam_semantic semantic = TAM_SEMANTIC_NONE;
     std::array<float, 16> value{};
     bool plugin_driven = false;   // update() may set it
+    double period = 0.0;          // > 0: reduced modulo the period in double before upload
+    std::array<double, 16> exact{};  // value uniforms as the workspace wrote them
     std::array<float, 16> last{};
     bool uploaded = false;
 };
@@ -89,6 +91,12 @@ bool is_int_type(GLenum type) {
             return true;
         default: return false;
     }
+}
+
+// x modulo period in [0, period), exact in double for any x a workspace can write.
+double reduce_periodic(double x, double period) {
+    const double r = std::fmod(x, period);
+    return r < 0.0 ? r + period : r;
 }
 
 bool depends_on_model(tam_semantic s) {
@@ -265,6 +273,7 @@ bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
                                          " but " + program_file + " declares it " + type_name));
         return false;
     }
+    if (declared) slot.period = declared->period;
     if (declared && declared->semantic != TAM_SEMANTIC_NONE) {
         slot.source = Slot::Source::semantic;
         slot.semantic = declared->semantic;
@@ -273,6 +282,7 @@ bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
     slot.source = Slot::Source::value;
     if (declared) {
         slot.value = declared->default_value;
+        for (unsigned k = 0; k < 16; ++k) slot.exact[k] = declared->default_value[k];
         slot.plugin_driven = plan.plugin->has_update();
     }
     if (const UniformSetting* setting = find_setting(plan.entry, active.name)) {
@@ -293,8 +303,12 @@ bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
                                                   std::to_string(declared->max_value) + "]"));
                 return false;
             }
-            slot.value[k] = static_cast<float>(v);
+            slot.exact[k] = v;
         }
+        // Reduced in double once: a float cannot hold 1e5 + 0.25 and its fraction both.
+        for (unsigned k = 0; k < slot.count; ++k)
+            slot.value[k] = static_cast<float>(slot.period > 0.0 ? reduce_periodic(slot.exact[k], slot.period)
+                                                                 : slot.exact[k]);
         return true;
     }
     if (!declared)
@@ -637,6 +651,8 @@ void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, con
         std::array<float, 16> value = slot.value;
         if (slot.source == UniformSlot::Source::semantic) {
             semantic_value(slot.semantic, context, value);
+            if (slot.semantic == TAM_SEMANTIC_TIME && slot.period > 0.0)
+                value[0] = static_cast<float>(reduce_periodic(frame.time, slot.period));
         } else if (slot.plugin_driven) {
             const auto& set = m_instance->values();
             if (auto it = set.find(slot.name); it != set.end())

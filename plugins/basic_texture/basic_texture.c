@@ -13,9 +13,11 @@ static const tam_pass_desc k_passes[] = {
 static const tam_uniform_desc k_uniforms[] = {
     {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
      .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
-    /* What gl_TextureMatrix[0] did for the thesis: scale (xy) and offset (zw) of (u, v). */
-    {.name = "u_texcoord_transform", .type = TAM_TYPE_VEC4,
-     .default_value = {1.0f, 1.0f, 0.0f, 0.0f}, .min_value = -1024.0f, .max_value = 1024.0f},
+    /* What gl_TextureMatrix[0] did for the thesis: a scale and an offset of (u, v). Under repeat
+     * wrap the offset has period 1, and the host reduces it in double before the shader sees it. */
+    {.name = "u_texcoord_scale", .type = TAM_TYPE_VEC2, .default_value = {1.0f, 1.0f},
+     .min_value = -1024.0f, .max_value = 1024.0f},
+    {.name = "u_texcoord_offset", .type = TAM_TYPE_VEC2, .period = 1.0f},
 };
 
 static const tam_texture_desc k_textures[] = {
@@ -37,10 +39,11 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
 /* The texel at the exact (u, v), through the same scale and offset. */
 static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
                                   tam_reference_context* ctx, double out[3]) {
-    double transform[4];
-    if (api->uniform(ctx, "u_texcoord_transform", transform, 4) != TAM_OK) return TAM_ERROR_FAILED;
-    const double st[2] = {s->texcoord[0] * transform[0] + transform[2],
-                          s->texcoord[1] * transform[1] + transform[3]};
+    double scale[2], offset[2];
+    if (api->uniform(ctx, "u_texcoord_scale", scale, 2) != TAM_OK ||
+        api->uniform(ctx, "u_texcoord_offset", offset, 2) != TAM_OK)
+        return TAM_ERROR_FAILED;
+    const double st[2] = {s->texcoord[0] * scale[0] + offset[0], s->texcoord[1] * scale[1] + offset[1]};
     double texel[4];
     if (api->sample_2d(ctx, "tex", st, texel) != TAM_OK) return TAM_ERROR_FAILED;
     for (int k = 0; k < 3; ++k) out[k] = texel[k];

@@ -30,9 +30,10 @@ static const tam_uniform_desc k_uniforms[] = {
     {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION},
     {.name = "u_inverse_view_projection", .type = TAM_TYPE_MAT4,
      .semantic = TAM_SEMANTIC_INVERSE_VIEW_PROJECTION},
-    {.name = "u_time", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_TIME},
-    {.name = "u_sun_speed", .type = TAM_TYPE_FLOAT, .default_value = {0.5f},
-     .min_value = -10.0f, .max_value = 10.0f},
+    /* The sun turns at 0.5 rad/s: one turn per 4π s, so the host hands over time modulo 4π,
+     * reduced in double, and a long run never loses the sun's precision. */
+    {.name = "u_time", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_TIME,
+     .period = 12.566370614359172f},
 };
 
 static const tam_texture_desc k_textures[] = {

@@ -174,7 +174,7 @@ TEST_F(RenderGl, StaticTechniqueUploadsItsUniformsOnce) {
     EXPECT_FALSE(technique.is_time_dependent());
     ASSERT_TRUE(renderer->render_image(0, {0, 0.0, 0.0}).ok());
     const std::size_t first = technique.uniform_uploads();
-    EXPECT_EQ(first, 2u);  // u_model_view_projection and u_texcoord_transform, nothing else
+    EXPECT_EQ(first, 3u);  // u_model_view_projection, u_texcoord_scale and _offset, nothing else
     ASSERT_TRUE(renderer->render_image(0, {1, 1.0, 1.0}).ok());
     EXPECT_EQ(technique.uniform_uploads(), first);
 }

@@ -119,6 +119,11 @@ typedef struct tam_uniform_desc {
     float default_value[16];    /* value uniforms: components in GLSL order, column-major; 0 = zeros */
     float min_value;            /* value range for editors and validation; both 0 = unbounded */
     float max_value;
+    /* 0 = none. Else the value repeats with this period, and the host reduces it modulo the
+     * period in double before converting to float: TIME semantics (u_time = 1e5 s keeps its
+     * sub-millisecond steps) and value uniforms such as texture offsets under repeat wrap
+     * (an offset of 1e5 + 0.25 reaches the shader as 0.25). */
+    float period;
 } tam_uniform_desc;
 
 typedef enum tam_texture_kind {
