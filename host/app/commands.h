@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/session.h"
 
@@ -22,8 +23,34 @@ int replay_command(const ReplayOptions& options);
 struct RunOptions {
     SessionOptions session;
     std::filesystem::path screenshot_dir;  // "" = ./out/<workspace name>
+    bool screenshot_and_exit = false;      // tests: save the first frame (and the window's), quit
 };
 
 int run_command(const RunOptions& options);
+
+struct WatchOptions {
+    SessionOptions session;
+    std::filesystem::path out;  // "" = ./out/<workspace name>
+    int exit_after = 0;         // stop after this many change sets (0 = at SIGINT/SIGTERM only)
+    int settle_ms = -1;         // quiet time that ends a burst of events (-1 = the default)
+};
+
+int watch_command(const WatchOptions& options);
+
+// out/<technique>/frame_NNNN.png (or .exr): where watch writes a technique's frame, as replay does.
+std::filesystem::path frame_file(const std::filesystem::path& out, const std::string& technique,
+                                 int frame, ImageFormat format);
+// The default output folder of a workspace, as replay chooses it: out/<folder name>.
+std::filesystem::path default_output(const std::filesystem::path& workspace);
+
+struct BenchCommandOptions {
+    std::vector<std::filesystem::path> workspaces;  // empty = workspaces/gallery
+    std::vector<std::filesystem::path> plugin_dirs;
+    std::filesystem::path out;                      // "" = out/bench
+    bool quick = false;
+    int width = 0, height = 0, frames = 0;
+};
+
+int bench_command(const BenchCommandOptions& options);
 
 }  // namespace tamarin

@@ -1,5 +1,5 @@
 // tamarin: shader hot-reload plugin host. Subcommands: replay (headless images), run (window),
-// plugins (list what the plugin path offers).
+// watch (headless images rewritten on every save), plugins (list what the plugin path offers).
 #include <cstdio>
 #include <regex>
 
@@ -52,6 +52,31 @@ int main(int argc, char** argv) {
     CLI::App* run_cmd = app.add_subcommand("run", "Show a workspace in a window");
     add_session_options(*run_cmd, run.session, run_size);
     run_cmd->add_option("--screenshots", run.screenshot_dir, "Folder for screenshots (key S)");
+    run_cmd->add_flag("--screenshot-and-exit", run.screenshot_and_exit,
+                      "Save the first frame and the window's pixels to the screenshot folder, then quit");
+
+    tamarin::WatchOptions watch;
+    std::string watch_size;
+    CLI::App* watch_cmd = app.add_subcommand(
+        "watch", "Render a workspace offscreen, then again on every change to its files");
+    add_session_options(*watch_cmd, watch.session, watch_size);
+    watch_cmd->add_option("--out,-o", watch.out, "Output folder (default out/<workspace>)");
+    watch_cmd->add_option("--exit-after", watch.exit_after,
+                          "Quit after this many change sets (default: at SIGINT or SIGTERM)")
+        ->check(CLI::Range(0, 1000000));
+    watch_cmd->add_option("--settle", watch.settle_ms,
+                          "Milliseconds of quiet that end a burst of file events (default 15)")
+        ->check(CLI::Range(0, 10000));
+
+    tamarin::BenchCommandOptions bench;
+    std::string bench_size;
+    CLI::App* bench_cmd = app.add_subcommand("bench", "Speed against error for every technique and knob");
+    bench_cmd->add_option("workspaces", bench.workspaces, "Workspaces to measure (default: workspaces/gallery)");
+    bench_cmd->add_flag("--quick", bench.quick, "Fewer knob values, frames and pixels (well under a minute)");
+    bench_cmd->add_option("--out,-o", bench.out, "Report folder (default out/bench)");
+    bench_cmd->add_option("--size", bench_size, "Frame size WxH (default 256x256, 128x128 with --quick)");
+    bench_cmd->add_option("--frames", bench.frames, "Timed frames per configuration")->check(CLI::Range(1, 10000));
+    bench_cmd->add_option("--plugin-path", bench.plugin_dirs, "Folder searched for plugins first");
 
     std::vector<std::filesystem::path> list_dirs;
     CLI::App* plugins_cmd = app.add_subcommand("plugins", "List the plugins on the plugin path");
@@ -67,15 +92,25 @@ int main(int argc, char** argv) {
     tamarin::set_verbose(verbose);
     for (auto [command, size, session] :
          {std::tuple{replay_cmd, &replay_size, &replay.session},
-          std::tuple{run_cmd, &run_size, &run.session}}) {
+          std::tuple{run_cmd, &run_size, &run.session},
+          std::tuple{watch_cmd, &watch_size, &watch.session}}) {
         if (command->parsed() && !size->empty() && !parse_size(*size, session->width, session->height)) {
             std::fprintf(stderr, "tamarin: error: --size: expected WxH with each side 1..8192, got '%s'\n",
                          size->c_str());
             return tamarin::k_exit_error;
         }
     }
+    if (bench_cmd->parsed()) {
+        if (!bench_size.empty() && !parse_size(bench_size, bench.width, bench.height)) {
+            std::fprintf(stderr, "tamarin: error: --size: expected WxH with each side 1..8192, got '%s'\n",
+                         bench_size.c_str());
+            return tamarin::k_exit_error;
+        }
+        return tamarin::bench_command(bench);
+    }
     if (replay_cmd->parsed()) return tamarin::replay_command(replay);
     if (run_cmd->parsed()) return tamarin::run_command(run);
+    if (watch_cmd->parsed()) return tamarin::watch_command(watch);
 
     std::vector<std::filesystem::path> path = list_dirs;
     for (auto& dir : tamarin::PluginRegistry::default_search_path()) path.push_back(dir);

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <functional>
+#include <map>
+#include <mutex>
 
 #include "scene/procedural_environment.h"
 
@@ -135,6 +138,22 @@ void TextureLibrary::invalidate_file(const std::filesystem::path& file) {
     }
 }
 
+namespace {
+
+// Generated environments cost millions of radiance evaluations and are the same every time;
+// they are made once per process. Files are not cached: they may change on disk.
+template <class T>
+std::shared_ptr<const T> generated_once(const std::string& key, const std::function<T()>& make) {
+    static std::mutex mutex;
+    static std::map<std::string, std::shared_ptr<const T>> cache;
+    std::lock_guard lock(mutex);
+    auto& slot = cache[key];
+    if (!slot) slot = std::make_shared<const T>(make());
+    return slot;
+}
+
+}  // namespace
+
 Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits) {
     if (!source.faces.empty()) {
         std::array<std::filesystem::path, 6> files;
@@ -148,16 +167,20 @@ Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLim
         return source.cross.empty() ? cube_from_equirect(*image, source.face_size, file.string())
                                     : cube_from_cross(*image, file.string());
     }
-    const ProceduralEnvironment environment;
-    return generate_cube([&](const glm::dvec3& d) { return environment.radiance(d); }, source.face_size);
+    return *generated_once<CubeImage>(source.key(), [&] {
+        const ProceduralEnvironment environment;
+        return generate_cube([&](const glm::dvec3& d) { return environment.radiance(d); }, source.face_size);
+    });
 }
 
 Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits) {
     if (source.generator == "environment") {
-        const ProceduralEnvironment environment;
-        const RadianceFn radiance = [&](const glm::dvec3& d) { return environment.radiance(d); };
-        return source.layout == "equirect" ? generate_equirect(radiance, 2 * source.size)
-                                           : generate_sphere_map(radiance, source.eye_to_world, source.size);
+        return *generated_once<Image>(source.key(), [&] {
+            const ProceduralEnvironment environment;
+            const RadianceFn radiance = [&](const glm::dvec3& d) { return environment.radiance(d); };
+            return source.layout == "equirect" ? generate_equirect(radiance, 2 * source.size)
+                                               : generate_sphere_map(radiance, source.eye_to_world, source.size);
+        });
     }
     if (!source.file.empty()) return load_image(source.file, limits);
     if (source.generator == "checker") return generate_checker(source.size, source.cells);

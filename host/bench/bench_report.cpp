@@ -1,0 +1,186 @@
+#include "bench/bench_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double v, const char* format = "%.4g") {
+    if (std::isinf(v)) return "inf";
+    if (std::isnan(v)) return "nan";
+    char text[64];
+    std::snprintf(text, sizeof text, format, v);
+    return text;
+}
+
+// Written beside the target, then renamed over it: readers never see half a report.
+Status write_atomically(const fs::path& file, const std::string& text) {
+    const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".tmp");
+    {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        if (!out) return Diagnostic::error(file.string(), 0, 0, "cannot write the bench report");
+    }
+    std::error_code ec;
+    fs::rename(temp, file, ec);
+    if (ec) return Diagnostic::error(file.string(), 0, 0, "cannot write the bench report: " + ec.message());
+    return ok_status();
+}
+
+}  // namespace
+
+std::vector<std::size_t> pareto_front(const std::vector<BenchPoint>& points) {
+    std::vector<std::size_t> front;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!points[i].scored) continue;
+        bool dominated = false;
+        for (std::size_t j = 0; j < points.size() && !dominated; ++j) {
+            if (i == j || !points[j].scored) continue;
+            const auto& a = points[j];
+            const auto& b = points[i];
+            dominated = a.median_ms <= b.median_ms && a.error.interior.rmse <= b.error.interior.rmse &&
+                        (a.median_ms < b.median_ms || a.error.interior.rmse < b.error.interior.rmse);
+        }
+        if (!dominated) front.push_back(i);
+    }
+    std::sort(front.begin(), front.end(), [&](std::size_t a, std::size_t b) {
+        return points[a].median_ms < points[b].median_ms;
+    });
+    return front;
+}
+
+Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return Diagnostic::error(dir.string(), 0, 0, "cannot create the bench folder: " + ec.message());
+    std::vector<fs::path> written;
+    const std::vector<std::size_t> front = pareto_front(report.points);
+    const std::set<std::size_t> on_front(front.begin(), front.end());
+
+    std::ostringstream csv;
+    csv << "workspace,technique,knob,value,median_ms,p10_ms,p90_ms,timer,scored,"
+           "interior_max,interior_rmse,interior_psnr,silhouette_max,silhouette_rmse,nan_or_inf,pareto\n";
+    for (std::size_t i = 0; i < report.points.size(); ++i) {
+        const BenchPoint& p = report.points[i];
+        const auto nan = p.error.all.nan_or_inf;
+        csv << p.workspace << ',' << p.technique << ',' << p.knob << ',' << p.value << ','
+            << number(p.median_ms, "%.5f") << ',' << number(p.p10_ms, "%.5f") << ',' << number(p.p90_ms, "%.5f")
+            << ',' << (p.gpu_timer ? "gpu" : "wall") << ',' << (p.scored ? 1 : 0) << ','
+            << number(p.error.interior.max_abs, "%.6f") << ',' << number(p.error.interior.rmse, "%.6f") << ','
+            << number(p.error.interior.psnr, "%.3f") << ',' << number(p.error.silhouette.max_abs, "%.6f") << ','
+            << number(p.error.silhouette.rmse, "%.6f") << ',' << nan << ',' << (on_front.count(i) ? 1 : 0) << '\n';
+    }
+    if (auto s = write_atomically(dir / "bench.csv", csv.str()); !s) return s.error();
+    written.push_back(dir / "bench.csv");
+
+    std::ostringstream md;
+    md << "# tamarin bench\n\nDevice: " << report.device
+       << ". Time per frame: median over the timed frames (p10–p90 in brackets), GL_TIME_ELAPSED "
+          "where the driver has it. Error: linear colour against the double-precision reference; "
+          "interior pixels apart from silhouette pixels, whose coverage differs for reasons that "
+          "are not shading error. ★ = on the Pareto front of time against interior RMSE.\n\n";
+    md << "| workspace | technique | knob | value | time ms | interior max | interior RMSE | PSNR dB | "
+          "silhouette RMSE | NaN/Inf |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < report.points.size(); ++i) {
+        const BenchPoint& p = report.points[i];
+        md << "| " << p.workspace << " | " << p.technique << (on_front.count(i) ? " ★" : "") << " | " << p.knob
+           << " | " << p.value << " | " << number(p.median_ms, "%.3f") << " [" << number(p.p10_ms, "%.3f") << "–"
+           << number(p.p90_ms, "%.3f") << "] | ";
+        if (p.scored)
+            md << number(p.error.interior.max_abs, "%.4f") << " | " << number(p.error.interior.rmse, "%.5f") << " | "
+               << number(p.error.interior.psnr, "%.1f") << " | " << number(p.error.silhouette.rmse, "%.4f") << " | "
+               << p.error.all.nan_or_inf << " |\n";
+        else
+            md << "– | – | – | – | – |\n";
+    }
+    // Environment lookups side by side, by camera elevation, on the environment alone (black
+    // surface, environment weighted ½): the seed says cube mapping is always right and sphere
+    // mapping worse at some view angles.
+    std::map<std::string, std::map<std::string, double>> by_view;
+    std::set<std::string> views;
+    for (const auto& p : report.points)
+        if (p.scored && (p.knob == "view_elevation" || p.knob == "view_elevation_fixed_map")) {
+            const std::string column = p.value + (p.knob == "view_elevation" ? "°" : "° (map for 0°)");
+            by_view[p.technique][column] = p.error.interior.rmse;
+            views.insert(column);
+        }
+    if (!by_view.empty()) {
+        md << "\n## Environment lookups by camera elevation (interior RMSE, environment alone)\n\n"
+              "Black surface, environment weighted ½ in every technique; \"map for 0°\": the sphere map made "
+              "for the workspace's camera, then seen from the higher one.\n\n| technique |";
+        for (const auto& v : views) md << ' ' << v << " |";
+        md << "\n|---|";
+        for (std::size_t i = 0; i < views.size(); ++i) md << "---|";
+        md << '\n';
+        for (const auto& [technique, row] : by_view) {
+            md << "| " << technique << " |";
+            for (const auto& v : views) md << ' ' << (row.count(v) ? number(row.at(v), "%.5f") : "–") << " |";
+            md << '\n';
+        }
+    }
+    if (!report.needs.empty()) {
+        md << "\n## Only what the scene needs\n\n| what | with | without | ratio |\n|---|---|---|---|\n";
+        for (const auto& n : report.needs)
+            md << "| " << n.what << " | " << number(n.with_ms, "%.4g") << " (" << n.with_detail << ") | "
+               << number(n.without_ms, "%.4g") << " (" << n.without_detail << ") | "
+               << number(n.with_ms > 0 ? n.without_ms / n.with_ms : 0.0, "%.1f") << "× |\n";
+    }
+    if (auto s = write_atomically(dir / "bench.md", md.str()); !s) return s.error();
+    written.push_back(dir / "bench.md");
+
+    // The plot: one data block per technique, then the front.
+    std::ostringstream data;
+    std::vector<std::string> techniques;
+    for (const auto& p : report.points)
+        if (p.scored && std::find(techniques.begin(), techniques.end(), p.technique) == techniques.end())
+            techniques.push_back(p.technique);
+    for (const auto& t : techniques) {
+        data << "# " << t << '\n';
+        for (const auto& p : report.points)
+            if (p.scored && p.technique == t)
+                data << number(std::max(p.median_ms, 1e-4), "%.6f") << ' '
+                     << number(std::max(p.error.interior.rmse, 1e-6), "%.8f") << '\n';
+        data << "\n\n";
+    }
+    data << "# pareto\n";
+    for (std::size_t i : front)
+        data << number(std::max(report.points[i].median_ms, 1e-4), "%.6f") << ' '
+             << number(std::max(report.points[i].error.interior.rmse, 1e-6), "%.8f") << '\n';
+    if (auto s = write_atomically(dir / "bench.dat", data.str()); !s) return s.error();
+    std::ostringstream script;
+    script << "set terminal pngcairo size 1100,750 font 'DejaVu Sans,11'\n"
+           << "set output '" << (dir / ".bench.png.tmp").string() << "'\n"
+           << "set title 'Tamarin: error against time per frame (" << report.device << ")' noenhanced\n"
+           << "set xlabel 'time per frame (ms, log)'\nset ylabel 'interior RMSE, linear (log)'\n"
+           << "set logscale xy\nset grid\nset key outside right top noenhanced\n"
+           << "plot ";
+    for (std::size_t i = 0; i < techniques.size(); ++i)
+        script << "'" << (dir / "bench.dat").string() << "' index " << i << " with points pt " << (i % 13) + 1
+               << " ps 1.4 title '" << techniques[i] << "', ";
+    script << "'" << (dir / "bench.dat").string() << "' index " << techniques.size()
+           << " with linespoints lw 2 lc rgb 'black' pt 7 ps 0.6 title 'Pareto front'\n";
+    if (auto s = write_atomically(dir / "bench.gnuplot", script.str()); !s) return s.error();
+    written.push_back(dir / "bench.gnuplot");
+    const std::string command = "gnuplot '" + (dir / "bench.gnuplot").string() + "' 2>&1";
+    if (std::system(("command -v gnuplot >/dev/null 2>&1")) != 0)
+        return Diagnostic::error((dir / "bench.png").string(), 0, 0,
+                                 "gnuplot not found: install Debian's gnuplot-nox for the plot (CSV and "
+                                 "Markdown were written)");
+    if (std::system(command.c_str()) != 0)
+        return Diagnostic::error((dir / "bench.gnuplot").string(), 0, 0, "gnuplot failed on the plot script");
+    fs::rename(dir / ".bench.png.tmp", dir / "bench.png", ec);
+    if (ec) return Diagnostic::error((dir / "bench.png").string(), 0, 0, "cannot write the plot: " + ec.message());
+    written.push_back(dir / "bench.png");
+    return written;
+}
+
+}  // namespace tamarin

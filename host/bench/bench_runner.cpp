@@ -1,0 +1,302 @@
+// [SECTION] Knobs: the configurations measured for one technique
+// [SECTION] Timing
+// [SECTION] Only what the scene needs
+// [SECTION] The run
+#include "bench/bench_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+
+#include <unistd.h>
+
+#include "render/workspace_renderer.h"
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+// [SECTION] Knobs: the configurations measured for one technique
+
+struct Config {
+    std::string knob, value;
+    Workspace workspace;                 // modified copy
+    FramePrecision precision = FramePrecision::srgb8;
+    std::optional<CameraDesc> render_camera;  // set after creation: maps made for another view
+};
+
+bool has_environment(const TechniqueDesc& t) {
+    for (const auto& b : t.textures)
+        if (b.generator == "environment") return true;
+    return false;
+}
+
+CameraDesc at_elevation(const CameraDesc& camera, double degrees) {
+    CameraDesc c = camera;
+    const double distance = glm::length(camera.eye - camera.target);
+    const double e = glm::radians(degrees);
+    c.eye = camera.target + distance * glm::dvec3(0.0, std::sin(e), std::cos(e));
+    c.up = glm::dvec3(0.0, 1.0, 0.0);
+    return c;
+}
+
+// For the environment comparison the surface colour is black and every technique weighs the
+// environment by ½ (cube and equirect: (base + env) / 2; sphere: base + env · reflection), so
+// the three lookups are compared on the environment alone.
+void environment_only(TechniqueDesc& t, const fs::path& black) {
+    for (auto& b : t.textures) {
+        if (b.generator == "environment" || b.is_cube()) continue;
+        TextureBinding solid;
+        solid.sampler = b.sampler;
+        solid.file = black;
+        solid.filter = b.filter;
+        solid.wrap = b.wrap;
+        solid.where = b.where;
+        b = std::move(solid);
+    }
+    if (t.plugin.rfind("sphere_map", 0) == 0) {
+        std::erase_if(t.uniforms, [](const UniformSetting& u) { return u.name == "u_reflection"; });
+        t.uniforms.push_back({"u_reflection", {0.5}, t.where});
+    }
+}
+
+std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& technique, bool quick,
+                                   const fs::path& black) {
+    std::vector<Config> out;
+    const auto add = [&](std::string knob, std::string value, const std::function<void(Workspace&, TechniqueDesc&)>& edit,
+                         FramePrecision precision = FramePrecision::srgb8) {
+        Config c{std::move(knob), std::move(value), base, precision, std::nullopt};
+        c.workspace.techniques.clear();
+        TechniqueDesc t = technique;
+        edit(c.workspace, t);
+        c.workspace.techniques.push_back(std::move(t));
+        out.push_back(std::move(c));
+    };
+    add("baseline", "workspace", [](Workspace&, TechniqueDesc&) {});
+    if (has_environment(technique)) {
+        for (int size : quick ? std::vector{64, 256} : std::vector{32, 128, 512, 2048})
+            add("env_resolution", std::to_string(size), [size](Workspace&, TechniqueDesc& t) {
+                for (auto& b : t.textures)
+                    if (b.generator == "environment") {
+                        b.generator_size = size;
+                        b.face_size = size;
+                    }
+            });
+        for (int degrees : quick ? std::vector{0, 60} : std::vector{0, 30, 60, 85}) {
+            add("view_elevation", std::to_string(degrees), [degrees, &black](Workspace& w, TechniqueDesc& t) {
+                w.scene.camera = at_elevation(w.scene.camera, degrees);
+                environment_only(t, black);
+            });
+            // The seed's point: a sphere map is made for one view. Made for the workspace's
+            // camera, then seen from another.
+            if (degrees != 0) {
+                add("view_elevation_fixed_map", std::to_string(degrees),
+                    [&black](Workspace&, TechniqueDesc& t) { environment_only(t, black); });
+                out.back().render_camera = at_elevation(base.scene.camera, degrees);
+            }
+        }
+    }
+    for (int segments : quick ? std::vector{16, 64} : std::vector{8, 16, 64, 256})
+        add("tessellation", std::to_string(segments) + "x" + std::to_string(segments / 2),
+            [segments](Workspace& w, TechniqueDesc&) {
+                w.scene.mesh.segments = segments;
+                w.scene.mesh.rings = segments / 2;
+            });
+    for (auto [name, filter] : {std::pair{"nearest", TextureFilter::nearest},
+                                std::pair{"bilinear", TextureFilter::bilinear},
+                                std::pair{"trilinear", TextureFilter::trilinear}})
+        add("texture_filter", name, [filter = filter](Workspace&, TechniqueDesc& t) {
+            for (auto& b : t.textures)
+                if (b.generator != "environment" && !b.is_cube()) b.filter = filter;
+        });
+    add("target_precision", "rgba8_srgb", [](Workspace&, TechniqueDesc&) {});
+    if (!quick) add("target_precision", "rgba16f", [](Workspace&, TechniqueDesc&) {}, FramePrecision::float16);
+    add("target_precision", "rgba32f", [](Workspace&, TechniqueDesc&) {}, FramePrecision::float32);
+    return out;
+}
+
+// [SECTION] Timing
+
+struct Timing {
+    double median = 0, p10 = 0, p90 = 0;
+    bool gpu = false;
+};
+
+double percentile(std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    const double index = p * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(index));
+    const auto hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (v[hi] - v[lo]) * (index - static_cast<double>(lo));
+}
+
+Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int frames) {
+    gl::Query query = gl::Query::create();
+    std::vector<double> gpu, wall;
+    // One untimed frame: first use compiles lazily on some drivers.
+    (void)technique.render({0, 0.0, 0.0}, target);
+    glFinish();
+    for (int f = 0; f < frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        glBeginQuery(GL_TIME_ELAPSED, query.name());
+        (void)technique.render({static_cast<std::uint32_t>(f), 0.0, 0.0}, target);
+        glEndQuery(GL_TIME_ELAPSED);
+        glFinish();
+        wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(query.name(), GL_QUERY_RESULT, &ns);
+        gpu.push_back(static_cast<double>(ns) * 1e-6);
+    }
+    Timing t;
+    // A driver without a working timer reports zeros; fall back to the wall clock then.
+    t.gpu = percentile(gpu, 0.5) > 0.0;
+    const auto& v = t.gpu ? gpu : wall;
+    t.median = percentile(v, 0.5);
+    t.p10 = percentile(v, 0.1);
+    t.p90 = percentile(v, 0.9);
+    return t;
+}
+
+// [SECTION] Only what the scene needs
+
+std::vector<NeedsPoint> measure_needs(WorkspaceRenderer& renderer, WorkspaceRenderer& fresh, int frames) {
+    std::vector<NeedsPoint> out;
+    TechniqueRenderer& technique = renderer.technique(0);
+    const auto ms_since = [](auto start) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    };
+    // A replay of a static scene renders frame 0 once and writes it for every frame.
+    auto start = std::chrono::steady_clock::now();
+    auto once = renderer.render_image(0, {0, 0.0, 0.0});
+    for (int f = 1; f < frames; ++f) {
+        if (technique.is_time_dependent()) (void)renderer.render_image(0, {static_cast<std::uint32_t>(f), 0.0, 0.0});
+    }
+    const double with_ms = ms_since(start);
+    start = std::chrono::steady_clock::now();
+    for (int f = 0; f < frames; ++f) (void)renderer.render_image(0, {static_cast<std::uint32_t>(f), 0.0, 0.0});
+    const double without_ms = ms_since(start);
+    out.push_back({"replay of " + std::to_string(frames) + " frames of a static technique", with_ms, without_ms,
+                   technique.is_time_dependent() ? "time-dependent: every frame rendered" : "1 render + readback",
+                   std::to_string(frames) + " renders + readbacks"});
+
+    // Uniform uploads from a fresh start: only values that changed since the last upload are sent.
+    TechniqueRenderer& first_use = fresh.technique(0);
+    for (int f = 0; f < frames; ++f) (void)first_use.render({static_cast<std::uint32_t>(f), 0.0, 0.0}, fresh.target());
+    glFinish();
+    const std::size_t uploads = first_use.uniform_uploads();
+    const std::size_t slots = first_use.uniform_slot_count();
+    out.push_back({"uniform uploads over " + std::to_string(frames) + " frames", static_cast<double>(uploads),
+                   static_cast<double>(slots * static_cast<std::size_t>(frames)),
+                   std::to_string(uploads) + " uploads, all on frame 0",
+                   std::to_string(slots) + " active uniforms × " + std::to_string(frames) + " frames"});
+    return out;
+}
+
+// [SECTION] The run
+
+std::string reference_key(const Workspace& w, const std::string& technique, bool clamp) {
+    const CameraDesc& c = w.scene.camera;
+    char key[256];
+    std::snprintf(key, sizeof key, "%s|%d|%.9g,%.9g,%.9g", technique.c_str(), clamp ? 1 : 0, c.eye.x, c.eye.y, c.eye.z);
+    return key;
+}
+
+}  // namespace
+
+Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& device) {
+    BenchReport report;
+    report.device = device;
+    const int width = options.width > 0 ? options.width : (options.quick ? 128 : 256);
+    const int height = options.height > 0 ? options.height : width;
+    const int frames = options.frames > 0 ? options.frames : (options.quick ? 5 : 30);
+    std::vector<fs::path> path = options.plugin_dirs;
+    for (auto& dir : PluginRegistry::default_search_path()) path.push_back(dir);
+    PluginRegistry plugins(path, nullptr);
+    const ShaderLibrary library = ShaderLibrary::default_library();
+
+    // A 1×1 black image for the environment-only configurations.
+    const fs::path black = fs::temp_directory_path() / ("tamarin_bench_black_" + std::to_string(::getpid()) + ".png");
+    if (auto s = save_image(make_image(1, 1, 3, PixelType::u8, ColorEncoding::srgb), black); !s) return s.error();
+    struct Cleanup {
+        fs::path file;
+        ~Cleanup() { std::error_code ec; fs::remove(file, ec); }
+    } cleanup{black};
+
+    for (const auto& folder : options.workspaces) {
+        auto workspace = load_workspace(folder);
+        if (!workspace) return workspace.error();
+        std::map<std::string, ReferenceFrame> references;
+        for (const auto& technique : workspace->techniques) {
+            for (auto& config : configurations(*workspace, technique, options.quick, black)) {
+                auto plan = plan_workspace(config.workspace, plugins, library, "");
+                if (!plan) return plan.error();
+                Diagnostics diagnostics;
+                auto renderer = WorkspaceRenderer::create(*plan, width, height, config.precision, diagnostics);
+                if (!renderer) {
+                    for (const auto& d : diagnostics)
+                        if (d.severity == Severity::error) return d;
+                    return Diagnostic::error("bench: technique '" + technique.name + "' failed to build");
+                }
+                Workspace seen = config.workspace;
+                if (config.render_camera) {
+                    renderer->set_camera(*config.render_camera);
+                    seen.scene.camera = *config.render_camera;
+                }
+                BenchPoint point;
+                point.workspace = workspace->name;
+                point.technique = technique.name;
+                point.knob = config.knob;
+                point.value = config.value;
+                const Timing timing = time_frames(renderer->technique(0), renderer->target(), frames);
+                point.median_ms = timing.median;
+                point.p10_ms = timing.p10;
+                point.p90_ms = timing.p90;
+                point.gpu_timer = timing.gpu;
+                auto image = renderer->render_image(0, {0, 0.0, 0.0});
+                if (!image) return image.error();
+                const TechniquePlan& technique_plan = plan->techniques[0];
+                const bool clamp = config.precision == FramePrecision::srgb8;
+                if (technique_plan.plugin->shade_reference()) {
+                    const std::string key = reference_key(seen, technique.name, clamp);
+                    if (!references.count(key)) {
+                        auto reference = render_reference(technique_plan, seen, width, height, 0.0, clamp);
+                        if (!reference) return reference.error();
+                        references.emplace(key, std::move(*reference));
+                    }
+                    const ReferenceFrame& ref = references.at(key);
+                    const glm::dvec4 clear = seen.scene.clear_color;
+                    point.error = compare_with_reference(*image, ref.color, ref.coverage, glm::dvec3(clear));
+                    point.scored = true;
+                }
+                std::fprintf(stderr, "bench: %s %s %s=%s: %.3f ms, interior rmse %.5f\n", workspace->name.c_str(),
+                             technique.name.c_str(), config.knob.c_str(), config.value.c_str(), point.median_ms,
+                             point.error.interior.rmse);
+                report.points.push_back(std::move(point));
+            }
+        }
+        // The cost of what a scene does not need, on the workspace's first static technique.
+        if (report.needs.empty()) {
+            for (const auto& technique : workspace->techniques) {
+                Workspace single = *workspace;
+                single.techniques = {technique};
+                auto plan = plan_workspace(single, plugins, library, "");
+                if (!plan) return plan.error();
+                Diagnostics diagnostics;
+                auto renderer = WorkspaceRenderer::create(*plan, width, height, FramePrecision::srgb8, diagnostics);
+                if (!renderer || renderer->technique(0).is_time_dependent()) continue;
+                auto fresh = WorkspaceRenderer::create(*plan, width, height, FramePrecision::srgb8, diagnostics);
+                if (!fresh) continue;
+                report.needs = measure_needs(*renderer, *fresh, frames * 6);
+                for (auto& n : report.needs) n.what += " (" + technique.name + ")";
+                break;
+            }
+        }
+    }
+    return report;
+}
+
+}  // namespace tamarin
