@@ -159,7 +159,7 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
     std::ostringstream script;
     script << "set terminal pngcairo size 1100,750 font 'DejaVu Sans,11'\n"
            << "set output '" << (dir / ".bench.png.tmp").string() << "'\n"
-           << "set title 'Tamarin: error against time per frame (" << report.device << ")' noenhanced\n"
+           << "set title 'Tamarin bench: error against time per frame\\n" << report.device << "' noenhanced\n"
            << "set xlabel 'time per frame (ms, log)'\nset ylabel 'interior RMSE, linear (log)'\n"
            << "set logscale xy\nset grid\nset key outside right top noenhanced\n"
            << "plot ";

@@ -1,0 +1,12 @@
+# The bench's quick mode as a functional test: it must produce the whole report with sane
+# figures. Its timings are printed, never asserted. One CTest test (no per-case discovery):
+# the cases share one bench run.
+add_executable(bench_quick_test bench_quick_test.cpp)
+target_link_libraries(bench_quick_test PRIVATE GTest::gtest_main)
+target_compile_features(bench_quick_test PRIVATE cxx_std_20)
+target_compile_definitions(bench_quick_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>")
+tamarin_set_warnings(bench_quick_test)
+add_dependencies(bench_quick_test tamarin basic_texture multitexture sphere_map sphere_map_fragment
+                 sphere_map_phong cube_map cube_map_phong dynamic_cube_map equirect_map)
+add_test(NAME BenchQuick.Report COMMAND bench_quick_test)
+set_tests_properties(BenchQuick.Report PROPERTIES LABELS gl TIMEOUT 300)

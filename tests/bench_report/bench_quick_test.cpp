@@ -1,0 +1,132 @@
+// tamarin bench --quick on the gallery: every seed technique is timed and scored against the
+// reference for every knob, the report files are written, and the accuracy figures say what
+// the thesis says (a sphere map made for one view is wrong from another; a cube map is not).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Row {
+    std::map<std::string, std::string> fields;
+    double number(const std::string& key) const { return std::stod(fields.at(key)); }
+};
+
+std::vector<Row> read_csv(const fs::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    std::vector<std::string> header;
+    std::vector<Row> rows;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream s(line);
+        for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+        if (header.empty()) {
+            header = cells;
+            continue;
+        }
+        Row row;
+        for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row.fields[header[i]] = cells[i];
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+class BenchQuick : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        s_dir = fs::temp_directory_path() / ("tamarin_bench_" + std::to_string(::getpid()));
+        fs::remove_all(s_dir);
+        const std::string command = std::string(TAMARIN_EXECUTABLE) + " bench --quick --size 64x64 --frames 2 --out '" +
+                                    s_dir.string() + "' > '" + (s_dir.string() + ".log") + "' 2>&1";
+        const int status = std::system(command.c_str());
+        s_exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        s_rows = read_csv(s_dir / "bench.csv");
+    }
+    static void TearDownTestSuite() {
+        fs::remove_all(s_dir);
+        fs::remove(s_dir.string() + ".log");
+    }
+    static double rmse(const std::string& technique, const std::string& knob, const std::string& value) {
+        for (const auto& r : s_rows)
+            if (r.fields.at("technique") == technique && r.fields.at("knob") == knob && r.fields.at("value") == value)
+                return r.number("interior_rmse");
+        ADD_FAILURE() << "no row " << technique << " " << knob << "=" << value;
+        return 0.0;
+    }
+    static fs::path s_dir;
+    static int s_exit;
+    static std::vector<Row> s_rows;
+};
+
+fs::path BenchQuick::s_dir;
+int BenchQuick::s_exit = -1;
+std::vector<Row> BenchQuick::s_rows;
+
+TEST_F(BenchQuick, WritesTheWholeReport) {
+    ASSERT_EQ(s_exit, 0) << std::ifstream(s_dir.string() + ".log").rdbuf();
+    for (const char* file : {"bench.csv", "bench.md", "bench.png"})
+        EXPECT_GT(fs::file_size(s_dir / file), 100u) << file;
+    std::ifstream md(s_dir / "bench.md");
+    const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("## Environment lookups by camera elevation"), std::string::npos);
+    EXPECT_NE(text.find("## Only what the scene needs"), std::string::npos);
+    EXPECT_NE(text.find("★"), std::string::npos);  // a Pareto front is marked
+}
+
+TEST_F(BenchQuick, EverySeedTechniqueIsTimedAndScoredForEveryKnob) {
+    std::map<std::string, std::set<std::string>> knobs;
+    for (const auto& r : s_rows) {
+        knobs[r.fields.at("technique")].insert(r.fields.at("knob"));
+        EXPECT_GT(r.number("median_ms"), 0.0) << r.fields.at("technique");
+        EXPECT_EQ(r.fields.at("nan_or_inf"), "0") << r.fields.at("technique") << " " << r.fields.at("knob");
+    }
+    for (const char* t : {"basic_texture", "multitexture", "sphere_map", "sphere_map_fragment", "sphere_map_phong",
+                          "cube_map", "cube_map_phong", "equirect_map"}) {
+        for (const char* k : {"baseline", "tessellation", "texture_filter", "target_precision"})
+            EXPECT_TRUE(knobs[t].count(k)) << t << " lacks " << k;
+        for (const auto& r : s_rows)
+            if (r.fields.at("technique") == t) {
+                EXPECT_EQ(r.fields.at("scored"), "1") << t;
+            }
+    }
+    for (const char* t : {"sphere_map", "cube_map", "equirect_map"}) {
+        EXPECT_TRUE(knobs[t].count("env_resolution")) << t;
+        EXPECT_TRUE(knobs[t].count("view_elevation")) << t;
+    }
+}
+
+TEST_F(BenchQuick, SphereMapMadeForOneViewIsWrongFromAnotherAndCubeMapIsNot) {
+    // The seed: cube mapping is right from every view; sphere mapping depends on the view the
+    // map was made for. Seen from 60° above with a map made for 0°, the sphere map's error
+    // must be several times that of a map made for the view; the cube map, one texture for all
+    // views, is exactly as good either way.
+    const double sphere_fixed = rmse("sphere_map", "view_elevation_fixed_map", "60");
+    const double sphere_made = rmse("sphere_map", "view_elevation", "60");
+    const double cube_fixed = rmse("cube_map", "view_elevation_fixed_map", "60");
+    const double cube_made = rmse("cube_map", "view_elevation", "60");
+    std::printf("interior RMSE at 60°: sphere map made for 0° %.4f, made for 60° %.4f; cube map %.4f / %.4f\n",
+                sphere_fixed, sphere_made, cube_fixed, cube_made);
+    EXPECT_GT(sphere_fixed, 3.0 * sphere_made);
+    EXPECT_DOUBLE_EQ(cube_fixed, cube_made);
+}
+
+TEST_F(BenchQuick, BetterFilteringIsMoreAccurate) {
+    // Against the footprint-filtered reference: nearest > bilinear > trilinear in error.
+    const double nearest = rmse("basic_texture", "texture_filter", "nearest");
+    const double bilinear = rmse("basic_texture", "texture_filter", "bilinear");
+    const double trilinear = rmse("basic_texture", "texture_filter", "trilinear");
+    EXPECT_GT(nearest, bilinear);
+    EXPECT_GT(bilinear, trilinear);
+}
+
+}  // namespace
