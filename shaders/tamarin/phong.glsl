@@ -3,10 +3,14 @@
 // with L·N and R·V clamped at zero (light from behind adds nothing), and the specular term only
 // where the light is in front of the surface. pow(0, 0) is undefined in GLSL; the limit of x^n
 // as n → 0 is 1 for x > 0, and fixed-function GL defined 0^0 = 1, so n = 0 gives a constant
-// highlight Is·ks on lit surfaces, never NaN.
+// highlight Is·ks on lit surfaces, never NaN. R·V of unit vectors exceeds 1 by an ulp or two
+// near the highlight's centre; x^n of that is above 1 for any n and overflows to Inf from
+// n ≈ 1e9, so x is clamped to 1 too: the result is in [0, 1] for every n. For huge n the
+// result is x'^n for an x' within log2's accuracy near 1 (GLSL: 2^-21 absolute, ≈ 6 ulp of x);
+// a 1-ulp change of x already changes x^1e6 by 6%.
 
 float tam_phong_specular(float r_dot_v, float n) {
-    float x = max(r_dot_v, 0.0);
+    float x = clamp(r_dot_v, 0.0, 1.0);
     if (n <= 0.0) return 1.0;
     return x > 0.0 ? exp2(n * log2(x)) : 0.0;
 }
