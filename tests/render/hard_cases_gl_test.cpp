@@ -4,8 +4,10 @@
 
 #include <fstream>
 
+#include "gl/program_builder.h"
 #include "platform/gl_backend.h"
 #include "render/workspace_renderer.h"
+#include "render/texture_library.h"
 
 namespace tamarin {
 namespace {
@@ -113,6 +115,67 @@ TEST_F(HardCases, TimeAfterLongRunsKeepsThePeriodicAnimation) {
     auto c = compare_images(*early, *late, 1.5 / 255.0);
     ASSERT_TRUE(c.ok());
     EXPECT_EQ(c->failing_pixels, 0u) << "max error " << c->max_error;
+}
+
+// Reads texture(tex, (s, 0.5)) at lod `lod` on the GPU, through the host's own upload path.
+std::vector<float> sample_row(const Image& image, const SamplerState& sampler, const std::vector<float>& s_values,
+                              float lod) {
+    gl::Texture texture = upload_texture_2d(image, sampler);
+    auto source = gl::preprocess_shader_text(
+        "#version 450 core\nlayout(local_size_x = 1) in;\nuniform sampler2D tex;\nuniform float lod;\n"
+        "layout(std430, binding = 0) buffer Io { float v[]; };\n"
+        "void main() { uint i = gl_GlobalInvocationID.x; v[i] = textureLod(tex, vec2(v[i], 0.5), lod).r; }\n",
+        "srgb_probe.comp", {}, {});
+    EXPECT_TRUE(source.ok());
+    auto build = gl::build_program({{GL_COMPUTE_SHADER, *source}});
+    EXPECT_TRUE(build.ok());
+    if (!build.ok()) return {};
+    gl::Buffer buffer = gl::Buffer::create();
+    glNamedBufferData(buffer.name(), static_cast<GLsizeiptr>(s_values.size() * sizeof(float)), s_values.data(),
+                      GL_DYNAMIC_READ);
+    glUseProgram(build.program.name());
+    glProgramUniform1f(build.program.name(), glGetUniformLocation(build.program.name(), "lod"), lod);
+    glBindTextureUnit(0, texture.name());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer.name());
+    glDispatchCompute(static_cast<GLuint>(s_values.size()), 1, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<float> out(s_values.size());
+    glGetNamedBufferSubData(buffer.name(), 0, static_cast<GLsizeiptr>(out.size() * sizeof(float)), out.data());
+    glUseProgram(0);
+    return out;
+}
+
+Image black_white(int width) {
+    Image image = make_image(width, 1, 3, PixelType::u8, ColorEncoding::srgb);
+    for (int x = width / 2; x < width; ++x)
+        for (int c = 0; c < 3; ++c) image.pixels[static_cast<std::size_t>(x * 3 + c)] = 255;
+    return image;
+}
+
+TEST_F(HardCases, SrgbTexelsAreDecodedBeforeFiltering) {
+    // Halfway between a black and a white texel the linear answer is 0.5. A gamma-space
+    // pipeline (the same bytes uploaded as plain RGBA8) filters the encoded values and yields
+    // an encoded 0.5: in linear light 0.214, far too dark.
+    const Image image = black_white(2);
+    const auto srgb = sample_row(image, {TAM_FILTER_BILINEAR, TAM_WRAP_CLAMP}, {0.5f}, 0.0f);
+    Image gamma = image;
+    gamma.encoding = ColorEncoding::linear;  // what a host that ignores sRGB would upload
+    const auto naive = sample_row(gamma, {TAM_FILTER_BILINEAR, TAM_WRAP_CLAMP}, {0.5f}, 0.0f);
+    ASSERT_EQ(srgb.size(), 1u);
+    ASSERT_EQ(naive.size(), 1u);
+    std::printf("black|white at the midpoint, linear: sRGB texture %.4f, gamma-space pipeline %.4f (as linear %.4f)\n",
+                srgb[0], naive[0], srgb_to_linear(naive[0]));
+    EXPECT_NEAR(srgb[0], 0.5, 1.0 / 255.0);  // 8-bit filtering precision
+    EXPECT_NEAR(srgb_to_linear(naive[0]), 0.214, 0.01);
+}
+
+TEST_F(HardCases, MipmapsOfSrgbTexturesAreAveragedInLinearLight) {
+    // A 2×1 black|white texture's 1×1 level holds their average. In linear light it is 0.5;
+    // stored as sRGB it reads back as 0.5 within one 8-bit step of the encoded value.
+    const auto level1 = sample_row(black_white(2), {TAM_FILTER_TRILINEAR, TAM_WRAP_CLAMP}, {0.5f}, 1.0f);
+    ASSERT_EQ(level1.size(), 1u);
+    // One 8-bit sRGB step near 0.735 encoded is 0.0037 in linear light.
+    EXPECT_NEAR(level1[0], 0.5, 0.005);
 }
 
 }  // namespace
