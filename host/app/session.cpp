@@ -20,15 +20,19 @@ void print_diagnostics(const Diagnostics& diagnostics) {
     for (const auto& d : diagnostics) print_diagnostic(d);
 }
 
-namespace {
-
-std::unique_ptr<PluginRegistry> make_registry(const SessionOptions& options) {
-    std::vector<std::filesystem::path> path = options.plugin_dirs;
+std::unique_ptr<PluginRegistry> make_registry(const std::vector<std::filesystem::path>& plugin_dirs) {
+    std::vector<std::filesystem::path> path = plugin_dirs;
     for (auto& dir : PluginRegistry::default_search_path()) path.push_back(dir);
     return std::make_unique<PluginRegistry>(std::move(path), [](const Diagnostic& d) {
         print_diagnostic(d);
     });
 }
+
+FramePrecision frame_precision(const ReplayDesc& replay) {
+    return replay.format == ImageFormat::exr ? FramePrecision::float32 : FramePrecision::srgb8;
+}
+
+namespace {
 
 std::unique_ptr<WorkspaceRenderer> build(Session& session, const SessionOptions& options,
                                          std::optional<WorkspacePlan>* plan_out) {
@@ -52,7 +56,7 @@ std::unique_ptr<WorkspaceRenderer> build(Session& session, const SessionOptions&
     auto renderer = WorkspaceRenderer::create(
         std::move(*plan), options.width > 0 ? options.width : replay.width,
         options.height > 0 ? options.height : replay.height,
-        replay.format == ImageFormat::exr ? FramePrecision::float32 : FramePrecision::srgb8, report);
+        frame_precision(replay), report);
     print_diagnostics(report);
     return renderer;
 }
@@ -61,7 +65,7 @@ std::unique_ptr<WorkspaceRenderer> build(Session& session, const SessionOptions&
 
 std::unique_ptr<Session> open_session(const SessionOptions& options) {
     auto session = std::make_unique<Session>();
-    session->plugins = make_registry(options);
+    session->plugins = make_registry(options.plugin_dirs);
     std::optional<WorkspacePlan> plan;
     build(*session, options, &plan);
     if (!plan) return nullptr;
@@ -85,7 +89,7 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
     session->renderer = WorkspaceRenderer::create(
         std::move(*plan), options.width > 0 ? options.width : replay.width,
         options.height > 0 ? options.height : replay.height,
-        replay.format == ImageFormat::exr ? FramePrecision::float32 : FramePrecision::srgb8, report);
+        frame_precision(replay), report);
     print_diagnostics(report);
     if (!session->renderer) return nullptr;
     return session;
@@ -94,7 +98,7 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
 std::unique_ptr<WorkspaceRenderer> rebuild_renderer(Session& session, const SessionOptions& options) {
     // A fresh registry so rebuilt plugins are loaded anew; the old one stays alive in the
     // session until the new renderer is known to work.
-    auto plugins = make_registry(options);
+    auto plugins = make_registry(options.plugin_dirs);
     std::swap(plugins, session.plugins);
     auto renderer = build(session, options, nullptr);
     if (!renderer) std::swap(plugins, session.plugins);

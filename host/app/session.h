@@ -37,6 +37,11 @@ std::unique_ptr<Session> open_session(const SessionOptions& options);
 // Builds a new renderer for the same backend (reload); null and printed errors on failure.
 std::unique_ptr<WorkspaceRenderer> rebuild_renderer(Session& session, const SessionOptions& options);
 
+// The plugin path: `plugin_dirs` first, then the default path; diagnostics print to stderr.
+std::unique_ptr<PluginRegistry> make_registry(const std::vector<std::filesystem::path>& plugin_dirs);
+// The precision of the frame target: float for EXR output, sRGB 8-bit for PNG.
+FramePrecision frame_precision(const ReplayDesc& replay);
+
 void print_diagnostics(const Diagnostics& diagnostics);
 // Notes (e.g. plugin declarations that overriding shaders do not use) print only when verbose.
 void set_verbose(bool verbose);

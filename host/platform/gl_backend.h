@@ -27,6 +27,13 @@ struct WindowCallbacks {
     std::function<void()> on_refresh;             // window damaged or resized: redraw
 };
 
+struct PointerCallbacks {
+    // The cursor moved by (dx, dy) screen units (y grows downwards) with the left button held.
+    std::function<void(double dx, double dy)> on_drag;
+    // The wheel turned: positive steps away from the user (zoom in), fractional on touchpads.
+    std::function<void(double steps)> on_scroll;
+};
+
 class GlBackend {
 public:
     virtual ~GlBackend() = default;
@@ -47,6 +54,10 @@ public:
     virtual void wait_events(double timeout_seconds) = 0;  // blocks; < 0 waits without limit
     virtual void set_title(const std::string& title) = 0;
     virtual void set_callbacks(WindowCallbacks callbacks) = 0;
+    virtual void set_pointer_callbacks(PointerCallbacks callbacks) { (void)callbacks; }
+    // Makes a wait_events() in progress, or the next one, return. Unlike every other member it
+    // may be called from any thread (a thread blocked on a file watcher wakes the window loop).
+    virtual void post_empty_event() {}
 };
 
 // EGL without any X server: EGL_MESA_platform_surfaceless, else EGL_EXT_platform_device.

@@ -123,6 +123,9 @@ public:
         glfwSetKeyCallback(m_window, on_key);
         glfwSetWindowRefreshCallback(m_window, on_refresh);
         glfwSetFramebufferSizeCallback(m_window, on_framebuffer_size);
+        glfwSetMouseButtonCallback(m_window, on_mouse_button);
+        glfwSetCursorPosCallback(m_window, on_cursor);
+        glfwSetScrollCallback(m_window, on_scroll);
         return ok_status();
     }
 
@@ -154,6 +157,11 @@ public:
         glfwSetWindowTitle(m_window, title.c_str());
     }
     void set_callbacks(WindowCallbacks callbacks) override { m_callbacks = std::move(callbacks); }
+    void set_pointer_callbacks(PointerCallbacks callbacks) override {
+        m_pointer = std::move(callbacks);
+    }
+    // glfwPostEmptyEvent is the one GLFW call documented as callable from any thread.
+    void post_empty_event() override { glfwPostEmptyEvent(); }
 
 private:
     static GlfwWindowBackend& self(GLFWwindow* window) {
@@ -176,10 +184,34 @@ private:
 
     static void on_framebuffer_size(GLFWwindow* window, int, int) { on_refresh(window); }
 
+    // A drag starts where the button went down, so the first motion has no jump.
+    static void on_mouse_button(GLFWwindow* window, int button, int action, int) {
+        if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+        auto& backend = self(window);
+        backend.m_dragging = action == GLFW_PRESS;
+        if (backend.m_dragging) glfwGetCursorPos(window, &backend.m_cursor_x, &backend.m_cursor_y);
+    }
+
+    static void on_cursor(GLFWwindow* window, double x, double y) {
+        auto& backend = self(window);
+        if (!backend.m_dragging) return;
+        const double dx = x - std::exchange(backend.m_cursor_x, x);
+        const double dy = y - std::exchange(backend.m_cursor_y, y);
+        if (backend.m_pointer.on_drag && (dx != 0.0 || dy != 0.0)) backend.m_pointer.on_drag(dx, dy);
+    }
+
+    static void on_scroll(GLFWwindow* window, double, double y_offset) {
+        auto& backend = self(window);
+        if (backend.m_pointer.on_scroll && y_offset != 0.0) backend.m_pointer.on_scroll(y_offset);
+    }
+
     GLFWwindow* m_window = nullptr;
     GlProfile m_profile;
     std::string m_description;
     WindowCallbacks m_callbacks;
+    PointerCallbacks m_pointer;
+    bool m_dragging = false;
+    double m_cursor_x = 0.0, m_cursor_y = 0.0;
 };
 
 }  // namespace

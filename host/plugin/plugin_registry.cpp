@@ -45,6 +45,10 @@ Expected<std::shared_ptr<PluginLibrary>> PluginRegistry::load(const std::string&
                              "; available: " + (known.empty() ? "none" : known) + ")");
 }
 
+void PluginRegistry::adopt(const std::string& name, std::shared_ptr<PluginLibrary> library) {
+    m_loaded[name] = std::move(library);
+}
+
 std::vector<std::string> PluginRegistry::available() const {
     std::set<std::string> names;
     for (const auto& dir : m_search_path) {

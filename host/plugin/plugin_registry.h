@@ -22,6 +22,10 @@ public:
     // Loads `<name>.so` from the first folder that has it; loaded libraries are cached.
     Expected<std::shared_ptr<PluginLibrary>> load(const std::string& name);
 
+    // Hot reload: from now on load(name) returns `library` (a rebuilt plugin, opened from a
+    // shadow copy). Whoever holds the previous library keeps it until they let go.
+    void adopt(const std::string& name, std::shared_ptr<PluginLibrary> library);
+
     // Names of every plugin file on the path, sorted, without loading them.
     std::vector<std::string> available() const;
     const std::vector<std::filesystem::path>& search_path() const { return m_search_path; }

@@ -58,6 +58,9 @@ public:
     std::optional<std::uint64_t> content_hash(const std::filesystem::path& file) const;
     std::size_t file_count() const { return m_hashes.size(); }
     std::size_t folder_count() const { return m_folders.size(); }
+    // The root is gone: nothing wakes fd() when it returns, so call wait() or poll() now and
+    // then (wait() itself looks every 250 ms).
+    bool root_lost() const { return m_root_lost; }
 
     // Problems met while running: a folder that could not be watched, a lost root, an event
     // queue overflow (after which everything is rescanned). Cleared by the call.

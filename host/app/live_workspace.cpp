@@ -1,0 +1,423 @@
+#include "app/live_workspace.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+#include "reload/content_hash.h"
+#include "reload/plugin_shadow_copy.h"
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Paths compared as the same file: symlinks and `..` resolved (the file itself may be gone).
+fs::path key(const fs::path& file) {
+    std::error_code ec;
+    fs::path canonical = fs::weakly_canonical(file, ec);
+    return ec ? file.lexically_normal() : canonical;
+}
+
+bool is_within(const fs::path& path, const fs::path& folder) {
+    const auto mismatch = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
+    return mismatch.first == folder.end();
+}
+
+bool file_exists(const fs::path& file) {
+    std::error_code ec;
+    return fs::exists(file, ec);
+}
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+    if (from.empty()) return;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+}
+
+// Every file a technique's textures are read from, as the workspace names them.
+std::vector<fs::path> texture_files(const TechniqueDesc& entry) {
+    std::vector<fs::path> files;
+    for (const auto& t : entry.textures) {
+        if (t.file) files.push_back(*t.file);
+        if (t.cross) files.push_back(*t.cross);
+        if (t.equirect) files.push_back(*t.equirect);
+        files.insert(files.end(), t.cube_faces.begin(), t.cube_faces.end());
+    }
+    return files;
+}
+
+constexpr int k_default_size = 512;
+
+}  // namespace
+
+std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
+    std::unique_ptr<LiveWorkspace> live(new LiveWorkspace());
+    live->m_options = std::move(options);
+    const SessionOptions& session = live->m_options.session;
+
+    // The folder is watched; the manifest is workspace.toml in it, or the .toml file given.
+    std::error_code ec;
+    fs::path folder = session.workspace;
+    fs::path manifest_name = "workspace.toml";
+    if (fs::is_regular_file(folder, ec)) {
+        manifest_name = folder.filename();
+        folder = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
+    }
+    live->m_root = fs::canonical(folder, ec);
+    if (ec || !fs::is_directory(live->m_root, ec)) {
+        print_diagnostic(Diagnostic::error(session.workspace.string(), 0, 0,
+                                           "cannot watch the workspace: it is not a folder"));
+        return nullptr;
+    }
+    live->m_manifest = live->m_root / manifest_name;
+    live->m_library = live->m_options.library ? *live->m_options.library : ShaderLibrary::default_library();
+
+    std::vector<fs::path> search_path = session.plugin_dirs;
+    for (auto& dir : PluginRegistry::default_search_path()) search_path.push_back(dir);
+    LiveWorkspace* self = live.get();
+    live->m_plugins = std::make_unique<PluginRegistry>(search_path, [self](const Diagnostic& d) {
+        self->report(d);
+    });
+    auto shadow = ShadowDir::create();
+    if (!shadow) {
+        print_diagnostic(shadow.error());
+        return nullptr;
+    }
+    live->m_shadow = std::move(*shadow);
+    for (const auto& dir : live->m_options.ignore) live->m_ignore.push_back(key(fs::absolute(dir, ec)));
+
+    // Watch first, build second: a save made while the first build runs is not missed.
+    std::vector<fs::path> roots{live->m_root};
+    const auto add_root = [&](const fs::path& dir, std::vector<fs::path>* also) {
+        std::error_code dir_ec;
+        const fs::path canonical = fs::canonical(dir, dir_ec);
+        if (dir_ec || !fs::is_directory(canonical, dir_ec)) return;  // a folder made later is not watched
+        if (also) also->push_back(canonical);
+        for (const auto& root : roots)
+            if (is_within(canonical, root) || is_within(root, canonical)) return;
+        roots.push_back(canonical);
+    };
+    for (const auto& dir : live->m_library.dirs) add_root(dir, nullptr);
+    for (const auto& dir : search_path) add_root(dir, &live->m_plugin_folders);
+    for (const auto& root : roots) {
+        auto watcher = FileWatcher::create(root, live->m_options.watch);
+        if (!watcher) {
+            print_diagnostic(watcher.error());
+            if (root == live->m_root) return nullptr;
+            continue;  // the workspace still reloads; this folder's changes are not seen
+        }
+        live->m_watchers.push_back(std::move(*watcher));
+    }
+
+    // A window's size is known before the workspace builds: it opens even when the first build
+    // fails, and shows the error in its title.
+    int width = session.width, height = session.height;
+    if (width <= 0 || height <= 0) {
+        auto peek = load_workspace(live->m_manifest);
+        width = peek ? peek->replay.width : k_default_size;
+        height = peek ? peek->replay.height : k_default_size;
+    }
+    GlContextRequest request;
+    request.profile = GlProfile::compatibility;
+    auto backend = session.window ? create_window_backend(request, width, height, "Tamarin — " + live->m_root.filename().string())
+                                  : create_headless_backend(request);
+    if (!backend) {
+        print_diagnostic(backend.error());
+        return nullptr;
+    }
+    live->m_backend = std::move(*backend);
+    live->m_backend->make_current();
+    live->reload_workspace(false);
+    return live;
+}
+
+LiveWorkspace::~LiveWorkspace() {
+    // GL objects go while their context is current; the libraries they came from go after.
+    if (m_backend) m_backend->make_current();
+    m_renderer.reset();
+}
+
+std::vector<fs::path> LiveWorkspace::watched_folders() const {
+    std::vector<fs::path> folders;
+    for (const auto& w : m_watchers) folders.push_back(w.root());
+    return folders;
+}
+
+std::vector<int> LiveWorkspace::fds() const {
+    std::vector<int> fds;
+    for (const auto& w : m_watchers) fds.push_back(w.fd());
+    return fds;
+}
+
+std::optional<std::chrono::milliseconds> LiveWorkspace::wake_interval() const {
+    for (const auto& w : m_watchers)
+        if (w.root_lost()) return std::chrono::milliseconds(250);
+    return std::nullopt;
+}
+
+LiveUpdate LiveWorkspace::process() {
+    std::vector<fs::path> changes;
+    for (auto& watcher : m_watchers) {
+        std::vector<fs::path> found = watcher.poll();
+        changes.insert(changes.end(), found.begin(), found.end());
+        report_all(watcher.take_problems());
+    }
+    if (changes.empty()) return {};
+    return apply(changes);
+}
+
+LiveUpdate LiveWorkspace::reload_all() {
+    LiveUpdate update;
+    update.handled = true;
+    if (reload_workspace(true)) update.reloaded = true;
+    else update.failed = true;
+    return update;
+}
+
+std::string LiveWorkspace::error_of(std::size_t i) const {
+    if (!m_workspace_error.empty()) return m_workspace_error;
+    const auto found = m_technique_errors.find(i);
+    return found == m_technique_errors.end() ? std::string() : found->second;
+}
+
+LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes) {
+    LiveUpdate update;
+    const fs::path manifest = key(m_manifest);
+    bool manifest_changed = false;
+    std::set<std::string> plugin_changes;
+    std::set<fs::path> files;
+    for (const auto& change : changes) {
+        const fs::path file = key(change);
+        if (std::any_of(m_ignore.begin(), m_ignore.end(), [&](const fs::path& f) { return is_within(file, f); }))
+            continue;
+        if (file == manifest) manifest_changed = true;
+        else if (file.extension() == ".so" && is_plugin_folder(file.parent_path()))
+            plugin_changes.insert(file.stem().string());
+        else
+            files.insert(file);
+    }
+    if (!manifest_changed && plugin_changes.empty() && files.empty()) return update;
+    update.handled = true;
+
+    // Plugins first, so that the techniques planned below see the new library.
+    std::set<std::string> adopted;
+    for (const auto& name : plugin_changes) {
+        const auto loaded = m_plugin_sources.find(name);
+        if (loaded == m_plugin_sources.end()) continue;  // nobody uses it yet: a workspace that needs it loads it
+        const auto current = find_plugin_file(name);
+        if (!current) {
+            note(loaded->second.file, "plugin '" + name + "' is gone; keeping the loaded one until it returns");
+            continue;
+        }
+        auto result = load_plugin(name, false);
+        if (!result) {
+            Diagnostic d = result.error();
+            d.message += "; keeping the loaded version";
+            report(std::move(d));
+            update.failed = true;
+        } else if (*result) {
+            adopted.insert(name);
+            note(*current, "reloaded plugin '" + name + "'");
+        }
+    }
+
+    if (manifest_changed && !file_exists(m_manifest)) {
+        note(m_manifest, "deleted; keeping the last good workspace until it returns");
+        manifest_changed = false;
+    }
+    // A workspace that did not build is retried on every change: any file may be the fix (a
+    // plugin that appeared, an include that was missing).
+    if (manifest_changed || m_workspace_failed || !m_renderer) {
+        if (manifest_changed || !files.empty() || !plugin_changes.empty()) {
+            if (reload_workspace(false)) update.reloaded = true;
+            else update.failed = true;
+        }
+        return update;
+    }
+
+    WorkspaceRenderer& renderer = *m_renderer;
+    const std::size_t count = renderer.technique_count();
+    std::vector<std::vector<fs::path>> dependencies(count);
+    std::set<fs::path> known;
+    for (std::size_t i = 0; i < count; ++i) {
+        dependencies[i] = technique_files(i);
+        known.insert(dependencies[i].begin(), dependencies[i].end());
+        // Forget the uploads of changed images so that the rebuilds below read them again; a
+        // technique that is not rebuilt keeps drawing with the texture it holds.
+        for (const auto& texture : texture_files(renderer.technique(i).plan().entry))
+            if (files.count(key(texture))) renderer.invalidate_texture_file(texture);
+    }
+    // A new file nobody reads yet may be what a failed technique was missing.
+    const bool new_file = std::any_of(files.begin(), files.end(),
+                                      [&](const fs::path& f) { return !known.count(f) && file_exists(f); });
+
+    std::set<fs::path> noted;
+    for (std::size_t i = 0; i < count; ++i) {
+        std::vector<fs::path> gone;
+        bool touched = false;
+        for (const auto& file : dependencies[i]) {
+            if (!files.count(file)) continue;
+            touched = true;
+            if (!file_exists(file)) gone.push_back(file);
+        }
+        const bool plugin = adopted.count(renderer.technique(i).plan().entry.plugin) > 0;
+        const bool retry = m_technique_errors.count(i) > 0 && new_file;
+        if (!touched && !plugin && !retry) continue;
+        if (gone.empty()) {
+            if (rebuild(i)) update.rebuilt.push_back(i);
+            else update.failed = true;
+            continue;
+        }
+        // A file it read is gone. It may no longer need it (the same save dropped the
+        // #include); otherwise it waits, with a note rather than the error, for the file.
+        std::vector<Diagnostic> quiet;
+        m_capture = &quiet;
+        const bool built = rebuild(i);
+        m_capture = nullptr;
+        if (built) {
+            update.rebuilt.push_back(i);
+            continue;
+        }
+        for (const auto& file : gone)
+            if (noted.insert(file).second)
+                note(file, "deleted; keeping the last good state until it returns");
+        m_technique_errors[i] = "waiting for " + display_path(gone.front()) + " to return";
+    }
+    return update;
+}
+
+bool LiveWorkspace::reload_workspace(bool fresh_plugins) {
+    m_first_error.clear();
+    const std::string& only = m_options.session.technique;
+    const bool built = [&] {
+        auto workspace = load_workspace(m_manifest);
+        if (!workspace) {
+            report(workspace.error());
+            return false;
+        }
+        for (const auto& entry : workspace->techniques) {
+            if (!only.empty() && entry.name != only) continue;
+            auto loaded = load_plugin(entry.plugin, fresh_plugins);
+            if (!loaded) {
+                report(loaded.error());
+                return false;
+            }
+        }
+        const ReplayDesc replay = workspace->replay;
+        auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only);
+        if (!plan) {
+            report(plan.error());
+            return false;
+        }
+        m_builds += plan->techniques.size();
+        const SessionOptions& session = m_options.session;
+        Diagnostics diagnostics;
+        m_backend->make_current();
+        auto renderer = WorkspaceRenderer::create(
+            std::move(*plan), session.width > 0 ? session.width : replay.width,
+            session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics);
+        report_all(diagnostics);
+        if (!renderer) return false;
+        m_renderer = std::move(renderer);
+        return true;
+    }();
+    m_workspace_failed = !built;
+    if (built) {
+        m_workspace_error.clear();
+        m_technique_errors.clear();
+    } else {
+        m_workspace_error = m_first_error.empty() ? "the workspace did not build" : m_first_error;
+    }
+    return built;
+}
+
+bool LiveWorkspace::rebuild(std::size_t i) {
+    ++m_builds;
+    m_first_error.clear();
+    // A copy: the technique being replaced owns the entry.
+    const TechniqueDesc entry = m_renderer->technique(i).plan().entry;
+    bool built = false;
+    auto plan = plan_technique(entry, *m_plugins, m_library);
+    if (!plan) {
+        report(plan.error());
+    } else {
+        Diagnostics diagnostics;
+        m_backend->make_current();
+        built = m_renderer->replace_technique(i, std::move(*plan), diagnostics);
+        report_all(diagnostics);
+    }
+    if (built) m_technique_errors.erase(i);
+    else m_technique_errors[i] = m_first_error.empty() ? "the technique did not build" : m_first_error;
+    return built;
+}
+
+Expected<bool> LiveWorkspace::load_plugin(const std::string& name, bool force) {
+    const auto file = find_plugin_file(name);
+    if (!file) return false;  // the planner reports it, with the search path
+    const std::optional<std::uint64_t> hash = ContentHash::of_file(*file);
+    const auto known = m_plugin_sources.find(name);
+    if (!force && known != m_plugin_sources.end() && known->second.file == *file && hash &&
+        known->second.hash == *hash)
+        return false;
+    // A linker may close the file before it is all there; its next write is another change.
+    if (!is_complete_elf(*file))
+        return Diagnostic::warning(file->string(), 0, 0,
+                                   "plugin '" + name + "' is not a complete library (still being written?)");
+    // dlopen never maps the file a compiler writes: a private copy is loaded instead.
+    auto copy = m_shadow->copy(*file);
+    if (!copy) return copy.error();
+    m_shadow_names[*copy] = *file;
+    auto library = PluginLibrary::open(*copy, name, [this](const Diagnostic& d) { report(d); });
+    std::error_code ec;
+    fs::remove(*copy, ec);  // the mapping stays: nothing piles up in the shadow folder
+    if (!library) return library.error();
+    if (auto description = (*library)->describe(); !description) return description.error();
+    m_plugins->adopt(name, *library);
+    m_plugin_sources[name] = PluginSource{*file, hash.value_or(0)};
+    return true;
+}
+
+std::optional<fs::path> LiveWorkspace::find_plugin_file(const std::string& name) const {
+    for (const auto& dir : m_plugins->search_path()) {
+        const fs::path file = dir / (name + ".so");
+        std::error_code ec;
+        if (fs::is_regular_file(file, ec)) return file;
+    }
+    return std::nullopt;
+}
+
+std::vector<fs::path> LiveWorkspace::technique_files(std::size_t i) const {
+    const TechniquePlan& plan = m_renderer->technique(i).plan();
+    std::vector<fs::path> files;
+    for (const auto& file : plan.dependencies()) files.push_back(key(file));
+    for (const auto& file : texture_files(plan.entry)) files.push_back(key(file));
+    return files;
+}
+
+bool LiveWorkspace::is_plugin_folder(const fs::path& folder) const {
+    return std::find(m_plugin_folders.begin(), m_plugin_folders.end(), folder) != m_plugin_folders.end();
+}
+
+void LiveWorkspace::report(Diagnostic d) {
+    for (const auto& [copy, library] : m_shadow_names) {
+        replace_all(d.file, copy.string(), library.string());
+        replace_all(d.message, copy.string(), library.string());
+    }
+    if (d.severity == Severity::error && m_first_error.empty()) m_first_error = format_diagnostic(d);
+    if (m_capture) m_capture->push_back(std::move(d));
+    else print_diagnostic(d);
+}
+
+void LiveWorkspace::report_all(const Diagnostics& diagnostics) {
+    for (const auto& d : diagnostics) report(d);
+}
+
+void LiveWorkspace::note(const fs::path& file, const std::string& message) {
+    // Printed whatever --verbose says: these are what the user's last save did.
+    Diagnostic d{Severity::note, display_path(file), 0, 0, message};
+    std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+}
+
+}  // namespace tamarin

@@ -1,0 +1,126 @@
+// The reload engine behind `tamarin watch` and `tamarin run`: a workspace that follows its files.
+// It watches the workspace folder, the shader library and the plugin folders (inotify, no
+// polling), and on every change set rebuilds exactly what depends on the changed files:
+//   workspace.toml      → the whole workspace is planned and built again;
+//   a shader file       → the techniques whose programs read it (through #include too);
+//   a texture file      → the techniques that bind it, with the texture uploaded again;
+//   a plugin <name>.so  → loaded from a shadow copy once complete, then its techniques.
+// Whatever fails keeps the last good state drawing, and says why once; a deleted file keeps it
+// until the file returns. The context is always a compatibility profile (it runs GLSL 4.50 core
+// programs too), so no reload ever needs another context.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/session.h"
+#include "reload/file_watcher.h"
+#include "reload/shadow_dir.h"
+
+namespace tamarin {
+
+struct LiveOptions {
+    SessionOptions session;                     // window = true opens a window
+    FileWatcherOptions watch;
+    std::optional<ShaderLibrary> library;       // default: ShaderLibrary::default_library()
+    std::vector<std::filesystem::path> ignore;  // folders whose changes mean nothing (the output)
+};
+
+// What one change set did.
+struct LiveUpdate {
+    bool handled = false;              // a change set was read (it may have changed nothing)
+    bool reloaded = false;             // the workspace was rebuilt: every technique is new
+    std::vector<std::size_t> rebuilt;  // techniques built anew, ascending (when not reloaded)
+    bool failed = false;               // an error was printed; the last good state stays
+    bool changed() const { return reloaded || !rebuilt.empty(); }
+};
+
+class LiveWorkspace {
+public:
+    // Opens the context (a window when options.session.window), starts the watchers and builds
+    // the workspace. A workspace that does not build yet is not fatal: the errors are printed
+    // and ready() stays false until a change makes it build. Null, after printing why, when the
+    // folder cannot be watched or no context can be made.
+    static std::unique_ptr<LiveWorkspace> open(LiveOptions options);
+    ~LiveWorkspace();
+    LiveWorkspace(const LiveWorkspace&) = delete;
+    LiveWorkspace& operator=(const LiveWorkspace&) = delete;
+
+    bool ready() const { return m_renderer != nullptr; }
+    WorkspaceRenderer& renderer() { return *m_renderer; }
+    GlBackend& backend() { return *m_backend; }
+    PluginRegistry& plugins() { return *m_plugins; }
+    const ShaderLibrary& library() const { return m_library; }
+    const std::filesystem::path& root() const { return m_root; }
+    std::vector<std::filesystem::path> watched_folders() const;
+
+    // Readable when a change may be queued: wait on these (poll, or a thread for the window).
+    std::vector<int> fds() const;
+    // Set while a watched folder itself is gone: nothing wakes the fds when it returns, so call
+    // process() at least this often.
+    std::optional<std::chrono::milliseconds> wake_interval() const;
+
+    // Reads what the watchers have queued (at once when nothing is) and applies it.
+    LiveUpdate process();
+    // Key R: every plugin from a fresh shadow copy, the workspace, every texture. On failure the
+    // old state stays.
+    LiveUpdate reload_all();
+
+    // The error that keeps technique `i` (or the workspace) from its newest state; "" when none.
+    std::string error_of(std::size_t i) const;
+    // Technique builds attempted so far (the initial ones included): tests count rebuilds.
+    std::size_t builds() const { return m_builds; }
+
+private:
+    LiveWorkspace() = default;
+    struct PluginSource {
+        std::filesystem::path file;
+        std::uint64_t hash = 0;
+    };
+
+    LiveUpdate apply(const std::vector<std::filesystem::path>& changes);
+    bool reload_workspace(bool fresh_plugins);
+    bool rebuild(std::size_t i);
+    // Loads <name>.so from a shadow copy unless the same bytes are loaded already. Returns
+    // whether a new library was adopted; an error when the file is bad (the old one stays).
+    Expected<bool> load_plugin(const std::string& name, bool force);
+    std::optional<std::filesystem::path> find_plugin_file(const std::string& name) const;
+    std::vector<std::filesystem::path> technique_files(std::size_t i) const;
+    bool is_plugin_folder(const std::filesystem::path& folder) const;
+
+    // Every message goes through here: shadow-copy paths become the library's own path, and
+    // errors are remembered for the window title.
+    void report(Diagnostic d);
+    void report_all(const Diagnostics& diagnostics);
+    void note(const std::filesystem::path& file, const std::string& message);
+
+    LiveOptions m_options;
+    std::filesystem::path m_root;      // the workspace folder, canonical
+    std::filesystem::path m_manifest;  // m_root / workspace.toml
+    ShaderLibrary m_library;
+    std::unique_ptr<PluginRegistry> m_plugins;
+    std::optional<ShadowDir> m_shadow;
+    std::map<std::filesystem::path, std::filesystem::path> m_shadow_names;  // copy → library
+    std::map<std::string, PluginSource> m_plugin_sources;                   // what is adopted
+    std::vector<std::filesystem::path> m_plugin_folders;                    // canonical
+    std::vector<std::filesystem::path> m_ignore;                            // canonical
+    std::vector<FileWatcher> m_watchers;
+    std::unique_ptr<GlBackend> m_backend;
+    std::unique_ptr<WorkspaceRenderer> m_renderer;  // null until the workspace first builds
+
+    bool m_workspace_failed = false;  // the newest workspace.toml did not build
+    std::string m_workspace_error;
+    std::map<std::size_t, std::string> m_technique_errors;  // techniques stuck on an old build
+    std::string m_first_error;                  // the first error report() saw since cleared
+    std::vector<Diagnostic>* m_capture = nullptr;  // when set, report() keeps instead of printing
+    std::size_t m_builds = 0;
+};
+
+}  // namespace tamarin

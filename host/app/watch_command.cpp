@@ -1,0 +1,107 @@
+// tamarin watch: the reload engine without a window. The first build writes every technique's
+// image, as replay's frame 0; then each change set that builds rewrites the images of the
+// techniques it rebuilt, and each failure prints its diagnostics and leaves the images alone.
+// Idle, it blocks in poll() on the watchers and the stop signal; nothing polls on a timer.
+#include <poll.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <algorithm>
+
+#include "app/commands.h"
+#include "app/live_workspace.h"
+#include "app/stop_signal.h"
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+fs::path frame_file(const fs::path& out, const std::string& technique, int frame, ImageFormat format) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.%s", frame, format == ImageFormat::exr ? "exr" : "png");
+    return out / technique / name;
+}
+
+fs::path default_output(const fs::path& workspace) {
+    std::error_code ec;
+    fs::path folder = fs::weakly_canonical(fs::absolute(workspace, ec), ec);
+    if (folder.extension() == ".toml") folder = folder.parent_path();
+    return fs::path("out") / folder.filename();
+}
+
+namespace {
+
+// Renders technique `i` as frame 0 and writes it atomically; prints the path, or why not.
+bool write_frame(LiveWorkspace& live, const fs::path& out, std::size_t i) {
+    WorkspaceRenderer& renderer = live.renderer();
+    auto image = renderer.render_image(i, FrameInfo{0, 0.0, 0.0});
+    if (!image) {
+        print_diagnostic(image.error());
+        return false;
+    }
+    const fs::path file = frame_file(out, renderer.technique(i).name(), 0, renderer.workspace().replay.format);
+    if (auto saved = save_image(*image, file); !saved) {
+        print_diagnostic(saved.error());
+        return false;
+    }
+    std::printf("%s\n", file.string().c_str());
+    return true;
+}
+
+}  // namespace
+
+int watch_command(const WatchOptions& options) {
+    // Line-buffered even into a pipe: whoever reads our output sees each image as it is written.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    const int stop_fd = install_stop_signals();
+    if (stop_fd < 0) {
+        std::fprintf(stderr, "tamarin: error: cannot install the signal handlers: %s\n", std::strerror(errno));
+        return k_exit_error;
+    }
+
+    LiveOptions live_options;
+    live_options.session = options.session;
+    live_options.session.window = false;
+    if (options.settle_ms >= 0) {
+        live_options.watch.settle = std::chrono::milliseconds(options.settle_ms);
+        live_options.watch.settle_limit = std::max(live_options.watch.settle_limit, live_options.watch.settle);
+    }
+    const fs::path out = options.out.empty() ? default_output(options.session.workspace) : options.out;
+    live_options.ignore.push_back(out);  // our own images are not changes
+    auto live = LiveWorkspace::open(std::move(live_options));
+    if (!live) return k_exit_error;
+
+    const auto write_all = [&] {
+        for (std::size_t i = 0; i < live->renderer().technique_count(); ++i) write_frame(*live, out, i);
+    };
+    if (live->ready()) write_all();
+    else std::fprintf(stderr, "tamarin: the workspace does not build yet; waiting for a change\n");
+    std::string folders;
+    for (const auto& folder : live->watched_folders())
+        folders += (folders.empty() ? "" : ", ") + display_path(folder);
+    std::fprintf(stderr, "tamarin: watching %s (Ctrl-C stops)\n", folders.c_str());
+
+    int handled = 0;
+    std::vector<pollfd> fds;
+    for (int fd : live->fds()) fds.push_back({fd, POLLIN, 0});
+    fds.push_back({stop_fd, POLLIN, 0});
+    while (!stop_requested()) {
+        const auto interval = live->wake_interval();
+        const int ready = ::poll(fds.data(), fds.size(), interval ? static_cast<int>(interval->count()) : -1);
+        if (ready < 0 && errno != EINTR) {
+            std::fprintf(stderr, "tamarin: error: poll: %s\n", std::strerror(errno));
+            return k_exit_error;
+        }
+        if (stop_requested()) break;
+        const LiveUpdate update = live->process();
+        if (!update.handled) continue;
+        if (update.reloaded) write_all();
+        else
+            for (std::size_t i : update.rebuilt) write_frame(*live, out, i);
+        if (options.exit_after > 0 && ++handled >= options.exit_after) break;
+    }
+    return k_exit_ok;
+}
+
+}  // namespace tamarin

@@ -1,0 +1,263 @@
+// `tamarin watch` end to end: a user's editor saves files in the workspace while watch runs,
+// and the images follow. Each editor save style is seen; bursts end in the last content; an
+// include rebuilds exactly its dependants; a broken or deleted file never changes the image it
+// had, and fixing it recovers.
+#include "watch_fixture.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace tamarin::testing {
+namespace {
+
+// The ways editors save (see tests/reload for what the watcher sees of each).
+enum class SaveStyle { in_place, truncate_write, temp_rename, backup_rename, delete_create };
+
+bool write_fd(const fs::path& file, const std::string& bytes, int flags, bool truncate_after = false) {
+    const int fd = ::open(file.c_str(), flags | O_CLOEXEC, 0644);
+    if (fd < 0) return false;
+    bool ok = ::write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size());
+    if (truncate_after) ok = ::ftruncate(fd, static_cast<off_t>(bytes.size())) == 0 && ok;
+    return ::close(fd) == 0 && ok;
+}
+
+bool save(const fs::path& file, const std::string& bytes, SaveStyle style) {
+    const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".tmp-save");
+    const fs::path backup = file.parent_path() / (file.filename().string() + "~");
+    switch (style) {
+    case SaveStyle::in_place:  // same inode, no O_TRUNC: overwritten from the start
+        return write_fd(file, bytes, O_WRONLY, true);
+    case SaveStyle::truncate_write:
+        return write_fd(file, bytes, O_WRONLY | O_TRUNC);
+    case SaveStyle::temp_rename:  // VS Code, vim backupcopy=no, JetBrains safe write, emacs
+        return write_fd(temp, bytes, O_WRONLY | O_CREAT | O_TRUNC) && std::rename(temp.c_str(), file.c_str()) == 0;
+    case SaveStyle::backup_rename:  // vim's writebackup: the old file moves aside, a new one is made
+        return std::rename(file.c_str(), backup.c_str()) == 0 &&
+               write_fd(file, bytes, O_WRONLY | O_CREAT | O_EXCL) && ::unlink(backup.c_str()) == 0;
+    case SaveStyle::delete_create:
+        return ::unlink(file.c_str()) == 0 && write_fd(file, bytes, O_WRONLY | O_CREAT | O_EXCL);
+    }
+    return false;
+}
+
+class WatchSaveStyle : public WatchTest, public ::testing::WithParamInterface<SaveStyle> {};
+
+TEST_P(WatchSaveStyle, EverySaveRendersTheNewContent) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    ASSERT_TRUE(save(ws("a.frag"), colour_shader(k_green_rgb), GetParam()));
+    EXPECT_TRUE(shows("a", k_green));
+    // And again: the watch survives the style (a rename leaves no stale watch behind).
+    ASSERT_TRUE(save(ws("a.frag"), colour_shader(k_blue_rgb), GetParam()));
+    EXPECT_TRUE(shows("a", k_blue));
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, WatchSaveStyle,
+                         ::testing::Values(SaveStyle::in_place, SaveStyle::truncate_write, SaveStyle::temp_rename,
+                                           SaveStyle::backup_rename, SaveStyle::delete_create),
+                         [](const ::testing::TestParamInfo<SaveStyle>& style) {
+                             switch (style.param) {
+                             case SaveStyle::in_place: return "in_place";
+                             case SaveStyle::truncate_write: return "truncate_write";
+                             case SaveStyle::temp_rename: return "temp_rename";
+                             case SaveStyle::backup_rename: return "backup_rename";
+                             case SaveStyle::delete_create: return "delete_create";
+                             }
+                             return "unknown";
+                         });
+
+using Watch = WatchTest;
+
+TEST_F(Watch, ABurstOfSavesEndsInTheLastContent) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    constexpr int saves = 100;
+    for (int i = 0; i < saves; ++i) {
+        const std::string& rgb = i == saves - 1 ? k_green_rgb : i % 2 ? k_red_rgb : k_blue_rgb;
+        ASSERT_TRUE(save(ws("a.frag"), colour_shader(rgb, "save " + std::to_string(i)), SaveStyle::truncate_write));
+    }
+    ASSERT_TRUE(shows("a", k_green));
+    ASSERT_EQ(m_watch->finish(SIGTERM), 0) << output();
+    // Coalesced: far fewer images than saves, and the one left is the last content.
+    const std::size_t renders = written("a") - 1;
+    std::printf("%d saves in a burst: %zu re-render(s)\n", saves, renders);
+    EXPECT_GE(renders, 1u);
+    EXPECT_LT(renders, static_cast<std::size_t>(saves)) << output();
+    EXPECT_EQ(centre_colour(image("a")), k_green);
+}
+
+TEST_F(Watch, AnIncludeRebuildsExactlyItsDependants) {
+    workspace(technique("a", "a.frag") + technique("b", "b.frag"));
+    write("ws/a.frag", "#version 450 core\n#include \"common.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+    write("ws/common.glsl", "vec4 colour() {\n    return vec4(1.0, 0.0, 0.0, 1.0);\n}\n");
+    write("ws/b.frag", colour_shader(k_blue_rgb));
+    write("ws/notes.txt", "not read by any technique\n");
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    ASSERT_TRUE(shows("b", k_blue));
+
+    write("ws/notes.txt", "still not read by any technique\n");
+    write("ws/common.glsl", "vec4 colour() {\n    return vec4(0.0, 1.0, 0.0, 1.0);\n}\n");
+    ASSERT_TRUE(shows("a", k_green));
+    write("ws/b.frag", colour_shader(k_green_rgb));
+    ASSERT_TRUE(shows("b", k_green));
+    ASSERT_EQ(m_watch->finish(SIGTERM), 0) << output();
+    // Each image: the first build, then one rebuild for the one change that reached it.
+    EXPECT_EQ(written("a"), 2u) << output();
+    EXPECT_EQ(written("b"), 2u) << output();
+}
+
+TEST_F(Watch, ABrokenShaderKeepsTheLastImageAndAFixRecovers) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    const std::string before = read_bytes(image("a"));
+
+    write("ws/a.frag", "#version 450 core\nout vec4 c;\nvoid main() {\n    c = nope;\n}\n");
+    // The column is the driver's (Mesa points just past the '=').
+    ASSERT_TRUE(said("error: `nope' undeclared"));
+    EXPECT_NE(output().find(ws("a.frag").string() + ":4:"), std::string::npos) << output();
+    EXPECT_EQ(read_bytes(image("a")), before) << "a broken save changed the image";
+    EXPECT_EQ(written("a"), 1u) << output();
+
+    write("ws/a.frag", colour_shader(k_green_rgb));
+    EXPECT_TRUE(shows("a", k_green));
+}
+
+TEST_F(Watch, AnErrorInsideAnIncludePointsIntoTheInclude) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", "#version 450 core\n#include \"lib/common.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+    write("ws/lib/common.glsl", "vec4 colour() {\n    return vec4(1.0, 0.0, 0.0, 1.0);\n}\n");
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    const std::string before = read_bytes(image("a"));
+
+    write("ws/lib/common.glsl", "vec4 colour() {\n    return vec4(1.0, 0.0, 0.0, 1.0) * missing;\n}\n");
+    ASSERT_TRUE(said(ws("lib/common.glsl").string() + ":2:"));
+    EXPECT_NE(output().find("error: `missing' undeclared"), std::string::npos) << output();
+    EXPECT_EQ(read_bytes(image("a")), before);
+
+    write("ws/lib/common.glsl", "vec4 colour() {\n    return vec4(0.0, 0.0, 1.0, 1.0);\n}\n");
+    EXPECT_TRUE(shows("a", k_blue));
+}
+
+TEST_F(Watch, AMissingIncludeThatAppearsInANewFolderIsPickedUp) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    const std::string before = read_bytes(image("a"));
+
+    // The include does not exist yet: an error at the directive, and the image stays.
+    write("ws/a.frag", "#version 450 core\n#include \"sub/common.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+    ASSERT_TRUE(said(ws("a.frag").string() + ":2:"));
+    EXPECT_EQ(read_bytes(image("a")), before);
+    // A new folder with the file in it: the failed technique is tried again.
+    write("ws/sub/common.glsl", "vec4 colour() {\n    return vec4(0.0, 1.0, 0.0, 1.0);\n}\n");
+    ASSERT_TRUE(shows("a", k_green));
+    // And the new folder is watched from now on.
+    write("ws/sub/common.glsl", "vec4 colour() {\n    return vec4(0.0, 0.0, 1.0, 1.0);\n}\n");
+    EXPECT_TRUE(shows("a", k_blue));
+}
+
+TEST_F(Watch, ADeletedFileKeepsTheLastImageUntilItReturns) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", "#version 450 core\n#include \"common.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+    write("ws/common.glsl", "vec4 colour() {\n    return vec4(1.0, 0.0, 0.0, 1.0);\n}\n");
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    const std::string before = read_bytes(image("a"));
+
+    fs::remove(ws("common.glsl"));
+    ASSERT_TRUE(said(ws("common.glsl").string() + ": note: deleted; keeping the last good state until it returns"));
+    EXPECT_EQ(read_bytes(image("a")), before);
+    EXPECT_EQ(output().find("error"), std::string::npos) << "a deletion is not an error:\n" << output();
+    write("ws/common.glsl", "vec4 colour() {\n    return vec4(0.0, 1.0, 0.0, 1.0);\n}\n");
+    ASSERT_TRUE(shows("a", k_green));
+
+    fs::remove(ws("a.frag"));
+    ASSERT_TRUE(said(ws("a.frag").string() + ": note: deleted"));
+    write("ws/a.frag", colour_shader(k_blue_rgb));
+    EXPECT_TRUE(shows("a", k_blue));
+}
+
+TEST_F(Watch, ATextureFileIsReadAgainWhenItChanges) {
+    workspace(technique("a", "a.frag", "solid", "[technique.textures]\ntex = \"colour.png\"\n"));
+    write("ws/a.frag", "#version 450 core\nuniform sampler2D tex;\nout vec4 c;\nvoid main() { c = texture(tex, vec2(0.5)); }\n");
+    const auto solid_image = [](std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+        Image image = make_image(4, 4, 3, PixelType::u8, ColorEncoding::srgb);
+        for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
+            image.pixels[i] = r;
+            image.pixels[i + 1] = g;
+            image.pixels[i + 2] = b;
+        }
+        return image;
+    };
+    ASSERT_TRUE(save_image(solid_image(255, 0, 0), ws("colour.png")).ok());
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    // save_image writes a temporary and renames it over, like an image editor's safe save.
+    ASSERT_TRUE(save_image(solid_image(0, 0, 255), ws("colour.png")).ok());
+    EXPECT_TRUE(shows("a", k_blue));
+}
+
+TEST_F(Watch, AManifestChangeReloadsTheWorkspaceAndABrokenOneKeepsIt) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    write("ws/b.frag", colour_shader(k_green_rgb));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+
+    workspace(technique("a", "b.frag"));
+    ASSERT_TRUE(shows("a", k_green));
+    const std::string before = read_bytes(image("a"));
+
+    workspace(technique("a", "a.frag", "solid", "fragmnet = \"b.frag\"\n"));
+    ASSERT_TRUE(said(ws("workspace.toml").string() + ":10:1: error: unknown key 'fragmnet'"));
+    EXPECT_EQ(read_bytes(image("a")), before);
+
+    workspace(technique("a", "a.frag"));
+    EXPECT_TRUE(shows("a", k_red));
+}
+
+TEST_F(Watch, StopsCleanlyOnSigint) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start());
+    EXPECT_EQ(m_watch->finish(SIGINT), 0) << output();
+}
+
+TEST_F(Watch, ExitAfterStopsByItself) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start({"--exit-after", "1"}));
+    write("ws/a.frag", colour_shader(k_green_rgb));
+    EXPECT_EQ(m_watch->finish(0), 0) << output();
+    EXPECT_EQ(centre_colour(image("a")), k_green);
+}
+
+TEST_F(Watch, AWorkspaceThatDoesNotBuildYetIsWaitedFor) {
+    workspace(technique("a", "a.frag"));
+    ASSERT_NO_FATAL_FAILURE(start());
+    EXPECT_TRUE(said("tamarin: the workspace does not build yet"));
+    write("ws/a.frag", colour_shader(k_green_rgb));
+    EXPECT_TRUE(shows("a", k_green));
+}
+
+TEST_F(Watch, AMissingFolderIsAnError) {
+    ChildProcess watch(k_tamarin, {"watch", (m_dir / "missing").string(), "--out", (m_dir / "out").string()},
+                       m_dir / "watch.log");
+    EXPECT_EQ(watch.finish(0), 2) << watch.output();
+    EXPECT_NE(watch.output().find("cannot watch the workspace"), std::string::npos) << watch.output();
+    EXPECT_FALSE(fs::exists(m_dir / "out"));
+}
+
+}  // namespace
+}  // namespace tamarin::testing

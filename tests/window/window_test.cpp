@@ -1,0 +1,82 @@
+// `tamarin run` under a real X server (test.sh starts Xvfb): the window opens, renders the
+// workspace, and what it shows matches the headless image of the same workspace within the
+// golden tolerance. Skipped where no display exists.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "image/image.h"
+#include "../watch/watch_process.h"
+
+namespace tamarin::testing {
+namespace {
+
+const fs::path k_tamarin{TAMARIN_EXECUTABLE};
+const fs::path k_workspace = fs::path(TAMARIN_SOURCE_DIR) / "workspaces/basic_texture";
+constexpr double k_tolerance = 1.5 / 255.0;
+
+class Window : public ScratchTest, public ::testing::WithParamInterface<const char*> {};
+
+::testing::AssertionResult matches(const fs::path& actual_file, const fs::path& expected_file) {
+    auto actual = load_image(actual_file);
+    auto expected = load_image(expected_file);
+    if (!actual) return ::testing::AssertionFailure() << format_diagnostic(actual.error());
+    if (!expected) return ::testing::AssertionFailure() << format_diagnostic(expected.error());
+    auto result = compare_images(*actual, *expected, k_tolerance);
+    if (!result) return ::testing::AssertionFailure() << format_diagnostic(result.error());
+    if (result->failing_pixels == 0) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << actual_file << ": " << result->failing_pixels << " of "
+                                         << result->pixel_count << " pixels differ from " << expected_file
+                                         << " by more than 1.5/255 (max " << result->max_error << ")";
+}
+
+TEST_P(Window, AScreenshotMatchesTheHeadlessImage) {
+    if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
+    const std::string technique = GetParam();
+    ChildProcess replay(k_tamarin,
+                        {"replay", k_workspace.string(), "--technique", technique, "--out", (m_dir / "headless").string()},
+                        m_dir / "replay.log");
+    ASSERT_EQ(replay.finish(0), 0) << replay.output();
+    ChildProcess run(k_tamarin,
+                     {"run", k_workspace.string(), "--technique", technique, "--screenshot-and-exit",
+                      "--screenshots", (m_dir / "window").string()},
+                     m_dir / "run.log");
+    ASSERT_EQ(run.finish(0), 0) << run.output();
+    const fs::path headless = m_dir / "headless" / technique / "frame_0000.png";
+    // The frame the window drew, read back from its target and from the window itself.
+    EXPECT_TRUE(matches(m_dir / "window" / (technique + "_screenshot.png"), headless)) << run.output();
+    EXPECT_TRUE(matches(m_dir / "window" / (technique + "_window.png"), headless)) << run.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(BasicTexture, Window, ::testing::Values("basic_texture", "basic_texture_glsl110"),
+                         [](const ::testing::TestParamInfo<const char*>& technique) { return technique.param; });
+
+using WindowReload = ScratchTest;
+
+// The window follows its files: a save wakes the event wait (through the watcher thread), the
+// technique is rebuilt, a broken save keeps it, and SIGTERM ends the window cleanly.
+TEST_F(WindowReload, ASaveRebuildsTheShownTechnique) {
+    if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
+    write("ws/workspace.toml",
+          "[scene.mesh]\nkind = \"plane\"\n[replay]\nsize = [32, 32]\n[[technique]]\nplugin = \"solid\"\n"
+          "name = \"a\"\nvertex = \"fullscreen.vert\"\nfragment = \"a.frag\"\n");
+    write("ws/fullscreen.vert",
+          "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n");
+    write("ws/a.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1.0, 0.0, 0.0, 1.0); }\n");
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--screenshots",
+                      (m_dir / "shots").string()},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    write("ws/a.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(0.0, 1.0, 0.0, 1.0); }\n");
+    EXPECT_TRUE(run.wait_for_output("tamarin: rebuilt a")) << run.output();
+    write("ws/a.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = nope; }\n");
+    EXPECT_TRUE(run.wait_for_output("error: `nope' undeclared")) << run.output();
+    write("ws/a.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(0.0, 0.0, 1.0, 1.0); }\n");
+    EXPECT_TRUE(run.wait_for_output("tamarin: rebuilt a", 2)) << run.output();
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+}
+
+}  // namespace
+}  // namespace tamarin::testing
