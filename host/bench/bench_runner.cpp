@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "render/texture_library.h"
 #include "render/workspace_renderer.h"
 
 namespace tamarin {
@@ -106,9 +107,11 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
                 w.scene.mesh.segments = segments;
                 w.scene.mesh.rings = segments / 2;
             });
-    for (auto [name, filter] : {std::pair{"nearest", TextureFilter::nearest},
-                                std::pair{"bilinear", TextureFilter::bilinear},
-                                std::pair{"trilinear", TextureFilter::trilinear}})
+    std::vector<std::pair<const char*, TextureFilter>> filters = {{"nearest", TextureFilter::nearest},
+                                                                  {"bilinear", TextureFilter::bilinear},
+                                                                  {"trilinear", TextureFilter::trilinear}};
+    if (anisotropic_filtering_available()) filters.emplace_back("anisotropic_16x", TextureFilter::anisotropic);
+    for (auto [name, filter] : filters)
         add("texture_filter", name, [filter = filter](Workspace&, TechniqueDesc& t) {
             for (auto& b : t.textures)
                 if (b.generator != "environment" && !b.is_cube()) b.filter = filter;

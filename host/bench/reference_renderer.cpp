@@ -15,10 +15,7 @@
 
 // The opaque handle of the C ABI is this struct.
 struct tam_reference_context {
-    // Texture lookups are recorded at the two neighbouring pixels first, so that the centre's
-    // lookup knows how far each coordinate moves per pixel: GL's footprint, hence its LOD.
-    enum class Mode { record_dx, record_dy, shade } mode = Mode::shade;
-    std::vector<glm::dvec2> dx_calls, dy_calls;
+    enum class Mode { shade } mode = Mode::shade;
     std::size_t call = 0;
     struct Texture {
         std::unique_ptr<tamarin::ReferenceTexture2D> texture;
@@ -40,19 +37,8 @@ tam_result sample_2d(tam_reference_context* ctx, const char* sampler, const doub
     auto it = ctx->textures.find(sampler ? sampler : "");
     if (it == ctx->textures.end()) return TAM_ERROR_INVALID_ARGUMENT;
     const glm::dvec2 coord(st[0], st[1]);
-    const std::size_t call = ctx->call++;
-    if (ctx->mode == tam_reference_context::Mode::record_dx) ctx->dx_calls.push_back(coord);
-    if (ctx->mode == tam_reference_context::Mode::record_dy) ctx->dy_calls.push_back(coord);
-    double lod = 0.0;
-    if (ctx->mode == tam_reference_context::Mode::shade) {
-        // GL's scale factor ρ = max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texels; λ = log2 ρ.
-        const glm::dvec2 size(it->second.width, it->second.height);
-        double rho = 0.0;
-        if (call < ctx->dx_calls.size()) rho = std::max(rho, glm::length((ctx->dx_calls[call] - coord) * size));
-        if (call < ctx->dy_calls.size()) rho = std::max(rho, glm::length((ctx->dy_calls[call] - coord) * size));
-        lod = rho > 0.0 ? std::log2(rho) : 0.0;
-    }
-    const glm::dvec4 v = it->second.texture->sample(coord, it->second.filter, it->second.wrap, lod);
+    ++ctx->call;
+    const glm::dvec4 v = it->second.texture->sample(coord, it->second.filter, it->second.wrap, 0.0);
     for (int k = 0; k < 4; ++k) out[k] = v[k];
     return TAM_OK;
 }
@@ -111,10 +97,8 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
         tam_reference_context::Texture t;
         t.width = image->width;
         t.height = image->height;
-        t.texture = std::make_unique<ReferenceTexture2D>(*image);
-        // The ideal is the texture filtered over the pixel's footprint, whatever filter the
-        // technique runs with: that is what the filter knob's error is measured against.
-        t.filter = SampleFilter::trilinear;
+        t.filter = SampleFilter::bilinear;  // the pixel's area is integrated by supersampling
+        t.texture = std::make_unique<ReferenceTexture2D>(*image, false);
         t.wrap = wrap_of(binding->sampler.wrap);
         ctx.textures.emplace(texture.sampler, std::move(t));
     }
@@ -151,38 +135,35 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
         sample.texcoord[0] = hit.texcoord.x;
         sample.texcoord[1] = hit.texcoord.y;
     };
+    // The ideal pixel is the average of the surface over its area: 4×4 subpixel rays, each
+    // shaded with the texture's base level bilinearly filtered (GL's magnification rule). This
+    // is what every filter setting (nearest … anisotropic) approximates, so none is favoured.
+    constexpr int k_sub = 4;
+    ctx.mode = tam_reference_context::Mode::shade;
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
-            const auto hit = hit_at(x + 0.5, y + 0.5);
-            if (!hit) continue;
-            double rgb[3] = {0, 0, 0};
-            // Screen-space neighbours: +x, and −y in image rows (+y on GL's screen).
-            const auto right = hit_at(x + 1.5, y + 0.5);
-            const auto up = hit_at(x + 0.5, y - 0.5);
-            ctx.dx_calls.clear();
-            ctx.dy_calls.clear();
-            if (right) {
-                fill(*right);
-                ctx.mode = tam_reference_context::Mode::record_dx;
-                ctx.call = 0;
-                shade(&sample, &api, &ctx, rgb);
-            }
-            if (up) {
-                fill(*up);
-                ctx.mode = tam_reference_context::Mode::record_dy;
-                ctx.call = 0;
-                shade(&sample, &api, &ctx, rgb);
-            }
-            fill(*hit);
-            ctx.mode = tam_reference_context::Mode::shade;
-            ctx.call = 0;
-            if (shade(&sample, &api, &ctx, rgb) != TAM_OK)
-                return Diagnostic::error(plan.plugin->path().string(), 0, 0,
-                                         "plugin '" + plan.plugin->name() + "': shade_reference failed");
-            glm::dvec3 c(rgb[0], rgb[1], rgb[2]);
-            if (clamp_to_unit) c = glm::clamp(c, 0.0, 1.0);
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
-            frame.color[i] = c;
+            if (!hit_at(x + 0.5, y + 0.5)) continue;  // coverage is the pixel centre's, as GL's
+            glm::dvec3 sum(0.0);
+            int hits = 0;
+            for (int sy = 0; sy < k_sub; ++sy) {
+                for (int sx = 0; sx < k_sub; ++sx) {
+                    const auto hit = hit_at(x + (sx + 0.5) / k_sub, y + (sy + 0.5) / k_sub);
+                    if (!hit) continue;
+                    fill(*hit);
+                    ctx.call = 0;
+                    double rgb[3] = {0, 0, 0};
+                    if (shade(&sample, &api, &ctx, rgb) != TAM_OK)
+                        return Diagnostic::error(plan.plugin->path().string(), 0, 0,
+                                                 "plugin '" + plan.plugin->name() + "': shade_reference failed");
+                    glm::dvec3 c(rgb[0], rgb[1], rgb[2]);
+                    // The framebuffer clamps each shaded value, before any averaging.
+                    if (clamp_to_unit) c = glm::clamp(c, 0.0, 1.0);
+                    sum += c;
+                    ++hits;
+                }
+            }
+            frame.color[i] = sum / static_cast<double>(hits);
             frame.coverage[i] = 1;
         }
     }

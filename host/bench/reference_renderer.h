@@ -1,6 +1,7 @@
-// The image a technique SHOULD produce, in double precision: each pixel's ray meets the scene's
-// analytic surface, and the plugin's shade_reference() colours the exact point, sampling the
-// bound textures by GL's rules at the pixel's footprint and the environment exactly.
+// The image a technique SHOULD produce, in double precision: each pixel is the average of 4×4
+// rays meeting the scene's analytic surface, each exact point coloured by the plugin's
+// shade_reference(), sampling the bound textures by GL's rules (base level, bilinear, the
+// binding's wrap mode) and the environment exactly. Coverage is the pixel centre's, like GL's.
 #pragma once
 
 #include <cstdint>

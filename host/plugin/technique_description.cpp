@@ -316,7 +316,7 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
         if (!in_range(t.kind, TAM_TEXTURE_CUBE + 1))
             return v.fail(field + ".kind", "expected TAM_TEXTURE_2D or TAM_TEXTURE_CUBE, got " +
                                                std::to_string(static_cast<int>(t.kind)));
-        if (!in_range(t.filter, TAM_FILTER_TRILINEAR + 1))
+        if (!in_range(t.filter, TAM_FILTER_ANISOTROPIC + 1))
             return v.fail(field + ".filter", "expected a tam_filter, got " +
                                                  std::to_string(static_cast<int>(t.filter)));
         if (!in_range(t.wrap, TAM_WRAP_MIRROR + 1))

@@ -217,6 +217,7 @@ tam_filter to_tam(TextureFilter f) {
         case TextureFilter::nearest: return TAM_FILTER_NEAREST;
         case TextureFilter::bilinear: return TAM_FILTER_BILINEAR;
         case TextureFilter::trilinear: return TAM_FILTER_TRILINEAR;
+        case TextureFilter::anisotropic: return TAM_FILTER_ANISOTROPIC;
     }
     return TAM_FILTER_TRILINEAR;
 }

@@ -74,10 +74,15 @@ std::string TextureSource::key() const {
     return k;
 }
 
+bool anisotropic_filtering_available() {
+    return epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") ||
+           epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic");
+}
+
 gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) {
     Image image = to_rgba(source);
     flip_rows(image);  // GL's first row is t = 0, the bottom of the picture
-    const bool mipmaps = sampler.filter == TAM_FILTER_TRILINEAR;
+    const bool mipmaps = sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
     const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(std::max(image.width, image.height))) : 1;
     gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D);
     const bool is_u8 = image.type == PixelType::u8;
@@ -97,12 +102,15 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) 
                         sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
     glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, gl_wrap(sampler.wrap));
     glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap));
+    // Without the extension the filter stays trilinear; bench reports which one ran.
+    if (sampler.filter == TAM_FILTER_ANISOTROPIC && anisotropic_filtering_available())
+        glTextureParameterf(texture.name(), GL_TEXTURE_MAX_ANISOTROPY, 16.0f);
     return texture;
 }
 
 gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampler) {
     const int size = cube.size();
-    const bool mipmaps = sampler.filter == TAM_FILTER_TRILINEAR;
+    const bool mipmaps = sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
     const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(size)) : 1;
     const Image& first = cube.faces[0];
     const bool is_u8 = first.type == PixelType::u8;

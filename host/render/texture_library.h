@@ -76,6 +76,9 @@ Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLim
 // Uploads an image as a 2D texture with a full mip chain (top row of the image at v = 1).
 gl::Texture upload_texture_2d(const Image& image, const SamplerState& sampler);
 
+// Whether TAM_FILTER_ANISOTROPIC really filters anisotropically on the current context.
+bool anisotropic_filtering_available();
+
 // Uploads six faces (top row first, as the GL cube-map table expects) with a full mip chain,
 // clamped, for seamless filtering.
 gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampler);

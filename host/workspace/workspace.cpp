@@ -682,7 +682,8 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     if (const auto* node_filter = table->get("filter")) {
         const Choices<TextureFilter> filters = {{"nearest", TextureFilter::nearest},
                                                 {"bilinear", TextureFilter::bilinear},
-                                                {"trilinear", TextureFilter::trilinear}};
+                                                {"trilinear", TextureFilter::trilinear},
+                                                {"anisotropic", TextureFilter::anisotropic}};
         binding.filter = choice(*node_filter, "filter", filters);
     }
     if (const auto* node_wrap = table->get("wrap")) {

@@ -63,7 +63,7 @@ struct SceneDesc {
     glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
 };
 
-enum class TextureFilter { trilinear, bilinear, nearest };
+enum class TextureFilter { trilinear, bilinear, nearest, anisotropic };
 enum class TextureWrap { repeat, clamp, mirror };
 
 // A sampler bound to an image file, a cube map (six faces, a cross, or an equirectangular

@@ -531,7 +531,7 @@ TEST(WorkspaceManifest, TextureTableForms) {
                  "'cells' must be in 1..16 (the size), got 32");
     expect_error(folder, texture("t = { generate = \"gradient\", size = 5000 }"), 4, 37, "'size' must be in 1..4096, got 5000");
     expect_error(folder, texture("t = { file = \"a.png\", filter = \"linear\" }"), 4, 32,
-                 "'filter' must be one of nearest, bilinear, trilinear; got 'linear'; did you mean 'bilinear'?");
+                 "'filter' must be one of nearest, bilinear, trilinear, anisotropic; got 'linear'; did you mean 'bilinear'?");
     expect_error(folder, texture("t = { file = \"a.png\", wrap = \"clamp_to_edge\" }"), 4, 30,
                  "'wrap' must be one of repeat, clamp, mirror; got 'clamp_to_edge'");
     expect_error(folder, texture("t = 3"), 4, 5,

@@ -135,7 +135,8 @@ typedef enum tam_filter {
     TAM_FILTER_DEFAULT = 0,     /* = TAM_FILTER_TRILINEAR */
     TAM_FILTER_NEAREST,
     TAM_FILTER_BILINEAR,
-    TAM_FILTER_TRILINEAR
+    TAM_FILTER_TRILINEAR,
+    TAM_FILTER_ANISOTROPIC      /* trilinear + 16× anisotropy where the driver has it */
 } tam_filter;
 
 typedef enum tam_wrap {
