@@ -60,4 +60,15 @@ static inline void tam_phong_reference(const tam_reference_sample* s, double amb
     }
 }
 
+/* The light and material uniforms every Phong technique declares, fed by host semantics. */
+#define TAM_PHONG_UNIFORMS                                                                              \
+    {.name = "u_light_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_POSITION},      \
+    {.name = "u_light_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_AMBIENT},        \
+    {.name = "u_light_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_DIFFUSE},        \
+    {.name = "u_light_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_SPECULAR},      \
+    {.name = "u_material_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_AMBIENT},  \
+    {.name = "u_material_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_DIFFUSE},  \
+    {.name = "u_material_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_SPECULAR},\
+    {.name = "u_material_shininess", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_MATERIAL_SHININESS}
+
 #endif

@@ -15,14 +15,7 @@ static const tam_uniform_desc k_uniforms[] = {
     {.name = "u_model", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL},
     {.name = "u_model_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_MODEL_NORMAL_MATRIX},
     {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION},
-    {.name = "u_light_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_POSITION},
-    {.name = "u_light_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_AMBIENT},
-    {.name = "u_light_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_DIFFUSE},
-    {.name = "u_light_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_LIGHT_SPECULAR},
-    {.name = "u_material_ambient", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_AMBIENT},
-    {.name = "u_material_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_DIFFUSE},
-    {.name = "u_material_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_SPECULAR},
-    {.name = "u_material_shininess", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_MATERIAL_SHININESS},
+    TAM_PHONG_UNIFORMS,
 };
 
 static const tam_texture_desc k_textures[] = {

@@ -1,11 +1,24 @@
-/* Sphere mapping, per vertex as in the thesis (seed §2.3): base colour plus the reflected environment from a sphere map. */
+/* Sphere mapping (seed thesis §2.3): base colour plus the reflected environment from a sphere
+ * map. Built twice: `sphere_map`, per vertex as the thesis prints it, and with
+ * TAM_SPHERE_MAP_PER_FRAGMENT `sphere_map_fragment`, per fragment with bounded texture
+ * gradients. Only the shaders differ. */
 #include "tam_reference_math.h"
 #include "tamarin/plugin.h"
 
+#ifdef TAM_SPHERE_MAP_PER_FRAGMENT
+#define SPHERE_MAP_NAME "sphere_map_fragment"
+#define SPHERE_MAP_SHADER(ext) "sphere_map/sphere_map_fragment." ext
+#define SPHERE_MAP_DESCRIPTION "Sphere mapping, per fragment with bounded texture gradients"
+#else
+#define SPHERE_MAP_NAME "sphere_map"
+#define SPHERE_MAP_SHADER(ext) "sphere_map/sphere_map." ext
+#define SPHERE_MAP_DESCRIPTION "Sphere mapping, per vertex as in the thesis (seed §2.3)"
+#endif
+
 static const tam_pass_desc k_passes[] = {
     {.name = "main",
-     .vertex_shader = "sphere_map/sphere_map.vert",
-     .fragment_shader = "sphere_map/sphere_map.frag"},
+     .vertex_shader = SPHERE_MAP_SHADER("vert"),
+     .fragment_shader = SPHERE_MAP_SHADER("frag")},
 };
 
 static const tam_uniform_desc k_uniforms[] = {
@@ -26,7 +39,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    out->description = "Sphere mapping, per vertex as in the thesis (seed §2.3)";
+    out->description = SPHERE_MAP_DESCRIPTION;
     out->passes = k_passes;
     out->pass_count = TAM_ARRAY_COUNT(k_passes);
     out->uniforms = k_uniforms;
@@ -48,4 +61,4 @@ static tam_result shade_reference(const tam_reference_sample* s, const tam_refer
     return TAM_OK;
 }
 
-TAM_DEFINE_PLUGIN_WITH_REFERENCE("sphere_map", describe, shade_reference)
+TAM_DEFINE_PLUGIN_WITH_REFERENCE(SPHERE_MAP_NAME, describe, shade_reference)

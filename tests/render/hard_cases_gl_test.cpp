@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "gl/program_builder.h"
-#include "platform/gl_backend.h"
+#include "headless_gl.h"
 #include "render/workspace_renderer.h"
 #include "render/texture_library.h"
 
@@ -14,21 +14,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class HardCases : public ::testing::Test {
+class HardCases : public testing::HeadlessGl {
 protected:
-    static void SetUpTestSuite() {
-        GlContextRequest request;
-        request.profile = GlProfile::compatibility;
-        auto backend = create_headless_backend(request);
-        ASSERT_TRUE(backend.ok()) << format_diagnostic(backend.error());
-        s_backend = std::move(*backend).release();
-    }
-    static void TearDownTestSuite() {
-        delete s_backend;
-        s_backend = nullptr;
-    }
     void SetUp() override {
-        s_backend->make_current();
+        HeadlessGl::SetUp();
         m_dir = fs::temp_directory_path() / ("tamarin_hard_" + std::to_string(::getpid()) + "_" +
                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(m_dir);
@@ -53,11 +42,9 @@ protected:
         return renderer;
     }
 
-    static GlBackend* s_backend;
     fs::path m_dir;
 };
 
-GlBackend* HardCases::s_backend = nullptr;
 
 std::string checker_technique(const std::string& name, const std::string& offset) {
     return "[[technique]]\nplugin = \"basic_texture\"\nname = \"" + name +

@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "platform/gl_backend.h"
+#include "headless_gl.h"
 #include "render/workspace_renderer.h"
 
 namespace tamarin {
@@ -13,22 +13,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class RenderGl : public ::testing::Test {
+class RenderGl : public testing::HeadlessGl {
 protected:
-    static void SetUpTestSuite() {
-        GlContextRequest request;
-        request.profile = GlProfile::compatibility;  // runs both GLSL 1.10 and 4.50 programs
-        auto backend = create_headless_backend(request);
-        ASSERT_TRUE(backend.ok()) << format_diagnostic(backend.error());
-        s_backend = std::move(*backend).release();
-    }
-    static void TearDownTestSuite() {
-        delete s_backend;
-        s_backend = nullptr;
-    }
-
     void SetUp() override {
-        s_backend->make_current();
+        HeadlessGl::SetUp();
         m_dir = fs::temp_directory_path() /
                 ("tamarin_render_" + std::to_string(::getpid()) + "_" +
                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -67,7 +55,6 @@ protected:
         return all;
     }
 
-    static GlBackend* s_backend;
     fs::path m_dir;
     PluginRegistry m_plugins{{fs::path(TAMARIN_TEST_PLUGIN_DIR), fs::path(TAMARIN_PLUGIN_DIR)}, nullptr};
     ShaderLibrary m_library{{fs::path(TAMARIN_SOURCE_DIR) / "tests/data/shaders",
@@ -75,7 +62,6 @@ protected:
     Diagnostics m_report;
 };
 
-GlBackend* RenderGl::s_backend = nullptr;
 
 const char* k_pulse = "[[technique]]\nplugin = \"pulse\"\n";
 

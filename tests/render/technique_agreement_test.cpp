@@ -10,7 +10,7 @@
 // at the silhouette, and that difference is measured and bounded separately below.
 #include <gtest/gtest.h>
 
-#include "platform/gl_backend.h"
+#include "headless_gl.h"
 #include "render/workspace_renderer.h"
 
 namespace tamarin {
@@ -18,23 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TechniqueAgreement : public ::testing::Test {
+class TechniqueAgreement : public testing::HeadlessGl {
 protected:
-    static void SetUpTestSuite() {
-        GlContextRequest request;
-        request.profile = GlProfile::compatibility;
-        auto backend = create_headless_backend(request);
-        ASSERT_TRUE(backend.ok()) << format_diagnostic(backend.error());
-        s_backend = std::move(*backend).release();
-    }
-    static void TearDownTestSuite() {
-        delete s_backend;
-        s_backend = nullptr;
-    }
-
     // Renders every technique of a repository workspace; keyed by technique name.
     std::map<std::string, Image> render(const std::string& workspace_name) {
-        s_backend->make_current();
         std::map<std::string, Image> images;
         auto workspace = load_workspace(fs::path(TAMARIN_SOURCE_DIR) / "workspaces" / workspace_name);
         EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
@@ -68,10 +55,8 @@ protected:
             << "," << c->max_error_y;
     }
 
-    static GlBackend* s_backend;
 };
 
-GlBackend* TechniqueAgreement::s_backend = nullptr;
 
 // One 8-bit step and a half: float rounding of equivalent formulas, nothing more.
 constexpr double k_rounding = 1.5 / 255.0;

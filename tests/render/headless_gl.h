@@ -1,0 +1,35 @@
+// One headless compatibility-profile context per test suite (it runs the thesis's GLSL 1.10
+// and the library's 4.50 alike), current before every test.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "platform/gl_backend.h"
+
+namespace tamarin::testing {
+
+class HeadlessGl : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        GlContextRequest request;
+        request.profile = GlProfile::compatibility;
+        auto backend = create_headless_backend(request);
+        ASSERT_TRUE(backend.ok()) << format_diagnostic(backend.error());
+        backend_slot() = std::move(*backend);
+    }
+    static void TearDownTestSuite() { backend_slot().reset(); }
+    void SetUp() override {
+        ASSERT_NE(backend_slot(), nullptr);
+        backend_slot()->make_current();
+    }
+
+private:
+    static std::unique_ptr<GlBackend>& backend_slot() {
+        static std::unique_ptr<GlBackend> backend;
+        return backend;
+    }
+};
+
+}  // namespace tamarin::testing
