@@ -36,6 +36,7 @@ constexpr SemanticInfo k_semantics[] = {
     {TAM_SEMANTIC_MATERIAL_DIFFUSE, "material_diffuse"},
     {TAM_SEMANTIC_MATERIAL_SPECULAR, "material_specular"},
     {TAM_SEMANTIC_MATERIAL_SHININESS, "material_shininess"},
+    {TAM_SEMANTIC_FAR_DEPTH, "far_depth"},
 };
 static_assert(std::size(k_semantics) == TAM_SEMANTIC_COUNT_);
 
@@ -135,6 +136,7 @@ bool semantic_accepts(tam_semantic semantic, tam_uniform_type type) {
         case TAM_SEMANTIC_MATERIAL_DIFFUSE: case TAM_SEMANTIC_MATERIAL_SPECULAR:
             return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
         case TAM_SEMANTIC_TIME: case TAM_SEMANTIC_TIME_DELTA: case TAM_SEMANTIC_MATERIAL_SHININESS:
+        case TAM_SEMANTIC_FAR_DEPTH:
             return type == TAM_TYPE_FLOAT;
         case TAM_SEMANTIC_FRAME: return type == TAM_TYPE_INT || type == TAM_TYPE_FLOAT;
         case TAM_SEMANTIC_RESOLUTION: return type == TAM_TYPE_VEC2;

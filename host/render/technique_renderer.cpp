@@ -123,6 +123,7 @@ void colour_value(const glm::dvec3& c, std::array<float, 16>& out) {
 }
 
 struct SemanticContext {
+    bool reversed_depth;
     const FrameMatrices& matrices;
     const FrameInfo& frame;
     int width, height;
@@ -165,6 +166,7 @@ void semantic_value(tam_semantic semantic, const SemanticContext& c, std::array<
         case TAM_SEMANTIC_MATERIAL_DIFFUSE: colour_value(c.material.diffuse, out); break;
         case TAM_SEMANTIC_MATERIAL_SPECULAR: colour_value(c.material.specular, out); break;
         case TAM_SEMANTIC_MATERIAL_SHININESS: out[0] = static_cast<float>(c.material.shininess); break;
+        case TAM_SEMANTIC_FAR_DEPTH: out[0] = c.reversed_depth ? 0.0f : 1.0f; break;
         default: break;
     }
 }
@@ -578,12 +580,13 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
 
 namespace {
 
-void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear) {
+void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear, bool reversed_depth) {
     if (d.clear != TAM_CLEAR_NONE) {
         const auto c = d.clear_color.value_or(std::array<float, 4>{
             static_cast<float>(scene_clear.r), static_cast<float>(scene_clear.g),
             static_cast<float>(scene_clear.b), static_cast<float>(scene_clear.a)});
         glClearColor(c[0], c[1], c[2], c[3]);
+        glClearDepth(reversed_depth ? 0.0 : 1.0);  // the far plane
         glDepthMask(GL_TRUE);
         const GLbitfield bits = d.clear == TAM_CLEAR_COLOR   ? GL_COLOR_BUFFER_BIT
                                 : d.clear == TAM_CLEAR_DEPTH ? GL_DEPTH_BUFFER_BIT
@@ -594,7 +597,9 @@ void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear) {
         glDisable(GL_DEPTH_TEST);
     } else {
         glEnable(GL_DEPTH_TEST);
-        glDepthFunc(d.depth == TAM_DEPTH_LESS_WRITE ? GL_LESS : GL_LEQUAL);
+        // "Nearer" is greater depth when depth is reversed.
+        if (reversed_depth) glDepthFunc(d.depth == TAM_DEPTH_LESS_WRITE ? GL_GREATER : GL_GEQUAL);
+        else glDepthFunc(d.depth == TAM_DEPTH_LESS_WRITE ? GL_LESS : GL_LEQUAL);
         glDepthMask(d.depth == TAM_DEPTH_TEST_ONLY ? GL_FALSE : GL_TRUE);
     }
     if (d.cull == TAM_CULL_NONE) {
@@ -611,6 +616,20 @@ void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear) {
         else if (d.blend == TAM_BLEND_ADDITIVE) glBlendFunc(GL_ONE, GL_ONE);
         else glBlendFunc(GL_DST_COLOR, GL_ZERO);
     }
+}
+
+// GL's projection maps eye depth to z/w in [−1, 1]. For the GPU the host uses [0, 1] depth
+// (glClipControl), and with `depth = "reversed"` reverses it: near → 1, far → 0. With a float
+// depth buffer that spends its exponent range where perspective compresses depth, so precision
+// stays nearly uniform from 1e-4 to 1e6. The remap is applied in double, before the one
+// conversion.
+void to_gpu_depth(FrameMatrices& m, bool reversed) {
+    glm::dmat4 remap(1.0);
+    remap[2][2] = reversed ? -0.5 : 0.5;  // z' = ∓½ z + ½ w
+    remap[3][2] = 0.5;
+    m.projection = remap * m.projection;
+    m.view_projection = remap * m.view_projection;
+    m.model_view_projection = remap * m.model_view_projection;
 }
 
 void load_legacy_state(const FrameMatrices& m, const LightDesc& light, const MaterialDesc& material,
@@ -643,11 +662,11 @@ void load_legacy_state(const FrameMatrices& m, const LightDesc& light, const Mat
 
 void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, const FrameInfo& frame,
                                   int width, int height) {
-    apply_pass_state(pass.desc, m_workspace->scene.clear_color);
+    apply_pass_state(pass.desc, m_workspace->scene.clear_color, m_workspace->scene.camera.reversed_depth);
     if (pass.legacy_matrices)
         load_legacy_state(matrices, m_workspace->scene.light, m_plan.entry.material, pass.legacy_lighting);
-    const SemanticContext context{matrices, frame, width, height, m_workspace->scene.light,
-                                  m_plan.entry.material};
+    const SemanticContext context{m_workspace->scene.camera.reversed_depth, matrices, frame, width, height,
+                                  m_workspace->scene.light, m_plan.entry.material};
     for (auto& slot : pass.uniforms) {
         std::array<float, 16> value = slot.value;
         if (slot.source == UniformSlot::Source::semantic) {
@@ -683,8 +702,11 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
         if (auto status = m_instance->update(f); !status) return status;
     }
     const double aspect = static_cast<double>(target.width()) / target.height();
-    const FrameMatrices matrices = compute_frame_matrices(m_workspace->scene, frame.time, aspect);
+    const bool reversed = m_workspace->scene.camera.reversed_depth;
+    FrameMatrices matrices = compute_frame_matrices(m_workspace->scene, frame.time, aspect);
+    to_gpu_depth(matrices, reversed);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
 
     for (auto& pass_ptr : m_passes) {
         Pass& pass = *pass_ptr;
@@ -704,15 +726,17 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
             cube_camera.fov_y_degrees = 90.0;
             cube_camera.near_plane = m_workspace->scene.camera.near_plane;
             cube_camera.far_plane = m_workspace->scene.camera.far_plane;
-            face.projection = projection_matrix(cube_camera, 1.0);
+            const glm::dmat4 face_projection = projection_matrix(cube_camera, 1.0);
             face.camera_position = center;
             for (int f = 0; f < 6; ++f) {
                 glBindFramebuffer(GL_FRAMEBUFFER, rt.framebuffers[static_cast<std::size_t>(f)].name());
                 face.view = cube_face_view(f, center);
+                face.projection = face_projection;
                 face.model_view = face.view * face.model;
                 face.view_projection = face.projection * face.view;
                 face.model_view_projection = face.view_projection * face.model;
                 face.normal = normal_matrix(face.model_view);
+                to_gpu_depth(face, reversed);
                 draw_pass(pass, face, frame, rt.width, rt.height);
             }
         } else {
@@ -722,6 +746,7 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
         glGenerateTextureMipmap(rt.color.name());
     }
     glUseProgram(0);
+    glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // leave GL's default for others
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
         char code[16];
         std::snprintf(code, sizeof code, "0x%04X", error);

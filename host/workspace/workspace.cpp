@@ -440,7 +440,11 @@ void ManifestReader::read_transform(const toml::table& table, TransformDesc& tra
 }
 
 void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
-    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far"});
+    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far", "depth"});
+    if (const auto* node = table.get("depth")) {
+        const Choices<bool> conventions = {{"reversed", true}, {"standard", false}};
+        if (const auto v = choice(*node, "depth", conventions)) camera.reversed_depth = *v;
+    }
     const auto* eye = table.get("eye");
     const auto* target = table.get("target");
     const auto* up = table.get("up");

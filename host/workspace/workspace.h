@@ -45,6 +45,10 @@ struct CameraDesc {
     double fov_y_degrees = 45.0;
     double near_plane = 0.1;
     double far_plane = 100.0;
+    // Reversed depth (near → 1, far → 0, float depth buffer) keeps precision at every distance,
+    // even with near = 1e-4 and far = 1e6. Opt-in (`depth = "reversed"`): a shader that writes
+    // clip-space z = 0 itself (a fullscreen pass) lands on the far plane under it.
+    bool reversed_depth = false;
 };
 
 // One point light, the thesis's gl_LightSource[0]: I = Ia·ka + Id·kd·(L·N) + Is·ks·(R·V)^n.

@@ -32,6 +32,7 @@ static const tam_uniform_desc k_uniforms[] = {
      .semantic = TAM_SEMANTIC_INVERSE_VIEW_PROJECTION},
     /* The sun turns at 0.5 rad/s: one turn per 4π s, so the host hands over time modulo 4π,
      * reduced in double, and a long run never loses the sun's precision. */
+    {.name = "u_far_depth", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_FAR_DEPTH},
     {.name = "u_time", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_TIME,
      .period = 12.566370614359172f},
 };

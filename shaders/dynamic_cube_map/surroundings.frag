@@ -12,7 +12,8 @@ uniform float u_time;  // seconds, modulo one turn of the sun (4π s), reduced b
 out vec4 frag_color;
 
 void main() {
-    vec4 far_point = u_inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
+    // Any depth inside the frustum will do: the direction from the eye is what matters.
+    vec4 far_point = u_inverse_view_projection * vec4(v_ndc, 0.5, 1.0);
     vec3 direction = far_point.xyz / far_point.w - u_camera_position;
     float a = u_time * 0.5;  // radians: the sun turns at 0.5 rad/s about the vertical axis
     vec3 sun = vec3(0.4 * cos(a) + 0.75 * sin(a), 0.5, 0.4 * sin(a) - 0.75 * cos(a));

@@ -1,5 +1,5 @@
 tamarin_add_test(render_gl_test SOURCES render_gl_test.cpp technique_agreement_test.cpp
                  hard_cases_gl_test.cpp
                  LIBS tamarin::render tamarin::platform LABEL gl)
-add_dependencies(render_gl_test test_plugin_pulse basic_texture multitexture sphere_map
+add_dependencies(render_gl_test test_plugin_pulse test_plugin_two_layers basic_texture multitexture sphere_map
                  sphere_map_fragment sphere_map_phong cube_map cube_map_phong dynamic_cube_map)

@@ -26,6 +26,12 @@ protected:
 
     void write(const std::string& name, const std::string& text) { std::ofstream(m_dir / name) << text; }
 
+public:
+    void write_file(const std::string& name, const std::string& text) { write(name, text); }
+    const fs::path& folder() const { return m_dir; }
+
+protected:
+
     std::unique_ptr<WorkspaceRenderer> build(const std::string& techniques) {
         write("workspace.toml", "[scene.mesh]\nkind = \"plane\"\n[scene.transform]\nrotate = [90, 0, 0]\n"
                                 "[scene.camera]\neye = [0, 0, 2.5]\n" + techniques + "[replay]\nsize = [64, 64]\n");
@@ -102,6 +108,49 @@ TEST_F(HardCases, TimeAfterLongRunsKeepsThePeriodicAnimation) {
     auto c = compare_images(*early, *late, 1.5 / 255.0);
     ASSERT_TRUE(c.ok());
     EXPECT_EQ(c->failing_pixels, 0u) << "max error " << c->max_error;
+}
+
+// Two layers 1 cm apart, 100 m from the camera, with near = 1e-4 and far = 1e6: what fraction of
+// the frame shows the nearer (green) one?
+double front_fraction(HardCases& test, const std::string& depth) {
+    test.write_file("workspace.toml", "[scene.mesh]\nkind = \"plane\"\nradius = 40\n"
+                                      "[scene.camera]\neye = [0, 100, 0]\nup = [0, 0, -1]\nnear = 1e-4\nfar = 1e6\n"
+                                      "depth = \"" + depth + "\"\n[[technique]]\nplugin = \"two_layers\"\n"
+                                      "[replay]\nsize = [64, 64]\n");
+    auto workspace = load_workspace(test.folder());
+    EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
+    if (!workspace) return 0.0;
+    PluginRegistry plugins({fs::path(TAMARIN_TEST_PLUGIN_DIR)}, nullptr);
+    ShaderLibrary library{{fs::path(TAMARIN_SOURCE_DIR) / "tests/data/shaders"}};
+    auto plan = plan_workspace(std::move(*workspace), plugins, library, "");
+    EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
+    if (!plan) return 0.0;
+    Diagnostics report;
+    auto renderer = WorkspaceRenderer::create(std::move(*plan), 64, 64, FramePrecision::srgb8, report);
+    EXPECT_NE(renderer, nullptr);
+    if (!renderer) return 0.0;
+    auto image = renderer->render_image(0, {0, 0.0, 0.0});
+    EXPECT_TRUE(image.ok());
+    // Of the pixels the plane covers (red or green; the frame's corners show the background).
+    std::size_t green = 0, red = 0;
+    for (std::size_t p = 0; p < image->pixels.size(); p += 3) {
+        green += image->pixels[p + 1] > 128;
+        red += image->pixels[p] > 128;
+    }
+    EXPECT_GT(green + red, image->pixels.size() / 6);
+    return static_cast<double>(green) / static_cast<double>(std::max<std::size_t>(green + red, 1));
+}
+
+TEST_F(HardCases, ReversedDepthResolvesLayersThatStandardDepthCannot) {
+    // Standard depth at 100 m with near = 1e-4 sits at 1 − 1e-6, where a float's step is 6e-8;
+    // 1 cm of separation moves it by 1e-10: the layers fight. Reversed depth sits at 1e-6 where
+    // the float step is 1e-13, so the 1e-10 is resolved everywhere.
+    const double standard = front_fraction(*this, "standard");
+    const double reversed = front_fraction(*this, "reversed");
+    std::printf("near 1e-4, far 1e6, layers 1 cm apart at 100 m: front layer visible on %.1f%% (standard depth), "
+                "%.1f%% (reversed depth)\n", 100.0 * standard, 100.0 * reversed);
+    EXPECT_EQ(reversed, 1.0);
+    EXPECT_LT(standard, 0.9);
 }
 
 // Reads texture(tex, (s, 0.5)) at lod `lod` on the GPU, through the host's own upload path.

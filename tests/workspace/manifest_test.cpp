@@ -293,7 +293,7 @@ TEST(WorkspaceManifest, UnknownKeyAtEveryLevel) {
     expect_error(folder, load(folder, "[scene]\nclear_colour = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
                  "unknown key 'clear_colour' in [scene]; did you mean 'clear_color'?");
     expect_error(folder, load(folder, "[scene.camera]\nfov = 40\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
-                 "unknown key 'fov' in [scene.camera]; expected one of eye, target, up, fov_y, near, far");
+                 "unknown key 'fov' in [scene.camera]; expected one of eye, target, up, fov_y, near, far, depth");
     expect_error(folder, load(folder, "[scene.transform]\ntarnslate = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"),
                  2, 1, "unknown key 'tarnslate' in [scene.transform]; did you mean 'translate'?");
     expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nfragmnet = \"a.frag\"\n"), 3, 1,

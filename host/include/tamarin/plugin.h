@@ -109,6 +109,8 @@ typedef enum tam_semantic {
     TAM_SEMANTIC_MATERIAL_DIFFUSE,  /* vec3: kd */
     TAM_SEMANTIC_MATERIAL_SPECULAR, /* vec3: ks */
     TAM_SEMANTIC_MATERIAL_SHININESS, /* float: n */
+    TAM_SEMANTIC_FAR_DEPTH,         /* float: gl_Position.z / w of the far plane (1 with the
+                                     * default standard depth, 0 with reversed depth) */
     TAM_SEMANTIC_COUNT_
 } tam_semantic;
 
@@ -347,6 +349,8 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  * 2026-12-12  v1: first version. Before its first release it gained render targets (2D and
  *             cube), pass targets and geometry, texture slots that sample targets, and light,
  *             material and inverse view-projection semantics.
+ * 2026-12-12  v1: TAM_SEMANTIC_FAR_DEPTH, for backdrops drawn at the far plane under either depth
+ *             convention.
  * 2026-12-12  v1, appended: tam_plugin.shade_reference (optional). Before/after: a plugin whose
  *             struct_size is TAM_PLUGIN_V1_BASE_SIZE still loads, without a reference.
  */
