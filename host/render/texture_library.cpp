@@ -67,7 +67,7 @@ std::string TextureSource::key() const {
         return k;
     }
     std::string k = "generate:" + generator + ":" + layout + ":" + std::to_string(size) + ":" +
-                    std::to_string(cells);
+                    std::to_string(cells) + ":" + std::to_string(face_size);
     if (layout == "sphere")  // the sphere map depends on the camera's orientation
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) k += ":" + std::to_string(eye_to_world[c][r]);

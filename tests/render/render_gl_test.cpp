@@ -153,6 +153,18 @@ TEST_F(RenderGl, CubeSamplerGivenA2DImageIsAnError) {
     EXPECT_TRUE(reported(Severity::error, "sampler 'env' is a samplerCube")) << report_text();
 }
 
+TEST(RenderTextureSource, GeneratedCubeMapsOfDifferentFaceSizesAreDifferentTextures) {
+    // The cache key must spell out everything that changes the pixels.
+    TextureSource a, b;
+    a.generator = b.generator = "environment";
+    a.layout = b.layout = "cube";
+    a.face_size = 64;
+    b.face_size = 256;
+    EXPECT_NE(a.key(), b.key());
+    b.face_size = 64;
+    EXPECT_EQ(a.key(), b.key());
+}
+
 TEST_F(RenderGl, StaticTechniqueUploadsItsUniformsOnce) {
     auto renderer = build("[[technique]]\nplugin = \"basic_texture\"\n");
     ASSERT_NE(renderer, nullptr) << report_text();
