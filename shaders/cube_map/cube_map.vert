@@ -3,6 +3,7 @@
 // vertex as in the thesis (ModelWorld4x4 → u_model, mViewPosition → u_camera_position). The
 // normal goes through the model's inverse-transpose, which the thesis's upper 3×3 equals for
 // rotations and uniform scale.
+#include "tamarin/normalize.glsl"
 in vec3 a_position;
 in vec3 a_normal;
 in vec2 a_texcoord;
@@ -18,7 +19,7 @@ out vec3 v_reflection;
 void main() {
     gl_Position = u_model_view_projection * vec4(a_position, 1.0);
     vec4 world_position = u_model * vec4(a_position, 1.0);
-    vec3 N = normalize(u_model_normal_matrix * a_normal);
+    vec3 N = tam_safe_normalize(u_model_normal_matrix * a_normal, vec3(0.0, 1.0, 0.0));
     vec3 eye = normalize(world_position.xyz - u_camera_position);
     v_reflection = reflect(eye, N);
     v_texcoord = a_texcoord;

@@ -2,6 +2,7 @@
 // Cube mapping with Phong lighting, in world space:
 //     colour = (base · (Ia·ka + Id·kd·(L·N)) + cube) / 2 + Is·ks·(R·V)^n
 #include "tamarin/phong.glsl"
+#include "tamarin/normalize.glsl"
 
 in vec2 v_texcoord;
 in vec3 v_reflection;
@@ -19,7 +20,7 @@ uniform float u_material_shininess;
 out vec4 frag_color;
 
 void main() {
-    vec3 N = normalize(v_world_normal);
+    vec3 N = tam_safe_normalize(v_world_normal, vec3(0.0, 1.0, 0.0));
     vec3 L = normalize(u_light_position - v_world_position);
     vec3 V = normalize(u_camera_position - v_world_position);
     TamPhongTerms phong = tam_phong(N, L, V, u_light_ambient, u_light_diffuse, u_light_specular,

@@ -1,6 +1,7 @@
 #version 450 core
 // Cube mapping with Phong lighting: the thesis's per-vertex world-space reflection, plus
 // world-space position and normal for per-fragment lighting.
+#include "tamarin/normalize.glsl"
 in vec3 a_position;
 in vec3 a_normal;
 in vec2 a_texcoord;
@@ -20,6 +21,6 @@ void main() {
     v_world_position = vec3(u_model * vec4(a_position, 1.0));
     v_world_normal = u_model_normal_matrix * a_normal;
     vec3 eye = normalize(v_world_position - u_camera_position);
-    v_reflection = reflect(eye, normalize(v_world_normal));
+    v_reflection = reflect(eye, tam_safe_normalize(v_world_normal, vec3(0.0, 1.0, 0.0)));
     v_texcoord = a_texcoord;
 }

@@ -2,6 +2,7 @@
 // Sphere mapping (seed §2.3), GLSL 4.50, per vertex as in the thesis: the eye-space reflection
 // of the view vector picks the sphere-map texel; the coordinates are interpolated.
 #include "tamarin/sphere_map.glsl"
+#include "tamarin/normalize.glsl"
 
 in vec3 a_position;
 in vec3 a_normal;
@@ -18,7 +19,7 @@ void main() {
     gl_Position = u_model_view_projection * vec4(a_position, 1.0);
     v_texcoord = a_texcoord;
     vec3 U = normalize(vec3(u_model_view * vec4(a_position, 1.0)));
-    vec3 N = normalize(u_normal_matrix * a_normal);
+    vec3 N = tam_safe_normalize(u_normal_matrix * a_normal, vec3(0.0, 0.0, 1.0));
     vec3 R = reflect(U, N);
     v_sphere_coords = tam_sphere_map_coords(R);
 }

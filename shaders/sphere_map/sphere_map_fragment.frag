@@ -5,6 +5,7 @@
 // coordinates' neighbourhood: at the silhouette the per-pixel coordinates jump across the
 // whole map and their derivatives would select the smallest mip level, a grey seam.
 #include "tamarin/sphere_map.glsl"
+#include "tamarin/normalize.glsl"
 
 in vec2 v_texcoord;
 in vec3 v_eye_position;
@@ -18,7 +19,7 @@ out vec4 frag_color;
 
 void main() {
     vec3 U = normalize(v_eye_position);
-    vec3 N = normalize(v_eye_normal);
+    vec3 N = tam_safe_normalize(v_eye_normal, vec3(0.0, 0.0, 1.0));
     vec3 R = reflect(U, N);
     vec2 coords = tam_sphere_map_coords(R);
     // Gradients of the direction on the sphere map's disc, not of the wrapped coordinates.

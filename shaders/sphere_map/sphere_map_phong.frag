@@ -2,6 +2,7 @@
 // Sphere mapping with Phong lighting (seed §2.3), in eye space:
 //     colour = base · (Ia·ka + Id·kd·(L·N)) + Is·ks·(R·V)^n + env · reflection
 #include "tamarin/phong.glsl"
+#include "tamarin/normalize.glsl"
 
 in vec2 v_texcoord;
 in vec2 v_sphere_coords;
@@ -20,7 +21,7 @@ uniform float u_material_shininess;
 out vec4 frag_color;
 
 void main() {
-    vec3 N = normalize(v_eye_normal);
+    vec3 N = tam_safe_normalize(v_eye_normal, vec3(0.0, 0.0, 1.0));
     vec3 light_eye = vec3(u_view * vec4(u_light_position, 1.0));
     vec3 L = normalize(light_eye - v_eye_position);
     vec3 V = normalize(-v_eye_position);

@@ -2,6 +2,7 @@
 // Sphere mapping with Phong lighting (seed §2.3): the thesis's per-vertex sphere-map
 // coordinates, plus eye-space position and normal for per-fragment lighting.
 #include "tamarin/sphere_map.glsl"
+#include "tamarin/normalize.glsl"
 
 in vec3 a_position;
 in vec3 a_normal;
@@ -21,6 +22,6 @@ void main() {
     v_texcoord = a_texcoord;
     v_eye_position = vec3(u_model_view * vec4(a_position, 1.0));
     v_eye_normal = u_normal_matrix * a_normal;
-    vec3 R = reflect(normalize(v_eye_position), normalize(v_eye_normal));
+    vec3 R = reflect(normalize(v_eye_position), tam_safe_normalize(v_eye_normal, vec3(0.0, 0.0, 1.0)));
     v_sphere_coords = tam_sphere_map_coords(R);
 }
