@@ -1,4 +1,5 @@
-/* Double-precision vector helpers for plugins' reference shading (plain C99, header only).
+/* Helpers shared by the seed plugins (plain C99, header only): describe() for static arrays,
+ * the Phong uniform list, and double-precision vector helpers for reference shading.
  * The reference is what a technique should produce, so it uses the exact formulas: the
  * reflection from the analytic normal, the environment evaluated directly, Phong with
  * 0^0 = 1. */
@@ -59,6 +60,18 @@ static inline void tam_phong_reference(const tam_reference_sample* s, double amb
         specular[k] = s->light_specular[k] * s->material_specular[k] * highlight;
     }
 }
+
+/* describe() for a technique made of static arrays: passes, uniforms and textures. */
+#define TAM_SET_TECHNIQUE(out, text, passes_, uniforms_, textures_)  \
+    do {                                                             \
+        (out)->description = (text);                                 \
+        (out)->passes = (passes_);                                   \
+        (out)->pass_count = TAM_ARRAY_COUNT(passes_);                \
+        (out)->uniforms = (uniforms_);                               \
+        (out)->uniform_count = TAM_ARRAY_COUNT(uniforms_);           \
+        (out)->textures = (textures_);                               \
+        (out)->texture_count = TAM_ARRAY_COUNT(textures_);           \
+    } while (0)
 
 /* The light and material uniforms every Phong technique declares, fed by host semantics. */
 #define TAM_PHONG_UNIFORMS                                                                              \

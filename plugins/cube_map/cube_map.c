@@ -24,13 +24,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    out->description = "Cube mapping: world-space reflection, seamless filtering (seed §2.4)";
-    out->passes = k_passes;
-    out->pass_count = TAM_ARRAY_COUNT(k_passes);
-    out->uniforms = k_uniforms;
-    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
-    out->textures = k_textures;
-    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    TAM_SET_TECHNIQUE(out, "Cube mapping: world-space reflection, seamless filtering (seed §2.4)", k_passes, k_uniforms, k_textures);
     return TAM_OK;
 }
 

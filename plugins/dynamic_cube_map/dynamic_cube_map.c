@@ -2,6 +2,7 @@
  * surroundings (a procedural sky whose sun circles over time) into the six faces of a cube
  * render target centred on the object; pass 2 draws the object sampling it as in §2.4; pass 3
  * fills the frame's background with the same surroundings. */
+#include "tam_reference_math.h"
 #include "tamarin/plugin.h"
 
 static const tam_render_target_desc k_targets[] = {
@@ -44,13 +45,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    out->description = "Dynamic cube map: surroundings rendered into a cube target, then sampled";
-    out->passes = k_passes;
-    out->pass_count = TAM_ARRAY_COUNT(k_passes);
-    out->uniforms = k_uniforms;
-    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
-    out->textures = k_textures;
-    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    TAM_SET_TECHNIQUE(out, "Dynamic cube map: surroundings rendered into a cube target, then sampled", k_passes, k_uniforms, k_textures);
     out->render_targets = k_targets;
     out->render_target_count = TAM_ARRAY_COUNT(k_targets);
     return TAM_OK;

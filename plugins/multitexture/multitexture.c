@@ -27,13 +27,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    out->description = "Multitexturing: two 2D textures multiplied (seed §2.2)";
-    out->passes = k_passes;
-    out->pass_count = TAM_ARRAY_COUNT(k_passes);
-    out->uniforms = k_uniforms;
-    out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
-    out->textures = k_textures;
-    out->texture_count = TAM_ARRAY_COUNT(k_textures);
+    TAM_SET_TECHNIQUE(out, "Multitexturing: two 2D textures multiplied (seed §2.2)", k_passes, k_uniforms, k_textures);
     return TAM_OK;
 }
 
