@@ -1,9 +1,10 @@
 #version 450 core
 // Sphere mapping, per fragment: the reflection is computed for every pixel, so the rim of the
 // sphere map is reached where the surface really turns away instead of being interpolated
-// across a triangle. The texel is fetched with the gradients of the smooth (per-vertex-like)
-// coordinates' neighbourhood: at the silhouette the per-pixel coordinates jump across the
-// whole map and their derivatives would select the smallest mip level, a grey seam.
+// across a triangle. The texel is fetched with explicit gradients, the map's Jacobian applied
+// to the derivatives of R: at the silhouette the coordinates of a quad's helper lanes jump
+// across the whole map, and their own derivatives would select the 1×1 mip level, a grey ring
+// (tests/render/sphere_map_rim_test.cpp measures it).
 #include "tamarin/sphere_map.glsl"
 #include "tamarin/normalize.glsl"
 
@@ -22,11 +23,8 @@ void main() {
     vec3 N = tam_safe_normalize(v_eye_normal, vec3(0.0, 0.0, 1.0));
     vec3 R = reflect(U, N);
     vec2 coords = tam_sphere_map_coords(R);
-    // Gradients of the direction on the sphere map's disc, not of the wrapped coordinates.
-    vec2 gx = dFdx(coords), gy = dFdy(coords);
-    float limit = 0.05;  // a footprint of at most 5% of the map: never the 1×1 level
-    gx = length(gx) > limit ? gx * (limit / length(gx)) : gx;
-    gy = length(gy) > limit ? gy * (limit / length(gy)) : gy;
+    vec2 gx = tam_sphere_map_coords_differential(R, dFdx(R));
+    vec2 gy = tam_sphere_map_coords_differential(R, dFdy(R));
     vec4 color = texture(colorMap, v_texcoord);
     vec4 env = textureGrad(envMap, coords, gx, gy);
     frag_color = color + env * u_reflection;

@@ -29,3 +29,30 @@ vec2 tam_sphere_map_coords(vec3 R) {
     }
     return clamp(n * 0.5 + 0.5, 0.0, 1.0);  // rounding may not leave [0, 1] either
 }
+
+// The change of tam_sphere_map_coords(R) for a small change dR of R: the map's Jacobian at R
+// applied to dR, for textureGrad. dFdx of the coordinates themselves is a difference across a
+// 2×2 quad; where the quad's helper lanes lie past the silhouette (normals extrapolated) their
+// reflection passes (0, 0, −1) and their coordinates land across the rim, a jump of up to the
+// whole map that selects the 1×1 mip level: a grey ring at the silhouette. R itself stays
+// smooth across the quad, so J·dFdx(R) is the footprint of the pixel's own neighbourhood.
+// With r = R/|R| and n = (r + ẑ)/|r + ẑ| the map's normal:
+//     dr = (I − r rᵀ) dR / |R|,   dn = (I − n nᵀ) dr / |r + ẑ|,   d(s, t) = dn.xy / 2,
+// where |r + ẑ|² = 2(1 + rz) is computed as 2|rxy|² / (1 − rz) behind the viewer, without
+// cancellation. The footprint grows as 1/|r + ẑ| towards the rim, as the map's texels do in
+// direction space; a footprint larger than the map is the whole map (clamped to ±1).
+vec2 tam_sphere_map_coords_differential(vec3 R, vec3 dR) {
+    float m = max(abs(R.x), max(abs(R.y), abs(R.z)));
+    if (!(m > 0.0)) return vec2(0.0);
+    vec3 r = R / m;
+    vec3 d = dR / m;
+    float len = length(r);  // in [1, √3]
+    r /= len;
+    d /= len;
+    vec3 dr = d - r * dot(r, d);
+    float one_plus_rz = r.z >= 0.0 ? 1.0 + r.z : dot(r.xy, r.xy) / (1.0 - r.z);
+    float h = sqrt(2.0 * one_plus_rz);
+    if (!(h > 0.0)) return vec2(1.0);  // exactly backwards: every rim point is this direction
+    vec3 n = vec3(r.xy, one_plus_rz) / h;
+    return clamp(0.5 * (dr - n * dot(n, dr)).xy / h, -1.0, 1.0);
+}

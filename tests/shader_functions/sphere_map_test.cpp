@@ -38,8 +38,8 @@ GlslKernel naive_kernel() {
 // normal bisects R and the viewer axis +Z, so it lies at sin(θ/2) from the centre, θ being
 // R's angle from +Z, towards (Rx, Ry). hypot and atan2 keep it accurate for tiny Rx, Ry and
 // for R of any length. Empty where the direction of (Rx, Ry) is undefined on the rim.
-std::optional<glm::dvec2> reference(const Vec3f& r) {
-    const double x = r[0], y = r[1], z = r[2];
+std::optional<glm::dvec2> reference(const glm::dvec3& r) {
+    const double x = r.x, y = r.y, z = r.z;
     const double xy = std::hypot(x, y);
     if (xy == 0.0) {
         if (z > 0.0) return glm::dvec2(0.5);
@@ -48,6 +48,8 @@ std::optional<glm::dvec2> reference(const Vec3f& r) {
     const double radius = std::sin(0.5 * std::atan2(xy, z));
     return glm::dvec2(0.5 + 0.5 * radius * x / xy, 0.5 + 0.5 * radius * y / xy);
 }
+
+std::optional<glm::dvec2> reference(const Vec3f& r) { return reference(glm::dvec3(r[0], r[1], r[2])); }
 
 Vec3f to_float(const glm::dvec3& d) {
     return {static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z)};
@@ -212,6 +214,97 @@ TEST_F(ShaderFunctionSphereMap, NaiveFormulaFailsAtTheBackDirection) {
     auto away = run_glsl<Vec2f>(naive_kernel(), all);
     ASSERT_TRUE(away.ok()) << away.failure;
     print_figure(describe("sphere map, naive, random directions", measure(all, away.values), all.size()));
+}
+
+// tam_sphere_map_coords_differential: the map's Jacobian at R applied to dR, the explicit
+// gradients the per-fragment sphere map passes to textureGrad. Reference: central differences
+// of the double reference map above, with a step of 1e-6 of the distance to the singularity
+// (truncation ~1e-12 relative, rounding ~1e-10).
+struct Differential {
+    Vec3f r, dr;
+};
+
+GlslKernel differential_kernel() {
+    return {"sphere_map_differential", {"tamarin/sphere_map.glsl"},
+            "store(0, tam_sphere_map_coords_differential(load3(0), load3(3)));\n"};
+}
+
+// |r + ẑ| for the direction of R, the factor the Jacobian divides by.
+double distance_from_back(const Vec3f& r) {
+    const glm::dvec3 d = glm::normalize(glm::dvec3(r[0], r[1], r[2]));
+    return std::sqrt(2.0 * (d.z >= 0.0 ? 1.0 + d.z : (d.x * d.x + d.y * d.y) / (1.0 - d.z)));
+}
+
+struct DifferentialFigures {
+    double max_relative = 0.0;  // |error| / (|dR| / (|R|·|r + ẑ|)), the scale of the terms
+    int nan_or_inf = 0;
+};
+
+DifferentialFigures measure_differential(const std::vector<Differential>& in, const std::vector<Vec2f>& out) {
+    DifferentialFigures f;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        if (!is_finite(out[i][0]) || !is_finite(out[i][1])) {
+            ++f.nan_or_inf;
+            continue;
+        }
+        const glm::dvec3 r(in[i].r[0], in[i].r[1], in[i].r[2]), dr(in[i].dr[0], in[i].dr[1], in[i].dr[2]);
+        const double h = distance_from_back(in[i].r);
+        const double step = 1e-6 * h * glm::length(r) / glm::length(dr);
+        // Probes in double: the inputs here never have Rx = Ry = 0, so the map is defined.
+        const glm::dvec2 expected = (*reference(r + step * dr) - *reference(r - step * dr)) / (2.0 * step);
+        const double scale = glm::length(dr) / (glm::length(r) * h);
+        const double error = std::max(std::fabs(out[i][0] - expected.x), std::fabs(out[i][1] - expected.y));
+        f.max_relative = std::max(f.max_relative, error / scale);
+    }
+    return f;
+}
+
+std::vector<Differential> with_differentials(const std::vector<Vec3f>& directions, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g;
+    std::vector<Differential> out;
+    for (const Vec3f& r : directions) {
+        // A footprint of 1e-3 of the map: well inside the ±1 clamp.
+        const double size = 1e-3 * distance_from_back(r) * glm::length(glm::dvec3(r[0], r[1], r[2]));
+        out.push_back({r, to_float(size * glm::normalize(glm::dvec3(g(rng), g(rng), g(rng))))});
+    }
+    return out;
+}
+
+TEST_F(ShaderFunctionSphereMap, DifferentialMatchesTheMapsJacobian) {
+    // Random directions, and directions 0.1 … 1e-6 rad from (0, 0, −1), where the Jacobian
+    // grows as 1/|r + ẑ| (closer, |dR| itself is below the smallest normal float).
+    std::vector<Vec3f> directions = random_directions(20000, 2);
+    for (const Vec3f& r : around_back({1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6})) directions.push_back(r);
+    const auto in = with_differentials(directions, 3);
+    auto run = run_glsl<Vec2f>(differential_kernel(), in);
+    ASSERT_TRUE(run.ok()) << run.failure;
+    const DifferentialFigures f = measure_differential(in, run.values);
+    char text[200];
+    std::snprintf(text, sizeof text, "sphere map differential: max |error| %.3g of |dR|/(|R||r+z|), NaN/Inf %d (of %zu)",
+                  f.max_relative, f.nan_or_inf, in.size());
+    print_figure(text);
+    EXPECT_EQ(f.nan_or_inf, 0);
+    // Each of the ~10 steps (scale, normalize, two projections, the stable 1 + rz, sqrt, the
+    // division) costs an ulp or two of the terms' scale: 2^-18 (32 ulp) leaves margin.
+    EXPECT_LE(f.max_relative, 0x1p-18);
+}
+
+TEST_F(ShaderFunctionSphereMap, DifferentialIsFiniteAtTheSingularity) {
+    // Exactly backwards every rim point is the same direction: the footprint is the whole map
+    // (±1 after the clamp), never NaN; R = 0 has no footprint.
+    std::vector<Differential> in;
+    for (const Vec3f& r : singular_directions()) in.push_back({r, {1e-3f, -2e-3f, 1e-3f}});
+    in.push_back({{0.0f, 0.0f, 0.0f}, {1e-3f, 0.0f, 0.0f}});
+    auto run = run_glsl<Vec2f>(differential_kernel(), in);
+    ASSERT_TRUE(run.ok()) << run.failure;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const Vec2f& g = run.values[i];
+        ASSERT_TRUE(is_finite(g[0]) && is_finite(g[1])) << i;
+        EXPECT_LE(std::max(std::fabs(g[0]), std::fabs(g[1])), 1.0f) << i;
+    }
+    EXPECT_EQ(run.values.back()[0], 0.0f);
+    EXPECT_EQ(run.values.back()[1], 0.0f);
 }
 
 }  // namespace

@@ -1,0 +1,161 @@
+// Hard case: the rim of a sphere map sampled per fragment. Where the reflection turns away
+// from the viewer, R → (0, 0, −1) and the coordinates race around the rim of the map; a 2×2
+// quad whose helper lanes lie just past the silhouette (their normals extrapolated beyond
+// grazing) sees its coordinates jump across the whole disc, and implicit derivatives select
+// the 1×1 mip level there: the map's average colour in a ring around the object. The shipped
+// shader passes the map's Jacobian applied to dFdx(R) to textureGrad instead
+// (tam_sphere_map_coords_differential in shaders/tamarin/sphere_map.glsl).
+//
+// The scene makes the ring visible: a near-orthographic view (7° field of view from 20 units,
+// so the silhouette's view rays are within 3° of the axis and a normal extrapolated 1.5° past
+// grazing already reflects through (0, 0, −1)), a finely tessellated sphere (256 × 128, so
+// the silhouette is the analytic one to a fraction of a pixel), looking straight down, so the
+// rim of the map is the ground below while the map's average is mostly sky.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "bench/reference_renderer.h"
+#include "headless_gl.h"
+#include "reference/error_metrics.h"
+#include "render/workspace_renderer.h"
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The seed's per-fragment lookup as usually written: texture() with implicit derivatives.
+const char* k_implicit_derivatives = R"(#version 450 core
+#include "tamarin/sphere_map.glsl"
+#include "tamarin/normalize.glsl"
+in vec2 v_texcoord;
+in vec3 v_eye_position;
+in vec3 v_eye_normal;
+uniform sampler2D colorMap;
+uniform sampler2D envMap;
+uniform float u_reflection;
+out vec4 frag_color;
+void main() {
+    vec3 U = normalize(v_eye_position);
+    vec3 N = tam_safe_normalize(v_eye_normal, vec3(0.0, 0.0, 1.0));
+    vec2 coords = tam_sphere_map_coords(reflect(U, N));
+    frag_color = texture(colorMap, v_texcoord) + texture(envMap, coords) * u_reflection;
+}
+)";
+
+constexpr int k_size = 256;
+
+struct RimError {
+    int pixels = 0;     // silhouette pixels covered in the reference and in GL
+    int over = 0;       // of those, pixels off by more than k_visible
+    double rmse = 0.0;  // over those pixels' R, G, B (linear)
+    double interior_rmse = 0.0;
+};
+
+// An error a viewer sees at once on a ground-against-sky edge (a quarter of the range).
+constexpr double k_visible = 0.1;
+
+class SphereMapRim : public testing::HeadlessGl {
+protected:
+    void SetUp() override {
+        HeadlessGl::SetUp();
+        m_dir = fs::temp_directory_path() / ("tamarin_rim_" + std::to_string(::getpid()) + "_" +
+                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+    fs::path m_dir;
+};
+
+// A magenta clear colour marks the pixels GL did not cover, so coverage differences between
+// the mesh and the analytic sphere are left out: what remains is shading error.
+bool is_clear(const Image& image, std::size_t i) {
+    const std::uint8_t* p = &image.pixels[i * image.channels];
+    return p[0] == 255 && p[1] == 0 && p[2] == 255;
+}
+
+RimError rim_error(const Image& image, const ReferenceFrame& reference) {
+    RimError e;
+    const auto classes = classify_coverage(reference.coverage, k_size, k_size);
+    double sum = 0.0, interior_sum = 0.0;
+    int interior = 0;
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+        if (!reference.coverage[i] || is_clear(image, i)) continue;
+        double worst = 0.0, squares = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            const double v = srgb_to_linear(image.pixels[i * image.channels + c] / 255.0f);
+            const double d = v - reference.color[i][c];
+            worst = std::max(worst, std::abs(d));
+            squares += d * d;
+        }
+        if (classes[i] == PixelClass::silhouette) {
+            ++e.pixels;
+            e.over += worst > k_visible;
+            sum += squares;
+        } else if (classes[i] == PixelClass::interior) {
+            ++interior;
+            interior_sum += squares;
+        }
+    }
+    e.rmse = std::sqrt(sum / (3.0 * std::max(e.pixels, 1)));
+    e.interior_rmse = std::sqrt(interior_sum / (3.0 * std::max(interior, 1)));
+    return e;
+}
+
+TEST_F(SphereMapRim, ExplicitGradientsRemoveTheGreyRing) {
+    std::ofstream(m_dir / "implicit.frag") << k_implicit_derivatives;
+    ASSERT_TRUE(save_image(make_image(1, 1, 3, PixelType::u8, ColorEncoding::srgb), m_dir / "black.png").ok());
+    // Black base colour and full reflection: the frame is the environment lookup alone.
+    const std::string textures = "[technique.textures]\ncolorMap = { file = \"black.png\" }\n"
+                                 "envMap = { generate = \"environment\", layout = \"sphere\", size = 512 }\n"
+                                 "[technique.uniforms]\nu_reflection = 1.0\n";
+    std::ofstream(m_dir / "workspace.toml")
+        << "[scene]\nclear_color = [1, 0, 1, 1]\n"
+           "[scene.mesh]\nkind = \"uv_sphere\"\nsegments = 256\nrings = 128\n"
+           "[scene.camera]\neye = [0, 20, 0]\nup = [0, 0, -1]\nfov_y = 7\n"
+           "[[technique]]\nplugin = \"sphere_map_fragment\"\nname = \"explicit\"\n" << textures
+        << "[[technique]]\nplugin = \"sphere_map_fragment\"\nname = \"implicit\"\nfragment = \"implicit.frag\"\n"
+        << textures;
+    auto workspace = load_workspace(m_dir);
+    ASSERT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
+    PluginRegistry plugins({fs::path(TAMARIN_PLUGIN_DIR)}, nullptr);
+    auto plan = plan_workspace(*workspace, plugins, ShaderLibrary::default_library(), "");
+    ASSERT_TRUE(plan.ok()) << format_diagnostic(plan.error());
+    Diagnostics report;
+    auto renderer = WorkspaceRenderer::create(*plan, k_size, k_size, FramePrecision::srgb8, report);
+    for (const auto& d : report) EXPECT_NE(d.severity, Severity::error) << format_diagnostic(d);
+    ASSERT_NE(renderer, nullptr);
+    // The 8-bit frame clamps, so the reference does too.
+    auto reference = render_reference(plan->techniques[0], *workspace, k_size, k_size, 0.0, true);
+    ASSERT_TRUE(reference.ok()) << format_diagnostic(reference.error());
+
+    auto explicit_image = renderer->render_image(0, {0, 0.0, 0.0});
+    auto implicit_image = renderer->render_image(1, {0, 0.0, 0.0});
+    ASSERT_TRUE(explicit_image.ok() && implicit_image.ok());
+    const RimError shipped = rim_error(*explicit_image, *reference);
+    const RimError naive = rim_error(*implicit_image, *reference);
+    for (const auto& [what, e] : {std::pair{"explicit gradients (shipped)", shipped}, std::pair{"implicit derivatives", naive}})
+        std::printf("sphere map rim, %s: %d of %d silhouette pixels off by > %.1f, silhouette rmse %.4f, "
+                    "interior rmse %.4f\n", what, e.over, e.pixels, k_visible, e.rmse, e.interior_rmse);
+
+    // Measured on llvmpipe (Mesa 22.3): implicit derivatives 180 of 820 silhouette pixels
+    // visibly wrong (the ring), silhouette RMSE 0.069; explicit gradients 0 of 820, RMSE 0.017
+    // (what is left is the map's own resolution at its rim, where it squeezes the directions
+    // around (0, 0, −1) into a thin annulus).
+    ASSERT_GT(shipped.pixels, 500);  // the scene really has a silhouette of this length
+    EXPECT_GT(naive.over, shipped.pixels / 10) << "the implicit-derivative ring is no longer visible: is "
+                                                  "the scene still the hard case?";
+    // Bound: at most 1% of the silhouette visibly wrong (measured 0%: the margin is for other
+    // rasterisers' helper-lane extrapolation), and under half the implicit version's RMSE
+    // (measured a quarter).
+    EXPECT_LE(shipped.over, shipped.pixels / 100);
+    EXPECT_LT(shipped.rmse, 0.5 * naive.rmse);
+    // Away from the silhouette the two select the same levels: the gradients agree there.
+    EXPECT_NEAR(shipped.interior_rmse, naive.interior_rmse, 1e-3);
+}
+
+}  // namespace
+}  // namespace tamarin
