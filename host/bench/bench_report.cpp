@@ -22,6 +22,23 @@ std::string number(double v, const char* format = "%.4g") {
     return text;
 }
 
+// For a gnuplot string in double quotes: no quote or backslash of its own.
+std::string plain(std::string text) {
+    std::erase_if(text, [](char c) { return c == '"' || c == '\\'; });
+    return text;
+}
+
+// Which clock timed the frames, for the report's header.
+std::string clock_used(const BenchReport& report) {
+    const auto gpu = std::count_if(report.points.begin(), report.points.end(), [](const BenchPoint& p) { return p.gpu_timer; });
+    if (gpu == static_cast<std::ptrdiff_t>(report.points.size()))
+        return "timed by GL_TIME_ELAPSED queries";
+    if (gpu == 0)
+        return "timed by the wall clock around glFinish (a CPU rasteriser, or a driver without a working timer "
+               "query: its GL_TIME_ELAPSED does not cover the rasterisation)";
+    return "timed by GL_TIME_ELAPSED where the driver answered, else the wall clock around glFinish (csv: clock)";
+}
+
 // Written beside the target, then renamed over it: readers never see half a report.
 Status write_atomically(const fs::path& file, const std::string& text) {
     const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".tmp");
@@ -84,8 +101,8 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
 
     std::ostringstream md;
     md << "# tamarin bench\n\nDevice: " << report.device
-       << ". Time per frame: median over the timed frames (p10–p90 in brackets), GL_TIME_ELAPSED "
-          "where the driver has it. Error: linear colour against the double-precision reference; "
+       << ". Time per frame: median over the timed frames (p10–p90 in brackets), " << clock_used(report)
+       << ". Error: linear colour against the double-precision reference; "
           "interior pixels apart from silhouette pixels, whose coverage differs for reasons that "
           "are not shading error. ★ = on the Pareto front of time against interior RMSE.\n\n";
     md << "| workspace | technique | knob | value | time ms | interior max | interior RMSE | PSNR dB | "
@@ -159,7 +176,8 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
     std::ostringstream script;
     script << "set terminal pngcairo size 1100,750 font 'DejaVu Sans,11'\n"
            << "set output '" << (dir / ".bench.png.tmp").string() << "'\n"
-           << "set title 'Tamarin bench: error against time per frame\\n" << report.device << "' noenhanced\n"
+           // Double quotes: gnuplot expands \n only there. The device string keeps no quote of its own.
+           << "set title \"Tamarin bench: error against time per frame\\n" << plain(report.device) << "\" noenhanced\n"
            << "set xlabel 'time per frame (ms, log)'\nset ylabel 'interior RMSE, linear (log)'\n"
            << "set logscale xy\nset grid\nset key outside right top noenhanced\n"
            << "plot ";

@@ -101,12 +101,15 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
             }
         }
     }
-    for (int segments : quick ? std::vector{16, 64} : std::vector{8, 16, 64, 256})
-        add("tessellation", std::to_string(segments) + "x" + std::to_string(segments / 2),
-            [segments](Workspace& w, TechniqueDesc&) {
-                w.scene.mesh.segments = segments;
-                w.scene.mesh.rings = segments / 2;
-            });
+    // The cube has four vertices per face whatever the tessellation: nothing to measure there.
+    if (base.scene.mesh.kind != MeshKind::cube) {
+        for (int segments : quick ? std::vector{16, 64} : std::vector{8, 16, 64, 256})
+            add("tessellation", std::to_string(segments) + "x" + std::to_string(segments / 2),
+                [segments](Workspace& w, TechniqueDesc&) {
+                    w.scene.mesh.segments = segments;
+                    w.scene.mesh.rings = segments / 2;
+                });
+    }
     std::vector<std::pair<const char*, TextureFilter>> filters = {{"nearest", TextureFilter::nearest},
                                                                   {"bilinear", TextureFilter::bilinear},
                                                                   {"trilinear", TextureFilter::trilinear}};
@@ -137,6 +140,19 @@ double percentile(std::vector<double> v, double p) {
     return v[lo] + (v[hi] - v[lo]) * (index - static_cast<double>(lo));
 }
 
+// A CPU rasteriser answers GL_TIME_ELAPSED with the time to record the commands, not to run
+// them: llvmpipe (Mesa 22.3) reports 0.002 ms for a 256² frame whose glFinish takes 0.2 ms, and
+// anywhere in between when its threads happen to finish early. Its frames are timed by the
+// wall clock around glFinish, which is what the CPU really spends.
+bool timer_measures_rasterisation() {
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (!renderer) return false;
+    const std::string name = renderer;
+    for (const char* software : {"llvmpipe", "softpipe", "swrast", "SWR"})
+        if (name.find(software) != std::string::npos) return false;
+    return true;
+}
+
 Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int frames) {
     gl::Query query = gl::Query::create();
     std::vector<double> gpu, wall;
@@ -156,7 +172,7 @@ Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int 
     }
     Timing t;
     // A driver without a working timer reports zeros; fall back to the wall clock then.
-    t.gpu = percentile(gpu, 0.5) > 0.0;
+    t.gpu = timer_measures_rasterisation() && percentile(gpu, 0.5) > 0.0;
     const auto& v = t.gpu ? gpu : wall;
     t.median = percentile(v, 0.5);
     t.p10 = percentile(v, 0.1);
