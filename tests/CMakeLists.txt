@@ -1,11 +1,16 @@
 # Tests by CTest label: unit (no GL), gl (headless EGL context), golden (image compares).
 # bench is never part of the default run.
 
+# Headers every suite may include (tests/common has no CMakeLists.txt, so the glob skips it).
+# Captured here: inside the function CMAKE_CURRENT_SOURCE_DIR is the calling subdirectory.
+set(TAMARIN_TEST_COMMON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
 # tamarin_add_test(NAME SOURCES ... LIBS ... LABEL unit|gl|golden)
 function(tamarin_add_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${TAMARIN_TEST_COMMON_DIR})
   target_compile_definitions(${name} PRIVATE
     TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TAMARIN_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins"

@@ -3,6 +3,7 @@
 # the cases share one bench run.
 add_executable(bench_quick_test bench_quick_test.cpp)
 target_link_libraries(bench_quick_test PRIVATE GTest::gtest_main)
+target_include_directories(bench_quick_test PRIVATE ${TAMARIN_TEST_COMMON_DIR})
 target_compile_features(bench_quick_test PRIVATE cxx_std_20)
 target_compile_definitions(bench_quick_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>")
 tamarin_set_warnings(bench_quick_test)

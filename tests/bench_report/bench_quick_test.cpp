@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <sys/wait.h>
-#include <unistd.h>
+
+#include "temp_folder.h"
 
 namespace {
 
@@ -44,18 +47,15 @@ std::vector<Row> read_csv(const fs::path& file) {
 class BenchQuick : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        s_dir = fs::temp_directory_path() / ("tamarin_bench_" + std::to_string(::getpid()));
-        fs::remove_all(s_dir);
+        s_folder.emplace("tamarin_bench_");
+        s_dir = s_folder->path() / "report";  // bench --out creates it; the log lies beside it
         const std::string command = std::string(TAMARIN_EXECUTABLE) + " bench --quick --size 64x64 --frames 2 --out '" +
                                     s_dir.string() + "' > '" + (s_dir.string() + ".log") + "' 2>&1";
         const int status = std::system(command.c_str());
         s_exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
         s_rows = read_csv(s_dir / "bench.csv");
     }
-    static void TearDownTestSuite() {
-        fs::remove_all(s_dir);
-        fs::remove(s_dir.string() + ".log");
-    }
+    static void TearDownTestSuite() { s_folder.reset(); }
     static double rmse(const std::string& technique, const std::string& knob, const std::string& value) {
         for (const auto& r : s_rows)
             if (r.fields.at("technique") == technique && r.fields.at("knob") == knob && r.fields.at("value") == value)
@@ -63,11 +63,13 @@ protected:
         ADD_FAILURE() << "no row " << technique << " " << knob << "=" << value;
         return 0.0;
     }
+    static std::optional<tamarin::testing::TempFolder> s_folder;
     static fs::path s_dir;
     static int s_exit;
     static std::vector<Row> s_rows;
 };
 
+std::optional<tamarin::testing::TempFolder> BenchQuick::s_folder;
 fs::path BenchQuick::s_dir;
 int BenchQuick::s_exit = -1;
 std::vector<Row> BenchQuick::s_rows;

@@ -1,15 +1,14 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "image/contact_sheet.h"
+#include "temp_folder.h"
 
 namespace tamarin {
 namespace {
@@ -17,26 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using Rgb = std::array<std::uint8_t, 3>;
-
-// A fresh directory per test, removed afterwards.
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "tamarin-sheet-test-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        m_path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(m_path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    fs::path operator/(const std::string& name) const { return m_path / name; }
-
-private:
-    fs::path m_path;
-};
 
 Image solid(int width, int height, std::array<std::uint8_t, 4> rgba, int channels = 4) {
     Image image = make_image(width, height, channels, PixelType::u8, ColorEncoding::srgb);
@@ -332,8 +311,8 @@ TEST(ImageContactSheet, WritesAPng) {
     for (int i = 0; i < 6; ++i)
         images.push_back({names[i], i % 2 == 0 ? generate_checker(128, 8) : generate_gradient(128)});
     const Image sheet = make(images);
-    TempDir dir;
-    const fs::path file = dir / "sheet.png";
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "sheet.png";
     const Status saved = save_image(sheet, file);
     ASSERT_TRUE(saved.ok()) << format_diagnostic(saved.error());
     const auto loaded = load_image(file);

@@ -1,13 +1,13 @@
 #include "image/cube_map.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
 #include <numbers>
 #include <random>
-#include <stdexcept>
+
+#include "temp_folder.h"
 
 namespace tamarin {
 namespace {
@@ -17,25 +17,6 @@ using glm::dvec2;
 using glm::dvec3;
 
 constexpr double pi = std::numbers::pi;
-
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "tamarin-cube-test-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        m_path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(m_path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    fs::path operator/(const std::string& name) const { return m_path / name; }
-
-private:
-    fs::path m_path;
-};
 
 // Uniformly distributed unit vectors from a fixed seed.
 std::vector<dvec3> random_directions(int count, unsigned seed = 1234) {
@@ -513,10 +494,10 @@ TEST(CubeMap, EquirectErrors) {
 }
 
 // Six face files named px.png … nz.png in `dir`.
-std::array<fs::path, 6> face_paths(const TempDir& dir, const char* extension = ".png") {
+std::array<fs::path, 6> face_paths(const testing::TempFolder& dir, const char* extension = ".png") {
     const char* names[6] = {"px", "nx", "py", "ny", "pz", "nz"};
     std::array<fs::path, 6> out;
-    for (int f = 0; f < 6; ++f) out[f] = dir / (std::string(names[f]) + extension);
+    for (int f = 0; f < 6; ++f) out[f] = dir.path() / (std::string(names[f]) + extension);
     return out;
 }
 
@@ -528,7 +509,7 @@ void save_faces(const CubeImage& cube, const std::array<fs::path, 6>& files) {
 }
 
 TEST(CubeMap, LoadCubeFaces) {
-    TempDir dir;
+    testing::TempFolder dir;
     const auto files = face_paths(dir);
     CubeImage cube;
     const CubeImage generated = generate_cube(smooth_fn, 16, 1);
@@ -540,7 +521,7 @@ TEST(CubeMap, LoadCubeFaces) {
 }
 
 TEST(CubeMap, LoadCubeFacesWidensChannels) {
-    TempDir dir;
+    testing::TempFolder dir;
     const auto files = face_paths(dir);
     CubeImage cube;
     for (int f = 0; f < 6; ++f)
@@ -569,7 +550,7 @@ TEST(CubeMap, LoadCubeFacesWidensChannels) {
 }
 
 TEST(CubeMap, LoadCubeFacesErrors) {
-    TempDir dir;
+    testing::TempFolder dir;
     const auto files = face_paths(dir);
     CubeImage cube;
     for (int f = 0; f < 6; ++f) cube.faces[f] = generate_checker(64, 4);
@@ -611,7 +592,7 @@ TEST(CubeMap, LoadCubeFacesErrors) {
     {  // One float face among 8-bit ones.
         save_faces(cube, files);
         auto with_exr = files;
-        with_exr[4] = dir / "pz.exr";
+        with_exr[4] = dir.path() / "pz.exr";
         const Image float_face = make_image(64, 64, 4, PixelType::f32, ColorEncoding::linear);
         ASSERT_TRUE(save_image(float_face, with_exr[4]).ok());
         const auto r = load_cube_faces(with_exr);

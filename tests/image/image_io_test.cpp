@@ -1,11 +1,9 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <ctime>
 #include <cstring>
 #include <fstream>
@@ -15,32 +13,12 @@
 #include <thread>
 
 #include "image/image.h"
+#include "temp_folder.h"
 
 namespace tamarin {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh directory per test, removed afterwards.
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "tamarin-image-test-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        m_path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(m_path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return m_path; }
-    fs::path operator/(const std::string& name) const { return m_path / name; }
-
-private:
-    fs::path m_path;
-};
 
 std::vector<std::string> list_dir(const fs::path& dir) {
     std::vector<std::string> names;
@@ -91,10 +69,10 @@ Image noise_image(int size, int channels, unsigned seed) {
 }
 
 TEST(ImageIo, PngRoundTripIsExact) {
-    TempDir dir;
+    testing::TempFolder dir;
     for (int channels : {1, 2, 3, 4}) {
         const Image image = noise_image(17, channels, 42u + static_cast<unsigned>(channels));
-        const fs::path file = dir / ("noise" + std::to_string(channels) + ".png");
+        const fs::path file = dir.path() / ("noise" + std::to_string(channels) + ".png");
         ASSERT_TRUE(save_image(image, file).ok());
         const Expected<Image> loaded = load_image(file);
         ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
@@ -108,37 +86,37 @@ TEST(ImageIo, PngRoundTripIsExact) {
 }
 
 TEST(ImageIo, PngKeepsLinearMarkOfU8Image) {
-    TempDir dir;
+    testing::TempFolder dir;
     Image image = generate_gradient(8);
     image.encoding = ColorEncoding::linear;
-    ASSERT_TRUE(save_image(image, dir / "linear.png").ok());
-    const Expected<Image> loaded = load_image(dir / "linear.png");
+    ASSERT_TRUE(save_image(image, dir.path() / "linear.png").ok());
+    const Expected<Image> loaded = load_image(dir.path() / "linear.png");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     EXPECT_EQ(loaded->encoding, ColorEncoding::linear);
     EXPECT_EQ(loaded->pixels, image.pixels);
 }
 
 TEST(ImageIo, FloatImageIsEncodedToSrgbForPng) {
-    TempDir dir;
+    testing::TempFolder dir;
     // Colour goes through the sRGB OETF and is clamped; alpha is stored linearly.
     const Image image =
         float_image(2, 1, 4, {0.0f, 0.5f, 1.0f, 0.5f, 2.0f, -1.0f, 0.0031308f, 1.0f});
-    ASSERT_TRUE(save_image(image, dir / "f.png").ok());
-    const Expected<Image> loaded = load_image(dir / "f.png");
+    ASSERT_TRUE(save_image(image, dir.path() / "f.png").ok());
+    const Expected<Image> loaded = load_image(dir.path() / "f.png");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     ASSERT_EQ(loaded->type, PixelType::u8);
     EXPECT_EQ(loaded->pixels, (std::vector<std::uint8_t>{0, 188, 255, 128, 255, 0, 10, 255}));
 }
 
 TEST(ImageIo, ExrRoundTripWithinHalfPrecision) {
-    TempDir dir;
+    testing::TempFolder dir;
     std::vector<float> values;
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> dist(0.0f, 4.0f);
     for (int i = 0; i < 9 * 7 * 3; ++i) values.push_back(dist(rng));
     const Image image = float_image(9, 7, 3, values);
-    ASSERT_TRUE(save_image(image, dir / "hdr.exr").ok());
-    const Expected<Image> loaded = load_image(dir / "hdr.exr");
+    ASSERT_TRUE(save_image(image, dir.path() / "hdr.exr").ok());
+    const Expected<Image> loaded = load_image(dir.path() / "hdr.exr");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     EXPECT_EQ(loaded->type, PixelType::f32);
     EXPECT_EQ(loaded->encoding, ColorEncoding::linear);
@@ -150,11 +128,11 @@ TEST(ImageIo, ExrRoundTripWithinHalfPrecision) {
 }
 
 TEST(ImageIo, U8ImageIsDecodedFromSrgbForExr) {
-    TempDir dir;
+    testing::TempFolder dir;
     Image image = make_image(1, 1, 4, PixelType::u8, ColorEncoding::srgb);
     image.pixels = {188, 0, 255, 128};
-    ASSERT_TRUE(save_image(image, dir / "u8.exr").ok());
-    const Expected<Image> loaded = load_image(dir / "u8.exr");
+    ASSERT_TRUE(save_image(image, dir.path() / "u8.exr").ok());
+    const Expected<Image> loaded = load_image(dir.path() / "u8.exr");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     const std::vector<float> got = floats(*loaded);
     ASSERT_EQ(got.size(), 4u);
@@ -165,14 +143,14 @@ TEST(ImageIo, U8ImageIsDecodedFromSrgbForExr) {
 }
 
 TEST(ImageIo, JpegLoadsAsSrgbU8) {
-    TempDir dir;
+    testing::TempFolder dir;
     const Image gradient = generate_gradient(32);
     Image rgb = make_image(32, 32, 3, PixelType::u8, ColorEncoding::srgb);
     for (std::size_t i = 0; i < 32 * 32; ++i)
         for (std::size_t c = 0; c < 3; ++c) rgb.pixels[i * 3 + c] = gradient.pixels[i * 4 + c];
-    write_with_oiio(dir / "g.jpg", 32, 32, 3, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8,
+    write_with_oiio(dir.path() / "g.jpg", 32, 32, 3, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8,
                     rgb.pixels.data());
-    const Expected<Image> loaded = load_image(dir / "g.jpg");
+    const Expected<Image> loaded = load_image(dir.path() / "g.jpg");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     EXPECT_EQ(loaded->type, PixelType::u8);
     EXPECT_EQ(loaded->encoding, ColorEncoding::srgb);
@@ -184,12 +162,12 @@ TEST(ImageIo, JpegLoadsAsSrgbU8) {
 }
 
 TEST(ImageIo, HdrLoadsAsLinearFloat) {
-    TempDir dir;
+    testing::TempFolder dir;
     const std::vector<float> values = {0.25f, 1.0f, 4.0f, 0.5f, 0.5f, 0.5f,
                                        8.0f, 0.125f, 2.0f, 0.0f, 0.0f, 0.0f};
-    write_with_oiio(dir / "sky.hdr", 2, 2, 3, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT,
+    write_with_oiio(dir.path() / "sky.hdr", 2, 2, 3, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT,
                     values.data());
-    const Expected<Image> loaded = load_image(dir / "sky.hdr");
+    const Expected<Image> loaded = load_image(dir.path() / "sky.hdr");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     EXPECT_EQ(loaded->type, PixelType::f32);
     EXPECT_EQ(loaded->encoding, ColorEncoding::linear);
@@ -203,11 +181,11 @@ TEST(ImageIo, HdrLoadsAsLinearFloat) {
 }
 
 TEST(ImageIo, SixteenBitPngLoadsAsLinearFloat) {
-    TempDir dir;
+    testing::TempFolder dir;
     const std::vector<std::uint16_t> values = {0, 32768, 65535, 65535, 13107, 52428, 65535, 0};
-    write_with_oiio(dir / "deep.png", 2, 1, 4, OIIO::TypeDesc::UINT16, OIIO::TypeDesc::UINT16,
+    write_with_oiio(dir.path() / "deep.png", 2, 1, 4, OIIO::TypeDesc::UINT16, OIIO::TypeDesc::UINT16,
                     values.data());
-    const Expected<Image> loaded = load_image(dir / "deep.png");
+    const Expected<Image> loaded = load_image(dir.path() / "deep.png");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     EXPECT_EQ(loaded->type, PixelType::f32);
     EXPECT_EQ(loaded->encoding, ColorEncoding::linear);
@@ -222,11 +200,11 @@ TEST(ImageIo, SixteenBitPngLoadsAsLinearFloat) {
 }
 
 TEST(ImageIo, KeepsFirstFourOfMoreChannels) {
-    TempDir dir;
+    testing::TempFolder dir;
     std::vector<float> values = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f};
-    write_with_oiio(dir / "aov.exr", 1, 1, 5, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT,
+    write_with_oiio(dir.path() / "aov.exr", 1, 1, 5, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT,
                     values.data());
-    const Expected<Image> loaded = load_image(dir / "aov.exr");
+    const Expected<Image> loaded = load_image(dir.path() / "aov.exr");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     ASSERT_EQ(loaded->channels, 4);
     const std::vector<float> got = floats(*loaded);
@@ -235,8 +213,8 @@ TEST(ImageIo, KeepsFirstFourOfMoreChannels) {
 }
 
 TEST(ImageIo, MissingFileIsAnError) {
-    TempDir dir;
-    const fs::path file = dir / "nope.png";
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "nope.png";
     const Expected<Image> loaded = load_image(file);
     ASSERT_FALSE(loaded.ok());
     EXPECT_EQ(loaded.error().file, file.string());
@@ -245,21 +223,21 @@ TEST(ImageIo, MissingFileIsAnError) {
 }
 
 TEST(ImageIo, CorruptFileIsAnError) {
-    TempDir dir;
+    testing::TempFolder dir;
     std::string junk(4096, '\0');
     std::mt19937 rng(3);
     for (char& c : junk) c = static_cast<char>(rng() & 0xFF);
-    write_bytes(dir / "junk.png", junk);
-    const Expected<Image> loaded = load_image(dir / "junk.png");
+    write_bytes(dir.path() / "junk.png", junk);
+    const Expected<Image> loaded = load_image(dir.path() / "junk.png");
     ASSERT_FALSE(loaded.ok());
-    EXPECT_EQ(loaded.error().file, (dir / "junk.png").string());
+    EXPECT_EQ(loaded.error().file, (dir.path() / "junk.png").string());
     EXPECT_EQ(loaded.error().message.rfind("corrupt or unsupported image: ", 0), 0u)
         << loaded.error().message;
 }
 
 TEST(ImageIo, TruncatedPngIsAnError) {
-    TempDir dir;
-    const fs::path file = dir / "cut.png";
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "cut.png";
     ASSERT_TRUE(save_image(noise_image(128, 4, 9), file).ok());  // noise barely compresses
     const std::string bytes = read_bytes(file);
     ASSERT_GT(bytes.size(), 10000u);
@@ -272,8 +250,8 @@ TEST(ImageIo, TruncatedPngIsAnError) {
 }
 
 TEST(ImageIo, TruncatedExrIsAnError) {
-    TempDir dir;
-    const fs::path file = dir / "cut.exr";
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "cut.exr";
     Image image = make_image(64, 64, 4, PixelType::f32, ColorEncoding::linear);
     std::mt19937 rng(11);
     float* p = reinterpret_cast<float*>(image.pixels.data());
@@ -289,8 +267,8 @@ TEST(ImageIo, TruncatedExrIsAnError) {
 }
 
 TEST(ImageIo, OversizedImageIsRejected) {
-    TempDir dir;
-    const fs::path file = dir / "wide.png";
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "wide.png";
     ASSERT_TRUE(save_image(make_image(100, 20, 3, PixelType::u8, ColorEncoding::srgb), file).ok());
 
     ImageLimits side;
@@ -310,39 +288,39 @@ TEST(ImageIo, OversizedImageIsRejected) {
 }
 
 TEST(ImageIo, SaveLeavesNoTemporaryFiles) {
-    TempDir dir;
-    ASSERT_TRUE(save_image(generate_checker(16, 4), dir / "frame.png").ok());
-    ASSERT_TRUE(save_image(generate_gradient(16), dir / "frame.png").ok());  // replaces
-    ASSERT_TRUE(save_image(generate_gradient(16), dir / "frame.exr").ok());
+    testing::TempFolder dir;
+    ASSERT_TRUE(save_image(generate_checker(16, 4), dir.path() / "frame.png").ok());
+    ASSERT_TRUE(save_image(generate_gradient(16), dir.path() / "frame.png").ok());  // replaces
+    ASSERT_TRUE(save_image(generate_gradient(16), dir.path() / "frame.exr").ok());
     EXPECT_EQ(list_dir(dir.path()), (std::vector<std::string>{"frame.exr", "frame.png"}));
-    const Expected<Image> loaded = load_image(dir / "frame.png");
+    const Expected<Image> loaded = load_image(dir.path() / "frame.png");
     ASSERT_TRUE(loaded.ok());
     EXPECT_EQ(loaded->pixels, generate_gradient(16).pixels);
 }
 
 TEST(ImageIo, SaveCreatesParentDirectories) {
-    TempDir dir;
-    const fs::path file = dir / "a/b/c/frame.png";
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "a/b/c/frame.png";
     ASSERT_TRUE(save_image(generate_checker(8, 2), file).ok());
     EXPECT_TRUE(fs::is_regular_file(file));
     EXPECT_EQ(list_dir(file.parent_path()), (std::vector<std::string>{"frame.png"}));
 }
 
 TEST(ImageIo, SaveFailsWhenParentIsAFile) {
-    TempDir dir;
-    write_bytes(dir / "blocker", "x");
-    const fs::path file = dir / "blocker/frame.png";
+    testing::TempFolder dir;
+    write_bytes(dir.path() / "blocker", "x");
+    const fs::path file = dir.path() / "blocker/frame.png";
     const Status status = save_image(generate_checker(8, 2), file);
     ASSERT_FALSE(status.ok());
     EXPECT_EQ(status.error().file, file.string());
     EXPECT_EQ(list_dir(dir.path()), (std::vector<std::string>{"blocker"}));
-    EXPECT_EQ(read_bytes(dir / "blocker"), "x");
+    EXPECT_EQ(read_bytes(dir.path() / "blocker"), "x");
 }
 
 TEST(ImageIo, SaveFailsWhenTargetIsADirectoryAndCleansUp) {
-    TempDir dir;
-    fs::create_directories(dir / "frame.png/inside");
-    const fs::path file = dir / "frame.png";
+    testing::TempFolder dir;
+    fs::create_directories(dir.path() / "frame.png/inside");
+    const fs::path file = dir.path() / "frame.png";
     const Status status = save_image(generate_checker(8, 2), file);
     ASSERT_FALSE(status.ok());
     EXPECT_EQ(status.error().file, file.string());
@@ -352,19 +330,19 @@ TEST(ImageIo, SaveFailsWhenTargetIsADirectoryAndCleansUp) {
 }
 
 TEST(ImageIo, UnsupportedExtensionIsAnError) {
-    TempDir dir;
-    const Status status = save_image(generate_checker(8, 2), dir / "frame.bmp");
+    testing::TempFolder dir;
+    const Status status = save_image(generate_checker(8, 2), dir.path() / "frame.bmp");
     ASSERT_FALSE(status.ok());
     EXPECT_EQ(status.error().message, "unsupported output format '.bmp'; expected .png or .exr");
     EXPECT_TRUE(list_dir(dir.path()).empty());
 }
 
 TEST(ImageIo, InvalidImageIsNotWritten) {
-    TempDir dir;
+    testing::TempFolder dir;
     Image image = generate_checker(8, 2);
     image.pixels.resize(10);
-    EXPECT_FALSE(save_image(image, dir / "bad.png").ok());
-    EXPECT_FALSE(save_image(Image{}, dir / "empty.png").ok());
+    EXPECT_FALSE(save_image(image, dir.path() / "bad.png").ok());
+    EXPECT_FALSE(save_image(Image{}, dir.path() / "empty.png").ok());
     EXPECT_TRUE(list_dir(dir.path()).empty());
 }
 
@@ -375,16 +353,16 @@ void wait_for_next_second() {
 }
 
 TEST(ImageIo, SavingIsDeterministic) {
-    TempDir dir;
+    testing::TempFolder dir;
     const Image image = generate_gradient(24);
     for (const std::string ext : {".png", ".exr"})
-        ASSERT_TRUE(save_image(image, dir / ("a" + ext)).ok());
+        ASSERT_TRUE(save_image(image, dir.path() / ("a" + ext)).ok());
     wait_for_next_second();
     for (const std::string ext : {".png", ".exr"}) {
-        ASSERT_TRUE(save_image(image, dir / ("b" + ext)).ok());
-        const std::string a = read_bytes(dir / ("a" + ext));
+        ASSERT_TRUE(save_image(image, dir.path() / ("b" + ext)).ok());
+        const std::string a = read_bytes(dir.path() / ("a" + ext));
         ASSERT_FALSE(a.empty());
-        EXPECT_EQ(a, read_bytes(dir / ("b" + ext))) << ext;
+        EXPECT_EQ(a, read_bytes(dir.path() / ("b" + ext))) << ext;
         // Nothing that varies by machine or time: no tIME chunk, software or date tags.
         for (const char* tag : {"tIME", "DateTime", "Software", "OpenImageIO", "HostComputer"})
             EXPECT_EQ(a.find(tag), std::string::npos) << ext << " contains " << tag;

@@ -6,6 +6,7 @@
 
 #include "plugin/plugin_instance.h"
 #include "plugin/plugin_registry.h"
+#include "temp_folder.h"
 
 namespace tamarin {
 namespace {
@@ -63,8 +64,8 @@ TEST_F(PluginLoad, NotFoundListsSearchedFoldersAndAvailablePlugins) {
 }
 
 TEST_F(PluginLoad, CorruptLibraryIsAnErrorNotACrash) {
-    const fs::path dir = fs::temp_directory_path() / ("tamarin_corrupt_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::TempFolder folder("tamarin_corrupt_");
+    const fs::path& dir = folder.path();
     {
         std::FILE* f = std::fopen((dir / "garbage.so").c_str(), "wb");
         ASSERT_NE(f, nullptr);
@@ -76,7 +77,6 @@ TEST_F(PluginLoad, CorruptLibraryIsAnErrorNotACrash) {
     ASSERT_FALSE(library.ok());
     EXPECT_NE(library.error().message.find("cannot load plugin"), std::string::npos);
     EXPECT_EQ(library.error().file, (dir / "garbage.so").string());
-    fs::remove_all(dir);
 }
 
 TEST_F(PluginLoad, InvalidDescriptorNamesPluginAndField) {

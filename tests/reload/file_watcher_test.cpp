@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using testing::ReloadTempFolder;
+using testing::TempFolder;
 using testing::write_file;
 using testing::write_with_flags;
 using Paths = std::set<fs::path>;
@@ -31,7 +31,7 @@ constexpr auto quiet = 300ms;     // how long "nothing is reported" is watched f
 Paths as_set(const std::vector<fs::path>& paths) { return Paths(paths.begin(), paths.end()); }
 
 struct ReloadWatcherFixture : ::testing::Test {
-    ReloadTempFolder folder;
+    TempFolder folder;
     fs::path shader = folder.path() / "shader.frag";
     std::optional<FileWatcher> watcher;
 
@@ -225,7 +225,7 @@ TEST_F(ReloadWatcher, DeeplyNestedNewTreeIsReported) {
 }
 
 TEST_F(ReloadWatcher, FolderMovedInIsReported) {
-    ReloadTempFolder outside;
+    TempFolder outside;
     fs::create_directories(outside.path() / "pack" / "inner");
     write_file(outside.path() / "pack" / "one.glsl", "1");
     write_file(outside.path() / "pack" / "inner" / "two.glsl", "2");
@@ -259,7 +259,7 @@ TEST_F(ReloadWatcher, FolderMovedOutIsGoneAndNoLongerWatched) {
     const fs::path inside = folder.path() / "sub" / "a.glsl";
     write_file(inside, "a");
     start();
-    ReloadTempFolder outside;
+    TempFolder outside;
     fs::rename(folder.path() / "sub", outside.path() / "sub");
     EXPECT_EQ(changes_until_gone(inside), Paths{inside});
     EXPECT_EQ(watcher->folder_count(), 1u);
@@ -334,7 +334,7 @@ TEST_F(ReloadWatcher, MovedWatcherKeepsWatching) {
 }
 
 TEST(ReloadWatcherErrors, MissingRootNamesThePath) {
-    ReloadTempFolder folder;
+    TempFolder folder;
     const fs::path missing = folder.path() / "missing";
     auto created = FileWatcher::create(missing);
     ASSERT_FALSE(created.ok());
@@ -343,7 +343,7 @@ TEST(ReloadWatcherErrors, MissingRootNamesThePath) {
 }
 
 TEST(ReloadWatcherErrors, RootThatIsAFileIsRefused) {
-    ReloadTempFolder folder;
+    TempFolder folder;
     const fs::path file = folder.path() / "file.txt";
     write_file(file, "x");
     auto created = FileWatcher::create(file);
@@ -353,7 +353,7 @@ TEST(ReloadWatcherErrors, RootThatIsAFileIsRefused) {
 }
 
 TEST(ReloadWatcherErrors, RelativeRootIsReportedAbsolute) {
-    ReloadTempFolder folder;
+    TempFolder folder;
     const fs::path previous = fs::current_path();
     fs::current_path(folder.path());
     fs::create_directory("ws");

@@ -15,14 +15,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::read_file;
-using testing::ReloadTempFolder;
+using testing::TempFolder;
 using testing::write_file;
 
 // This test binary: an ELF that certainly exists, with sections and segments.
 const fs::path self = fs::read_symlink("/proc/self/exe");
 
 struct ReloadShadowCopyFixture : ::testing::Test {
-    ReloadTempFolder folder;
+    TempFolder folder;
     std::string elf = read_file(self);
 
     fs::path write(const std::string& name, std::string_view bytes) {

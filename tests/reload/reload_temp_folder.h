@@ -1,5 +1,4 @@
-// A fresh folder under the system temp dir for one test, removed with everything in it, and
-// the small file writers the reload tests share.
+// The small file writers the reload tests share; their temp folder is the common TempFolder.
 #pragma once
 
 #include <fcntl.h>
@@ -7,37 +6,13 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <string_view>
 
+#include "temp_folder.h"
+
 namespace tamarin::testing {
-
-class ReloadTempFolder {
-public:
-    ReloadTempFolder() {
-        std::random_device random;
-        const auto base = std::filesystem::temp_directory_path();
-        do {
-            m_path = base / ("tamarin_reload_test_" + std::to_string(random()) +
-                             std::to_string(random()));
-        } while (!std::filesystem::create_directory(m_path));
-        // /tmp may be a symlink; the watcher reports paths below the folder it was given.
-        m_path = std::filesystem::canonical(m_path);
-    }
-    ~ReloadTempFolder() {
-        std::error_code ignored;
-        std::filesystem::remove_all(m_path, ignored);
-    }
-    ReloadTempFolder(const ReloadTempFolder&) = delete;
-    ReloadTempFolder& operator=(const ReloadTempFolder&) = delete;
-
-    const std::filesystem::path& path() const { return m_path; }
-
-private:
-    std::filesystem::path m_path;
-};
 
 // Creates or truncates, then writes (what most programs do).
 inline void write_file(const std::filesystem::path& file, std::string_view bytes) {

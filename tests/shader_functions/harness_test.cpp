@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <unistd.h>
 
 #include "glsl_harness.h"
+#include "temp_folder.h"
 
 namespace tamarin::testing {
 namespace {
-
-namespace fs = std::filesystem;
 
 class ShaderFunctionHarness : public ShaderFunctionTest {};
 
@@ -64,13 +61,11 @@ TEST_F(ShaderFunctionHarness, CompileErrorNamesTheKernelLine) {
 }
 
 TEST_F(ShaderFunctionHarness, ErrorInAnIncludedFilePointsIntoIt) {
-    const fs::path dir = fs::temp_directory_path() / ("tamarin_glsl_harness_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    std::ofstream(dir / "helper.glsl") << "// helper\nfloat helper(float x) {\n    return x * oops;\n}\n";
+    const TempFolder dir("tamarin_glsl_harness_");
+    dir.write("helper.glsl", "// helper\nfloat helper(float x) {\n    return x * oops;\n}\n");
     GlslKernel k("uses_helper", {"helper.glsl", "tamarin/phong.glsl"}, "store(0, helper(load1(0)));\n");
-    k.include_dirs = {dir};
+    k.include_dirs = {dir.path()};
     auto run = run_glsl<std::array<float, 1>>(k, std::vector<std::array<float, 1>>(4));
-    fs::remove_all(dir);
     ASSERT_FALSE(run.ok());
     bool found = false;
     for (const auto& d : run.diagnostics)

@@ -1,4 +1,5 @@
-// A fresh folder under the system temp dir for one test, removed with everything in it.
+// The one "fresh temp folder for one test" helper the test suites share: a unique folder under
+// the system temp dir, removed with everything in it when the TempFolder goes out of scope.
 #pragma once
 
 #include <filesystem>
@@ -11,13 +12,13 @@ namespace tamarin::testing {
 
 class TempFolder {
 public:
-    TempFolder() {
+    explicit TempFolder(std::string_view prefix = "tamarin_test_") {
         std::random_device random;
         const auto base = std::filesystem::temp_directory_path();
         do {
-            m_path = base / ("tamarin_workspace_test_" + std::to_string(random()) + std::to_string(random()));
+            m_path = base / (std::string(prefix) + std::to_string(random()) + std::to_string(random()));
         } while (!std::filesystem::create_directory(m_path));
-        // /tmp may itself be a symlink; the workspace reports canonical paths.
+        // /tmp may itself be a symlink; code under test often reports canonical paths.
         m_path = std::filesystem::canonical(m_path);
     }
     ~TempFolder() {
