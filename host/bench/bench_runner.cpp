@@ -212,6 +212,11 @@ std::vector<NeedsPoint> measure_needs(WorkspaceRenderer& renderer, WorkspaceRend
                    static_cast<double>(slots * static_cast<std::size_t>(frames)),
                    std::to_string(uploads) + " uploads, all on frame 0",
                    std::to_string(slots) + " active uniforms × " + std::to_string(frames) + " frames"});
+    // Vertex data: each attribute stream is uploaded when a program first reads it.
+    const GpuMesh& mesh = renderer.mesh();
+    out.push_back({"mesh bytes on the GPU", static_cast<double>(mesh.uploaded_bytes()),
+                   static_cast<double>(mesh.all_attribute_bytes()), mesh.uploaded_attributes() + " + indices",
+                   "every attribute + indices"});
     return out;
 }
 

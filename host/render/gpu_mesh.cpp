@@ -1,11 +1,15 @@
 #include "render/gpu_mesh.h"
 
 #include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace tamarin {
 namespace {
 
 enum class Attribute { position, normal, tangent, texcoord, none };
+constexpr const char* k_attribute_names[] = {"position", "normal", "tangent", "texcoord"};
 
 Attribute attribute_for(const std::string& name) {
     if (name == "a_position" || name == "gl_Vertex") return Attribute::position;
@@ -18,20 +22,33 @@ Attribute attribute_for(const std::string& name) {
     return Attribute::none;
 }
 
-struct AttributeLayout {
-    GLint size;
-    std::size_t offset;
-};
-
-AttributeLayout layout_of(Attribute a) {
+// Floats per vertex in each stream.
+GLint components_of(Attribute a) {
     switch (a) {
-        case Attribute::position: return {3, offsetof(Vertex, position)};
-        case Attribute::normal: return {3, offsetof(Vertex, normal)};
-        case Attribute::tangent: return {4, offsetof(Vertex, tangent)};
-        case Attribute::texcoord: return {2, offsetof(Vertex, texcoord)};
+        case Attribute::position: return 3;
+        case Attribute::normal: return 3;
+        case Attribute::tangent: return 4;
+        case Attribute::texcoord: return 2;
         case Attribute::none: break;
     }
-    return {0, 0};
+    return 0;
+}
+
+std::vector<float> pack(const Mesh& mesh, Attribute a) {
+    std::vector<float> out;
+    out.reserve(mesh.vertices.size() * static_cast<std::size_t>(components_of(a)));
+    for (const Vertex& v : mesh.vertices) {
+        const float* first = nullptr;
+        switch (a) {
+            case Attribute::position: first = &v.position.x; break;
+            case Attribute::normal: first = &v.normal.x; break;
+            case Attribute::tangent: first = &v.tangent.x; break;
+            case Attribute::texcoord: first = &v.texcoord.x; break;
+            case Attribute::none: return out;
+        }
+        out.insert(out.end(), first, first + components_of(a));
+    }
+    return out;
 }
 
 }  // namespace
@@ -52,15 +69,42 @@ const char* GpuMesh::supplied_inputs() {
            "gl_Normal, gl_MultiTexCoord0…7";
 }
 
-GpuMesh::GpuMesh(const Mesh& mesh)
-    : m_vertices(gl::Buffer::create()), m_indices(gl::Buffer::create()),
-      m_index_count(static_cast<GLsizei>(mesh.indices.size())) {
-    glNamedBufferStorage(m_vertices.name(),
-                         static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
-                         mesh.vertices.data(), 0);
+GpuMesh::GpuMesh(Mesh mesh)
+    : m_source(std::move(mesh)), m_indices(gl::Buffer::create()),
+      m_index_count(static_cast<GLsizei>(m_source.indices.size())) {
     glNamedBufferStorage(m_indices.name(),
-                         static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                         mesh.indices.data(), 0);
+                         static_cast<GLsizeiptr>(m_source.indices.size() * sizeof(std::uint32_t)),
+                         m_source.indices.data(), 0);
+}
+
+GLuint GpuMesh::stream(int attribute) const {
+    gl::Buffer& buffer = m_streams[static_cast<std::size_t>(attribute)];
+    if (!buffer) {
+        const std::vector<float> data = pack(m_source, static_cast<Attribute>(attribute));
+        buffer = gl::Buffer::create();
+        glNamedBufferStorage(buffer.name(), static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), 0);
+    }
+    return buffer.name();
+}
+
+std::size_t GpuMesh::uploaded_bytes() const {
+    std::size_t bytes = m_source.indices.size() * sizeof(std::uint32_t);
+    for (std::size_t a = 0; a < m_streams.size(); ++a)
+        if (m_streams[a])
+            bytes += m_source.vertices.size() * sizeof(float) *
+                     static_cast<std::size_t>(components_of(static_cast<Attribute>(a)));
+    return bytes;
+}
+
+std::size_t GpuMesh::all_attribute_bytes() const {
+    return m_source.indices.size() * sizeof(std::uint32_t) + m_source.vertices.size() * sizeof(Vertex);
+}
+
+std::string GpuMesh::uploaded_attributes() const {
+    std::string list;
+    for (std::size_t a = 0; a < m_streams.size(); ++a)
+        if (m_streams[a]) list += (list.empty() ? "" : ", ") + std::string(k_attribute_names[a]);
+    return list;
 }
 
 gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflection,
@@ -68,8 +112,7 @@ gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflecti
                                            Diagnostics& report) const {
     gl::VertexArray vao = gl::VertexArray::create();
     glVertexArrayElementBuffer(vao.name(), m_indices.name());
-    glVertexArrayVertexBuffer(vao.name(), 0, m_vertices.name(), 0, sizeof(Vertex));
-    bool bound_legacy_buffer = false;
+    bool bound_legacy_array = false;
     for (const auto& input : reflection.inputs) {
         const Attribute attribute = attribute_for(input.name);
         if (attribute == Attribute::none) {
@@ -80,37 +123,40 @@ gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflecti
                                                    supplied_inputs()));
             continue;  // gl_VertexID, gl_InstanceID … need no array
         }
-        const AttributeLayout layout = layout_of(attribute);
+        const GLint components = components_of(attribute);
+        const GLuint buffer = stream(static_cast<int>(attribute));
         if (!input.is_builtin()) {
+            // One buffer binding per attribute stream, numbered like the streams.
+            const auto binding = static_cast<GLuint>(attribute);
             const auto location = static_cast<GLuint>(input.location);
+            glVertexArrayVertexBuffer(vao.name(), binding, buffer, 0,
+                                      static_cast<GLsizei>(components * static_cast<GLint>(sizeof(float))));
             glEnableVertexArrayAttrib(vao.name(), location);
-            glVertexArrayAttribFormat(vao.name(), location, layout.size, GL_FLOAT, GL_FALSE,
-                                      static_cast<GLuint>(layout.offset));
-            glVertexArrayAttribBinding(vao.name(), location, 0);
+            glVertexArrayAttribFormat(vao.name(), location, components, GL_FLOAT, GL_FALSE, 0);
+            glVertexArrayAttribBinding(vao.name(), location, binding);
             continue;
         }
         // Compatibility profile built-ins: the fixed-function client arrays, recorded in the VAO.
-        if (!bound_legacy_buffer) {
+        if (!bound_legacy_array) {
             glBindVertexArray(vao.name());
-            glBindBuffer(GL_ARRAY_BUFFER, m_vertices.name());
-            bound_legacy_buffer = true;
+            bound_legacy_array = true;
         }
-        const auto* offset = reinterpret_cast<const void*>(layout.offset);
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
         if (attribute == Attribute::position) {
             glEnableClientState(GL_VERTEX_ARRAY);
-            glVertexPointer(layout.size, GL_FLOAT, sizeof(Vertex), offset);
+            glVertexPointer(components, GL_FLOAT, 0, nullptr);
         } else if (attribute == Attribute::normal) {
             glEnableClientState(GL_NORMAL_ARRAY);
-            glNormalPointer(GL_FLOAT, sizeof(Vertex), offset);
+            glNormalPointer(GL_FLOAT, 0, nullptr);
         } else if (attribute == Attribute::texcoord) {
             const int unit = std::stoi(input.name.substr(std::string("gl_MultiTexCoord").size()));
             glClientActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
             glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-            glTexCoordPointer(layout.size, GL_FLOAT, sizeof(Vertex), offset);
+            glTexCoordPointer(components, GL_FLOAT, 0, nullptr);
             glClientActiveTexture(GL_TEXTURE0);
         }
     }
-    if (bound_legacy_buffer) {
+    if (bound_legacy_array) {
         glBindVertexArray(0);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
     }

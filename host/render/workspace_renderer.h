@@ -31,6 +31,7 @@ public:
     const Workspace& workspace() const { return m_workspace; }
     const FrameTarget& target() const { return *m_target; }
     const TextureLibrary& textures() const { return m_textures; }
+    const GpuMesh& mesh() const { return *m_mesh; }  // the scene's mesh, for upload figures
 
     // Renders technique `i` into the frame target and reads it back.
     Expected<Image> render_image(std::size_t i, const FrameInfo& frame);

@@ -177,6 +177,25 @@ TEST_F(RenderGl, StaticTechniqueUploadsItsUniformsOnce) {
     EXPECT_EQ(technique.uniform_uploads(), first);
 }
 
+TEST_F(RenderGl, OnlyTheAttributesTheProgramsReadAreUploaded) {
+    // Basic texturing reads positions and texcoords, in GLSL 4.50 (a_*) and 1.10 (gl_Vertex,
+    // gl_MultiTexCoord0) alike: normals and tangents stay on the CPU.
+    const fs::path seed = fs::path(TAMARIN_SOURCE_DIR) / "workspaces/basic_texture/seed";
+    fs::copy(seed / "basic_texture.vert", m_dir / "seed.vert");
+    fs::copy(seed / "basic_texture.frag", m_dir / "seed.frag");
+    auto renderer = build("[[technique]]\nplugin = \"basic_texture\"\nname = \"modern\"\n"
+                          "[[technique]]\nplugin = \"basic_texture\"\nname = \"legacy\"\n"
+                          "vertex = \"seed.vert\"\nfragment = \"seed.frag\"\n");
+    ASSERT_NE(renderer, nullptr) << report_text();
+    EXPECT_EQ(renderer->mesh().uploaded_attributes(), "position, texcoord");
+    EXPECT_LT(renderer->mesh().uploaded_bytes(), renderer->mesh().all_attribute_bytes());
+
+    // A lit technique reads normals too, and still not tangents.
+    auto lit = build("[[technique]]\nplugin = \"sphere_map_phong\"\n");
+    ASSERT_NE(lit, nullptr) << report_text();
+    EXPECT_EQ(lit->mesh().uploaded_attributes(), "position, normal, texcoord");
+}
+
 TEST_F(RenderGl, UpdateHookMakesATechniqueTimeDependent) {
     auto renderer = build(k_pulse);
     ASSERT_NE(renderer, nullptr) << report_text();
