@@ -11,6 +11,7 @@
 
 #include "bench/reference_renderer.h"
 #include "headless_gl.h"
+#include "temp_folder.h"
 #include "reference/error_metrics.h"
 #include "render/workspace_renderer.h"
 
@@ -21,14 +22,8 @@ namespace fs = std::filesystem;
 
 class GrazingView : public testing::HeadlessGl {
 protected:
-    void SetUp() override {
-        HeadlessGl::SetUp();
-        m_dir = fs::temp_directory_path() / ("tamarin_grazing_" + std::to_string(::getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-    fs::path m_dir;
+    testing::TempFolder m_folder{"tamarin_grazing_"};
+    const fs::path& m_dir = m_folder.path();
 };
 
 constexpr int k_size = 256;

@@ -6,6 +6,7 @@
 
 #include "gl/program_builder.h"
 #include "headless_gl.h"
+#include "temp_folder.h"
 #include "render/workspace_renderer.h"
 #include "render/texture_library.h"
 
@@ -16,13 +17,6 @@ namespace fs = std::filesystem;
 
 class HardCases : public testing::HeadlessGl {
 protected:
-    void SetUp() override {
-        HeadlessGl::SetUp();
-        m_dir = fs::temp_directory_path() / ("tamarin_hard_" + std::to_string(::getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
 
     void write(const std::string& name, const std::string& text) { std::ofstream(m_dir / name) << text; }
 
@@ -48,7 +42,8 @@ protected:
         return renderer;
     }
 
-    fs::path m_dir;
+    testing::TempFolder m_folder{"tamarin_hard_"};
+    const fs::path& m_dir = m_folder.path();
 };
 
 

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "headless_gl.h"
+#include "temp_folder.h"
 #include "render/workspace_renderer.h"
 
 namespace tamarin {
@@ -15,15 +16,6 @@ namespace fs = std::filesystem;
 
 class RenderGl : public testing::HeadlessGl {
 protected:
-    void SetUp() override {
-        HeadlessGl::SetUp();
-        m_dir = fs::temp_directory_path() /
-                ("tamarin_render_" + std::to_string(::getpid()) + "_" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(m_dir);
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
 
     void write(const std::string& name, const std::string& text) {
         fs::create_directories((m_dir / name).parent_path());
@@ -55,7 +47,8 @@ protected:
         return all;
     }
 
-    fs::path m_dir;
+    testing::TempFolder m_folder{"tamarin_render_"};
+    const fs::path& m_dir = m_folder.path();
     PluginRegistry m_plugins{{fs::path(TAMARIN_TEST_PLUGIN_DIR), fs::path(TAMARIN_PLUGIN_DIR)}, nullptr};
     ShaderLibrary m_library{{fs::path(TAMARIN_SOURCE_DIR) / "tests/data/shaders",
                              fs::path(TAMARIN_SOURCE_DIR) / "shaders"}};

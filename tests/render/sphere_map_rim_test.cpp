@@ -19,6 +19,7 @@
 
 #include "bench/reference_renderer.h"
 #include "headless_gl.h"
+#include "temp_folder.h"
 #include "reference/error_metrics.h"
 #include "render/workspace_renderer.h"
 
@@ -60,14 +61,8 @@ constexpr double k_visible = 0.1;
 
 class SphereMapRim : public testing::HeadlessGl {
 protected:
-    void SetUp() override {
-        HeadlessGl::SetUp();
-        m_dir = fs::temp_directory_path() / ("tamarin_rim_" + std::to_string(::getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-    fs::path m_dir;
+    testing::TempFolder m_folder{"tamarin_rim_"};
+    const fs::path& m_dir = m_folder.path();
 };
 
 // A magenta clear colour marks the pixels GL did not cover, so coverage differences between
