@@ -107,6 +107,18 @@ TEST_F(BenchQuick, EverySeedTechniqueIsTimedAndScoredForEveryKnob) {
     }
 }
 
+TEST_F(BenchQuick, ACpuRasteriserIsTimedByTheWallClock) {
+    // llvmpipe's GL_TIME_ELAPSED covers recording the commands, not rasterising them (0.002 ms
+    // for a frame that takes 0.5 ms): its timings must come from the wall clock, and the
+    // report must say so.
+    std::ifstream md(s_dir / "bench.md");
+    const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+    if (text.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not llvmpipe";
+    ASSERT_FALSE(s_rows.empty());
+    for (const auto& r : s_rows) EXPECT_EQ(r.fields.at("timer"), "wall") << r.fields.at("technique");
+    EXPECT_NE(text.find("timed by the wall clock"), std::string::npos);
+}
+
 TEST_F(BenchQuick, SphereMapMadeForOneViewIsWrongFromAnotherAndCubeMapIsNot) {
     // The seed: cube mapping is right from every view; sphere mapping depends on the view the
     // map was made for. Seen from 60° above with a map made for 0°, the sphere map's error
