@@ -153,12 +153,17 @@ bool timer_measures_rasterisation() {
     return true;
 }
 
-Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int frames) {
+Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int frames, int warm_up_ms) {
     gl::Query query = gl::Query::create();
     std::vector<double> gpu, wall;
-    // One untimed frame: first use compiles lazily on some drivers.
-    (void)technique.render({0, 0.0, 0.0}, target);
-    glFinish();
+    // Untimed frames first, at least 3 and warm_up_ms: drivers compile state-dependent variants
+    // on first use, and llvmpipe's worker threads and the CPU clock take a while to settle (the
+    // first configuration of a technique measured up to 1.7x its later twins without this).
+    const auto warm_start = std::chrono::steady_clock::now();
+    for (int f = 0; f < 3 || std::chrono::steady_clock::now() - warm_start < std::chrono::milliseconds(warm_up_ms); ++f) {
+        (void)technique.render({0, 0.0, 0.0}, target);
+        glFinish();
+    }
     for (int f = 0; f < frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         glBeginQuery(GL_TIME_ELAPSED, query.name());
@@ -275,7 +280,9 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 point.technique = technique.name;
                 point.knob = config.knob;
                 point.value = config.value;
-                const Timing timing = time_frames(renderer->technique(0), renderer->target(), frames);
+                // The run's first configuration also warms the process up (thread pool, clock).
+                const Timing timing =
+                    time_frames(renderer->technique(0), renderer->target(), frames, report.points.empty() ? 300 : 20);
                 point.median_ms = timing.median;
                 point.p10_ms = timing.p10;
                 point.p90_ms = timing.p90;
