@@ -100,56 +100,93 @@ RimError rim_error(const Image& image, const ReferenceFrame& reference) {
     return e;
 }
 
-TEST_F(SphereMapRim, ExplicitGradientsRemoveTheGreyRing) {
-    std::ofstream(m_dir / "implicit.frag") << k_implicit_derivatives;
-    ASSERT_TRUE(save_image(make_image(1, 1, 3, PixelType::u8, ColorEncoding::srgb), m_dir / "black.png").ok());
+struct RimErrors {
+    RimError shipped, implicit, per_vertex;
+    bool ok = false;
+};
+
+// The scene at `segments` × segments/2: the shipped per-fragment shader, the same lookup with
+// implicit derivatives, and the thesis's per-vertex version, against one reference.
+RimErrors render_rim(const fs::path& dir, int segments) {
+    RimErrors out;
+    std::ofstream(dir / "implicit.frag") << k_implicit_derivatives;
+    if (!save_image(make_image(1, 1, 3, PixelType::u8, ColorEncoding::srgb), dir / "black.png").ok()) return out;
     // Black base colour and full reflection: the frame is the environment lookup alone.
     const std::string textures = "[technique.textures]\ncolorMap = { file = \"black.png\" }\n"
                                  "envMap = { generate = \"environment\", layout = \"sphere\", size = 512 }\n"
                                  "[technique.uniforms]\nu_reflection = 1.0\n";
-    std::ofstream(m_dir / "workspace.toml")
+    std::ofstream(dir / "workspace.toml")
         << "[scene]\nclear_color = [1, 0, 1, 1]\n"
-           "[scene.mesh]\nkind = \"uv_sphere\"\nsegments = 256\nrings = 128\n"
+           "[scene.mesh]\nkind = \"uv_sphere\"\nsegments = " << segments << "\nrings = " << segments / 2 << "\n"
            "[scene.camera]\neye = [0, 20, 0]\nup = [0, 0, -1]\nfov_y = 7\n"
            "[[technique]]\nplugin = \"sphere_map_fragment\"\nname = \"explicit\"\n" << textures
         << "[[technique]]\nplugin = \"sphere_map_fragment\"\nname = \"implicit\"\nfragment = \"implicit.frag\"\n"
-        << textures;
-    auto workspace = load_workspace(m_dir);
-    ASSERT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
+        << textures << "[[technique]]\nplugin = \"sphere_map\"\nname = \"per_vertex\"\n" << textures;
+    auto workspace = load_workspace(dir);
+    EXPECT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
+    if (!workspace) return out;
     PluginRegistry plugins({fs::path(TAMARIN_PLUGIN_DIR)}, nullptr);
     auto plan = plan_workspace(*workspace, plugins, ShaderLibrary::default_library(), "");
-    ASSERT_TRUE(plan.ok()) << format_diagnostic(plan.error());
+    EXPECT_TRUE(plan.ok()) << format_diagnostic(plan.error());
+    if (!plan) return out;
     Diagnostics report;
     auto renderer = WorkspaceRenderer::create(*plan, k_size, k_size, FramePrecision::srgb8, report);
     for (const auto& d : report) EXPECT_NE(d.severity, Severity::error) << format_diagnostic(d);
-    ASSERT_NE(renderer, nullptr);
     // The 8-bit frame clamps, so the reference does too.
     auto reference = render_reference(plan->techniques[0], *workspace, k_size, k_size, 0.0, true);
-    ASSERT_TRUE(reference.ok()) << format_diagnostic(reference.error());
+    EXPECT_TRUE(reference.ok()) << format_diagnostic(reference.error());
+    if (!renderer || !reference) return out;
+    RimError* slots[] = {&out.shipped, &out.implicit, &out.per_vertex};
+    const char* names[] = {"explicit gradients (shipped)", "implicit derivatives", "per vertex (the thesis)"};
+    for (std::size_t t = 0; t < 3; ++t) {
+        auto image = renderer->render_image(t, {0, 0.0, 0.0});
+        EXPECT_TRUE(image.ok());
+        if (!image) return out;
+        const RimError e = *slots[t] = rim_error(*image, *reference);
+        std::printf("sphere map rim, %dx%d, %s: %d of %d silhouette pixels off by > %.1f, silhouette rmse %.4f, "
+                    "interior rmse %.4f\n", segments, segments / 2, names[t], e.over, e.pixels, k_visible, e.rmse,
+                    e.interior_rmse);
+    }
+    out.ok = true;
+    return out;
+}
 
-    auto explicit_image = renderer->render_image(0, {0, 0.0, 0.0});
-    auto implicit_image = renderer->render_image(1, {0, 0.0, 0.0});
-    ASSERT_TRUE(explicit_image.ok() && implicit_image.ok());
-    const RimError shipped = rim_error(*explicit_image, *reference);
-    const RimError naive = rim_error(*implicit_image, *reference);
-    for (const auto& [what, e] : {std::pair{"explicit gradients (shipped)", shipped}, std::pair{"implicit derivatives", naive}})
-        std::printf("sphere map rim, %s: %d of %d silhouette pixels off by > %.1f, silhouette rmse %.4f, "
-                    "interior rmse %.4f\n", what, e.over, e.pixels, k_visible, e.rmse, e.interior_rmse);
-
+TEST_F(SphereMapRim, ExplicitGradientsRemoveTheGreyRing) {
+    // A 256 × 128 sphere: its silhouette is the analytic one to a fraction of a pixel.
+    const RimErrors e = render_rim(m_dir, 256);
+    ASSERT_TRUE(e.ok);
     // Measured on llvmpipe (Mesa 22.3): implicit derivatives 180 of 820 silhouette pixels
     // visibly wrong (the ring), silhouette RMSE 0.069; explicit gradients 0 of 820, RMSE 0.017
     // (what is left is the map's own resolution at its rim, where it squeezes the directions
     // around (0, 0, −1) into a thin annulus).
-    ASSERT_GT(shipped.pixels, 500);  // the scene really has a silhouette of this length
-    EXPECT_GT(naive.over, shipped.pixels / 10) << "the implicit-derivative ring is no longer visible: is "
-                                                  "the scene still the hard case?";
+    ASSERT_GT(e.shipped.pixels, 500);  // the scene really has a silhouette of this length
+    EXPECT_GT(e.implicit.over, e.shipped.pixels / 10) << "the implicit-derivative ring is no longer visible: is "
+                                                         "the scene still the hard case?";
     // Bound: at most 1% of the silhouette visibly wrong (measured 0%: the margin is for other
     // rasterisers' helper-lane extrapolation), and under half the implicit version's RMSE
     // (measured a quarter).
-    EXPECT_LE(shipped.over, shipped.pixels / 100);
-    EXPECT_LT(shipped.rmse, 0.5 * naive.rmse);
+    EXPECT_LE(e.shipped.over, e.shipped.pixels / 100);
+    EXPECT_LT(e.shipped.rmse, 0.5 * e.implicit.rmse);
     // Away from the silhouette the two select the same levels: the gradients agree there.
-    EXPECT_NEAR(shipped.interior_rmse, naive.interior_rmse, 1e-3);
+    EXPECT_NEAR(e.shipped.interior_rmse, e.implicit.interior_rmse, 1e-3);
+}
+
+TEST_F(SphereMapRim, PerVertexInterpolationCrossesTheRimOnACoarseMesh) {
+    // The thesis computes the coordinates per vertex. The last triangle before the silhouette
+    // has a vertex whose reflection has passed (0, 0, −1), its coordinates on the far side of
+    // the map, and the rasteriser interpolates straight across the disc; the per-fragment
+    // shader computes each pixel's own reflection. Interpolation is worst where the triangles
+    // are large: 32 × 16.
+    const RimErrors e = render_rim(m_dir, 32);
+    ASSERT_TRUE(e.ok);
+    ASSERT_GT(e.shipped.pixels, 300);  // fewer than at 256 × 128: the polygon's coverage differs more
+    // Measured: per vertex 484 of 484 silhouette pixels visibly wrong, RMSE 0.159; per fragment
+    // 0 of 484, RMSE 0.036. Bound: per-vertex at least twice the per-fragment silhouette RMSE
+    // and visibly wrong on at least 5% of the silhouette; per-fragment within the fine-mesh
+    // bound (1%).
+    EXPECT_GT(e.per_vertex.rmse, 2.0 * e.shipped.rmse);
+    EXPECT_GT(e.per_vertex.over, e.shipped.pixels / 20);
+    EXPECT_LE(e.shipped.over, e.shipped.pixels / 100);
 }
 
 }  // namespace
