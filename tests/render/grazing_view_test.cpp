@@ -9,8 +9,8 @@
 #include <fstream>
 #include <numbers>
 
-#include "bench/reference_renderer.h"
 #include "headless_gl.h"
+#include "reference_scene.h"
 #include "temp_folder.h"
 #include "reference/error_metrics.h"
 #include "render/workspace_renderer.h"
@@ -44,26 +44,16 @@ Frames render_at(const fs::path& dir, double elevation_degrees) {
         << "[[technique]]\nplugin = \"basic_texture\"\nname = \"anisotropic\"\n"
            "[technique.textures]\ntex = { generate = \"checker\", size = 256, cells = 16, filter = \"anisotropic\" }\n";
     Frames out;
-    auto workspace = load_workspace(dir);
-    EXPECT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
-    if (!workspace) return out;
-    PluginRegistry plugins({fs::path(TAMARIN_PLUGIN_DIR)}, nullptr);
-    auto plan = plan_workspace(*workspace, plugins, ShaderLibrary::default_library(), "");
-    EXPECT_TRUE(plan.ok()) << format_diagnostic(plan.error());
-    if (!plan) return out;
-    Diagnostics report;
-    auto renderer = WorkspaceRenderer::create(*plan, k_size, k_size, FramePrecision::srgb8, report);
-    EXPECT_NE(renderer, nullptr);
-    auto reference = render_reference(plan->techniques[0], *workspace, k_size, k_size, 0.0, true);
-    EXPECT_TRUE(reference.ok()) << format_diagnostic(reference.error());
-    if (!renderer || !reference) return out;
-    for (auto c : reference->coverage) out.covered += c != 0;
+    auto scene = testing::build_reference_scene(dir, k_size);
+    if (!scene.renderer) return out;
+    const ReferenceFrame& reference = scene.reference;
+    for (auto c : reference.coverage) out.covered += c != 0;
     for (std::size_t t = 0; t < 2; ++t) {
-        auto image = renderer->render_image(t, {0, 0.0, 0.0});
+        auto image = scene.renderer->render_image(t, {0, 0.0, 0.0});
         EXPECT_TRUE(image.ok());
         if (!image) return out;
         (t ? out.anisotropic : out.trilinear) =
-            compare_with_reference(*image, reference->color, reference->coverage, glm::dvec3(1.0, 0.0, 1.0));
+            compare_with_reference(*image, reference.color, reference.coverage, glm::dvec3(1.0, 0.0, 1.0));
         if (t == 0)
             for (std::size_t i = 0; i < image->pixels.size(); i += image->channels)
                 out.not_clear += !(image->pixels[i] == 255 && image->pixels[i + 1] == 0 && image->pixels[i + 2] == 255);

@@ -36,6 +36,16 @@ protected:
         return WorkspaceRenderer::create(std::move(*plan), 64, 64, FramePrecision::srgb8, m_report);
     }
 
+    // Basic texturing twice: the library's GLSL 4.50 ("modern") and the thesis's 1.10 ("legacy").
+    std::unique_ptr<WorkspaceRenderer> build_modern_and_legacy() {
+        const fs::path seed = fs::path(TAMARIN_SOURCE_DIR) / "workspaces/basic_texture/seed";
+        fs::copy(seed / "basic_texture.vert", m_dir / "seed.vert");
+        fs::copy(seed / "basic_texture.frag", m_dir / "seed.frag");
+        return build("[[technique]]\nplugin = \"basic_texture\"\nname = \"modern\"\n"
+                     "[[technique]]\nplugin = \"basic_texture\"\nname = \"legacy\"\n"
+                     "vertex = \"seed.vert\"\nfragment = \"seed.frag\"\n");
+    }
+
     bool reported(Severity severity, const std::string& text) const {
         for (const auto& d : m_report)
             if (d.severity == severity && format_diagnostic(d).find(text) != std::string::npos) return true;
@@ -173,12 +183,7 @@ TEST_F(RenderGl, StaticTechniqueUploadsItsUniformsOnce) {
 TEST_F(RenderGl, OnlyTheAttributesTheProgramsReadAreUploaded) {
     // Basic texturing reads positions and texcoords, in GLSL 4.50 (a_*) and 1.10 (gl_Vertex,
     // gl_MultiTexCoord0) alike: normals and tangents stay on the CPU.
-    const fs::path seed = fs::path(TAMARIN_SOURCE_DIR) / "workspaces/basic_texture/seed";
-    fs::copy(seed / "basic_texture.vert", m_dir / "seed.vert");
-    fs::copy(seed / "basic_texture.frag", m_dir / "seed.frag");
-    auto renderer = build("[[technique]]\nplugin = \"basic_texture\"\nname = \"modern\"\n"
-                          "[[technique]]\nplugin = \"basic_texture\"\nname = \"legacy\"\n"
-                          "vertex = \"seed.vert\"\nfragment = \"seed.frag\"\n");
+    auto renderer = build_modern_and_legacy();
     ASSERT_NE(renderer, nullptr) << report_text();
     EXPECT_EQ(renderer->mesh().uploaded_attributes(), "position, texcoord");
     EXPECT_LT(renderer->mesh().uploaded_bytes(), renderer->mesh().all_attribute_bytes());
@@ -202,12 +207,7 @@ TEST_F(RenderGl, UpdateHookMakesATechniqueTimeDependent) {
 }
 
 TEST_F(RenderGl, SeedGlsl110ShadersMatchTheGlsl450Version) {
-    const fs::path seed = fs::path(TAMARIN_SOURCE_DIR) / "workspaces/basic_texture/seed";
-    fs::copy(seed / "basic_texture.vert", m_dir / "seed.vert");
-    fs::copy(seed / "basic_texture.frag", m_dir / "seed.frag");
-    auto renderer = build("[[technique]]\nplugin = \"basic_texture\"\nname = \"modern\"\n"
-                          "[[technique]]\nplugin = \"basic_texture\"\nname = \"legacy\"\n"
-                          "vertex = \"seed.vert\"\nfragment = \"seed.frag\"\n");
+    auto renderer = build_modern_and_legacy();
     ASSERT_NE(renderer, nullptr) << report_text();
     auto modern = renderer->render_image(0, {0, 0.0, 0.0});
     auto legacy = renderer->render_image(1, {0, 0.0, 0.0});

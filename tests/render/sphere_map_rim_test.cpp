@@ -17,8 +17,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "bench/reference_renderer.h"
 #include "headless_gl.h"
+#include "reference_scene.h"
 #include "temp_folder.h"
 #include "reference/error_metrics.h"
 #include "render/workspace_renderer.h"
@@ -122,27 +122,16 @@ RimErrors render_rim(const fs::path& dir, int segments) {
            "[[technique]]\nplugin = \"sphere_map_fragment\"\nname = \"explicit\"\n" << textures
         << "[[technique]]\nplugin = \"sphere_map_fragment\"\nname = \"implicit\"\nfragment = \"implicit.frag\"\n"
         << textures << "[[technique]]\nplugin = \"sphere_map\"\nname = \"per_vertex\"\n" << textures;
-    auto workspace = load_workspace(dir);
-    EXPECT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
-    if (!workspace) return out;
-    PluginRegistry plugins({fs::path(TAMARIN_PLUGIN_DIR)}, nullptr);
-    auto plan = plan_workspace(*workspace, plugins, ShaderLibrary::default_library(), "");
-    EXPECT_TRUE(plan.ok()) << format_diagnostic(plan.error());
-    if (!plan) return out;
-    Diagnostics report;
-    auto renderer = WorkspaceRenderer::create(*plan, k_size, k_size, FramePrecision::srgb8, report);
-    for (const auto& d : report) EXPECT_NE(d.severity, Severity::error) << format_diagnostic(d);
-    // The 8-bit frame clamps, so the reference does too.
-    auto reference = render_reference(plan->techniques[0], *workspace, k_size, k_size, 0.0, true);
-    EXPECT_TRUE(reference.ok()) << format_diagnostic(reference.error());
-    if (!renderer || !reference) return out;
+    auto scene = testing::build_reference_scene(dir, k_size);
+    if (!scene.renderer) return out;
+    const ReferenceFrame& reference = scene.reference;
     RimError* slots[] = {&out.shipped, &out.implicit, &out.per_vertex};
     const char* names[] = {"explicit gradients (shipped)", "implicit derivatives", "per vertex (the thesis)"};
     for (std::size_t t = 0; t < 3; ++t) {
-        auto image = renderer->render_image(t, {0, 0.0, 0.0});
+        auto image = scene.renderer->render_image(t, {0, 0.0, 0.0});
         EXPECT_TRUE(image.ok());
         if (!image) return out;
-        const RimError e = *slots[t] = rim_error(*image, *reference);
+        const RimError e = *slots[t] = rim_error(*image, reference);
         std::printf("sphere map rim, %dx%d, %s: %d of %d silhouette pixels off by > %.1f, silhouette rmse %.4f, "
                     "interior rmse %.4f\n", segments, segments / 2, names[t], e.over, e.pixels, k_visible, e.rmse,
                     e.interior_rmse);
