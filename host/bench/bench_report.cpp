@@ -22,6 +22,12 @@ std::string number(double v, const char* format = "%.4g") {
     return text;
 }
 
+// "2.02 ms", "540 uploads", "90480 bytes": counts whole, times to 4 digits.
+std::string quantity(double v, const std::string& unit) {
+    const bool whole = std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15;
+    return number(v, whole ? "%.0f" : "%.4g") + " " + unit;
+}
+
 // For a gnuplot string in double quotes: no quote or backslash of its own.
 std::string plain(std::string text) {
     std::erase_if(text, [](char c) { return c == '"' || c == '\\'; });
@@ -147,9 +153,9 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
     if (!report.needs.empty()) {
         md << "\n## Only what the scene needs\n\n| what | with | without | ratio |\n|---|---|---|---|\n";
         for (const auto& n : report.needs)
-            md << "| " << n.what << " | " << number(n.with_ms, "%.4g") << " (" << n.with_detail << ") | "
-               << number(n.without_ms, "%.4g") << " (" << n.without_detail << ") | "
-               << number(n.with_ms > 0 ? n.without_ms / n.with_ms : 0.0, "%.1f") << "× |\n";
+            md << "| " << n.what << " | " << quantity(n.with_value, n.unit) << " (" << n.with_detail << ") | "
+               << quantity(n.without_value, n.unit) << " (" << n.without_detail << ") | "
+               << number(n.with_value > 0 ? n.without_value / n.with_value : 0.0, "%.1f") << "× |\n";
     }
     if (auto s = write_atomically(dir / "bench.md", md.str()); !s) return s.error();
     written.push_back(dir / "bench.md");

@@ -203,7 +203,7 @@ std::vector<NeedsPoint> measure_needs(WorkspaceRenderer& renderer, WorkspaceRend
     start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) (void)renderer.render_image(0, {static_cast<std::uint32_t>(f), 0.0, 0.0});
     const double without_ms = ms_since(start);
-    out.push_back({"replay of " + std::to_string(frames) + " frames of a static technique", with_ms, without_ms,
+    out.push_back({"replay of " + std::to_string(frames) + " frames of a static technique", with_ms, without_ms, "ms",
                    technique.is_time_dependent() ? "time-dependent: every frame rendered" : "1 render + readback",
                    std::to_string(frames) + " renders + readbacks"});
 
@@ -214,13 +214,13 @@ std::vector<NeedsPoint> measure_needs(WorkspaceRenderer& renderer, WorkspaceRend
     const std::size_t uploads = first_use.uniform_uploads();
     const std::size_t slots = first_use.uniform_slot_count();
     out.push_back({"uniform uploads over " + std::to_string(frames) + " frames", static_cast<double>(uploads),
-                   static_cast<double>(slots * static_cast<std::size_t>(frames)),
-                   std::to_string(uploads) + " uploads, all on frame 0",
+                   static_cast<double>(slots * static_cast<std::size_t>(frames)), "uploads",
+                   "all on frame 0",
                    std::to_string(slots) + " active uniforms × " + std::to_string(frames) + " frames"});
     // Vertex data: each attribute stream is uploaded when a program first reads it.
     const GpuMesh& mesh = renderer.mesh();
     out.push_back({"mesh bytes on the GPU", static_cast<double>(mesh.uploaded_bytes()),
-                   static_cast<double>(mesh.all_attribute_bytes()), mesh.uploaded_attributes() + " + indices",
+                   static_cast<double>(mesh.all_attribute_bytes()), "bytes", mesh.uploaded_attributes() + " + indices",
                    "every attribute + indices"});
     return out;
 }

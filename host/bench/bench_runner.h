@@ -31,7 +31,8 @@ struct BenchPoint {
 // Rendering only what a scene needs, against rendering everything every frame.
 struct NeedsPoint {
     std::string what;
-    double with_ms = 0.0, without_ms = 0.0;
+    double with_value = 0.0, without_value = 0.0;
+    std::string unit;  // "ms", "uploads", "bytes"
     std::string with_detail, without_detail;
 };
 
