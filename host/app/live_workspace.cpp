@@ -171,8 +171,9 @@ LiveUpdate LiveWorkspace::process() {
 LiveUpdate LiveWorkspace::reload_all() {
     LiveUpdate update;
     update.handled = true;
-    if (reload_workspace(true)) update.reloaded = true;
-    else update.failed = true;
+    const Reload reload = reload_workspace(true);
+    update.reloaded = reload.adopted;
+    update.failed = !reload.complete;
     return update;
 }
 
@@ -231,8 +232,9 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes) {
     // plugin that appeared, an include that was missing).
     if (manifest_changed || m_workspace_failed || !m_renderer) {
         if (manifest_changed || !files.empty() || !plugin_changes.empty()) {
-            if (reload_workspace(false)) update.reloaded = true;
-            else update.failed = true;
+            const Reload reload = reload_workspace(false);
+            update.reloaded = reload.adopted;
+            update.failed = !reload.complete;
         }
         return update;
     }
@@ -288,49 +290,65 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes) {
     return update;
 }
 
-bool LiveWorkspace::reload_workspace(bool fresh_plugins) {
+LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
     m_first_error.clear();
     const std::string& only = m_options.session.technique;
-    const bool built = [&] {
+    Reload result;
+    [&] {
         auto workspace = load_workspace(m_manifest);
         if (!workspace) {
             report(workspace.error());
-            return false;
+            return;
         }
         for (const auto& entry : workspace->techniques) {
             if (!only.empty() && entry.name != only) continue;
             auto loaded = load_plugin(entry.plugin, fresh_plugins);
             if (!loaded) {
                 report(loaded.error());
-                return false;
+                return;
             }
         }
         const ReplayDesc replay = workspace->replay;
         auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only);
         if (!plan) {
             report(plan.error());
-            return false;
+            return;
         }
         m_builds += plan->techniques.size();
         const SessionOptions& session = m_options.session;
         Diagnostics diagnostics;
+        std::vector<std::string> failed;
         m_backend->make_current();
         auto renderer = WorkspaceRenderer::create(
             std::move(*plan), session.width > 0 ? session.width : replay.width,
-            session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics);
+            session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics, &failed);
         report_all(diagnostics);
-        if (!renderer) return false;
+        if (!renderer || (!failed.empty() && !may_adopt_partial(*renderer))) return;
         m_renderer = std::move(renderer);
-        return true;
+        m_missing = std::move(failed);
+        m_technique_errors.clear();  // indices of the old renderer
+        result.adopted = true;
+        result.complete = m_missing.empty();
     }();
-    m_workspace_failed = !built;
-    if (built) {
-        m_workspace_error.clear();
-        m_technique_errors.clear();
-    } else {
-        m_workspace_error = m_first_error.empty() ? "the workspace did not build" : m_first_error;
+    m_workspace_failed = !result.complete;
+    if (result.complete) m_workspace_error.clear();
+    else m_workspace_error = m_first_error.empty() ? "the workspace did not build" : m_first_error;
+    return result;
+}
+
+// One broken technique need not blank the others: a renderer without it is shown when there is
+// nothing to show yet, or in place of one that lacks more. It never replaces a complete one,
+// which holds the last good build of every technique.
+bool LiveWorkspace::may_adopt_partial(const WorkspaceRenderer& partial) const {
+    if (!m_renderer) return true;
+    if (m_missing.empty()) return false;
+    for (std::size_t i = 0; i < m_renderer->technique_count(); ++i) {
+        bool kept = false;
+        for (std::size_t j = 0; j < partial.technique_count(); ++j)
+            kept = kept || partial.technique(j).name() == m_renderer->technique(i).name();
+        if (!kept) return false;
     }
-    return built;
+    return true;
 }
 
 bool LiveWorkspace::rebuild(std::size_t i) {

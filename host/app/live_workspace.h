@@ -37,6 +37,7 @@ struct LiveOptions {
 struct LiveUpdate {
     bool handled = false;              // a change set was read (it may have changed nothing)
     bool reloaded = false;             // the workspace was rebuilt: every technique is new
+                                       // (with failed: some did not build and are left out)
     std::vector<std::size_t> rebuilt;  // techniques built anew, ascending (when not reloaded)
     bool failed = false;               // an error was printed; the last good state stays
     bool changed() const { return reloaded || !rebuilt.empty(); }
@@ -77,6 +78,9 @@ public:
     std::string error_of(std::size_t i) const;
     // Technique builds attempted so far (the initial ones included): tests count rebuilds.
     std::size_t builds() const { return m_builds; }
+    // The workspace's techniques left out of the renderer because they did not build, while the
+    // others draw; empty when every technique is drawn. Any change retries the whole workspace.
+    const std::vector<std::string>& missing_techniques() const { return m_missing; }
 
 private:
     LiveWorkspace() = default;
@@ -85,8 +89,14 @@ private:
         std::uint64_t hash = 0;
     };
 
+    struct Reload {
+        bool adopted = false;   // a new renderer replaced the old one (or the lack of one)
+        bool complete = false;  // and it has every technique
+    };
     LiveUpdate apply(const std::vector<std::filesystem::path>& changes);
-    bool reload_workspace(bool fresh_plugins);
+    Reload reload_workspace(bool fresh_plugins);
+    // Whether a renderer missing some techniques may replace the current one.
+    bool may_adopt_partial(const WorkspaceRenderer& partial) const;
     bool rebuild(std::size_t i);
     // Loads <name>.so from a shadow copy unless the same bytes are loaded already. Returns
     // whether a new library was adopted; an error when the file is bad (the old one stays).
@@ -115,7 +125,8 @@ private:
     std::unique_ptr<GlBackend> m_backend;
     std::unique_ptr<WorkspaceRenderer> m_renderer;  // null until the workspace first builds
 
-    bool m_workspace_failed = false;  // the newest workspace.toml did not build
+    std::vector<std::string> m_missing;  // techniques of the workspace m_renderer lacks
+    bool m_workspace_failed = false;  // the newest workspace.toml did not build completely
     std::string m_workspace_error;
     std::map<std::size_t, std::string> m_technique_errors;  // techniques stuck on an old build
     std::string m_first_error;                  // the first error report() saw since cleared

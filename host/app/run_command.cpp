@@ -126,7 +126,7 @@ int run_command(const RunOptions& options) {
     live_options.ignore.push_back(screenshots);
     auto live = LiveWorkspace::open(std::move(live_options));
     if (!live) return k_exit_error;
-    if (options.screenshot_and_exit && !live->ready()) return k_exit_error;
+    if (options.screenshot_and_exit && (!live->ready() || !live->missing_techniques().empty())) return k_exit_error;
     GlBackend& window = live->backend();
 
     std::size_t current = 0;

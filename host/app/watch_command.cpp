@@ -1,6 +1,7 @@
 // tamarin watch: the reload engine without a window. The first build writes every technique's
-// image, as replay's frame 0; then each change set that builds rewrites the images of the
-// techniques it rebuilt, and each failure prints its diagnostics and leaves the images alone.
+// image, as replay's frame 0 (a technique that does not build is named and skipped until it
+// does); then each change set that builds rewrites the images of the techniques it rebuilt, and
+// each failure prints its diagnostics and leaves the images alone.
 // Idle, it blocks in poll() on the watchers and the stop signal; nothing polls on a timer.
 #include <poll.h>
 
@@ -74,6 +75,9 @@ int watch_command(const WatchOptions& options) {
 
     const auto write_all = [&] {
         for (std::size_t i = 0; i < live->renderer().technique_count(); ++i) write_frame(*live, out, i);
+        std::string missing;
+        for (const auto& name : live->missing_techniques()) missing += (missing.empty() ? "" : ", ") + name;
+        if (!missing.empty()) std::fprintf(stderr, "tamarin: not drawn until they build: %s\n", missing.c_str());
     };
     if (live->ready()) write_all();
     else std::fprintf(stderr, "tamarin: the workspace does not build yet; waiting for a change\n");

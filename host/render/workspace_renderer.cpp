@@ -38,7 +38,8 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
 
 std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan, int width,
                                                              int height, FramePrecision precision,
-                                                             Diagnostics& report) {
+                                                             Diagnostics& report,
+                                                             std::vector<std::string>* failed) {
     std::unique_ptr<WorkspaceRenderer> renderer(new WorkspaceRenderer());
     renderer->m_workspace = std::move(plan.workspace);
     renderer->m_mesh = std::make_unique<GpuMesh>(build_mesh(renderer->m_workspace.scene.mesh));
@@ -48,14 +49,19 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
     renderer->m_height = height;
     bool ok = true;
     for (auto& technique : plan.techniques) {
+        const std::string name = technique.entry.name;
         auto t = TechniqueRenderer::create(
             std::move(technique), renderer->m_workspace,
             SharedResources{*renderer->m_mesh, *renderer->m_fullscreen, renderer->m_textures, width, height},
             report);
-        if (!t) ok = false;
-        else renderer->m_techniques.push_back(std::move(t));
+        if (t) {
+            renderer->m_techniques.push_back(std::move(t));
+            continue;
+        }
+        ok = false;
+        if (failed) failed->push_back(name);
     }
-    if (!ok) return nullptr;
+    if (failed ? renderer->m_techniques.empty() : !ok) return nullptr;
     return renderer;
 }
 

@@ -251,6 +251,44 @@ TEST_F(Watch, AWorkspaceThatDoesNotBuildYetIsWaitedFor) {
     EXPECT_TRUE(shows("a", k_green));
 }
 
+TEST_F(Watch, ATechniqueThatDoesNotBuildLeavesTheOthersDrawn) {
+    // One broken shader on the first build: the other technique is drawn at once, the broken
+    // one is named, and fixing it brings it in.
+    workspace(technique("a", "a.frag") + technique("b", "b.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    write("ws/b.frag", "#version 450 core\nout vec4 c;\nvoid main() {\n    c = nope;\n}\n");
+    ASSERT_NO_FATAL_FAILURE(start());
+    EXPECT_TRUE(shows("a", k_red));
+    EXPECT_TRUE(said("tamarin: not drawn until they build: b"));
+    EXPECT_NE(output().find(ws("b.frag").string() + ":4:"), std::string::npos) << output();
+    EXPECT_FALSE(fs::exists(image("b")));
+
+    write("ws/b.frag", colour_shader(k_green_rgb));
+    EXPECT_TRUE(shows("b", k_green));
+    EXPECT_EQ(centre_colour(image("a")), k_red);
+}
+
+TEST_F(Watch, AManifestThatBreaksOneTechniqueKeepsTheCompleteWorkspace) {
+    // Once every technique has built, a workspace.toml that breaks one of them is not adopted
+    // in part: both keep their last good build.
+    workspace(technique("a", "a.frag") + technique("b", "b.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    write("ws/b.frag", colour_shader(k_green_rgb));
+    write("ws/broken.frag", "#version 450 core\nout vec4 c;\nvoid main() {\n    c = nope;\n}\n");
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    ASSERT_TRUE(shows("b", k_green));
+
+    workspace(technique("a", "b.frag") + technique("b", "broken.frag"));
+    ASSERT_TRUE(said("error: `nope' undeclared"));
+    EXPECT_EQ(written("a"), 1u) << output();
+    EXPECT_EQ(written("b"), 1u) << output();
+
+    workspace(technique("a", "b.frag") + technique("b", "a.frag"));
+    EXPECT_TRUE(shows("a", k_green));
+    EXPECT_TRUE(shows("b", k_red));
+}
+
 TEST_F(Watch, AMissingFolderIsAnError) {
     ChildProcess watch(k_tamarin, {"watch", (m_dir / "missing").string(), "--out", (m_dir / "out").string()},
                        m_dir / "watch.log");
