@@ -336,6 +336,12 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
     return result;
 }
 
+std::string LiveWorkspace::missing_list() const {
+    std::string list;
+    for (const auto& name : m_missing) list += (list.empty() ? "" : ", ") + name;
+    return list;
+}
+
 // One broken technique need not blank the others: a renderer without it is shown when there is
 // nothing to show yet, or in place of one that lacks more. It never replaces a complete one,
 // which holds the last good build of every technique.

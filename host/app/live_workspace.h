@@ -81,6 +81,8 @@ public:
     // The workspace's techniques left out of the renderer because they did not build, while the
     // others draw; empty when every technique is drawn. Any change retries the whole workspace.
     const std::vector<std::string>& missing_techniques() const { return m_missing; }
+    // Those names joined by ", " for messages; "" when none.
+    std::string missing_list() const;
 
 private:
     LiveWorkspace() = default;

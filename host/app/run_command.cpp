@@ -152,9 +152,11 @@ int run_command(const RunOptions& options) {
         dirty = true;
     };
     const auto show_technique = [&] {
-        if (live->ready())
-            std::fprintf(stderr, "tamarin: technique %s (%zu of %zu)\n", live->renderer().technique(current).name().c_str(),
-                         current + 1, live->renderer().technique_count());
+        if (!live->ready()) return;
+        const std::string missing = live->missing_list();
+        std::fprintf(stderr, "tamarin: technique %s (%zu of %zu)%s%s\n", live->renderer().technique(current).name().c_str(),
+                     current + 1, live->renderer().technique_count(), missing.empty() ? "" : "; not drawn until they build: ",
+                     missing.c_str());
     };
     window.set_callbacks({[&](Key key) {
                               const std::size_t n = live->ready() ? live->renderer().technique_count() : 1;

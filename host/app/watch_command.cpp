@@ -75,8 +75,7 @@ int watch_command(const WatchOptions& options) {
 
     const auto write_all = [&] {
         for (std::size_t i = 0; i < live->renderer().technique_count(); ++i) write_frame(*live, out, i);
-        std::string missing;
-        for (const auto& name : live->missing_techniques()) missing += (missing.empty() ? "" : ", ") + name;
+        const std::string missing = live->missing_list();
         if (!missing.empty()) std::fprintf(stderr, "tamarin: not drawn until they build: %s\n", missing.c_str());
     };
     if (live->ready()) write_all();
