@@ -300,24 +300,31 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
             report(workspace.error());
             return;
         }
-        for (const auto& entry : workspace->techniques) {
-            if (!only.empty() && entry.name != only) continue;
+        // A technique whose plugin or plan fails is left out like one that fails to build.
+        std::vector<std::string> failed;
+        std::erase_if(workspace->techniques, [&](const TechniqueDesc& entry) {
+            if (!only.empty() && entry.name != only) return false;
             auto loaded = load_plugin(entry.plugin, fresh_plugins);
-            if (!loaded) {
-                report(loaded.error());
-                return;
-            }
-        }
+            if (loaded) return false;
+            report(loaded.error());
+            failed.push_back(entry.name);
+            return true;
+        });
+        if (workspace->techniques.empty()) return;
         const ReplayDesc replay = workspace->replay;
-        auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only);
+        std::vector<TechniqueFailure> unplanned;
+        auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only, &unplanned);
+        for (const auto& f : unplanned) {
+            report(f.error);
+            failed.push_back(f.name);
+        }
         if (!plan) {
-            report(plan.error());
+            if (unplanned.empty()) report(plan.error());  // else it is the first of those
             return;
         }
         m_builds += plan->techniques.size();
         const SessionOptions& session = m_options.session;
         Diagnostics diagnostics;
-        std::vector<std::string> failed;
         m_backend->make_current();
         auto renderer = WorkspaceRenderer::create(
             std::move(*plan), session.width > 0 ? session.width : replay.width,

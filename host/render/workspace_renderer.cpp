@@ -1,5 +1,7 @@
 #include "render/workspace_renderer.h"
 
+#include <optional>
+
 #include "scene/mesh.h"
 
 namespace tamarin {
@@ -11,14 +13,22 @@ bool WorkspacePlan::needs_compatibility() const {
 }
 
 Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plugins,
-                                       const ShaderLibrary& library, const std::string& only) {
+                                       const ShaderLibrary& library, const std::string& only,
+                                       std::vector<TechniqueFailure>* failed) {
     WorkspacePlan plan;
+    std::optional<Diagnostic> first_error;
     for (const auto& entry : workspace.techniques) {
         if (!only.empty() && entry.name != only) continue;
         auto technique = plan_technique(entry, plugins, library);
-        if (!technique) return technique.error();
+        if (!technique) {
+            if (!failed) return technique.error();
+            if (!first_error) first_error = technique.error();
+            failed->push_back({entry.name, technique.error()});
+            continue;
+        }
         plan.techniques.push_back(std::move(*technique));
     }
+    if (first_error && plan.techniques.empty()) return *first_error;
     if (!only.empty() && plan.techniques.empty()) {
         std::vector<std::string> names;
         std::string list;

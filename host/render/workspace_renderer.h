@@ -16,9 +16,18 @@ struct WorkspacePlan {
     bool needs_compatibility() const;
 };
 
+// A technique left out of a plan, and why.
+struct TechniqueFailure {
+    std::string name;
+    Diagnostic error;
+};
+
 // Plans every technique, or only the one named `only` (error when there is none by that name).
+// With `failed`, a technique that cannot be planned is left out instead, its failure appended
+// there; the result is an error only when no technique is left.
 Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plugins,
-                                       const ShaderLibrary& library, const std::string& only);
+                                       const ShaderLibrary& library, const std::string& only,
+                                       std::vector<TechniqueFailure>* failed = nullptr);
 
 class WorkspaceRenderer {
 public:

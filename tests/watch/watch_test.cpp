@@ -268,6 +268,23 @@ TEST_F(Watch, ATechniqueThatDoesNotBuildLeavesTheOthersDrawn) {
     EXPECT_EQ(centre_colour(image("a")), k_red);
 }
 
+TEST_F(Watch, AMissingIncludeOrPluginLeavesOnlyItsTechniqueOut) {
+    // b's shader includes a file that does not exist yet and c's plugin is nowhere: a is drawn
+    // all the same. (A shader file the manifest names must exist: that is a manifest error.)
+    workspace(technique("a", "a.frag") + technique("b", "b.frag") + technique("c", "a.frag", "no_such_plugin"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    write("ws/b.frag", "#version 450 core\n#include \"lib/colour.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+    ASSERT_NO_FATAL_FAILURE(start());
+    EXPECT_TRUE(shows("a", k_red));
+    EXPECT_TRUE(said("tamarin: not drawn until they build: b, c"));
+    EXPECT_TRUE(said("plugin 'no_such_plugin' not found"));
+
+    write("ws/lib/colour.glsl", "vec4 colour() { return vec4(0.0, 0.0, 1.0, 1.0); }\n");
+    EXPECT_TRUE(shows("b", k_blue));
+    EXPECT_TRUE(said("tamarin: not drawn until they build: c"));
+    EXPECT_FALSE(fs::exists(image("c")));
+}
+
 TEST_F(Watch, AManifestThatBreaksOneTechniqueKeepsTheCompleteWorkspace) {
     // Once every technique has built, a workspace.toml that breaks one of them is not adopted
     // in part: both keep their last good build.
