@@ -61,6 +61,18 @@ static inline void tam_phong_reference(const tam_reference_sample* s, double amb
     }
 }
 
+/* The base texel (sampler `base_sampler`) at the surface's texcoords and the environment in the
+ * view's world-space reflection: what every environment-mapping technique combines. */
+static inline tam_result tam_base_and_environment(const tam_reference_sample* s, const tam_reference_api* api,
+                                                  tam_reference_context* ctx, const char* base_sampler,
+                                                  double base[4], double env[3]) {
+    double r[3];
+    tam_view_reflection(s, r);
+    if (api->sample_2d(ctx, base_sampler, s->texcoord, base) != TAM_OK || api->environment(ctx, r, env) != TAM_OK)
+        return TAM_ERROR_FAILED;
+    return TAM_OK;
+}
+
 /* describe() for a technique made of static arrays: passes, uniforms and textures. */
 #define TAM_SET_TECHNIQUE(out, text, passes_, uniforms_, textures_)  \
     do {                                                             \
@@ -83,5 +95,13 @@ static inline void tam_phong_reference(const tam_reference_sample* s, double amb
     {.name = "u_material_diffuse", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_DIFFUSE},  \
     {.name = "u_material_specular", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_MATERIAL_SPECULAR},\
     {.name = "u_material_shininess", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_MATERIAL_SHININESS}
+
+/* The transforms and eye position a world-space reflection technique (cube map, equirect)
+ * declares, fed by host semantics. */
+#define TAM_WORLD_REFLECTION_UNIFORMS                                                                        \
+    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION}, \
+    {.name = "u_model", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL},                            \
+    {.name = "u_model_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_MODEL_NORMAL_MATRIX}, \
+    {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION}
 
 #endif

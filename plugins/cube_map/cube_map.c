@@ -10,11 +10,7 @@ static const tam_pass_desc k_passes[] = {
 };
 
 static const tam_uniform_desc k_uniforms[] = {
-    {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
-     .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
-    {.name = "u_model", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL},
-    {.name = "u_model_normal_matrix", .type = TAM_TYPE_MAT3, .semantic = TAM_SEMANTIC_MODEL_NORMAL_MATRIX},
-    {.name = "u_camera_position", .type = TAM_TYPE_VEC3, .semantic = TAM_SEMANTIC_CAMERA_POSITION},
+    TAM_WORLD_REFLECTION_UNIFORMS,
 };
 
 static const tam_texture_desc k_textures[] = {
@@ -30,10 +26,8 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
 
 static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
                                   tam_reference_context* ctx, double out[3]) {
-    double r[3], env[3], base[4];
-    tam_view_reflection(s, r);
-    if (api->sample_2d(ctx, "baseMap", s->texcoord, base) != TAM_OK || api->environment(ctx, r, env) != TAM_OK)
-        return TAM_ERROR_FAILED;
+    double env[3], base[4];
+    if (tam_base_and_environment(s, api, ctx, "baseMap", base, env) != TAM_OK) return TAM_ERROR_FAILED;
     for (int k = 0; k < 3; ++k) out[k] = (base[k] + env[k]) / 2.0;
     return TAM_OK;
 }

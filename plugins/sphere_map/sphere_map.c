@@ -46,10 +46,9 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
 /* What sphere mapping approximates: the environment in the exact reflected direction. */
 static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,
                                   tam_reference_context* ctx, double out[3]) {
-    double r[3], env[3], base[4], reflection = 0.0;
-    tam_view_reflection(s, r);
-    if (api->sample_2d(ctx, "colorMap", s->texcoord, base) != TAM_OK ||
-        api->environment(ctx, r, env) != TAM_OK || api->uniform(ctx, "u_reflection", &reflection, 1) != TAM_OK)
+    double env[3], base[4], reflection = 0.0;
+    if (tam_base_and_environment(s, api, ctx, "colorMap", base, env) != TAM_OK ||
+        api->uniform(ctx, "u_reflection", &reflection, 1) != TAM_OK)
         return TAM_ERROR_FAILED;
     for (int k = 0; k < 3; ++k) out[k] = base[k] + env[k] * reflection;
     return TAM_OK;
