@@ -79,10 +79,30 @@ bool anisotropic_filtering_available() {
            epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic");
 }
 
+namespace {
+
+bool wants_mipmaps(const SamplerState& sampler) {
+    return sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
+}
+
+// Minification and magnification from the binding's filter, 2D and cube alike. Anisotropic is
+// trilinear with a 16× limit; without the extension it stays trilinear (bench reports which ran).
+void set_filtering(GLuint texture, const SamplerState& sampler) {
+    const GLint min_filter = sampler.filter == TAM_FILTER_NEAREST    ? GL_NEAREST
+                             : sampler.filter == TAM_FILTER_BILINEAR ? GL_LINEAR
+                                                                     : GL_LINEAR_MIPMAP_LINEAR;
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
+    if (sampler.filter == TAM_FILTER_ANISOTROPIC && anisotropic_filtering_available())
+        glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, 16.0f);
+}
+
+}  // namespace
+
 gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) {
     Image image = to_rgba(source);
     flip_rows(image);  // GL's first row is t = 0, the bottom of the picture
-    const bool mipmaps = sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
+    const bool mipmaps = wants_mipmaps(sampler);
     const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(std::max(image.width, image.height))) : 1;
     gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D);
     const bool is_u8 = image.type == PixelType::u8;
@@ -94,23 +114,15 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) 
                         is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT, image.pixels.data());
     // Mesa and the other drivers filter sRGB levels in linear space, as the spec asks.
     if (mipmaps) glGenerateTextureMipmap(texture.name());
-    const GLint min_filter = sampler.filter == TAM_FILTER_NEAREST    ? GL_NEAREST
-                             : sampler.filter == TAM_FILTER_BILINEAR ? GL_LINEAR
-                                                                     : GL_LINEAR_MIPMAP_LINEAR;
-    glTextureParameteri(texture.name(), GL_TEXTURE_MIN_FILTER, min_filter);
-    glTextureParameteri(texture.name(), GL_TEXTURE_MAG_FILTER,
-                        sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
+    set_filtering(texture.name(), sampler);
     glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, gl_wrap(sampler.wrap));
     glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap));
-    // Without the extension the filter stays trilinear; bench reports which one ran.
-    if (sampler.filter == TAM_FILTER_ANISOTROPIC && anisotropic_filtering_available())
-        glTextureParameterf(texture.name(), GL_TEXTURE_MAX_ANISOTROPY, 16.0f);
     return texture;
 }
 
 gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampler) {
     const int size = cube.size();
-    const bool mipmaps = sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
+    const bool mipmaps = wants_mipmaps(sampler);
     const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(size)) : 1;
     const Image& first = cube.faces[0];
     const bool is_u8 = first.type == PixelType::u8;
@@ -126,12 +138,7 @@ gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampl
                             is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT, rgba.pixels.data());
     }
     if (mipmaps) glGenerateTextureMipmap(texture.name());
-    const GLint min_filter = sampler.filter == TAM_FILTER_NEAREST    ? GL_NEAREST
-                             : sampler.filter == TAM_FILTER_BILINEAR ? GL_LINEAR
-                                                                     : GL_LINEAR_MIPMAP_LINEAR;
-    glTextureParameteri(texture.name(), GL_TEXTURE_MIN_FILTER, min_filter);
-    glTextureParameteri(texture.name(), GL_TEXTURE_MAG_FILTER,
-                        sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
+    set_filtering(texture.name(), sampler);
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
         glTextureParameteri(texture.name(), wrap, GL_CLAMP_TO_EDGE);
     return texture;
