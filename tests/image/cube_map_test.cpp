@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
-#include <random>
 
+#include "random_directions.h"
 #include "temp_folder.h"
 
 namespace tamarin {
@@ -18,17 +18,8 @@ using glm::dvec3;
 
 constexpr double pi = std::numbers::pi;
 
-// Uniformly distributed unit vectors from a fixed seed.
-std::vector<dvec3> random_directions(int count, unsigned seed = 1234) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> normal;
-    std::vector<dvec3> out;
-    while (static_cast<int>(out.size()) < count) {
-        const dvec3 v(normal(rng), normal(rng), normal(rng));
-        if (glm::length(v) > 1e-3) out.push_back(glm::normalize(v));
-    }
-    return out;
-}
+// Every sweep uses one fixed seed, so a failure reproduces.
+std::vector<dvec3> random_directions(int count) { return testing::random_directions(count, 1234u); }
 
 void expect_near(const dvec3& actual, const dvec3& expected, double tolerance,
                  const std::string& what = "") {

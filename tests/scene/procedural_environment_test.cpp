@@ -5,24 +5,17 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <random>
 #include <vector>
+
+#include "random_directions.h"
 
 namespace tamarin {
 namespace {
 
 using glm::dvec3;
 
-std::vector<dvec3> random_directions(int count, unsigned seed = 99) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> normal;
-    std::vector<dvec3> out;
-    while (static_cast<int>(out.size()) < count) {
-        const dvec3 v(normal(rng), normal(rng), normal(rng));
-        if (glm::length(v) > 1e-3) out.push_back(glm::normalize(v));
-    }
-    return out;
-}
+// Every sweep uses one fixed seed, so a failure reproduces.
+std::vector<dvec3> random_directions(int count) { return testing::random_directions(count, 99u); }
 
 bool finite_non_negative(const dvec3& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && c.r >= 0.0 &&
