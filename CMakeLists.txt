@@ -59,6 +59,17 @@ endfunction()
 add_subdirectory(host)
 add_subdirectory(plugins)
 
+# What ./run.sh builds: the executable and every built-in plugin, not the test suite.
+add_custom_target(tamarin_runtime)
+add_dependencies(tamarin_runtime tamarin)
+get_property(plugin_subdirs DIRECTORY plugins PROPERTY SUBDIRECTORIES)
+foreach(dir IN LISTS plugin_subdirs)
+  get_property(plugin_targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  if(plugin_targets)
+    add_dependencies(tamarin_runtime ${plugin_targets})
+  endif()
+endforeach()
+
 if(TAMARIN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 source .ci/setup.sh
 tamarin_install_missing
-tamarin_build
+tamarin_build tamarin_runtime
 workspace="${1:-workspaces/gallery}"
 if [ -n "${DISPLAY:-}" ]; then
   exec ./build/tamarin run "$workspace"

@@ -1,28 +1,65 @@
 # Sourced by run.sh and test.sh: install what is missing (Debian 12 packages), then configure
 # and build. Idempotent: a second run installs nothing and rebuilds only what changed.
+#
+# Every package below is used; what for, so that the list can be audited against the build:
+#   toolchain      cmake g++ gcc (C plugins) make pkg-config (epoxy, egl)
+#   find_package   libglfw3-dev libglm-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
+#                  libgtest-dev
+#                  openimageio-tools: Debian's OpenImageIO CMake package exports targets for
+#                  /usr/bin/iconvert, oiiotool …, and find_package(OpenImageIO) fails without them
+#   pkg-config     libepoxy-dev libegl-dev
+#   at run time    libegl-mesa0 (Mesa's EGL, surfaceless platform) libgl1-mesa-dri (llvmpipe)
+#                  fonts-dejavu-core (contact sheet labels) gnuplot-nox (bench.png, pngcairo)
+#   tests          xvfb (test.sh starts one for the window tests)
 tamarin_packages=(
-  cmake g++ make pkg-config
-  libglfw3-dev libglm-dev libopenimageio-dev libepoxy-dev libtomlplusplus-dev libcli11-dev
-  libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev libbenchmark-dev
-  xvfb xauth fonts-dejavu-core gnuplot-nox
+  cmake g++ gcc make pkg-config
+  libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
+  libcli11-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
+  fonts-dejavu-core gnuplot-nox xvfb
 )
 
 tamarin_install_missing() {
-  local missing=()
+  local missing=() p
   for p in "${tamarin_packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
-  local sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  echo "tamarin: installing ${missing[*]}" >&2
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || {
+      echo "tamarin: error: these Debian packages are missing and installing them needs root or sudo: ${missing[*]}" >&2
+      return 1
+    }
+    sudo=(sudo)
+  fi
+  echo "tamarin: installing ${#missing[@]} Debian packages: ${missing[*]}" >&2
+  "${sudo[@]}" apt-get update -qq || {
+    echo "tamarin: error: apt-get update failed: the Debian package archive must be reachable" >&2
+    return 1
+  }
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null || {
+    echo "tamarin: error: apt-get install failed for: ${missing[*]}" >&2
+    return 1
+  }
 }
 
+# tamarin_build [TARGET]: configure, then build TARGET (default: everything, tests included).
+# Progress is shown; the first build says what it is building and how long it took.
 tamarin_build() {
-  local werror=OFF
+  local target=${1:-all} werror=OFF first=""
   [ "${CI:-}" = "true" ] && werror=ON
+  [ -f build/CMakeCache.txt ] || first=yes
   cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAMARIN_WERROR="$werror" >/dev/null
-  cmake --build build -j "$(nproc)"
+  if [ -n "$first" ]; then
+    if [ "$target" = all ]; then
+      echo "tamarin: first build: executable, plugins and the test suite (about 5 minutes on 2 cores)" >&2
+    else
+      echo "tamarin: first build: the executable and its plugins (about 2 minutes on 2 cores; ./test.sh builds the tests)" >&2
+    fi
+  fi
+  local start=$SECONDS
+  cmake --build build -j "$(nproc)" --target "$target"
+  [ -n "$first" ] && echo "tamarin: first build took $((SECONDS - start)) s" >&2
+  return 0
 }
