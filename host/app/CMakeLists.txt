@@ -4,8 +4,10 @@ tamarin_add_module(live
   SOURCES session.cpp live_workspace.cpp orbit_camera.cpp stop_signal.cpp
   PUBLIC_LIBS tamarin::render tamarin::platform tamarin::reload)
 
-add_executable(tamarin main.cpp replay_command.cpp run_command.cpp watch_command.cpp bench_command.cpp)
+add_executable(tamarin main.cpp command_line_hints.cpp compare_report.cpp replay_command.cpp run_command.cpp
+  watch_command.cpp bench_command.cpp)
 target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live CLI11::CLI11 Threads::Threads)
-target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TAMARIN_VERSION="${PROJECT_VERSION}")
 tamarin_set_warnings(tamarin)
 set_target_properties(tamarin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -16,6 +16,8 @@ struct ReplayOptions {
     std::optional<int> frames;            // overrides [replay] frames
     std::optional<std::filesystem::path> compare;
     double tolerance = 1.5 / 255.0;
+    std::vector<std::filesystem::path> reports;           // --report: .json or JUnit .xml
+    std::optional<std::filesystem::path> update_goldens;  // write the frames there as goldens
 };
 
 int replay_command(const ReplayOptions& options);

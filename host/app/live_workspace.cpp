@@ -326,9 +326,11 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
         const SessionOptions& session = m_options.session;
         Diagnostics diagnostics;
         m_backend->make_current();
+        std::vector<TechniqueFailure> unbuilt;
         auto renderer = WorkspaceRenderer::create(
             std::move(*plan), session.width > 0 ? session.width : replay.width,
-            session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics, &failed);
+            session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics, &unbuilt);
+        for (const auto& f : unbuilt) failed.push_back(f.name);
         report_all(diagnostics);
         if (!renderer || (!failed.empty() && !may_adopt_partial(*renderer))) return;
         m_renderer = std::move(renderer);

@@ -1,11 +1,15 @@
 // tamarin: shader hot-reload plugin host. Subcommands: replay (headless images), run (window),
-// watch (headless images rewritten on every save), plugins (list what the plugin path offers).
+// watch (headless images rewritten on every save), plugins (list what the plugin path offers),
+// bench, help, version.
+#include <cmath>
 #include <cstdio>
 #include <regex>
 
 #include <CLI/CLI.hpp>
 
+#include "app/command_line_hints.h"
 #include "app/commands.h"
+#include "tamarin/plugin.h"
 
 namespace {
 
@@ -30,10 +34,20 @@ void add_session_options(CLI::App& command, tamarin::SessionOptions& session, st
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Line by line even into a pipe, so stdout and stderr lines interleave in the order written.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+
     CLI::App app{"Tamarin: a shader hot-reload plugin host"};
     app.require_subcommand(1);
+    const std::string version = std::string("tamarin ") + TAMARIN_VERSION + " (plugin ABI " +
+                                std::to_string(TAM_PLUGIN_ABI_VERSION) + ")";
+    app.set_version_flag("--version", version);
     bool verbose = false;
     app.add_flag("--verbose,-v", verbose, "Also print notes");
+    CLI::App* help_cmd = app.add_subcommand("help", "Show this help, or a command's: tamarin help replay");
+    std::string help_topic;
+    help_cmd->add_option("command", help_topic, "Command to explain");
+    CLI::App* version_cmd = app.add_subcommand("version", "Print the version");
 
     tamarin::ReplayOptions replay;
     std::string replay_size;
@@ -45,7 +59,18 @@ int main(int argc, char** argv) {
     replay_cmd->add_option("--compare", replay.compare, "Folder of golden images to compare with");
     replay_cmd->add_option("--tolerance", replay.tolerance,
                            "Largest per-channel difference allowed, in [0, 1] (default 1.5/255)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(CLI::Validator(
+            [](const std::string& text) -> std::string {
+                // CLI::Range lets NaN through (every comparison with it is false).
+                const double value = std::strtod(text.c_str(), nullptr);
+                return std::isfinite(value) && value >= 0 && value <= 1 ? "" : "expected a number in [0, 1]";
+            },
+            "in [0, 1]"));
+    replay_cmd->add_option("--report", replay.reports,
+                           "Write the comparison as JSON (FILE.json) or JUnit XML (FILE.xml); repeatable");
+    auto* update_goldens = replay_cmd->add_option(
+        "--update-goldens", replay.update_goldens, "Write the rendered frames into this folder as the goldens");
+    update_goldens->excludes(replay_cmd->get_option("--compare"));
 
     tamarin::RunOptions run;
     std::string run_size;
@@ -82,11 +107,35 @@ int main(int argc, char** argv) {
     CLI::App* plugins_cmd = app.add_subcommand("plugins", "List the plugins on the plugin path");
     plugins_cmd->add_option("--plugin-path", list_dirs, "Extra folder searched first");
 
+    if (auto hint = tamarin::unknown_word_hint(app, argc, argv)) {
+        std::fprintf(stderr, "tamarin: error: %s\n", hint->c_str());
+        return tamarin::k_exit_error;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? 0 : tamarin::k_exit_error;
+    }
+    if (version_cmd->parsed()) {
+        std::printf("%s\n", version.c_str());
+        return tamarin::k_exit_ok;
+    }
+    if (help_cmd->parsed()) {
+        CLI::App* topic = help_topic.empty() ? &app : nullptr;
+        if (!topic) {
+            try {
+                topic = app.get_subcommand(help_topic);
+            } catch (const CLI::OptionNotFound&) {
+                std::fprintf(stderr, "tamarin: error: no command named '%s' (see tamarin --help)\n",
+                             help_topic.c_str());
+                return tamarin::k_exit_error;
+            }
+        }
+        // App::help() on the top level would describe the parsed subcommand, i.e. "help" itself.
+        const std::string name = topic == &app ? "tamarin" : "tamarin " + topic->get_name();
+        std::printf("%s", topic->get_formatter()->make_help(topic, name, CLI::AppFormatMode::Normal).c_str());
+        return tamarin::k_exit_ok;
     }
 
     tamarin::set_verbose(verbose);

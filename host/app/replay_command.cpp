@@ -1,9 +1,12 @@
 // tamarin replay: render every frame of every technique offscreen, write the images
-// atomically, and optionally compare them with golden images.
+// atomically, and optionally compare them with golden images (reporting as JSON / JUnit XML)
+// or write them as the new goldens. A technique that fails is reported and the others go on.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/compare_report.h"
 #include "image/contact_sheet.h"
 
 namespace tamarin {
@@ -18,104 +21,204 @@ std::string frame_file_name(int frame, ImageFormat format) {
     return name;
 }
 
-// Returns true when the frame is within tolerance; false for a mismatch; nullopt on an error.
-std::optional<bool> compare_frame(const Image& actual, const fs::path& golden_file,
-                                  const fs::path& written, double tolerance) {
-    auto golden = load_image(golden_file);
+std::string psnr_text(double psnr) { return std::isinf(psnr) ? "inf" : std::to_string(psnr); }
+
+// Compares one written frame with its golden image; fills the metrics, the outcome and, for a
+// mismatch, the difference image written beside the frame.
+void compare_frame(const Image& actual, double tolerance, FrameComparison& result) {
+    std::error_code ec;
+    if (!fs::exists(result.golden, ec)) {
+        result.outcome = FrameOutcome::missing_golden;
+        result.message = "no golden image for technique '" + result.technique + "' frame " +
+                         std::to_string(result.frame) + ": run with --update-goldens DIR to write it";
+        print_diagnostic(Diagnostic::error(result.golden.string(), 0, 0, result.message));
+        return;
+    }
+    auto golden = load_image(result.golden);
     if (!golden) {
+        result.outcome = FrameOutcome::error;
+        result.message = format_diagnostic(golden.error());
         print_diagnostic(golden.error());
-        return std::nullopt;
+        return;
     }
-    // Render targets are RGB; a golden saved with alpha is compared on its colour channels.
-    Image expected = *golden;
-    auto result = compare_images(actual, expected, tolerance);
-    if (!result) {
-        Diagnostic d = result.error();
-        d.file = golden_file.string();
+    auto compared = compare_images(actual, *golden, tolerance);
+    if (!compared) {
+        Diagnostic d = compared.error();
+        d.file = result.golden.string();
+        result.outcome = FrameOutcome::error;
+        result.message = format_diagnostic(d);
         print_diagnostic(d);
-        return std::nullopt;
+        return;
     }
-    const bool ok = result->failing_pixels == 0;
+    result.max_error = compared->max_error;
+    result.rmse = compared->rmse;
+    result.psnr = compared->psnr;
+    result.failing_pixels = compared->failing_pixels;
+    result.pixel_count = compared->pixel_count;
+    const bool ok = compared->failing_pixels == 0;
+    result.outcome = ok ? FrameOutcome::ok : FrameOutcome::mismatch;
     std::printf("%s: max %.4f rmse %.5f psnr %s dB, %llu of %llu pixels over %.4f: %s\n",
-                written.string().c_str(), result->max_error, result->rmse,
-                std::isinf(result->psnr) ? "inf" : std::to_string(result->psnr).c_str(),
-                static_cast<unsigned long long>(result->failing_pixels),
-                static_cast<unsigned long long>(result->pixel_count), tolerance,
-                ok ? "ok" : "MISMATCH");
-    if (!ok) {
-        auto diff = difference_image(actual, expected);
-        if (diff) {
-            fs::path diff_file = written;
-            diff_file.replace_extension(".diff.png");
-            if (auto saved = save_image(*diff, diff_file); saved)
-                std::printf("%s: difference image (largest error at %d,%d)\n",
-                            diff_file.string().c_str(), result->max_error_x, result->max_error_y);
-            else
-                print_diagnostic(saved.error());
-        }
+                result.image.string().c_str(), result.max_error, result.rmse, psnr_text(result.psnr).c_str(),
+                static_cast<unsigned long long>(result.failing_pixels),
+                static_cast<unsigned long long>(result.pixel_count), tolerance, ok ? "ok" : "MISMATCH");
+    if (ok) return;
+    char message[160];
+    std::snprintf(message, sizeof message, "max error %.4f over tolerance %.4f at pixel (%d, %d); %llu pixels over",
+                  result.max_error, tolerance, compared->max_error_x, compared->max_error_y,
+                  static_cast<unsigned long long>(result.failing_pixels));
+    result.message = message;
+    auto diff = difference_image(actual, *golden);
+    if (!diff) return;
+    fs::path diff_file = result.image;
+    diff_file.replace_extension(".diff.png");
+    if (auto saved = save_image(*diff, diff_file); saved) {
+        result.diff = diff_file;
+        std::printf("%s: difference image (largest error at %d,%d)\n", diff_file.string().c_str(),
+                    compared->max_error_x, compared->max_error_y);
+    } else {
+        print_diagnostic(saved.error());
     }
-    return ok;
+}
+
+// One technique's frames: rendered (once when nothing reads time), written, then compared or
+// written as goldens. Appends one entry per frame to `results`; false when any frame failed.
+bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
+                      const fs::path& out, int frames, std::vector<LabeledImage>& first_frames,
+                      std::vector<FrameComparison>& results) {
+    TechniqueRenderer& technique = renderer.technique(t);
+    const Workspace& workspace = renderer.workspace();
+    const double step = workspace.replay.time_step;
+    const bool static_scene = !technique.is_time_dependent();
+    std::optional<Image> image;
+    bool all_written = true;
+    for (int f = 0; f < frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        FrameComparison result;
+        result.technique = technique.name();
+        result.frame = f;
+        const std::string name = frame_file_name(f, workspace.replay.format);
+        if (options.compare) result.golden = *options.compare / technique.name() / name;
+        auto fail = [&](const Diagnostic& d) {
+            print_diagnostic(d);
+            result.outcome = FrameOutcome::error;
+            result.message = format_diagnostic(d);
+            all_written = false;
+        };
+        if (!image || !static_scene) {
+            FrameInfo info{static_cast<std::uint32_t>(f), f * step, f == 0 ? 0.0 : step};
+            auto rendered = renderer.render_image(t, info);
+            if (rendered) {
+                image = std::move(*rendered);
+                if (f == 0) first_frames.push_back({technique.name(), *image});
+            } else {
+                image.reset();
+                fail(rendered.error());
+            }
+        }
+        if (image) {
+            const fs::path file = out / technique.name() / name;
+            if (auto saved = save_image(*image, file); !saved) {
+                fail(saved.error());
+            } else {
+                result.image = file;
+                if (options.update_goldens) {
+                    const fs::path golden = *options.update_goldens / technique.name() / name;
+                    if (auto written = save_image(*image, golden); written) {
+                        std::printf("%s: golden written\n", golden.string().c_str());
+                        result.golden = golden;
+                    } else {
+                        fail(written.error());
+                    }
+                } else if (options.compare) {
+                    compare_frame(*image, options.tolerance, result);
+                } else {
+                    std::printf("%s\n", file.string().c_str());
+                }
+            }
+        }
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        results.push_back(std::move(result));
+    }
+    return all_written;
 }
 
 }  // namespace
 
 int replay_command(const ReplayOptions& options) {
-    auto session = open_session(options.session);
-    if (!session) return k_exit_error;
-    WorkspaceRenderer& renderer = *session->renderer;
-    const Workspace& workspace = renderer.workspace();
-    const fs::path out = options.out.empty() ? fs::path("out") / workspace.name : options.out;
-    const int frames = options.frames.value_or(workspace.replay.frames);
-    const double step = workspace.replay.time_step;
-
-    bool all_match = true;
-    std::vector<LabeledImage> first_frames;
-    for (std::size_t t = 0; t < renderer.technique_count(); ++t) {
-        TechniqueRenderer& technique = renderer.technique(t);
-        // Nothing the programs read changes with time: every frame equals frame 0.
-        const bool static_scene = !technique.is_time_dependent();
-        std::optional<Image> image;
-        for (int f = 0; f < frames; ++f) {
-            if (!image || !static_scene) {
-                FrameInfo info{static_cast<std::uint32_t>(f), f * step, f == 0 ? 0.0 : step};
-                auto rendered = renderer.render_image(t, info);
-                if (!rendered) {
-                    print_diagnostic(rendered.error());
-                    return k_exit_error;
-                }
-                image = std::move(*rendered);
-                if (f == 0) first_frames.push_back({technique.name(), *image});
-            }
-            const fs::path file = out / technique.name() / frame_file_name(f, workspace.replay.format);
-            if (auto saved = save_image(*image, file); !saved) {
-                print_diagnostic(saved.error());
-                return k_exit_error;
-            }
-            if (!options.compare) {
-                std::printf("%s\n", file.string().c_str());
-                continue;
-            }
-            const fs::path golden = *options.compare / technique.name() / file.filename();
-            auto match = compare_frame(*image, golden, file, options.tolerance);
-            if (!match) return k_exit_error;
-            all_match = all_match && *match;
+    for (const auto& file : options.reports) {
+        if (auto name = check_report_name(file); !name) {
+            print_diagnostic(name.error());
+            return k_exit_error;
         }
     }
+    SessionOptions session_options = options.session;
+    session_options.keep_going = true;
+    auto session = open_session(session_options);
+    if (!session) return k_exit_error;
+
+    CompareReport report;
+    report.tolerance = options.tolerance;
+    report.workspace = default_output(options.session.workspace).filename().string();
+    const int frames = session->renderer ? options.frames.value_or(session->renderer->workspace().replay.frames)
+                                         : options.frames.value_or(1);
+
+    std::vector<LabeledImage> first_frames;
+    std::vector<std::string> incomplete;
+    fs::path out = options.out;
+    if (session->renderer) {
+        WorkspaceRenderer& renderer = *session->renderer;
+        report.workspace = renderer.workspace().name;
+        if (out.empty()) out = fs::path("out") / renderer.workspace().name;
+        for (std::size_t t = 0; t < renderer.technique_count(); ++t)
+            if (!replay_technique(renderer, t, options, out, frames, first_frames, report.frames))
+                incomplete.push_back(renderer.technique(t).name());
+    }
+    // A technique that did not build: every frame it was asked for is an error case.
+    for (const auto& failure : session->failed) {
+        incomplete.push_back(failure.name);
+        for (int f = 0; f < frames; ++f) {
+            FrameComparison result;
+            result.technique = failure.name;
+            result.frame = f;
+            result.outcome = FrameOutcome::error;
+            result.message = "technique '" + failure.name + "' did not build: " + format_diagnostic(failure.error);
+            report.frames.push_back(std::move(result));
+        }
+    }
+
+    bool sheet_failed = false;
     // Side by side, every technique of the workspace on its first frame.
     if (first_frames.size() > 1) {
         auto sheet = make_contact_sheet(first_frames);
-        if (!sheet) {
-            print_diagnostic(sheet.error());
-            return k_exit_error;
-        }
         const fs::path file = out / "contact_sheet.png";
-        if (auto saved = save_image(*sheet, file); !saved) {
+        Status saved = sheet ? save_image(*sheet, file) : Status(sheet.error());
+        if (saved) std::printf("%s\n", file.string().c_str());
+        else {
             print_diagnostic(saved.error());
-            return k_exit_error;
+            sheet_failed = true;
         }
-        std::printf("%s\n", file.string().c_str());
     }
-    return all_match ? k_exit_ok : k_exit_mismatch;
+
+    if (options.compare) std::printf("%s\n", report.summary().c_str());
+    for (const auto& file : options.reports) {
+        if (auto written = write_report(report, file); written) std::printf("%s\n", file.string().c_str());
+        else {
+            print_diagnostic(written.error());
+            sheet_failed = true;
+        }
+    }
+    if (!incomplete.empty()) {
+        std::string names;
+        for (const auto& n : incomplete) names += (names.empty() ? "" : ", ") + n;
+        const std::size_t total =
+            (session->renderer ? session->renderer->technique_count() : 0) + session->failed.size();
+        print_diagnostic(Diagnostic::error(std::to_string(incomplete.size()) + " of " + std::to_string(total) +
+                                           " techniques did not build or write every frame: " + names +
+                                           "; the other techniques' frames are complete"));
+    }
+    if (!incomplete.empty() || sheet_failed || report.count(FrameOutcome::error) > 0) return k_exit_error;
+    if (report.count(FrameOutcome::mismatch) + report.count(FrameOutcome::missing_golden) > 0) return k_exit_mismatch;
+    return k_exit_ok;
 }
 
 }  // namespace tamarin

@@ -32,51 +32,30 @@ FramePrecision frame_precision(const ReplayDesc& replay) {
     return replay.format == ImageFormat::exr ? FramePrecision::float32 : FramePrecision::srgb8;
 }
 
-namespace {
-
-std::unique_ptr<WorkspaceRenderer> build(Session& session, const SessionOptions& options,
-                                         std::optional<WorkspacePlan>* plan_out) {
+std::unique_ptr<Session> open_session(const SessionOptions& options) {
+    auto session = std::make_unique<Session>();
+    session->plugins = make_registry(options.plugin_dirs);
     auto workspace = load_workspace(options.workspace);
     if (!workspace) {
         print_diagnostic(workspace.error());
         return nullptr;
     }
     const ReplayDesc replay = workspace->replay;
-    auto plan = plan_workspace(std::move(*workspace), *session.plugins,
-                               ShaderLibrary::default_library(), options.technique);
+    auto plan = plan_workspace(std::move(*workspace), *session->plugins,
+                               ShaderLibrary::default_library(), options.technique,
+                               options.keep_going ? &session->failed : nullptr);
+    for (const auto& f : session->failed) print_diagnostic(f.error);
     if (!plan) {
-        print_diagnostic(plan.error());
-        return nullptr;
+        if (session->failed.empty()) print_diagnostic(plan.error());  // else it is the first of those
+        return options.keep_going && !session->failed.empty() ? std::move(session) : nullptr;
     }
-    if (plan_out) {
-        *plan_out = std::move(*plan);
-        return nullptr;
-    }
-    Diagnostics report;
-    auto renderer = WorkspaceRenderer::create(
-        std::move(*plan), options.width > 0 ? options.width : replay.width,
-        options.height > 0 ? options.height : replay.height,
-        frame_precision(replay), report);
-    print_diagnostics(report);
-    return renderer;
-}
-
-}  // namespace
-
-std::unique_ptr<Session> open_session(const SessionOptions& options) {
-    auto session = std::make_unique<Session>();
-    session->plugins = make_registry(options.plugin_dirs);
-    std::optional<WorkspacePlan> plan;
-    build(*session, options, &plan);
-    if (!plan) return nullptr;
 
     GlContextRequest request;
     request.profile = plan->needs_compatibility() ? GlProfile::compatibility : GlProfile::core;
-    const ReplayDesc& replay = plan->workspace.replay;
+    const int width = options.width > 0 ? options.width : replay.width;
+    const int height = options.height > 0 ? options.height : replay.height;
     auto backend = options.window
-                       ? create_window_backend(request, options.width > 0 ? options.width : replay.width,
-                                               options.height > 0 ? options.height : replay.height,
-                                               "Tamarin — " + plan->workspace.name)
+                       ? create_window_backend(request, width, height, "Tamarin — " + plan->workspace.name)
                        : create_headless_backend(request);
     if (!backend) {
         print_diagnostic(backend.error());
@@ -86,23 +65,11 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
     session->backend->make_current();
 
     Diagnostics report;
-    session->renderer = WorkspaceRenderer::create(
-        std::move(*plan), options.width > 0 ? options.width : replay.width,
-        options.height > 0 ? options.height : replay.height,
-        frame_precision(replay), report);
+    session->renderer = WorkspaceRenderer::create(std::move(*plan), width, height, frame_precision(replay),
+                                                  report, options.keep_going ? &session->failed : nullptr);
     print_diagnostics(report);
-    if (!session->renderer) return nullptr;
+    if (!session->renderer && !(options.keep_going && !session->failed.empty())) return nullptr;
     return session;
-}
-
-std::unique_ptr<WorkspaceRenderer> rebuild_renderer(Session& session, const SessionOptions& options) {
-    // A fresh registry so rebuilt plugins are loaded anew; the old one stays alive in the
-    // session until the new renderer is known to work.
-    auto plugins = make_registry(options.plugin_dirs);
-    std::swap(plugins, session.plugins);
-    auto renderer = build(session, options, nullptr);
-    if (!renderer) std::swap(plugins, session.plugins);
-    return renderer;
 }
 
 }  // namespace tamarin

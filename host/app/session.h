@@ -23,19 +23,22 @@ struct SessionOptions {
     std::string technique;                           // "" = all
     int width = 0, height = 0;                       // 0 = the workspace's [replay] size
     bool window = false;
+    // A technique that cannot be planned or built is left out (listed in Session::failed) and
+    // the others go on; the session fails only when none builds.
+    bool keep_going = false;
 };
 
 struct Session {
     std::unique_ptr<PluginRegistry> plugins;  // outlives the renderer: it owns the libraries
     std::unique_ptr<GlBackend> backend;
     std::unique_ptr<WorkspaceRenderer> renderer;
+    std::vector<TechniqueFailure> failed;  // with keep_going: the techniques left out, in order
 };
 
-// Prints every diagnostic to stderr; returns null after printing the errors.
+// Prints every diagnostic to stderr; returns null after printing the errors. With keep_going,
+// a workspace whose techniques all fail gives a session with a null renderer and `failed`
+// filled, so the caller can report each of them.
 std::unique_ptr<Session> open_session(const SessionOptions& options);
-
-// Builds a new renderer for the same backend (reload); null and printed errors on failure.
-std::unique_ptr<WorkspaceRenderer> rebuild_renderer(Session& session, const SessionOptions& options);
 
 // The plugin path: `plugin_dirs` first, then the default path; diagnostics print to stderr.
 std::unique_ptr<PluginRegistry> make_registry(const std::vector<std::filesystem::path>& plugin_dirs);

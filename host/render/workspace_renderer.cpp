@@ -1,5 +1,6 @@
 #include "render/workspace_renderer.h"
 
+#include <algorithm>
 #include <optional>
 
 #include "scene/mesh.h"
@@ -49,7 +50,7 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
 std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan, int width,
                                                              int height, FramePrecision precision,
                                                              Diagnostics& report,
-                                                             std::vector<std::string>* failed) {
+                                                             std::vector<TechniqueFailure>* failed) {
     std::unique_ptr<WorkspaceRenderer> renderer(new WorkspaceRenderer());
     renderer->m_workspace = std::move(plan.workspace);
     renderer->m_mesh = std::make_unique<GpuMesh>(build_mesh(renderer->m_workspace.scene.mesh));
@@ -60,6 +61,7 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
     bool ok = true;
     for (auto& technique : plan.techniques) {
         const std::string name = technique.entry.name;
+        const std::size_t reported = report.items().size();
         auto t = TechniqueRenderer::create(
             std::move(technique), renderer->m_workspace,
             SharedResources{*renderer->m_mesh, *renderer->m_fullscreen, renderer->m_textures, width, height},
@@ -69,7 +71,13 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
             continue;
         }
         ok = false;
-        if (failed) failed->push_back(name);
+        if (!failed) continue;
+        const auto& items = report.items();
+        const auto first_error = std::find_if(items.begin() + static_cast<std::ptrdiff_t>(reported), items.end(),
+                                              [](const Diagnostic& d) { return d.severity == Severity::error; });
+        failed->push_back({name, first_error != items.end()
+                                     ? *first_error
+                                     : Diagnostic::error("", 0, 0, "technique '" + name + "' did not build")});
     }
     if (failed ? renderer->m_techniques.empty() : !ok) return nullptr;
     return renderer;

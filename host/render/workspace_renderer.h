@@ -32,11 +32,12 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
 class WorkspaceRenderer {
 public:
     // Needs a current context. Null when any technique fails; `report` says why. With
-    // `failed`, a technique that fails is left out instead (its name appended there), and the
-    // renderer is null only when none builds: what a live session shows while one is broken.
+    // `failed`, a technique that fails is left out instead (its name and first error appended
+    // there, all its diagnostics in `report`), and the renderer is null only when none builds:
+    // what a live session shows while one is broken, and what replay reports per technique.
     static std::unique_ptr<WorkspaceRenderer> create(WorkspacePlan plan, int width, int height,
                                                      FramePrecision precision, Diagnostics& report,
-                                                     std::vector<std::string>* failed = nullptr);
+                                                     std::vector<TechniqueFailure>* failed = nullptr);
 
     std::size_t technique_count() const { return m_techniques.size(); }
     TechniqueRenderer& technique(std::size_t i) { return *m_techniques[i]; }

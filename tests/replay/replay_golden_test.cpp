@@ -78,12 +78,15 @@ TEST_F(ReplayGolden, OneChangedTexelIsAMismatchWithADiffImage) {
     EXPECT_FALSE(fs::exists(m_dir / "out/basic_texture_glsl110/frame_0000.diff.png"));
 }
 
-TEST_F(ReplayGolden, MissingGoldenImageIsAnError) {
+TEST_F(ReplayGolden, MissingGoldenImageFailsTheComparisonAndSaysHowToMakeIt) {
     fs::create_directories(m_dir / "empty");
     const auto r = run_tamarin("replay " + quoted(k_workspace) + " --out " + quoted(m_dir / "out") +
                                " --compare " + quoted(m_dir / "empty"));
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("error: cannot open image"), std::string::npos) << r.output;
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("empty/basic_texture/frame_0000.png: error: no golden image for technique "
+                            "'basic_texture' frame 0: run with --update-goldens"),
+              std::string::npos)
+        << r.output;
 }
 
 TEST_F(ReplayGolden, ReplayingTwiceWritesIdenticalBytes) {

@@ -1,0 +1,16 @@
+// Text outputs (reports, manifests) written so that a reader never sees half a file: written to
+// a hidden temporary beside the target, flushed, then renamed over it.
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include "core/expected.h"
+
+namespace tamarin {
+
+// Creates the parent folder when missing. On failure the target is untouched, the temporary is
+// removed, and the error names the file and the system's reason.
+Status write_file_atomically(const std::filesystem::path& file, std::string_view contents);
+
+}  // namespace tamarin
