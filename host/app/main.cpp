@@ -31,9 +31,26 @@ void add_session_options(CLI::App& command, tamarin::SessionOptions& session, st
                        "Folder searched for plugins before the default path");
 }
 
+int tamarin_main(int argc, char** argv);
+
 }  // namespace
 
+// The last line of defence: a C++ exception that escaped a command (a bug, or memory exhausted)
+// is one error line and exit code 2, never std::terminate's abort.
 int main(int argc, char** argv) {
+    try {
+        return tamarin_main(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "tamarin: error: out of memory\n");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "tamarin: error: internal error: %s\n", e.what());
+    }
+    return tamarin::k_exit_error;
+}
+
+namespace {
+
+int tamarin_main(int argc, char** argv) {
     // Line by line even into a pipe, so stdout and stderr lines interleave in the order written.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
 
@@ -179,3 +196,5 @@ int main(int argc, char** argv) {
     }
     return tamarin::k_exit_ok;
 }
+
+}  // namespace

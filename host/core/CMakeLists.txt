@@ -1,1 +1,1 @@
-tamarin_add_module(core SOURCES diagnostic.cpp atomic_file.cpp)
+tamarin_add_module(core SOURCES diagnostic.cpp atomic_file.cpp file_access.cpp)

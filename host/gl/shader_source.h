@@ -19,21 +19,33 @@ struct ShaderSource {
     bool compatibility = false;                    // needs a compatibility-profile context
 };
 
+// Limits on what one shader may make the host read; each is an error naming the file and line.
+constexpr std::size_t k_max_shader_file_bytes = 4u << 20;   // one file
+constexpr std::size_t k_max_shader_text_bytes = 16u << 20;  // the text with every include expanded
+constexpr std::size_t k_max_shader_line_bytes = 256u << 10;
+constexpr std::size_t k_max_include_depth = 32;
+
 // Reads `file`, resolving `#include "name"` against the including file's folder, then each of
-// `include_dirs`. `display` is how diagnostics name the root file. A missing include or an
-// include cycle is an error at the directive's line and column.
+// `include_dirs`. `display` is how diagnostics name the root file. A missing include, an
+// include cycle, an include outside `roots` or past a limit is an error at the directive's line
+// and column. Only regular files are read (never a FIFO or a device).
+//
+// `roots` (when not empty) are the folders every file read must lie in once symlinks and `..`
+// are resolved: the workspace and the shader library.
 //
 // `assumed_version` (when not 0) is the #version put in front of a file that has none, with a
 // #line so line numbers stay the file's own; the file's text itself is never changed.
 Expected<ShaderSource> load_shader_source(const std::filesystem::path& file,
                                           const std::string& display,
                                           const std::vector<std::filesystem::path>& include_dirs,
-                                          int assumed_version = 0);
+                                          int assumed_version = 0,
+                                          const std::vector<std::filesystem::path>& roots = {});
 
 // The same from text already in memory (tests, generated shaders).
 Expected<ShaderSource> preprocess_shader_text(const std::string& text, const std::string& display,
                                               const std::filesystem::path& folder,
                                               const std::vector<std::filesystem::path>& include_dirs,
-                                              int assumed_version = 0);
+                                              int assumed_version = 0,
+                                              const std::vector<std::filesystem::path>& roots = {});
 
 }  // namespace tamarin::gl

@@ -94,6 +94,14 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
     }
 
     const std::string plugin_file = plan.plugin->path().string();
+    // Every shader file and #include is read from the workspace's folder or the shader library,
+    // symlinks and `..` resolved: an include cannot reach (or echo in a message) a file elsewhere.
+    std::vector<fs::path> roots;
+    if (!entry.where.file.empty()) {
+        const fs::path folder = fs::path(entry.where.file).parent_path();
+        roots.push_back(folder.empty() ? fs::path(".") : folder);
+        roots.insert(roots.end(), library.dirs.begin(), library.dirs.end());
+    }
     for (std::size_t i = 0; i < plan.description.passes.size(); ++i) {
         const PassDescription& pass = plan.description.passes[i];
         PassPlan pass_plan{pass, {}, {}};
@@ -110,7 +118,7 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
                 file = *found;
             }
             auto source = gl::load_shader_source(file, display_path(file), library.dirs,
-                                                 entry.assume_version);
+                                                 entry.assume_version, roots);
             if (!source) return source.error();
             out = std::move(*source);
             return ok_status();

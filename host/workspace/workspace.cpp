@@ -23,6 +23,9 @@
 
 #include "workspace/workspace.h"
 
+#include "core/file_access.h"
+#include "workspace/manifest_limits.h"
+
 namespace tamarin {
 
 namespace fs = std::filesystem;
@@ -396,6 +399,8 @@ void ManifestReader::read_material(const toml::table& table, MaterialDesc& mater
 
 // Enough for any mesh a GPU can draw in one go, small enough that vertex counts stay in int.
 constexpr int max_mesh_divisions = 65536;
+// About 200 MB of vertex data at most: far more than any analytic built-in needs.
+constexpr long long k_max_mesh_vertices = 1ll << 22;
 
 void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
     check_keys(table, "in [scene.mesh]", {"kind", "segments", "rings", "radius", "minor_radius"});
@@ -414,6 +419,16 @@ void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
         if (const auto v = positive(*node, "radius")) mesh.radius = *v;
     if (const auto* node = table.get("minor_radius"))
         if (const auto v = positive(*node, "minor_radius")) mesh.minor_radius = *v;
+    // Each side alone may be large; their product is what gets allocated (65536² vertices was
+    // a 206 GB allocation that aborted the process).
+    const long long vertices = (static_cast<long long>(mesh.segments) + 1) * (static_cast<long long>(mesh.rings) + 1);
+    if (vertices > k_max_mesh_vertices) {
+        const toml::node* at = table.get("segments") ? table.get("segments") : table.get("rings");
+        const Pos where = at ? pos_of(at->source()) : pos_of(table.source());
+        error(where, "a mesh of " + std::to_string(mesh.segments) + " segments and " + std::to_string(mesh.rings) +
+                         " rings has " + std::to_string(vertices) + " vertices, over the limit of " +
+                         std::to_string(k_max_mesh_vertices) + " (segments+1)*(rings+1)");
+    }
 }
 
 void ManifestReader::read_transform(const toml::table& table, TransformDesc& transform) {
@@ -835,16 +850,19 @@ Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
 
     if (fs::is_directory(manifest, ec))
         return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: it is a folder, not a file");
-    errno = 0;
-    std::ifstream in(manifest, std::ios::binary);
-    if (!in) {
-        const int error_number = errno;  // ifstream leaves open()'s reason in errno
-        std::string reason = error_number ? std::generic_category().message(error_number) : "cannot read";
-        if (names_folder && !fs::exists(given_status)) reason = "no such folder '" + folder_or_manifest.string() + "'";
+    if (names_folder && !fs::exists(given_status))
+        return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: no such folder '" +
+                                                 folder_or_manifest.string() + "'");
+    // Only a regular file of sane size: a FIFO would block, a device never end.
+    auto contents = read_file_contents(manifest, FileLimits{k_max_manifest_bytes, {}});
+    if (!contents) {
+        std::string reason = contents.error().message;
+        if (reason.rfind("cannot read: ", 0) == 0) reason = reason.substr(13);
         return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: " + reason);
     }
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: read failed");
+    const std::string text = std::move(*contents);
+    // toml++ parses nested tables and dotted keys recursively: bound them before it sees them.
+    if (auto nesting = check_manifest_nesting(text, file); !nesting) return nesting.error();
 
     toml::table document;
 #if TOML_EXCEPTIONS

@@ -1,0 +1,126 @@
+// Careless and hostile input through the command line: each case is one clear error (or a
+// normal render), never a crash, a hang or a read outside the workspace's roots.
+#include "run_tamarin.h"
+
+#include <sys/stat.h>
+
+namespace tamarin::testing {
+namespace {
+
+constexpr const char* k_manifest =
+    "[scene.mesh]\nkind = \"uv_sphere\"\n[replay]\nsize = [16, 16]\n"
+    "[[technique]]\nplugin = \"basic_texture\"\nfragment = \"f.frag\"\n";
+
+constexpr const char* k_fragment_head = "#version 450 core\nin vec2 v_texcoord;\nuniform sampler2D tex;\nout vec4 frag_color;\n";
+constexpr const char* k_fragment_main = "void main() {\n    frag_color = texture(tex, v_texcoord);\n}\n";
+
+class HostileInput : public ScratchFolder {
+protected:
+    void SetUp() override {
+        ScratchFolder::SetUp();
+        write("ws/workspace.toml", k_manifest);
+    }
+    // `timeout` turns a hang into exit code 124, which every test below rejects.
+    RunResult replay() {
+        return run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out"), "timeout 60");
+    }
+    void expect_error(const RunResult& r, const std::string& text) {
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        EXPECT_NE(r.output.find(text), std::string::npos) << "expected «" << text << "» in:\n" << r.output;
+    }
+    void fragment(const std::string& body) { write("ws/f.frag", body); }
+};
+
+TEST_F(HostileInput, IncludeLeavingTheWorkspaceIsRefusedAndItsTextNeverPrinted) {
+    write("outside/secret.glsl", "SECRET_TOKEN_1234 x;\n");
+    fragment(std::string(k_fragment_head) + "void main() {\n#include \"../outside/secret.glsl\"\n    frag_color = vec4(1);\n}\n");
+    const auto r = replay();
+    expect_error(r, "f.frag:6:1: error: cannot include '../outside/secret.glsl'");
+    EXPECT_NE(r.output.find("outside the folders it may be read from"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("SECRET_TOKEN"), std::string::npos) << r.output;
+}
+
+TEST_F(HostileInput, IncludeByAbsolutePathOrSymlinkOutsideIsRefused) {
+    write("outside/secret.glsl", "SECRET_TOKEN_1234 x;\n");
+    fragment(std::string(k_fragment_head) + "#include \"" + (m_dir / "outside/secret.glsl").string() + "\"\n" +
+             k_fragment_main);
+    auto r = replay();
+    expect_error(r, "outside the folders it may be read from");
+    EXPECT_EQ(r.output.find("SECRET_TOKEN"), std::string::npos) << r.output;
+
+    fs::create_symlink(m_dir / "outside/secret.glsl", m_dir / "ws/inside.glsl");
+    fragment(std::string(k_fragment_head) + "#include \"inside.glsl\"\n" + k_fragment_main);
+    r = replay();
+    expect_error(r, "once symlinks and '..' are resolved");
+    EXPECT_EQ(r.output.find("SECRET_TOKEN"), std::string::npos) << r.output;
+}
+
+TEST_F(HostileInput, IncludeInsideTheWorkspaceStillWorks) {
+    write("ws/lib/colour.glsl", "vec4 colour() { return vec4(0.25, 0.5, 0.75, 1.0); }\n");
+    fragment(std::string(k_fragment_head) + "#include \"lib/colour.glsl\"\nvoid main() { frag_color = colour(); }\n");
+    const auto r = replay();
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST_F(HostileInput, FifoAsShaderOrIncludeOrManifestIsRefusedWithoutBlocking) {
+    ASSERT_EQ(::mkfifo((m_dir / "ws/pipe.glsl").c_str(), 0644), 0);
+    fragment(std::string(k_fragment_head) + "#include \"pipe.glsl\"\n" + k_fragment_main);
+    expect_error(replay(), "it is a FIFO (named pipe), not a regular file");
+
+    fs::remove(m_dir / "ws/f.frag");
+    ASSERT_EQ(::mkfifo((m_dir / "ws/f.frag").c_str(), 0644), 0);
+    expect_error(replay(), "f.frag: error: cannot read: it is a FIFO (named pipe)");
+
+    fs::remove(m_dir / "ws/workspace.toml");
+    ASSERT_EQ(::mkfifo((m_dir / "ws/workspace.toml").c_str(), 0644), 0);
+    expect_error(replay(), "cannot open workspace manifest: it is a FIFO (named pipe)");
+}
+
+TEST_F(HostileInput, CharacterDeviceAsIncludeIsRefused) {
+    fragment(std::string(k_fragment_head) + "#include \"/dev/zero\"\n" + k_fragment_main);
+    expect_error(replay(), "cannot include '/dev/zero'");
+}
+
+TEST_F(HostileInput, HugeVersionNumberIsAnErrorNotAnAbort) {
+    fragment("#version 99999999999999999999\n" + std::string(k_fragment_main));
+    expect_error(replay(), "f.frag:1:10: error: #version: expected a GLSL version number");
+}
+
+TEST_F(HostileInput, LongWhitespaceRunsAndManyBlankLinesRender) {
+    fragment(std::string(k_fragment_head) + std::string(50000, ' ') + "\n" + std::string(60000, '\n') +
+             k_fragment_main);
+    const auto r = replay();
+    EXPECT_EQ(r.exit_code, 0) << r.output.substr(0, 2000);
+}
+
+TEST_F(HostileInput, DeepIncludeChainStopsAtTheDepthLimit) {
+    constexpr int levels = 5000;
+    for (int i = 0; i < levels; ++i)
+        write("ws/chain/" + std::to_string(i) + ".glsl", "#include \"" + std::to_string(i + 1) + ".glsl\"\n");
+    write("ws/chain/" + std::to_string(levels) + ".glsl", "\n");
+    fragment(std::string(k_fragment_head) + "#include \"chain/0.glsl\"\n" + k_fragment_main);
+    expect_error(replay(), "includes nest deeper than 32 levels");
+}
+
+TEST_F(HostileInput, MeshTooLargeToAllocateIsAManifestError) {
+    write("ws/workspace.toml", "[scene.mesh]\nkind = \"uv_sphere\"\nsegments = 65536\nrings = 65536\n"
+                               "[[technique]]\nplugin = \"basic_texture\"\n");
+    expect_error(replay(), "workspace.toml:3:12: error: a mesh of 65536 segments and 65536 rings");
+}
+
+TEST_F(HostileInput, DottedKeyOfFortyThousandPartsIsAnError) {
+    std::string key = "a";
+    for (int i = 0; i < 40000; ++i) key += ".a";
+    write("ws/workspace.toml", key + " = 1\n[[technique]]\nplugin = \"basic_texture\"\n");
+    expect_error(replay(), "workspace.toml:1:");
+    EXPECT_NE(replay().output.find("a dotted key has more than 32 parts"), std::string::npos);
+}
+
+TEST_F(HostileInput, DeeplyNestedArraysAreAnError) {
+    write("ws/workspace.toml", "x = " + std::string(20000, '[') + std::string(20000, ']') +
+                                   "\n[[technique]]\nplugin = \"basic_texture\"\n");
+    expect_error(replay(), "arrays and tables nest deeper than 32 levels");
+}
+
+}  // namespace
+}  // namespace tamarin::testing
