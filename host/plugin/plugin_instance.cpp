@@ -10,7 +10,14 @@ Expected<std::unique_ptr<PluginInstance>> PluginInstance::create(
     instance->m_description = &description;
     const tam_plugin& table = instance->m_library->table();
     if (table.create) {
-        const tam_result result = table.create(&instance->m_library->host(), &instance->m_state);
+        tam_result result = TAM_ERROR_FAILED;
+        PluginLibrary& library_ref = *instance->m_library;
+        if (auto called = library_ref.call_guarded(
+                "create()", [&] { result = table.create(&library_ref.host(), &instance->m_state); });
+            !called) {
+            instance->m_created = false;
+            return called.error();
+        }
         if (result != TAM_OK)
             return Diagnostic::error(instance->m_library->path().string(), 0, 0,
                                      "plugin '" + instance->m_library->name() +
@@ -22,7 +29,9 @@ Expected<std::unique_ptr<PluginInstance>> PluginInstance::create(
 
 PluginInstance::~PluginInstance() {
     const tam_plugin& table = m_library->table();
-    if (table.destroy) table.destroy(m_state);
+    // A plugin that crashed is not entered again, not even to clean up.
+    if (table.destroy && m_created && !m_library->faulted())
+        (void)m_library->call_guarded("destroy()", [&] { table.destroy(m_state); });
 }
 
 tam_result PluginInstance::set_floats(tam_uniform_sink* sink, const char* name,
@@ -52,8 +61,11 @@ Status PluginInstance::update(const tam_frame& frame) {
     const tam_plugin& table = m_library->table();
     if (!table.update) return ok_status();
     static const tam_uniform_sink_api api{&PluginInstance::set_floats};
-    const tam_result result =
-        table.update(m_state, &frame, &api, reinterpret_cast<tam_uniform_sink*>(this));
+    tam_result result = TAM_ERROR_FAILED;
+    if (auto called = m_library->call_guarded(
+            "update()", [&] { result = table.update(m_state, &frame, &api, reinterpret_cast<tam_uniform_sink*>(this)); });
+        !called)
+        return called;
     if (result != TAM_OK)
         return Diagnostic::error(m_library->path().string(), 0, 0,
                                  "plugin '" + m_library->name() + "': update failed with result " +

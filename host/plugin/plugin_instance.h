@@ -35,6 +35,7 @@ private:
     std::shared_ptr<PluginLibrary> m_library;
     const TechniqueDescription* m_description = nullptr;
     void* m_state = nullptr;
+    bool m_created = true;  // false when create() crashed: destroy() is not called
     std::map<std::string, std::vector<float>> m_values;
 };
 

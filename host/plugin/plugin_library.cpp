@@ -1,5 +1,7 @@
 #include "plugin/plugin_library.h"
 
+#include "plugin/plugin_guard.h"
+
 #include <dlfcn.h>
 
 namespace tamarin {
@@ -90,10 +92,19 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
     return library;
 }
 
+Status PluginLibrary::call_guarded(const char* what, const std::function<void()>& call) const {
+    if (m_fault) return *m_fault;
+    auto status = guarded_plugin_call(m_path.string(), m_name, what, call);
+    if (!status) m_fault = status.error();
+    return status;
+}
+
 Expected<TechniqueDescription> PluginLibrary::describe() const {
     tam_technique_desc desc{};
     desc.struct_size = sizeof(tam_technique_desc);
-    const tam_result result = m_table->describe(&m_host, &desc);
+    tam_result result = TAM_ERROR_FAILED;
+    if (auto called = call_guarded("describe()", [&] { result = m_table->describe(&m_host, &desc); }); !called)
+        return called.error();
     if (result != TAM_OK)
         return Diagnostic::error(m_path.string(), 0, 0,
                                  "plugin '" + m_name + "': describe failed with result " +

@@ -38,6 +38,12 @@ public:
     // Calls describe() and validates what it returns.
     Expected<TechniqueDescription> describe() const;
 
+    // Runs `call` (which calls into this plugin) behind plugin_guard: a crash, abort or hang
+    // becomes an error naming the plugin and `what`, and faults the library: every later
+    // guarded call returns that first error without entering the plugin again.
+    Status call_guarded(const char* what, const std::function<void()>& call) const;
+    bool faulted() const { return m_fault.has_value(); }
+
 private:
     PluginLibrary() = default;
     static void log_trampoline(void* user, tam_log_level level, const char* message);
@@ -49,6 +55,7 @@ private:
     std::filesystem::path m_path;
     PluginLogSink m_log;
     tam_host m_host{};
+    mutable std::optional<Diagnostic> m_fault;
 };
 
 }  // namespace tamarin

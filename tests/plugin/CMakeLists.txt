@@ -1,14 +1,14 @@
 # Deliberately broken (and a few good) test plugins, built as MODULE libraries beside the tests.
 set(test_plugin_dir ${CMAKE_BINARY_DIR}/test_plugins)
 foreach(plugin wrong_abi small_struct no_entry refuses_host name_mismatch bad_descriptor
-               failing_describe pulse bad_update before_reference two_layers)
+               failing_describe pulse bad_update before_reference two_layers misbehaving)
   tamarin_add_plugin(test_plugin_${plugin} SOURCES plugins/${plugin}.c OUTPUT_DIR ${test_plugin_dir})
   set_target_properties(test_plugin_${plugin} PROPERTIES OUTPUT_NAME ${plugin})
   list(APPEND test_plugins test_plugin_${plugin})
 endforeach()
 target_link_libraries(test_plugin_pulse PRIVATE m)
 
-tamarin_add_test(plugin_test SOURCES plugin_library_test.cpp technique_description_test.cpp
+tamarin_add_test(plugin_test SOURCES plugin_library_test.cpp technique_description_test.cpp plugin_guard_test.cpp
                  header_cxx_check.cpp
                  LIBS tamarin::plugin LABEL unit)
 add_dependencies(plugin_test ${test_plugins} basic_texture multitexture sphere_map sphere_map_fragment

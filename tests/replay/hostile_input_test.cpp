@@ -122,5 +122,34 @@ TEST_F(HostileInput, DeeplyNestedArraysAreAnError) {
     expect_error(replay(), "arrays and tables nest deeper than 32 levels");
 }
 
+class MisbehavingPlugin : public HostileInput {
+protected:
+    RunResult replay_with(const std::string& mode) {
+        write("ws/workspace.toml", "[scene.mesh]\nkind = \"uv_sphere\"\n[replay]\nsize = [16, 16]\n"
+                                   "[[technique]]\nplugin = \"misbehaving\"\n"
+                                   "[[technique]]\nplugin = \"basic_texture\"\n");
+        return run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") +
+                               " --plugin-path " + quoted(TAMARIN_TEST_PLUGIN_DIR),
+                           "TAMARIN_TEST_MISBEHAVE=" + mode + " timeout 60");
+    }
+};
+
+TEST_F(MisbehavingPlugin, ACrashInDescribeFailsOnlyItsTechnique) {
+    for (const auto& [mode, cause] : {std::pair{"segv", "crashed (SIGSEGV, an invalid memory access)"},
+                                      std::pair{"abort", "aborted (SIGABRT)"}}) {
+        fs::remove_all(m_dir / "out");
+        const auto r = replay_with(mode);
+        expect_error(r, std::string("plugin 'misbehaving' ") + cause + " in describe()");
+        EXPECT_NE(r.output.find("misbehaving.so"), std::string::npos) << r.output;
+        EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << mode << ":\n" << r.output;
+    }
+}
+
+TEST_F(MisbehavingPlugin, ExitInDescribeIsExitCode2WithAMessageNeverASilentZero) {
+    const auto r = replay_with("exit");
+    expect_error(r, "plugin 'misbehaving'");
+    EXPECT_NE(r.output.find("in describe() called exit(); the run is incomplete"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace tamarin::testing

@@ -1,0 +1,113 @@
+#include "plugin/plugin_guard.h"
+
+#include <setjmp.h>
+#include <signal.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <vector>
+
+namespace tamarin {
+
+namespace {
+
+constexpr std::array k_fault_signals{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM};
+
+sigjmp_buf g_jump;
+volatile sig_atomic_t g_armed = 0;
+// What runs now, for the exit() trap: "plugin 'x' (file) in describe()"; empty outside calls.
+char g_current_call[512] = {};
+
+void on_fault(int signal_number) {
+    if (g_armed) {
+        g_armed = 0;
+        siglongjmp(g_jump, signal_number);
+    }
+    // Not inside a plugin call: the host's own fault, handled as if we had never been here.
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+}
+
+void on_exit_inside_plugin() {
+    if (g_current_call[0] == '\0') return;
+    static const char prefix[] = "tamarin: error: ";
+    static const char suffix[] = " called exit(); the run is incomplete\n";
+    (void)!::write(STDERR_FILENO, prefix, sizeof prefix - 1);
+    (void)!::write(STDERR_FILENO, g_current_call, std::strlen(g_current_call));
+    (void)!::write(STDERR_FILENO, suffix, sizeof suffix - 1);
+    ::_exit(2);
+}
+
+// Handlers and the alternate stack are installed once, for the process's lifetime.
+void install_once() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        static std::vector<char> alternate_stack(std::max<std::size_t>(SIGSTKSZ, 64 * 1024));
+        stack_t stack{};
+        stack.ss_sp = alternate_stack.data();
+        stack.ss_size = alternate_stack.size();
+        ::sigaltstack(&stack, nullptr);
+        std::atexit(on_exit_inside_plugin);
+        std::at_quick_exit(on_exit_inside_plugin);
+    });
+}
+
+const char* signal_text(int signal_number) {
+    switch (signal_number) {
+    case SIGSEGV: return "crashed (SIGSEGV, an invalid memory access)";
+    case SIGBUS: return "crashed (SIGBUS, a bus error: e.g. a truncated library file)";
+    case SIGFPE: return "crashed (SIGFPE, an arithmetic fault)";
+    case SIGILL: return "crashed (SIGILL, an illegal instruction)";
+    case SIGABRT: return "aborted (SIGABRT)";
+    default: return "was stopped";
+    }
+}
+
+void set_timer(std::chrono::milliseconds limit) {
+    itimerval timer{};
+    timer.it_value.tv_sec = static_cast<time_t>(limit.count() / 1000);
+    timer.it_value.tv_usec = static_cast<suseconds_t>((limit.count() % 1000) * 1000);
+    ::setitimer(ITIMER_REAL, &timer, nullptr);
+}
+
+}  // namespace
+
+Status guarded_plugin_call(const std::string& plugin_file, const std::string& plugin, const char* what,
+                           const std::function<void()>& call, std::chrono::milliseconds limit) {
+    install_once();
+    std::snprintf(g_current_call, sizeof g_current_call, "plugin '%s' (%s) in %s", plugin.c_str(),
+                  plugin_file.c_str(), what);
+
+    std::array<struct sigaction, k_fault_signals.size()> previous{};
+    struct sigaction action {};
+    action.sa_handler = on_fault;
+    action.sa_flags = SA_ONSTACK | SA_NODEFER;
+    sigemptyset(&action.sa_mask);
+    for (std::size_t i = 0; i < k_fault_signals.size(); ++i) ::sigaction(k_fault_signals[i], &action, &previous[i]);
+
+    const int caught = sigsetjmp(g_jump, 1);
+    if (caught == 0) {
+        g_armed = 1;
+        set_timer(limit);
+        call();
+    }
+    g_armed = 0;
+    set_timer(std::chrono::milliseconds{0});
+    for (std::size_t i = 0; i < k_fault_signals.size(); ++i) ::sigaction(k_fault_signals[i], &previous[i], nullptr);
+    g_current_call[0] = '\0';
+    if (caught == 0) return ok_status();
+
+    std::string reason = caught == SIGALRM
+                             ? "did not return within " + std::to_string(limit.count()) + " ms (hung?)"
+                             : signal_text(caught);
+    return Diagnostic::error(plugin_file, 0, 0,
+                             "plugin '" + plugin + "' " + reason + " in " + what +
+                                 "; its technique is left out and the plugin is not called again");
+}
+
+}  // namespace tamarin

@@ -1,0 +1,35 @@
+// A fence around every call into plugin code, in the manner of cr.h's crash protection: a
+// plugin that segfaults, aborts, divides by zero or hangs inside describe(), create(), update(),
+// destroy() or shade_reference() fails that call with a message naming the plugin, the call and
+// the signal (or the time limit), and the host goes on. A plugin that calls exit() inside a
+// guarded call ends the process with exit code 2 and says so, never with the plugin's code.
+//
+// How: sigsetjmp before the call, handlers for SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT and
+// SIGALRM (the time limit, an interval timer) that siglongjmp back, on an alternate signal stack
+// so a stack overflow is caught too. The plugin's own state may be broken afterwards, so a
+// caller must not call that plugin again (PluginLibrary marks itself failed). Not covered: a
+// crash inside the dynamic loader (a library constructor during dlopen), where jumping out would
+// leave the loader's lock held. Calls are from the host's one plugin thread (see plugin.h);
+// guarded calls do not nest.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+
+#include "core/expected.h"
+
+namespace tamarin {
+
+// Long enough for any honest describe() or frame update, short enough that a hung plugin is
+// noticed; a watchdog, not a budget.
+constexpr std::chrono::milliseconds k_plugin_call_limit{10000};
+
+// Runs `call`; an error names `plugin_file`, `plugin` and `what` ("describe()") when it crashed,
+// hung past `limit` or was interrupted. `call` must not own objects with destructors that matter:
+// on a crash the stack between here and the fault is abandoned.
+Status guarded_plugin_call(const std::string& plugin_file, const std::string& plugin, const char* what,
+                           const std::function<void()>& call,
+                           std::chrono::milliseconds limit = k_plugin_call_limit);
+
+}  // namespace tamarin
