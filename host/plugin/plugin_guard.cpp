@@ -1,5 +1,6 @@
 #include "plugin/plugin_guard.h"
 
+#include <pthread.h>
 #include <setjmp.h>
 #include <signal.h>
 #include <sys/time.h>
@@ -20,13 +21,21 @@ constexpr std::array k_fault_signals{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, S
 
 sigjmp_buf g_jump;
 volatile sig_atomic_t g_armed = 0;
+pthread_t g_guarded_thread;  // the thread inside the guarded call, valid while g_armed
 // What runs now, for the exit() trap: "plugin 'x' (file) in describe()"; empty outside calls.
 char g_current_call[512] = {};
 
 void on_fault(int signal_number) {
-    if (g_armed) {
+    const bool on_guarded_thread = g_armed && pthread_equal(pthread_self(), g_guarded_thread);
+    if (on_guarded_thread) {
         g_armed = 0;
         siglongjmp(g_jump, signal_number);
+    }
+    // The interval timer's SIGALRM goes to any thread of the process (a driver's or an encoder's
+    // worker): hand it to the thread it is meant for.
+    if (signal_number == SIGALRM) {
+        if (g_armed) pthread_kill(g_guarded_thread, SIGALRM);
+        return;
     }
     // Not inside a plugin call: the host's own fault, handled as if we had never been here.
     ::signal(signal_number, SIG_DFL);
@@ -92,6 +101,7 @@ Status guarded_plugin_call(const std::string& plugin_file, const std::string& pl
 
     const int caught = sigsetjmp(g_jump, 1);
     if (caught == 0) {
+        g_guarded_thread = pthread_self();
         g_armed = 1;
         set_timer(limit);
         call();
