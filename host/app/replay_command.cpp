@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/compare_report.h"
+#include "core/atomic_file.h"
 #include "image/contact_sheet.h"
 
 namespace tamarin {
@@ -169,6 +170,10 @@ int replay_command(const ReplayOptions& options) {
         WorkspaceRenderer& renderer = *session->renderer;
         report.workspace = renderer.workspace().name;
         if (out.empty()) out = fs::path("out") / renderer.workspace().name;
+        // Temporaries a killed earlier run left behind are cleaned before this one writes.
+        remove_stale_temporaries(out);
+        for (std::size_t t = 0; t < renderer.technique_count(); ++t)
+            remove_stale_temporaries(out / renderer.technique(t).name());
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
             if (!replay_technique(renderer, t, options, out, frames, first_frames, report.frames))
                 incomplete.push_back(renderer.technique(t).name());

@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -41,6 +42,40 @@ Status write_file_atomically(const fs::path& file, std::string_view contents) {
         return fail("cannot replace it: " + reason);
     }
     return ok_status();
+}
+
+namespace {
+
+// The writer's PID in ".NAME.tmp-PID-N…", or 0 when the name is not one of ours.
+long temporary_owner(const std::string& name) {
+    if (name.empty() || name[0] != '.') return 0;
+    const std::size_t tag = name.rfind(".tmp-");
+    if (tag == std::string::npos) return 0;
+    std::size_t at = tag + 5;
+    long pid = 0;
+    std::size_t digits = 0;
+    while (at < name.size() && name[at] >= '0' && name[at] <= '9' && digits < 10) {
+        pid = pid * 10 + (name[at++] - '0');
+        ++digits;
+    }
+    if (digits == 0 || at >= name.size() || name[at] != '-') return 0;
+    return pid;
+}
+
+bool process_runs(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
+
+}  // namespace
+
+int remove_stale_temporaries(const fs::path& folder) {
+    std::error_code ec;
+    int removed = 0;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const long pid = temporary_owner(it->path().filename().string());
+        if (pid <= 0 || process_runs(pid) || !it->is_regular_file(ec)) continue;
+        std::error_code remove_ec;
+        if (fs::remove(it->path(), remove_ec)) ++removed;
+    }
+    return removed;
 }
 
 }  // namespace tamarin

@@ -13,4 +13,9 @@ namespace tamarin {
 // removed, and the error names the file and the system's reason.
 Status write_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
+// Removes the hidden temporaries (".NAME.tmp-PID-N…", as the writers here name them) in
+// `folder` whose writing process no longer runs: what a killed run left behind. Those of live
+// processes are left alone. Returns how many were removed.
+int remove_stale_temporaries(const std::filesystem::path& folder);
+
 }  // namespace tamarin

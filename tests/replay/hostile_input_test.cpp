@@ -122,6 +122,21 @@ TEST_F(HostileInput, DeeplyNestedArraysAreAnError) {
     expect_error(replay(), "arrays and tables nest deeper than 32 levels");
 }
 
+TEST_F(HostileInput, TemporariesOfAKilledRunAreCleanedByTheNext) {
+    fragment(std::string(k_fragment_head) + k_fragment_main);
+    // A PID above the kernel's limit (pid_max is at most 2^22) never runs.
+    write("out/basic_texture/.frame_0000.png.tmp-99999999-3.png", "half a png");
+    write("out/.contact_sheet.png.tmp-99999999-0.png", "half a png");
+    // One of a process that runs (this test) is someone else's write in progress.
+    const std::string live = ".frame_0001.png.tmp-" + std::to_string(::getpid()) + "-0.png";
+    write("out/basic_texture/" + live, "being written");
+    const auto r = replay();
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_FALSE(fs::exists(m_dir / "out/basic_texture/.frame_0000.png.tmp-99999999-3.png"));
+    EXPECT_FALSE(fs::exists(m_dir / "out/.contact_sheet.png.tmp-99999999-0.png"));
+    EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture" / live));
+}
+
 class MisbehavingPlugin : public HostileInput {
 protected:
     RunResult replay_with(const std::string& mode) {
