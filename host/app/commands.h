@@ -14,6 +14,7 @@ struct ReplayOptions {
     SessionOptions session;
     std::filesystem::path out;            // "" = ./out/<workspace name>
     std::optional<int> frames;            // overrides [replay] frames
+    std::optional<int> png_compression;   // overrides [replay] png_compression
     std::optional<std::filesystem::path> compare;
     double tolerance = 1.5 / 255.0;
 };

@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
     replay_cmd->add_option("--out,-o", replay.out, "Output folder (default out/<workspace>)");
     replay_cmd->add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")
         ->check(CLI::Range(1, 100000));
+    replay_cmd->add_option("--png-compression", replay.png_compression,
+                           "zlib level 0..9 (overrides [replay] png_compression; default 1, the fastest)")
+        ->check(CLI::Range(0, 9));
     replay_cmd->add_option("--compare", replay.compare, "Folder of golden images to compare with");
     replay_cmd->add_option("--tolerance", replay.tolerance,
                            "Largest per-channel difference allowed, in [0, 1] (default 1.5/255)")

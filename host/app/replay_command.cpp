@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "image/contact_sheet.h"
+#include "image/frame_writer.h"
 
 namespace tamarin {
 
@@ -67,6 +68,14 @@ int replay_command(const ReplayOptions& options) {
     const fs::path out = options.out.empty() ? fs::path("out") / workspace.name : options.out;
     const int frames = options.frames.value_or(workspace.replay.frames);
     const double step = workspace.replay.time_step;
+    const SaveOptions save{options.png_compression.value_or(workspace.replay.png_compression)};
+    // Encoding is most of a replay's time: it runs on a pool beside this (render) thread, and
+    // files appear, and their paths are printed, in frame order.
+    FrameWriterOptions writer_options;
+    writer_options.save = save;
+    if (!options.compare)
+        writer_options.on_written = [](const fs::path& file) { std::printf("%s\n", file.string().c_str()); };
+    FrameWriter writer(std::move(writer_options));
 
     bool all_match = true;
     std::vector<LabeledImage> first_frames;
@@ -74,7 +83,7 @@ int replay_command(const ReplayOptions& options) {
         TechniqueRenderer& technique = renderer.technique(t);
         // Nothing the programs read changes with time: every frame equals frame 0.
         const bool static_scene = !technique.is_time_dependent();
-        std::optional<Image> image;
+        std::shared_ptr<const Image> image;
         for (int f = 0; f < frames; ++f) {
             if (!image || !static_scene) {
                 FrameInfo info{static_cast<std::uint32_t>(f), f * step, f == 0 ? 0.0 : step};
@@ -83,23 +92,24 @@ int replay_command(const ReplayOptions& options) {
                     print_diagnostic(rendered.error());
                     return k_exit_error;
                 }
-                image = std::move(*rendered);
+                image = std::make_shared<const Image>(std::move(*rendered));
                 if (f == 0) first_frames.push_back({technique.name(), *image});
             }
             const fs::path file = out / technique.name() / frame_file_name(f, workspace.replay.format);
-            if (auto saved = save_image(*image, file); !saved) {
-                print_diagnostic(saved.error());
+            if (auto queued = writer.submit(image, file); !queued) {
+                print_diagnostic(queued.error());
                 return k_exit_error;
             }
-            if (!options.compare) {
-                std::printf("%s\n", file.string().c_str());
-                continue;
-            }
+            if (!options.compare) continue;
             const fs::path golden = *options.compare / technique.name() / file.filename();
             auto match = compare_frame(*image, golden, file, options.tolerance);
             if (!match) return k_exit_error;
             all_match = all_match && *match;
         }
+    }
+    if (auto written = writer.finish(); !written) {
+        print_diagnostic(written.error());
+        return k_exit_error;
     }
     // Side by side, every technique of the workspace on its first frame.
     if (first_frames.size() > 1) {
@@ -109,7 +119,7 @@ int replay_command(const ReplayOptions& options) {
             return k_exit_error;
         }
         const fs::path file = out / "contact_sheet.png";
-        if (auto saved = save_image(*sheet, file); !saved) {
+        if (auto saved = save_image(*sheet, file, save); !saved) {
             print_diagnostic(saved.error());
             return k_exit_error;
         }

@@ -15,6 +15,6 @@ foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTOR
 endforeach()
 
 tamarin_add_module(image
-  SOURCES image.cpp image_io.cpp image_compare.cpp image_generators.cpp cube_map.cpp contact_sheet.cpp
+  SOURCES image.cpp image_io.cpp png_codec.cpp atomic_write.cpp frame_writer.cpp image_compare.cpp image_generators.cpp cube_map.cpp contact_sheet.cpp
   PUBLIC_LIBS tamarin::core glm::glm
-  PRIVATE_LIBS OpenImageIO::OpenImageIO)
+  PRIVATE_LIBS OpenImageIO::OpenImageIO PNG::PNG Threads::Threads)

@@ -1,4 +1,4 @@
-// Images in memory, and the only module that includes OpenImageIO: loading textures, writing
+// Images in memory, and the only module that includes OpenImageIO or libpng: loading textures, writing
 // frames atomically, comparing frames with golden images, and generating test images.
 #pragma once
 
@@ -49,10 +49,16 @@ struct ImageLimits {
 // premultiplied) and never sRGB-decoded; only the first 4 channels are kept.
 Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits& limits = {});
 
-// Writes by extension: .png (8-bit; f32 is encoded to sRGB first) or .exr (half float, linear;
-// u8 is decoded from sRGB first). Writes a temporary file beside the target and renames it over,
-// so readers never see a half-written image. The same image always gives the same bytes.
-Status save_image(const Image& image, const std::filesystem::path& file);
+struct SaveOptions {
+    int png_compression = 1;  // zlib level 0..9 ([replay] png_compression); 1 = fastest that compresses
+};
+
+// Writes by extension: .png (8-bit through libpng; f32 is encoded to sRGB first) or .exr (half
+// float, linear; u8 is decoded from sRGB first). Writes a temporary file beside the target and
+// renames it over, so readers never see a half-written image. The same image and options always
+// give the same bytes.
+Status save_image(const Image& image, const std::filesystem::path& file,
+                  const SaveOptions& options = {});
 
 struct ImageComparison {
     double max_error = 0.0;       // largest per-channel absolute difference, in [0, 1] units

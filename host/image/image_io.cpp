@@ -1,17 +1,17 @@
-// Loading and saving images through OpenImageIO. Saving is atomic (temporary file + rename) and
-// deterministic (no timestamps or software tags), so frames can be diffed byte for byte.
+// Loading images through OpenImageIO; saving PNG through libpng (png_codec.cpp) and EXR through
+// OpenImageIO. Saving is atomic (temporary file + rename) and deterministic (no timestamps or software tags), so frames can be diffed byte for byte.
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <string>
 #include <system_error>
 
+#include "image/atomic_write.h"
 #include "image/image.h"
+#include "image/png_codec.h"
 
 namespace tamarin {
 namespace {
@@ -68,9 +68,6 @@ bool is_8bit(OIIO::TypeDesc t) {
 }
 
 float* float_data(Image& image) { return reinterpret_cast<float*>(image.pixels.data()); }
-const float* float_data(const Image& image) {
-    return reinterpret_cast<const float*>(image.pixels.data());
-}
 
 }  // namespace
 
@@ -155,30 +152,6 @@ bool is_alpha_channel(int c, int channels) {
     return (channels == 2 || channels == 4) && c == channels - 1;
 }
 
-Encoded encode_png(const Image& image) {
-    Encoded e{OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8),
-              OIIO::TypeDesc::UINT8, {}};
-    // Fixed settings, and nothing else: no DateTime or Software tags, so output is reproducible.
-    e.spec.attribute("png:compressionLevel", 6);
-    // Our alpha is straight; without this OIIO would un-premultiply colour on writing.
-    e.spec.attribute("oiio:UnassociatedAlpha", 1);
-    const bool linear = image.type == PixelType::u8 && image.encoding == ColorEncoding::linear;
-    e.spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
-    if (image.type == PixelType::f32) {
-        const float* src = float_data(image);
-        const std::size_t n = image.pixels.size() / sizeof(float);
-        e.bytes.resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const int c = static_cast<int>(i % image.channels);
-            float v = is_alpha_channel(c, image.channels) ? std::clamp(src[i], 0.0f, 1.0f)
-                                                          : linear_to_srgb(src[i]);
-            if (std::isnan(v)) v = 0.0f;
-            e.bytes[i] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
-        }
-    }
-    return e;
-}
-
 Encoded encode_exr(const Image& image) {
     Encoded e{OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::HALF),
               OIIO::TypeDesc::FLOAT, {}};
@@ -201,19 +174,9 @@ Encoded encode_exr(const Image& image) {
     return e;
 }
 
-// Hidden, unique within the process and across processes, and ending in the real extension so
-// OIIO picks the right writer: "frame.png" -> ".frame.png.tmp-1234-7.png".
-fs::path temporary_path(const fs::path& target, const std::string& extension) {
-    static std::atomic<unsigned> counter{0};
-    const std::string name = "." + target.filename().string() + ".tmp-" +
-                             std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-                             extension;
-    return target.parent_path() / name;
-}
-
 }  // namespace
 
-Status save_image(const Image& image, const fs::path& file) {
+Status save_image(const Image& image, const fs::path& file, const SaveOptions& options) {
     const std::string name = file.string();
     auto fail = [&](std::string message) {
         return Diagnostic::error(name, 0, 0, std::move(message));
@@ -228,19 +191,19 @@ Status save_image(const Image& image, const fs::path& file) {
         return fail("cannot write image: invalid image (" + size_text(image.width, image.height) +
                     ", " + std::to_string(image.channels) + " channels, " +
                     std::to_string(image.pixels.size()) + " bytes)");
+    if (auto made = detail::make_parent_folder(file); !made) return made;
 
-    std::error_code ec;
-    if (file.has_parent_path()) {
-        fs::create_directories(file.parent_path(), ec);
-        if (ec) return fail("cannot write image: cannot create directory '" +
-                            file.parent_path().string() + "': " + ec.message());
+    const fs::path temp = detail::temporary_path(file, extension);
+    if (extension == ".png") {
+        auto bytes = detail::encode_png(image, options.png_compression);
+        if (!bytes) return fail(bytes.error().message);
+        if (auto written = detail::write_bytes(temp, *bytes); !written) return written;
+        return detail::replace_file(temp, file);
     }
 
-    const Encoded encoded = extension == ".png" ? encode_png(image) : encode_exr(image);
+    const Encoded encoded = encode_exr(image);
     const void* data = encoded.bytes.empty() ? static_cast<const void*>(image.pixels.data())
                                              : static_cast<const void*>(encoded.bytes.data());
-
-    const fs::path temp = temporary_path(file, extension);
     const std::string temp_name = temp.string();
     OIIO::geterror();
     auto out = OIIO::ImageOutput::create(temp_name);
@@ -251,18 +214,12 @@ Status save_image(const Image& image, const fs::path& file) {
     if (!ok || out->has_error()) {
         const std::string message = oiio_error(out.get());
         out.reset();
+        std::error_code ec;
         fs::remove(temp, ec);
         return fail("cannot write image: " + message);
     }
     out.reset();
-
-    fs::rename(temp, file, ec);
-    if (ec) {
-        const std::string message = ec.message();
-        fs::remove(temp, ec);
-        return fail("cannot write image: cannot replace the file: " + message);
-    }
-    return ok_status();
+    return detail::replace_file(temp, file);
 }
 
 }  // namespace tamarin

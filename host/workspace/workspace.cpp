@@ -748,7 +748,7 @@ void ManifestReader::read_semantics(const toml::table& table, std::vector<Semant
 }
 
 void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
-    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format"});
+    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format", "png_compression"});
     if (const auto* node = table.get("size")) read_size(*node, replay);
     if (const auto* node = table.get("frames"))
         if (const auto v = integer_in(*node, "frames", 1, 100000)) replay.frames = *v;
@@ -758,6 +758,8 @@ void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
         const Choices<ImageFormat> formats = {{"png", ImageFormat::png}, {"exr", ImageFormat::exr}};
         if (const auto v = choice(*node, "format", formats)) replay.format = *v;
     }
+    if (const auto* node = table.get("png_compression"))
+        if (const auto v = integer_in(*node, "png_compression", 0, 9)) replay.png_compression = *v;
 }
 
 constexpr int max_image_side = 8192;

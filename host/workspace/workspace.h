@@ -135,6 +135,7 @@ struct ReplayDesc {
     int frames = 1;
     double time_step = 1.0 / 60.0;
     ImageFormat format = ImageFormat::png;
+    int png_compression = 1;  // zlib level 0..9: 1 is the fastest that compresses, 9 the smallest
 };
 
 struct Workspace {

@@ -2,6 +2,6 @@
 # itself only writes PNG and EXR; they link it explicitly for that.
 tamarin_add_test(image_test
   SOURCES image_basics_test.cpp image_generators_test.cpp image_io_test.cpp
-          image_compare_test.cpp cube_map_test.cpp contact_sheet_test.cpp
+          image_compare_test.cpp cube_map_test.cpp contact_sheet_test.cpp frame_writer_test.cpp
   LIBS tamarin::image OpenImageIO::OpenImageIO
   LABEL unit)

@@ -2,6 +2,9 @@
 // there is one, exit code 2, no crash, and no output folder left behind.
 #include "run_tamarin.h"
 
+#include <cstdio>
+#include <vector>
+
 #include "image/image.h"
 
 namespace tamarin::testing {
@@ -35,6 +38,47 @@ TEST_F(ReplayCli, GoodWorkspacePrintsTheImagesItWrote) {
     // Atomic writes leave no temporary files behind.
     for (const auto& entry : fs::recursive_directory_iterator(m_dir / "out"))
         EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+// Frames are encoded on a pool of threads; the output is still the same bytes every time, in
+// frame order, and --png-compression trades file size for time without changing a pixel. (On
+// frames much smaller than 128² the adaptive filtering of levels above 1 may lose to level 1's
+// fixed one; see png_codec.cpp.)
+TEST_F(ReplayCli, AnimatedFramesAreTheSameBytesEveryTimeAndInOrder) {
+    write("ws/workspace.toml", "[scene.mesh]\nkind = \"cube\"\n[scene.transform]\nspin = [0, 90, 0]\n"
+                               "[replay]\nsize = [128, 128]\nframes = 8\n"
+                               "[[technique]]\nplugin = \"basic_texture\"\n");
+    std::vector<std::string> runs[2];
+    for (auto& bytes : runs) {
+        fs::remove_all(m_dir / "out");
+        const auto r = replay();
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        std::size_t at = 0;
+        for (int f = 0; f < 8; ++f) {
+            char name[32];
+            std::snprintf(name, sizeof name, "frame_%04d.png", f);
+            const fs::path file = m_dir / "out/basic_texture" / name;
+            const std::size_t found = r.output.find(file.string(), at);
+            ASSERT_NE(found, std::string::npos) << file << " not printed after the frame before it:\n" << r.output;
+            at = found;
+            bytes.push_back(read_bytes(file));
+        }
+    }
+    EXPECT_EQ(runs[0], runs[1]);
+    EXPECT_NE(runs[0][0], runs[0][4]) << "the scene spins: frames differ";
+
+    const auto r = replay("--png-compression 9");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto smallest = load_image(m_dir / "out/basic_texture/frame_0004.png");
+    ASSERT_TRUE(smallest.ok()) << format_diagnostic(smallest.error());
+    EXPECT_LT(fs::file_size(m_dir / "out/basic_texture/frame_0004.png"), runs[0][4].size());
+    fs::create_directories(m_dir / "fast");
+    std::ofstream(m_dir / "fast/f.png", std::ios::binary) << runs[0][4];
+    const auto fastest = load_image(m_dir / "fast/f.png");
+    ASSERT_TRUE(fastest.ok()) << format_diagnostic(fastest.error());
+    EXPECT_EQ(smallest->pixels, fastest->pixels);
+    fs::remove_all(m_dir / "out");
+    expect_error(replay("--png-compression 10"), "--png-compression");
 }
 
 TEST_F(ReplayCli, MalformedToml) {

@@ -283,7 +283,7 @@ colour = 3
 plugin = "basic"
 )");
     expect_error(folder, result, 2, 1,
-                 "unknown key 'colour' in [replay]; expected one of size, frames, time_step, format");
+                 "unknown key 'colour' in [replay]; expected one of size, frames, time_step, format, png_compression");
 }
 
 TEST(WorkspaceManifest, UnknownKeyAtEveryLevel) {
@@ -340,6 +340,18 @@ TEST(WorkspaceManifest, EnumValues) {
                  "'kind' must be one of plane, cube, uv_sphere, torus; got integer");
     expect_error(folder, load(folder, "[replay]\nformat = \"jpg\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 10,
                  "'format' must be one of png, exr; got 'jpg'");
+}
+
+TEST(WorkspaceManifest, PngCompressionIsAZlibLevel) {
+    testing::TempFolder folder;
+    const auto fast = load(folder, "[[technique]]\nplugin = \"basic\"\n");
+    ASSERT_TRUE(fast.ok()) << format_diagnostic(fast.error());
+    EXPECT_EQ(fast->replay.png_compression, 1);  // the fastest level that compresses
+    const auto small = load(folder, "[replay]\npng_compression = 9\n[[technique]]\nplugin = \"basic\"\n");
+    ASSERT_TRUE(small.ok()) << format_diagnostic(small.error());
+    EXPECT_EQ(small->replay.png_compression, 9);
+    expect_error(folder, load(folder, "[replay]\npng_compression = 10\n[[technique]]\nplugin = \"basic\"\n"), 2,
+                 19, "'png_compression' must be in 0..9, got 10");
 }
 
 TEST(WorkspaceManifest, OutOfRangeValues) {

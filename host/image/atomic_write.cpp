@@ -1,0 +1,75 @@
+#include "image/atomic_write.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+namespace tamarin::detail {
+
+namespace fs = std::filesystem;
+
+fs::path temporary_path(const fs::path& target, const std::string& extension) {
+    static std::atomic<unsigned> counter{0};
+    const std::string name = "." + target.filename().string() + ".tmp-" +
+                             std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+                             extension;
+    return target.parent_path() / name;
+}
+
+Status make_parent_folder(const fs::path& target) {
+    if (!target.has_parent_path()) return ok_status();
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+    if (ec)
+        return Diagnostic::error(target.string(), 0, 0,
+                                 "cannot write image: cannot create directory '" +
+                                     target.parent_path().string() + "': " + ec.message());
+    return ok_status();
+}
+
+Status write_bytes(const fs::path& file, std::span<const std::uint8_t> bytes) {
+    auto fail = [&](int error) {
+        return Diagnostic::error(file.string(), 0, 0,
+                                 std::string("cannot write image: ") + std::strerror(error));
+    };
+    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) return fail(errno);
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const int error = n < 0 ? errno : ENOSPC;
+            ::close(fd);
+            std::error_code ec;
+            fs::remove(file, ec);
+            return fail(error);
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) {
+        const int error = errno;
+        std::error_code ec;
+        fs::remove(file, ec);
+        return fail(error);
+    }
+    return ok_status();
+}
+
+Status replace_file(const fs::path& temp, const fs::path& target) {
+    std::error_code ec;
+    fs::rename(temp, target, ec);
+    if (ec) {
+        const std::string message = ec.message();
+        fs::remove(temp, ec);
+        return Diagnostic::error(target.string(), 0, 0,
+                                 "cannot write image: cannot replace the file: " + message);
+    }
+    return ok_status();
+}
+
+}  // namespace tamarin::detail
