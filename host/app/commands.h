@@ -25,6 +25,7 @@ struct RunOptions {
     SessionOptions session;
     std::filesystem::path screenshot_dir;  // "" = ./out/<workspace name>
     bool screenshot_and_exit = false;      // tests: save the first frame (and the window's), quit
+    double fps = 0.0;                      // cap on animated frames per second; 0 = the display's rate
 };
 
 int run_command(const RunOptions& options);

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
     CLI::App* run_cmd = app.add_subcommand("run", "Show a workspace in a window");
     add_session_options(*run_cmd, run.session, run_size);
     run_cmd->add_option("--screenshots", run.screenshot_dir, "Folder for screenshots (key S)");
+    run_cmd->add_option("--fps", run.fps,
+                        "Most frames per second an animated shader is drawn at (default: the display's rate)")
+        ->check(CLI::Range(1.0, 1000.0));
     run_cmd->add_flag("--screenshot-and-exit", run.screenshot_and_exit,
                       "Save the first frame and the window's pixels to the screenshot folder, then quit");
 

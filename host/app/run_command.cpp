@@ -1,13 +1,16 @@
 // tamarin run: the workspace in a window, following its files. It draws only when something
 // changed (a key, the mouse, a damaged window, a rebuilt technique) unless the technique reads
-// time; otherwise it blocks in the window's event wait, which a watcher thread interrupts when
-// an inotify descriptor becomes readable. All GL and all reloading happen on the main thread.
+// time, and then at most at the display's rate (or --fps); otherwise it blocks in the window's
+// event wait, which a watcher thread interrupts when an inotify descriptor becomes readable.
+// All GL and all reloading happen on the main thread.
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <thread>
 
@@ -110,6 +113,9 @@ bool save(const Image& image, const fs::path& file) {
     return true;
 }
 
+// Frames per second when neither --fps nor the display says (Xvfb reports no rate).
+constexpr double k_fallback_refresh_rate = 60.0;
+
 // First line of an error, for the title bar.
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
@@ -193,7 +199,16 @@ int run_command(const RunOptions& options) {
     WatchWaker waker(fds, window);
     show_technique();
 
-    const auto start = std::chrono::steady_clock::now();
+    // Frame pacing: an animated technique is drawn at most `fps` times a second. present() waits
+    // for vsync where the driver does it; where it returns at once (llvmpipe, Xvfb) this cap is
+    // what keeps the loop from drawing frames the display never shows.
+    using Clock = std::chrono::steady_clock;
+    const double fps = options.fps > 0.0 ? options.fps
+                       : window.refresh_rate() > 0.0 ? window.refresh_rate()
+                                                     : k_fallback_refresh_rate;
+    const auto frame_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps));
+    Clock::time_point next_frame = Clock::now();
+    const auto start = Clock::now();
     double last_time = 0.0;
     std::uint32_t frame = 0;
     while (!window.should_close() && !quit && !stop_requested()) {
@@ -202,7 +217,10 @@ int run_command(const RunOptions& options) {
             apply(live->reload_all());
         }
         bool animate = false;
-        if (dirty || (live->ready() && live->renderer().technique(current).is_time_dependent())) {
+        const bool time_dependent = live->ready() && live->renderer().technique(current).is_time_dependent();
+        // A change (key, drag, rebuild) is drawn at once; time alone waits for the next frame slot.
+        if (dirty || (time_dependent && Clock::now() >= next_frame)) {
+            next_frame = std::max(next_frame + frame_period, Clock::now());
             std::string title = "Tamarin — " + live->root().filename().string();
             int w = 0, h = 0;
             window.framebuffer_size(w, h);
@@ -241,7 +259,12 @@ int run_command(const RunOptions& options) {
             dirty = false;
         }
         if (quit) break;
-        window.wait_events(animate ? 0.0 : -1.0);
+        if (time_dependent || animate) {
+            const double until_next = std::chrono::duration<double>(next_frame - Clock::now()).count();
+            window.wait_events(until_next > 0.0 ? until_next : 0.0);
+        } else {
+            window.wait_events(-1.0);
+        }
         if (waker.take()) {
             apply(live->process());
             const auto interval = live->wake_interval();
@@ -249,6 +272,9 @@ int run_command(const RunOptions& options) {
             waker.done();
         }
     }
+    if (verbose())
+        std::fprintf(stderr, "tamarin: %u frames drawn in %.2f s (at most %g per second)\n", frame,
+                     std::chrono::duration<double>(Clock::now() - start).count(), fps);
     return k_exit_ok;
 }
 

@@ -9,6 +9,7 @@ bool g_verbose = false;
 }
 
 void set_verbose(bool verbose) { g_verbose = verbose; }
+bool verbose() { return g_verbose; }
 
 void print_diagnostic(const Diagnostic& d) {
     if (d.severity == Severity::note && !g_verbose) return;

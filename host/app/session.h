@@ -45,6 +45,7 @@ FramePrecision frame_precision(const ReplayDesc& replay);
 void print_diagnostics(const Diagnostics& diagnostics);
 // Notes (e.g. plugin declarations that overriding shaders do not use) print only when verbose.
 void set_verbose(bool verbose);
+bool verbose();
 void print_diagnostic(const Diagnostic& diagnostic);
 
 }  // namespace tamarin

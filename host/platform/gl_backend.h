@@ -52,6 +52,10 @@ public:
     virtual void present() = 0;                                        // swap buffers
     virtual bool should_close() const = 0;
     virtual void wait_events(double timeout_seconds) = 0;  // blocks; < 0 waits without limit
+    // Frames per second the window's display shows (its monitor's video mode); 0 when unknown or
+    // headless. present() waits for vertical sync where the driver does it, which not all do
+    // (llvmpipe under Xvfb returns at once), so a frame loop also caps itself at this rate.
+    virtual double refresh_rate() const { return 0.0; }
     virtual void set_title(const std::string& title) = 0;
     virtual void set_callbacks(WindowCallbacks callbacks) = 0;
     virtual void set_pointer_callbacks(PointerCallbacks callbacks) { (void)callbacks; }

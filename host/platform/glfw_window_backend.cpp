@@ -112,7 +112,7 @@ public:
         if (m_window == nullptr) return Diagnostic::error(failure + take_glfw_error());
         glfwSetWindowUserPointer(m_window, this);
         make_current();
-        glfwSwapInterval(1);
+        glfwSwapInterval(1);  // vsync where the driver has it; run_command caps the rate anyway
 
         if (const std::string problem = check_current_context(request); !problem.empty()) {
             return Diagnostic::error(failure + problem);
@@ -141,6 +141,13 @@ public:
         glfwGetFramebufferSize(m_window, &width, &height);
     }
     void present() override { glfwSwapBuffers(m_window); }
+    double refresh_rate() const override {
+        // The window's monitor when full screen, else the primary one (where windows open).
+        GLFWmonitor* monitor = glfwGetWindowMonitor(m_window);
+        if (monitor == nullptr) monitor = glfwGetPrimaryMonitor();
+        const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+        return mode && mode->refreshRate > 0 ? mode->refreshRate : 0.0;
+    }
     bool should_close() const override { return glfwWindowShouldClose(m_window) == GLFW_TRUE; }
 
     void wait_events(double timeout_seconds) override {

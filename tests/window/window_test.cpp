@@ -5,6 +5,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include <unistd.h>
 
 #include "image/image.h"
 #include "../watch/watch_process.h"
@@ -76,6 +79,39 @@ TEST_F(WindowReload, ASaveRebuildsTheShownTechnique) {
     write("ws/a.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(0.0, 0.0, 1.0, 1.0); }\n");
     EXPECT_TRUE(run.wait_for_output("tamarin: rebuilt a", 2)) << run.output();
     EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+}
+
+// Frame pacing: an animated shader is drawn at most --fps times a second, however fast the
+// driver could go (llvmpipe under Xvfb has no vsync and draws a 32x32 frame in well under a
+// millisecond). Only an upper bound is checked, which a loaded machine cannot break.
+TEST_F(WindowReload, AnAnimatedShaderIsDrawnAtMostFpsTimesASecond) {
+    if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
+    write("ws/workspace.toml",
+          "[scene.mesh]\nkind = \"plane\"\n[replay]\nsize = [32, 32]\n[[technique]]\nplugin = \"solid\"\n"
+          "name = \"a\"\nvertex = \"fullscreen.vert\"\nfragment = \"a.frag\"\n"
+          "[technique.semantics]\nu_time = \"time\"\n");
+    write("ws/fullscreen.vert",
+          "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n");
+    write("ws/a.frag",
+          "#version 450 core\nuniform float u_time;\nout vec4 c;\nvoid main() { c = vec4(fract(u_time), 0.0, 0.0, 1.0); }\n");
+    ChildProcess run(k_tamarin,
+                     {"--verbose", "run", (m_dir / "ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR,
+                      "--fps", "10"},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    ::usleep(1500 * 1000);
+    ASSERT_EQ(run.finish(SIGTERM), 0) << run.output();
+    unsigned frames = 0;
+    double seconds = 0.0;
+    const std::string output = run.output();
+    const std::size_t line = output.find("frames drawn in");
+    ASSERT_NE(line, std::string::npos) << output;
+    const std::size_t begin = output.rfind("tamarin: ", line);
+    ASSERT_EQ(std::sscanf(output.c_str() + begin, "tamarin: %u frames drawn in %lf s", &frames, &seconds), 2)
+        << output;
+    EXPECT_GT(frames, 1u) << output;  // it does animate
+    // 10 per second, plus the first frame and one per event (expose, focus) at start.
+    EXPECT_LE(frames, static_cast<unsigned>(10.0 * seconds) + 5) << output;
 }
 
 }  // namespace
