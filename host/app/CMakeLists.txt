@@ -9,3 +9,6 @@ target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live CLI11::CLI11 
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tamarin_set_warnings(tamarin)
 set_target_properties(tamarin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+include(GNUInstallDirs)
+install(TARGETS tamarin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

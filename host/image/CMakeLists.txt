@@ -14,7 +14,29 @@ foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTOR
   endif()
 endforeach()
 
+include(GNUInstallDirs)
+
+# image/ without OpenImageIO: PNG and JPEG through libpng and libjpeg, compare, generators,
+# the frame writer. What needs OpenImageIO is the MODULE below, loaded on first use.
 tamarin_add_module(image
-  SOURCES image.cpp image_io.cpp png_codec.cpp atomic_write.cpp frame_writer.cpp image_compare.cpp image_generators.cpp cube_map.cpp contact_sheet.cpp
+  SOURCES image.cpp image_io.cpp png_codec.cpp jpeg_codec.cpp atomic_write.cpp frame_writer.cpp
+          image_compare.cpp image_generators.cpp cube_map.cpp oiio_module.cpp
   PUBLIC_LIBS tamarin::core glm::glm
-  PRIVATE_LIBS OpenImageIO::OpenImageIO PNG::PNG Threads::Threads)
+  PRIVATE_LIBS PNG::PNG JPEG::JPEG Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(tamarin_image PRIVATE
+  TAMARIN_IMAGE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  TAMARIN_IMAGE_MODULE_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/tamarin")
+
+# tamarin_image_oiio.so: EXR/HDR/TIFF/TGA … input, EXR output, contact sheets (oiio_module.h).
+# Beside the executable in the build tree; installed to lib/tamarin/. Only its entry point is
+# exported, and the static libraries inside it stay hidden.
+add_library(tamarin_image_oiio MODULE oiio_entry.cpp oiio_image_io.cpp contact_sheet.cpp image.cpp)
+target_compile_features(tamarin_image_oiio PRIVATE cxx_std_20)
+target_include_directories(tamarin_image_oiio PRIVATE ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(tamarin_image_oiio PRIVATE tamarin::core glm::glm OpenImageIO::OpenImageIO)
+target_link_options(tamarin_image_oiio PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(tamarin_image_oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+tamarin_set_warnings(tamarin_image_oiio)
+add_dependencies(tamarin_image tamarin_image_oiio)
+install(TARGETS tamarin_image_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tamarin)

@@ -1,6 +1,8 @@
 // Contact sheets: cells are pasted into the sheet and labels drawn with OpenImageIO's
-// FreeType-based ImageBufAlgo::render_text.
+// FreeType-based ImageBufAlgo::render_text. Built into tamarin_image_oiio.so; the executable's
+// make_contact_sheet (oiio_module.cpp) loads it and calls oiio_make_contact_sheet.
 #include "image/contact_sheet.h"
+#include "image/oiio_backend.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -279,8 +281,10 @@ Status draw_label(OIIO::ImageBuf& sheet, int x, int y, int width, int height,
 
 }  // namespace
 
-Expected<Image> make_contact_sheet(const std::vector<LabeledImage>& images,
-                                   const ContactSheetOptions& options) {
+namespace detail {
+
+Expected<Image> oiio_make_contact_sheet(const std::vector<LabeledImage>& images,
+                                        const ContactSheetOptions& options) {
     if (auto error = check_options(options)) return *error;
     if (auto error = check_images(images)) return *error;
 
@@ -358,4 +362,5 @@ Expected<Image> make_contact_sheet(const std::vector<LabeledImage>& images,
     return sheet;
 }
 
+}  // namespace detail
 }  // namespace tamarin

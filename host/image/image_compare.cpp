@@ -1,8 +1,6 @@
-// Image comparison and difference images, with the metrics computed by OpenImageIO's
-// ImageBufAlgo rather than by hand.
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
+// Image comparison and difference images, with the metrics of OpenImageIO's
+// ImageBufAlgo::compare (largest error and where, RMSE over every channel, pixels with any
+// channel over the threshold), computed here so that comparing PNGs needs no OpenImageIO.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -71,11 +69,6 @@ FloatPair common_encoding(const Image& actual, const Image& expected) {
     return {unit_floats(actual, b_srgb && !a_srgb), unit_floats(expected, a_srgb && !b_srgb)};
 }
 
-OIIO::ImageBuf wrap(const Image& image, std::vector<float>& data) {
-    const OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
-    return OIIO::ImageBuf(spec, data.data());
-}
-
 }  // namespace
 
 Expected<ImageComparison> compare_images(const Image& actual, const Image& expected,
@@ -86,30 +79,36 @@ Expected<ImageComparison> compare_images(const Image& actual, const Image& expec
     result.psnr = std::numeric_limits<double>::infinity();
     if (result.pixel_count == 0) return result;
 
-    FloatPair data = common_encoding(actual, expected);
-    const OIIO::ImageBuf a = wrap(actual, data.a);
-    const OIIO::ImageBuf b = wrap(expected, data.b);
-    // 8-bit differences are whole steps of 1/255, but OIIO measures them between float values,
+    const FloatPair data = common_encoding(actual, expected);
+    // 8-bit differences are whole steps of 1/255, but they are measured between float values,
     // so a one-step difference can come out a hair above a one-step tolerance. Half a millionth
     // absorbs that and can never admit a further step.
     const bool quantised = actual.type == PixelType::u8 && expected.type == PixelType::u8;
     const auto t = static_cast<float>(tolerance + (quantised ? 5e-7 : 0.0));
-    const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, t, t);
-    // OIIO sets `error` whenever any pixel fails the threshold; only without failures does it
-    // mean the comparison itself could not run.
-    if (r.error && r.nfail == 0)
-        return Diagnostic::error("cannot compare images: " + OIIO::geterror());
-
-    result.max_error = r.maxerror;
-    result.rmse = r.rms_error;
-    // OIIO's PSNR is 20·log10(1 / rmse) as well; computing it here pins +inf for identity.
-    result.psnr = r.rms_error > 0.0 ? 20.0 * std::log10(1.0 / r.rms_error)
-                                    : std::numeric_limits<double>::infinity();
-    result.failing_pixels = r.nfail;
-    if (r.maxerror > 0.0) {
-        result.max_error_x = r.maxx;
-        result.max_error_y = r.maxy;
+    const int n = actual.channels;
+    double squares = 0.0;
+    float max_error = 0.0f;
+    std::size_t i = 0;
+    for (int y = 0; y < actual.height; ++y) {
+        for (int x = 0; x < actual.width; ++x) {
+            bool failed = false;
+            for (int c = 0; c < n; ++c, ++i) {
+                const float e = std::fabs(data.a[i] - data.b[i]);
+                squares += static_cast<double>(e) * e;
+                failed = failed || e > t;
+                if (e > max_error) {  // the first pixel with the largest error, as OIIO reports
+                    max_error = e;
+                    result.max_error_x = x;
+                    result.max_error_y = y;
+                }
+            }
+            result.failing_pixels += failed ? 1 : 0;
+        }
     }
+    result.max_error = max_error;
+    result.rmse = std::sqrt(squares / static_cast<double>(data.a.size()));
+    result.psnr = result.rmse > 0.0 ? 20.0 * std::log10(1.0 / result.rmse)
+                                    : std::numeric_limits<double>::infinity();
     return result;
 }
 
@@ -118,27 +117,23 @@ Expected<Image> difference_image(const Image& actual, const Image& expected) {
     Image out = make_image(actual.width, actual.height, 3, PixelType::u8, ColorEncoding::srgb);
     if (out.empty()) return out;
 
-    namespace iba = OIIO::ImageBufAlgo;
-    FloatPair data = common_encoding(actual, expected);
-    const OIIO::ImageBuf a = wrap(actual, data.a);
-    const OIIO::ImageBuf b = wrap(expected, data.b);
-    OIIO::ImageBuf diff = iba::absdiff(a, b);
-    diff = iba::clamp(iba::mul(diff, difference_gain), 0.0f, 1.0f);
-
+    const FloatPair data = common_encoding(actual, expected);
     // Fold everything into RGB: grey images are replicated, and an alpha difference lightens
     // all three channels so it is not lost.
     const int n = actual.channels;
     const bool has_alpha = n == 2 || n == 4;
-    const int grey[] = {0, 0, 0};
-    const int rgb[] = {0, 1, 2};
-    OIIO::ImageBuf colour = iba::channels(diff, 3, n < 3 ? grey : rgb);
-    if (has_alpha) {
-        const int alpha[] = {n - 1, n - 1, n - 1};
-        colour = iba::max(colour, iba::channels(diff, 3, alpha));
+    const auto amplified = [&](std::size_t pixel, int c) {
+        const std::size_t i = pixel * n + c;
+        return std::clamp(std::fabs(data.a[i] - data.b[i]) * difference_gain, 0.0f, 1.0f);
+    };
+    const std::size_t pixels = static_cast<std::size_t>(actual.width) * actual.height;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        for (int c = 0; c < 3; ++c) {
+            float v = amplified(p, n < 3 ? 0 : c);
+            if (has_alpha) v = std::max(v, amplified(p, n - 1));
+            out.pixels[p * 3 + c] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
+        }
     }
-    if (colour.has_error() ||
-        !colour.get_pixels(colour.roi(), OIIO::TypeDesc::UINT8, out.pixels.data()))
-        return Diagnostic::error("cannot build difference image: " + colour.geterror());
     return out;
 }
 

@@ -1,13 +1,16 @@
-// libpng reports errors by longjmp; every libpng call happens inside one function whose locals
-// are trivially destructible, so the jump skips no destructor.
+// libpng reports errors by longjmp; every libpng call happens inside one function per direction
+// whose locals are trivially destructible, so the jump skips no destructor.
 #include "image/png_codec.h"
 
 #include <png.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <fstream>
+#include <memory>
 #include <string>
 
 namespace tamarin::detail {
@@ -117,6 +120,130 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
                    compression_level, error))
         return Diagnostic::error(std::string("cannot encode PNG: ") + error.message);
     return out;
+}
+
+FileSignature file_signature(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    unsigned char signature[8] = {};
+    in.read(reinterpret_cast<char*>(signature), sizeof signature);
+    if (in.gcount() == 8 && png_sig_cmp(signature, 0, 8) == 0) return FileSignature::png;
+    if (in.gcount() >= 3 && signature[0] == 0xFF && signature[1] == 0xD8 && signature[2] == 0xFF)
+        return FileSignature::jpeg;
+    return FileSignature::unknown;
+}
+
+std::string check_limits(std::int64_t width, std::int64_t height, const ImageLimits& limits) {
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width <= 0 || height <= 0) return "corrupt or unsupported image: empty image (" + size + ")";
+    if (width > limits.max_dimension || height > limits.max_dimension)
+        return "image is " + size + ", larger than the limit of " +
+               std::to_string(limits.max_dimension) + " pixels per side";
+    const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+    if (pixels > limits.max_pixels)
+        return "image is " + size + " (" + std::to_string(pixels) + " pixels), more than the limit of " +
+               std::to_string(limits.max_pixels) + " pixels";
+    return {};
+}
+
+namespace {
+
+// What the header says, read before any pixel.
+struct PngHeader {
+    png_uint_32 width = 0, height = 0;
+    int channels = 0;     // after the expansions below
+    int bit_depth = 0;    // 8 or 16 after them
+    bool linear = false;  // gAMA 1.0 and no sRGB chunk
+};
+
+enum class PngStep { header, pixels };
+
+// Reads the header (step header) or, with `header` known and `rows` allocated, the pixels.
+// libpng's errors jump back here, which is why this function owns no C++ object.
+bool read_png(std::FILE* fp, PngHeader& header, png_bytep* rows, PngError& error) {
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
+    if (!png) {
+        std::snprintf(error.message, sizeof error.message, "out of memory");
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        if (!info) std::snprintf(error.message, sizeof error.message, "out of memory");
+        png_destroy_read_struct(&png, &info, nullptr);
+        return false;
+    }
+    // Huge headers are refused by our own limits first; libpng's defaults stay as a backstop.
+    png_init_io(png, fp);
+    png_read_info(png, info);
+    const int type = png_get_color_type(png, info);
+    if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (type == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    if (png_get_bit_depth(png, info) == 16 && std::endian::native == std::endian::little)
+        png_set_swap(png);  // PNG stores big-endian; we read native uint16
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    header.width = png_get_image_width(png, info);
+    header.height = png_get_image_height(png, info);
+    header.channels = png_get_channels(png, info);
+    header.bit_depth = png_get_bit_depth(png, info);
+    double gamma = 0.0;
+    header.linear = !png_get_valid(png, info, PNG_INFO_sRGB) && png_get_gAMA(png, info, &gamma) &&
+                    gamma > 0.99 && gamma < 1.01;
+    if (rows) {
+        png_read_image(png, rows);
+        png_read_end(png, nullptr);
+    }
+    png_destroy_read_struct(&png, &info, nullptr);
+    return true;
+}
+
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+}  // namespace
+
+Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits) {
+    auto fail = [](const std::string& message) {
+        return Diagnostic::error("corrupt or unsupported image: " + message);
+    };
+    std::unique_ptr<std::FILE, FileCloser> fp(std::fopen(file.c_str(), "rb"));
+    if (!fp) return Diagnostic::error("cannot open image: cannot read the file");
+    PngHeader header;
+    PngError error;
+    if (!read_png(fp.get(), header, nullptr, error)) return fail(error.message);
+    if (const std::string problem = check_limits(header.width, header.height, limits); !problem.empty())
+        return Diagnostic::error(problem);
+
+    const bool wide = header.bit_depth == 16;
+    const int channels = std::min(header.channels, 4);
+    std::vector<std::uint8_t> raw(static_cast<std::size_t>(header.width) * header.height *
+                                  header.channels * (wide ? 2 : 1));
+    const std::size_t stride = raw.size() / header.height;
+    std::vector<png_bytep> rows(header.height);
+    for (png_uint_32 y = 0; y < header.height; ++y) rows[y] = raw.data() + stride * y;
+    std::rewind(fp.get());
+    if (!read_png(fp.get(), header, rows.data(), error)) return fail(error.message);
+
+    const auto w = static_cast<int>(header.width), h = static_cast<int>(header.height);
+    if (!wide) {
+        Image image = make_image(w, h, channels, PixelType::u8,
+                                 header.linear ? ColorEncoding::linear : ColorEncoding::srgb);
+        image.pixels = std::move(raw);  // channels ≤ 4 always holds for 8-bit PNG
+        return image;
+    }
+    // 16-bit integers hold sRGB-encoded colour like 8-bit ones unless gAMA says linear; alpha
+    // (the last channel of grey+alpha and RGBA) is coverage and never decoded.
+    Image image = make_image(w, h, channels, PixelType::f32, ColorEncoding::linear);
+    const auto* src = reinterpret_cast<const std::uint16_t*>(raw.data());
+    auto* dst = reinterpret_cast<float*>(image.pixels.data());
+    const bool has_alpha = channels == 2 || channels == 4;
+    for (std::size_t i = 0, n = image.pixels.size() / sizeof(float); i < n; ++i) {
+        const float v = src[i] / 65535.0f;
+        const bool alpha = has_alpha && static_cast<int>(i % channels) == channels - 1;
+        dst[i] = alpha || header.linear ? v : srgb_to_linear(v);
+    }
+    return image;
 }
 
 }  // namespace tamarin::detail

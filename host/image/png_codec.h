@@ -1,7 +1,11 @@
-// PNG through libpng directly (inside image/ only): the encoder every PNG output goes through.
+// PNG through libpng and JPEG through libjpeg directly (inside image/ only): the encoder every
+// PNG output goes through, and the decoders for PNG and JPEG textures and golden images, so that
+// none of these needs OpenImageIO.
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "image/image.h"
@@ -16,5 +20,19 @@ namespace tamarin::detail {
 // compresses, 9 the smallest. At level 6, as before, deflate was 84 % of a replay's CPU, for
 // files a quarter smaller (120 animated 512² frames: 3.3 MB against 4.3 MB at level 1).
 Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compression_level);
+
+// What a file's first bytes say it is; `unknown` goes to OpenImageIO.
+enum class FileSignature { png, jpeg, unknown };
+FileSignature file_signature(const std::filesystem::path& file);
+
+// PNG and JPEG decoding with load_image's rules (image.h): 8-bit stays u8 (linear when a PNG's
+// gAMA says 1.0), 16-bit becomes f32 linear, palettes and tRNS become RGB(A), limits are checked
+// before any pixel is read, and a corrupt or truncated file is an error whose message starts
+// "corrupt or unsupported image: ". Errors carry no file name; load_image adds it.
+Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits);
+Expected<Image> decode_jpeg(const std::filesystem::path& file, const ImageLimits& limits);
+
+// The limit checks shared by every decoder; an empty string when the size is within them.
+std::string check_limits(std::int64_t width, std::int64_t height, const ImageLimits& limits);
 
 }  // namespace tamarin::detail

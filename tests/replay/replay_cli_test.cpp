@@ -81,6 +81,32 @@ TEST_F(ReplayCli, AnimatedFramesAreTheSameBytesEveryTimeAndInOrder) {
     expect_error(replay("--png-compression 10"), "--png-compression");
 }
 
+// OpenImageIO and its ~255 libraries are loaded only by what needs them: a PNG replay (writing
+// PNGs, reading a PNG texture, comparing with PNG goldens) never loads them; EXR output does,
+// through the on-demand module. The dynamic linker's own log says which files were loaded.
+TEST_F(ReplayCli, OnlyWhatNeedsOpenImageIoLoadsIt) {
+    Image checker = generate_checker(16, 2);
+    ASSERT_TRUE(save_image(checker, m_dir / "ws/checker.png").ok());
+    technique("[technique.textures]\ntex = \"checker.png\"\n");
+    const auto png = replay("", "LD_DEBUG=files");
+    ASSERT_EQ(png.exit_code, 0) << png.output;
+    EXPECT_NE(png.output.find("libpng"), std::string::npos) << "LD_DEBUG gave no log:\n" << png.output;
+    EXPECT_EQ(png.output.find("libOpenImageIO"), std::string::npos) << png.output;
+    EXPECT_EQ(png.output.find("tamarin_image_oiio"), std::string::npos) << png.output;
+    const auto compared = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "again") +
+                                          " --compare " + quoted(m_dir / "out"),
+                                      "LD_DEBUG=files");
+    ASSERT_EQ(compared.exit_code, 0) << compared.output;
+    EXPECT_EQ(compared.output.find("libOpenImageIO"), std::string::npos) << compared.output;
+
+    write("ws/workspace.toml", std::string(k_scene) + "format = \"exr\"\n[[technique]]\nplugin = \"basic_texture\"\n");
+    fs::remove_all(m_dir / "out");
+    const auto exr = replay("", "LD_DEBUG=files");
+    ASSERT_EQ(exr.exit_code, 0) << exr.output;
+    EXPECT_NE(exr.output.find("tamarin_image_oiio.so"), std::string::npos) << exr.output;
+    EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.exr"));
+}
+
 TEST_F(ReplayCli, MalformedToml) {
     write("ws/workspace.toml", "[scene\nkind = 1\n");
     expect_error(replay(), "workspace.toml:1:");
