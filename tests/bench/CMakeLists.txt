@@ -7,3 +7,25 @@ add_dependencies(reload_latency_bench basic_texture multitexture sphere_map sphe
                  sphere_map_phong cube_map cube_map_phong dynamic_cube_map)
 add_test(NAME reload_latency_bench COMMAND reload_latency_bench)
 set_tests_properties(reload_latency_bench PROPERTIES LABELS bench TIMEOUT 3600)
+
+# The replay floor: one basic_texture technique on raw EGL, encoded on one thread with Tamarin's
+# PNG settings (replay_floor) or through OpenImageIO at zlib level 6, as before issue 17
+# (replay_floor_oiio).
+foreach(floor replay_floor replay_floor_oiio)
+  add_executable(${floor} replay_floor.cpp)
+  target_link_libraries(${floor} PRIVATE tamarin::image tamarin::scene tamarin::workspace
+                        PkgConfig::EPOXY PkgConfig::EGL glm::glm)
+  target_compile_definitions(${floor} PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  tamarin_set_warnings(${floor})
+endforeach()
+target_link_libraries(replay_floor_oiio PRIVATE OpenImageIO::OpenImageIO)
+target_compile_definitions(replay_floor_oiio PRIVATE TAMARIN_FLOOR_OIIO)
+
+add_executable(replay_floor_bench replay_floor_bench.cpp)
+target_compile_definitions(replay_floor_bench PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>"
+  REPLAY_FLOOR="$<TARGET_FILE:replay_floor>" REPLAY_FLOOR_OIIO="$<TARGET_FILE:replay_floor_oiio>"
+  RELOAD_LATENCY_BENCH="$<TARGET_FILE:reload_latency_bench>" TAMARIN_PLUGIN_DIR="${TAMARIN_PLUGIN_DIR}")
+tamarin_set_warnings(replay_floor_bench)
+add_dependencies(replay_floor_bench tamarin replay_floor replay_floor_oiio reload_latency_bench basic_texture)
+add_test(NAME replay_floor_bench COMMAND replay_floor_bench)
+set_tests_properties(replay_floor_bench PROPERTIES LABELS bench TIMEOUT 3600)
