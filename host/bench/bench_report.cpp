@@ -70,13 +70,13 @@ std::vector<std::size_t> pareto_front(const std::vector<BenchPoint>& points) {
             if (i == j || !points[j].scored) continue;
             const auto& a = points[j];
             const auto& b = points[i];
-            dominated = a.median_ms <= b.median_ms && a.error.interior.rmse <= b.error.interior.rmse &&
-                        (a.median_ms < b.median_ms || a.error.interior.rmse < b.error.interior.rmse);
+            dominated = a.best_ms <= b.best_ms && a.error.interior.rmse <= b.error.interior.rmse &&
+                        (a.best_ms < b.best_ms || a.error.interior.rmse < b.error.interior.rmse);
         }
         if (!dominated) front.push_back(i);
     }
     std::sort(front.begin(), front.end(), [&](std::size_t a, std::size_t b) {
-        return points[a].median_ms < points[b].median_ms;
+        return points[a].best_ms < points[b].best_ms;
     });
     return front;
 }
@@ -90,13 +90,13 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
     const std::set<std::size_t> on_front(front.begin(), front.end());
 
     std::ostringstream csv;
-    csv << "workspace,technique,knob,value,median_ms,p10_ms,p90_ms,timer,scored,"
+    csv << "workspace,technique,knob,value,best_ms,block_median_ms,block_worst_ms,timer,scored,"
            "interior_max,interior_rmse,interior_psnr,silhouette_max,silhouette_rmse,nan_or_inf,pareto\n";
     for (std::size_t i = 0; i < report.points.size(); ++i) {
         const BenchPoint& p = report.points[i];
         const auto nan = p.error.all.nan_or_inf;
         csv << p.workspace << ',' << p.technique << ',' << p.knob << ',' << p.value << ','
-            << number(p.median_ms, "%.5f") << ',' << number(p.p10_ms, "%.5f") << ',' << number(p.p90_ms, "%.5f")
+            << number(p.best_ms, "%.5f") << ',' << number(p.block_median_ms, "%.5f") << ',' << number(p.block_worst_ms, "%.5f")
             << ',' << (p.gpu_timer ? "gpu" : "wall") << ',' << (p.scored ? 1 : 0) << ','
             << number(p.error.interior.max_abs, "%.6f") << ',' << number(p.error.interior.rmse, "%.6f") << ','
             << number(p.error.interior.psnr, "%.3f") << ',' << number(p.error.silhouette.max_abs, "%.6f") << ','
@@ -107,7 +107,7 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
 
     std::ostringstream md;
     md << "# tamarin bench\n\nDevice: " << report.device
-       << ". Time per frame: median over the timed frames (p10–p90 in brackets), " << clock_used(report)
+       << ". Time per frame: the fastest of 5 blocks of frames (the median and slowest block in brackets; configurations of one technique that draw the same pixels are timed once), " << clock_used(report)
        << ". Error: linear colour against the double-precision reference; "
           "interior pixels apart from silhouette pixels, whose coverage differs for reasons that "
           "are not shading error. ★ = on the Pareto front of time against interior RMSE.\n\n";
@@ -116,8 +116,8 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
     for (std::size_t i = 0; i < report.points.size(); ++i) {
         const BenchPoint& p = report.points[i];
         md << "| " << p.workspace << " | " << p.technique << (on_front.count(i) ? " ★" : "") << " | " << p.knob
-           << " | " << p.value << " | " << number(p.median_ms, "%.3f") << " [" << number(p.p10_ms, "%.3f") << "–"
-           << number(p.p90_ms, "%.3f") << "] | ";
+           << " | " << p.value << " | " << number(p.best_ms, "%.3f") << " [" << number(p.block_median_ms, "%.3f") << "–"
+           << number(p.block_worst_ms, "%.3f") << "] | ";
         if (p.scored)
             md << number(p.error.interior.max_abs, "%.4f") << " | " << number(p.error.interior.rmse, "%.5f") << " | "
                << number(p.error.interior.psnr, "%.1f") << " | " << number(p.error.silhouette.rmse, "%.4f") << " | "
@@ -170,13 +170,13 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
         data << "# " << t << '\n';
         for (const auto& p : report.points)
             if (p.scored && p.technique == t)
-                data << number(std::max(p.median_ms, 1e-4), "%.6f") << ' '
+                data << number(std::max(p.best_ms, 1e-4), "%.6f") << ' '
                      << number(std::max(p.error.interior.rmse, 1e-6), "%.8f") << '\n';
         data << "\n\n";
     }
     data << "# pareto\n";
     for (std::size_t i : front)
-        data << number(std::max(report.points[i].median_ms, 1e-4), "%.6f") << ' '
+        data << number(std::max(report.points[i].best_ms, 1e-4), "%.6f") << ' '
              << number(std::max(report.points[i].error.interior.rmse, 1e-6), "%.8f") << '\n';
     if (auto s = write_atomically(dir / "bench.dat", data.str()); !s) return s.error();
     std::ostringstream script;

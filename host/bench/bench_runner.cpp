@@ -127,8 +127,13 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
 
 // [SECTION] Timing
 
+// Frames are timed in consecutive blocks; a block's time is its mean frame time. Load from other
+// processes only ever adds time, so the fastest block is the estimate of what the configuration
+// costs, and the median and slowest blocks show how noisy the measurement was.
+constexpr int k_blocks = 5;
+
 struct Timing {
-    double median = 0, p10 = 0, p90 = 0;
+    double best = 0, median = 0, worst = 0;  // over the blocks' mean frame times
     bool gpu = false;
 };
 
@@ -164,7 +169,8 @@ Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int 
         (void)technique.render({0, 0.0, 0.0}, target);
         glFinish();
     }
-    for (int f = 0; f < frames; ++f) {
+    const int per_block = std::max(1, frames / k_blocks);
+    for (int f = 0; f < per_block * k_blocks; ++f) {
         const auto start = std::chrono::steady_clock::now();
         glBeginQuery(GL_TIME_ELAPSED, query.name());
         (void)technique.render({static_cast<std::uint32_t>(f), 0.0, 0.0}, target);
@@ -179,10 +185,28 @@ Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int 
     // A driver without a working timer reports zeros; fall back to the wall clock then.
     t.gpu = timer_measures_rasterisation() && percentile(gpu, 0.5) > 0.0;
     const auto& v = t.gpu ? gpu : wall;
-    t.median = percentile(v, 0.5);
-    t.p10 = percentile(v, 0.1);
-    t.p90 = percentile(v, 0.9);
+    std::vector<double> blocks;
+    for (int b = 0; b < k_blocks; ++b) {
+        double sum = 0.0;
+        for (int f = 0; f < per_block; ++f) sum += v[static_cast<std::size_t>(b * per_block + f)];
+        blocks.push_back(sum / per_block);
+    }
+    t.best = *std::min_element(blocks.begin(), blocks.end());
+    t.median = percentile(blocks, 0.5);
+    t.worst = *std::max_element(blocks.begin(), blocks.end());
     return t;
+}
+
+// FNV-1a over the frame's size, type and pixels: configurations with equal hashes drew the same.
+std::string pixel_hash(const Image& image) {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&](std::uint64_t byte) { h = (h ^ byte) * 1099511628211ull; };
+    for (int v : {image.width, image.height, image.channels, static_cast<int>(image.type)})
+        for (int b = 0; b < 4; ++b) mix((static_cast<unsigned>(v) >> (8 * b)) & 0xFF);
+    for (std::uint8_t byte : image.pixels) mix(byte);
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+    return text;
 }
 
 // [SECTION] Only what the scene needs
@@ -255,12 +279,39 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
         ~Cleanup() { std::error_code ec; fs::remove(file, ec); }
     } cleanup{black};
 
+    // Every configuration first, so that progress can say how far along the run is.
+    struct Planned {
+        std::size_t workspace, technique;
+        Config config;
+    };
+    std::vector<Workspace> workspaces;
+    std::vector<Planned> planned;
     for (const auto& folder : options.workspaces) {
         auto workspace = load_workspace(folder);
         if (!workspace) return workspace.error();
+        workspaces.push_back(std::move(*workspace));
+        const Workspace& w = workspaces.back();
+        for (std::size_t t = 0; t < w.techniques.size(); ++t)
+            for (auto& config : configurations(w, w.techniques[t], options.quick, black))
+                planned.push_back({workspaces.size() - 1, t, std::move(config)});
+    }
+
+    std::size_t done = 0;
+    for (std::size_t wi = 0; wi < workspaces.size(); ++wi) {
+        const Workspace* workspace = &workspaces[wi];
         std::map<std::string, ReferenceFrame> references;
-        for (const auto& technique : workspace->techniques) {
-            for (auto& config : configurations(*workspace, technique, options.quick, black)) {
+        // Configurations of one technique whose frames are the same pixels do the same work (a
+        // knob the technique ignores, an extension the driver lacks): timed once, so noise cannot
+        // rank twins differently on the Pareto front.
+        std::map<std::string, std::size_t> timed_images;  // technique + pixel hash -> point
+        for (const Planned& entry : planned) {
+            if (entry.workspace != wi) continue;
+            const TechniqueDesc& technique = workspace->techniques[entry.technique];
+            const Config& config = entry.config;
+            ++done;
+            std::fprintf(stderr, "[%zu/%zu] %s %s=%s …", done, planned.size(), technique.name.c_str(),
+                         config.knob.c_str(), config.value.c_str());
+            {
                 auto plan = plan_workspace(config.workspace, plugins, library, "");
                 if (!plan) return plan.error();
                 Diagnostics diagnostics;
@@ -280,15 +331,27 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 point.technique = technique.name;
                 point.knob = config.knob;
                 point.value = config.value;
-                // The run's first configuration also warms the process up (thread pool, clock).
-                const Timing timing =
-                    time_frames(renderer->technique(0), renderer->target(), frames, report.points.empty() ? 300 : 20);
-                point.median_ms = timing.median;
-                point.p10_ms = timing.p10;
-                point.p90_ms = timing.p90;
-                point.gpu_timer = timing.gpu;
                 auto image = renderer->render_image(0, {0, 0.0, 0.0});
                 if (!image) return image.error();
+                const std::string twin_key = technique.name + "|" + pixel_hash(*image);
+                std::string twin_note;
+                if (const auto twin = timed_images.find(twin_key); twin != timed_images.end()) {
+                    const BenchPoint& timed = report.points[twin->second];
+                    point.best_ms = timed.best_ms;
+                    point.block_median_ms = timed.block_median_ms;
+                    point.block_worst_ms = timed.block_worst_ms;
+                    point.gpu_timer = timed.gpu_timer;
+                    twin_note = " (the same pixels as " + timed.knob + "=" + timed.value + ": timed once)";
+                } else {
+                    // The run's first configuration also warms the process up (thread pool, clock).
+                    const Timing timing = time_frames(renderer->technique(0), renderer->target(), frames,
+                                                      report.points.empty() ? 300 : 20);
+                    point.best_ms = timing.best;
+                    point.block_median_ms = timing.median;
+                    point.block_worst_ms = timing.worst;
+                    point.gpu_timer = timing.gpu;
+                    timed_images.emplace(twin_key, report.points.size());
+                }
                 const TechniquePlan& technique_plan = plan->techniques[0];
                 const bool clamp = config.precision == FramePrecision::srgb8;
                 if (technique_plan.plugin->shade_reference()) {
@@ -303,9 +366,8 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                     point.error = compare_with_reference(*image, ref.color, ref.coverage, glm::dvec3(clear));
                     point.scored = true;
                 }
-                std::fprintf(stderr, "bench: %s %s %s=%s: %.3f ms, interior rmse %.5f\n", workspace->name.c_str(),
-                             technique.name.c_str(), config.knob.c_str(), config.value.c_str(), point.median_ms,
-                             point.error.interior.rmse);
+                std::fprintf(stderr, " %.3f ms (blocks up to %.3f), interior rmse %.5f%s\n", point.best_ms,
+                             point.block_worst_ms, point.error.interior.rmse, twin_note.c_str());
                 report.points.push_back(std::move(point));
             }
         }

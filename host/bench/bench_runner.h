@@ -22,7 +22,9 @@ struct BenchOptions {
 
 struct BenchPoint {
     std::string workspace, technique, knob, value;
-    double median_ms = 0.0, p10_ms = 0.0, p90_ms = 0.0;
+    // Frames are timed in 5 consecutive blocks: the fastest block's mean frame time (the
+    // estimate: load only adds time), and the median and slowest blocks' (the noise).
+    double best_ms = 0.0, block_median_ms = 0.0, block_worst_ms = 0.0;
     bool gpu_timer = false;   // GL_TIME_ELAPSED; else wall clock around glFinish
     bool scored = false;      // the plugin has reference shading
     FrameError error;

@@ -89,7 +89,7 @@ TEST_F(BenchQuick, EverySeedTechniqueIsTimedAndScoredForEveryKnob) {
     std::map<std::string, std::set<std::string>> knobs;
     for (const auto& r : s_rows) {
         knobs[r.fields.at("technique")].insert(r.fields.at("knob"));
-        EXPECT_GT(r.number("median_ms"), 0.0) << r.fields.at("technique");
+        EXPECT_GT(r.number("best_ms"), 0.0) << r.fields.at("technique");
         EXPECT_EQ(r.fields.at("nan_or_inf"), "0") << r.fields.at("technique") << " " << r.fields.at("knob");
     }
     for (const char* t : {"basic_texture", "multitexture", "sphere_map", "sphere_map_fragment", "sphere_map_phong",
@@ -104,6 +104,24 @@ TEST_F(BenchQuick, EverySeedTechniqueIsTimedAndScoredForEveryKnob) {
     for (const char* t : {"sphere_map", "cube_map", "equirect_map"}) {
         EXPECT_TRUE(knobs[t].count("env_resolution")) << t;
         EXPECT_TRUE(knobs[t].count("view_elevation")) << t;
+    }
+}
+
+TEST_F(BenchQuick, ConfigurationsThatDrawTheSamePixelsAreTimedOnce) {
+    // Trilinear is the plugins' default filter, so texture_filter=trilinear draws the baseline's
+    // pixels: one timing for both, or noise alone would rank twins differently on the front.
+    // Anisotropic filtering draws other pixels and is timed on its own.
+    const auto time_of = [&](const std::string& technique, const std::string& knob, const std::string& value) {
+        for (const auto& r : s_rows)
+            if (r.fields.at("technique") == technique && r.fields.at("knob") == knob && r.fields.at("value") == value)
+                return r.fields.at("best_ms") + " " + r.fields.at("block_worst_ms");
+        return std::string("missing");
+    };
+    for (const char* t : {"basic_texture", "multitexture", "cube_map"}) {
+        const std::string baseline = time_of(t, "baseline", "workspace");
+        ASSERT_NE(baseline, "missing") << t;
+        EXPECT_EQ(time_of(t, "texture_filter", "trilinear"), baseline) << t;
+        EXPECT_NE(time_of(t, "texture_filter", "anisotropic_16x"), baseline) << t;
     }
 }
 
