@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
                           "Quit after this many change sets (default: at SIGINT or SIGTERM)")
         ->check(CLI::Range(0, 1000000));
     watch_cmd->add_option("--settle", watch.settle_ms,
-                          "Milliseconds of quiet that end a burst of file events (default 15)")
+                          "Milliseconds of quiet that end a burst of file events (default 5)")
         ->check(CLI::Range(0, 10000));
 
     tamarin::BenchCommandOptions bench;

@@ -18,7 +18,7 @@ namespace tamarin {
 
 struct FileWatcherOptions {
     // A burst ends after this much quiet, so that 100 saves in a row become one change set…
-    std::chrono::milliseconds settle{15};
+    std::chrono::milliseconds settle{5};
     // …but an endless stream of events never delays a report longer than this.
     std::chrono::milliseconds settle_limit{200};
 };
