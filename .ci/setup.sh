@@ -8,13 +8,14 @@
 #                  openimageio-tools: Debian's OpenImageIO CMake package exports targets for
 #                  /usr/bin/iconvert, oiiotool …, and find_package(OpenImageIO) fails without them
 #   pkg-config     libepoxy-dev libegl-dev
+#   image I/O      libpng-dev libjpeg-dev: PNG and JPEG without OpenImageIO's ~255-library closure
 #   at run time    libegl-mesa0 (Mesa's EGL, surfaceless platform) libgl1-mesa-dri (llvmpipe)
 #                  fonts-dejavu-core (contact sheet labels) gnuplot-nox (bench.png, pngcairo)
 #   tests          xvfb (test.sh starts one for the window tests)
 tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
-  libcli11-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
+  libcli11-dev libpng-dev libjpeg-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
   fonts-dejavu-core gnuplot-nox xvfb
 )
 

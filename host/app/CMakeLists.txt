@@ -11,3 +11,6 @@ target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_
   TAMARIN_VERSION="${PROJECT_VERSION}")
 tamarin_set_warnings(tamarin)
 set_target_properties(tamarin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+include(GNUInstallDirs)
+install(TARGETS tamarin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

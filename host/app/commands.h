@@ -14,6 +14,7 @@ struct ReplayOptions {
     SessionOptions session;
     std::filesystem::path out;            // "" = ./out/<workspace name>
     std::optional<int> frames;            // overrides [replay] frames
+    std::optional<int> png_compression;   // overrides [replay] png_compression
     std::optional<std::filesystem::path> compare;
     double tolerance = 1.5 / 255.0;
     std::vector<std::filesystem::path> reports;           // --report: .json or JUnit .xml
@@ -26,6 +27,7 @@ struct RunOptions {
     SessionOptions session;
     std::filesystem::path screenshot_dir;  // "" = ./out/<workspace name>
     bool screenshot_and_exit = false;      // tests: save the first frame (and the window's), quit
+    double fps = 0.0;                      // cap on animated frames per second; 0 = the display's rate
 };
 
 int run_command(const RunOptions& options);

@@ -73,6 +73,9 @@ int tamarin_main(int argc, char** argv) {
     replay_cmd->add_option("--out,-o", replay.out, "Output folder (default out/<workspace>)");
     replay_cmd->add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")
         ->check(CLI::Range(1, 100000));
+    replay_cmd->add_option("--png-compression", replay.png_compression,
+                           "zlib level 0..9 (overrides [replay] png_compression; default 1, the fastest)")
+        ->check(CLI::Range(0, 9));
     replay_cmd->add_option("--compare", replay.compare, "Folder of golden images to compare with");
     replay_cmd->add_option("--tolerance", replay.tolerance,
                            "Largest per-channel difference allowed, in [0, 1] (default 1.5/255)")
@@ -94,6 +97,9 @@ int tamarin_main(int argc, char** argv) {
     CLI::App* run_cmd = app.add_subcommand("run", "Show a workspace in a window");
     add_session_options(*run_cmd, run.session, run_size);
     run_cmd->add_option("--screenshots", run.screenshot_dir, "Folder for screenshots (key S)");
+    run_cmd->add_option("--fps", run.fps,
+                        "Most frames per second an animated shader is drawn at (default: the display's rate)")
+        ->check(CLI::Range(1.0, 1000.0));
     run_cmd->add_flag("--screenshot-and-exit", run.screenshot_and_exit,
                       "Save the first frame and the window's pixels to the screenshot folder, then quit");
 
@@ -107,7 +113,7 @@ int tamarin_main(int argc, char** argv) {
                           "Quit after this many change sets (default: at SIGINT or SIGTERM)")
         ->check(CLI::Range(0, 1000000));
     watch_cmd->add_option("--settle", watch.settle_ms,
-                          "Milliseconds of quiet that end a burst of file events (default 15)")
+                          "Milliseconds of quiet that end a burst of file events (default 5)")
         ->check(CLI::Range(0, 10000));
 
     tamarin::BenchCommandOptions bench;

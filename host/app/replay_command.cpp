@@ -9,6 +9,7 @@
 #include "app/compare_report.h"
 #include "core/atomic_file.h"
 #include "image/contact_sheet.h"
+#include "image/frame_writer.h"
 
 namespace tamarin {
 
@@ -84,13 +85,13 @@ void compare_frame(const Image& actual, double tolerance, FrameComparison& resul
 // One technique's frames: rendered (once when nothing reads time), written, then compared or
 // written as goldens. Appends one entry per frame to `results`; false when any frame failed.
 bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
-                      const fs::path& out, int frames, std::vector<LabeledImage>& first_frames,
-                      std::vector<FrameComparison>& results) {
+                      const fs::path& out, int frames, FrameWriter& writer,
+                      std::vector<LabeledImage>& first_frames, std::vector<FrameComparison>& results) {
     TechniqueRenderer& technique = renderer.technique(t);
     const Workspace& workspace = renderer.workspace();
     const double step = workspace.replay.time_step;
     const bool static_scene = !technique.is_time_dependent();
-    std::optional<Image> image;
+    std::shared_ptr<const Image> image;
     bool all_written = true;
     for (int f = 0; f < frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
@@ -109,31 +110,27 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
             FrameInfo info{static_cast<std::uint32_t>(f), f * step, f == 0 ? 0.0 : step};
             auto rendered = renderer.render_image(t, info);
             if (rendered) {
-                image = std::move(*rendered);
+                image = std::make_shared<const Image>(std::move(*rendered));
                 if (f == 0) first_frames.push_back({technique.name(), *image});
             } else {
                 image.reset();
                 fail(rendered.error());
             }
         }
+        // Written by the writer's pool in the background; a write error surfaces at the next
+        // submit or at finish() and ends the run (the disk, not this technique, is at fault).
         if (image) {
             const fs::path file = out / technique.name() / name;
-            if (auto saved = save_image(*image, file); !saved) {
-                fail(saved.error());
+            if (auto queued = writer.submit(image, file); !queued) {
+                fail(queued.error());
             } else {
                 result.image = file;
                 if (options.update_goldens) {
                     const fs::path golden = *options.update_goldens / technique.name() / name;
-                    if (auto written = save_image(*image, golden); written) {
-                        std::printf("%s: golden written\n", golden.string().c_str());
-                        result.golden = golden;
-                    } else {
-                        fail(written.error());
-                    }
+                    if (auto written = writer.submit(image, golden); written) result.golden = golden;
+                    else fail(written.error());
                 } else if (options.compare) {
                     compare_frame(*image, options.tolerance, result);
-                } else {
-                    std::printf("%s\n", file.string().c_str());
                 }
             }
         }
@@ -166,6 +163,9 @@ int replay_command(const ReplayOptions& options) {
     std::vector<LabeledImage> first_frames;
     std::vector<std::string> incomplete;
     fs::path out = options.out;
+    bool write_failed = false;
+    const int png_level = session->renderer ? session->renderer->workspace().replay.png_compression : 1;
+    const SaveOptions save{options.png_compression.value_or(png_level)};
     if (session->renderer) {
         WorkspaceRenderer& renderer = *session->renderer;
         report.workspace = renderer.workspace().name;
@@ -174,9 +174,20 @@ int replay_command(const ReplayOptions& options) {
         remove_stale_temporaries(out);
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
             remove_stale_temporaries(out / renderer.technique(t).name());
+        // Encoding is most of a replay's time: it runs on a pool beside this (render) thread, and
+        // files appear, and their paths are printed, in frame order.
+        FrameWriterOptions writer_options;
+        writer_options.save = save;
+        if (!options.compare)
+            writer_options.on_written = [](const fs::path& file) { std::printf("%s\n", file.string().c_str()); };
+        FrameWriter writer(std::move(writer_options));
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            if (!replay_technique(renderer, t, options, out, frames, first_frames, report.frames))
+            if (!replay_technique(renderer, t, options, out, frames, writer, first_frames, report.frames))
                 incomplete.push_back(renderer.technique(t).name());
+        if (auto written = writer.finish(); !written) {
+            print_diagnostic(written.error());
+            write_failed = true;
+        }
     }
     // A technique that did not build: every frame it was asked for is an error case.
     for (const auto& failure : session->failed) {
@@ -196,7 +207,7 @@ int replay_command(const ReplayOptions& options) {
     if (first_frames.size() > 1) {
         auto sheet = make_contact_sheet(first_frames);
         const fs::path file = out / "contact_sheet.png";
-        Status saved = sheet ? save_image(*sheet, file) : Status(sheet.error());
+        Status saved = sheet ? save_image(*sheet, file, save) : Status(sheet.error());
         if (saved) std::printf("%s\n", file.string().c_str());
         else {
             print_diagnostic(saved.error());
@@ -221,7 +232,8 @@ int replay_command(const ReplayOptions& options) {
                                            " techniques did not build or write every frame: " + names +
                                            "; the other techniques' frames are complete"));
     }
-    if (!incomplete.empty() || sheet_failed || report.count(FrameOutcome::error) > 0) return k_exit_error;
+    if (!incomplete.empty() || sheet_failed || write_failed || report.count(FrameOutcome::error) > 0)
+        return k_exit_error;
     if (report.count(FrameOutcome::mismatch) + report.count(FrameOutcome::missing_golden) > 0) return k_exit_mismatch;
     return k_exit_ok;
 }

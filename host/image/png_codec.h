@@ -1,0 +1,38 @@
+// PNG through libpng and JPEG through libjpeg directly (inside image/ only): the encoder every
+// PNG output goes through, and the decoders for PNG and JPEG textures and golden images, so that
+// none of these needs OpenImageIO.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+
+namespace tamarin::detail {
+
+// The whole file in memory: IHDR, sRGB (gAMA 1.0 for linear 8-bit images), IDAT, IEND, and no
+// time or text chunks, so the same image and level always give the same bytes. u8 images of 1 to
+// 4 channels are written as they are (grey, grey+alpha, RGB, RGBA, straight alpha); f32 images
+// are encoded to 8-bit sRGB first (alpha clamped, not encoded).
+// `compression_level` is zlib's, 0..9: 0 stores, 1 (replay's default) is the fastest that
+// compresses, 9 the smallest. At level 6, as before, deflate was 84 % of a replay's CPU, for
+// files a quarter smaller (120 animated 512² frames: 3.3 MB against 4.3 MB at level 1).
+Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compression_level);
+
+// What a file's first bytes say it is; `unknown` goes to OpenImageIO.
+enum class FileSignature { png, jpeg, unknown };
+FileSignature file_signature(const std::filesystem::path& file);
+
+// PNG and JPEG decoding with load_image's rules (image.h): 8-bit stays u8 (linear when a PNG's
+// gAMA says 1.0), 16-bit becomes f32 linear, palettes and tRNS become RGB(A), limits are checked
+// before any pixel is read, and a corrupt or truncated file is an error whose message starts
+// "corrupt or unsupported image: ". Errors carry no file name; load_image adds it.
+Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits);
+Expected<Image> decode_jpeg(const std::filesystem::path& file, const ImageLimits& limits);
+
+// The limit checks shared by every decoder; an empty string when the size is within them.
+std::string check_limits(std::int64_t width, std::int64_t height, const ImageLimits& limits);
+
+}  // namespace tamarin::detail
