@@ -51,7 +51,8 @@ tam_result PluginInstance::set_floats(tam_uniform_sink* sink, const char* name,
 Status PluginInstance::update(const tam_frame& frame) {
     const tam_plugin& table = m_library->table();
     if (!table.update) return ok_status();
-    static const tam_uniform_sink_api api{&PluginInstance::set_floats};
+    static const tam_uniform_sink_api api{&PluginInstance::set_floats,
+                                          static_cast<uint32_t>(sizeof(tam_uniform_sink_api))};
     const tam_result result =
         table.update(m_state, &frame, &api, reinterpret_cast<tam_uniform_sink*>(this));
     if (result != TAM_OK)

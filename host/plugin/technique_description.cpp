@@ -1,5 +1,6 @@
 #include "plugin/technique_description.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -62,6 +63,42 @@ bool in_range(E value, int count) {
     const int v = static_cast<int>(value);
     return v >= 0 && v < count;
 }
+
+// One element of a plugin's array, strided by the plugin's element size: the host reads what
+// both headers know and zero-fills the fields the plugin's older header lacks, so they take
+// their defaults. (memcpy, not a cast: the plugin's stride need not keep T's alignment.)
+template <class T>
+T element(const T* array, uint32_t stride, uint32_t i) {
+    T out{};
+    std::memcpy(&out, reinterpret_cast<const unsigned char*>(array) + std::size_t{stride} * i,
+                std::min<std::size_t>(stride, sizeof(T)));
+    return out;
+}
+
+// The stride a plugin declared for one array: 0 is the v1 size; less than that is refused, as
+// is anything absurd (a plugin writing garbage into the field).
+Expected<uint32_t> element_size(uint32_t declared, uint32_t v1_size, const char* field,
+                                const Validator& v) {
+    if (declared == 0) return v1_size;
+    if (declared < v1_size || declared > 65536 || declared % alignof(void*) != 0)
+        return v.fail(field, "expected 0 or the plugin's sizeof of the element (at least " +
+                                 std::to_string(v1_size) + ", a multiple of " +
+                                 std::to_string(alignof(void*)) + "), got " +
+                                 std::to_string(declared));
+    return declared;
+}
+
+struct GeneratorInfo {
+    tam_generator generator;
+    const char* image;  // the deprecated string spelling, and the host's own name
+};
+constexpr GeneratorInfo k_generators[] = {
+    {TAM_GENERATOR_NONE, ""},
+    {TAM_GENERATOR_CHECKER, "generate:checker"},
+    {TAM_GENERATOR_GRADIENT, "generate:gradient"},
+    {TAM_GENERATOR_ENVIRONMENT, "generate:environment"},
+};
+static_assert(std::size(k_generators) == TAM_GENERATOR_COUNT_);
 
 }  // namespace
 
@@ -182,9 +219,16 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                                       " textures, got NULL");
     if (desc.pass_count > 64 || desc.uniform_count > 1024 || desc.texture_count > 32)
         return v.fail("counts", "expected at most 64 passes, 1024 uniforms and 32 textures");
+    const auto pass_size = element_size(desc.pass_size, TAM_PASS_DESC_V1_SIZE, "pass_size", v);
+    const auto uniform_size = element_size(desc.uniform_size, TAM_UNIFORM_DESC_V1_SIZE, "uniform_size", v);
+    const auto texture_size = element_size(desc.texture_size, TAM_TEXTURE_DESC_V1_SIZE, "texture_size", v);
+    const auto target_size = element_size(desc.render_target_size, TAM_RENDER_TARGET_DESC_V1_SIZE,
+                                          "render_target_size", v);
+    for (const auto* size : {&pass_size, &uniform_size, &texture_size, &target_size})
+        if (!*size) return size->error();
 
     for (uint32_t i = 0; i < desc.pass_count; ++i) {
-        const tam_pass_desc& p = desc.passes[i];
+        const tam_pass_desc p = element(desc.passes, *pass_size, i);
         PassDescription pass;
         pass.name = p.name ? p.name : "pass" + std::to_string(i);
         if (p.vertex_shader == nullptr || *p.vertex_shader == '\0')
@@ -194,23 +238,23 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                           "expected a shader path, got NULL");
         pass.vertex_shader = p.vertex_shader;
         pass.fragment_shader = p.fragment_shader;
-        if (!in_range(p.clear, TAM_CLEAR_COLOR_DEPTH + 1))
+        if (!in_range(p.clear, TAM_CLEAR_COUNT_))
             return v.fail(indexed("passes", i, "clear"), "expected a tam_clear value, got " +
                                                              std::to_string(static_cast<int>(p.clear)));
-        if (!in_range(p.depth, TAM_DEPTH_OFF + 1))
+        if (!in_range(p.depth, TAM_DEPTH_COUNT_))
             return v.fail(indexed("passes", i, "depth"), "expected a tam_depth value, got " +
                                                              std::to_string(static_cast<int>(p.depth)));
-        if (!in_range(p.blend, TAM_BLEND_MULTIPLY + 1))
+        if (!in_range(p.blend, TAM_BLEND_COUNT_))
             return v.fail(indexed("passes", i, "blend"), "expected a tam_blend value, got " +
                                                              std::to_string(static_cast<int>(p.blend)));
-        if (!in_range(p.cull, TAM_CULL_NONE + 1))
+        if (!in_range(p.cull, TAM_CULL_COUNT_))
             return v.fail(indexed("passes", i, "cull"), "expected a tam_cull value, got " +
                                                             std::to_string(static_cast<int>(p.cull)));
         pass.clear = p.clear == TAM_CLEAR_DEFAULT ? TAM_CLEAR_COLOR_DEPTH : p.clear;
         pass.depth = p.depth == TAM_DEPTH_DEFAULT ? TAM_DEPTH_LESS_WRITE : p.depth;
         pass.blend = p.blend == TAM_BLEND_DEFAULT ? TAM_BLEND_OPAQUE : p.blend;
         pass.cull = p.cull == TAM_CULL_DEFAULT ? TAM_CULL_BACK : p.cull;
-        if (!in_range(p.geometry, TAM_GEOMETRY_FULLSCREEN + 1))
+        if (!in_range(p.geometry, TAM_GEOMETRY_COUNT_))
             return v.fail(indexed("passes", i, "geometry"), "expected a tam_geometry value, got " +
                                                                 std::to_string(static_cast<int>(p.geometry)));
         pass.geometry = p.geometry;
@@ -228,17 +272,17 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                                             " render targets, got NULL");
     if (desc.render_target_count > 16) return v.fail("render_target_count", "expected at most 16");
     for (uint32_t i = 0; i < desc.render_target_count; ++i) {
-        const tam_render_target_desc& t = desc.render_targets[i];
+        const tam_render_target_desc t = element(desc.render_targets, *target_size, i);
         if (!is_identifier(t.name))
             return v.fail(indexed("render_targets", i, "name"), "expected a GLSL identifier, got " +
                                                                     std::string(t.name ? "'" + std::string(t.name) + "'" : "NULL"));
         const std::string field = std::string("render_targets[") + std::to_string(i) + "] '" + t.name + "'";
         for (const auto& other : out.render_targets)
             if (other.name == t.name) return v.fail(field + ".name", "expected a unique name");
-        if (!in_range(t.kind, TAM_TARGET_CUBE + 1))
+        if (!in_range(t.kind, TAM_TARGET_KIND_COUNT_))
             return v.fail(field + ".kind", "expected TAM_TARGET_2D or TAM_TARGET_CUBE, got " +
                                                std::to_string(static_cast<int>(t.kind)));
-        if (!in_range(t.format, TAM_FORMAT_RGBA32F + 1))
+        if (!in_range(t.format, TAM_FORMAT_COUNT_))
             return v.fail(field + ".format", "expected a tam_target_format, got " +
                                                  std::to_string(static_cast<int>(t.format)));
         if (t.width > 8192 || t.height > 8192)
@@ -262,7 +306,7 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
 
     std::set<std::string> names;
     for (uint32_t i = 0; i < desc.uniform_count; ++i) {
-        const tam_uniform_desc& u = desc.uniforms[i];
+        const tam_uniform_desc u = element(desc.uniforms, *uniform_size, i);
         if (!is_identifier(u.name))
             return v.fail(indexed("uniforms", i, "name"), "expected a GLSL identifier, got " +
                                                               std::string(u.name ? "'" + std::string(u.name) + "'" : "NULL"));
@@ -308,37 +352,47 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
     }
 
     for (uint32_t i = 0; i < desc.texture_count; ++i) {
-        const tam_texture_desc& t = desc.textures[i];
+        const tam_texture_desc t = element(desc.textures, *texture_size, i);
         if (!is_identifier(t.sampler))
             return v.fail(indexed("textures", i, "sampler"), "expected a GLSL identifier, got " +
                                                                  std::string(t.sampler ? "'" + std::string(t.sampler) + "'" : "NULL"));
         const std::string field = std::string("textures[") + std::to_string(i) + "] '" + t.sampler + "'";
         if (!names.insert(t.sampler).second)
             return v.fail(field + ".sampler", "expected a name not used by another uniform or texture");
-        if (!in_range(t.kind, TAM_TEXTURE_CUBE + 1))
+        if (!in_range(t.kind, TAM_TEXTURE_KIND_COUNT_))
             return v.fail(field + ".kind", "expected TAM_TEXTURE_2D or TAM_TEXTURE_CUBE, got " +
                                                std::to_string(static_cast<int>(t.kind)));
-        if (!in_range(t.filter, TAM_FILTER_ANISOTROPIC + 1))
+        if (!in_range(t.filter, TAM_FILTER_COUNT_))
             return v.fail(field + ".filter", "expected a tam_filter, got " +
                                                  std::to_string(static_cast<int>(t.filter)));
-        if (!in_range(t.wrap, TAM_WRAP_MIRROR + 1))
+        if (!in_range(t.wrap, TAM_WRAP_COUNT_))
             return v.fail(field + ".wrap", "expected a tam_wrap, got " +
                                                std::to_string(static_cast<int>(t.wrap)));
         TextureDescription texture;
         texture.sampler = t.sampler;
         texture.kind = t.kind;
-        if (t.default_image) {
+        if (!in_range(t.default_generator, TAM_GENERATOR_COUNT_))
+            return v.fail(field + ".default_generator", "expected a tam_generator, got " +
+                                                            std::to_string(static_cast<int>(t.default_generator)));
+        tam_generator generator = t.default_generator;
+        if (t.default_image) {  // deprecated spelling, still read for plugins built before
             const std::string image = t.default_image;
-            if (image != "generate:checker" && image != "generate:gradient" &&
-                image != "generate:environment")
+            if (generator != TAM_GENERATOR_NONE)
+                return v.fail(field + ".default_image",
+                              "expected NULL when default_generator is set (default_image is its "
+                              "deprecated spelling), got '" + image + "'");
+            for (const auto& g : k_generators)
+                if (g.generator != TAM_GENERATOR_NONE && image == g.image) generator = g.generator;
+            if (generator == TAM_GENERATOR_NONE)
                 return v.fail(field + ".default_image",
                               "expected NULL, \"generate:checker\", \"generate:gradient\" or "
                               "\"generate:environment\", got '" + image + "'");
-            if (t.kind == TAM_TEXTURE_CUBE && image != "generate:environment")
-                return v.fail(field + ".default_image",
-                              "a cube slot's default image must be \"generate:environment\"");
-            texture.default_image = image;
         }
+        if (t.kind == TAM_TEXTURE_CUBE && generator != TAM_GENERATOR_NONE &&
+            generator != TAM_GENERATOR_ENVIRONMENT)
+            return v.fail(field + (t.default_image ? ".default_image" : ".default_generator"),
+                          "a cube slot's default image must be TAM_GENERATOR_ENVIRONMENT");
+        texture.default_image = k_generators[generator].image;
         if (t.render_target) {
             const RenderTargetDescription* target = out.find_target(t.render_target);
             if (!target)

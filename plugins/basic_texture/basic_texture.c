@@ -21,13 +21,12 @@ static const tam_uniform_desc k_uniforms[] = {
 };
 
 static const tam_texture_desc k_textures[] = {
-    {.sampler = "tex", .default_image = "generate:checker"},
+    {.sampler = "tex", .default_generator = TAM_GENERATOR_CHECKER},
 };
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    TAM_SET_TECHNIQUE(out, "Basic texturing: one 2D texture (seed §2.1)", k_passes, k_uniforms, k_textures);
-    return TAM_OK;
+    return TAM_SET_TECHNIQUE(out, "Basic texturing: one 2D texture (seed §2.1)", k_passes, k_uniforms, k_textures);
 }
 
 /* The texel at the exact (u, v), through the same scale and offset. */

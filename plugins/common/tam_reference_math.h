@@ -1,5 +1,4 @@
-/* Helpers shared by the seed plugins (plain C99, header only): describe() for static arrays,
- * the Phong uniform list, and double-precision vector helpers for reference shading.
+/* Helpers shared by the seed plugins (plain C99, header only): the Phong uniform list, and double-precision vector helpers for reference shading.
  * The reference is what a technique should produce, so it uses the exact formulas: the
  * reflection from the analytic normal, the environment evaluated directly, Phong with
  * 0^0 = 1. */
@@ -8,7 +7,7 @@
 
 #include <math.h>
 
-#include "tamarin/plugin.h"
+#include "tamarin/plugin_helpers.h"
 
 static inline double tam_dot3(const double a[3], const double b[3]) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -72,18 +71,6 @@ static inline tam_result tam_base_and_environment(const tam_reference_sample* s,
         return TAM_ERROR_FAILED;
     return TAM_OK;
 }
-
-/* describe() for a technique made of static arrays: passes, uniforms and textures. */
-#define TAM_SET_TECHNIQUE(out, text, passes_, uniforms_, textures_)  \
-    do {                                                             \
-        (out)->description = (text);                                 \
-        (out)->passes = (passes_);                                   \
-        (out)->pass_count = TAM_ARRAY_COUNT(passes_);                \
-        (out)->uniforms = (uniforms_);                               \
-        (out)->uniform_count = TAM_ARRAY_COUNT(uniforms_);           \
-        (out)->textures = (textures_);                               \
-        (out)->texture_count = TAM_ARRAY_COUNT(textures_);           \
-    } while (0)
 
 /* The light and material uniforms every Phong technique declares, fed by host semantics. */
 #define TAM_PHONG_UNIFORMS                                                                              \

@@ -15,14 +15,13 @@ static const tam_uniform_desc k_uniforms[] = {
 };
 
 static const tam_texture_desc k_textures[] = {
-    {.sampler = "baseMap", .default_image = "generate:checker"},
-    {.sampler = "cubeMap", .kind = TAM_TEXTURE_CUBE, .default_image = "generate:environment"},
+    {.sampler = "baseMap", .default_generator = TAM_GENERATOR_CHECKER},
+    {.sampler = "cubeMap", .kind = TAM_TEXTURE_CUBE, .default_generator = TAM_GENERATOR_ENVIRONMENT},
 };
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    TAM_SET_TECHNIQUE(out, "Cube mapping with Phong lighting (seed §2.4)", k_passes, k_uniforms, k_textures);
-    return TAM_OK;
+    return TAM_SET_TECHNIQUE(out, "Cube mapping with Phong lighting (seed §2.4)", k_passes, k_uniforms, k_textures);
 }
 
 static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,

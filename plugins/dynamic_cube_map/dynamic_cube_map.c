@@ -39,16 +39,16 @@ static const tam_uniform_desc k_uniforms[] = {
 };
 
 static const tam_texture_desc k_textures[] = {
-    {.sampler = "baseMap", .default_image = "generate:checker"},
+    {.sampler = "baseMap", .default_generator = TAM_GENERATOR_CHECKER},
     {.sampler = "cubeMap", .kind = TAM_TEXTURE_CUBE, .render_target = "surroundings"},
 };
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    TAM_SET_TECHNIQUE(out, "Dynamic cube map: surroundings rendered into a cube target, then sampled", k_passes, k_uniforms, k_textures);
-    out->render_targets = k_targets;
-    out->render_target_count = TAM_ARRAY_COUNT(k_targets);
-    return TAM_OK;
+    const tam_result result = TAM_SET_TECHNIQUE(
+        out, "Dynamic cube map: surroundings rendered into a cube target, then sampled", k_passes,
+        k_uniforms, k_textures);
+    return result != TAM_OK ? result : TAM_SET_RENDER_TARGETS(out, k_targets);
 }
 
 TAM_DEFINE_PLUGIN("dynamic_cube_map", describe)

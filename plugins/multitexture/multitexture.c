@@ -21,14 +21,13 @@ static const tam_uniform_desc k_uniforms[] = {
 };
 
 static const tam_texture_desc k_textures[] = {
-    {.sampler = "tex1", .default_image = "generate:checker"},
-    {.sampler = "tex2", .default_image = "generate:gradient"},
+    {.sampler = "tex1", .default_generator = TAM_GENERATOR_CHECKER},
+    {.sampler = "tex2", .default_generator = TAM_GENERATOR_GRADIENT},
 };
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    TAM_SET_TECHNIQUE(out, "Multitexturing: two 2D textures multiplied (seed §2.2)", k_passes, k_uniforms, k_textures);
-    return TAM_OK;
+    return TAM_SET_TECHNIQUE(out, "Multitexturing: two 2D textures multiplied (seed §2.2)", k_passes, k_uniforms, k_textures);
 }
 
 static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,

@@ -32,15 +32,14 @@ static const tam_uniform_desc k_uniforms[] = {
 };
 
 static const tam_texture_desc k_textures[] = {
-    {.sampler = "colorMap", .default_image = "generate:checker"},
+    {.sampler = "colorMap", .default_generator = TAM_GENERATOR_CHECKER},
     /* Made for the workspace's camera from the same environment as the cube maps. */
-    {.sampler = "envMap", .default_image = "generate:environment", .wrap = TAM_WRAP_CLAMP},
+    {.sampler = "envMap", .default_generator = TAM_GENERATOR_ENVIRONMENT, .wrap = TAM_WRAP_CLAMP},
 };
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    TAM_SET_TECHNIQUE(out, SPHERE_MAP_DESCRIPTION, k_passes, k_uniforms, k_textures);
-    return TAM_OK;
+    return TAM_SET_TECHNIQUE(out, SPHERE_MAP_DESCRIPTION, k_passes, k_uniforms, k_textures);
 }
 
 /* What sphere mapping approximates: the environment in the exact reflected direction. */

@@ -21,14 +21,13 @@ static const tam_uniform_desc k_uniforms[] = {
 };
 
 static const tam_texture_desc k_textures[] = {
-    {.sampler = "colorMap", .default_image = "generate:checker"},
-    {.sampler = "envMap", .default_image = "generate:environment", .wrap = TAM_WRAP_CLAMP},
+    {.sampler = "colorMap", .default_generator = TAM_GENERATOR_CHECKER},
+    {.sampler = "envMap", .default_generator = TAM_GENERATOR_ENVIRONMENT, .wrap = TAM_WRAP_CLAMP},
 };
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
-    TAM_SET_TECHNIQUE(out, "Sphere mapping with Phong lighting (seed §2.3)", k_passes, k_uniforms, k_textures);
-    return TAM_OK;
+    return TAM_SET_TECHNIQUE(out, "Sphere mapping with Phong lighting (seed §2.3)", k_passes, k_uniforms, k_textures);
 }
 
 static tam_result shade_reference(const tam_reference_sample* s, const tam_reference_api* api,

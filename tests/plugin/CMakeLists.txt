@@ -8,6 +8,15 @@ foreach(plugin wrong_abi small_struct no_entry refuses_host name_mismatch bad_de
 endforeach()
 target_link_libraries(test_plugin_pulse PRIVATE m)
 
+# ABI growth, both ways: a plugin built against the frozen v1 header of 2026-12-12 (before the
+# element sizes were appended), and one whose elements are larger than this host's.
+foreach(plugin v1_header future_header)
+  tamarin_add_plugin(test_plugin_${plugin} SOURCES plugins/${plugin}.c OUTPUT_DIR ${test_plugin_dir})
+  set_target_properties(test_plugin_${plugin} PROPERTIES OUTPUT_NAME ${plugin})
+  list(APPEND test_plugins test_plugin_${plugin})
+endforeach()
+target_include_directories(test_plugin_v1_header BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/v1_2026_12_12)
+
 tamarin_add_test(plugin_test SOURCES plugin_library_test.cpp technique_description_test.cpp
                  header_cxx_check.cpp
                  LIBS tamarin::plugin LABEL unit)

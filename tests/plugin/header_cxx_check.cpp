@@ -1,5 +1,6 @@
 // The plugin header compiles as C++ too (the C plugins compile it as C99 with -Wpedantic).
 #include "tamarin/plugin.h"
+#include "tamarin/plugin_helpers.h"  // the helpers compile as C++ too
 
 #include <type_traits>
 

@@ -117,6 +117,56 @@ TEST_F(PluginLoad, TableFromBeforeAnAppendedFieldStillLoads) {
     EXPECT_TRUE((*library)->describe().ok());
 }
 
+TEST_F(PluginLoad, PluginBuiltAgainstTheV1HeaderLoadsDescribesAndUpdates) {
+    auto library = registry.load("v1_header");
+    ASSERT_TRUE(library.ok()) << format_diagnostic(library.error());
+    auto description = (*library)->describe();
+    ASSERT_TRUE(description.ok()) << format_diagnostic(description.error());
+    ASSERT_EQ(description->passes.size(), 2u);
+    EXPECT_EQ(description->passes[1].name, "second");
+    EXPECT_EQ(description->passes[1].blend, TAM_BLEND_ADDITIVE);
+    ASSERT_EQ(description->uniforms.size(), 3u);
+    EXPECT_EQ(description->uniforms[2].name, "u_gain");
+    EXPECT_EQ(description->uniforms[2].default_value[0], 2.0f);
+    EXPECT_EQ(description->uniforms[2].max_value, 4.0f);
+    ASSERT_EQ(description->textures.size(), 2u);
+    EXPECT_EQ(description->textures[0].default_image, "generate:checker");  // the string spelling
+    EXPECT_EQ(description->textures[1].default_image, "generate:environment");
+    EXPECT_EQ(description->textures[1].filter, TAM_FILTER_NEAREST);
+
+    const TechniqueDescription described = *description;
+    auto instance = PluginInstance::create(*library, described);
+    ASSERT_TRUE(instance.ok()) << format_diagnostic(instance.error());
+    tam_frame frame{sizeof(tam_frame), 3, 0.05, 0.0166, 64, 64};
+    ASSERT_TRUE((*instance)->update(frame).ok());
+    const auto gain = (*instance)->values().find("u_gain");
+    ASSERT_NE(gain, (*instance)->values().end());
+    EXPECT_EQ(gain->second.at(0), 3.0f);  // frame 3 % 4, through the v1 sink table
+}
+
+TEST_F(PluginLoad, PluginWithLargerElementsIsStridedByItsOwnSizes) {
+    auto library = registry.load("future_header");
+    ASSERT_TRUE(library.ok()) << format_diagnostic(library.error());
+    auto description = (*library)->describe();
+    ASSERT_TRUE(description.ok()) << format_diagnostic(description.error());
+    ASSERT_EQ(description->passes.size(), 2u);
+    EXPECT_EQ(description->passes[0].target, "side");
+    EXPECT_EQ(description->passes[1].name, "main");
+    EXPECT_EQ(description->passes[1].cull, TAM_CULL_NONE);
+    ASSERT_EQ(description->uniforms.size(), 3u);
+    EXPECT_EQ(description->uniforms[1].default_value[2], 0.75f);
+    EXPECT_EQ(description->uniforms[2].name, "u_gain");
+    EXPECT_EQ(description->uniforms[2].min_value, 1.0f);
+    ASSERT_EQ(description->textures.size(), 2u);
+    EXPECT_EQ(description->textures[0].default_image, "generate:gradient");
+    EXPECT_EQ(description->textures[1].render_target, "side");
+    EXPECT_EQ(description->textures[1].wrap, TAM_WRAP_CLAMP);
+    ASSERT_EQ(description->render_targets.size(), 1u);
+    EXPECT_EQ(description->render_targets[0].width, 64u);
+    EXPECT_EQ(description->render_targets[0].height, 32u);
+    EXPECT_EQ(description->render_targets[0].format, TAM_FORMAT_RGBA8_SRGB);
+}
+
 TEST_F(PluginLoad, SeedPluginsProvideReferenceShading) {
     for (const char* name : {"basic_texture", "multitexture", "sphere_map", "sphere_map_fragment",
                              "sphere_map_phong", "cube_map", "cube_map_phong"}) {

@@ -21,6 +21,11 @@ struct DescriptorFixture : ::testing::Test {
         desc.struct_size = sizeof desc;
         desc.passes = &pass;
         desc.pass_count = 1;
+        // As the TAM_SET_* helpers write them: this header's element sizes.
+        desc.pass_size = sizeof pass;
+        desc.uniform_size = sizeof uniforms[0];
+        desc.texture_size = sizeof texture;
+        desc.render_target_size = sizeof(tam_render_target_desc);
     }
     std::string error() {
         auto result = validate_description(desc, "p", "p.so");
@@ -112,6 +117,65 @@ TEST_F(PluginDescriptor, TextureDefaultImageMustBeKnown) {
     desc.texture_count = 1;
     EXPECT_NE(error().find("textures[0] 'tex'.default_image: expected NULL, \"generate:checker\""),
               std::string::npos);
+}
+
+TEST_F(PluginDescriptor, TypedGeneratorAndItsDeprecatedStringAgree) {
+    texture.sampler = "tex";
+    texture.default_generator = TAM_GENERATOR_CHECKER;
+    desc.textures = &texture;
+    desc.texture_count = 1;
+    auto typed = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(typed.ok());
+    texture.default_generator = TAM_GENERATOR_NONE;
+    texture.default_image = "generate:checker";
+    auto spelled = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(spelled.ok());
+    EXPECT_EQ(typed->textures[0].default_image, spelled->textures[0].default_image);
+    texture.default_generator = TAM_GENERATOR_GRADIENT;  // both: which one was meant?
+    EXPECT_NE(error().find("'tex'.default_image: expected NULL when default_generator is set"),
+              std::string::npos);
+    texture.default_image = nullptr;
+    texture.default_generator = TAM_GENERATOR_COUNT_;
+    EXPECT_NE(error().find("'tex'.default_generator: expected a tam_generator, got 4"),
+              std::string::npos);
+    texture.kind = TAM_TEXTURE_CUBE;
+    texture.default_generator = TAM_GENERATOR_CHECKER;
+    EXPECT_NE(error().find("a cube slot's default image must be TAM_GENERATOR_ENVIRONMENT"),
+              std::string::npos);
+}
+
+TEST_F(PluginDescriptor, ElementSizeBelowV1IsRefusedAndZeroIsV1) {
+    desc.pass_size = TAM_PASS_DESC_V1_SIZE - 8;
+    EXPECT_NE(error().find("pass_size: expected 0 or the plugin's sizeof of the element (at least " +
+                           std::to_string(TAM_PASS_DESC_V1_SIZE)),
+              std::string::npos);
+    desc.pass_size = 0;
+    EXPECT_TRUE(validate_description(desc, "p", "p.so").ok());
+    desc.uniform_size = 3;
+    EXPECT_NE(error().find("uniform_size: expected 0"), std::string::npos);
+}
+
+TEST_F(PluginDescriptor, FieldsBeyondAV1ElementSizeAreNotRead) {
+    texture.sampler = "tex";
+    texture.default_generator = TAM_GENERATOR_COUNT_;  // would be refused if it were read
+    desc.textures = &texture;
+    desc.texture_count = 1;
+    desc.texture_size = 0;  // a plugin built before default_generator existed
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->textures[0].default_image, "");
+}
+
+TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
+    // The frozen sizes must not follow the structs as fields are appended: these are the
+    // sizeof values of the v1 header of 2026-12-12 on LP64 (tests/plugin/abi/v1_2026_12_12).
+    if constexpr (sizeof(void*) == 8) {
+        EXPECT_EQ(TAM_PASS_DESC_V1_SIZE, 72u);
+        EXPECT_EQ(TAM_UNIFORM_DESC_V1_SIZE, 96u);
+        EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, 40u);
+        EXPECT_EQ(TAM_RENDER_TARGET_DESC_V1_SIZE, 24u);
+    }
+    EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, offsetof(tam_texture_desc, default_generator));
 }
 
 TEST(PluginSemantics, NamesRoundTrip) {

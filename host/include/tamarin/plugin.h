@@ -7,6 +7,7 @@
  * [SECTION] Reference shading (optional)
  * [SECTION] The plugin table and its entry point
  * [SECTION] ABI changes log
+ * [SECTION] How to append a field
  *
  * [SECTION] Overview
  * A technique plugin is a shared library exporting exactly one symbol, tam_get_plugin. The host
@@ -20,6 +21,15 @@
  * object names cross this boundary. In every descriptor struct a zeroed field means "default";
  * the default is written beside the field. Strings are UTF-8 and NUL-terminated; the host copies
  * what it needs during the call, so a plugin may return pointers to static data.
+ *
+ * Growth: every struct here only ever gains fields at its end. Tables the host hands out and
+ * the plugin table carry struct_size; the element arrays a plugin returns (passes, uniforms,
+ * textures, render targets) are strided by the element size the plugin writes into
+ * tam_technique_desc (TAM_SET_TECHNIQUE in tamarin/plugin_helpers.h does it). The host reads
+ * min(its size, the plugin's size) of each element and zero-fills the rest, so an older plugin
+ * gets the defaults of every field it does not know, and a newer plugin's extra fields are
+ * skipped. Enums keep 0 for "default" (or "invalid" where there is no default) and end in a
+ * _COUNT_ sentinel that is never a valid value.
  *
  * Threads: the host calls a plugin from one thread at a time.
  */
@@ -48,13 +58,15 @@ typedef enum tam_result {
     TAM_ERROR_INVALID_ARGUMENT = 1, /* the host passed something the plugin cannot use */
     TAM_ERROR_UNSUPPORTED = 2,      /* the host lacks something the plugin needs */
     TAM_ERROR_OUT_OF_MEMORY = 3,
-    TAM_ERROR_FAILED = 4            /* anything else; the plugin should have logged why */
+    TAM_ERROR_FAILED = 4,           /* anything else; the plugin should have logged why */
+    TAM_RESULT_COUNT_
 } tam_result;
 
 typedef enum tam_log_level {
-    TAM_LOG_INFO = 0,
+    TAM_LOG_INFO = 0,               /* default */
     TAM_LOG_WARNING = 1,
-    TAM_LOG_ERROR = 2
+    TAM_LOG_ERROR = 2,
+    TAM_LOG_COUNT_
 } tam_log_level;
 
 /* What the host offers every call. */
@@ -130,7 +142,8 @@ typedef struct tam_uniform_desc {
 
 typedef enum tam_texture_kind {
     TAM_TEXTURE_2D = 0,         /* default */
-    TAM_TEXTURE_CUBE = 1
+    TAM_TEXTURE_CUBE = 1,
+    TAM_TEXTURE_KIND_COUNT_
 } tam_texture_kind;
 
 typedef enum tam_filter {
@@ -138,39 +151,56 @@ typedef enum tam_filter {
     TAM_FILTER_NEAREST,
     TAM_FILTER_BILINEAR,
     TAM_FILTER_TRILINEAR,
-    TAM_FILTER_ANISOTROPIC      /* trilinear + 16× anisotropy where the driver has it */
+    TAM_FILTER_ANISOTROPIC,     /* trilinear + 16× anisotropy where the driver has it */
+    TAM_FILTER_COUNT_
 } tam_filter;
 
 typedef enum tam_wrap {
     TAM_WRAP_DEFAULT = 0,       /* = TAM_WRAP_REPEAT */
     TAM_WRAP_REPEAT,
     TAM_WRAP_CLAMP,
-    TAM_WRAP_MIRROR
+    TAM_WRAP_MIRROR,
+    TAM_WRAP_COUNT_
 } tam_wrap;
+
+/* An image the host generates for a texture slot the workspace leaves unbound. */
+typedef enum tam_generator {
+    TAM_GENERATOR_NONE = 0,     /* default: the workspace must bind an image */
+    TAM_GENERATOR_CHECKER,      /* 2D: an 8×8 checkerboard */
+    TAM_GENERATOR_GRADIENT,     /* 2D: a colour ramp */
+    TAM_GENERATOR_ENVIRONMENT,  /* the procedural environment: a cube map for cube slots, a
+                                 * sphere map for the scene's camera on 2D slots */
+    TAM_GENERATOR_COUNT_
+} tam_generator;
 
 typedef struct tam_texture_desc {
     const char* sampler;        /* required: the GLSL sampler uniform name */
     tam_texture_kind kind;      /* 0 = 2D */
-    /* Image used when the workspace binds none, or NULL (then the workspace must bind one):
-     * "generate:checker", "generate:gradient" (2D), "generate:environment" (the procedural
-     * environment: a cube map for cube slots, a sphere map for the scene's camera on 2D slots). */
+    /* Deprecated, use default_generator: the same images named by strings, "generate:checker",
+     * "generate:gradient", "generate:environment"; NULL = none. Still read for plugins built
+     * before default_generator; setting both is refused. */
     const char* default_image;
     tam_filter filter;          /* 0 = trilinear */
     tam_wrap wrap;              /* 0 = repeat (cube maps always clamp, with seamless filtering) */
     /* Sample this technique's render target (by name) instead of an image; 0 = an image. */
     const char* render_target;
+    /* Appended. The image used when the workspace binds none; 0 = none (the workspace must
+     * bind one). A cube slot takes only TAM_GENERATOR_ENVIRONMENT. */
+    tam_generator default_generator;
 } tam_texture_desc;
 
 typedef enum tam_target_kind {
     TAM_TARGET_2D = 0,          /* default */
-    TAM_TARGET_CUBE = 1         /* six faces; a pass drawing into it runs once per face */
+    TAM_TARGET_CUBE = 1,        /* six faces; a pass drawing into it runs once per face */
+    TAM_TARGET_KIND_COUNT_
 } tam_target_kind;
 
 typedef enum tam_target_format {
     TAM_FORMAT_DEFAULT = 0,     /* = TAM_FORMAT_RGBA16F */
     TAM_FORMAT_RGBA8_SRGB,
     TAM_FORMAT_RGBA16F,
-    TAM_FORMAT_RGBA32F
+    TAM_FORMAT_RGBA32F,
+    TAM_FORMAT_COUNT_
 } tam_target_format;
 
 /* An offscreen colour (+ depth) target that passes draw into and later passes sample. */
@@ -183,7 +213,8 @@ typedef struct tam_render_target_desc {
 
 typedef enum tam_geometry {
     TAM_GEOMETRY_MESH = 0,      /* default: the scene's mesh with its model matrix */
-    TAM_GEOMETRY_FULLSCREEN = 1 /* one triangle covering the target; a_position is clip-space */
+    TAM_GEOMETRY_FULLSCREEN = 1, /* one triangle covering the target; a_position is clip-space */
+    TAM_GEOMETRY_COUNT_
 } tam_geometry;
 
 typedef enum tam_clear {
@@ -191,7 +222,8 @@ typedef enum tam_clear {
     TAM_CLEAR_NONE,
     TAM_CLEAR_COLOR,
     TAM_CLEAR_DEPTH,
-    TAM_CLEAR_COLOR_DEPTH
+    TAM_CLEAR_COLOR_DEPTH,
+    TAM_CLEAR_COUNT_
 } tam_clear;
 
 typedef enum tam_depth {
@@ -199,7 +231,8 @@ typedef enum tam_depth {
     TAM_DEPTH_LESS_WRITE,       /* test GL_LESS, write depth */
     TAM_DEPTH_LEQUAL_WRITE,     /* test GL_LEQUAL, write depth */
     TAM_DEPTH_TEST_ONLY,        /* test GL_LEQUAL, no write */
-    TAM_DEPTH_OFF
+    TAM_DEPTH_OFF,
+    TAM_DEPTH_COUNT_
 } tam_depth;
 
 typedef enum tam_blend {
@@ -207,19 +240,22 @@ typedef enum tam_blend {
     TAM_BLEND_OPAQUE,
     TAM_BLEND_ALPHA,            /* premultiplied-free "over": src·a + dst·(1−a) */
     TAM_BLEND_ADDITIVE,
-    TAM_BLEND_MULTIPLY
+    TAM_BLEND_MULTIPLY,
+    TAM_BLEND_COUNT_
 } tam_blend;
 
 typedef enum tam_cull {
     TAM_CULL_DEFAULT = 0,       /* = TAM_CULL_BACK */
     TAM_CULL_BACK,
     TAM_CULL_FRONT,
-    TAM_CULL_NONE
+    TAM_CULL_NONE,
+    TAM_CULL_COUNT_
 } tam_cull;
 
 typedef struct tam_pass_desc {
     const char* name;            /* 0 = "pass<index>" */
-    /* Required: shader files, relative to the shader library (the project's shaders/ folder and
+    /* Required: shader files, relative to the plugin's own folder (the folder of its library,
+     * then shaders/ beside it), then the shader library (the project's shaders/ folder and
      * $TAMARIN_SHADER_PATH). A workspace may override them with its own files. */
     const char* vertex_shader;
     const char* fragment_shader;
@@ -232,8 +268,20 @@ typedef struct tam_pass_desc {
     tam_geometry geometry;       /* 0 = the scene's mesh */
 } tam_pass_desc;
 
-/* Filled by describe(). The host zeroes it and sets struct_size before the call. Arrays and
- * strings must stay valid until describe() returns; the host copies them. */
+/* The size of each element struct as ABI v1 first shipped it: what the host assumes for an
+ * element size left at 0 (plugins built before the sizes below were appended). Rounded up to
+ * the pointer alignment every one of these structs has, as sizeof rounds an array's stride. */
+#define TAM_V1_SIZE_(type, last_field)                                                       \
+    ((uint32_t)(((offsetof(type, last_field) + sizeof(((type*)0)->last_field)) +           \
+                 sizeof(void*) - 1) / sizeof(void*) * sizeof(void*)))
+#define TAM_PASS_DESC_V1_SIZE TAM_V1_SIZE_(tam_pass_desc, geometry)
+#define TAM_UNIFORM_DESC_V1_SIZE TAM_V1_SIZE_(tam_uniform_desc, period)
+#define TAM_TEXTURE_DESC_V1_SIZE TAM_V1_SIZE_(tam_texture_desc, render_target)
+#define TAM_RENDER_TARGET_DESC_V1_SIZE TAM_V1_SIZE_(tam_render_target_desc, format)
+
+/* Filled by describe(). The host zeroes it and sets struct_size before the call; a plugin writes
+ * only the fields that struct_size covers. Arrays and strings must stay valid until describe()
+ * returns; the host copies them. */
 typedef struct tam_technique_desc {
     uint32_t struct_size;        /* set by the host: sizeof(tam_technique_desc) it knows */
     const char* description;     /* one line for listings; 0 = none */
@@ -245,6 +293,13 @@ typedef struct tam_technique_desc {
     uint32_t texture_count;
     const tam_render_target_desc* render_targets;
     uint32_t render_target_count;
+    /* Appended: the stride of each array above, = sizeof(element) of the plugin's header
+     * (the TAM_SET_* helpers set them). 0 = the element's TAM_*_V1_SIZE. The host refuses a size
+     * smaller than the v1 size. */
+    uint32_t pass_size;
+    uint32_t uniform_size;
+    uint32_t texture_size;
+    uint32_t render_target_size;
 } tam_technique_desc;
 
 /* [SECTION] Per-frame update */
@@ -266,6 +321,10 @@ typedef struct tam_uniform_sink_api {
      * an undeclared name or a wrong count, and logs why. */
     tam_result (*set_floats)(tam_uniform_sink* sink, const char* name, const float* values,
                              uint32_t count);
+    /* Appended: = sizeof(tam_uniform_sink_api) of the host. After set_floats, not first as in
+     * the other tables, because v1 plugins read set_floats at offset 0. Functions appended
+     * later are called only where struct_size covers them. */
+    uint32_t struct_size;
 } tam_uniform_sink_api;
 
 /* [SECTION] Reference shading (optional)
@@ -335,7 +394,7 @@ typedef struct tam_plugin {
 typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
 
 /* Conveniences for the common case of a static plugin without state: the table and the entry
- * point, refusing any other ABI version. */
+ * point, refusing any other ABI version. (tamarin/plugin_helpers.h has the describe() helpers.) */
 #define TAM_ARRAY_COUNT(array) ((uint32_t)(sizeof(array) / sizeof((array)[0])))
 #define TAM_DEFINE_PLUGIN_WITH_REFERENCE(NAME, DESCRIBE, REFERENCE)                          \
     static const tam_plugin tam_plugin_table_ = {sizeof(tam_plugin), TAM_PLUGIN_ABI_VERSION, \
@@ -353,6 +412,34 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *             convention.
  * 2026-12-12  v1, appended: tam_plugin.shade_reference (optional). Before/after: a plugin whose
  *             struct_size is TAM_PLUGIN_V1_BASE_SIZE still loads, without a reference.
+ * 2026-12-15  v1 kept (nothing outside this repository was built against it, and every change
+ *             below only appends, so every v1 plugin still loads unchanged):
+ *             - tam_technique_desc: appended pass_size, uniform_size, texture_size and
+ *               render_target_size, the plugin's element strides. Before: the host strode the
+ *               arrays by its own sizeof, so no element struct could grow. After: 0 = v1 size.
+ *             - tam_texture_desc: appended default_generator (tam_generator), a typed enum for
+ *               the string default_image, which is deprecated but still read.
+ *               Before: .default_image = "generate:checker".
+ *               After:  .default_generator = TAM_GENERATOR_CHECKER.
+ *             - tam_uniform_sink_api: appended struct_size.
+ *             - every enum ends in a _COUNT_ sentinel (never a valid value).
+ *             - tamarin/plugin_helpers.h (installed): TAM_SET_TECHNIQUE, now an expression
+ *               returning tam_result, and TAM_SET_PASSES / _UNIFORMS / _TEXTURES /
+ *               _RENDER_TARGETS, which also write the element sizes.
+ *               Before: TAM_SET_TECHNIQUE(out, …); return TAM_OK;
+ *               After:  return TAM_SET_TECHNIQUE(out, …);
+ *
+ * [SECTION] How to append a field
+ * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,
+ *    retype or remove a field: mark it deprecated and keep reading it.
+ * 2. It must start at or after the struct's previous sizeof: where the struct ended in tail
+ *    padding (a 4-byte field after a pointer), name that padding first (uint32_t reserved_N,
+ *    0), so an older plugin's padding is never read as the new field.
+ * 3. Tables: the reader checks struct_size >= offsetof(field) + sizeof(field) before reading.
+ *    Element structs need nothing more: the host zero-fills what an older plugin's size does
+ *    not cover, so 0 must mean "as before".
+ * 4. Add a line to the changes log above, with before/after, and extend the test plugin built
+ *    against the frozen v1 header (tests/plugin/abi/) only if the old behaviour changes.
  */
 
 #ifdef __cplusplus

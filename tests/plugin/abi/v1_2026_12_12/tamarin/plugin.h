@@ -1,0 +1,362 @@
+/* Tamarin technique plugin ABI, version 1.
+ *
+ * [SECTION] Overview
+ * [SECTION] Result codes and logging
+ * [SECTION] Descriptors (passes, uniforms, textures, render targets)
+ * [SECTION] Per-frame update
+ * [SECTION] Reference shading (optional)
+ * [SECTION] The plugin table and its entry point
+ * [SECTION] ABI changes log
+ *
+ * [SECTION] Overview
+ * A technique plugin is a shared library exporting exactly one symbol, tam_get_plugin. The host
+ * passes the ABI version it speaks; the plugin returns a pointer to its static tam_plugin table
+ * (or NULL when it cannot serve that host). The host checks abi_version and struct_size before
+ * it reads anything else, and validates every descriptor the plugin returns: a bad one marks the
+ * technique failed with a message naming the plugin, the field and what was expected, and the
+ * host keeps running.
+ *
+ * Plain C99, includes only <stdint.h> and <stddef.h>: no C++ types, no exceptions and no GL
+ * object names cross this boundary. In every descriptor struct a zeroed field means "default";
+ * the default is written beside the field. Strings are UTF-8 and NUL-terminated; the host copies
+ * what it needs during the call, so a plugin may return pointers to static data.
+ *
+ * Threads: the host calls a plugin from one thread at a time.
+ */
+#ifndef TAMARIN_PLUGIN_H
+#define TAMARIN_PLUGIN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TAM_PLUGIN_ABI_VERSION 1u
+#define TAM_ENTRY_POINT_NAME "tam_get_plugin"
+
+#if defined(_WIN32)
+#define TAM_EXPORT __declspec(dllexport)
+#else
+#define TAM_EXPORT __attribute__((visibility("default")))
+#endif
+
+/* [SECTION] Result codes and logging */
+typedef enum tam_result {
+    TAM_OK = 0,
+    TAM_ERROR_INVALID_ARGUMENT = 1, /* the host passed something the plugin cannot use */
+    TAM_ERROR_UNSUPPORTED = 2,      /* the host lacks something the plugin needs */
+    TAM_ERROR_OUT_OF_MEMORY = 3,
+    TAM_ERROR_FAILED = 4            /* anything else; the plugin should have logged why */
+} tam_result;
+
+typedef enum tam_log_level {
+    TAM_LOG_INFO = 0,
+    TAM_LOG_WARNING = 1,
+    TAM_LOG_ERROR = 2
+} tam_log_level;
+
+/* What the host offers every call. */
+typedef struct tam_host {
+    uint32_t struct_size;  /* = sizeof(tam_host) of the host's header */
+    uint32_t abi_version;  /* = TAM_PLUGIN_ABI_VERSION of the host */
+    /* Log a message; the host prefixes the plugin's name. Never NULL. */
+    void (*log)(void* log_user, tam_log_level level, const char* message);
+    void* log_user;
+} tam_host;
+
+/* [SECTION] Descriptors (passes, uniforms, textures) */
+
+/* GLSL type of a uniform. There is no default: every uniform names its type. */
+typedef enum tam_uniform_type {
+    TAM_TYPE_INVALID = 0,
+    TAM_TYPE_FLOAT,
+    TAM_TYPE_VEC2,
+    TAM_TYPE_VEC3,
+    TAM_TYPE_VEC4,
+    TAM_TYPE_INT,
+    TAM_TYPE_IVEC2,
+    TAM_TYPE_IVEC3,
+    TAM_TYPE_IVEC4,
+    TAM_TYPE_MAT3,
+    TAM_TYPE_MAT4,
+    TAM_TYPE_COUNT_
+} tam_uniform_type;
+
+/* Values the host computes each frame (in double precision, converted once to float). */
+typedef enum tam_semantic {
+    TAM_SEMANTIC_NONE = 0,          /* a value uniform: default_value, then workspace, then update() */
+    TAM_SEMANTIC_MODEL,             /* mat4: object → world */
+    TAM_SEMANTIC_VIEW,              /* mat4: world → eye */
+    TAM_SEMANTIC_PROJECTION,        /* mat4: eye → clip */
+    TAM_SEMANTIC_MODEL_VIEW,        /* mat4: object → eye */
+    TAM_SEMANTIC_VIEW_PROJECTION,   /* mat4: world → clip */
+    TAM_SEMANTIC_MODEL_VIEW_PROJECTION, /* mat4: object → clip */
+    TAM_SEMANTIC_NORMAL_MATRIX,     /* mat3: inverse-transpose of model-view (eye-space normals) */
+    TAM_SEMANTIC_MODEL_NORMAL_MATRIX, /* mat3: inverse-transpose of model (world-space normals) */
+    TAM_SEMANTIC_CAMERA_POSITION,   /* vec3 or vec4 (w = 1): the eye in world space */
+    TAM_SEMANTIC_TIME,              /* float: seconds since the first frame */
+    TAM_SEMANTIC_TIME_DELTA,        /* float: seconds since the previous frame */
+    TAM_SEMANTIC_FRAME,             /* int or float: frame index from 0 */
+    TAM_SEMANTIC_RESOLUTION,        /* vec2: size of the pass's target in pixels */
+    TAM_SEMANTIC_INVERSE_VIEW_PROJECTION, /* mat4: clip → world (sky and fullscreen passes) */
+    TAM_SEMANTIC_LIGHT_POSITION,    /* vec3 or vec4 (w = 1): the scene light in world space */
+    TAM_SEMANTIC_LIGHT_AMBIENT,     /* vec3: Ia */
+    TAM_SEMANTIC_LIGHT_DIFFUSE,     /* vec3: Id */
+    TAM_SEMANTIC_LIGHT_SPECULAR,    /* vec3: Is */
+    TAM_SEMANTIC_MATERIAL_AMBIENT,  /* vec3: ka, from the workspace's [technique.material] */
+    TAM_SEMANTIC_MATERIAL_DIFFUSE,  /* vec3: kd */
+    TAM_SEMANTIC_MATERIAL_SPECULAR, /* vec3: ks */
+    TAM_SEMANTIC_MATERIAL_SHININESS, /* float: n */
+    TAM_SEMANTIC_FAR_DEPTH,         /* float: gl_Position.z / w of the far plane (1 with the
+                                     * default standard depth, 0 with reversed depth) */
+    TAM_SEMANTIC_COUNT_
+} tam_semantic;
+
+typedef struct tam_uniform_desc {
+    const char* name;           /* required: the GLSL uniform name */
+    tam_uniform_type type;      /* required */
+    tam_semantic semantic;      /* 0 = TAM_SEMANTIC_NONE: a value uniform */
+    float default_value[16];    /* value uniforms: components in GLSL order, column-major; 0 = zeros */
+    float min_value;            /* value range for editors and validation; both 0 = unbounded */
+    float max_value;
+    /* 0 = none. Else the value repeats with this period, and the host reduces it modulo the
+     * period in double before converting to float: TIME semantics (u_time = 1e5 s keeps its
+     * sub-millisecond steps) and value uniforms such as texture offsets under repeat wrap
+     * (an offset of 1e5 + 0.25 reaches the shader as 0.25). */
+    float period;
+} tam_uniform_desc;
+
+typedef enum tam_texture_kind {
+    TAM_TEXTURE_2D = 0,         /* default */
+    TAM_TEXTURE_CUBE = 1
+} tam_texture_kind;
+
+typedef enum tam_filter {
+    TAM_FILTER_DEFAULT = 0,     /* = TAM_FILTER_TRILINEAR */
+    TAM_FILTER_NEAREST,
+    TAM_FILTER_BILINEAR,
+    TAM_FILTER_TRILINEAR,
+    TAM_FILTER_ANISOTROPIC      /* trilinear + 16× anisotropy where the driver has it */
+} tam_filter;
+
+typedef enum tam_wrap {
+    TAM_WRAP_DEFAULT = 0,       /* = TAM_WRAP_REPEAT */
+    TAM_WRAP_REPEAT,
+    TAM_WRAP_CLAMP,
+    TAM_WRAP_MIRROR
+} tam_wrap;
+
+typedef struct tam_texture_desc {
+    const char* sampler;        /* required: the GLSL sampler uniform name */
+    tam_texture_kind kind;      /* 0 = 2D */
+    /* Image used when the workspace binds none, or NULL (then the workspace must bind one):
+     * "generate:checker", "generate:gradient" (2D), "generate:environment" (the procedural
+     * environment: a cube map for cube slots, a sphere map for the scene's camera on 2D slots). */
+    const char* default_image;
+    tam_filter filter;          /* 0 = trilinear */
+    tam_wrap wrap;              /* 0 = repeat (cube maps always clamp, with seamless filtering) */
+    /* Sample this technique's render target (by name) instead of an image; 0 = an image. */
+    const char* render_target;
+} tam_texture_desc;
+
+typedef enum tam_target_kind {
+    TAM_TARGET_2D = 0,          /* default */
+    TAM_TARGET_CUBE = 1         /* six faces; a pass drawing into it runs once per face */
+} tam_target_kind;
+
+typedef enum tam_target_format {
+    TAM_FORMAT_DEFAULT = 0,     /* = TAM_FORMAT_RGBA16F */
+    TAM_FORMAT_RGBA8_SRGB,
+    TAM_FORMAT_RGBA16F,
+    TAM_FORMAT_RGBA32F
+} tam_target_format;
+
+/* An offscreen colour (+ depth) target that passes draw into and later passes sample. */
+typedef struct tam_render_target_desc {
+    const char* name;           /* required: identifier used by passes and texture slots */
+    tam_target_kind kind;       /* 0 = 2D */
+    uint32_t width, height;     /* 2D: 0 = the frame's size. Cube: width = face size, 0 = 256 */
+    tam_target_format format;   /* 0 = RGBA16F */
+} tam_render_target_desc;
+
+typedef enum tam_geometry {
+    TAM_GEOMETRY_MESH = 0,      /* default: the scene's mesh with its model matrix */
+    TAM_GEOMETRY_FULLSCREEN = 1 /* one triangle covering the target; a_position is clip-space */
+} tam_geometry;
+
+typedef enum tam_clear {
+    TAM_CLEAR_DEFAULT = 0,      /* = TAM_CLEAR_COLOR_DEPTH */
+    TAM_CLEAR_NONE,
+    TAM_CLEAR_COLOR,
+    TAM_CLEAR_DEPTH,
+    TAM_CLEAR_COLOR_DEPTH
+} tam_clear;
+
+typedef enum tam_depth {
+    TAM_DEPTH_DEFAULT = 0,      /* = TAM_DEPTH_LESS_WRITE */
+    TAM_DEPTH_LESS_WRITE,       /* test GL_LESS, write depth */
+    TAM_DEPTH_LEQUAL_WRITE,     /* test GL_LEQUAL, write depth */
+    TAM_DEPTH_TEST_ONLY,        /* test GL_LEQUAL, no write */
+    TAM_DEPTH_OFF
+} tam_depth;
+
+typedef enum tam_blend {
+    TAM_BLEND_DEFAULT = 0,      /* = TAM_BLEND_OPAQUE */
+    TAM_BLEND_OPAQUE,
+    TAM_BLEND_ALPHA,            /* premultiplied-free "over": src·a + dst·(1−a) */
+    TAM_BLEND_ADDITIVE,
+    TAM_BLEND_MULTIPLY
+} tam_blend;
+
+typedef enum tam_cull {
+    TAM_CULL_DEFAULT = 0,       /* = TAM_CULL_BACK */
+    TAM_CULL_BACK,
+    TAM_CULL_FRONT,
+    TAM_CULL_NONE
+} tam_cull;
+
+typedef struct tam_pass_desc {
+    const char* name;            /* 0 = "pass<index>" */
+    /* Required: shader files, relative to the shader library (the project's shaders/ folder and
+     * $TAMARIN_SHADER_PATH). A workspace may override them with its own files. */
+    const char* vertex_shader;
+    const char* fragment_shader;
+    tam_clear clear;             /* 0 = clear colour and depth */
+    float clear_color[4];        /* all 0 = the workspace's clear colour */
+    tam_depth depth;             /* 0 = less, with depth writes */
+    tam_blend blend;             /* 0 = opaque */
+    tam_cull cull;               /* 0 = cull back faces */
+    const char* target;          /* 0 = the frame; else a render target's name */
+    tam_geometry geometry;       /* 0 = the scene's mesh */
+} tam_pass_desc;
+
+/* Filled by describe(). The host zeroes it and sets struct_size before the call. Arrays and
+ * strings must stay valid until describe() returns; the host copies them. */
+typedef struct tam_technique_desc {
+    uint32_t struct_size;        /* set by the host: sizeof(tam_technique_desc) it knows */
+    const char* description;     /* one line for listings; 0 = none */
+    const tam_pass_desc* passes; /* required: at least one pass */
+    uint32_t pass_count;
+    const tam_uniform_desc* uniforms;
+    uint32_t uniform_count;
+    const tam_texture_desc* textures;
+    uint32_t texture_count;
+    const tam_render_target_desc* render_targets;
+    uint32_t render_target_count;
+} tam_technique_desc;
+
+/* [SECTION] Per-frame update */
+
+typedef struct tam_frame {
+    uint32_t struct_size;        /* = sizeof(tam_frame) of the host */
+    uint32_t index;              /* frame index from 0 */
+    double time;                 /* seconds since frame 0 */
+    double time_delta;           /* seconds since the previous frame; 0 on frame 0 */
+    uint32_t width, height;      /* size of the output in pixels */
+} tam_frame;
+
+/* Where update() writes value uniforms. Opaque: only the host's functions below touch it. */
+typedef struct tam_uniform_sink tam_uniform_sink;
+
+typedef struct tam_uniform_sink_api {
+    /* Set a value uniform that the plugin declared with TAM_SEMANTIC_NONE. `count` is the
+     * number of floats (must match the declared type). Returns TAM_ERROR_INVALID_ARGUMENT for
+     * an undeclared name or a wrong count, and logs why. */
+    tam_result (*set_floats)(tam_uniform_sink* sink, const char* name, const float* values,
+                             uint32_t count);
+} tam_uniform_sink_api;
+
+/* [SECTION] Reference shading (optional)
+ * What the technique SHOULD produce at one point of the analytic surface, in double precision
+ * and linear colour, for `tamarin bench`'s speed-against-error report. The host finds the point
+ * by ray casting the exact surface; the plugin writes the colour. */
+
+typedef struct tam_reference_sample {
+    uint32_t struct_size;        /* = sizeof(tam_reference_sample) of the host */
+    double position[3];          /* world space, on the analytic surface */
+    double normal[3];            /* world space, unit, the analytic normal */
+    double texcoord[2];          /* the surface's exact (u, v) */
+    double camera_position[3];   /* world space */
+    double light_position[3];    /* world space */
+    double light_ambient[3], light_diffuse[3], light_specular[3];
+    double material_ambient[3], material_diffuse[3], material_specular[3];
+    double material_shininess;
+} tam_reference_sample;
+
+typedef struct tam_reference_context tam_reference_context;  /* opaque, the host's */
+
+typedef struct tam_reference_api {
+    uint32_t struct_size;
+    /* A bound 2D texture at (s, t), filtered by GL's rules for this pixel's footprint, in linear
+     * colour. TAM_ERROR_INVALID_ARGUMENT for an unknown sampler. */
+    tam_result (*sample_2d)(tam_reference_context* ctx, const char* sampler, const double st[2],
+                            double out_rgba[4]);
+    /* The environment seen in a world direction, evaluated exactly (not through any map). */
+    tam_result (*environment)(tam_reference_context* ctx, const double direction[3],
+                              double out_rgb[3]);
+    /* A value uniform as the technique runs it: the plugin's default, then the workspace's. */
+    tam_result (*uniform)(tam_reference_context* ctx, const char* name, double* out,
+                          uint32_t count);
+} tam_reference_api;
+
+typedef tam_result (*tam_shade_reference_fn)(const tam_reference_sample* sample,
+                                             const tam_reference_api* api,
+                                             tam_reference_context* ctx, double out_rgb[3]);
+
+/* [SECTION] The plugin table and its entry point */
+
+typedef struct tam_plugin {
+    uint32_t struct_size;        /* = sizeof(tam_plugin); fields are only ever appended */
+    uint32_t abi_version;        /* = TAM_PLUGIN_ABI_VERSION */
+    const char* name;            /* required: [a-z0-9_]+, e.g. "sphere_map" */
+
+    /* Required. Cheap and repeatable: describe passes, uniforms and textures. No GL calls. */
+    tam_result (*describe)(const tam_host* host, tam_technique_desc* out);
+
+    /* Optional (all three or none): per-technique state and a per-frame hook that sets value
+     * uniforms. A plugin without update() is static: the host re-renders only when inputs
+     * that the programs actually read change. */
+    tam_result (*create)(const tam_host* host, void** out_state);
+    void (*destroy)(void* state);
+    tam_result (*update)(void* state, const tam_frame* frame, const tam_uniform_sink_api* api,
+                         tam_uniform_sink* sink);
+
+    /* Appended (read only when struct_size covers it, so plugins built before it still load).
+     * Optional: the technique's reference shading; 0 = the technique is timed but not scored. */
+    tam_shade_reference_fn shade_reference;
+} tam_plugin;
+
+/* The size of the table as ABI v1 first shipped it: the smallest struct_size the host takes. */
+#define TAM_PLUGIN_V1_BASE_SIZE offsetof(tam_plugin, shade_reference)
+
+/* The one exported symbol. Return NULL to refuse a host whose ABI the plugin cannot serve. */
+typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
+
+/* Conveniences for the common case of a static plugin without state: the table and the entry
+ * point, refusing any other ABI version. */
+#define TAM_ARRAY_COUNT(array) ((uint32_t)(sizeof(array) / sizeof((array)[0])))
+#define TAM_DEFINE_PLUGIN_WITH_REFERENCE(NAME, DESCRIBE, REFERENCE)                          \
+    static const tam_plugin tam_plugin_table_ = {sizeof(tam_plugin), TAM_PLUGIN_ABI_VERSION, \
+                                                 NAME, DESCRIBE, 0, 0, 0, REFERENCE};        \
+    TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t host_abi_version) {                 \
+        return host_abi_version == TAM_PLUGIN_ABI_VERSION ? &tam_plugin_table_ : 0;          \
+    }
+#define TAM_DEFINE_PLUGIN(NAME, DESCRIBE) TAM_DEFINE_PLUGIN_WITH_REFERENCE(NAME, DESCRIBE, 0)
+
+/* [SECTION] ABI changes log
+ * 2026-12-12  v1: first version. Before its first release it gained render targets (2D and
+ *             cube), pass targets and geometry, texture slots that sample targets, and light,
+ *             material and inverse view-projection semantics.
+ * 2026-12-12  v1: TAM_SEMANTIC_FAR_DEPTH, for backdrops drawn at the far plane under either depth
+ *             convention.
+ * 2026-12-12  v1, appended: tam_plugin.shade_reference (optional). Before/after: a plugin whose
+ *             struct_size is TAM_PLUGIN_V1_BASE_SIZE still loads, without a reference.
+ */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TAMARIN_PLUGIN_H */
