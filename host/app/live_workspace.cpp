@@ -101,6 +101,10 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     };
     for (const auto& dir : live->m_library.dirs) add_root(dir, nullptr);
     for (const auto& dir : search_path) add_root(dir, &live->m_plugin_folders);
+    // A plugin's own shaders (PluginLibrary::shader_dirs): its folder is watched above, and
+    // shaders/ beside it too, even when that is a link to the plugin's source folder (the
+    // watcher does not follow links below a root, so the link's target becomes a root).
+    for (const auto& dir : search_path) add_root(dir / "shaders", nullptr);
     for (const auto& root : roots) {
         auto watcher = FileWatcher::create(root, live->m_options.watch);
         if (!watcher) {
@@ -400,7 +404,7 @@ Expected<bool> LiveWorkspace::load_plugin(const std::string& name, bool force) {
     auto copy = m_shadow->copy(*file);
     if (!copy) return copy.error();
     m_shadow_names[*copy] = *file;
-    auto library = PluginLibrary::open(*copy, name, [this](const Diagnostic& d) { report(d); });
+    auto library = PluginLibrary::open(*copy, name, [this](const Diagnostic& d) { report(d); }, *file);
     std::error_code ec;
     fs::remove(*copy, ec);  // the mapping stays: nothing piles up in the shadow folder
     if (!library) return library.error();

@@ -21,7 +21,8 @@ void PluginLibrary::log_trampoline(void* user, tam_log_level level, const char* 
 
 Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesystem::path& file,
                                                              const std::string& expected_name,
-                                                             PluginLogSink log) {
+                                                             PluginLogSink log,
+                                                             const std::filesystem::path& origin) {
     const std::string where = file.string();
     dlerror();
     void* handle = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -33,6 +34,7 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
     std::shared_ptr<PluginLibrary> library(new PluginLibrary());
     library->m_handle = handle;
     library->m_path = file;
+    library->m_origin = origin.empty() ? file : origin;
     library->m_log = std::move(log);
     library->m_name = expected_name.empty() ? file.stem().string() : expected_name;
 
@@ -88,6 +90,11 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
     library->m_host.log = &PluginLibrary::log_trampoline;
     library->m_host.log_user = library.get();
     return library;
+}
+
+std::vector<std::filesystem::path> PluginLibrary::shader_dirs() const {
+    const std::filesystem::path folder = m_origin.parent_path().empty() ? "." : m_origin.parent_path();
+    return {folder, folder / "shaders"};
 }
 
 Expected<TechniqueDescription> PluginLibrary::describe() const {

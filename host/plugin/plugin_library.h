@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/expected.h"
 #include "plugin/technique_description.h"
@@ -20,15 +21,21 @@ class PluginLibrary {
 public:
     // Opens `file`, finds tam_get_plugin, checks abi_version, struct_size and the table's
     // required fields. `expected_name`, when not empty, must equal the table's name.
+    // `origin` is the file `file` was copied from (a hot-reload shadow copy); "" = `file`.
     static Expected<std::shared_ptr<PluginLibrary>> open(const std::filesystem::path& file,
                                                          const std::string& expected_name,
-                                                         PluginLogSink log);
+                                                         PluginLogSink log,
+                                                         const std::filesystem::path& origin = {});
     ~PluginLibrary();
     PluginLibrary(const PluginLibrary&) = delete;
     PluginLibrary& operator=(const PluginLibrary&) = delete;
 
     const std::string& name() const { return m_name; }
     const std::filesystem::path& path() const { return m_path; }
+    // The library file as the user placed it (not its shadow copy): its folder, and shaders/
+    // in it, hold the plugin's own shaders.
+    const std::filesystem::path& origin() const { return m_origin; }
+    std::vector<std::filesystem::path> shader_dirs() const;
     const tam_plugin& table() const { return *m_table; }
     const tam_host& host() const { return m_host; }
     bool has_update() const { return m_table->update != nullptr; }
@@ -47,6 +54,7 @@ private:
     tam_shade_reference_fn m_shade_reference = nullptr;
     std::string m_name;
     std::filesystem::path m_path;
+    std::filesystem::path m_origin;
     PluginLogSink m_log;
     tam_host m_host{};
 };

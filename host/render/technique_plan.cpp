@@ -44,17 +44,19 @@ std::vector<fs::path> TechniquePlan::dependencies() const {
 
 namespace {
 
-Expected<fs::path> find_library_shader(const ShaderLibrary& library, const std::string& relative,
-                                       const std::string& plugin_file, const std::string& field) {
+// The plugin's own folders first (a plugin brings its shaders), then the shader library.
+Expected<fs::path> find_shader(const std::vector<fs::path>& dirs, const std::string& relative,
+                               const std::string& plugin_file, const std::string& field) {
     std::string searched;
-    for (const auto& dir : library.dirs) {
+    for (const auto& dir : dirs) {
         std::error_code ec;
         if (fs::is_regular_file(dir / relative, ec)) return dir / relative;
         searched += (searched.empty() ? "" : ", ") + dir.string();
     }
     return Diagnostic::error(plugin_file, 0, 0,
-                             field + ": shader '" + relative + "' not found in the shader library (" +
-                                 searched + ")");
+                             field + ": shader '" + relative + "' not found; searched " + searched +
+                                 " (the plugin's folder and its shaders/, then the shader library; "
+                                 "$TAMARIN_SHADER_PATH adds folders, colon-separated)");
 }
 
 }  // namespace
@@ -93,7 +95,9 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
         }
     }
 
-    const std::string plugin_file = plan.plugin->path().string();
+    const std::string plugin_file = plan.plugin->origin().string();
+    std::vector<fs::path> shader_dirs = plan.plugin->shader_dirs();
+    shader_dirs.insert(shader_dirs.end(), library.dirs.begin(), library.dirs.end());
     for (std::size_t i = 0; i < plan.description.passes.size(); ++i) {
         const PassDescription& pass = plan.description.passes[i];
         PassPlan pass_plan{pass, {}, {}};
@@ -104,12 +108,12 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
             if (i == 0 && override_file) {
                 file = *override_file;
             } else {
-                auto found = find_library_shader(library, library_file, plugin_file,
-                                                 "passes[" + std::to_string(i) + "]." + field);
+                auto found = find_shader(shader_dirs, library_file, plugin_file,
+                                         "passes[" + std::to_string(i) + "]." + field);
                 if (!found) return found.error();
                 file = *found;
             }
-            auto source = gl::load_shader_source(file, display_path(file), library.dirs,
+            auto source = gl::load_shader_source(file, display_path(file), shader_dirs,
                                                  entry.assume_version);
             if (!source) return source.error();
             out = std::move(*source);
