@@ -4,7 +4,8 @@ tamarin_add_module(live
   SOURCES session.cpp live_workspace.cpp orbit_camera.cpp stop_signal.cpp
   PUBLIC_LIBS tamarin::render tamarin::platform tamarin::reload)
 
-add_executable(tamarin main.cpp replay_command.cpp run_command.cpp watch_command.cpp bench_command.cpp)
+add_executable(tamarin main.cpp replay_command.cpp run_command.cpp watch_command.cpp bench_command.cpp
+  plugins_command.cpp)
 target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live CLI11::CLI11 Threads::Threads)
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tamarin_set_warnings(tamarin)

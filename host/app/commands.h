@@ -53,4 +53,13 @@ struct BenchCommandOptions {
 
 int bench_command(const BenchCommandOptions& options);
 
+struct PluginsOptions {
+    std::vector<std::filesystem::path> plugin_dirs;  // searched before the default path
+    bool verbose = false;  // path, passes, uniforms, textures, targets, reference shading
+    std::string only;      // "" = every plugin on the path (tamarin describe PLUGIN sets it)
+};
+
+// Lists the plugins on the path; exit 2 when one fails to load or describe itself.
+int plugins_command(const PluginsOptions& options);
+
 }  // namespace tamarin

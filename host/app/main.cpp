@@ -78,9 +78,16 @@ int main(int argc, char** argv) {
     bench_cmd->add_option("--frames", bench.frames, "Timed frames per configuration")->check(CLI::Range(1, 10000));
     bench_cmd->add_option("--plugin-path", bench.plugin_dirs, "Folder searched for plugins first");
 
-    std::vector<std::filesystem::path> list_dirs;
+    tamarin::PluginsOptions plugins;
     CLI::App* plugins_cmd = app.add_subcommand("plugins", "List the plugins on the plugin path");
-    plugins_cmd->add_option("--plugin-path", list_dirs, "Extra folder searched first");
+    plugins_cmd->add_option("--plugin-path", plugins.plugin_dirs, "Extra folder searched first");
+    plugins_cmd->add_flag("--verbose,-v", plugins.verbose,
+                          "Also print each plugin's path, passes, uniforms, textures and reference shading");
+    tamarin::PluginsOptions describe;
+    CLI::App* describe_cmd = app.add_subcommand("describe", "Print one plugin's path, passes, uniforms and textures");
+    describe_cmd->add_option("plugin", describe.only, "Plugin name")->required();
+    describe_cmd->add_option("--plugin-path", describe.plugin_dirs, "Extra folder searched first");
+    describe.verbose = true;
 
     try {
         app.parse(argc, argv);
@@ -112,21 +119,6 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return tamarin::run_command(run);
     if (watch_cmd->parsed()) return tamarin::watch_command(watch);
 
-    std::vector<std::filesystem::path> path = list_dirs;
-    for (auto& dir : tamarin::PluginRegistry::default_search_path()) path.push_back(dir);
-    tamarin::PluginRegistry registry(path, [](const tamarin::Diagnostic& d) {
-        tamarin::print_diagnostic(d);
-    });
-    for (const auto& name : registry.available()) {
-        auto library = registry.load(name);
-        if (!library) {
-            tamarin::print_diagnostic(library.error());
-            continue;
-        }
-        auto description = (*library)->describe();
-        std::printf("%-20s %s\n", name.c_str(),
-                    description ? description->description.c_str()
-                                : tamarin::format_diagnostic(description.error()).c_str());
-    }
-    return tamarin::k_exit_ok;
+    if (describe_cmd->parsed()) return tamarin::plugins_command(describe);
+    return tamarin::plugins_command(plugins);
 }

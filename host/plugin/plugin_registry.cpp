@@ -49,6 +49,18 @@ void PluginRegistry::adopt(const std::string& name, std::shared_ptr<PluginLibrar
     m_loaded[name] = std::move(library);
 }
 
+std::vector<fs::path> PluginRegistry::find_all(const std::string& name) const {
+    std::vector<fs::path> files;
+    for (const auto& dir : m_search_path) {
+        const fs::path file = dir / (name + ".so");
+        std::error_code ec;
+        if (fs::is_regular_file(file, ec) &&
+            std::none_of(files.begin(), files.end(), [&](const fs::path& f) { return fs::equivalent(f, file, ec); }))
+            files.push_back(file);
+    }
+    return files;
+}
+
 std::vector<std::string> PluginRegistry::available() const {
     std::set<std::string> names;
     for (const auto& dir : m_search_path) {

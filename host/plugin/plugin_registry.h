@@ -26,6 +26,9 @@ public:
     // shadow copy). Whoever holds the previous library keeps it until they let go.
     void adopt(const std::string& name, std::shared_ptr<PluginLibrary> library);
 
+    // Every `<name>.so` on the path, in search order: the first is the one load() uses.
+    std::vector<std::filesystem::path> find_all(const std::string& name) const;
+
     // Names of every plugin file on the path, sorted, without loading them.
     std::vector<std::string> available() const;
     const std::vector<std::filesystem::path>& search_path() const { return m_search_path; }

@@ -1,0 +1,167 @@
+// tamarin plugins [--verbose] and tamarin describe PLUGIN: what the plugin path offers, and
+// everything a workspace can set on a technique (passes, uniforms, textures, render targets),
+// so a technique's inputs can be learnt without its source. A name found in more than one
+// folder is reported with every path and which one is used.
+#include <cstdio>
+#include <string>
+
+#include "app/commands.h"
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* clear_name(tam_clear c) {
+    switch (c) {
+        case TAM_CLEAR_NONE: return "none";
+        case TAM_CLEAR_COLOR: return "colour";
+        case TAM_CLEAR_DEPTH: return "depth";
+        default: return "colour+depth";
+    }
+}
+const char* depth_name(tam_depth d) {
+    switch (d) {
+        case TAM_DEPTH_LEQUAL_WRITE: return "lequal";
+        case TAM_DEPTH_TEST_ONLY: return "test-only";
+        case TAM_DEPTH_OFF: return "off";
+        default: return "less";
+    }
+}
+const char* blend_name(tam_blend b) {
+    switch (b) {
+        case TAM_BLEND_ALPHA: return "alpha";
+        case TAM_BLEND_ADDITIVE: return "additive";
+        case TAM_BLEND_MULTIPLY: return "multiply";
+        default: return "opaque";
+    }
+}
+const char* cull_name(tam_cull c) {
+    switch (c) {
+        case TAM_CULL_FRONT: return "front";
+        case TAM_CULL_NONE: return "none";
+        default: return "back";
+    }
+}
+const char* filter_name(tam_filter f) {
+    switch (f) {
+        case TAM_FILTER_NEAREST: return "nearest";
+        case TAM_FILTER_BILINEAR: return "bilinear";
+        case TAM_FILTER_ANISOTROPIC: return "anisotropic";
+        default: return "trilinear";
+    }
+}
+const char* wrap_name(tam_wrap w) {
+    switch (w) {
+        case TAM_WRAP_CLAMP: return "clamp";
+        case TAM_WRAP_MIRROR: return "mirror";
+        default: return "repeat";
+    }
+}
+const char* format_name(tam_target_format f) {
+    switch (f) {
+        case TAM_FORMAT_RGBA8_SRGB: return "rgba8_srgb";
+        case TAM_FORMAT_RGBA32F: return "rgba32f";
+        default: return "rgba16f";
+    }
+}
+
+std::string numbers(const float* values, unsigned count) {
+    std::string text;
+    for (unsigned k = 0; k < count; ++k) {
+        char cell[32];
+        std::snprintf(cell, sizeof cell, "%g", static_cast<double>(values[k]));
+        text += (k ? ", " : "") + std::string(cell);
+    }
+    return count == 1 ? text : "(" + text + ")";
+}
+
+void print_details(const PluginLibrary& library, const TechniqueDescription& d) {
+    std::printf("  reference shading: %s\n", library.shade_reference() ? "yes (scored by bench)"
+                                                                       : "no (timed but not scored by bench)");
+    std::printf("  passes:\n");
+    for (const auto& p : d.passes) {
+        std::printf("    %-14s %s + %s", p.name.c_str(), p.vertex_shader.c_str(), p.fragment_shader.c_str());
+        std::printf("  (into %s; %s; clear %s, depth %s, blend %s, cull %s)\n",
+                    p.target.empty() ? "the frame" : ("'" + p.target + "'").c_str(),
+                    p.geometry == TAM_GEOMETRY_FULLSCREEN ? "fullscreen triangle" : "the scene's mesh",
+                    clear_name(p.clear), depth_name(p.depth), blend_name(p.blend), cull_name(p.cull));
+    }
+    if (!d.uniforms.empty()) std::printf("  uniforms:\n");
+    for (const auto& u : d.uniforms) {
+        std::printf("    %-24s %-6s", u.name.c_str(), uniform_type_name(u.type));
+        if (u.semantic != TAM_SEMANTIC_NONE) {
+            std::printf(" semantic %s\n", semantic_name(u.semantic));
+            continue;
+        }
+        std::printf(" default %s", numbers(u.default_value.data(), component_count(u.type)).c_str());
+        if (u.has_range())
+            std::printf("  range [%g, %g]", static_cast<double>(u.min_value), static_cast<double>(u.max_value));
+        if (u.period > 0.0) std::printf("  period %g", u.period);
+        std::printf("\n");
+    }
+    if (!d.textures.empty()) std::printf("  textures:\n");
+    for (const auto& t : d.textures) {
+        std::string source = !t.render_target.empty() ? "render target '" + t.render_target + "'"
+                             : !t.default_image.empty()
+                                 ? "default " + t.default_image.substr(std::string("generate:").size())
+                                 : std::string("the workspace must bind an image");
+        std::printf("    %-24s %-4s %s, %s, %s\n", t.sampler.c_str(), t.kind == TAM_TEXTURE_CUBE ? "cube" : "2D",
+                    source.c_str(), filter_name(t.filter),
+                    t.kind == TAM_TEXTURE_CUBE ? "seamless clamp" : wrap_name(t.wrap));
+    }
+    if (!d.render_targets.empty()) std::printf("  render targets:\n");
+    for (const auto& t : d.render_targets) {
+        if (t.kind == TAM_TARGET_CUBE)
+            std::printf("    %-24s cube %u×%u per face, %s\n", t.name.c_str(), t.width, t.width, format_name(t.format));
+        else if (t.width == 0)
+            std::printf("    %-24s 2D, the frame's size, %s\n", t.name.c_str(), format_name(t.format));
+        else
+            std::printf("    %-24s 2D %u×%u, %s\n", t.name.c_str(), t.width, t.height, format_name(t.format));
+    }
+}
+
+}  // namespace
+
+int plugins_command(const PluginsOptions& options) {
+    auto registry = make_registry(options.plugin_dirs);
+    std::vector<std::string> names = registry->available();
+    if (!options.only.empty()) {
+        if (registry->find_all(options.only).empty()) {
+            auto missing = registry->load(options.only);  // its error lists the path and the names
+            print_diagnostic(missing.error());
+            return k_exit_error;
+        }
+        names = {options.only};
+    }
+    int status = k_exit_ok;
+    for (const auto& name : names) {
+        const std::vector<fs::path> files = registry->find_all(name);
+        auto library = registry->load(name);
+        if (!library) {
+            print_diagnostic(library.error());
+            status = k_exit_error;
+            continue;
+        }
+        auto description = (*library)->describe();
+        std::printf("%-20s %s\n", name.c_str(),
+                    description ? description->description.c_str()
+                                : format_diagnostic(description.error()).c_str());
+        if (options.verbose) std::printf("  path: %s\n", files.front().c_str());
+        if (files.size() > 1) {
+            // Silently shadowing a built-in is how a stale copy wins: always say so.
+            std::printf("  found %zu times on the plugin path; the first is used:\n", files.size());
+            for (std::size_t i = 0; i < files.size(); ++i)
+                std::printf("    %s %s\n", i == 0 ? "used:    " : "shadowed:", files[i].c_str());
+        }
+        if (!description) {
+            status = k_exit_error;
+            continue;
+        }
+        if (options.verbose) print_details(**library, *description);
+    }
+    return status;
+}
+
+}  // namespace tamarin
