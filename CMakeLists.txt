@@ -9,6 +9,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Plugins land in one folder so the host finds them without installation.
 set(TAMARIN_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 
+# The installed layout (cmake --install build --prefix P): P/bin/tamarin, P/lib/tamarin/plugins,
+# P/share/tamarin/{shaders,workspaces}, P/include/tamarin/plugin.h, the CMake package in
+# P/lib/cmake/Tamarin and P/share/pkgconfig/tamarin-plugin.pc. The installed tamarin finds its
+# plugins and shaders relative to itself (host/core/data_dirs.h).
+include(GNUInstallDirs)
+set(TAMARIN_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/tamarin/plugins)
+set(TAMARIN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/tamarin)
+set(TAMARIN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Tamarin)
+set(TAMARIN_INSTALL_FULL_PLUGINDIR ${CMAKE_INSTALL_FULL_LIBDIR}/tamarin/plugins)
+set(TAMARIN_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_FULL_DATADIR}/tamarin)
+
 # Every dependency is a Debian 12 package; none is vendored.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -40,15 +51,26 @@ function(tamarin_add_module name)
   tamarin_set_warnings(tamarin_${name})
 endfunction()
 
+# The plugin SDK: the C header and its helpers, header only. Plugins inside and outside the
+# tree use the same target (outside: find_package(Tamarin), or pkg-config tamarin-plugin).
+add_library(tamarin_plugin_api INTERFACE)
+add_library(tamarin::plugin_api ALIAS tamarin_plugin_api)
+set_target_properties(tamarin_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+target_include_directories(tamarin_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/host/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tamarin_plugin_api INTERFACE c_std_99)
+
 # A technique plugin: a MODULE library (dlopen only) with nothing exported but the entry point.
+# Built-in plugins (no OUTPUT_DIR) are installed; test plugins are not.
 function(tamarin_add_plugin name)
   cmake_parse_arguments(P "" "OUTPUT_DIR" "SOURCES" ${ARGN})
+  add_library(${name} MODULE ${P_SOURCES})
   if(NOT P_OUTPUT_DIR)
     set(P_OUTPUT_DIR ${TAMARIN_PLUGIN_DIR})
+    install(TARGETS ${name} LIBRARY DESTINATION ${TAMARIN_INSTALL_PLUGINDIR})
   endif()
-  add_library(${name} MODULE ${P_SOURCES})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/host/include
-                                             ${PROJECT_SOURCE_DIR}/plugins/common)
+  target_link_libraries(${name} PRIVATE tamarin::plugin_api)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/common)
   set_target_properties(${name} PROPERTIES PREFIX "" C_STANDARD 99 C_STANDARD_REQUIRED ON
     C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${P_OUTPUT_DIR})
@@ -58,6 +80,7 @@ endfunction()
 
 add_subdirectory(host)
 add_subdirectory(plugins)
+add_subdirectory(cmake)
 
 if(TAMARIN_BUILD_TESTS)
   enable_testing()

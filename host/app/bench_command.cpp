@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "core/data_dirs.h"
 #include "bench/bench_report.h"
 
 namespace tamarin {
@@ -10,7 +11,7 @@ namespace tamarin {
 int bench_command(const BenchCommandOptions& options) {
     BenchOptions bench;
     bench.workspaces = options.workspaces;
-    if (bench.workspaces.empty()) bench.workspaces.push_back(std::filesystem::path(TAMARIN_SOURCE_DIR) / "workspaces/gallery");
+    if (bench.workspaces.empty()) bench.workspaces.push_back(builtin_workspace_dir() / "gallery");
     bench.plugin_dirs = options.plugin_dirs;
     bench.quick = options.quick;
     bench.width = options.width;

@@ -1,4 +1,3 @@
 tamarin_add_module(plugin
   SOURCES technique_description.cpp plugin_library.cpp plugin_registry.cpp plugin_instance.cpp
   PUBLIC_LIBS tamarin::core ${CMAKE_DL_LIBS})
-target_compile_definitions(tamarin_plugin PRIVATE TAMARIN_BUILD_PLUGIN_DIR="${TAMARIN_PLUGIN_DIR}")

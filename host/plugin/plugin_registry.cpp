@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <set>
 
+#include "core/data_dirs.h"
+
 namespace tamarin {
 
 namespace fs = std::filesystem;
@@ -12,7 +14,7 @@ PluginRegistry::PluginRegistry(std::vector<fs::path> search_path, PluginLogSink 
     : m_search_path(std::move(search_path)), m_log(std::move(log)) {}
 
 std::vector<fs::path> PluginRegistry::default_search_path() {
-    std::vector<fs::path> path{fs::path(TAMARIN_BUILD_PLUGIN_DIR)};
+    std::vector<fs::path> path{builtin_plugin_dir()};
     if (const char* env = std::getenv("TAMARIN_PLUGIN_PATH")) {
         std::string list = env;
         std::size_t start = 0;

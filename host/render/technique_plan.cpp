@@ -2,12 +2,14 @@
 
 #include <cstdlib>
 
+#include "core/data_dirs.h"
+
 namespace tamarin {
 
 namespace fs = std::filesystem;
 
 ShaderLibrary ShaderLibrary::default_library() {
-    ShaderLibrary library{{fs::path(TAMARIN_SHADER_DIR)}};
+    ShaderLibrary library{{builtin_shader_dir()}};
     if (const char* env = std::getenv("TAMARIN_SHADER_PATH")) {
         std::string list = env;
         std::size_t start = 0;
