@@ -5,7 +5,7 @@ tamarin_add_module(live
   PUBLIC_LIBS tamarin::render tamarin::platform tamarin::reload)
 
 add_executable(tamarin main.cpp replay_command.cpp run_command.cpp watch_command.cpp bench_command.cpp
-  plugins_command.cpp)
+  plugins_command.cpp new_plugin_command.cpp)
 target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live CLI11::CLI11 Threads::Threads)
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tamarin_set_warnings(tamarin)

@@ -62,4 +62,12 @@ struct PluginsOptions {
 // Lists the plugins on the path; exit 2 when one fails to load or describe itself.
 int plugins_command(const PluginsOptions& options);
 
+struct NewPluginOptions {
+    std::string name;           // [a-z][a-z0-9_]*
+    std::filesystem::path dir;  // "" = ./<name>; must not exist
+};
+
+// Writes a complete plugin folder (C source, shaders, CMakeLists.txt, a workspace, a README).
+int new_plugin_command(const NewPluginOptions& options);
+
 }  // namespace tamarin

@@ -88,6 +88,10 @@ int main(int argc, char** argv) {
     describe_cmd->add_option("plugin", describe.only, "Plugin name")->required();
     describe_cmd->add_option("--plugin-path", describe.plugin_dirs, "Extra folder searched first");
     describe.verbose = true;
+    tamarin::NewPluginOptions new_plugin;
+    CLI::App* new_plugin_cmd = app.add_subcommand("new-plugin", "Write a complete plugin folder that builds and replays");
+    new_plugin_cmd->add_option("name", new_plugin.name, "Plugin name, [a-z][a-z0-9_]*")->required();
+    new_plugin_cmd->add_option("dir", new_plugin.dir, "Folder to create (default ./NAME)");
 
     try {
         app.parse(argc, argv);
@@ -120,5 +124,6 @@ int main(int argc, char** argv) {
     if (watch_cmd->parsed()) return tamarin::watch_command(watch);
 
     if (describe_cmd->parsed()) return tamarin::plugins_command(describe);
+    if (new_plugin_cmd->parsed()) return tamarin::new_plugin_command(new_plugin);
     return tamarin::plugins_command(plugins);
 }
