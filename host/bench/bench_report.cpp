@@ -94,13 +94,18 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
            "interior_max,interior_rmse,interior_psnr,silhouette_max,silhouette_rmse,nan_or_inf,pareto\n";
     for (std::size_t i = 0; i < report.points.size(); ++i) {
         const BenchPoint& p = report.points[i];
-        const auto nan = p.error.all.nan_or_inf;
         csv << p.workspace << ',' << p.technique << ',' << p.knob << ',' << p.value << ','
             << number(p.median_ms, "%.5f") << ',' << number(p.p10_ms, "%.5f") << ',' << number(p.p90_ms, "%.5f")
-            << ',' << (p.gpu_timer ? "gpu" : "wall") << ',' << (p.scored ? 1 : 0) << ','
-            << number(p.error.interior.max_abs, "%.6f") << ',' << number(p.error.interior.rmse, "%.6f") << ','
-            << number(p.error.interior.psnr, "%.3f") << ',' << number(p.error.silhouette.max_abs, "%.6f") << ','
-            << number(p.error.silhouette.rmse, "%.6f") << ',' << nan << ',' << (on_front.count(i) ? 1 : 0) << '\n';
+            << ',' << (p.gpu_timer ? "gpu" : "wall") << ',' << (p.scored ? 1 : 0) << ',';
+        // A technique without reference shading has no error: empty fields, never a 0 that
+        // reads as perfect.
+        if (p.scored)
+            csv << number(p.error.interior.max_abs, "%.6f") << ',' << number(p.error.interior.rmse, "%.6f") << ','
+                << number(p.error.interior.psnr, "%.3f") << ',' << number(p.error.silhouette.max_abs, "%.6f") << ','
+                << number(p.error.silhouette.rmse, "%.6f") << ',' << p.error.all.nan_or_inf << ',';
+        else
+            csv << ",,,,,,";
+        csv << (on_front.count(i) ? 1 : 0) << '\n';
     }
     if (auto s = write_atomically(dir / "bench.csv", csv.str()); !s) return s.error();
     written.push_back(dir / "bench.csv");
@@ -123,7 +128,7 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
                << number(p.error.interior.psnr, "%.1f") << " | " << number(p.error.silhouette.rmse, "%.4f") << " | "
                << p.error.all.nan_or_inf << " |\n";
         else
-            md << "– | – | – | – | – |\n";
+            md << "not scored | – | – | – | – |\n";
     }
     // Environment lookups side by side, by camera elevation, on the environment alone (black
     // surface, environment weighted ½): the seed says cube mapping is always right and sphere
@@ -185,13 +190,22 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
            // Double quotes: gnuplot expands \n only there. The device string keeps no quote of its own.
            << "set title \"Tamarin bench: error against time per frame\\n" << plain(report.device) << "\" noenhanced\n"
            << "set xlabel 'time per frame (ms, log)'\nset ylabel 'interior RMSE, linear (log)'\n"
-           << "set logscale xy\nset grid\nset key outside right top noenhanced\n"
-           << "plot ";
-    for (std::size_t i = 0; i < techniques.size(); ++i)
-        script << "'" << (dir / "bench.dat").string() << "' index " << i << " with points pt " << (i % 13) + 1
-               << " ps 1.4 title '" << techniques[i] << "', ";
-    script << "'" << (dir / "bench.dat").string() << "' index " << techniques.size()
-           << " with linespoints lw 2 lc rgb 'black' pt 7 ps 0.6 title 'Pareto front'\n";
+           << "set logscale xy\nset grid\nset key outside right top noenhanced\n";
+    if (techniques.empty()) {
+        // Nothing has reference shading: gnuplot cannot range an empty set, so the axes are
+        // fixed and the plot says why it is empty instead of failing. (A constant above the
+        // y range draws nothing; NaN or 1/0 would be an error of their own.)
+        script << "set xrange [0.01:100]\nset yrange [1e-6:1]\n"
+                  "set label 1 'no technique is scored: none has reference shading (see bench.md)' "
+                  "at graph 0.5, 0.5 center noenhanced\nplot 1e9 notitle\n";
+    } else {
+        script << "plot ";
+        for (std::size_t i = 0; i < techniques.size(); ++i)
+            script << "'" << (dir / "bench.dat").string() << "' index " << i << " with points pt " << (i % 13) + 1
+                   << " ps 1.4 title '" << techniques[i] << "', ";
+        script << "'" << (dir / "bench.dat").string() << "' index " << techniques.size()
+               << " with linespoints lw 2 lc rgb 'black' pt 7 ps 0.6 title 'Pareto front'\n";
+    }
     if (auto s = write_atomically(dir / "bench.gnuplot", script.str()); !s) return s.error();
     written.push_back(dir / "bench.gnuplot");
     const std::string command = "gnuplot '" + (dir / "bench.gnuplot").string() + "' 2>&1";

@@ -303,9 +303,11 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                     point.error = compare_with_reference(*image, ref.color, ref.coverage, glm::dvec3(clear));
                     point.scored = true;
                 }
-                std::fprintf(stderr, "bench: %s %s %s=%s: %.3f ms, interior rmse %.5f\n", workspace->name.c_str(),
+                char error[64] = "not scored (no reference shading)";
+                if (point.scored) std::snprintf(error, sizeof error, "interior rmse %.5f", point.error.interior.rmse);
+                std::fprintf(stderr, "bench: %s %s %s=%s: %.3f ms, %s\n", workspace->name.c_str(),
                              technique.name.c_str(), config.knob.c_str(), config.value.c_str(), point.median_ms,
-                             point.error.interior.rmse);
+                             error);
                 report.points.push_back(std::move(point));
             }
         }

@@ -90,7 +90,9 @@ TEST_F(BenchQuick, EverySeedTechniqueIsTimedAndScoredForEveryKnob) {
     for (const auto& r : s_rows) {
         knobs[r.fields.at("technique")].insert(r.fields.at("knob"));
         EXPECT_GT(r.number("median_ms"), 0.0) << r.fields.at("technique");
-        EXPECT_EQ(r.fields.at("nan_or_inf"), "0") << r.fields.at("technique") << " " << r.fields.at("knob");
+        if (r.fields.at("scored") == "1") {  // an unscored row has no error fields at all
+            EXPECT_EQ(r.fields.at("nan_or_inf"), "0") << r.fields.at("technique") << " " << r.fields.at("knob");
+        }
     }
     for (const char* t : {"basic_texture", "multitexture", "sphere_map", "sphere_map_fragment", "sphere_map_phong",
                           "cube_map", "cube_map_phong", "equirect_map"}) {
@@ -105,6 +107,52 @@ TEST_F(BenchQuick, EverySeedTechniqueIsTimedAndScoredForEveryKnob) {
         EXPECT_TRUE(knobs[t].count("env_resolution")) << t;
         EXPECT_TRUE(knobs[t].count("view_elevation")) << t;
     }
+}
+
+// dynamic_cube_map declares no reference shading: it is timed, and its error is nowhere a 0
+// that would read as perfect.
+TEST_F(BenchQuick, ATechniqueWithoutReferenceIsTimedButNotScored) {
+    int rows = 0;
+    for (const auto& r : s_rows) {
+        if (r.fields.at("technique") != "dynamic_cube_map") continue;
+        ++rows;
+        EXPECT_GT(r.number("median_ms"), 0.0);
+        EXPECT_EQ(r.fields.at("scored"), "0");
+        for (const char* field : {"interior_max", "interior_rmse", "interior_psnr", "silhouette_max",
+                                  "silhouette_rmse", "nan_or_inf"})
+            EXPECT_EQ(r.fields.at(field), "") << field;
+        EXPECT_EQ(r.fields.at("pareto"), "0");
+    }
+    EXPECT_GT(rows, 0);
+    std::ifstream md(s_dir / "bench.md");
+    const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+    const std::size_t row = text.find("| gallery | dynamic_cube_map |");
+    ASSERT_NE(row, std::string::npos);
+    EXPECT_NE(text.substr(row, text.find('\n', row) - row).find("| not scored |"), std::string::npos);
+}
+
+// A workspace whose only technique is unscored still gets its whole report, and a plot that
+// says why it has no points (gnuplot alone fails on an empty set).
+TEST(BenchUnscored, AWorkspaceWithNothingScoredStillWritesTheWholeReport) {
+    const tamarin::testing::TempFolder folder("tamarin_bench_unscored_");
+    const fs::path workspace = folder.path() / "unscored";
+    fs::create_directories(workspace);
+    std::ofstream(workspace / "workspace.toml") << "[[technique]]\nplugin = \"dynamic_cube_map\"\n";
+    const fs::path out = folder.path() / "report";
+    const std::string command = std::string(TAMARIN_EXECUTABLE) + " bench '" + workspace.string() +
+                                "' --quick --size 32x32 --frames 1 --out '" + out.string() + "' > '" +
+                                (out.string() + ".log") + "' 2>&1";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << std::ifstream(out.string() + ".log").rdbuf();
+    for (const char* file : {"bench.csv", "bench.md", "bench.png"})
+        EXPECT_GT(fs::file_size(out / file), 100u) << file;
+    const auto rows = read_csv(out / "bench.csv");
+    ASSERT_FALSE(rows.empty());
+    for (const auto& r : rows) EXPECT_EQ(r.fields.at("interior_rmse"), "");
+    std::ifstream log(out.string() + ".log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("not scored"), std::string::npos);
+    EXPECT_EQ(text.find("interior rmse 0.0"), std::string::npos);
 }
 
 TEST_F(BenchQuick, ACpuRasteriserIsTimedByTheWallClock) {
