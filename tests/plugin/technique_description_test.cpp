@@ -175,7 +175,13 @@ TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
         EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, 40u);
         EXPECT_EQ(TAM_RENDER_TARGET_DESC_V1_SIZE, 24u);
     }
+    // Appended fields start past the v1 sizeof, never in its tail padding (plugin.h, "How to
+    // append a field"): else a struct_size check could not tell a v1 host from a newer one.
     EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, offsetof(tam_texture_desc, default_generator));
+    EXPECT_EQ(offsetof(tam_uniform_sink_api, struct_size), sizeof(void*));
+    if constexpr (sizeof(void*) == 8) {
+        EXPECT_EQ(offsetof(tam_technique_desc, pass_size), 80u);
+    }
 }
 
 TEST(PluginSemantics, NamesRoundTrip) {

@@ -293,6 +293,9 @@ typedef struct tam_technique_desc {
     uint32_t texture_count;
     const tam_render_target_desc* render_targets;
     uint32_t render_target_count;
+    /* The v1 struct's tail padding, named so the fields below start past the v1 sizeof: a
+     * plugin's struct_size check then cannot mistake a v1 host for one that reads them. */
+    uint32_t reserved0;
     /* Appended: the stride of each array above, = sizeof(element) of the plugin's header
      * (the TAM_SET_* helpers set them). 0 = the element's TAM_*_V1_SIZE. The host refuses a size
      * smaller than the v1 size. */
@@ -414,8 +417,8 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *             struct_size is TAM_PLUGIN_V1_BASE_SIZE still loads, without a reference.
  * 2026-12-15  v1 kept (nothing outside this repository was built against it, and every change
  *             below only appends, so every v1 plugin still loads unchanged):
- *             - tam_technique_desc: appended pass_size, uniform_size, texture_size and
- *               render_target_size, the plugin's element strides. Before: the host strode the
+ *             - tam_technique_desc: appended reserved0 (the v1 tail padding) and pass_size,
+ *               uniform_size, texture_size and render_target_size, the plugin's element strides. Before: the host strode the
  *               arrays by its own sizeof, so no element struct could grow. After: 0 = v1 size.
  *             - tam_texture_desc: appended default_generator (tam_generator), a typed enum for
  *               the string default_image, which is deprecated but still read.
