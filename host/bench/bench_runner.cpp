@@ -366,8 +366,10 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                     point.error = compare_with_reference(*image, ref.color, ref.coverage, glm::dvec3(clear));
                     point.scored = true;
                 }
-                std::fprintf(stderr, " %.3f ms (blocks up to %.3f), interior rmse %.5f%s\n", point.best_ms,
-                             point.block_worst_ms, point.error.interior.rmse, twin_note.c_str());
+                char error[64] = "not scored (no reference shading)";
+                if (point.scored) std::snprintf(error, sizeof error, "interior rmse %.5f", point.error.interior.rmse);
+                std::fprintf(stderr, " %.3f ms (blocks up to %.3f), %s%s\n", point.best_ms, point.block_worst_ms, error,
+                             twin_note.c_str());
                 report.points.push_back(std::move(point));
             }
         }

@@ -23,7 +23,8 @@ void PluginLibrary::log_trampoline(void* user, tam_log_level level, const char* 
 
 Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesystem::path& file,
                                                              const std::string& expected_name,
-                                                             PluginLogSink log) {
+                                                             PluginLogSink log,
+                                                             const std::filesystem::path& origin) {
     const std::string where = file.string();
     dlerror();
     void* handle = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -35,6 +36,7 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
     std::shared_ptr<PluginLibrary> library(new PluginLibrary());
     library->m_handle = handle;
     library->m_path = file;
+    library->m_origin = origin.empty() ? file : origin;
     library->m_log = std::move(log);
     library->m_name = expected_name.empty() ? file.stem().string() : expected_name;
 
@@ -94,9 +96,14 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
 
 Status PluginLibrary::call_guarded(const char* what, const std::function<void()>& call) const {
     if (m_fault) return *m_fault;
-    auto status = guarded_plugin_call(m_path.string(), m_name, what, call);
+    auto status = guarded_plugin_call(m_origin.string(), m_name, what, call);
     if (!status) m_fault = status.error();
     return status;
+}
+
+std::vector<std::filesystem::path> PluginLibrary::shader_dirs() const {
+    const std::filesystem::path folder = m_origin.parent_path().empty() ? "." : m_origin.parent_path();
+    return {folder, folder / "shaders"};
 }
 
 Expected<TechniqueDescription> PluginLibrary::describe() const {

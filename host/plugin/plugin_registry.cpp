@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <set>
 
+#include "core/data_dirs.h"
+
 namespace tamarin {
 
 namespace fs = std::filesystem;
@@ -12,7 +14,7 @@ PluginRegistry::PluginRegistry(std::vector<fs::path> search_path, PluginLogSink 
     : m_search_path(std::move(search_path)), m_log(std::move(log)) {}
 
 std::vector<fs::path> PluginRegistry::default_search_path() {
-    std::vector<fs::path> path{fs::path(TAMARIN_BUILD_PLUGIN_DIR)};
+    std::vector<fs::path> path{builtin_plugin_dir()};
     if (const char* env = std::getenv("TAMARIN_PLUGIN_PATH")) {
         std::string list = env;
         std::size_t start = 0;
@@ -47,6 +49,18 @@ Expected<std::shared_ptr<PluginLibrary>> PluginRegistry::load(const std::string&
 
 void PluginRegistry::adopt(const std::string& name, std::shared_ptr<PluginLibrary> library) {
     m_loaded[name] = std::move(library);
+}
+
+std::vector<fs::path> PluginRegistry::find_all(const std::string& name) const {
+    std::vector<fs::path> files;
+    for (const auto& dir : m_search_path) {
+        const fs::path file = dir / (name + ".so");
+        std::error_code ec;
+        if (fs::is_regular_file(file, ec) &&
+            std::none_of(files.begin(), files.end(), [&](const fs::path& f) { return fs::equivalent(f, file, ec); }))
+            files.push_back(file);
+    }
+    return files;
 }
 
 std::vector<std::string> PluginRegistry::available() const {

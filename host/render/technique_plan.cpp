@@ -2,12 +2,14 @@
 
 #include <cstdlib>
 
+#include "core/data_dirs.h"
+
 namespace tamarin {
 
 namespace fs = std::filesystem;
 
 ShaderLibrary ShaderLibrary::default_library() {
-    ShaderLibrary library{{fs::path(TAMARIN_SHADER_DIR)}};
+    ShaderLibrary library{{builtin_shader_dir()}};
     if (const char* env = std::getenv("TAMARIN_SHADER_PATH")) {
         std::string list = env;
         std::size_t start = 0;
@@ -44,17 +46,19 @@ std::vector<fs::path> TechniquePlan::dependencies() const {
 
 namespace {
 
-Expected<fs::path> find_library_shader(const ShaderLibrary& library, const std::string& relative,
-                                       const std::string& plugin_file, const std::string& field) {
+// The plugin's own folders first (a plugin brings its shaders), then the shader library.
+Expected<fs::path> find_shader(const std::vector<fs::path>& dirs, const std::string& relative,
+                               const std::string& plugin_file, const std::string& field) {
     std::string searched;
-    for (const auto& dir : library.dirs) {
+    for (const auto& dir : dirs) {
         std::error_code ec;
         if (fs::is_regular_file(dir / relative, ec)) return dir / relative;
         searched += (searched.empty() ? "" : ", ") + dir.string();
     }
     return Diagnostic::error(plugin_file, 0, 0,
-                             field + ": shader '" + relative + "' not found in the shader library (" +
-                                 searched + ")");
+                             field + ": shader '" + relative + "' not found; searched " + searched +
+                                 " (the plugin's folder and its shaders/, then the shader library; "
+                                 "$TAMARIN_SHADER_PATH adds folders, colon-separated)");
 }
 
 }  // namespace
@@ -93,14 +97,17 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
         }
     }
 
-    const std::string plugin_file = plan.plugin->path().string();
-    // Every shader file and #include is read from the workspace's folder or the shader library,
-    // symlinks and `..` resolved: an include cannot reach (or echo in a message) a file elsewhere.
+    const std::string plugin_file = plan.plugin->origin().string();
+    std::vector<fs::path> shader_dirs = plan.plugin->shader_dirs();
+    shader_dirs.insert(shader_dirs.end(), library.dirs.begin(), library.dirs.end());
+    // Every shader file and #include is read from the workspace's folder, the plugin's own
+    // shader folders or the shader library, symlinks and `..` resolved: an include cannot reach
+    // (or echo in a message) a file elsewhere.
     std::vector<fs::path> roots;
     if (!entry.where.file.empty()) {
         const fs::path folder = fs::path(entry.where.file).parent_path();
         roots.push_back(folder.empty() ? fs::path(".") : folder);
-        roots.insert(roots.end(), library.dirs.begin(), library.dirs.end());
+        roots.insert(roots.end(), shader_dirs.begin(), shader_dirs.end());
     }
     for (std::size_t i = 0; i < plan.description.passes.size(); ++i) {
         const PassDescription& pass = plan.description.passes[i];
@@ -112,12 +119,12 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
             if (i == 0 && override_file) {
                 file = *override_file;
             } else {
-                auto found = find_library_shader(library, library_file, plugin_file,
-                                                 "passes[" + std::to_string(i) + "]." + field);
+                auto found = find_shader(shader_dirs, library_file, plugin_file,
+                                         "passes[" + std::to_string(i) + "]." + field);
                 if (!found) return found.error();
                 file = *found;
             }
-            auto source = gl::load_shader_source(file, display_path(file), library.dirs,
+            auto source = gl::load_shader_source(file, display_path(file), shader_dirs,
                                                  entry.assume_version, roots);
             if (!source) return source.error();
             out = std::move(*source);
