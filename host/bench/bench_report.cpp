@@ -1,5 +1,7 @@
 #include "bench/bench_report.h"
 
+#include "core/atomic_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -45,19 +47,6 @@ std::string clock_used(const BenchReport& report) {
     return "timed by GL_TIME_ELAPSED where the driver answered, else the wall clock around glFinish (csv: clock)";
 }
 
-// Written beside the target, then renamed over it: readers never see half a report.
-Status write_atomically(const fs::path& file, const std::string& text) {
-    const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".tmp");
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out << text;
-        if (!out) return Diagnostic::error(file.string(), 0, 0, "cannot write the bench report");
-    }
-    std::error_code ec;
-    fs::rename(temp, file, ec);
-    if (ec) return Diagnostic::error(file.string(), 0, 0, "cannot write the bench report: " + ec.message());
-    return ok_status();
-}
 
 }  // namespace
 
@@ -107,7 +96,7 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
             csv << ",,,,,,";
         csv << (on_front.count(i) ? 1 : 0) << '\n';
     }
-    if (auto s = write_atomically(dir / "bench.csv", csv.str()); !s) return s.error();
+    if (auto s = write_file_atomically(dir / "bench.csv", csv.str()); !s) return s.error();
     written.push_back(dir / "bench.csv");
 
     std::ostringstream md;
@@ -162,7 +151,7 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
                << quantity(n.without_value, n.unit) << " (" << n.without_detail << ") | "
                << number(n.with_value > 0 ? n.without_value / n.with_value : 0.0, "%.1f") << "× |\n";
     }
-    if (auto s = write_atomically(dir / "bench.md", md.str()); !s) return s.error();
+    if (auto s = write_file_atomically(dir / "bench.md", md.str()); !s) return s.error();
     written.push_back(dir / "bench.md");
 
     // The plot: one data block per technique, then the front.
@@ -183,7 +172,7 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
     for (std::size_t i : front)
         data << number(std::max(report.points[i].best_ms, 1e-4), "%.6f") << ' '
              << number(std::max(report.points[i].error.interior.rmse, 1e-6), "%.8f") << '\n';
-    if (auto s = write_atomically(dir / "bench.dat", data.str()); !s) return s.error();
+    if (auto s = write_file_atomically(dir / "bench.dat", data.str()); !s) return s.error();
     std::ostringstream script;
     script << "set terminal pngcairo size 1100,750 font 'DejaVu Sans,11'\n"
            << "set output '" << (dir / ".bench.png.tmp").string() << "'\n"
@@ -206,7 +195,7 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
         script << "'" << (dir / "bench.dat").string() << "' index " << techniques.size()
                << " with linespoints lw 2 lc rgb 'black' pt 7 ps 0.6 title 'Pareto front'\n";
     }
-    if (auto s = write_atomically(dir / "bench.gnuplot", script.str()); !s) return s.error();
+    if (auto s = write_file_atomically(dir / "bench.gnuplot", script.str()); !s) return s.error();
     written.push_back(dir / "bench.gnuplot");
     const std::string command = "gnuplot '" + (dir / "bench.gnuplot").string() + "' 2>&1";
     if (std::system(("command -v gnuplot >/dev/null 2>&1")) != 0)
