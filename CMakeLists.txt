@@ -19,6 +19,7 @@ find_package(OpenImageIO 2.4 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(assimp 5 REQUIRED)
 
 # Warnings are set per target, never globally, so consumers of our headers are unaffected.
 function(tamarin_set_warnings target)

@@ -3,7 +3,7 @@
 tamarin_packages=(
   cmake g++ make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev libepoxy-dev libtomlplusplus-dev libcli11-dev
-  libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev libbenchmark-dev
+  libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev libbenchmark-dev libassimp-dev
   xvfb xauth fonts-dejavu-core gnuplot-nox
 )
 

@@ -224,6 +224,15 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes) {
         }
     }
 
+    // A changed model is re-imported with the workspace (the mesh is shared by every technique).
+    if (m_renderer && m_renderer->workspace().scene.mesh.file) {
+        const fs::path model = key(*m_renderer->workspace().scene.mesh.file);
+        if (files.erase(model)) {
+            if (file_exists(model)) manifest_changed = true;
+            else note(model, "deleted; keeping the last good model until it returns");
+            if (!manifest_changed && plugin_changes.empty() && files.empty()) return update;
+        }
+    }
     if (manifest_changed && !file_exists(m_manifest)) {
         note(m_manifest, "deleted; keeping the last good workspace until it returns");
         manifest_changed = false;

@@ -258,6 +258,12 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
     for (const auto& folder : options.workspaces) {
         auto workspace = load_workspace(folder);
         if (!workspace) return workspace.error();
+        // The reference renderer intersects the built-in meshes' analytic surfaces.
+        if (workspace->scene.mesh.file)
+            return Diagnostic::error(workspace->scene.mesh.where.file, workspace->scene.mesh.where.line,
+                                     workspace->scene.mesh.where.column,
+                                     "bench measures against the analytic surfaces of the built-in meshes; "
+                                     "this workspace draws a model file");
         std::map<std::string, ReferenceFrame> references;
         for (const auto& technique : workspace->techniques) {
             for (auto& config : configurations(*workspace, technique, options.quick, black)) {

@@ -1,5 +1,5 @@
 tamarin_add_module(render
   SOURCES gpu_mesh.cpp texture_library.cpp frame_target.cpp technique_plan.cpp
           technique_renderer.cpp workspace_renderer.cpp
-  PUBLIC_LIBS tamarin::gl tamarin::plugin tamarin::workspace tamarin::scene tamarin::image)
+  PUBLIC_LIBS tamarin::gl tamarin::plugin tamarin::workspace tamarin::scene tamarin::model tamarin::image)
 target_compile_definitions(tamarin_render PRIVATE TAMARIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -8,8 +8,8 @@
 namespace tamarin {
 namespace {
 
-enum class Attribute { position, normal, tangent, texcoord, none };
-constexpr const char* k_attribute_names[] = {"position", "normal", "tangent", "texcoord"};
+enum class Attribute { position, normal, tangent, texcoord, color, none };
+constexpr const char* k_attribute_names[] = {"position", "normal", "tangent", "texcoord", "color"};
 
 Attribute attribute_for(const std::string& name) {
     if (name == "a_position" || name == "gl_Vertex") return Attribute::position;
@@ -19,6 +19,7 @@ Attribute attribute_for(const std::string& name) {
     if (name == "a_texcoord" || name == "a_texcoord0" || name == "a_texcoord1" ||
         name.rfind("gl_MultiTexCoord", 0) == 0)
         return Attribute::texcoord;
+    if (name == "a_color" || name == "gl_Color") return Attribute::color;
     return Attribute::none;
 }
 
@@ -29,6 +30,7 @@ GLint components_of(Attribute a) {
         case Attribute::normal: return 3;
         case Attribute::tangent: return 4;
         case Attribute::texcoord: return 2;
+        case Attribute::color: return 4;
         case Attribute::none: break;
     }
     return 0;
@@ -37,6 +39,14 @@ GLint components_of(Attribute a) {
 std::vector<float> pack(const Mesh& mesh, Attribute a) {
     std::vector<float> out;
     out.reserve(mesh.vertices.size() * static_cast<std::size_t>(components_of(a)));
+    if (a == Attribute::color) {
+        // A mesh without colours (every built-in one) is white: a_color then scales nothing.
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+            const glm::vec4 c = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1.0f);
+            out.insert(out.end(), {c.r, c.g, c.b, c.a});
+        }
+        return out;
+    }
     for (const Vertex& v : mesh.vertices) {
         const float* first = nullptr;
         switch (a) {
@@ -44,6 +54,7 @@ std::vector<float> pack(const Mesh& mesh, Attribute a) {
             case Attribute::normal: first = &v.normal.x; break;
             case Attribute::tangent: first = &v.tangent.x; break;
             case Attribute::texcoord: first = &v.texcoord.x; break;
+            case Attribute::color:
             case Attribute::none: return out;
         }
         out.insert(out.end(), first, first + components_of(a));
@@ -65,8 +76,8 @@ Mesh fullscreen_triangle() {
 }
 
 const char* GpuMesh::supplied_inputs() {
-    return "a_position, a_normal, a_tangent, a_texcoord (a_texcoord0, a_texcoord1), gl_Vertex, "
-           "gl_Normal, gl_MultiTexCoord0…7";
+    return "a_position, a_normal, a_tangent, a_texcoord (a_texcoord0, a_texcoord1), a_color, gl_Vertex, "
+           "gl_Normal, gl_Color, gl_MultiTexCoord0…7";
 }
 
 GpuMesh::GpuMesh(Mesh mesh)
@@ -97,7 +108,8 @@ std::size_t GpuMesh::uploaded_bytes() const {
 }
 
 std::size_t GpuMesh::all_attribute_bytes() const {
-    return m_source.indices.size() * sizeof(std::uint32_t) + m_source.vertices.size() * sizeof(Vertex);
+    return m_source.indices.size() * sizeof(std::uint32_t) + m_source.vertices.size() * sizeof(Vertex) +
+           m_source.colors.size() * sizeof(glm::vec4);
 }
 
 std::string GpuMesh::uploaded_attributes() const {
@@ -148,6 +160,9 @@ gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflecti
         } else if (attribute == Attribute::normal) {
             glEnableClientState(GL_NORMAL_ARRAY);
             glNormalPointer(GL_FLOAT, 0, nullptr);
+        } else if (attribute == Attribute::color) {
+            glEnableClientState(GL_COLOR_ARRAY);
+            glColorPointer(components, GL_FLOAT, 0, nullptr);
         } else if (attribute == Attribute::texcoord) {
             const int unit = std::stoi(input.name.substr(std::string("gl_MultiTexCoord").size()));
             glClientActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));

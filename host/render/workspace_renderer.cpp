@@ -2,6 +2,8 @@
 
 #include <optional>
 
+#include "model/model_import.h"
+#include "scene/frame_matrices.h"
 #include "scene/mesh.h"
 
 namespace tamarin {
@@ -42,6 +44,26 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
                                      (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
                                      " (techniques: " + list + ")");
     }
+    // The mesh is read here, before any GL: a bad model fails the plan with the file named.
+    if (workspace.scene.mesh.file) {
+        auto model = import_model(workspace.scene.mesh);
+        if (!model) {
+            Diagnostic d = model.error();
+            const SourceLocation& at = workspace.scene.mesh.where;
+            if (!at.file.empty()) d.message += " (named at " + at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ")";
+            return d;
+        }
+        plan.mesh = std::move(model->mesh);
+        plan.notes = std::move(model->notes);
+    } else {
+        plan.mesh = build_mesh(workspace.scene.mesh);
+    }
+    if (workspace.scene.camera.frame) {
+        const BoundingSphere bounds = bounding_sphere(plan.mesh);
+        const double aspect = static_cast<double>(workspace.replay.width) / workspace.replay.height;
+        workspace.scene.camera = framed_camera(workspace.scene.camera, workspace.scene.transform, bounds.centre,
+                                               bounds.radius > 0.0 ? bounds.radius : 1.0, aspect);
+    }
     plan.workspace = std::move(workspace);
     return plan;
 }
@@ -52,7 +74,8 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
                                                              std::vector<std::string>* failed) {
     std::unique_ptr<WorkspaceRenderer> renderer(new WorkspaceRenderer());
     renderer->m_workspace = std::move(plan.workspace);
-    renderer->m_mesh = std::make_unique<GpuMesh>(build_mesh(renderer->m_workspace.scene.mesh));
+    for (const auto& note : plan.notes) report.add(note);
+    renderer->m_mesh = std::make_unique<GpuMesh>(std::move(plan.mesh));
     renderer->m_fullscreen = std::make_unique<GpuMesh>(fullscreen_triangle());
     renderer->m_target = std::make_unique<FrameTarget>(width, height, precision);
     renderer->m_width = width;

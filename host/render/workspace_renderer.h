@@ -7,12 +7,15 @@
 #include <vector>
 
 #include "render/technique_renderer.h"
+#include "scene/mesh.h"
 
 namespace tamarin {
 
 struct WorkspacePlan {
-    Workspace workspace;
+    Workspace workspace;        // with the camera framed when [scene.camera] frame = true
     std::vector<TechniquePlan> techniques;
+    Mesh mesh;                  // built in, or imported from the model file
+    Diagnostics notes;          // warnings of the import (what was generated), passed on by create()
     bool needs_compatibility() const;
 };
 

@@ -143,4 +143,26 @@ FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double
     return f;
 }
 
+CameraDesc framed_camera(const CameraDesc& camera, const TransformDesc& transform, const glm::dvec3& centre,
+                         double radius, double aspect) {
+    const glm::dmat4 model = model_matrix(transform, 0.0);
+    const glm::dvec3 world_centre = glm::dvec3(model * glm::dvec4(centre, 1.0));
+    const double stretch = std::max({glm::length(glm::dvec3(model[0])), glm::length(glm::dvec3(model[1])),
+                                     glm::length(glm::dvec3(model[2]))});
+    const double r = radius * stretch;
+    glm::dvec3 direction = camera.eye - camera.target;
+    direction = glm::length(direction) > 0.0 ? glm::normalize(direction) : glm::dvec3(0.0, 0.0, 1.0);
+    const double half_y = glm::radians(camera.fov_y_degrees > 0.0 && camera.fov_y_degrees < 180.0
+                                           ? camera.fov_y_degrees : 45.0) * 0.5;
+    const double half_x = std::atan(std::tan(half_y) * (aspect > 0.0 ? aspect : 1.0));
+    // The sphere touches the narrower side of the view cone.
+    const double distance = r / std::sin(std::min(half_x, half_y));
+    CameraDesc framed = camera;
+    framed.target = world_centre;
+    framed.eye = world_centre + direction * distance;
+    framed.near_plane = std::max(distance - 1.5 * r, distance * 1e-3);
+    framed.far_plane = distance + 1.5 * r;
+    return framed;
+}
+
 }  // namespace tamarin

@@ -44,6 +44,12 @@ glm::dmat4 projection_matrix(const CameraDesc& camera, double aspect);
 // A rank ≤ 1 or non-finite matrix gives the identity.
 glm::dmat3 normal_matrix(const glm::dmat4& m);
 
+// `camera` moved so that a bounding sphere (model space, before the scene transform at time 0)
+// fills the view of aspect `aspect` (width / height): the direction from target to eye is kept
+// (+Z when they coincide), the target is the sphere's centre, and near and far enclose it.
+CameraDesc framed_camera(const CameraDesc& camera, const TransformDesc& transform, const glm::dvec3& centre,
+                         double radius, double aspect);
+
 FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double aspect);
 
 }  // namespace tamarin

@@ -215,4 +215,18 @@ Mesh build_mesh(const MeshDesc& desc) {
     return build_uv_sphere(segments, std::max(desc.rings, 2), radius);
 }
 
+BoundingSphere bounding_sphere(const Mesh& mesh) {
+    BoundingSphere sphere;
+    if (mesh.vertices.empty()) return sphere;
+    glm::dvec3 low(mesh.vertices.front().position), high = low;
+    for (const Vertex& v : mesh.vertices) {
+        low = glm::min(low, glm::dvec3(v.position));
+        high = glm::max(high, glm::dvec3(v.position));
+    }
+    sphere.centre = (low + high) * 0.5;
+    for (const Vertex& v : mesh.vertices)
+        sphere.radius = std::max(sphere.radius, glm::length(glm::dvec3(v.position) - sphere.centre));
+    return sphere;
+}
+
 }  // namespace tamarin

@@ -21,6 +21,7 @@ struct Vertex {
 struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise front faces
+    std::vector<glm::vec4> colors;       // per-vertex RGBA as stored in a model file; empty if none
 };
 
 // plane: XZ plane facing +Y, side 2·radius, segments × segments cells.
@@ -41,5 +42,12 @@ struct Mesh {
 // Clamping: segments < 3 → 3 (plane too); sphere rings < 2 → 2, torus rings < 3 → 3;
 // radius ≤ 0 → 1; minor_radius ≤ 0 → radius / 4. The cube ignores segments and rings.
 Mesh build_mesh(const MeshDesc& desc);
+
+// Centre of the axis-aligned bounds and the distance to the farthest vertex (0 when empty).
+struct BoundingSphere {
+    glm::dvec3 centre{0.0};
+    double radius = 0.0;
+};
+BoundingSphere bounding_sphere(const Mesh& mesh);
 
 }  // namespace tamarin

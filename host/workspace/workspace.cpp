@@ -141,6 +141,7 @@ private:
     const toml::table* table_value(const toml::node& node, std::string_view key);
 
     std::optional<std::string> string_value(const toml::node& node, std::string_view key);
+    std::optional<bool> boolean_value(const toml::node& node, std::string_view key);
     std::optional<int> integer_in(const toml::node& node, std::string_view key, int low, int high);
     std::optional<double> number_value(const toml::node& node, std::string_view key);
     std::optional<double> positive(const toml::node& node, std::string_view key);
@@ -193,6 +194,12 @@ const toml::table* ManifestReader::table_value(const toml::node& node, std::stri
 std::optional<std::string> ManifestReader::string_value(const toml::node& node, std::string_view key) {
     if (const auto* s = node.as_string()) return s->get();
     error(node, "'" + std::string(key) + "' must be a string, got " + type_name(node));
+    return std::nullopt;
+}
+
+std::optional<bool> ManifestReader::boolean_value(const toml::node& node, std::string_view key) {
+    if (const auto* b = node.as_boolean()) return b->get();
+    error(node, "'" + std::string(key) + "' must be true or false, got " + type_name(node));
     return std::nullopt;
 }
 
@@ -398,7 +405,28 @@ void ManifestReader::read_material(const toml::table& table, MaterialDesc& mater
 constexpr int max_mesh_divisions = 65536;
 
 void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
-    check_keys(table, "in [scene.mesh]", {"kind", "segments", "rings", "radius", "minor_radius"});
+    check_keys(table, "in [scene.mesh]",
+               {"kind", "segments", "rings", "radius", "minor_radius", "file", "name", "normalize"});
+    if (const auto* node = table.get("file")) {
+        // A model replaces the built-in kinds; their parameters would be silently ignored.
+        for (const char* other : {"kind", "segments", "rings", "radius", "minor_radius"})
+            if (const auto* n = table.get(other))
+                error(*n, "'" + std::string(other) + "' does not apply to a model 'file'; remove one of them");
+        mesh.where = location(pos_of(node->source()));
+        mesh.file = existing_file(*node, "file");
+    } else {
+        for (const char* model_only : {"name", "normalize"})
+            if (const auto* n = table.get(model_only))
+                error(*n, "'" + std::string(model_only) + "' only applies to a model 'file'");
+    }
+    if (const auto* node = table.get("name")) {
+        if (const auto v = string_value(*node, "name")) {
+            if (v->empty()) error(*node, "'name' must name a mesh or node of the model, got an empty string");
+            else mesh.select = *v;
+        }
+    }
+    if (const auto* node = table.get("normalize"))
+        if (const auto v = boolean_value(*node, "normalize")) mesh.normalize = *v;
     if (const auto* node = table.get("kind")) {
         const Choices<MeshKind> kinds = {{"plane", MeshKind::plane},
                                          {"cube", MeshKind::cube},
@@ -440,7 +468,9 @@ void ManifestReader::read_transform(const toml::table& table, TransformDesc& tra
 }
 
 void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
-    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far", "depth"});
+    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far", "depth", "frame"});
+    if (const auto* node = table.get("frame"))
+        if (const auto v = boolean_value(*node, "frame")) camera.frame = *v;
     if (const auto* node = table.get("depth")) {
         const Choices<bool> conventions = {{"reversed", true}, {"standard", false}};
         if (const auto v = choice(*node, "depth", conventions)) camera.reversed_depth = *v;

@@ -25,6 +25,12 @@ enum class MeshKind { plane, cube, uv_sphere, torus };
 
 struct MeshDesc {
     MeshKind kind = MeshKind::uv_sphere;
+    // A model file instead of a built-in kind (host/model/, through Assimp): resolved inside the
+    // workspace; `where` is the `file` key, so import errors point into the manifest.
+    std::optional<std::filesystem::path> file;
+    std::string select;         // one mesh (or node) of the file by name; "" = every mesh, merged
+    bool normalize = false;     // centre on the bounding sphere and scale it to radius 1
+    SourceLocation where;
     int segments = 64;          // around (sphere, torus major circle); plane: grid cells per side
     int rings = 32;             // pole to pole (sphere), around the tube (torus)
     double radius = 1.0;        // sphere radius, torus major radius, half the cube/plane size
@@ -49,6 +55,11 @@ struct CameraDesc {
     // even with near = 1e-4 and far = 1e6. Opt-in (`depth = "reversed"`): a shader that writes
     // clip-space z = 0 itself (a fullscreen pass) lands on the far plane under it.
     bool reversed_depth = false;
+    // `frame = true`: keep the direction from target to eye, aim at the mesh's bounding sphere
+    // (after the scene transform at time 0) and move the eye so that the sphere fills the view;
+    // near and far are set around it. For models whose size is not known when writing the
+    // manifest (a 100-unit teapot).
+    bool frame = false;
 };
 
 // One point light, the thesis's gl_LightSource[0]: I = Ia·ka + Id·kd·(L·N) + Is·ks·(R·V)^n.

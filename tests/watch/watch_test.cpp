@@ -208,6 +208,34 @@ TEST_F(Watch, ATextureFileIsReadAgainWhenItChanges) {
     EXPECT_TRUE(shows("a", k_blue));
 }
 
+TEST_F(Watch, AModelFileIsImportedAgainWhenItChanges) {
+    // A full-screen triangle in clip space whose vertex colours are the picture: a new colour
+    // in the file can only reach the image through a re-import.
+    const auto triangle = [](const char* rgb) {
+        return std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n") +
+               "-1 -1 0 " + rgb + "\n3 -1 0 " + rgb + "\n-1 3 0 " + rgb + "\n3 0 1 2\n";
+    };
+    write("ws/workspace.toml", "[scene.mesh]\nfile = \"tri.ply\"\n[replay]\nsize = [16, 16]\n"
+                               "[[technique]]\nplugin = \"basic_texture\"\nname = \"a\"\nvertex = \"colour.vert\"\n"
+                               "fragment = \"a.frag\"\n");
+    write("ws/colour.vert", "#version 450 core\nin vec3 a_position;\nin vec4 a_color;\nout vec4 v_color;\n"
+                            "void main() { v_color = a_color; gl_Position = vec4(a_position, 1.0); }\n");
+    write("ws/a.frag", "#version 450 core\nin vec4 v_color;\nout vec4 c;\nvoid main() { c = v_color; }\n");
+    write("ws/tri.ply", triangle("255 0 0"));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    write("ws/tri.ply", triangle("0 0 255"));
+    EXPECT_TRUE(shows("a", k_blue));
+    // A broken model is an error naming it, and the last good picture stays.
+    write("ws/tri.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
+    EXPECT_TRUE(said("tri.ply: error: cannot import the model"));
+    EXPECT_TRUE(shows("a", k_blue));
+    write("ws/tri.ply", triangle("0 255 0"));
+    EXPECT_TRUE(shows("a", k_green));
+}
+
 TEST_F(Watch, AManifestChangeReloadsTheWorkspaceAndABrokenOneKeepsIt) {
     workspace(technique("a", "a.frag"));
     write("ws/a.frag", colour_shader(k_red_rgb));

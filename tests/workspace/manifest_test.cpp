@@ -293,7 +293,7 @@ TEST(WorkspaceManifest, UnknownKeyAtEveryLevel) {
     expect_error(folder, load(folder, "[scene]\nclear_colour = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
                  "unknown key 'clear_colour' in [scene]; did you mean 'clear_color'?");
     expect_error(folder, load(folder, "[scene.camera]\nfov = 40\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
-                 "unknown key 'fov' in [scene.camera]; expected one of eye, target, up, fov_y, near, far, depth");
+                 "unknown key 'fov' in [scene.camera]; expected one of eye, target, up, fov_y, near, far, depth, frame");
     expect_error(folder, load(folder, "[scene.transform]\ntarnslate = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"),
                  2, 1, "unknown key 'tarnslate' in [scene.transform]; did you mean 'translate'?");
     expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nfragmnet = \"a.frag\"\n"), 3, 1,
@@ -598,7 +598,7 @@ aaa = 2
 [[technique]]
 plugin = "basic"
 )"),
-                 2, 1, "unknown key 'zzz' in [scene.mesh]; expected one of kind, segments, rings, radius, minor_radius");
+                 2, 1, "unknown key 'zzz' in [scene.mesh]; expected one of kind, segments, rings, radius, minor_radius, file, name, normalize");
 }
 
 TEST(WorkspaceManifest, FormattedDiagnosticJumpsToTheNode) {
@@ -670,6 +670,46 @@ TEST(WorkspaceManifest, LightAndMaterial) {
                  4, 13, "'shininess' must be in [0, 128], got 500");
     expect_error(folder, load(folder, "[scene.light]\nambient = [1, 2]\n" + std::string(one_technique)),
                  2, 11, "'ambient' must be a number or an array of 3 numbers, got 2 numbers");
+}
+
+TEST(WorkspaceManifest, ModelFileWithItsOptions) {
+    testing::TempFolder folder;
+    folder.write("models/teapot.obj", "v 0 0 0\n");
+    const auto result = load(folder, R"(
+[scene.mesh]
+file = "models/teapot.obj"
+name = "Lid"
+normalize = true
+[scene.camera]
+frame = true
+[[technique]]
+plugin = "basic"
+)");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    ASSERT_TRUE(result->scene.mesh.file.has_value());
+    EXPECT_EQ(*result->scene.mesh.file, folder.path() / "models/teapot.obj");
+    EXPECT_EQ(result->scene.mesh.select, "Lid");
+    EXPECT_TRUE(result->scene.mesh.normalize);
+    EXPECT_EQ(result->scene.mesh.where.line, 2);
+    EXPECT_EQ(result->scene.mesh.where.column, 8);
+    EXPECT_TRUE(result->scene.camera.frame);
+}
+
+TEST(WorkspaceManifest, ModelFileMistakes) {
+    testing::TempFolder folder;
+    folder.write("a.obj", "v 0 0 0\n");
+    expect_error(folder, load(folder, "[scene.mesh]\nfile = \"a.obj\"\nsegments = 8\n[[technique]]\nplugin = \"basic\"\n"),
+                 3, 12, "'segments' does not apply to a model 'file'; remove one of them");
+    expect_error(folder, load(folder, "[scene.mesh]\nkind = \"plane\"\nnormalize = true\n[[technique]]\nplugin = \"basic\"\n"),
+                 3, 13, "'normalize' only applies to a model 'file'");
+    expect_error(folder, load(folder, "[scene.mesh]\nfile = \"b.obj\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
+                 "file 'b.obj' does not exist");
+    expect_error(folder, load(folder, "[scene.mesh]\nfile = \"../a.obj\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
+                 "'../a.obj' leaves the workspace folder");
+    expect_error(folder, load(folder, "[scene.mesh]\nfile = \"a.obj\"\nnormalize = 1\n[[technique]]\nplugin = \"basic\"\n"),
+                 3, 13, "'normalize' must be true or false, got integer");
+    expect_error(folder, load(folder, "[scene.camera]\nframe = \"yes\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 9,
+                 "'frame' must be true or false, got string");
 }
 
 }  // namespace
