@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "core/expected.h"
@@ -47,7 +48,10 @@ struct ImageLimits {
 // integers are decoded from sRGB). A missing, corrupt, truncated or oversized file is an error
 // naming the file and what was wrong. Alpha is kept as the file stores it (straight for PNG, not
 // premultiplied) and never sRGB-decoded; only the first 4 channels are kept.
-Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits& limits = {});
+// `encoding`, when given, overrides what the file says about its integer (8- and 16-bit) data:
+// a normal map saved without a gAMA chunk is still linear when the workspace says so.
+Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits& limits = {},
+                           std::optional<ColorEncoding> encoding = std::nullopt);
 
 // Writes by extension: .png (8-bit; f32 is encoded to sRGB first) or .exr (half float, linear;
 // u8 is decoded from sRGB first). Writes a temporary file beside the target and renames it over,

@@ -74,7 +74,7 @@ const float* float_data(const Image& image) {
 
 }  // namespace
 
-Expected<Image> load_image(const fs::path& file, const ImageLimits& limits) {
+Expected<Image> load_image(const fs::path& file, const ImageLimits& limits, std::optional<ColorEncoding> encoding) {
     const std::string name = file.string();
     auto fail = [&](std::string message) {
         return Diagnostic::error(name, 0, 0, std::move(message));
@@ -117,9 +117,9 @@ Expected<Image> load_image(const fs::path& file, const ImageLimits& limits) {
     const std::string color_space = spec.get_string_attribute("oiio:ColorSpace");
     const int channels = std::min(spec.nchannels, 4);  // extra channels (AOVs, masks) dropped
     const bool u8 = is_8bit(spec.format);
+    const bool linear = encoding ? *encoding == ColorEncoding::linear : names_linear(color_space);
     Image image = make_image(spec.width, spec.height, channels, u8 ? PixelType::u8 : PixelType::f32,
-                             u8 && names_linear(color_space) ? ColorEncoding::linear
-                                                             : ColorEncoding::srgb);
+                             u8 && linear ? ColorEncoding::linear : ColorEncoding::srgb);
 
     // OIIO normalises integer data to [0, 1] when asked for float.
     const OIIO::TypeDesc read_type = u8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
@@ -132,7 +132,7 @@ Expected<Image> load_image(const fs::path& file, const ImageLimits& limits) {
 
     // 16-bit (and other wide integer) files hold sRGB-encoded colour like 8-bit ones, unless
     // the file says otherwise; float data (EXR, HDR) is linear already.
-    if (!u8 && is_integer(spec.format) && !names_linear(color_space)) {
+    if (!u8 && is_integer(spec.format) && !linear) {
         float* p = float_data(image);
         const std::size_t n = image.pixels.size() / sizeof(float);
         const int alpha = spec.alpha_channel;  // coverage, not colour: never decoded

@@ -374,6 +374,11 @@ std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan,
         source.cells = bound->generator_cells;
         if (bound->face_size > 0) source.face_size = bound->face_size;
         source.layout = bound->layout;
+        // Data (normal, height, mask) is linear unless the workspace says otherwise; colour is
+        // what the file says, else sRGB.
+        if (bound->color) source.encoding = *bound->color == TextureColor::linear ? ColorEncoding::linear : ColorEncoding::srgb;
+        else if (bound->data != TextureData::color) source.encoding = ColorEncoding::linear;
+        source.normal_map = bound->data == TextureData::normal;
     }
     const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cross.empty() ||
                            !source.equirect.empty();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -58,6 +59,13 @@ std::string TextureSource::describe() const {
 }
 
 std::string TextureSource::key() const {
+    std::string k = pixels_key();
+    if (encoding) k += *encoding == ColorEncoding::linear ? "|linear" : "|srgb";
+    if (normal_map) k += "|normal";
+    return k;
+}
+
+std::string TextureSource::pixels_key() const {
     if (!file.empty()) return "file:" + file.string();
     if (!cross.empty()) return "cross:" + cross.string();
     if (!equirect.empty()) return "equirect:" + equirect.string() + ":" + std::to_string(face_size);
@@ -99,7 +107,38 @@ void set_filtering(GLuint texture, const SamplerState& sampler) {
 
 }  // namespace
 
-gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) {
+Image next_normal_map_level(const Image& level) {
+    const int w = std::max(1, level.width / 2), h = std::max(1, level.height / 2);
+    Image out = make_image(w, h, 4, PixelType::u8, ColorEncoding::linear);
+    const auto texel = [&](int x, int y) {
+        x = std::min(x, level.width - 1);
+        y = std::min(y, level.height - 1);
+        return &level.pixels[(static_cast<std::size_t>(y) * level.width + x) * 4];
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            glm::dvec3 sum(0.0);
+            double alpha = 0.0;
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx) {
+                    const std::uint8_t* t = texel(2 * x + dx, 2 * y + dy);
+                    const glm::dvec3 n = glm::dvec3(t[0], t[1], t[2]) / 127.5 - 1.0;
+                    const double length = glm::length(n);
+                    if (length > 0.0) sum += n / length;
+                    alpha += t[3];
+                }
+            const double length = glm::length(sum);
+            // Opposite normals cancel (a one-texel ridge): the surface's mean is then "up".
+            const glm::dvec3 n = length > 1e-9 ? sum / length : glm::dvec3(0.0, 0.0, 1.0);
+            std::uint8_t* o = &out.pixels[(static_cast<std::size_t>(y) * w + x) * 4];
+            for (int c = 0; c < 3; ++c)
+                o[c] = static_cast<std::uint8_t>(std::lround(std::clamp((n[c] + 1.0) * 127.5, 0.0, 255.0)));
+            o[3] = static_cast<std::uint8_t>(std::lround(alpha / 4.0));
+        }
+    return out;
+}
+
+gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler, bool normal_map) {
     Image image = to_rgba(source);
     flip_rows(image);  // GL's first row is t = 0, the bottom of the picture
     const bool mipmaps = wants_mipmaps(sampler);
@@ -112,8 +151,18 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler) 
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage2D(texture.name(), 0, 0, 0, image.width, image.height, GL_RGBA,
                         is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT, image.pixels.data());
-    // Mesa and the other drivers filter sRGB levels in linear space, as the spec asks.
-    if (mipmaps) glGenerateTextureMipmap(texture.name());
+    if (mipmaps && normal_map && is_u8) {
+        Image level = image;  // flipped already: halving commutes with the flip
+        for (int i = 1; i < levels; ++i) {
+            level = next_normal_map_level(level);
+            glTextureSubImage2D(texture.name(), i, 0, 0, level.width, level.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                                level.pixels.data());
+        }
+    } else if (mipmaps) {
+        // Mesa and the other drivers filter sRGB levels in linear space, as the spec asks, and
+        // RGBA8 (linear data) levels as the stored values.
+        glGenerateTextureMipmap(texture.name());
+    }
     set_filtering(texture.name(), sampler);
     glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, gl_wrap(sampler.wrap));
     glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap));
@@ -173,11 +222,15 @@ Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLim
     if (!source.faces.empty()) {
         std::array<std::filesystem::path, 6> files;
         std::copy_n(source.faces.begin(), 6, files.begin());
-        return load_cube_faces(files);
+        auto cube = load_cube_faces(files);
+        if (cube && source.encoding)
+            for (auto& face : cube->faces)
+                if (face.type == PixelType::u8) face.encoding = *source.encoding;
+        return cube;
     }
     if (!source.cross.empty() || !source.equirect.empty()) {
         const auto& file = source.cross.empty() ? source.equirect : source.cross;
-        auto image = load_image(file, limits);
+        auto image = load_image(file, limits, source.encoding);
         if (!image) return image.error();
         return source.cross.empty() ? cube_from_equirect(*image, source.face_size, file.string())
                                     : cube_from_cross(*image, file.string());
@@ -197,9 +250,13 @@ Expected<Image> load_image_source(const TextureSource& source, const ImageLimits
                                                : generate_sphere_map(radiance, source.eye_to_world, source.size);
         });
     }
-    if (!source.file.empty()) return load_image(source.file, limits);
-    if (source.generator == "checker") return generate_checker(source.size, source.cells);
-    if (source.generator == "gradient") return generate_gradient(source.size);
+    if (!source.file.empty()) return load_image(source.file, limits, source.encoding);
+    const auto decoded_as = [&](Image image) {
+        if (source.encoding) image.encoding = *source.encoding;
+        return image;
+    };
+    if (source.generator == "checker") return decoded_as(generate_checker(source.size, source.cells));
+    if (source.generator == "gradient") return decoded_as(generate_gradient(source.size));
     return Diagnostic::error("unknown image generator '" + source.generator +
                              "'; expected checker, gradient or environment");
 }
@@ -216,7 +273,10 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
     } else {
         auto image = load_image_source(source, m_limits);
         if (!image) return image.error();
-        texture = upload_texture_2d(*image, sampler);
+        if (source.normal_map && !(image->type == PixelType::u8 && image->encoding == ColorEncoding::linear))
+            return Diagnostic::error(source.describe() + ": a normal map must be 8-bit linear data (data = \"normal\" "
+                                     "with color = \"linear\" or unset)");
+        texture = upload_texture_2d(*image, sampler, source.normal_map);
     }
     auto [it, inserted] = m_textures.emplace(key, std::make_shared<const gl::Texture>(std::move(texture)));
     ++m_uploads;

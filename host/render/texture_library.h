@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/expected.h"
@@ -31,10 +32,15 @@ struct TextureSource {
     int cells = 8;
     int face_size = 256;
     glm::dmat3 eye_to_world{1.0};  // sphere maps are made for one camera orientation
+    // Decoding of integer texels: unset = what the file says (PNG gAMA/sRGB chunks through
+    // OpenImageIO), else sRGB. Float images are linear whatever this says.
+    std::optional<ColorEncoding> encoding;
+    bool normal_map = false;       // mip levels renormalised as unit vectors
 
     bool is_cube() const;
     std::string describe() const;  // for messages: the file(s) or the generator
-    std::string key() const;
+    std::string key() const;         // pixels_key() and how they are decoded
+    std::string pixels_key() const;  // the pixels alone
 };
 
 // Shared: a technique keeps the textures it samples alive, so a reload that drops a texture
@@ -73,8 +79,14 @@ private:
 Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits = {});
 Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits = {});
 
-// Uploads an image as a 2D texture with a full mip chain (top row of the image at v = 1).
-gl::Texture upload_texture_2d(const Image& image, const SamplerState& sampler);
+// Uploads an image as a 2D texture with a full mip chain (top row of the image at v = 1). A
+// normal map's levels are made here instead of by the driver: each texel of a level is the
+// normalised mean of the unit vectors below it (averaged encoded values would shorten them).
+gl::Texture upload_texture_2d(const Image& image, const SamplerState& sampler, bool normal_map = false);
+
+// The mip level below `level` of an 8-bit linear RGBA normal map (xyz = 2·rgb − 1): 2×2 means
+// of the decoded vectors, renormalised, re-encoded; alpha averaged. Sizes halve as GL's do.
+Image next_normal_map_level(const Image& level);
 
 // Whether TAM_FILTER_ANISOTROPIC really filters anisotropically on the current context.
 bool anisotropic_filtering_available();

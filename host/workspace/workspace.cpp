@@ -638,7 +638,7 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     }
     check_keys(*table, "in " + texture,
                {"file", "cube", "cross", "equirect", "face_size", "generate", "layout", "size", "cells",
-                "filter", "wrap"});
+                "filter", "wrap", "color", "data"});
     const auto* file = table->get("file");
     const auto* cube = table->get("cube");
     const auto* cross = table->get("cross");
@@ -725,6 +725,17 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
                                             {"clamp", TextureWrap::clamp},
                                             {"mirror", TextureWrap::mirror}};
         binding.wrap = choice(*node_wrap, "wrap", wraps);
+    }
+    if (const auto* node_color = table->get("color")) {
+        const Choices<TextureColor> colors = {{"srgb", TextureColor::srgb}, {"linear", TextureColor::linear}};
+        binding.color = choice(*node_color, "color", colors);
+    }
+    if (const auto* node_data = table->get("data")) {
+        const Choices<TextureData> kinds = {{"color", TextureData::color},
+                                            {"normal", TextureData::normal},
+                                            {"height", TextureData::height},
+                                            {"mask", TextureData::mask}};
+        if (const auto v = choice(*node_data, "data", kinds)) binding.data = *v;
     }
 }
 

@@ -79,6 +79,11 @@ struct SceneDesc {
 };
 
 enum class TextureFilter { trilinear, bilinear, nearest, anisotropic };
+// How 8- and 16-bit texels are decoded: sRGB colour (decoded before filtering) or linear values.
+enum class TextureColor { srgb, linear };
+// What a texture holds. Anything but colour is data: linear by default, mipmaps averaged as
+// stored values; normal maps (xyz = 2·rgb − 1) are renormalised at every mip level.
+enum class TextureData { color, normal, height, mask };
 enum class TextureWrap { repeat, clamp, mirror };
 
 // A sampler bound to an image file, a cube map (six faces, a cross, or an equirectangular
@@ -96,6 +101,8 @@ struct TextureBinding {
     int generator_cells = 8;             // checker squares per side
     std::optional<TextureFilter> filter; // unset = the plugin's default
     std::optional<TextureWrap> wrap;
+    std::optional<TextureColor> color;   // unset: what the file says, else by `data`, else sRGB
+    TextureData data = TextureData::color;
     SourceLocation where;
     bool is_cube() const {
         return !cube_faces.empty() || cross || equirect || (generator == "environment" && layout == "cube");

@@ -712,5 +712,30 @@ TEST(WorkspaceManifest, ModelFileMistakes) {
                  "'frame' must be true or false, got string");
 }
 
+TEST(WorkspaceManifest, TextureColourAndData) {
+    testing::TempFolder folder;
+    folder.write("n.png", "png");
+    const auto result = load(folder, R"(
+[[technique]]
+plugin = "basic"
+[technique.textures]
+bumps = { file = "n.png", data = "normal" }
+lut = { file = "n.png", color = "linear" }
+)");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    const auto& textures = result->techniques[0].textures;
+    ASSERT_EQ(textures.size(), 2u);
+    EXPECT_EQ(textures[0].data, TextureData::normal);
+    EXPECT_FALSE(textures[0].color.has_value());
+    EXPECT_EQ(textures[1].color, TextureColor::linear);
+    EXPECT_EQ(textures[1].data, TextureData::color);
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.textures]\n"
+                                      "t = { file = \"n.png\", color = \"lineer\" }\n"),
+                 4, 31, "'color' must be one of srgb, linear; got 'lineer'; did you mean 'linear'?");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.textures]\n"
+                                      "t = { file = \"n.png\", data = \"normals\" }\n"),
+                 4, 30, "'data' must be one of color, normal, height, mask; got 'normals'; did you mean 'normal'?");
+}
+
 }  // namespace
 }  // namespace tamarin
