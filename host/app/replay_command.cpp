@@ -87,7 +87,7 @@ int replay_command(const ReplayOptions& options) {
                 if (f == 0) first_frames.push_back({technique.name(), *image});
             }
             const fs::path file = out / technique.name() / frame_file_name(f, workspace.replay.format);
-            if (auto saved = save_image(*image, file); !saved) {
+            if (auto saved = save_image(*image, file, {.exr_half = workspace.replay.exr_half}); !saved) {
                 print_diagnostic(saved.error());
                 return k_exit_error;
             }

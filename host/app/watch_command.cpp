@@ -42,7 +42,7 @@ bool write_frame(LiveWorkspace& live, const fs::path& out, std::size_t i) {
         return false;
     }
     const fs::path file = frame_file(out, renderer.technique(i).name(), 0, renderer.workspace().replay.format);
-    if (auto saved = save_image(*image, file); !saved) {
+    if (auto saved = save_image(*image, file, {.exr_half = renderer.workspace().replay.exr_half}); !saved) {
         print_diagnostic(saved.error());
         return false;
     }

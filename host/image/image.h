@@ -53,10 +53,15 @@ struct ImageLimits {
 Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits& limits = {},
                            std::optional<ColorEncoding> encoding = std::nullopt);
 
-// Writes by extension: .png (8-bit; f32 is encoded to sRGB first) or .exr (half float, linear;
-// u8 is decoded from sRGB first). Writes a temporary file beside the target and renames it over,
-// so readers never see a half-written image. The same image always gives the same bytes.
-Status save_image(const Image& image, const std::filesystem::path& file);
+struct SaveOptions {
+    bool exr_half = false;  // .exr: 16-bit half floats (max 65504, 11-bit mantissa) instead of 32-bit
+};
+
+// Writes by extension: .png (8-bit; f32 is encoded to sRGB first) or .exr (32-bit float unless
+// options.exr_half, linear; u8 is decoded from sRGB first). Writes a temporary file beside the
+// target and renames it over, so readers never see a half-written image. The same image always
+// gives the same bytes.
+Status save_image(const Image& image, const std::filesystem::path& file, const SaveOptions& options = {});
 
 struct ImageComparison {
     double max_error = 0.0;       // largest per-channel absolute difference, in [0, 1] units

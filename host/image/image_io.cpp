@@ -179,8 +179,9 @@ Encoded encode_png(const Image& image) {
     return e;
 }
 
-Encoded encode_exr(const Image& image) {
-    Encoded e{OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::HALF),
+Encoded encode_exr(const Image& image, bool half) {
+    Encoded e{OIIO::ImageSpec(image.width, image.height, image.channels,
+                              half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT),
               OIIO::TypeDesc::FLOAT, {}};
     e.spec.attribute("compression", "zip");
     // OIIO's EXR writer stamps the current time into "capDate" unless DateTime is given; an
@@ -213,7 +214,7 @@ fs::path temporary_path(const fs::path& target, const std::string& extension) {
 
 }  // namespace
 
-Status save_image(const Image& image, const fs::path& file) {
+Status save_image(const Image& image, const fs::path& file, const SaveOptions& options) {
     const std::string name = file.string();
     auto fail = [&](std::string message) {
         return Diagnostic::error(name, 0, 0, std::move(message));
@@ -236,7 +237,7 @@ Status save_image(const Image& image, const fs::path& file) {
                             file.parent_path().string() + "': " + ec.message());
     }
 
-    const Encoded encoded = extension == ".png" ? encode_png(image) : encode_exr(image);
+    const Encoded encoded = extension == ".png" ? encode_png(image) : encode_exr(image, options.exr_half);
     const void* data = encoded.bytes.empty() ? static_cast<const void*>(image.pixels.data())
                                              : static_cast<const void*>(encoded.bytes.data());
 

@@ -789,7 +789,9 @@ void ManifestReader::read_semantics(const toml::table& table, std::vector<Semant
 }
 
 void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
-    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format"});
+    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format", "exr_half"});
+    if (const auto* node = table.get("exr_half"))
+        if (const auto v = boolean_value(*node, "exr_half")) replay.exr_half = *v;
     if (const auto* node = table.get("size")) read_size(*node, replay);
     if (const auto* node = table.get("frames"))
         if (const auto v = integer_in(*node, "frames", 1, 100000)) replay.frames = *v;

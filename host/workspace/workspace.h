@@ -153,6 +153,7 @@ struct ReplayDesc {
     int frames = 1;
     double time_step = 1.0 / 60.0;
     ImageFormat format = ImageFormat::png;
+    bool exr_half = false;               // format = "exr": half floats instead of 32-bit
 };
 
 struct Workspace {

@@ -108,14 +108,25 @@ TEST(ImageIo, FloatImageIsEncodedToSrgbForPng) {
     EXPECT_EQ(loaded->pixels, (std::vector<std::uint8_t>{0, 188, 255, 128, 255, 0, 10, 255}));
 }
 
-TEST(ImageIo, ExrRoundTripWithinHalfPrecision) {
+TEST(ImageIo, ExrRoundTripsThirtyTwoBitFloatsExactly) {
+    testing::TempFolder dir;
+    // Beyond half's range (65504 → Inf) and needing more than its 11-bit mantissa.
+    const std::vector<float> values = {70000.5f, 1.0f + 1.0f / (1 << 20), 3.0e38f, 1.0e-30f, 0.1f, 123456.789f};
+    const Image image = float_image(2, 1, 3, values);
+    ASSERT_TRUE(save_image(image, dir.path() / "full.exr").ok());
+    const Expected<Image> loaded = load_image(dir.path() / "full.exr");
+    ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
+    EXPECT_EQ(floats(*loaded), values);
+}
+
+TEST(ImageIo, ExrRoundTripWithinHalfPrecisionOnRequest) {
     testing::TempFolder dir;
     std::vector<float> values;
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> dist(0.0f, 4.0f);
     for (int i = 0; i < 9 * 7 * 3; ++i) values.push_back(dist(rng));
     const Image image = float_image(9, 7, 3, values);
-    ASSERT_TRUE(save_image(image, dir.path() / "hdr.exr").ok());
+    ASSERT_TRUE(save_image(image, dir.path() / "hdr.exr", {.exr_half = true}).ok());
     const Expected<Image> loaded = load_image(dir.path() / "hdr.exr");
     ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.error());
     EXPECT_EQ(loaded->type, PixelType::f32);

@@ -2,6 +2,8 @@
 // there is one, exit code 2, no crash, and no output folder left behind.
 #include "run_tamarin.h"
 
+#include <cmath>
+
 #include "image/image.h"
 
 namespace tamarin::testing {
@@ -35,6 +37,30 @@ TEST_F(ReplayCli, GoodWorkspacePrintsTheImagesItWrote) {
     // Atomic writes leave no temporary files behind.
     for (const auto& entry : fs::recursive_directory_iterator(m_dir / "out"))
         EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+TEST_F(ReplayCli, ExrFramesKeepThirtyTwoBitValues) {
+    // A shader's values beyond half's range and precision reach the file as written.
+    write("ws/big.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(70000.5, 1.00000095367431640625, 0.1, 1.0); }\n");
+    const auto frame_with = [&](const std::string& replay_extra) {
+        write("ws/workspace.toml", "[scene.mesh]\nkind = \"plane\"\n[scene.transform]\nrotate = [90, 0, 0]\n"
+                                   "[replay]\nsize = [8, 8]\nformat = \"exr\"\n" + replay_extra +
+                                   "[[technique]]\nplugin = \"basic_texture\"\nfragment = \"big.frag\"\n");
+        fs::remove_all(m_dir / "out");
+        const auto r = replay();
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        auto image = load_image(m_dir / "out/basic_texture/frame_0000.exr");
+        EXPECT_TRUE(image.ok());
+        if (!image) return std::vector<float>{};
+        const float* centre = reinterpret_cast<const float*>(image->pixels.data()) + (4 * 8 + 4) * image->channels;
+        return std::vector<float>(centre, centre + 3);
+    };
+    EXPECT_EQ(frame_with(""), (std::vector<float>{70000.5f, 1.00000095367431640625f, 0.1f}));
+    // On request, half: Inf above 65504, 1 + 2^-20 rounds to 1.
+    const auto half = frame_with("exr_half = true\n");
+    ASSERT_EQ(half.size(), 3u);
+    EXPECT_TRUE(std::isinf(half[0])) << half[0];
+    EXPECT_EQ(half[1], 1.0f);
 }
 
 TEST_F(ReplayCli, MalformedToml) {

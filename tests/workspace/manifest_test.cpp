@@ -283,7 +283,7 @@ colour = 3
 plugin = "basic"
 )");
     expect_error(folder, result, 2, 1,
-                 "unknown key 'colour' in [replay]; expected one of size, frames, time_step, format");
+                 "unknown key 'colour' in [replay]; expected one of size, frames, time_step, format, exr_half");
 }
 
 TEST(WorkspaceManifest, UnknownKeyAtEveryLevel) {
