@@ -75,6 +75,10 @@ Mesh fullscreen_triangle() {
     return mesh;
 }
 
+std::string GpuMesh::mesh_streams() const {
+    return std::string("position, normal, tangent, texcoord") + (m_source.colors.empty() ? "" : ", color");
+}
+
 const char* GpuMesh::supplied_inputs() {
     return "a_position, a_normal, a_tangent, a_texcoord (a_texcoord0, a_texcoord1), a_color, gl_Vertex, "
            "gl_Normal, gl_Color, gl_MultiTexCoord0…7";
@@ -121,17 +125,22 @@ std::string GpuMesh::uploaded_attributes() const {
 
 gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflection,
                                            const std::string& program_file,
-                                           Diagnostics& report) const {
+                                           Diagnostics& report,
+                                           const std::map<std::string, std::string>& streams) const {
     gl::VertexArray vao = gl::VertexArray::create();
     glVertexArrayElementBuffer(vao.name(), m_indices.name());
     bool bound_legacy_array = false;
     for (const auto& input : reflection.inputs) {
-        const Attribute attribute = attribute_for(input.name);
+        Attribute attribute = attribute_for(input.name);
+        if (const auto mapped = streams.find(input.name); mapped != streams.end() && !input.is_builtin())
+            for (int a = 0; a < static_cast<int>(Attribute::none); ++a)
+                if (mapped->second == k_attribute_names[a]) attribute = static_cast<Attribute>(a);
         if (attribute == Attribute::none) {
             if (!input.is_builtin())
                 report.add(Diagnostic::warning(program_file, 0, 0,
-                                               "active input '" + input.name +
-                                                   "' has no source; the host supplies " +
+                                               "active input '" + input.name + "' has no source; the mesh has the streams " +
+                                                   mesh_streams() + " (map one in [technique.attributes], e.g. " +
+                                                   input.name + " = \"tangent\"); the host supplies " +
                                                    supplied_inputs()));
             continue;  // gl_VertexID, gl_InstanceID … need no array
         }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <map>
 #include <string>
 
 #include "core/diagnostic.h"
@@ -25,14 +26,19 @@ public:
     explicit GpuMesh(Mesh mesh);
 
     // A vertex array for `program`; warnings name inputs the host cannot supply.
+    // `streams` maps other input names to the streams ("position" … "color"), from
+    // [technique.attributes].
     gl::VertexArray make_vertex_array(const gl::ProgramReflection& reflection,
                                       const std::string& program_file,
-                                      Diagnostics& report) const;
+                                      Diagnostics& report,
+                                      const std::map<std::string, std::string>& streams = {}) const;
     void draw(const gl::VertexArray& vao) const;
     GLsizei index_count() const { return m_index_count; }
 
     // The input names the host supplies, for messages and documentation.
     static const char* supplied_inputs();
+    // The streams this mesh has ("position, normal, tangent, texcoord[, color]").
+    std::string mesh_streams() const;
 
     // Vertex and index bytes on the GPU so far, and the attributes uploaded ("position, texcoord").
     std::size_t uploaded_bytes() const;

@@ -452,7 +452,8 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         pass->reflection = gl::reflect_program(pass->program.name());
         pass->target = pass->desc.target.empty() ? nullptr : find_target(pass->desc.target);
         pass->geometry = pass->desc.geometry == TAM_GEOMETRY_FULLSCREEN ? &shared.fullscreen : &shared.mesh;
-        pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report);
+        pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report,
+                                                        p.entry.attributes);
         // ftransform() reads gl_ModelViewProjectionMatrix without listing it; compatibility
         // shaders get the fixed-function matrices whenever they read any gl_ state.
         pass->legacy_matrices = pass_plan.vertex.compatibility || pass->reflection.uses_builtin("gl_");

@@ -554,7 +554,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                                     const toml::node*& name_node) {
     check_keys(table, "in [[technique]]",
                {"plugin", "name", "vertex", "fragment", "assume_version", "textures", "uniforms",
-                "semantics", "material"});
+                "semantics", "material", "attributes"});
     technique.where = location(pos_of(table.source()));
     bool usable = true;
 
@@ -609,6 +609,21 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
         if (const auto* t = table_value(*node, "semantics")) read_semantics(*t, technique.semantics);
     if (const auto* node = table.get("material"))
         if (const auto* t = table_value(*node, "material")) read_material(*t, technique.material);
+    if (const auto* node = table.get("attributes")) {
+        if (const auto* t = table_value(*node, "attributes")) {
+            const Choices<std::string_view> streams = {{"position", "position"}, {"normal", "normal"},
+                                                       {"tangent", "tangent"},   {"texcoord", "texcoord"},
+                                                       {"texcoord0", "texcoord"}, {"color", "color"}};
+            for (const auto& [key, value] : in_file_order(*t)) {
+                const std::string input(key->str());
+                if (input.empty()) {
+                    error(*key, "a vertex input name must not be empty");
+                    continue;
+                }
+                if (const auto stream = choice(*value, input, streams)) technique.attributes[input] = std::string(*stream);
+            }
+        }
+    }
     return usable;
 }
 

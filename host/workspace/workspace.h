@@ -141,6 +141,9 @@ struct TechniqueDesc {
     std::vector<TextureBinding> textures;
     std::vector<UniformSetting> uniforms;
     std::vector<SemanticBinding> semantics;
+    // Vertex input name -> mesh stream ("position", "normal", "tangent", "texcoord", "color"),
+    // for shaders written for other hosts (RenderMonkey's rm_Vertex, Tangent, TexCoord0 …).
+    std::map<std::string, std::string> attributes;
     MaterialDesc material;
     SourceLocation where;
 };

@@ -151,5 +151,42 @@ TEST_F(ModelRender, ABadModelFailsThePlanNamingFileAndManifest) {
     EXPECT_NE(text.find("workspace.toml:2:8"), std::string::npos) << text;
 }
 
+TEST_F(ModelRender, VertexInputsOfOtherHostsAreMappedToStreams) {
+    // RenderMonkey's names, mapped in the workspace, read the same streams as a_position and a_tangent.
+    std::string renamed = k_tangent_vert;
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"a_position", "rm_Vertex"}, {"a_tangent", "Tangent"}})
+        for (auto at = renamed.find(from); at != std::string::npos; at = renamed.find(from)) renamed.replace(at, from.size(), to);
+    m_folder.write("renamed.vert", renamed);
+    const std::string scene = "[scene.mesh]\nkind = \"uv_sphere\"\nsegments = 24\nrings = 12\n[scene.camera]\neye = [0, 1, 3]\n"
+                              "[replay]\nsize = [96, 96]\n";
+    const auto build_with = [&](const std::string& attributes) -> std::unique_ptr<WorkspaceRenderer> {
+        m_folder.write("tangent.frag", k_tangent_frag);
+        m_folder.write("workspace.toml", scene + "[[technique]]\nplugin = \"basic_texture\"\nvertex = \"renamed.vert\"\n"
+                                                 "fragment = \"tangent.frag\"\n" + attributes);
+        auto workspace = load_workspace(m_folder.path());
+        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
+        if (!workspace) return nullptr;
+        auto plan = plan_workspace(std::move(*workspace), m_plugins, ShaderLibrary::default_library(), "");
+        if (!plan) return nullptr;
+        return WorkspaceRenderer::create(std::move(*plan), 96, 96, FramePrecision::srgb8, m_report);
+    };
+    auto unmapped = build_with("");
+    ASSERT_NE(unmapped, nullptr) << report_text();
+    EXPECT_NE(report_text().find("active input 'Tangent' has no source; the mesh has the streams position, normal, "
+                                 "tangent, texcoord (map one in [technique.attributes]"),
+              std::string::npos)
+        << report_text();
+    auto mapped = build_with("[technique.attributes]\nrm_Vertex = \"position\"\nTangent = \"tangent\"\n");
+    ASSERT_NE(mapped, nullptr) << report_text();
+    auto reference = render("kind = \"uv_sphere\"\nsegments = 24\nrings = 12\n");
+    ASSERT_TRUE(reference.ok()) << report_text();
+    auto image = mapped->render_image(0, {0, 0.0, 0.0});
+    ASSERT_TRUE(image.ok());
+    EXPECT_GT(covered(*image), 96 * 96 / 5);
+    auto c = compare_images(*image, *reference, 0.0);
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->failing_pixels, 0u) << "max error " << c->max_error;
+}
+
 }  // namespace
 }  // namespace tamarin

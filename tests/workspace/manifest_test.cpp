@@ -712,6 +712,18 @@ TEST(WorkspaceManifest, ModelFileMistakes) {
                  "'frame' must be true or false, got string");
 }
 
+TEST(WorkspaceManifest, VertexInputsMappedToStreams) {
+    testing::TempFolder folder;
+    const auto result = load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.attributes]\n"
+                                     "rm_Vertex = \"position\"\nTexCoord0 = \"texcoord0\"\n");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    EXPECT_EQ(result->techniques[0].attributes,
+              (std::map<std::string, std::string>{{"rm_Vertex", "position"}, {"TexCoord0", "texcoord"}}));
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.attributes]\nTangent = \"tangnet\"\n"),
+                 4, 11, "'Tangent' must be one of position, normal, tangent, texcoord, texcoord0, color; got 'tangnet'; "
+                        "did you mean 'tangent'?");
+}
+
 TEST(WorkspaceManifest, TextureColourAndData) {
     testing::TempFolder folder;
     folder.write("n.png", "png");
