@@ -39,7 +39,7 @@ TEST(TangentFrames, GeneratedSphereTangentsMatchTheAnalyticOnes) {
         EXPECT_NEAR(glm::dot(glm::vec3(g.tangent), g.normal), 0.0f, 1e-5f) << "vertex " << i;
     }
     // Left and right neighbours' chords straddle the true tangent symmetrically, with equal
-    // corner-angle weights, so the sum is exact up to float rounding (measured 1.2e-7 rad); at
+    // corner-angle weights, so the sum is exact up to float rounding (measured 3.7e-7 rad); at
     // the poles each vertex has one triangle whose chord is the tangent at the segment's
     // middle, as built; across the u = 0 / u = 1 seam the two copies pool their sums. A seam
     // copy that saw one side only would be half a step (0.065 rad) off.
