@@ -165,7 +165,8 @@ int replay_command(const ReplayOptions& options) {
     fs::path out = options.out;
     bool write_failed = false;
     const int png_level = session->renderer ? session->renderer->workspace().replay.png_compression : 1;
-    const SaveOptions save{options.png_compression.value_or(png_level)};
+    const bool exr_half = session->renderer && session->renderer->workspace().replay.exr_half;
+    const SaveOptions save{options.png_compression.value_or(png_level), exr_half};
     if (session->renderer) {
         WorkspaceRenderer& renderer = *session->renderer;
         report.workspace = renderer.workspace().name;

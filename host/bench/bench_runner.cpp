@@ -289,6 +289,12 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
     for (const auto& folder : options.workspaces) {
         auto workspace = load_workspace(folder);
         if (!workspace) return workspace.error();
+        // The reference renderer intersects the built-in meshes' analytic surfaces.
+        if (workspace->scene.mesh.file)
+            return Diagnostic::error(workspace->scene.mesh.where.file, workspace->scene.mesh.where.line,
+                                     workspace->scene.mesh.where.column,
+                                     "bench measures against the analytic surfaces of the built-in meshes; "
+                                     "this workspace draws a model file");
         workspaces.push_back(std::move(*workspace));
         const Workspace& w = workspaces.back();
         for (std::size_t t = 0; t < w.techniques.size(); ++t)

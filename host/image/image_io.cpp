@@ -27,7 +27,7 @@ std::string size_text(std::int64_t w, std::int64_t h) {
 
 }  // namespace
 
-Expected<Image> load_image(const fs::path& file, const ImageLimits& limits) {
+Expected<Image> load_image(const fs::path& file, const ImageLimits& limits, std::optional<ColorEncoding> encoding) {
     const std::string name = file.string();
     std::error_code ec;
     const fs::file_status status = fs::status(file, ec);
@@ -36,12 +36,15 @@ Expected<Image> load_image(const fs::path& file, const ImageLimits& limits) {
 
     Expected<Image> image = Diagnostic::error("");
     switch (detail::file_signature(file)) {
-        case detail::FileSignature::png: image = detail::decode_png(file, limits); break;
-        case detail::FileSignature::jpeg: image = detail::decode_jpeg(file, limits); break;
+        case detail::FileSignature::png: image = detail::decode_png(file, limits, encoding); break;
+        case detail::FileSignature::jpeg:
+            image = detail::decode_jpeg(file, limits);
+            if (image && encoding) image->encoding = *encoding;
+            break;
         case detail::FileSignature::unknown: {
             auto api = detail::oiio_api();
             if (!api) return Diagnostic::error(name, 0, 0, "cannot read image: " + api.error().message);
-            image = (*api)->load_image(file, limits);
+            image = (*api)->load_image(file, limits, encoding);
             break;
         }
     }
@@ -77,7 +80,7 @@ Status save_image(const Image& image, const fs::path& file, const SaveOptions& o
     }
     auto api = detail::oiio_api();
     if (!api) return fail("cannot write image: " + api.error().message);
-    if (auto saved = (*api)->save_exr(image, temp); !saved) {
+    if (auto saved = (*api)->save_exr(image, temp, options.exr_half); !saved) {
         std::error_code ec;
         fs::remove(temp, ec);
         return fail(saved.error().message);

@@ -70,7 +70,8 @@ float* float_data(Image& image) { return reinterpret_cast<float*>(image.pixels.d
 
 }  // namespace
 
-Expected<Image> oiio_load_image(const fs::path& file, const ImageLimits& limits) {
+Expected<Image> oiio_load_image(const fs::path& file, const ImageLimits& limits,
+                                std::optional<ColorEncoding> encoding) {
     const std::string name = file.string();
     auto fail = [&](std::string message) { return Diagnostic::error(std::move(message)); };
 
@@ -106,9 +107,9 @@ Expected<Image> oiio_load_image(const fs::path& file, const ImageLimits& limits)
     const std::string color_space = spec.get_string_attribute("oiio:ColorSpace");
     const int channels = std::min(spec.nchannels, 4);  // extra channels (AOVs, masks) dropped
     const bool u8 = is_8bit(spec.format);
+    const bool linear = encoding ? *encoding == ColorEncoding::linear : names_linear(color_space);
     Image image = make_image(spec.width, spec.height, channels, u8 ? PixelType::u8 : PixelType::f32,
-                             u8 && names_linear(color_space) ? ColorEncoding::linear
-                                                             : ColorEncoding::srgb);
+                             u8 && linear ? ColorEncoding::linear : ColorEncoding::srgb);
 
     // OIIO normalises integer data to [0, 1] when asked for float.
     const OIIO::TypeDesc read_type = u8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
@@ -121,7 +122,7 @@ Expected<Image> oiio_load_image(const fs::path& file, const ImageLimits& limits)
 
     // 16-bit (and other wide integer) files hold sRGB-encoded colour like 8-bit ones, unless
     // the file says otherwise; float data (EXR, HDR) is linear already.
-    if (!u8 && is_integer(spec.format) && !names_linear(color_space)) {
+    if (!u8 && is_integer(spec.format) && !linear) {
         float* p = float_data(image);
         const std::size_t n = image.pixels.size() / sizeof(float);
         const int alpha = spec.alpha_channel;  // coverage, not colour: never decoded
@@ -144,8 +145,9 @@ bool is_alpha_channel(int c, int channels) {
     return (channels == 2 || channels == 4) && c == channels - 1;
 }
 
-Encoded encode_exr(const Image& image) {
-    Encoded e{OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::HALF),
+Encoded encode_exr(const Image& image, bool half) {
+    Encoded e{OIIO::ImageSpec(image.width, image.height, image.channels,
+                              half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT),
               OIIO::TypeDesc::FLOAT, {}};
     e.spec.attribute("compression", "zip");
     // OIIO's EXR writer stamps the current time into "capDate" unless DateTime is given; an
@@ -168,8 +170,8 @@ Encoded encode_exr(const Image& image) {
 
 }  // namespace
 
-Status oiio_save_exr(const Image& image, const fs::path& file) {
-    const Encoded encoded = encode_exr(image);
+Status oiio_save_exr(const Image& image, const fs::path& file, bool half) {
+    const Encoded encoded = encode_exr(image, half);
     const void* data = encoded.bytes.empty() ? static_cast<const void*>(image.pixels.data())
                                              : static_cast<const void*>(encoded.bytes.data());
     const std::string name = file.string();

@@ -22,9 +22,11 @@ struct OiioApi {
     std::uint32_t image_size;       // sizeof(Image)
     std::uint32_t diagnostic_size;  // sizeof(Diagnostic)
     // load_image's rules (image.h) for any format OpenImageIO reads; errors name no file.
-    Expected<Image> (*load_image)(const std::filesystem::path& file, const ImageLimits& limits);
-    // Half-float, zip-compressed, no timestamp, written straight to `file` (the caller renames).
-    Status (*save_exr)(const Image& image, const std::filesystem::path& file);
+    Expected<Image> (*load_image)(const std::filesystem::path& file, const ImageLimits& limits,
+                                  std::optional<ColorEncoding> encoding);
+    // 32-bit float (half when `half`), zip-compressed, no timestamp, written straight to `file`
+    // (the caller renames).
+    Status (*save_exr)(const Image& image, const std::filesystem::path& file, bool half);
     Expected<Image> (*make_contact_sheet)(const std::vector<LabeledImage>& images,
                                           const ContactSheetOptions& options);
 };

@@ -203,7 +203,8 @@ struct FileCloser {
 
 }  // namespace
 
-Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits) {
+Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits,
+                           std::optional<ColorEncoding> encoding) {
     auto fail = [](const std::string& message) {
         return Diagnostic::error("corrupt or unsupported image: " + message);
     };
@@ -224,6 +225,7 @@ Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits&
     for (png_uint_32 y = 0; y < header.height; ++y) rows[y] = raw.data() + stride * y;
     std::rewind(fp.get());
     if (!read_png(fp.get(), header, rows.data(), error)) return fail(error.message);
+    if (encoding) header.linear = *encoding == ColorEncoding::linear;  // the workspace knows better
 
     const auto w = static_cast<int>(header.width), h = static_cast<int>(header.height);
     if (!wide) {

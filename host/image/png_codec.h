@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,9 @@ FileSignature file_signature(const std::filesystem::path& file);
 // gAMA says 1.0), 16-bit becomes f32 linear, palettes and tRNS become RGB(A), limits are checked
 // before any pixel is read, and a corrupt or truncated file is an error whose message starts
 // "corrupt or unsupported image: ". Errors carry no file name; load_image adds it.
-Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits);
+// `encoding`, when given, overrides what the file says about its integer data (load_image).
+Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits,
+                           std::optional<ColorEncoding> encoding = std::nullopt);
 Expected<Image> decode_jpeg(const std::filesystem::path& file, const ImageLimits& limits);
 
 // The limit checks shared by every decoder; an empty string when the size is within them.

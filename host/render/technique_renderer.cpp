@@ -374,6 +374,11 @@ std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan,
         source.cells = bound->generator_cells;
         if (bound->face_size > 0) source.face_size = bound->face_size;
         source.layout = bound->layout;
+        // Data (normal, height, mask) is linear unless the workspace says otherwise; colour is
+        // what the file says, else sRGB.
+        if (bound->color) source.encoding = *bound->color == TextureColor::linear ? ColorEncoding::linear : ColorEncoding::srgb;
+        else if (bound->data != TextureData::color) source.encoding = ColorEncoding::linear;
+        source.normal_map = bound->data == TextureData::normal;
     }
     const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cross.empty() ||
                            !source.equirect.empty();
@@ -447,7 +452,8 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         pass->reflection = gl::reflect_program(pass->program.name());
         pass->target = pass->desc.target.empty() ? nullptr : find_target(pass->desc.target);
         pass->geometry = pass->desc.geometry == TAM_GEOMETRY_FULLSCREEN ? &shared.fullscreen : &shared.mesh;
-        pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report);
+        pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report,
+                                                        p.entry.attributes);
         // ftransform() reads gl_ModelViewProjectionMatrix without listing it; compatibility
         // shaders get the fixed-function matrices whenever they read any gl_ state.
         pass->legacy_matrices = pass_plan.vertex.compatibility || pass->reflection.uses_builtin("gl_");

@@ -144,6 +144,7 @@ private:
     const toml::table* table_value(const toml::node& node, std::string_view key);
 
     std::optional<std::string> string_value(const toml::node& node, std::string_view key);
+    std::optional<bool> boolean_value(const toml::node& node, std::string_view key);
     std::optional<int> integer_in(const toml::node& node, std::string_view key, int low, int high);
     std::optional<double> number_value(const toml::node& node, std::string_view key);
     std::optional<double> positive(const toml::node& node, std::string_view key);
@@ -196,6 +197,12 @@ const toml::table* ManifestReader::table_value(const toml::node& node, std::stri
 std::optional<std::string> ManifestReader::string_value(const toml::node& node, std::string_view key) {
     if (const auto* s = node.as_string()) return s->get();
     error(node, "'" + std::string(key) + "' must be a string, got " + type_name(node));
+    return std::nullopt;
+}
+
+std::optional<bool> ManifestReader::boolean_value(const toml::node& node, std::string_view key) {
+    if (const auto* b = node.as_boolean()) return b->get();
+    error(node, "'" + std::string(key) + "' must be true or false, got " + type_name(node));
     return std::nullopt;
 }
 
@@ -403,7 +410,28 @@ constexpr int max_mesh_divisions = 65536;
 constexpr long long k_max_mesh_vertices = 1ll << 22;
 
 void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
-    check_keys(table, "in [scene.mesh]", {"kind", "segments", "rings", "radius", "minor_radius"});
+    check_keys(table, "in [scene.mesh]",
+               {"kind", "segments", "rings", "radius", "minor_radius", "file", "name", "normalize"});
+    if (const auto* node = table.get("file")) {
+        // A model replaces the built-in kinds; their parameters would be silently ignored.
+        for (const char* other : {"kind", "segments", "rings", "radius", "minor_radius"})
+            if (const auto* n = table.get(other))
+                error(*n, "'" + std::string(other) + "' does not apply to a model 'file'; remove one of them");
+        mesh.where = location(pos_of(node->source()));
+        mesh.file = existing_file(*node, "file");
+    } else {
+        for (const char* model_only : {"name", "normalize"})
+            if (const auto* n = table.get(model_only))
+                error(*n, "'" + std::string(model_only) + "' only applies to a model 'file'");
+    }
+    if (const auto* node = table.get("name")) {
+        if (const auto v = string_value(*node, "name")) {
+            if (v->empty()) error(*node, "'name' must name a mesh or node of the model, got an empty string");
+            else mesh.select = *v;
+        }
+    }
+    if (const auto* node = table.get("normalize"))
+        if (const auto v = boolean_value(*node, "normalize")) mesh.normalize = *v;
     if (const auto* node = table.get("kind")) {
         const Choices<MeshKind> kinds = {{"plane", MeshKind::plane},
                                          {"cube", MeshKind::cube},
@@ -455,7 +483,9 @@ void ManifestReader::read_transform(const toml::table& table, TransformDesc& tra
 }
 
 void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
-    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far", "depth"});
+    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far", "depth", "frame"});
+    if (const auto* node = table.get("frame"))
+        if (const auto v = boolean_value(*node, "frame")) camera.frame = *v;
     if (const auto* node = table.get("depth")) {
         const Choices<bool> conventions = {{"reversed", true}, {"standard", false}};
         if (const auto v = choice(*node, "depth", conventions)) camera.reversed_depth = *v;
@@ -539,7 +569,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                                     const toml::node*& name_node) {
     check_keys(table, "in [[technique]]",
                {"plugin", "name", "vertex", "fragment", "assume_version", "textures", "uniforms",
-                "semantics", "material"});
+                "semantics", "material", "attributes"});
     technique.where = location(pos_of(table.source()));
     bool usable = true;
 
@@ -594,6 +624,21 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
         if (const auto* t = table_value(*node, "semantics")) read_semantics(*t, technique.semantics);
     if (const auto* node = table.get("material"))
         if (const auto* t = table_value(*node, "material")) read_material(*t, technique.material);
+    if (const auto* node = table.get("attributes")) {
+        if (const auto* t = table_value(*node, "attributes")) {
+            const Choices<std::string_view> streams = {{"position", "position"}, {"normal", "normal"},
+                                                       {"tangent", "tangent"},   {"texcoord", "texcoord"},
+                                                       {"texcoord0", "texcoord"}, {"color", "color"}};
+            for (const auto& [key, value] : in_file_order(*t)) {
+                const std::string input(key->str());
+                if (input.empty()) {
+                    error(*key, "a vertex input name must not be empty");
+                    continue;
+                }
+                if (const auto stream = choice(*value, input, streams)) technique.attributes[input] = std::string(*stream);
+            }
+        }
+    }
     return usable;
 }
 
@@ -623,7 +668,7 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     }
     check_keys(*table, "in " + texture,
                {"file", "cube", "cross", "equirect", "face_size", "generate", "layout", "size", "cells",
-                "filter", "wrap"});
+                "filter", "wrap", "color", "data"});
     const auto* file = table->get("file");
     const auto* cube = table->get("cube");
     const auto* cross = table->get("cross");
@@ -711,6 +756,17 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
                                             {"mirror", TextureWrap::mirror}};
         binding.wrap = choice(*node_wrap, "wrap", wraps);
     }
+    if (const auto* node_color = table->get("color")) {
+        const Choices<TextureColor> colors = {{"srgb", TextureColor::srgb}, {"linear", TextureColor::linear}};
+        binding.color = choice(*node_color, "color", colors);
+    }
+    if (const auto* node_data = table->get("data")) {
+        const Choices<TextureData> kinds = {{"color", TextureData::color},
+                                            {"normal", TextureData::normal},
+                                            {"height", TextureData::height},
+                                            {"mask", TextureData::mask}};
+        if (const auto v = choice(*node_data, "data", kinds)) binding.data = *v;
+    }
 }
 
 void ManifestReader::read_uniforms(const toml::table& table, std::vector<UniformSetting>& uniforms) {
@@ -763,7 +819,9 @@ void ManifestReader::read_semantics(const toml::table& table, std::vector<Semant
 }
 
 void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
-    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format", "png_compression"});
+    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format", "png_compression", "exr_half"});
+    if (const auto* node = table.get("exr_half"))
+        if (const auto v = boolean_value(*node, "exr_half")) replay.exr_half = *v;
     if (const auto* node = table.get("size")) read_size(*node, replay);
     if (const auto* node = table.get("frames"))
         if (const auto v = integer_in(*node, "frames", 1, 100000)) replay.frames = *v;

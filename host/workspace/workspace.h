@@ -25,6 +25,12 @@ enum class MeshKind { plane, cube, uv_sphere, torus };
 
 struct MeshDesc {
     MeshKind kind = MeshKind::uv_sphere;
+    // A model file instead of a built-in kind (host/model/, through Assimp): resolved inside the
+    // workspace; `where` is the `file` key, so import errors point into the manifest.
+    std::optional<std::filesystem::path> file;
+    std::string select;         // one mesh (or node) of the file by name; "" = every mesh, merged
+    bool normalize = false;     // centre on the bounding sphere and scale it to radius 1
+    SourceLocation where;
     int segments = 64;          // around (sphere, torus major circle); plane: grid cells per side
     int rings = 32;             // pole to pole (sphere), around the tube (torus)
     double radius = 1.0;        // sphere radius, torus major radius, half the cube/plane size
@@ -49,6 +55,11 @@ struct CameraDesc {
     // even with near = 1e-4 and far = 1e6. Opt-in (`depth = "reversed"`): a shader that writes
     // clip-space z = 0 itself (a fullscreen pass) lands on the far plane under it.
     bool reversed_depth = false;
+    // `frame = true`: keep the direction from target to eye, aim at the mesh's bounding sphere
+    // (after the scene transform at time 0) and move the eye so that the sphere fills the view;
+    // near and far are set around it. For models whose size is not known when writing the
+    // manifest (a 100-unit teapot).
+    bool frame = false;
 };
 
 // One point light, the thesis's gl_LightSource[0]: I = Ia·ka + Id·kd·(L·N) + Is·ks·(R·V)^n.
@@ -68,6 +79,11 @@ struct SceneDesc {
 };
 
 enum class TextureFilter { trilinear, bilinear, nearest, anisotropic };
+// How 8- and 16-bit texels are decoded: sRGB colour (decoded before filtering) or linear values.
+enum class TextureColor { srgb, linear };
+// What a texture holds. Anything but colour is data: linear by default, mipmaps averaged as
+// stored values; normal maps (xyz = 2·rgb − 1) are renormalised at every mip level.
+enum class TextureData { color, normal, height, mask };
 enum class TextureWrap { repeat, clamp, mirror };
 
 // A sampler bound to an image file, a cube map (six faces, a cross, or an equirectangular
@@ -85,6 +101,8 @@ struct TextureBinding {
     int generator_cells = 8;             // checker squares per side
     std::optional<TextureFilter> filter; // unset = the plugin's default
     std::optional<TextureWrap> wrap;
+    std::optional<TextureColor> color;   // unset: what the file says, else by `data`, else sRGB
+    TextureData data = TextureData::color;
     SourceLocation where;
     bool is_cube() const {
         return !cube_faces.empty() || cross || equirect || (generator == "environment" && layout == "cube");
@@ -123,6 +141,9 @@ struct TechniqueDesc {
     std::vector<TextureBinding> textures;
     std::vector<UniformSetting> uniforms;
     std::vector<SemanticBinding> semantics;
+    // Vertex input name -> mesh stream ("position", "normal", "tangent", "texcoord", "color"),
+    // for shaders written for other hosts (RenderMonkey's rm_Vertex, Tangent, TexCoord0 …).
+    std::map<std::string, std::string> attributes;
     MaterialDesc material;
     SourceLocation where;
 };
@@ -136,6 +157,7 @@ struct ReplayDesc {
     double time_step = 1.0 / 60.0;
     ImageFormat format = ImageFormat::png;
     int png_compression = 1;  // zlib level 0..9: 1 is the fastest that compresses, 9 the smallest
+    bool exr_half = false;               // format = "exr": half floats instead of 32-bit
 };
 
 struct Workspace {
