@@ -1,6 +1,6 @@
 // tamarin: shader hot-reload plugin host. Subcommands: replay (headless images), run (window),
-// watch (headless images rewritten on every save), plugins (list what the plugin path offers),
-// bench, help, version.
+// watch (headless images rewritten on every save), plugins and describe (what the plugin path
+// offers), new-plugin (a plugin folder that builds), bench, help, version.
 #include <cmath>
 #include <cstdio>
 #include <regex>
