@@ -2,6 +2,8 @@
 
 #include "plugin/plugin_guard.h"
 
+#include "core/elf_file.h"
+
 #include <dlfcn.h>
 
 namespace tamarin {
@@ -26,6 +28,12 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
                                                              PluginLogSink log,
                                                              const std::filesystem::path& origin) {
     const std::string where = file.string();
+    // dlopen maps a truncated library happily and the process dies of SIGBUS when code in the
+    // missing pages runs: check that the file is whole first, wherever a plugin is opened.
+    if (!is_complete_elf(file))
+        return Diagnostic::error(where, 0, 0,
+                                 "cannot load plugin: not a complete ELF shared library (truncated, or still "
+                                 "being written?)");
     dlerror();
     void* handle = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {

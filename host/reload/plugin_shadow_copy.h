@@ -5,14 +5,11 @@
 
 #include <filesystem>
 
+#include "core/elf_file.h"  // is_complete_elf: a half-written library is not ready yet
 #include "core/expected.h"
 
 namespace tamarin {
 
-// True when `file` is a readable ELF file (32- or 64-bit, this machine's byte order) whose size
-// covers its header, every segment of its program header table and its section header table
-// (written last by linkers). False for a half-written library: not ready yet, try again later.
-bool is_complete_elf(const std::filesystem::path& file);
 
 // Copies `library` to a path in `shadow_dir` (created when missing) that no other call uses:
 // "<stem>.<counter>-<pid>.so". The copy is checked with is_complete_elf, so a library caught

@@ -137,6 +137,17 @@ TEST_F(HostileInput, TemporariesOfAKilledRunAreCleanedByTheNext) {
     EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture" / live));
 }
 
+TEST_F(HostileInput, TruncatedPluginIsRefusedBeforeDlopen) {
+    const std::string whole = read_bytes(fs::path(TAMARIN_PLUGIN_DIR) / "basic_texture.so");
+    ASSERT_GT(whole.size(), 4096u);
+    write("plugins/basic_texture.so", whole.substr(0, whole.size() / 2));
+    write("ws/workspace.toml", "[replay]\nsize = [16, 16]\n[[technique]]\nplugin = \"basic_texture\"\n");
+    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") +
+                                   " --plugin-path " + quoted(m_dir / "plugins"),
+                               "timeout 60");
+    expect_error(r, "plugins/basic_texture.so: error: cannot load plugin: not a complete ELF shared library");
+}
+
 class MisbehavingPlugin : public HostileInput {
 protected:
     RunResult replay_with(const std::string& mode) {
