@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <set>
 
 #include <unistd.h>
 
@@ -306,6 +307,8 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
     for (std::size_t wi = 0; wi < workspaces.size(); ++wi) {
         const Workspace* workspace = &workspaces[wi];
         std::map<std::string, ReferenceFrame> references;
+        std::set<std::string> failed_references;
+        std::set<std::string> crashed_techniques;
         // Configurations of one technique whose frames are the same pixels do the same work (a
         // knob the technique ignores, an extension the driver lacks): timed once, so noise cannot
         // rank twins differently on the Pareto front.
@@ -317,6 +320,12 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
             ++done;
             std::fprintf(stderr, "[%zu/%zu] %s %s=%s …", done, planned.size(), technique.name.c_str(),
                          config.knob.c_str(), config.value.c_str());
+            // A plugin that crashed earlier in this run is never entered again: the technique's
+            // remaining configurations are skipped and the bench goes on.
+            if (crashed_techniques.count(technique.name)) {
+                std::fprintf(stderr, " skipped (its plugin crashed earlier in this run)\n");
+                continue;
+            }
             {
                 auto plan = plan_workspace(config.workspace, plugins, library, "");
                 if (!plan) return plan.error();
@@ -360,13 +369,21 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 }
                 const TechniquePlan& technique_plan = plan->techniques[0];
                 const bool clamp = config.precision == FramePrecision::srgb8;
-                if (technique_plan.plugin->shade_reference()) {
-                    const std::string key = reference_key(seen, technique.name, clamp);
-                    if (!references.count(key)) {
-                        auto reference = render_reference(technique_plan, seen, width, height, 0.0, clamp);
-                        if (!reference) return reference.error();
+                const std::string key = reference_key(seen, technique.name, clamp);
+                if (technique_plan.plugin->shade_reference() && !references.count(key) &&
+                    !failed_references.count(key)) {
+                    auto reference = render_reference(technique_plan, seen, width, height, 0.0, clamp);
+                    if (reference) {
                         references.emplace(key, std::move(*reference));
+                    } else {
+                        // Reference shading that fails, or crashes behind the plugin guard: the
+                        // technique is timed but not scored, and the bench goes on.
+                        std::fprintf(stderr, "%s\n", format_diagnostic(reference.error()).c_str());
+                        failed_references.insert(key);
+                        if (technique_plan.plugin->faulted()) crashed_techniques.insert(technique.name);
                     }
+                }
+                if (references.count(key)) {
                     const ReferenceFrame& ref = references.at(key);
                     const glm::dvec4 clear = seen.scene.clear_color;
                     point.error = compare_with_reference(*image, ref.color, ref.coverage, glm::dvec3(clear));
@@ -382,6 +399,7 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
         // The cost of what a scene does not need, on the workspace's first static technique.
         if (report.needs.empty()) {
             for (const auto& technique : workspace->techniques) {
+                if (crashed_techniques.count(technique.name)) continue;
                 Workspace single = *workspace;
                 single.techniques = {technique};
                 auto plan = plan_workspace(single, plugins, library, "");

@@ -140,33 +140,44 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
     // is what every filter setting (nearest … anisotropic) approximates, so none is favoured.
     constexpr int k_sub = 4;
     ctx.mode = tam_reference_context::Mode::shade;
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x) {
-            const std::size_t i = static_cast<std::size_t>(y) * width + x;
-            if (!hit_at(x + 0.5, y + 0.5)) continue;  // coverage is the pixel centre's, as GL's
-            glm::dvec3 sum(0.0);
-            int hits = 0;
-            for (int sy = 0; sy < k_sub; ++sy) {
-                for (int sx = 0; sx < k_sub; ++sx) {
-                    const auto hit = hit_at(x + (sx + 0.5) / k_sub, y + (sy + 0.5) / k_sub);
-                    if (!hit) continue;
-                    fill(*hit);
-                    ctx.call = 0;
-                    double rgb[3] = {0, 0, 0};
-                    if (shade(&sample, &api, &ctx, rgb) != TAM_OK)
-                        return Diagnostic::error(plan.plugin->path().string(), 0, 0,
-                                                 "plugin '" + plan.plugin->name() + "': shade_reference failed");
-                    glm::dvec3 c(rgb[0], rgb[1], rgb[2]);
-                    // The framebuffer clamps each shaded value, before any averaging.
-                    if (clamp_to_unit) c = glm::clamp(c, 0.0, 1.0);
-                    sum += c;
-                    ++hits;
+    bool shade_failed = false;
+    for (int y = 0; y < height && !shade_failed; ++y) {
+        // One guarded call per row, not per sample (a guard costs a few system calls): a plugin
+        // that crashes or hangs in shade_reference fails this technique's score, not the bench.
+        // Nothing in the row's loop owns memory, so abandoning it on a crash leaks nothing.
+        auto row = plan.plugin->call_guarded("shade_reference()", [&] {
+            for (int x = 0; x < width; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * width + x;
+                if (!hit_at(x + 0.5, y + 0.5)) continue;  // coverage is the pixel centre's, as GL's
+                glm::dvec3 sum(0.0);
+                int hits = 0;
+                for (int sy = 0; sy < k_sub; ++sy) {
+                    for (int sx = 0; sx < k_sub; ++sx) {
+                        const auto hit = hit_at(x + (sx + 0.5) / k_sub, y + (sy + 0.5) / k_sub);
+                        if (!hit) continue;
+                        fill(*hit);
+                        ctx.call = 0;
+                        double rgb[3] = {0, 0, 0};
+                        if (shade(&sample, &api, &ctx, rgb) != TAM_OK) {
+                            shade_failed = true;
+                            return;
+                        }
+                        glm::dvec3 c(rgb[0], rgb[1], rgb[2]);
+                        // The framebuffer clamps each shaded value, before any averaging.
+                        if (clamp_to_unit) c = glm::clamp(c, 0.0, 1.0);
+                        sum += c;
+                        ++hits;
+                    }
                 }
+                frame.color[i] = sum / static_cast<double>(hits);
+                frame.coverage[i] = 1;
             }
-            frame.color[i] = sum / static_cast<double>(hits);
-            frame.coverage[i] = 1;
-        }
+        });
+        if (!row) return row.error();
     }
+    if (shade_failed)
+        return Diagnostic::error(plan.plugin->path().string(), 0, 0,
+                                 "plugin '" + plan.plugin->name() + "': shade_reference failed");
     return frame;
 }
 

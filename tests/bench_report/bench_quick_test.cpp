@@ -173,6 +173,38 @@ TEST(BenchUnscored, AWorkspaceWithNothingScoredStillWritesTheWholeReport) {
     EXPECT_EQ(text.find("interior rmse 0.0"), std::string::npos);
 }
 
+// A plugin whose reference shading crashes is timed and shown as not scored, with the crash
+// named; the bench and the workspace's other technique go on.
+TEST(BenchCrashingReference, IsTimedButNotScoredAndTheBenchGoesOn) {
+    const tamarin::testing::TempFolder folder("tamarin_bench_crash_");
+    const fs::path workspace = folder.path() / "crash";
+    fs::create_directories(workspace);
+    std::ofstream(workspace / "workspace.toml") << "[[technique]]\nplugin = \"misbehaving\"\n"
+                                                   "[[technique]]\nplugin = \"basic_texture\"\n";
+    const fs::path out = folder.path() / "report";
+    const std::string command = "TAMARIN_TEST_MISBEHAVE=reference TAMARIN_SHADER_PATH='" TAMARIN_TEST_SHADER_DIR
+                                "' timeout 300 " + std::string(TAMARIN_EXECUTABLE) + " bench '" + workspace.string() +
+                                "' --quick --size 32x32 --frames 1 --plugin-path '" TAMARIN_TEST_PLUGIN_DIR
+                                "' --out '" + out.string() + "' > '" + (out.string() + ".log") + "' 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream log(out.string() + ".log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+    EXPECT_NE(text.find("plugin 'misbehaving' crashed (SIGSEGV, an invalid memory access) in shade_reference()"),
+              std::string::npos)
+        << text;
+    bool misbehaving = false, basic = false;
+    for (const auto& r : read_csv(out / "bench.csv")) {
+        if (r.fields.at("technique") == "misbehaving") {
+            misbehaving = true;
+            EXPECT_EQ(r.fields.at("scored"), "0");
+        }
+        if (r.fields.at("technique") == "basic_texture" && r.fields.at("scored") == "1") basic = true;
+    }
+    EXPECT_TRUE(misbehaving) << text;
+    EXPECT_TRUE(basic) << text;
+}
+
 TEST_F(BenchQuick, ACpuRasteriserIsTimedByTheWallClock) {
     // llvmpipe's GL_TIME_ELAPSED covers recording the commands, not rasterising them (0.002 ms
     // for a frame that takes 0.5 ms): its timings must come from the wall clock, and the

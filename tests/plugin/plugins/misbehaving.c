@@ -1,19 +1,47 @@
-/* describe() misbehaves as $TAMARIN_TEST_MISBEHAVE says: "segv" (default), "abort" or "exit".
- * The host must fail this plugin's technique with a message and go on with the others. */
+/* Misbehaves as $TAMARIN_TEST_MISBEHAVE says: in describe(), "segv" (default), "abort" or
+ * "exit"; with "reference", describe() is honest (pulse's description) and shade_reference()
+ * segfaults. The host must fail this plugin's technique with a message and go on. */
 #include <stdlib.h>
 #include <string.h>
 #include "test_plugin_common.h"
+
+static const tam_pass_desc k_passes[] = {
+    {.name = "main", .vertex_shader = "test/uv.vert", .fragment_shader = "test/tint.frag"}};
+static const tam_uniform_desc k_uniforms[] = {
+    {.name = "u_mvp", .type = TAM_TYPE_MAT4, .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
+    {.name = "u_tint", .type = TAM_TYPE_VEC4, .default_value = {1, 1, 1, 1}},
+    {.name = "u_gain", .type = TAM_TYPE_FLOAT, .default_value = {1}, .min_value = 0, .max_value = 4},
+};
+static const tam_texture_desc k_textures[] = {{.sampler = "tex", .default_image = "generate:checker"}};
+
+static void crash(void) {
+    volatile int* null_pointer = 0;
+    *null_pointer = 1;
+}
+
 static tam_result describe(const tam_host* h, tam_technique_desc* d) {
     const char* mode = getenv("TAMARIN_TEST_MISBEHAVE");
     (void)h;
-    (void)d;
     if (mode && strcmp(mode, "abort") == 0) abort();
     if (mode && strcmp(mode, "exit") == 0) exit(0);
-    {
-        volatile int* null_pointer = 0;
-        *null_pointer = 1;
-    }
+    if (!mode || strcmp(mode, "reference") != 0) crash();
+    d->description = "test: honest description, crashing reference shading";
+    d->passes = k_passes;
+    d->pass_count = 1;
+    d->uniforms = k_uniforms;
+    d->uniform_count = sizeof k_uniforms / sizeof k_uniforms[0];
+    d->textures = k_textures;
+    d->texture_count = 1;
     return TAM_OK;
 }
-TEST_PLUGIN_TABLE("misbehaving", describe);
+
+static tam_result shade(const tam_reference_sample* s, const tam_reference_api* a, tam_reference_context* c,
+                        double out[3]) {
+    (void)s; (void)a; (void)c; (void)out;
+    crash();
+    return TAM_OK;
+}
+
+static const tam_plugin k_plugin = {.struct_size = sizeof(tam_plugin), .abi_version = TAM_PLUGIN_ABI_VERSION,
+                                    .name = "misbehaving", .describe = describe, .shade_reference = shade};
 TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t v) { (void)v; return &k_plugin; }
