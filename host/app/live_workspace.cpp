@@ -1,5 +1,7 @@
 #include "app/live_workspace.h"
 
+#include "core/file_access.h"  // is_within
+
 #include <algorithm>
 #include <cstdio>
 #include <utility>
@@ -20,10 +22,6 @@ fs::path key(const fs::path& file) {
     return ec ? file.lexically_normal() : canonical;
 }
 
-bool is_within(const fs::path& path, const fs::path& folder) {
-    const auto mismatch = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
-    return mismatch.first == folder.end();
-}
 
 bool file_exists(const fs::path& file) {
     std::error_code ec;

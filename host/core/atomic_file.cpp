@@ -12,6 +12,12 @@ namespace tamarin {
 
 namespace fs = std::filesystem;
 
+fs::path temporary_path(const fs::path& target, const std::string& extension) {
+    static std::atomic<unsigned> counter{0};
+    return target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                   std::to_string(counter++) + extension);
+}
+
 Status write_file_atomically(const fs::path& file, std::string_view contents) {
     auto fail = [&](const std::string& what) {
         return Diagnostic::error(file.string(), 0, 0, "cannot write the file: " + what);
@@ -22,9 +28,7 @@ Status write_file_atomically(const fs::path& file, std::string_view contents) {
         if (ec) return fail("cannot create folder '" + file.parent_path().string() + "': " + ec.message());
     }
     // Unique across threads and processes, so concurrent writers never share a temporary.
-    static std::atomic<unsigned> counter{0};
-    const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".tmp-" +
-                                                std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    const fs::path temp = temporary_path(file);
     std::FILE* out = std::fopen(temp.c_str(), "wb");
     if (!out) return fail(std::strerror(errno));
     const bool written = std::fwrite(contents.data(), 1, contents.size(), out) == contents.size();

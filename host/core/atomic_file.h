@@ -3,11 +3,17 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include "core/expected.h"
 
 namespace tamarin {
+
+// The hidden temporary a writer uses beside `target`, unique within the process and across
+// processes: "frame.png" -> ".frame.png.tmp-1234-7" + `extension` (kept last so a writer that
+// picks its format by name picks the right one). remove_stale_temporaries knows this scheme.
+std::filesystem::path temporary_path(const std::filesystem::path& target, const std::string& extension = "");
 
 // Creates the parent folder when missing. On failure the target is untouched, the temporary is
 // removed, and the error names the file and the system's reason.

@@ -45,9 +45,11 @@ Status check_stat(const fs::path& file, const struct stat& info, const FileLimit
 
 bool is_within(const fs::path& path, const fs::path& folder) {
     auto p = path.begin();
-    for (auto f = folder.begin(); f != folder.end(); ++f, ++p) {
-        if (f->empty() && std::next(f) == folder.end()) return true;  // trailing separator
-        if (p == path.end() || *p != *f) return false;
+    for (const auto& part : folder) {
+        if (part.empty()) continue;  // a trailing separator yields an empty last element
+        while (p != path.end() && p->empty()) ++p;
+        if (p == path.end() || *p != part) return false;
+        ++p;
     }
     return true;
 }

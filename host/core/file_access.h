@@ -28,8 +28,8 @@ Expected<std::filesystem::path> check_readable_file(const std::filesystem::path&
 // again on the open descriptor, so swapping it for a FIFO in between does not hang the reader.
 Expected<std::string> read_file_contents(const std::filesystem::path& file, const FileLimits& limits);
 
-// True when `path` is `folder` or inside it, compared component by component (both already
-// resolved: "/a/bc" is not inside "/a/b").
+// True when `path` is `folder` or inside it, compared component by component, so "/a/bc" is
+// not inside "/a/b" as a string prefix would have it. Neither is resolved here: pass real paths.
 bool is_within(const std::filesystem::path& path, const std::filesystem::path& folder);
 
 }  // namespace tamarin

@@ -12,14 +12,6 @@ namespace tamarin::detail {
 
 namespace fs = std::filesystem;
 
-fs::path temporary_path(const fs::path& target, const std::string& extension) {
-    static std::atomic<unsigned> counter{0};
-    const std::string name = "." + target.filename().string() + ".tmp-" +
-                             std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-                             extension;
-    return target.parent_path() / name;
-}
-
 Status make_parent_folder(const fs::path& target) {
     if (!target.has_parent_path()) return ok_status();
     std::error_code ec;

@@ -7,14 +7,13 @@
 #include <span>
 #include <string>
 
+#include "core/atomic_file.h"
 #include "core/expected.h"
 
 namespace tamarin::detail {
 
-// Hidden, unique within the process and across processes, and ending in the real extension so
-// a writer that picks its format by name picks the right one: "frame.png" ->
-// ".frame.png.tmp-1234-7.png".
-std::filesystem::path temporary_path(const std::filesystem::path& target, const std::string& extension);
+// The temporary's name: core's, so every writer's leftovers are recognised as such.
+using tamarin::temporary_path;
 
 // Creates the target's folder when it is missing. Errors name `target`.
 Status make_parent_folder(const std::filesystem::path& target);

@@ -1,5 +1,7 @@
 #include "reload/file_watcher.h"
 
+#include "core/file_access.h"  // is_within
+
 #include <poll.h>
 #include <sys/inotify.h>
 #include <unistd.h>
@@ -24,10 +26,6 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t watched_events = IN_CLOSE_WRITE | IN_MOVED_FROM | IN_MOVED_TO | IN_CREATE |
                                          IN_DELETE | IN_DELETE_SELF | IN_MOVE_SELF | IN_ATTRIB;
 
-bool is_within(const fs::path& path, const fs::path& folder) {
-    const auto mismatch = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
-    return mismatch.first == folder.end();
-}
 
 std::string errno_message(int error) { return std::generic_category().message(error); }
 

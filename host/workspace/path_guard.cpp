@@ -6,23 +6,14 @@
 
 #include "workspace/workspace.h"
 
+#include "core/file_access.h"  // is_within
+
 namespace tamarin {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// Component-wise, so that "/a/bc" is not taken to be inside "/a/b" as a string prefix would.
-bool is_within(const fs::path& path, const fs::path& folder) {
-    auto p = path.begin();
-    for (const auto& part : folder) {
-        if (part.empty()) continue;  // a trailing separator yields an empty last element
-        while (p != path.end() && p->empty()) ++p;
-        if (p == path.end() || *p != part) return false;
-        ++p;
-    }
-    return true;
-}
 
 }  // namespace
 
