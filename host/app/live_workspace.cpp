@@ -315,6 +315,7 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
         std::vector<std::string> failed;
         std::erase_if(workspace->techniques, [&](const TechniqueDesc& entry) {
             if (!only.empty() && entry.name != only) return false;
+            if (entry.plugin.empty()) return false;  // passes as data: no library to load
             auto loaded = load_plugin(entry.plugin, fresh_plugins);
             if (loaded) return false;
             report(loaded.error());

@@ -21,21 +21,18 @@ const char* clear_name(tam_clear c) {
         default: return "colour+depth";
     }
 }
-const char* depth_name(tam_depth d) {
-    switch (d) {
-        case TAM_DEPTH_LEQUAL_WRITE: return "lequal";
-        case TAM_DEPTH_TEST_ONLY: return "test-only";
-        case TAM_DEPTH_OFF: return "off";
-        default: return "less";
-    }
+std::string depth_name(const DepthState& d) {
+    if (!d.test) return "off";
+    return std::string(compare_name(d.func)) + (d.write ? "" : " (no write)");
 }
-const char* blend_name(tam_blend b) {
-    switch (b) {
-        case TAM_BLEND_ALPHA: return "alpha";
-        case TAM_BLEND_ADDITIVE: return "additive";
-        case TAM_BLEND_MULTIPLY: return "multiply";
-        default: return "opaque";
-    }
+std::string blend_name(const BlendState& b) {
+    if (!b.enabled) return "opaque";
+    std::string text = std::string(blend_factor_name(b.src)) + "·src " + blend_op_name(b.op) + " " +
+                       blend_factor_name(b.dst) + "·dst";
+    if (b.src_alpha != b.src || b.dst_alpha != b.dst || b.op_alpha != b.op)
+        text += std::string(", alpha ") + blend_factor_name(b.src_alpha) + "·src " + blend_op_name(b.op_alpha) +
+                " " + blend_factor_name(b.dst_alpha) + "·dst";
+    return text;
 }
 const char* cull_name(tam_cull c) {
     switch (c) {
@@ -86,7 +83,7 @@ void print_details(const PluginLibrary& library, const TechniqueDescription& d) 
         std::printf("  (into %s; %s; clear %s, depth %s, blend %s, cull %s)\n",
                     p.target.empty() ? "the frame" : ("'" + p.target + "'").c_str(),
                     p.geometry == TAM_GEOMETRY_FULLSCREEN ? "fullscreen triangle" : "the scene's mesh",
-                    clear_name(p.clear), depth_name(p.depth), blend_name(p.blend), cull_name(p.cull));
+                    clear_name(p.clear), depth_name(p.depth).c_str(), blend_name(p.blend).c_str(), cull_name(p.cull));
     }
     if (!d.uniforms.empty()) std::printf("  uniforms:\n");
     for (const auto& u : d.uniforms) {

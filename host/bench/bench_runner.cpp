@@ -370,7 +370,7 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 const TechniquePlan& technique_plan = plan->techniques[0];
                 const bool clamp = config.precision == FramePrecision::srgb8;
                 const std::string key = reference_key(seen, technique.name, clamp);
-                if (technique_plan.plugin->shade_reference() && !references.count(key) &&
+                if (technique_plan.plugin && technique_plan.plugin->shade_reference() && !references.count(key) &&
                     !failed_references.count(key)) {
                     auto reference = render_reference(technique_plan, seen, width, height, 0.0, clamp);
                     if (reference) {

@@ -83,10 +83,11 @@ void copy3(const glm::dvec3& v, double out[3]) {
 
 Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Workspace& workspace,
                                           int width, int height, double time, bool clamp_to_unit) {
-    const tam_shade_reference_fn shade = plan.plugin->shade_reference();
+    const tam_shade_reference_fn shade = plan.plugin ? plan.plugin->shade_reference() : nullptr;
     if (!shade)
-        return Diagnostic::error(plan.plugin->path().string(), 0, 0,
-                                 "plugin '" + plan.plugin->name() + "' has no reference shading");
+        return Diagnostic::error(plan.source_file(), 0, 0,
+                                 "technique '" + plan.entry.name + "' has no reference shading" +
+                                     (plan.plugin ? " (plugin '" + plan.plugin->name() + "')" : " (no plugin)"));
     tam_reference_context ctx;
     ctx.plan = &plan;
     for (const auto& texture : plan.description.textures) {

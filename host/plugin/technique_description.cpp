@@ -100,7 +100,110 @@ constexpr GeneratorInfo k_generators[] = {
 };
 static_assert(std::size(k_generators) == TAM_GENERATOR_COUNT_);
 
+// The fields appended to tam_pass_desc on 2026-12-21, checked and resolved over the v1
+// shorthands: each 0 keeps what blend, depth and cull said.
+Status pass_state(const tam_pass_desc& p, uint32_t i, const Validator& v, PassDescription& pass) {
+    const auto check = [&](int value, int count, const char* field, const char* type) -> Status {
+        if (value >= 0 && value < count) return ok_status();
+        return v.fail(indexed("passes", i, field), std::string("expected a ") + type + " value, got " +
+                                                      std::to_string(value));
+    };
+    const std::pair<int, int> enums[] = {
+        {p.blend_src, TAM_FACTOR_COUNT_}, {p.blend_dst, TAM_FACTOR_COUNT_}, {p.blend_op, TAM_OP_COUNT_},
+        {p.blend_src_alpha, TAM_FACTOR_COUNT_}, {p.blend_dst_alpha, TAM_FACTOR_COUNT_},
+        {p.blend_op_alpha, TAM_OP_COUNT_}, {p.depth_func, TAM_COMPARE_COUNT_},
+        {p.depth_write, TAM_SWITCH_COUNT_}, {p.front_face, TAM_FRONT_COUNT_}, {p.polygon, TAM_POLYGON_COUNT_}};
+    const char* fields[][2] = {{"blend_src", "tam_blend_factor"}, {"blend_dst", "tam_blend_factor"},
+                               {"blend_op", "tam_blend_op"},      {"blend_src_alpha", "tam_blend_factor"},
+                               {"blend_dst_alpha", "tam_blend_factor"}, {"blend_op_alpha", "tam_blend_op"},
+                               {"depth_func", "tam_compare"},     {"depth_write", "tam_switch"},
+                               {"front_face", "tam_front_face"},  {"polygon", "tam_polygon"}};
+    for (std::size_t k = 0; k < std::size(enums); ++k)
+        if (auto s = check(enums[k].first, enums[k].second, fields[k][0], fields[k][1]); !s) return s;
+    pass.blend = blend_state_of(p.blend == TAM_BLEND_DEFAULT ? TAM_BLEND_OPAQUE : p.blend);
+    if (p.blend_src != TAM_FACTOR_DEFAULT || p.blend_dst != TAM_FACTOR_DEFAULT) {
+        if (p.blend_src == TAM_FACTOR_DEFAULT || p.blend_dst == TAM_FACTOR_DEFAULT)
+            return v.fail(indexed("passes", i, p.blend_src ? "blend_dst" : "blend_src"),
+                          "expected both blend_src and blend_dst when either is set");
+        pass.blend.enabled = true;
+        pass.blend.src = pass.blend.src_alpha = p.blend_src;
+        pass.blend.dst = pass.blend.dst_alpha = p.blend_dst;
+    }
+    if (p.blend_op != TAM_OP_DEFAULT) pass.blend.op = pass.blend.op_alpha = p.blend_op;
+    if (p.blend_src_alpha != TAM_FACTOR_DEFAULT) pass.blend.src_alpha = p.blend_src_alpha;
+    if (p.blend_dst_alpha != TAM_FACTOR_DEFAULT) pass.blend.dst_alpha = p.blend_dst_alpha;
+    if (p.blend_op_alpha != TAM_OP_DEFAULT) pass.blend.op_alpha = p.blend_op_alpha;
+    pass.depth = depth_state_of(p.depth == TAM_DEPTH_DEFAULT ? TAM_DEPTH_LESS_WRITE : p.depth);
+    if (p.depth_func != TAM_COMPARE_DEFAULT) {
+        pass.depth.test = true;
+        pass.depth.func = p.depth_func;
+    }
+    if (p.depth_write != TAM_SWITCH_DEFAULT) pass.depth.write = p.depth_write == TAM_SWITCH_ON;
+    pass.front_face = p.front_face == TAM_FRONT_DEFAULT ? TAM_FRONT_CCW : p.front_face;
+    pass.polygon = p.polygon == TAM_POLYGON_DEFAULT ? TAM_POLYGON_FILL : p.polygon;
+    for (const auto& [value, field] : {std::pair{p.line_width, "line_width"}, std::pair{p.point_size, "point_size"}})
+        if (!std::isfinite(value) || value < 0.0f || value > 64.0f)
+            return v.fail(indexed("passes", i, field), "expected 0 (= 1) or a width in pixels up to 64, got " +
+                                                           std::to_string(value));
+    pass.line_width = p.line_width > 0.0f ? p.line_width : 1.0f;
+    pass.point_size = p.point_size > 0.0f ? p.point_size : 1.0f;
+    if (p.color_mask_off > 0xFu)
+        return v.fail(indexed("passes", i, "color_mask_off"), "expected bits 0..3 (red, green, blue, alpha), got " +
+                                                                  std::to_string(p.color_mask_off));
+    for (unsigned c = 0; c < 4; ++c) pass.color_mask[c] = (p.color_mask_off & (1u << c)) == 0;
+    const int32_t* vp = p.viewport;
+    if (vp[0] != 0 || vp[1] != 0 || vp[2] != 0 || vp[3] != 0) {
+        if (vp[0] < 0 || vp[1] < 0 || vp[2] <= 0 || vp[3] <= 0 || vp[2] > 16384 || vp[3] > 16384)
+            return v.fail(indexed("passes", i, "viewport"),
+                          "expected x, y >= 0 and a width and height of 1..16384 pixels");
+        pass.viewport = std::array<int, 4>{vp[0], vp[1], vp[2], vp[3]};
+    }
+    return ok_status();
+}
+
 }  // namespace
+
+BlendState blend_state_of(tam_blend blend) {
+    BlendState s;
+    switch (blend) {
+        case TAM_BLEND_ALPHA: s = {true, TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD,
+                                   TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD}; break;
+        case TAM_BLEND_ADDITIVE: s = {true, TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD,
+                                      TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD}; break;
+        case TAM_BLEND_MULTIPLY: s = {true, TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD,
+                                      TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD}; break;
+        default: break;
+    }
+    return s;
+}
+
+DepthState depth_state_of(tam_depth depth) {
+    switch (depth) {
+        case TAM_DEPTH_LEQUAL_WRITE: return {true, TAM_COMPARE_LEQUAL, true};
+        case TAM_DEPTH_TEST_ONLY: return {true, TAM_COMPARE_LEQUAL, false};
+        case TAM_DEPTH_OFF: return {false, TAM_COMPARE_ALWAYS, false};
+        default: return {true, TAM_COMPARE_LESS, true};
+    }
+}
+
+std::pair<std::string, uint32_t> split_target_reference(const std::string& reference) {
+    const std::size_t dot = reference.rfind('.');
+    if (dot == std::string::npos || dot + 1 == reference.size()) return {reference, 0};
+    uint32_t index = 0;
+    for (std::size_t k = dot + 1; k < reference.size(); ++k) {
+        if (!std::isdigit(static_cast<unsigned char>(reference[k])) || index > 100) return {reference, 0};
+        index = index * 10 + static_cast<uint32_t>(reference[k] - '0');
+    }
+    return {reference.substr(0, dot), index};
+}
+
+std::pair<int, int> RenderTargetDescription::size_for(int frame_width, int frame_height) const {
+    if (kind == TAM_TARGET_CUBE) return {static_cast<int>(width), static_cast<int>(width)};
+    const auto scaled = [&](uint32_t fixed, int frame) {
+        return fixed > 0 ? static_cast<int>(fixed) : std::max(1, static_cast<int>(std::lround(frame * scale)));
+    };
+    return {scaled(width, frame_width), scaled(height, frame_height)};
+}
 
 bool is_identifier(const char* text) {
     if (text == nullptr || *text == '\0') return false;
@@ -251,12 +354,11 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
             return v.fail(indexed("passes", i, "cull"), "expected a tam_cull value, got " +
                                                             std::to_string(static_cast<int>(p.cull)));
         pass.clear = p.clear == TAM_CLEAR_DEFAULT ? TAM_CLEAR_COLOR_DEPTH : p.clear;
-        pass.depth = p.depth == TAM_DEPTH_DEFAULT ? TAM_DEPTH_LESS_WRITE : p.depth;
-        pass.blend = p.blend == TAM_BLEND_DEFAULT ? TAM_BLEND_OPAQUE : p.blend;
         pass.cull = p.cull == TAM_CULL_DEFAULT ? TAM_CULL_BACK : p.cull;
         if (!in_range(p.geometry, TAM_GEOMETRY_COUNT_))
             return v.fail(indexed("passes", i, "geometry"), "expected a tam_geometry value, got " +
                                                                 std::to_string(static_cast<int>(p.geometry)));
+        if (auto state = pass_state(p, i, v, pass); !state) return state.error();
         pass.geometry = p.geometry;
         if (p.target) pass.target = p.target;  // checked against the targets below
         const float* c = p.clear_color;
@@ -295,6 +397,23 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
         target.width = t.kind == TAM_TARGET_CUBE && t.width == 0 ? 256 : t.width;
         target.height = t.kind == TAM_TARGET_CUBE ? target.width : t.height;
         target.format = t.format == TAM_FORMAT_DEFAULT ? TAM_FORMAT_RGBA16F : t.format;
+        if (!std::isfinite(t.scale) || t.scale < 0.0f || t.scale > 4.0f)
+            return v.fail(field + ".scale", "expected 0 (= 1) or a fraction of the frame's size up to 4, got " +
+                                                std::to_string(t.scale));
+        if (t.scale > 0.0f && (t.width != 0 || t.height != 0 || t.kind == TAM_TARGET_CUBE))
+            return v.fail(field + ".scale", "a scale applies to a 2D target without width and height");
+        if (!in_range(t.mipmapped, TAM_SWITCH_COUNT_) || !in_range(t.depth, TAM_SWITCH_COUNT_))
+            return v.fail(field + (in_range(t.mipmapped, TAM_SWITCH_COUNT_) ? ".depth" : ".mipmapped"),
+                          "expected a tam_switch value");
+        if (t.color_attachments > 8)
+            return v.fail(field + ".color_attachments", "expected 0 (= 1) to 8, got " +
+                                                            std::to_string(t.color_attachments));
+        if (t.kind == TAM_TARGET_CUBE && t.color_attachments > 1)
+            return v.fail(field + ".color_attachments", "a cube target has one colour attachment");
+        target.scale = t.scale > 0.0f ? t.scale : 1.0;
+        target.mipmapped = t.mipmapped != TAM_SWITCH_OFF;
+        target.depth = t.depth != TAM_SWITCH_OFF;
+        target.color_attachments = std::max<uint32_t>(1, t.color_attachments);
         out.render_targets.push_back(std::move(target));
     }
     for (std::size_t i = 0; i < out.passes.size(); ++i) {
@@ -394,7 +513,12 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                           "a cube slot's default image must be TAM_GENERATOR_ENVIRONMENT");
         texture.default_image = k_generators[generator].image;
         if (t.render_target) {
-            const RenderTargetDescription* target = out.find_target(t.render_target);
+            const auto [target_name, attachment] = split_target_reference(t.render_target);
+            const RenderTargetDescription* target = out.find_target(target_name);
+            if (target && attachment >= target->color_attachments)
+                return v.fail(field + ".render_target", "target '" + target->name + "' has " +
+                                                            std::to_string(target->color_attachments) +
+                                                            " colour attachments, got '" + t.render_target + "'");
             if (!target)
                 return v.fail(field + ".render_target", "expected the name of a render target, got '" +
                                                             std::string(t.render_target) + "'");

@@ -5,25 +5,40 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/expected.h"
+#include "core/render_state.h"
 #include "tamarin/plugin.h"
 
 namespace tamarin {
 
+// Render state resolved to GL's own terms (core/render_state.h: the v1 shorthands blend and
+// depth expanded), so the plan says exactly what each pass sets.
 struct PassDescription {
     std::string name;
     std::string vertex_shader;    // relative to the shader library
     std::string fragment_shader;
     tam_clear clear = TAM_CLEAR_COLOR_DEPTH;         // defaults resolved
     std::optional<std::array<float, 4>> clear_color; // unset = the workspace's
-    tam_depth depth = TAM_DEPTH_LESS_WRITE;
-    tam_blend blend = TAM_BLEND_OPAQUE;
+    std::optional<double> clear_depth;               // unset = the far plane
+    DepthState depth;
+    BlendState blend;
     tam_cull cull = TAM_CULL_BACK;
+    tam_front_face front_face = TAM_FRONT_CCW;
+    tam_polygon polygon = TAM_POLYGON_FILL;
+    float line_width = 1.0f;
+    float point_size = 1.0f;
+    std::array<bool, 4> color_mask{true, true, true, true};
+    std::optional<std::array<int, 4>> viewport;      // unset = the whole target
     std::string target;           // "" = the frame
     tam_geometry geometry = TAM_GEOMETRY_MESH;
 };
+
+// The v1 shorthands in GL terms: what TAM_BLEND_ALPHA or TAM_DEPTH_TEST_ONLY mean.
+BlendState blend_state_of(tam_blend blend);
+DepthState depth_state_of(tam_depth depth);
 
 struct UniformDescription {
     std::string name;
@@ -48,10 +63,19 @@ struct TextureDescription {
 struct RenderTargetDescription {
     std::string name;
     tam_target_kind kind = TAM_TARGET_2D;
-    uint32_t width = 0;           // 0 = the frame's (2D); cube: face size, default resolved
+    uint32_t width = 0;           // 0 = the frame's (2D) times `scale`; cube: face size, default resolved
     uint32_t height = 0;
+    double scale = 1.0;           // 2D without a size: fraction of the frame's size
     tam_target_format format = TAM_FORMAT_RGBA16F;
+    bool mipmapped = true;
+    bool depth = true;
+    uint32_t color_attachments = 1;
+    // The size this target has for a frame of frame_width × frame_height.
+    std::pair<int, int> size_for(int frame_width, int frame_height) const;
 };
+
+// "gbuffer.1" → ("gbuffer", 1); "scene" → ("scene", 0): a texture slot's colour attachment.
+std::pair<std::string, uint32_t> split_target_reference(const std::string& reference);
 
 struct TechniqueDescription {
     std::string plugin;

@@ -3,6 +3,8 @@
 #include <cstdlib>
 
 #include "core/data_dirs.h"
+#include "model/model_import.h"
+#include "render/pass_plan.h"
 
 namespace tamarin {
 
@@ -63,26 +65,64 @@ Expected<fs::path> find_shader(const std::vector<fs::path>& dirs, const std::str
 
 }  // namespace
 
+const SamplerSource* PassPlan::sampler(const std::string& name) const {
+    const auto it = samplers.find(name);
+    return it == samplers.end() ? nullptr : &it->second;
+}
+
+std::string TechniquePlan::source_file() const {
+    return plugin ? plugin->path().string() : entry.where.file;
+}
+
+namespace {
+
+// A mesh of the pass's own: a built-in kind at its default size, or a model file. Read here,
+// before GL, like the scene's mesh: a bad model fails the plan with its file named.
+Expected<std::shared_ptr<const Mesh>> pass_mesh(const PassEntry& e) {
+    if (!e.geometry || (!e.geometry->value.builtin && !e.geometry->value.model)) return std::shared_ptr<const Mesh>{};
+    const PassGeometry& g = e.geometry->value;
+    MeshDesc desc;
+    desc.where = e.geometry->where;
+    if (g.model) {
+        desc.file = g.model;
+        auto model = import_model(desc);
+        if (!model) {
+            Diagnostic d = model.error();
+            d.message += " (named at " + desc.where.file + ":" + std::to_string(desc.where.line) + ":" +
+                         std::to_string(desc.where.column) + ")";
+            return d;
+        }
+        return std::make_shared<const Mesh>(std::move(model->mesh));
+    }
+    const std::string& kind = *g.builtin;
+    desc.kind = kind == "plane" ? MeshKind::plane : kind == "cube" ? MeshKind::cube
+                : kind == "torus" ? MeshKind::torus : MeshKind::uv_sphere;
+    return std::make_shared<const Mesh>(build_mesh(desc));
+}
+
+}  // namespace
+
 Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistry& plugins,
                                        const ShaderLibrary& library) {
-    auto plugin = plugins.load(entry.plugin);
-    if (!plugin) {
-        Diagnostic d = plugin.error();
-        // A plugin that is not found is the manifest's problem: point at its entry.
-        if (d.file.empty()) {
-            d.file = entry.where.file;
-            d.line = entry.where.line;
-            d.column = entry.where.column;
-        }
-        return d;
-    }
-    auto description = (*plugin)->describe();
-    if (!description) return description.error();
-
     TechniquePlan plan;
     plan.entry = entry;
-    plan.plugin = *plugin;
-    plan.description = std::move(*description);
+    if (!entry.plugin.empty()) {
+        auto plugin = plugins.load(entry.plugin);
+        if (!plugin) {
+            Diagnostic d = plugin.error();
+            // A plugin that is not found is the manifest's problem: point at its entry.
+            if (d.file.empty()) {
+                d.file = entry.where.file;
+                d.line = entry.where.line;
+                d.column = entry.where.column;
+            }
+            return d;
+        }
+        auto description = (*plugin)->describe();
+        if (!description) return description.error();
+        plan.plugin = *plugin;
+        plan.description = std::move(*description);
+    }
 
     for (const auto& binding : entry.semantics) {
         if (!semantic_from_name(binding.semantic)) {
@@ -97,8 +137,15 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
         }
     }
 
-    const std::string plugin_file = plan.plugin->origin().string();
-    std::vector<fs::path> shader_dirs = plan.plugin->shader_dirs();
+    const std::string plugin_label = plan.plugin ? "plugin '" + plan.plugin->name() + "'" : "the technique";
+    auto laid = lay_pass_table(entry, plugin_label, plan.description);
+    if (!laid) return laid.error();
+    if (plan.description.passes.empty())
+        return Diagnostic::error(entry.where.file, entry.where.line, entry.where.column,
+                                 "technique '" + entry.name + "' has no passes: name a plugin or add a [[technique.pass]]");
+
+    const std::string plugin_file = plan.plugin ? plan.plugin->origin().string() : entry.where.file;
+    std::vector<fs::path> shader_dirs = plan.plugin ? plan.plugin->shader_dirs() : std::vector<fs::path>{};
     shader_dirs.insert(shader_dirs.end(), library.dirs.begin(), library.dirs.end());
     // Every shader file and #include is read from the workspace's folder, the plugin's own
     // shader folders or the shader library, symlinks and `..` resolved: an include cannot reach
@@ -111,12 +158,14 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
     }
     for (std::size_t i = 0; i < plan.description.passes.size(); ++i) {
         const PassDescription& pass = plan.description.passes[i];
-        PassPlan pass_plan{pass, {}, {}};
+        PassPlan pass_plan;
+        pass_plan.pass = pass;
+        pass_plan.where = laid->origins[i];
         const auto load = [&](const std::optional<fs::path>& override_file,
                               const std::string& library_file, const char* field,
                               gl::ShaderSource& out) -> Status {
             fs::path file;
-            if (i == 0 && override_file) {
+            if (override_file) {
                 file = *override_file;
             } else {
                 auto found = find_shader(shader_dirs, library_file, plugin_file,
@@ -130,11 +179,29 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
             out = std::move(*source);
             return ok_status();
         };
-        if (auto s = load(entry.vertex, pass.vertex_shader, "vertex_shader", pass_plan.vertex); !s)
+        if (auto s = load(laid->vertex[i], pass.vertex_shader, "vertex_shader", pass_plan.vertex); !s)
             return s.error();
-        if (auto s = load(entry.fragment, pass.fragment_shader, "fragment_shader", pass_plan.fragment); !s)
+        if (auto s = load(laid->fragment[i], pass.fragment_shader, "fragment_shader", pass_plan.fragment); !s)
             return s.error();
+        if (const PassEntry* e = laid->entries[i]) {
+            auto mesh = pass_mesh(*e);
+            if (!mesh) return mesh.error();
+            pass_plan.mesh = std::move(*mesh);
+        }
         plan.passes.push_back(std::move(pass_plan));
+    }
+    if (auto s = plan_sampler_sources(entry, plan.description, *laid, plan.passes); !s) return s.error();
+
+    // Legacy GLSL was written for a plain framebuffer: the stored byte is what the shader
+    // wrote. Shaders of GLSL 1.20 or older, or of the compatibility profile, get that unless
+    // the manifest says otherwise.
+    if (entry.color) {
+        plan.color = entry.color->value;
+    } else {
+        plan.color = ColorMode::linear;
+        for (const auto& pass : plan.passes)
+            for (const auto* source : {&pass.vertex, &pass.fragment})
+                if (source->version <= 120 || source->compatibility) plan.color = ColorMode::legacy;
     }
     return plan;
 }

@@ -1,14 +1,18 @@
 // Everything about a technique that can be known without a GL context: the plugin and its
-// validated description, the shader sources of every pass (workspace overrides applied,
-// includes resolved), and whether they need a compatibility-profile context.
+// validated description with the workspace's [[technique.pass]] / [[technique.target]] laid
+// over it, the shader sources of every pass (includes resolved), every pass's render state,
+// the source each sampler reads, the colour mode, and whether a compatibility-profile context
+// is needed. Mistakes found here point into the manifest before a context exists.
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <vector>
 
 #include "gl/shader_source.h"
 #include "plugin/plugin_registry.h"
+#include "scene/mesh.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {
@@ -19,21 +23,39 @@ struct ShaderLibrary {
     static ShaderLibrary default_library();
 };
 
+// Where one sampler of one pass reads its texels, decided before any GL: a render target of
+// the technique (and which colour attachment), or an image (a workspace binding or the
+// plugin's default; TextureSource is resolved from it when the texture is uploaded). A sampler
+// with no entry here has no source: the renderer refuses it if the pass's program reads it.
+struct SamplerSource {
+    enum class Kind { image, target };
+    Kind kind = Kind::image;
+    std::string target;           // Kind::target
+    uint32_t attachment = 0;
+    SourceLocation where;         // the manifest entry that chose it; empty = the plugin
+};
+
 struct PassPlan {
     PassDescription pass;
     gl::ShaderSource vertex;
     gl::ShaderSource fragment;
+    std::shared_ptr<const Mesh> mesh;  // geometry of its own (a built-in kind, a model); null = pass.geometry
+    std::map<std::string, SamplerSource> samplers;
+    SourceLocation where;              // its [[technique.pass]] entry; empty = the plugin's alone
+    const SamplerSource* sampler(const std::string& name) const;
 };
 
 struct TechniquePlan {
     TechniqueDesc entry;                    // the workspace's [[technique]]
-    std::shared_ptr<PluginLibrary> plugin;
-    TechniqueDescription description;
+    std::shared_ptr<PluginLibrary> plugin;  // null: the technique's passes are all workspace data
+    TechniqueDescription description;       // the plugin's, with the workspace's passes and targets laid over
     std::vector<PassPlan> passes;
-    std::vector<std::string> include_dirs;
+    ColorMode color = ColorMode::linear;    // resolved: the manifest's, else by the shaders' GLSL
 
     bool needs_compatibility() const;
     std::vector<std::filesystem::path> dependencies() const;  // every file the passes read
+    // For messages: the plugin's library, or the manifest for a technique without one.
+    std::string source_file() const;
 };
 
 Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistry& plugins,

@@ -46,8 +46,8 @@ struct TechniqueRenderer::SamplerSlot {
 struct TechniqueRenderer::RenderTarget {
     RenderTargetDescription desc;
     int width = 0, height = 0;
-    gl::Texture color;
-    gl::Renderbuffer depth;
+    std::vector<gl::Texture> colors;            // one per colour attachment
+    gl::Renderbuffer depth;                     // empty when the target has none
     std::vector<gl::Framebuffer> framebuffers;  // one per face
 };
 
@@ -63,6 +63,7 @@ struct TechniqueRenderer::Pass {
     bool legacy_lighting = false;  // reads gl_LightSource / gl_FrontMaterial
     RenderTarget* target = nullptr;  // null = the frame
     const GpuMesh* geometry = nullptr;
+    std::unique_ptr<GpuMesh> own_mesh;  // geometry of its own (a built-in kind, a model)
 };
 
 namespace {
@@ -270,7 +271,7 @@ bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
     }
     const UniformDescription* declared = plan.description.find_uniform(active.name);
     if (declared && *accepted != declared->type) {
-        report.add(Diagnostic::error(plan.plugin->path().string(), 0, 0,
+        report.add(Diagnostic::error(plan.source_file(), 0, 0,
                                      "plugin '" + plan.plugin->name() + "': uniform '" + active.name +
                                          "' is declared " + uniform_type_name(declared->type) +
                                          " but " + program_file + " declares it " + type_name));
@@ -286,7 +287,7 @@ bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
     if (declared) {
         slot.value = declared->default_value;
         for (unsigned k = 0; k < 16; ++k) slot.exact[k] = declared->default_value[k];
-        slot.plugin_driven = plan.plugin->has_update();
+        slot.plugin_driven = plan.plugin && plan.plugin->has_update();
     }
     if (const UniformSetting* setting = find_setting(plan.entry, active.name)) {
         if (setting->values.size() != slot.count) {
@@ -334,9 +335,10 @@ std::size_t TechniqueRenderer::uniform_slot_count() const {
 
 namespace {
 
-GLenum target_format(tam_target_format format) {
+// In legacy colour an 8-bit target stores the values as written, like the frame.
+GLenum target_format(tam_target_format format, ColorMode color) {
     switch (format) {
-        case TAM_FORMAT_RGBA8_SRGB: return GL_SRGB8_ALPHA8;
+        case TAM_FORMAT_RGBA8_SRGB: return color == ColorMode::legacy ? GL_RGBA8 : GL_SRGB8_ALPHA8;
         case TAM_FORMAT_RGBA32F: return GL_RGBA32F;
         default: return GL_RGBA16F;
     }
@@ -380,6 +382,11 @@ std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan,
         else if (bound->data != TextureData::color) source.encoding = ColorEncoding::linear;
         source.normal_map = bound->data == TextureData::normal;
     }
+    // Legacy colour samples texels as stored, unless the workspace names the encoding.
+    if (plan.color == ColorMode::legacy && !(bound && bound->color)) {
+        source.encoding = ColorEncoding::linear;
+        source.display_referred = true;
+    }
     const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cross.empty() ||
                            !source.equirect.empty();
     source.generator = from_file ? "" : generator;
@@ -409,24 +416,37 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     for (const auto& desc : p.description.render_targets) {
         auto target = std::make_unique<RenderTarget>();
         target->desc = desc;
-        target->width = desc.width > 0 ? static_cast<int>(desc.width) : shared.frame_width;
-        target->height = desc.height > 0 ? static_cast<int>(desc.height) : shared.frame_height;
+        std::tie(target->width, target->height) = desc.size_for(shared.frame_width, shared.frame_height);
         const bool cube = desc.kind == TAM_TARGET_CUBE;
-        const int levels = std::bit_width(static_cast<unsigned>(std::max(target->width, target->height)));
-        target->color = gl::Texture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
-        glTextureStorage2D(target->color.name(), levels, target_format(desc.format), target->width,
-                           target->height);
-        glTextureParameteri(target->color.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        glTextureParameteri(target->color.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-            glTextureParameteri(target->color.name(), wrap, GL_CLAMP_TO_EDGE);
-        target->depth = gl::Renderbuffer::create();
-        glNamedRenderbufferStorage(target->depth.name(), GL_DEPTH_COMPONENT32F, target->width, target->height);
+        const int levels = desc.mipmapped
+                               ? std::bit_width(static_cast<unsigned>(std::max(target->width, target->height)))
+                               : 1;
+        for (uint32_t a = 0; a < desc.color_attachments; ++a) {
+            gl::Texture color = gl::Texture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+            glTextureStorage2D(color.name(), levels, target_format(desc.format, p.color), target->width,
+                               target->height);
+            glTextureParameteri(color.name(), GL_TEXTURE_MIN_FILTER, desc.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+            glTextureParameteri(color.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+                glTextureParameteri(color.name(), wrap, GL_CLAMP_TO_EDGE);
+            target->colors.push_back(std::move(color));
+        }
+        if (desc.depth) {
+            target->depth = gl::Renderbuffer::create();
+            glNamedRenderbufferStorage(target->depth.name(), GL_DEPTH_COMPONENT32F, target->width, target->height);
+        }
+        std::vector<GLenum> draw_buffers;
+        for (uint32_t a = 0; a < desc.color_attachments; ++a) draw_buffers.push_back(GL_COLOR_ATTACHMENT0 + a);
         for (int face = 0; face < (cube ? 6 : 1); ++face) {
             gl::Framebuffer fbo = gl::Framebuffer::create();
-            if (cube) glNamedFramebufferTextureLayer(fbo.name(), GL_COLOR_ATTACHMENT0, target->color.name(), 0, face);
-            else glNamedFramebufferTexture(fbo.name(), GL_COLOR_ATTACHMENT0, target->color.name(), 0);
-            glNamedFramebufferRenderbuffer(fbo.name(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth.name());
+            for (uint32_t a = 0; a < desc.color_attachments; ++a) {
+                const GLuint color = target->colors[a].name();
+                if (cube) glNamedFramebufferTextureLayer(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0, face);
+                else glNamedFramebufferTexture(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0);
+            }
+            glNamedFramebufferDrawBuffers(fbo.name(), static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
+            if (desc.depth)
+                glNamedFramebufferRenderbuffer(fbo.name(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth.name());
             target->framebuffers.push_back(std::move(fbo));
         }
         renderer->m_targets.push_back(std::move(target));
@@ -451,7 +471,12 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         pass->program = std::move(build.program);
         pass->reflection = gl::reflect_program(pass->program.name());
         pass->target = pass->desc.target.empty() ? nullptr : find_target(pass->desc.target);
-        pass->geometry = pass->desc.geometry == TAM_GEOMETRY_FULLSCREEN ? &shared.fullscreen : &shared.mesh;
+        if (pass_plan.mesh) {
+            pass->own_mesh = std::make_unique<GpuMesh>(*pass_plan.mesh);
+            pass->geometry = pass->own_mesh.get();
+        } else {
+            pass->geometry = pass->desc.geometry == TAM_GEOMETRY_FULLSCREEN ? &shared.fullscreen : &shared.mesh;
+        }
         pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report,
                                                         p.entry.attributes);
         // ftransform() reads gl_ModelViewProjectionMatrix without listing it; compatibility
@@ -466,32 +491,43 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         for (const auto& active : pass->reflection.uniforms) {
             if (active.is_builtin()) continue;
             if (gl::is_sampler_type(active.type)) {
-                const TextureDescription* declared = p.description.find_texture(active.name);
                 const TextureBinding* bound = find_texture_binding(p.entry, active.name);
                 const bool cube_sampler = gl::is_cube_sampler_type(active.type);
-                const SourceLocation where = bound ? bound->where : p.entry.where;
+                const SamplerSource* planned = pass_plan.sampler(active.name);
+                const SourceLocation where = planned && !planned->where.file.empty() ? planned->where
+                                             : bound                                 ? bound->where
+                                                                                     : p.entry.where;
                 GLuint texture = 0;
                 std::shared_ptr<const gl::Texture> keep_alive;
                 std::string what;
-                if (!bound && declared && !declared->render_target.empty()) {
-                    RenderTarget* target = find_target(declared->render_target);
+                if (!planned) {
+                    // Never left unbound: unit 0 would show whatever another sampler put there.
+                    report.add(Diagnostic::error(pass->display, 0, 0,
+                                                 "sampler '" + active.name + "' of pass '" + pass->desc.name + "' (" +
+                                                     pass->display + ") has no texture: no image or render "
+                                                     "target feeds it; bind one in [technique.textures], or "
+                                                     "samplers = { " + active.name + " = \"target\" } in the pass"));
+                    ok = false;
+                    continue;
+                }
+                if (planned->kind == SamplerSource::Kind::target) {
+                    RenderTarget* target = find_target(planned->target);
                     if (target == pass->target) {
-                        report.add(Diagnostic::error(pass->display, 0, 0,
-                                                     "pass '" + pass->desc.name + "' samples render target '" +
-                                                         target->desc.name + "' while drawing into it"));
+                        report.add(at(where, "pass '" + pass->desc.name + "' samples render target '" +
+                                                 target->desc.name + "' (sampler '" + active.name + "' in " +
+                                                 pass->display + ") while drawing into it"));
                         ok = false;
                         continue;
                     }
                     if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
-                        report.add(Diagnostic::error(pass->display, 0, 0,
-                                                     "sampler '" + active.name + "' is a " +
-                                                         gl::glsl_type_name(active.type) + " but render target '" +
-                                                         target->desc.name + "' is " +
-                                                         (cube_sampler ? "2D" : "a cube")));
+                        report.add(at(where, "sampler '" + active.name + "' of pass '" + pass->desc.name + "' is a " +
+                                                 gl::glsl_type_name(active.type) + " in " + pass->display +
+                                                 " but render target '" + target->desc.name + "' is " +
+                                                 (cube_sampler ? "2D" : "a cube")));
                         ok = false;
                         continue;
                     }
-                    texture = target->color.name();
+                    texture = target->colors[planned->attachment].name();
                 } else if (auto binding = resolve_sampler_binding(p, active.name, workspace)) {
                     const TextureSource& source = binding->source;
                     what = source.describe();
@@ -517,9 +553,9 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                     texture = bound_texture->name();
                     keep_alive = bound_texture->texture;
                 } else {
-                    report.add(Diagnostic::warning(pass->display, 0, 0,
-                                                   "active sampler '" + active.name +
-                                                       "' has no texture: bind one in [technique.textures]"));
+                    report.add(at(where, "sampler '" + active.name + "' of pass '" + pass->desc.name + "' (" +
+                                             pass->display + ") has no image: bind one in [technique.textures]"));
+                    ok = false;
                     continue;
                 }
                 pass->samplers.push_back({active.name, active.location, texture, next_unit, keep_alive});
@@ -553,16 +589,17 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     // expected (the thesis's GLSL 1.10 reads gl_ state instead), so they are only notes.
     const bool overridden = p.entry.vertex || p.entry.fragment;
     const Severity unused = overridden ? Severity::note : Severity::warning;
-    const std::string plugin_file = p.plugin->path().string();
+    const std::string plugin_file = p.source_file();
+    const std::string plugin_name = p.plugin ? p.plugin->name() : "";
     for (const auto& u : p.description.uniforms)
         if (!active_anywhere(u.name))
             report.add({unused, plugin_file, 0, 0,
-                        "plugin '" + p.plugin->name() + "': declared uniform '" + u.name +
+                        "plugin '" + plugin_name + "': declared uniform '" + u.name +
                             "' is not active in any pass of technique '" + p.entry.name + "'"});
     for (const auto& t : p.description.textures)
         if (!active_anywhere(t.sampler))
             report.add({unused, plugin_file, 0, 0,
-                        "plugin '" + p.plugin->name() + "': declared texture '" + t.sampler +
+                        "plugin '" + plugin_name + "': declared texture '" + t.sampler +
                             "' is not sampled by any pass of technique '" + p.entry.name + "'"});
     for (const auto& u : p.entry.uniforms)
         if (!active_anywhere(u.name))
@@ -573,12 +610,14 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
             report.add(Diagnostic::warning(t.where.file, t.where.line, t.where.column,
                                            "sampler '" + t.sampler + "' is not active in any pass"));
 
-    auto instance = PluginInstance::create(p.plugin, renderer->m_plan.description);
-    if (!instance) {
-        report.add(instance.error());
-        return nullptr;
+    if (p.plugin) {
+        auto instance = PluginInstance::create(p.plugin, renderer->m_plan.description);
+        if (!instance) {
+            report.add(instance.error());
+            return nullptr;
+        }
+        renderer->m_instance = std::move(*instance);
     }
-    renderer->m_instance = std::move(*instance);
     return renderer;
 }
 
@@ -586,42 +625,114 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
 
 namespace {
 
-void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear, bool reversed_depth) {
+GLenum gl_factor(tam_blend_factor f) {
+    switch (f) {
+        case TAM_FACTOR_ZERO: return GL_ZERO;
+        case TAM_FACTOR_SRC_COLOR: return GL_SRC_COLOR;
+        case TAM_FACTOR_ONE_MINUS_SRC_COLOR: return GL_ONE_MINUS_SRC_COLOR;
+        case TAM_FACTOR_DST_COLOR: return GL_DST_COLOR;
+        case TAM_FACTOR_ONE_MINUS_DST_COLOR: return GL_ONE_MINUS_DST_COLOR;
+        case TAM_FACTOR_SRC_ALPHA: return GL_SRC_ALPHA;
+        case TAM_FACTOR_ONE_MINUS_SRC_ALPHA: return GL_ONE_MINUS_SRC_ALPHA;
+        case TAM_FACTOR_DST_ALPHA: return GL_DST_ALPHA;
+        case TAM_FACTOR_ONE_MINUS_DST_ALPHA: return GL_ONE_MINUS_DST_ALPHA;
+        case TAM_FACTOR_CONSTANT_COLOR: return GL_CONSTANT_COLOR;
+        case TAM_FACTOR_ONE_MINUS_CONSTANT_COLOR: return GL_ONE_MINUS_CONSTANT_COLOR;
+        case TAM_FACTOR_CONSTANT_ALPHA: return GL_CONSTANT_ALPHA;
+        case TAM_FACTOR_ONE_MINUS_CONSTANT_ALPHA: return GL_ONE_MINUS_CONSTANT_ALPHA;
+        case TAM_FACTOR_SRC_ALPHA_SATURATE: return GL_SRC_ALPHA_SATURATE;
+        default: return GL_ONE;
+    }
+}
+
+GLenum gl_blend_op(tam_blend_op op) {
+    switch (op) {
+        case TAM_OP_SUBTRACT: return GL_FUNC_SUBTRACT;
+        case TAM_OP_REVERSE_SUBTRACT: return GL_FUNC_REVERSE_SUBTRACT;
+        case TAM_OP_MIN: return GL_MIN;
+        case TAM_OP_MAX: return GL_MAX;
+        default: return GL_FUNC_ADD;
+    }
+}
+
+// "Nearer" is greater depth when depth is reversed, so the comparison mirrors.
+GLenum gl_compare(tam_compare c, bool reversed) {
+    switch (c) {
+        case TAM_COMPARE_NEVER: return GL_NEVER;
+        case TAM_COMPARE_EQUAL: return GL_EQUAL;
+        case TAM_COMPARE_LEQUAL: return reversed ? GL_GEQUAL : GL_LEQUAL;
+        case TAM_COMPARE_GREATER: return reversed ? GL_LESS : GL_GREATER;
+        case TAM_COMPARE_NOTEQUAL: return GL_NOTEQUAL;
+        case TAM_COMPARE_GEQUAL: return reversed ? GL_LEQUAL : GL_GEQUAL;
+        case TAM_COMPARE_ALWAYS: return GL_ALWAYS;
+        default: return reversed ? GL_GREATER : GL_LESS;
+    }
+}
+
+// Every state a pass names is set for each pass, so no pass inherits another's.
+void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear, bool reversed_depth,
+                      ColorMode color, int width, int height) {
+    // Linear colour encodes to sRGB on write and blends in linear light; legacy stores (and
+    // blends) what the shader wrote, the clear colour included.
+    if (color == ColorMode::legacy) glDisable(GL_FRAMEBUFFER_SRGB);
+    else glEnable(GL_FRAMEBUFFER_SRGB);
+    if (d.viewport) glViewport((*d.viewport)[0], (*d.viewport)[1], (*d.viewport)[2], (*d.viewport)[3]);
+    else glViewport(0, 0, width, height);
     if (d.clear != TAM_CLEAR_NONE) {
         const auto c = d.clear_color.value_or(std::array<float, 4>{
             static_cast<float>(scene_clear.r), static_cast<float>(scene_clear.g),
             static_cast<float>(scene_clear.b), static_cast<float>(scene_clear.a)});
         glClearColor(c[0], c[1], c[2], c[3]);
-        glClearDepth(reversed_depth ? 0.0 : 1.0);  // the far plane
+        const double depth = d.clear_depth.value_or(1.0);  // the far plane
+        glClearDepth(reversed_depth ? 1.0 - depth : depth);
         glDepthMask(GL_TRUE);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         const GLbitfield bits = d.clear == TAM_CLEAR_COLOR   ? GL_COLOR_BUFFER_BIT
                                 : d.clear == TAM_CLEAR_DEPTH ? GL_DEPTH_BUFFER_BIT
                                                              : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT;
         glClear(bits);
     }
-    if (d.depth == TAM_DEPTH_OFF) {
+    if (!d.depth.test) {
         glDisable(GL_DEPTH_TEST);
     } else {
         glEnable(GL_DEPTH_TEST);
-        // "Nearer" is greater depth when depth is reversed.
-        if (reversed_depth) glDepthFunc(d.depth == TAM_DEPTH_LESS_WRITE ? GL_GREATER : GL_GEQUAL);
-        else glDepthFunc(d.depth == TAM_DEPTH_LESS_WRITE ? GL_LESS : GL_LEQUAL);
-        glDepthMask(d.depth == TAM_DEPTH_TEST_ONLY ? GL_FALSE : GL_TRUE);
+        glDepthFunc(gl_compare(d.depth.func, reversed_depth));
     }
+    glDepthMask(d.depth.test && d.depth.write ? GL_TRUE : GL_FALSE);
     if (d.cull == TAM_CULL_NONE) {
         glDisable(GL_CULL_FACE);
     } else {
         glEnable(GL_CULL_FACE);
         glCullFace(d.cull == TAM_CULL_FRONT ? GL_FRONT : GL_BACK);
     }
-    if (d.blend == TAM_BLEND_OPAQUE) {
+    glFrontFace(d.front_face == TAM_FRONT_CW ? GL_CW : GL_CCW);
+    glPolygonMode(GL_FRONT_AND_BACK, d.polygon == TAM_POLYGON_LINE    ? GL_LINE
+                                     : d.polygon == TAM_POLYGON_POINT ? GL_POINT
+                                                                      : GL_FILL);
+    glLineWidth(d.line_width);
+    glPointSize(d.point_size);
+    glColorMask(d.color_mask[0], d.color_mask[1], d.color_mask[2], d.color_mask[3]);
+    if (!d.blend.enabled) {
         glDisable(GL_BLEND);
     } else {
         glEnable(GL_BLEND);
-        if (d.blend == TAM_BLEND_ALPHA) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        else if (d.blend == TAM_BLEND_ADDITIVE) glBlendFunc(GL_ONE, GL_ONE);
-        else glBlendFunc(GL_DST_COLOR, GL_ZERO);
+        glBlendFuncSeparate(gl_factor(d.blend.src), gl_factor(d.blend.dst), gl_factor(d.blend.src_alpha),
+                            gl_factor(d.blend.dst_alpha));
+        glBlendEquationSeparate(gl_blend_op(d.blend.op), gl_blend_op(d.blend.op_alpha));
     }
+}
+
+// GL's defaults for what passes change, so whatever draws next (another technique, the
+// window's blit) starts from them.
+void restore_default_state() {
+    glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glFrontFace(GL_CCW);
+    glLineWidth(1.0f);
+    glPointSize(1.0f);
+    glEnable(GL_FRAMEBUFFER_SRGB);
 }
 
 // GL's projection maps eye depth to z/w in [−1, 1]. For the GPU the host uses [0, 1] depth
@@ -668,7 +779,8 @@ void load_legacy_state(const FrameMatrices& m, const LightDesc& light, const Mat
 
 void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, const FrameInfo& frame,
                                   int width, int height) {
-    apply_pass_state(pass.desc, m_workspace->scene.clear_color, m_workspace->scene.camera.reversed_depth);
+    apply_pass_state(pass.desc, m_workspace->scene.clear_color, m_workspace->scene.camera.reversed_depth,
+                     m_plan.color, width, height);
     if (pass.legacy_matrices)
         load_legacy_state(matrices, m_workspace->scene.light, m_plan.entry.material, pass.legacy_lighting);
     const SemanticContext context{m_workspace->scene.camera.reversed_depth, matrices, frame, width, height,
@@ -697,7 +809,7 @@ void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, con
 }
 
 Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& target) {
-    if (m_instance->has_update()) {
+    if (m_instance && m_instance->has_update()) {
         tam_frame f{};
         f.struct_size = sizeof(tam_frame);
         f.index = frame.index;
@@ -722,8 +834,6 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
             continue;
         }
         RenderTarget& rt = *pass.target;
-        glViewport(0, 0, rt.width, rt.height);
-        glEnable(GL_FRAMEBUFFER_SRGB);
         if (rt.desc.kind == TAM_TARGET_CUBE) {
             // The surroundings as seen from the object's centre, one face at a time.
             FrameMatrices face = matrices;
@@ -749,9 +859,11 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
             glBindFramebuffer(GL_FRAMEBUFFER, rt.framebuffers[0].name());
             draw_pass(pass, matrices, frame, rt.width, rt.height);
         }
-        glGenerateTextureMipmap(rt.color.name());
+        if (rt.desc.mipmapped)
+            for (const auto& color : rt.colors) glGenerateTextureMipmap(color.name());
     }
     glUseProgram(0);
+    restore_default_state();
     glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // leave GL's default for others
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
         char code[16];

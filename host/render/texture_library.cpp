@@ -62,6 +62,7 @@ std::string TextureSource::key() const {
     std::string k = pixels_key();
     if (encoding) k += *encoding == ColorEncoding::linear ? "|linear" : "|srgb";
     if (normal_map) k += "|normal";
+    if (display_referred) k += "|display";
     return k;
 }
 
@@ -266,13 +267,31 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
                             "|" + std::to_string(static_cast<int>(sampler.wrap));
     if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second};
     gl::Texture texture;
+    // Float texels as the sRGB values an 8-bit file of them would store (legacy colour).
+    const auto to_display = [](Image& image) {
+        if (image.type != PixelType::f32) return;
+        auto* p = reinterpret_cast<float*>(image.pixels.data());
+        const std::size_t texels = static_cast<std::size_t>(image.width) * image.height;
+        for (std::size_t t = 0; t < texels; ++t)
+            for (int c = 0; c < std::min(image.channels, 3); ++c) {
+                float& v = p[t * static_cast<std::size_t>(image.channels) + static_cast<std::size_t>(c)];
+                v = linear_to_srgb(std::clamp(v, 0.0f, 1.0f));
+            }
+    };
     if (source.is_cube()) {
         auto cube = load_cube_source(source, m_limits);
         if (!cube) return cube.error();
-        texture = upload_texture_cube(*cube, sampler);
+        if (source.display_referred) {
+            CubeImage display = *cube;
+            for (auto& face : display.faces) to_display(face);
+            texture = upload_texture_cube(display, sampler);
+        } else {
+            texture = upload_texture_cube(*cube, sampler);
+        }
     } else {
         auto image = load_image_source(source, m_limits);
         if (!image) return image.error();
+        if (source.display_referred) to_display(*image);
         if (source.normal_map && !(image->type == PixelType::u8 && image->encoding == ColorEncoding::linear))
             return Diagnostic::error(source.describe() + ": a normal map must be 8-bit linear data (data = \"normal\" "
                                      "with color = \"linear\" or unset)");

@@ -36,6 +36,10 @@ struct TextureSource {
     // OpenImageIO), else sRGB. Float images are linear whatever this says.
     std::optional<ColorEncoding> encoding;
     bool normal_map = false;       // mip levels renormalised as unit vectors
+    // Legacy colour: the texture is sampled as an 8-bit file would store it. Integer texels are
+    // then not decoded (encoding = linear), and float images (generated environments, EXR) are
+    // encoded to sRGB values first, the bytes such a file would hold.
+    bool display_referred = false;
 
     bool is_cube() const;
     std::string describe() const;  // for messages: the file(s) or the generator

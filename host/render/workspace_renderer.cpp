@@ -117,7 +117,14 @@ bool WorkspaceRenderer::replace_technique(std::size_t i, TechniquePlan plan, Dia
 
 Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& frame) {
     if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
-    return m_target->read();
+    Image image = m_target->read();
+    // A legacy technique's frame holds display values, what its 8-bit frame would store: a
+    // float (EXR) frame of it is decoded to linear light like every other EXR.
+    if (m_techniques[i]->plan().color == ColorMode::legacy && image.type == PixelType::f32) {
+        auto* p = reinterpret_cast<float*>(image.pixels.data());
+        for (std::size_t k = 0; k < image.pixels.size() / sizeof(float); ++k) p[k] = srgb_to_linear(p[k]);
+    }
+    return image;
 }
 
 }  // namespace tamarin

@@ -25,6 +25,7 @@
 
 #include "core/file_access.h"
 #include "workspace/manifest_limits.h"
+#include "workspace/pass_table_reader.h"
 
 namespace tamarin {
 
@@ -569,14 +570,26 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                                     const toml::node*& name_node) {
     check_keys(table, "in [[technique]]",
                {"plugin", "name", "vertex", "fragment", "assume_version", "textures", "uniforms",
-                "semantics", "material", "attributes"});
+                "semantics", "material", "attributes", "color", "pass", "target"});
     technique.where = location(pos_of(table.source()));
     bool usable = true;
 
+    // Passes and targets as data (pass_table.cpp); with passes, the plugin is optional.
+    if (const auto* node = table.get("pass")) read_pass_entries(*node, m_file, m_root, m_errors, technique.passes);
+    if (const auto* node = table.get("target")) read_target_entries(*node, m_file, m_errors, technique.targets);
+    if (const auto* node = table.get("color"))
+        if (const auto mode = choice<ColorMode>(*node, "color", {{"linear", ColorMode::linear}, {"legacy", ColorMode::legacy}}))
+            technique.color = Located<ColorMode>{*mode, location(pos_of(node->source()))};
+
     const auto* plugin = table.get("plugin");
-    if (!plugin) {
-        error(table, "[[technique]] is missing the required key 'plugin'");
+    if (!plugin && !table.get("pass")) {
+        error(table, "[[technique]] is missing the required key 'plugin' (or its passes as [[technique.pass]])");
         usable = false;
+    } else if (!plugin) {
+        if (!table.get("name")) {
+            error(table, "a [[technique]] without a plugin needs a 'name'");
+            usable = false;
+        }
     } else if (const auto value = string_value(*plugin, "plugin")) {
         if (matches(*value, plugin_char)) technique.plugin = *value;
         else {

@@ -12,14 +12,10 @@
 #include <glm/glm.hpp>
 
 #include "core/expected.h"
+#include "workspace/pass_table.h"
 
 namespace tamarin {
 
-struct SourceLocation {
-    std::string file;  // the manifest path as given by the user (for diagnostics)
-    int line = 0;
-    int column = 0;
-};
 
 enum class MeshKind { plane, cube, uv_sphere, torus };
 
@@ -132,7 +128,7 @@ struct MaterialDesc {
 
 struct TechniqueDesc {
     std::string name;                    // label for outputs; defaults to the plugin name
-    std::string plugin;                  // plugin name, found on the plugin path
+    std::string plugin;                  // plugin name, found on the plugin path; "" = passes as data
     std::optional<std::filesystem::path> vertex;   // overrides of the first pass, resolved
     std::optional<std::filesystem::path> fragment;
     // The #version assumed for shader files that have none (0 = GLSL's own rule: 110). The
@@ -146,6 +142,10 @@ struct TechniqueDesc {
     std::map<std::string, std::string> attributes;
     MaterialDesc material;
     SourceLocation where;
+    // `color`: unset = by the shaders (legacy for GLSL <= 1.20 or compatibility, else linear).
+    std::optional<Located<ColorMode>> color;
+    std::vector<PassEntry> passes;       // [[technique.pass]], in file order
+    std::vector<TargetEntry> targets;    // [[technique.target]]
 };
 
 enum class ImageFormat { png, exr };

@@ -124,7 +124,7 @@ TEST_F(PluginLoad, PluginBuiltAgainstTheV1HeaderLoadsDescribesAndUpdates) {
     ASSERT_TRUE(description.ok()) << format_diagnostic(description.error());
     ASSERT_EQ(description->passes.size(), 2u);
     EXPECT_EQ(description->passes[1].name, "second");
-    EXPECT_EQ(description->passes[1].blend, TAM_BLEND_ADDITIVE);
+    EXPECT_EQ(description->passes[1].blend, blend_state_of(TAM_BLEND_ADDITIVE));  // its zero-filled GL factors keep it
     ASSERT_EQ(description->uniforms.size(), 3u);
     EXPECT_EQ(description->uniforms[2].name, "u_gain");
     EXPECT_EQ(description->uniforms[2].default_value[0], 2.0f);

@@ -42,10 +42,66 @@ TEST_F(PluginDescriptor, ZeroMeansDefault) {
     const PassDescription& p = result->passes[0];
     EXPECT_EQ(p.name, "pass0");
     EXPECT_EQ(p.clear, TAM_CLEAR_COLOR_DEPTH);
-    EXPECT_EQ(p.depth, TAM_DEPTH_LESS_WRITE);
-    EXPECT_EQ(p.blend, TAM_BLEND_OPAQUE);
+    EXPECT_EQ(p.depth, (DepthState{true, TAM_COMPARE_LESS, true}));
+    EXPECT_FALSE(p.blend.enabled);
     EXPECT_EQ(p.cull, TAM_CULL_BACK);
+    EXPECT_EQ(p.front_face, TAM_FRONT_CCW);
+    EXPECT_EQ(p.polygon, TAM_POLYGON_FILL);
+    EXPECT_EQ(p.color_mask, (std::array<bool, 4>{true, true, true, true}));
+    EXPECT_FALSE(p.viewport.has_value());
     EXPECT_FALSE(p.clear_color.has_value());
+}
+
+TEST_F(PluginDescriptor, GlStateFieldsRefineTheV1Shorthands) {
+    pass.blend = TAM_BLEND_ALPHA;
+    pass.blend_dst_alpha = TAM_FACTOR_ONE;  // only the alpha destination differs from "alpha"
+    pass.depth = TAM_DEPTH_TEST_ONLY;
+    pass.depth_func = TAM_COMPARE_GREATER;
+    pass.polygon = TAM_POLYGON_POINT;
+    pass.point_size = 4.0f;
+    pass.color_mask_off = 8u;  // alpha
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    const PassDescription& p = result->passes[0];
+    EXPECT_EQ(p.blend, (BlendState{true, TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD,
+                                   TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE, TAM_OP_ADD}));
+    EXPECT_EQ(p.depth, (DepthState{true, TAM_COMPARE_GREATER, false}));
+    EXPECT_EQ(p.polygon, TAM_POLYGON_POINT);
+    EXPECT_EQ(p.point_size, 4.0f);
+    EXPECT_EQ(p.color_mask, (std::array<bool, 4>{true, true, true, false}));
+}
+
+TEST_F(PluginDescriptor, AnOutOfRangeGlStateIsRefused) {
+    pass.blend_src = TAM_FACTOR_COUNT_;
+    EXPECT_EQ(error(), "plugin 'p': passes[0].blend_src: expected a tam_blend_factor value, got 16");
+}
+
+TEST_F(PluginDescriptor, APassOfV1SizeNeverReadsTheAppendedFields) {
+    pass.blend_src = TAM_FACTOR_COUNT_;  // beyond the v1 element: a v1 plugin's next bytes
+    pass.polygon = TAM_POLYGON_LINE;
+    desc.pass_size = TAM_PASS_DESC_V1_SIZE;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->passes[0].polygon, TAM_POLYGON_FILL);
+}
+
+TEST_F(PluginDescriptor, ATargetsScaleAndAttachments) {
+    tam_render_target_desc target{};
+    target.name = "half";
+    target.scale = 0.5f;
+    target.color_attachments = 3;
+    target.mipmapped = TAM_SWITCH_OFF;
+    desc.render_targets = &target;
+    desc.render_target_count = 1;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    const RenderTargetDescription& t = result->render_targets[0];
+    EXPECT_EQ(t.size_for(640, 481), (std::pair<int, int>{320, 241}));
+    EXPECT_EQ(t.color_attachments, 3u);
+    EXPECT_FALSE(t.mipmapped);
+    EXPECT_TRUE(t.depth);
+    target.color_attachments = 9;
+    EXPECT_EQ(error(), "plugin 'p': render_targets[0] 'half'.color_attachments: expected 0 (= 1) to 8, got 9");
 }
 
 TEST_F(PluginDescriptor, NoPasses) {
@@ -178,6 +234,8 @@ TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
     // Appended fields start past the v1 sizeof, never in its tail padding (plugin.h, "How to
     // append a field"): else a struct_size check could not tell a v1 host from a newer one.
     EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, offsetof(tam_texture_desc, default_generator));
+    EXPECT_EQ(TAM_PASS_DESC_V1_SIZE, offsetof(tam_pass_desc, blend_src));
+    EXPECT_EQ(TAM_RENDER_TARGET_DESC_V1_SIZE, offsetof(tam_render_target_desc, scale));
     EXPECT_EQ(offsetof(tam_uniform_sink_api, struct_size), sizeof(void*));
     if constexpr (sizeof(void*) == 8) {
         EXPECT_EQ(offsetof(tam_technique_desc, pass_size), 80u);

@@ -1,4 +1,4 @@
 tamarin_add_test(workspace_test
-  SOURCES manifest_test.cpp path_guard_test.cpp nearest_word_test.cpp
+  SOURCES manifest_test.cpp pass_table_test.cpp path_guard_test.cpp nearest_word_test.cpp
   LIBS tamarin::workspace
   LABEL unit)

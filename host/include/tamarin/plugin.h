@@ -204,11 +204,27 @@ typedef enum tam_target_format {
 } tam_target_format;
 
 /* An offscreen colour (+ depth) target that passes draw into and later passes sample. */
+/* A yes/no whose 0 keeps the field's documented default. */
+typedef enum tam_switch {
+    TAM_SWITCH_DEFAULT = 0,
+    TAM_SWITCH_ON,
+    TAM_SWITCH_OFF,
+    TAM_SWITCH_COUNT_
+} tam_switch;
+
 typedef struct tam_render_target_desc {
     const char* name;           /* required: identifier used by passes and texture slots */
     tam_target_kind kind;       /* 0 = 2D */
     uint32_t width, height;     /* 2D: 0 = the frame's size. Cube: width = face size, 0 = 256 */
     tam_target_format format;   /* 0 = RGBA16F */
+    /* Appended (2026-12-21). 2D with width and height 0: this fraction of the frame's size,
+     * rounded, at least 1 pixel; 0 = 1 (the frame's size). */
+    float scale;
+    tam_switch mipmapped;       /* 0 = on: mipmaps regenerated after each pass draws into it */
+    tam_switch depth;           /* 0 = on: a depth buffer the passes drawing into it test */
+    /* Colour textures, written by fragment outputs 0..n-1; 0 = 1, at most 8. A texture slot
+     * reads attachment i as "name" (i = 0) or "name.i" (e.g. "gbuffer.1"). */
+    uint32_t color_attachments;
 } tam_render_target_desc;
 
 typedef enum tam_geometry {
@@ -252,6 +268,65 @@ typedef enum tam_cull {
     TAM_CULL_COUNT_
 } tam_cull;
 
+/* Blend factors and equations, as glBlendFuncSeparate / glBlendEquationSeparate take them. */
+typedef enum tam_blend_factor {
+    TAM_FACTOR_DEFAULT = 0,     /* = what tam_pass_desc.blend says */
+    TAM_FACTOR_ZERO,
+    TAM_FACTOR_ONE,
+    TAM_FACTOR_SRC_COLOR,
+    TAM_FACTOR_ONE_MINUS_SRC_COLOR,
+    TAM_FACTOR_DST_COLOR,
+    TAM_FACTOR_ONE_MINUS_DST_COLOR,
+    TAM_FACTOR_SRC_ALPHA,
+    TAM_FACTOR_ONE_MINUS_SRC_ALPHA,
+    TAM_FACTOR_DST_ALPHA,
+    TAM_FACTOR_ONE_MINUS_DST_ALPHA,
+    TAM_FACTOR_CONSTANT_COLOR,
+    TAM_FACTOR_ONE_MINUS_CONSTANT_COLOR,
+    TAM_FACTOR_CONSTANT_ALPHA,
+    TAM_FACTOR_ONE_MINUS_CONSTANT_ALPHA,
+    TAM_FACTOR_SRC_ALPHA_SATURATE,
+    TAM_FACTOR_COUNT_
+} tam_blend_factor;
+
+typedef enum tam_blend_op {
+    TAM_OP_DEFAULT = 0,         /* = add */
+    TAM_OP_ADD,
+    TAM_OP_SUBTRACT,            /* src − dst */
+    TAM_OP_REVERSE_SUBTRACT,    /* dst − src */
+    TAM_OP_MIN,
+    TAM_OP_MAX,
+    TAM_OP_COUNT_
+} tam_blend_op;
+
+typedef enum tam_compare {
+    TAM_COMPARE_DEFAULT = 0,    /* = what tam_pass_desc.depth says */
+    TAM_COMPARE_NEVER,
+    TAM_COMPARE_LESS,
+    TAM_COMPARE_EQUAL,
+    TAM_COMPARE_LEQUAL,
+    TAM_COMPARE_GREATER,
+    TAM_COMPARE_NOTEQUAL,
+    TAM_COMPARE_GEQUAL,
+    TAM_COMPARE_ALWAYS,
+    TAM_COMPARE_COUNT_
+} tam_compare;
+
+typedef enum tam_front_face {
+    TAM_FRONT_DEFAULT = 0,      /* = counter-clockwise */
+    TAM_FRONT_CCW,
+    TAM_FRONT_CW,
+    TAM_FRONT_COUNT_
+} tam_front_face;
+
+typedef enum tam_polygon {
+    TAM_POLYGON_DEFAULT = 0,    /* = filled */
+    TAM_POLYGON_FILL,
+    TAM_POLYGON_LINE,           /* wireframe, line_width pixels wide */
+    TAM_POLYGON_POINT,          /* the vertices, point_size pixels */
+    TAM_POLYGON_COUNT_
+} tam_polygon;
+
 typedef struct tam_pass_desc {
     const char* name;            /* 0 = "pass<index>" */
     /* Required: shader files, relative to the plugin's own folder (the folder of its library,
@@ -266,6 +341,26 @@ typedef struct tam_pass_desc {
     tam_cull cull;               /* 0 = cull back faces */
     const char* target;          /* 0 = the frame; else a render target's name */
     tam_geometry geometry;       /* 0 = the scene's mesh */
+    /* The v1 struct's tail padding, named so the fields below start past the v1 sizeof. */
+    uint32_t reserved0;
+    /* Appended (2026-12-21): render state in GL's own terms. Each 0 keeps the v1 meaning of
+     * blend, depth and cull above, so a v1 plugin draws as before. */
+    tam_blend_factor blend_src;  /* colour factors; 0 = from blend */
+    tam_blend_factor blend_dst;
+    tam_blend_op blend_op;       /* 0 = add */
+    tam_blend_factor blend_src_alpha; /* 0 = blend_src */
+    tam_blend_factor blend_dst_alpha; /* 0 = blend_dst */
+    tam_blend_op blend_op_alpha; /* 0 = blend_op */
+    tam_compare depth_func;      /* 0 = from depth (less, or lequal) */
+    tam_switch depth_write;      /* 0 = from depth */
+    tam_front_face front_face;   /* 0 = counter-clockwise */
+    tam_polygon polygon;         /* 0 = filled */
+    float line_width;            /* polygon = line: pixels; 0 = 1 */
+    float point_size;            /* polygon = point: pixels; 0 = 1 */
+    /* Channels NOT written: bit 0 red, 1 green, 2 blue, 3 alpha; 0 = all written. */
+    uint32_t color_mask_off;
+    /* x, y, width, height in the target's pixels, origin lower left; all 0 = the whole target. */
+    int32_t viewport[4];
 } tam_pass_desc;
 
 /* The size of each element struct as ABI v1 first shipped it: what the host assumes for an
@@ -431,6 +526,17 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               _RENDER_TARGETS, which also write the element sizes.
  *               Before: TAM_SET_TECHNIQUE(out, …); return TAM_OK;
  *               After:  return TAM_SET_TECHNIQUE(out, …);
+ * 2026-12-21  v1 kept, appended only:
+ *             - tam_pass_desc: reserved0 (the v1 tail padding), then blend_src, blend_dst,
+ *               blend_op and their _alpha twins (every GL factor and equation, separate alpha),
+ *               depth_func (every GL compare function) and depth_write, front_face, polygon with
+ *               line_width and point_size, color_mask_off, viewport. 0 = the v1 behaviour.
+ *               Before: .blend = TAM_BLEND_ALPHA. After (the same, or any other pair):
+ *               .blend_src = TAM_FACTOR_SRC_ALPHA, .blend_dst = TAM_FACTOR_ONE_MINUS_SRC_ALPHA.
+ *             - tam_render_target_desc: scale (frame-relative size), mipmapped, depth,
+ *               color_attachments. 0 = as before (frame size, mip-mapped, depth, one colour).
+ *             - new enums tam_switch, tam_blend_factor, tam_blend_op, tam_compare,
+ *               tam_front_face, tam_polygon, each with 0 = default and a _COUNT_ sentinel.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,

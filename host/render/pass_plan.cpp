@@ -1,0 +1,208 @@
+// [SECTION] Laying [[technique.pass]] / [[technique.target]] over the description
+// [SECTION] Sampler sources and target checks
+#include "render/pass_plan.h"
+
+#include "render/technique_plan.h"
+
+namespace tamarin {
+
+namespace {
+
+Diagnostic at(const SourceLocation& where, std::string message) {
+    return Diagnostic::error(where.file, where.line, where.column, std::move(message));
+}
+
+std::vector<std::string> target_names(const TechniqueDescription& d) {
+    std::vector<std::string> names;
+    for (const auto& t : d.render_targets) names.push_back(t.name);
+    return names;
+}
+
+std::string known_targets(const TechniqueDescription& d) {
+    std::string list;
+    for (const auto& n : target_names(d)) list += (list.empty() ? "" : ", ") + n;
+    return list.empty() ? "the technique has no render targets; add a [[technique.target]]" : "targets: " + list;
+}
+
+// "did you mean" for a target name, then what there is.
+std::string unknown_target(const std::string& name, const TechniqueDescription& d) {
+    const std::string near = nearest_word(name, target_names(d));
+    return "no render target named '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+           " (" + known_targets(d) + ")";
+}
+
+RenderTargetDescription target_from(const TargetEntry& t) {
+    RenderTargetDescription out;
+    out.name = t.name;
+    out.kind = t.kind;
+    out.width = static_cast<uint32_t>(t.kind == TAM_TARGET_CUBE && t.width == 0 ? 256 : t.width);
+    out.height = static_cast<uint32_t>(t.kind == TAM_TARGET_CUBE ? out.width : t.height);
+    out.scale = t.scale;
+    out.format = t.format;
+    out.mipmapped = t.mipmapped;
+    out.depth = t.depth;
+    out.color_attachments = static_cast<uint32_t>(t.color_attachments);
+    return out;
+}
+
+void apply(const PassEntry& e, PassDescription& p) {
+    if (e.target) p.target = e.target->value;
+    if (e.clear) p.clear = *e.clear;
+    if (e.clear_color) p.clear_color = e.clear_color;
+    if (e.clear_depth) p.clear_depth = e.clear_depth;
+    if (e.blend) p.blend = *e.blend;
+    if (e.depth) p.depth = *e.depth;
+    if (e.cull) p.cull = *e.cull;
+    if (e.front_face) p.front_face = *e.front_face;
+    if (e.polygon) p.polygon = *e.polygon;
+    if (e.line_width) p.line_width = *e.line_width;
+    if (e.point_size) p.point_size = *e.point_size;
+    if (e.color_mask) p.color_mask = *e.color_mask;
+    if (e.viewport) p.viewport = e.viewport;
+    if (e.geometry) p.geometry = e.geometry->value.kind;
+}
+
+}  // namespace
+
+// [SECTION] Laying [[technique.pass]] / [[technique.target]] over the description
+
+Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::string& plugin_label,
+                                    TechniqueDescription& description) {
+    // Targets first: passes name them. A workspace target replaces the plugin's of that name.
+    for (const auto& t : entry.targets) {
+        RenderTargetDescription target = target_from(t);
+        bool replaced = false;
+        for (auto& existing : description.render_targets)
+            if (existing.name == t.name) {
+                existing = target;
+                replaced = true;
+            }
+        if (!replaced) description.render_targets.push_back(std::move(target));
+    }
+    if (description.render_targets.size() > 16)
+        return at(entry.where, "technique '" + entry.name + "' has " + std::to_string(description.render_targets.size()) +
+                                   " render targets; at most 16");
+
+    LaidPasses laid;
+    const std::size_t plugin_passes = description.passes.size();
+    laid.origins.resize(plugin_passes);
+    laid.vertex.resize(plugin_passes);
+    laid.fragment.resize(plugin_passes);
+    laid.entries.resize(plugin_passes, nullptr);
+    // The older [[technique]] vertex/fragment keys replace the first pass's shaders.
+    if (plugin_passes > 0) {
+        laid.vertex[0] = entry.vertex;
+        laid.fragment[0] = entry.fragment;
+    }
+    std::string plugin_pass_names;
+    for (const auto& p : description.passes) plugin_pass_names += (plugin_pass_names.empty() ? "" : ", ") + p.name;
+
+    std::vector<bool> overridden(plugin_passes, false);
+    for (const PassEntry& e : entry.passes) {
+        std::optional<std::size_t> slot;
+        if (e.index) {
+            if (static_cast<std::size_t>(*e.index) >= plugin_passes)
+                return at(e.where, "pass index " + std::to_string(*e.index) + " overrides a pass of " + plugin_label +
+                                       ", which has " + std::to_string(plugin_passes) + " pass" +
+                                       (plugin_passes == 1 ? "" : "es") + (plugin_passes ? " (" + plugin_pass_names + ")" : ""));
+            slot = static_cast<std::size_t>(*e.index);
+            if (e.name && *e.name != description.passes[*slot].name)
+                return at(e.where, "pass index " + std::to_string(*e.index) + " is '" + description.passes[*slot].name +
+                                       "', not '" + *e.name + "': give the index or the name, or both that agree");
+        } else if (e.name) {
+            for (std::size_t i = 0; i < plugin_passes; ++i)
+                if (description.passes[i].name == *e.name) slot = i;
+        }
+        if (slot) {
+            if (overridden[*slot])
+                return at(e.where, "pass '" + description.passes[*slot].name + "' is overridden twice in this technique");
+            overridden[*slot] = true;
+            PassDescription& p = description.passes[*slot];
+            apply(e, p);
+            laid.origins[*slot] = e.where;
+            laid.entries[*slot] = &e;
+            if (e.vertex) laid.vertex[*slot] = e.vertex->value;
+            if (e.fragment) laid.fragment[*slot] = e.fragment->value;
+            continue;
+        }
+        // A pass of its own, drawn after the plugin's, in file order.
+        const std::string name = e.name ? *e.name : "pass" + std::to_string(description.passes.size());
+        if (!e.vertex || !e.fragment)
+            return at(e.where, "pass '" + name + "' is new (" +
+                                   (plugin_passes ? plugin_label + " has no pass of that name; its passes: " + plugin_pass_names
+                                                  : "the technique has no plugin") +
+                                   "), so it needs both 'vertex' and 'fragment'");
+        for (const auto& p : description.passes)
+            if (p.name == name) return at(e.where, "pass name '" + name + "' is used twice in this technique");
+        PassDescription p;
+        p.name = name;
+        p.vertex_shader = e.vertex->value.string();
+        p.fragment_shader = e.fragment->value.string();
+        apply(e, p);
+        // Passes listed as data compose one image: the first to draw into a target clears it,
+        // a later one draws over what is there unless it says `clear`.
+        if (!e.clear)
+            for (const auto& earlier : description.passes)
+                if (earlier.target == p.target) p.clear = TAM_CLEAR_NONE;
+        description.passes.push_back(std::move(p));
+        laid.origins.push_back(e.where);
+        laid.entries.push_back(&e);
+        laid.vertex.push_back(e.vertex->value);
+        laid.fragment.push_back(e.fragment->value);
+    }
+    if (description.passes.size() > 64)
+        return at(entry.where, "technique '" + entry.name + "' has more than 64 passes");
+
+    for (std::size_t i = 0; i < description.passes.size(); ++i) {
+        const std::string& target = description.passes[i].target;
+        if (target.empty() || description.find_target(target)) continue;
+        const PassEntry* e = laid.entries[i];
+        const SourceLocation where = e && e->target ? e->target->where : entry.where;
+        return at(where, "pass '" + description.passes[i].name + "' draws into " + unknown_target(target, description));
+    }
+    return laid;
+}
+
+// [SECTION] Sampler sources and target checks
+
+Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescription& description,
+                            const LaidPasses& laid, std::vector<PassPlan>& passes) {
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        PassPlan& pass = passes[i];
+        // The plugin's slots first, then the workspace's images, then this pass's own
+        // samplers table: the later, nearer to the pass, wins.
+        for (const auto& t : description.textures) {
+            SamplerSource source;
+            if (!t.render_target.empty()) {
+                const auto [name, attachment] = split_target_reference(t.render_target);
+                source.kind = SamplerSource::Kind::target;
+                source.target = name;
+                source.attachment = attachment;
+            } else if (t.default_image.empty()) {
+                continue;  // the workspace must bind one
+            }
+            pass.samplers[t.sampler] = source;
+        }
+        for (const auto& binding : entry.textures) pass.samplers[binding.sampler] = SamplerSource{SamplerSource::Kind::image, "", 0, binding.where};
+        if (const PassEntry* e = laid.entries[i])
+            for (const auto& [sampler, reference] : e->samplers) {
+                const auto [name, attachment] = split_target_reference(reference.value);
+                const RenderTargetDescription* target = description.find_target(name);
+                if (!target)
+                    return at(reference.where, "sampler '" + sampler + "' of pass '" + pass.pass.name + "' reads " +
+                                                   unknown_target(name, description));
+                if (attachment >= target->color_attachments)
+                    return at(reference.where, "sampler '" + sampler + "' of pass '" + pass.pass.name + "' reads colour attachment " +
+                                                   std::to_string(attachment) + " of target '" + name + "', which has " +
+                                                   std::to_string(target->color_attachments));
+                if (name == pass.pass.target)
+                    return at(reference.where, "pass '" + pass.pass.name + "' samples render target '" + name +
+                                                   "' (sampler '" + sampler + "') while drawing into it; draw into "
+                                                   "another target, or sample it in a later pass");
+                pass.samplers[sampler] = SamplerSource{SamplerSource::Kind::target, name, attachment, reference.where};
+            }
+    }
+    return ok_status();
+}
+
+}  // namespace tamarin

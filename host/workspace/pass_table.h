@@ -1,0 +1,84 @@
+// A technique's passes and render targets written as data in workspace.toml
+// ([[technique.pass]], [[technique.target]]) and its colour mode. Each entry keeps only what
+// the manifest says (unset = the plugin's value, or the default); the technique plan lays the
+// entries over the plugin's passes and checks what needs the whole technique (targets named,
+// samplers fed, no pass reading its own target).
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/render_state.h"
+#include "tamarin/plugin.h"
+
+namespace tamarin {
+
+struct SourceLocation {
+    std::string file;  // the manifest path as given by the user (for diagnostics)
+    int line = 0;
+    int column = 0;
+};
+
+// How colour values meet the framebuffer. linear: 8-bit colour textures are decoded from
+// sRGB and the frame is an sRGB target (shaders work in linear light). legacy: neither, as in
+// a plain GL context: the stored byte is what the shader reads and writes.
+enum class ColorMode { linear, legacy };
+
+// What a pass draws: the scene's mesh, a fullscreen triangle, or a mesh of its own (a built-in
+// kind with default size, or a model file inside the workspace).
+struct PassGeometry {
+    tam_geometry kind = TAM_GEOMETRY_MESH;
+    std::optional<std::string> builtin;              // "plane" | "cube" | "uv_sphere" | "torus"
+    std::optional<std::filesystem::path> model;      // resolved inside the workspace
+};
+
+template <class T>
+struct Located {
+    T value{};
+    SourceLocation where;
+};
+
+struct PassEntry {
+    SourceLocation where;                            // the [[technique.pass]] header
+    std::optional<std::string> name;
+    std::optional<int> index;                        // overrides the plugin's pass by position
+    std::optional<Located<std::filesystem::path>> vertex, fragment;
+    std::optional<Located<std::string>> target;      // "" = the frame
+    std::optional<tam_clear> clear;
+    std::optional<std::array<float, 4>> clear_color;
+    std::optional<double> clear_depth;
+    std::optional<BlendState> blend;
+    std::optional<DepthState> depth;
+    std::optional<tam_cull> cull;
+    std::optional<tam_front_face> front_face;
+    std::optional<tam_polygon> polygon;
+    std::optional<float> line_width, point_size;
+    std::optional<std::array<bool, 4>> color_mask;
+    std::optional<std::array<int, 4>> viewport;
+    std::optional<Located<PassGeometry>> geometry;
+    // sampler -> render target ("name" or "name.i" for colour attachment i), for this pass.
+    std::map<std::string, Located<std::string>> samplers;
+};
+
+struct TargetEntry {
+    SourceLocation where;
+    std::string name;
+    tam_target_kind kind = TAM_TARGET_2D;
+    int width = 0, height = 0;                       // 0 = the frame's size times scale (2D)
+    double scale = 1.0;
+    tam_target_format format = TAM_FORMAT_RGBA16F;
+    bool mipmapped = true;
+    bool depth = true;
+    int color_attachments = 1;
+};
+
+// Names as the manifest spells them: "one_minus_src_alpha", "reverse_subtract", "lequal".
+const char* blend_factor_name(tam_blend_factor factor);
+const char* blend_op_name(tam_blend_op op);
+const char* compare_name(tam_compare compare);
+
+}  // namespace tamarin

@@ -1,0 +1,115 @@
+// The technique plan lays [[technique.pass]] over a plugin's passes and decides every pass's
+// state and sampler sources before any GL context exists: these tests create none.
+#include <gtest/gtest.h>
+
+#include "temp_folder.h"
+#include "render/technique_plan.h"
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+class PassPlanTest : public ::testing::Test {
+protected:
+    Expected<TechniquePlan> plan(const std::string& technique) {
+        m_folder.write("a.vert", "#version 450 core\nvoid main() { gl_Position = vec4(0.0); }\n");
+        m_folder.write("a.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+        m_folder.write("old.frag", "void main() { gl_FragColor = vec4(1.0); }\n");
+        m_folder.write("workspace.toml", "[[technique]]\nname = \"t\"\n" + technique);
+        auto workspace = load_workspace(m_folder.path());
+        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
+        if (!workspace) return workspace.error();
+        return plan_technique(workspace->techniques[0], m_plugins, ShaderLibrary::default_library());
+    }
+    static std::string error_at(const Expected<TechniquePlan>& result, int line, int column) {
+        if (result.ok()) return "no error";
+        EXPECT_EQ(result.error().line, line) << result.error().message;
+        EXPECT_EQ(result.error().column, column) << result.error().message;
+        return result.error().message;
+    }
+    testing::TempFolder m_folder{"tamarin_pass_plan_"};
+    PluginRegistry m_plugins{{fs::path(TAMARIN_PLUGIN_DIR)}, nullptr};
+};
+
+constexpr const char* k_pass = "[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"a.frag\"\n";
+
+TEST_F(PassPlanTest, PassesAsDataNeedNoPlugin) {
+    const auto p = plan(std::string(k_pass) + "name = \"first\"\n" + k_pass + "name = \"second\"\nblend = \"additive\"\n");
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    EXPECT_EQ(p->plugin, nullptr);
+    ASSERT_EQ(p->passes.size(), 2u);
+    EXPECT_EQ(p->passes[0].pass.clear, TAM_CLEAR_COLOR_DEPTH);  // the first into the frame clears it
+    EXPECT_EQ(p->passes[1].pass.clear, TAM_CLEAR_NONE);         // the second draws over it
+    EXPECT_TRUE(p->passes[1].pass.blend.enabled);
+    EXPECT_EQ(p->passes[1].pass.blend.dst, TAM_FACTOR_ONE);
+    EXPECT_EQ(p->color, ColorMode::linear);  // GLSL 4.50
+}
+
+TEST_F(PassPlanTest, APluginsPassIsOverriddenFieldByField) {
+    // dynamic_cube_map: surroundings (into the cube target), object, backdrop.
+    const auto p = plan("plugin = \"dynamic_cube_map\"\n[[technique.pass]]\nname = \"object\"\ncull = \"front\"\n"
+                        "[[technique.pass]]\nindex = 2\npolygon = \"line\"\n");
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    ASSERT_EQ(p->passes.size(), 3u);
+    EXPECT_EQ(p->passes[1].pass.cull, TAM_CULL_FRONT);
+    EXPECT_EQ(p->passes[1].pass.polygon, TAM_POLYGON_FILL);
+    EXPECT_EQ(p->passes[1].pass.fragment_shader, "cube_map/cube_map.frag");  // kept
+    EXPECT_EQ(p->passes[2].pass.polygon, TAM_POLYGON_LINE);
+    EXPECT_EQ(p->passes[2].pass.clear, TAM_CLEAR_NONE);  // the plugin's
+    EXPECT_EQ(p->passes[2].pass.geometry, TAM_GEOMETRY_FULLSCREEN);
+}
+
+TEST_F(PassPlanTest, SamplerSourcesAreDecidedInThePlan) {
+    const auto p = plan("[[technique.target]]\nname = \"rt\"\n" + std::string(k_pass) + "target = \"rt\"\n" + k_pass +
+                        "samplers = { u_scene = \"rt\" }\n");
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    const SamplerSource* s = p->passes[1].sampler("u_scene");
+    ASSERT_NE(s, nullptr);
+    EXPECT_EQ(s->kind, SamplerSource::Kind::target);
+    EXPECT_EQ(s->target, "rt");
+    EXPECT_EQ(p->passes[0].sampler("u_scene"), nullptr);  // only the pass that names it
+}
+
+TEST_F(PassPlanTest, AnUnknownTargetSuggestsTheNearest) {
+    const auto p = plan("[[technique.target]]\nname = \"scene_rt\"\n" + std::string(k_pass) + "target = \"scene_tr\"\n");
+    EXPECT_EQ(error_at(p, 8, 10), "pass 'pass0' draws into no render target named 'scene_tr'; did you mean "
+                                  "'scene_rt'? (targets: scene_rt)");
+}
+
+TEST_F(PassPlanTest, APassSamplingItsOwnTargetIsRefused) {
+    const auto p = plan("[[technique.target]]\nname = \"rt\"\n" + std::string(k_pass) +
+                        "name = \"feedback\"\ntarget = \"rt\"\nsamplers = { u_scene = \"rt\" }\n");
+    EXPECT_EQ(error_at(p, 10, 24), "pass 'feedback' samples render target 'rt' (sampler 'u_scene') while drawing into "
+                                   "it; draw into another target, or sample it in a later pass");
+}
+
+TEST_F(PassPlanTest, AMissingAttachmentIsNamed) {
+    const auto p = plan("[[technique.target]]\nname = \"rt\"\n" + std::string(k_pass) + "target = \"rt\"\n" + k_pass +
+                        "samplers = { u_normals = \"rt.1\" }\n");
+    EXPECT_EQ(error_at(p, 12, 26), "sampler 'u_normals' of pass 'pass1' reads colour attachment 1 of target 'rt', "
+                                   "which has 1");
+}
+
+TEST_F(PassPlanTest, ANewPassNeedsItsShaders) {
+    const auto p = plan("plugin = \"basic_texture\"\n[[technique.pass]]\nname = \"outline\"\ncull = \"front\"\n");
+    EXPECT_EQ(error_at(p, 4, 1), "pass 'outline' is new (plugin 'basic_texture' has no pass of that name; its "
+                                 "passes: main), so it needs both 'vertex' and 'fragment'");
+}
+
+TEST_F(PassPlanTest, AnIndexPastThePluginsPassesIsRefused) {
+    const auto p = plan("plugin = \"basic_texture\"\n[[technique.pass]]\nindex = 3\ncull = \"front\"\n");
+    EXPECT_EQ(error_at(p, 4, 1), "pass index 3 overrides a pass of plugin 'basic_texture', which has 1 pass (main)");
+}
+
+TEST_F(PassPlanTest, LegacyGlslDefaultsToLegacyColourUnlessTheManifestSays) {
+    auto p = plan("[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"old.frag\"\n");
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    EXPECT_EQ(p->color, ColorMode::legacy);
+    p = plan("color = \"linear\"\n[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"old.frag\"\n");
+    ASSERT_TRUE(p.ok());
+    EXPECT_EQ(p->color, ColorMode::linear);
+}
+
+}  // namespace
+}  // namespace tamarin
