@@ -20,12 +20,15 @@ namespace fs = std::filesystem;
 
 class TechniqueAgreement : public testing::HeadlessGl {
 protected:
-    // Renders every technique of a repository workspace; keyed by technique name.
-    std::map<std::string, Image> render(const std::string& workspace_name) {
+    // Renders every technique of a repository workspace, all in one colour mode so that like is
+    // compared with like (the workspaces show the GLSL 1.10 techniques in legacy colour, the
+    // 4.50 ones in linear); keyed by technique name.
+    std::map<std::string, Image> render(const std::string& workspace_name, ColorMode color = ColorMode::linear) {
         std::map<std::string, Image> images;
         auto workspace = load_workspace(fs::path(TAMARIN_SOURCE_DIR) / "workspaces" / workspace_name);
         EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
         if (!workspace) return images;
+        for (auto& technique : workspace->techniques) technique.color = Located<ColorMode>{color, {}};
         PluginRegistry plugins({fs::path(TAMARIN_PLUGIN_DIR)}, nullptr);
         auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
         EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
@@ -81,6 +84,14 @@ TEST_F(TechniqueAgreement, CubeMapAndPhong) {
     const auto images = render("cube_map");
     expect_agree(images, "cube_map", "cube_map_glsl110", k_rounding, 0);
     expect_agree(images, "cube_map_phong", "cube_map_phong_glsl110", k_rounding, 0);
+}
+
+// In legacy colour too: the formulas run on stored values in both, so they still agree.
+TEST_F(TechniqueAgreement, InLegacyColourToo) {
+    auto images = render("basic_texture", ColorMode::legacy);
+    expect_agree(images, "basic_texture", "basic_texture_glsl110", k_rounding, 0);
+    images = render("multitexture", ColorMode::legacy);
+    expect_agree(images, "multitexture", "multitexture_glsl110", k_rounding, 0);
 }
 
 TEST_F(TechniqueAgreement, PerFragmentSphereMapDiffersMostlyAtTheRim) {

@@ -37,7 +37,10 @@ INSTANTIATE_TEST_SUITE_P(
         std::vector<std::string>{"sphere_map", "sphere_map", "sphere_map_glsl110", "sphere_map_fragment",
                                  "sphere_map_phong", "sphere_map_phong_glsl110"},
         std::vector<std::string>{"cube_map", "cube_map", "cube_map_glsl110", "cube_map_phong",
-                                 "cube_map_phong_glsl110", "dynamic_cube_map"}),
+                                 "cube_map_phong_glsl110", "dynamic_cube_map"},
+        // Passes, state and targets as workspace data (pixel checks: render/pass_table_gl_test).
+        std::vector<std::string>{"effects", "reflect_refract", "render_to_texture", "glass", "wireframe",
+                                 "culling"}),
     [](const auto& param_info) { return param_info.param[0]; });
 
 TEST_F(ReplayGolden, GalleryWritesALabelledContactSheetOfEveryTechnique) {

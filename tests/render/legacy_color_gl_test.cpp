@@ -1,0 +1,215 @@
+// Legacy colour is a plain GL context's colour. The same GLSL 1.10 shaders, the same 8-bit
+// texture and the same clear colour are drawn twice on this driver: by Tamarin (a technique
+// whose passes are workspace data, in the colour mode its GLSL version picks) and by the raw
+// GL renderer below, which shares nothing with the renderer under test but the mesh's
+// vertices: an RGBA8 framebuffer, GL_FRAMEBUFFER_SRGB off, an RGBA8 texture of the stored
+// bytes, glBlendFunc. The pixels must be identical: the stored byte is what the shader wrote,
+// the clear colour 0.502 is stored as 128, the texture is sampled as stored, and blending runs
+// on stored values. In linear colour every one of these differs.
+#include <gtest/gtest.h>
+
+#include <epoxy/gl.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "headless_gl.h"
+#include "temp_folder.h"
+#include "render/workspace_renderer.h"
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int k_size = 64;
+
+// No #version: GLSL 1.10, as RenderMonkey and the thesis wrote it.
+const char* k_vert = R"(attribute vec3 a_position;
+attribute vec2 a_texcoord;
+varying vec2 v_uv;
+void main() {
+    v_uv = a_texcoord;
+    gl_Position = vec4(a_position.x * 0.8, -a_position.z * 0.8, 0.0, 1.0);
+}
+)";
+const char* k_frag = R"(uniform sampler2D tex;
+varying vec2 v_uv;
+void main() {
+    vec4 t = texture2D(tex, v_uv);
+    gl_FragColor = vec4(t.rgb * vec3(0.8, 0.5, 1.0) + 0.1, 0.6);
+}
+)";
+
+constexpr float k_clear[4] = {0.502f, 0.25f, 0.75f, 1.0f};
+
+std::string manifest(const std::string& color) {
+    return "[scene]\nclear_color = [0.502, 0.25, 0.75, 1.0]\n"
+           "[scene.mesh]\nkind = \"plane\"\nsegments = 4\n"
+           "[[technique]]\nname = \"legacy\"\n" + color +
+           "textures = { tex = { generate = \"checker\", size = 64, cells = 4, filter = \"nearest\" } }\n"
+           "[[technique.pass]]\nvertex = \"legacy.vert\"\nfragment = \"legacy.frag\"\n"
+           "cull = \"none\"\ndepth = \"off\"\nblend = \"alpha\"\n"
+           "[replay]\nsize = [64, 64]\n";
+}
+
+GLuint compile(GLenum stage, const char* text) {
+    const GLuint shader = glCreateShader(stage);
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    EXPECT_TRUE(ok) << "raw GL: the shader did not compile";
+    return shader;
+}
+
+// The plain-GL rendering of the same draw, read back top row first.
+Image raw_gl_render(const Mesh& mesh, const Image& checker) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    GLuint framebuffer = 0, color = 0, texture = 0, vao = 0, buffers[2] = {0, 0};
+    glGenFramebuffers(1, &framebuffer);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, k_size, k_size);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glViewport(0, 0, k_size, k_size);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glClearColor(k_clear[0], k_clear[1], k_clear[2], k_clear[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    // The checker's bytes as stored, bottom row first (GL's t = 0).
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(checker.width) * checker.height * 4, 255);
+    for (int y = 0; y < checker.height; ++y)
+        for (int x = 0; x < checker.width; ++x)
+            for (int c = 0; c < std::min(checker.channels, 3); ++c)
+                rgba[(static_cast<std::size_t>(checker.height - 1 - y) * checker.width + x) * 4 + c] =
+                    checker.pixels[(static_cast<std::size_t>(y) * checker.width + x) * checker.channels + c];
+    glActiveTexture(GL_TEXTURE0);
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, checker.width, checker.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+
+    const GLuint program = glCreateProgram();
+    const GLuint vs = compile(GL_VERTEX_SHADER, k_vert), fs = compile(GL_FRAGMENT_SHADER, k_frag);
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glBindAttribLocation(program, 0, "a_position");
+    glBindAttribLocation(program, 1, "a_texcoord");
+    glLinkProgram(program);
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "tex"), 0);
+
+    std::vector<float> vertices;
+    for (const Vertex& v : mesh.vertices)
+        vertices.insert(vertices.end(), {v.position.x, v.position.y, v.position.z, v.texcoord.x, v.texcoord.y});
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(2, buffers);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_BLEND);
+
+    Image image = make_image(k_size, k_size, 3, PixelType::u8, ColorEncoding::srgb);
+    std::vector<std::uint8_t> bottom_up(image.pixels.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, k_size, k_size, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+    for (int y = 0; y < k_size; ++y)
+        std::copy_n(&bottom_up[static_cast<std::size_t>(k_size - 1 - y) * k_size * 3], k_size * 3,
+                    &image.pixels[static_cast<std::size_t>(y) * k_size * 3]);
+
+    glUseProgram(0);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    glDeleteBuffers(2, buffers);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteTextures(1, &texture);
+    glDeleteRenderbuffers(1, &color);
+    glDeleteFramebuffers(1, &framebuffer);
+    return image;
+}
+
+class LegacyColor : public testing::HeadlessGl {
+protected:
+    // Tamarin's rendering of the manifest; `mode` receives the plan's resolved colour mode.
+    Image tamarin_render(const std::string& color_line, ColorMode& mode) {
+        m_folder.write("legacy.vert", k_vert);
+        m_folder.write("legacy.frag", k_frag);
+        m_folder.write("workspace.toml", manifest(color_line));
+        auto workspace = load_workspace(m_folder.path());
+        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
+        if (!workspace) return {};
+        PluginRegistry plugins({}, nullptr);
+        auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
+        EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
+        if (!plan) return {};
+        mode = plan->techniques[0].color;
+        Diagnostics report;
+        auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::srgb8, report);
+        for (const auto& d : report) EXPECT_NE(d.severity, Severity::error) << format_diagnostic(d);
+        if (!renderer) return {};
+        auto image = renderer->render_image(0, {0, 0.0, 0.0});
+        EXPECT_TRUE(image.ok());
+        return image.ok() ? *image : Image{};
+    }
+    static Mesh plane() {
+        MeshDesc desc;
+        desc.kind = MeshKind::plane;
+        desc.segments = 4;
+        return build_mesh(desc);
+    }
+    testing::TempFolder m_folder{"tamarin_legacy_color_"};
+};
+
+TEST_F(LegacyColor, GlslOneTenDrawsExactlyAsAPlainGlContext) {
+    ColorMode mode = ColorMode::linear;
+    const Image tamarin = tamarin_render("", mode);
+    EXPECT_EQ(mode, ColorMode::legacy) << "GLSL 1.10 shaders default to legacy colour";
+    const Image raw = raw_gl_render(plane(), generate_checker(64, 4));
+    ASSERT_FALSE(tamarin.empty());
+    ASSERT_EQ(tamarin.pixels.size(), raw.pixels.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < raw.pixels.size(); ++i) differing += tamarin.pixels[i] != raw.pixels[i];
+    EXPECT_EQ(differing, 0u) << "bytes differing from the plain GL rendering";
+    // The clear colour's 0.502 is the byte 128, as RenderMonkey's .gdp files expect.
+    EXPECT_EQ(tamarin.pixels[0], 128);
+    // And something was drawn over it, from the texture and through the blend.
+    std::size_t drawn = 0;
+    for (std::size_t p = 0; p < raw.pixels.size() / 3; ++p) drawn += raw.pixels[p * 3] != 128;
+    EXPECT_GT(drawn, raw.pixels.size() / 3 / 4);
+}
+
+TEST_F(LegacyColor, LinearColourOfTheSameShadersIsNotAPlainContexts) {
+    ColorMode mode = ColorMode::legacy;
+    const Image tamarin = tamarin_render("color = \"linear\"\n", mode);
+    EXPECT_EQ(mode, ColorMode::linear);
+    const Image raw = raw_gl_render(plane(), generate_checker(64, 4));
+    ASSERT_EQ(tamarin.pixels.size(), raw.pixels.size());
+    EXPECT_EQ(tamarin.pixels[0], 188);  // 0.502 encoded to sRGB
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < raw.pixels.size(); ++i) differing += tamarin.pixels[i] != raw.pixels[i];
+    EXPECT_GT(differing, raw.pixels.size() / 2);
+}
+
+}  // namespace
+}  // namespace tamarin

@@ -1,0 +1,7 @@
+#version 450 core
+// A fullscreen triangle (geometry = "fullscreen": a_position is already in clip space).
+in vec3 a_position;
+
+void main() {
+    gl_Position = vec4(a_position.xy, 0.0, 1.0);
+}
