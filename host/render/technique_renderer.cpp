@@ -502,7 +502,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                 std::string what;
                 if (!planned) {
                     // Never left unbound: unit 0 would show whatever another sampler put there.
-                    report.add(Diagnostic::error(pass->display, 0, 0,
+                    report.add(at(pass_plan.where.file.empty() ? p.entry.where : pass_plan.where,
                                                  "sampler '" + active.name + "' of pass '" + pass->desc.name + "' (" +
                                                      pass->display + ") has no texture: no image or render "
                                                      "target feeds it; bind one in [technique.textures], or "

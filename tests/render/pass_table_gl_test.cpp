@@ -172,5 +172,25 @@ TEST_F(PassTable, CullingAndWindingDecideWhichWallShows) {
               red);
 }
 
+TEST_F(PassTable, ASamplerNothingFeedsIsAnErrorNamingSamplerPassAndShader) {
+    Workspace w = effects();
+    technique(w, "render_to_texture").passes[1].samplers.clear();
+    const int line = technique(w, "render_to_texture").passes[1].where.line;
+    PluginRegistry plugins({}, nullptr);
+    auto plan = plan_workspace(std::move(w), plugins, ShaderLibrary::default_library(), "render_to_texture");
+    ASSERT_TRUE(plan.ok()) << format_diagnostic(plan.error());
+    Diagnostics report;
+    auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::srgb8, report);
+    EXPECT_EQ(renderer, nullptr);  // never drawn reading whatever another unit holds
+    std::string errors;
+    for (const auto& d : report)
+        if (d.severity == Severity::error) errors += format_diagnostic(d) + "\n";
+    EXPECT_NE(errors.find("workspace.toml:" + std::to_string(line) + ":1: error: sampler 'scene' of pass 'composite' ("),
+              std::string::npos)
+        << errors;
+    EXPECT_NE(errors.find("swizzle_scene.frag) has no texture: no image or render target feeds it"), std::string::npos)
+        << errors;
+}
+
 }  // namespace
 }  // namespace tamarin
