@@ -43,7 +43,8 @@ protected:
         fs::copy(seed / "basic_texture.frag", m_dir / "seed.frag");
         return build("[[technique]]\nplugin = \"basic_texture\"\nname = \"modern\"\n"
                      "[[technique]]\nplugin = \"basic_texture\"\nname = \"legacy\"\n"
-                     "vertex = \"seed.vert\"\nfragment = \"seed.frag\"\n");
+                     "vertex = \"seed.vert\"\nfragment = \"seed.frag\"\n"
+                     "color = \"linear\"\n");  // like with like: GLSL 1.10 would default to legacy colour
     }
 
     bool reported(Severity severity, const std::string& text) const {
@@ -110,12 +111,14 @@ TEST_F(RenderGl, DeclaredUniformThatIsNotActiveWarns) {
     EXPECT_FALSE(reported(Severity::warning, "'u_tint'")) << report_text();
 }
 
-TEST_F(RenderGl, ActiveSamplerWithoutTextureWarns) {
+// An unbound sampler would read whatever another unit holds, so it is refused, not warned about.
+TEST_F(RenderGl, ActiveSamplerWithoutTextureIsAnError) {
     write("two.frag", "#version 450 core\nin vec2 v_uv;\nuniform sampler2D tex;\nuniform sampler2D extra_tex;\n"
                       "out vec4 c;\nvoid main() { c = texture(tex, v_uv) + texture(extra_tex, v_uv); }\n");
     auto renderer = build(std::string(k_pulse) + "fragment = \"two.frag\"\n");
-    ASSERT_NE(renderer, nullptr) << report_text();
-    EXPECT_TRUE(reported(Severity::warning, "active sampler 'extra_tex' has no texture")) << report_text();
+    EXPECT_EQ(renderer, nullptr);
+    EXPECT_TRUE(reported(Severity::error, "workspace.toml:7:1: error: sampler 'extra_tex' of pass 'main' (")) << report_text();
+    EXPECT_TRUE(reported(Severity::error, "two.frag) has no texture")) << report_text();
 }
 
 TEST_F(RenderGl, ActiveUniformWithoutSourceWarns) {

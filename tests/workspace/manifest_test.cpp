@@ -438,7 +438,7 @@ plugin = "basic"
 [[technique]]
 name = "second"
 )"),
-                 4, 1, "[[technique]] is missing the required key 'plugin'");
+                 4, 1, "[[technique]] is missing the required key 'plugin' (or its passes as [[technique.pass]])");
 }
 
 TEST(WorkspaceManifest, TechniqueMustBeAnArrayOfTables) {

@@ -537,6 +537,12 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               color_attachments. 0 = as before (frame size, mip-mapped, depth, one colour).
  *             - new enums tam_switch, tam_blend_factor, tam_blend_op, tam_compare,
  *               tam_front_face, tam_polygon, each with 0 = default and a _COUNT_ sentinel.
+ *             Built plugins load unchanged. A plugin that fills tam_technique_desc by hand
+ *             (not through TAM_SET_PASSES / TAM_SET_RENDER_TARGETS) and is rebuilt against
+ *             this header must set pass_size / render_target_size when it has more than one
+ *             element: 0 means the v1 stride, which is no longer sizeof. The host then refuses
+ *             the misread second element (e.g. "passes[1].vertex_shader: expected a shader
+ *             path") rather than drawing it.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,

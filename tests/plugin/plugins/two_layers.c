@@ -16,6 +16,7 @@ static tam_result describe(const tam_host* h, tam_technique_desc* d) {
     (void)h;
     d->passes = k_passes;
     d->pass_count = 2;
+    d->pass_size = sizeof(tam_pass_desc);  /* the stride of k_passes, as TAM_SET_PASSES writes it */
     d->uniforms = k_uniforms;
     d->uniform_count = sizeof k_uniforms / sizeof k_uniforms[0];
     return TAM_OK;
