@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "headless_gl.h"
+#include "temp_folder.h"
 #include "render/workspace_renderer.h"
 
 namespace tamarin {
@@ -170,6 +171,33 @@ TEST_F(PassTable, CullingAndWindingDecideWhichWallShows) {
                   t.passes[0].front_face = TAM_FRONT_CW;  // the outside now counts as its back
               }),
               red);
+}
+
+// Two colour attachments written by one pass, each read back by its own pass into its own
+// viewport of the frame: attachment 0 (red) on the left half, attachment 1 (blue) on the right.
+TEST_F(PassTable, ColourAttachmentsAreReadByNameAndViewportsSplitTheFrame) {
+    testing::TempFolder folder{"tamarin_pass_table_"};
+    folder.write("full.vert", "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position.xy, 0.0, 1.0); }\n");
+    folder.write("two.frag", "#version 450 core\nlayout(location = 0) out vec4 a;\nlayout(location = 1) out vec4 b;\n"
+                             "void main() { a = vec4(1.0, 0.0, 0.0, 1.0); b = vec4(0.0, 0.0, 1.0, 1.0); }\n");
+    folder.write("show.frag", "#version 450 core\nuniform sampler2D u_in;\nout vec4 c;\n"
+                              "void main() { c = vec4(texelFetch(u_in, ivec2(0), 0).rgb, 1.0); }\n");
+    const std::string pass = "vertex = \"full.vert\"\ngeometry = \"fullscreen\"\ndepth = \"off\"\n";
+    folder.write("workspace.toml", "[[technique]]\nname = \"mrt\"\n"
+                                   "[[technique.target]]\nname = \"gbuf\"\nsize = [4, 4]\nattachments = 2\nformat = \"rgba8\"\n"
+                                   "[[technique.pass]]\nfragment = \"two.frag\"\ntarget = \"gbuf\"\n" + pass +
+                                   "[[technique.pass]]\nfragment = \"show.frag\"\nviewport = [0, 0, 64, 128]\n"
+                                   "samplers = { u_in = \"gbuf\" }\n" + pass +
+                                   "[[technique.pass]]\nfragment = \"show.frag\"\nviewport = [64, 0, 64, 128]\n"
+                                   "samplers = { u_in = \"gbuf.1\" }\n" + pass);
+    auto workspace = load_workspace(folder.path());
+    ASSERT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
+    const Image image = render(*workspace, "mrt");
+    ASSERT_FALSE(image.empty());
+    EXPECT_EQ(bytes(image, 10, 64), glm::ivec3(255, 0, 0));
+    EXPECT_EQ(bytes(image, 63, 64), glm::ivec3(255, 0, 0));
+    EXPECT_EQ(bytes(image, 64, 64), glm::ivec3(0, 0, 255));
+    EXPECT_EQ(bytes(image, 120, 64), glm::ivec3(0, 0, 255));
 }
 
 TEST_F(PassTable, ASamplerNothingFeedsIsAnErrorNamingSamplerPassAndShader) {
