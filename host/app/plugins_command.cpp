@@ -2,10 +2,12 @@
 // everything a workspace can set on a technique (passes, uniforms, textures, render targets),
 // so a technique's inputs can be learnt without its source. A name found in more than one
 // folder is reported with every path and which one is used.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "app/commands.h"
+#include "render/uniform_plan.h"
 
 namespace tamarin {
 
@@ -67,11 +69,13 @@ const char* format_name(tam_target_format f) {
     }
 }
 
-std::string numbers(const float* values, unsigned count) {
+std::string numbers(const double* values, std::size_t count) {
     std::string text;
-    for (unsigned k = 0; k < count; ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
         char cell[32];
-        std::snprintf(cell, sizeof cell, "%g", static_cast<double>(values[k]));
+        // Whole numbers in full (1270617403), others as short as a float default reads.
+        std::snprintf(cell, sizeof cell, values[k] == std::floor(values[k]) && std::abs(values[k]) < 1e15 ? "%.0f" : "%g",
+                      values[k]);
         text += (k ? ", " : "") + std::string(cell);
     }
     return count == 1 ? text : "(" + text + ")";
@@ -90,15 +94,16 @@ void print_details(const PluginLibrary& library, const TechniqueDescription& d) 
     }
     if (!d.uniforms.empty()) std::printf("  uniforms:\n");
     for (const auto& u : d.uniforms) {
-        std::printf("    %-24s %-6s", u.name.c_str(), uniform_type_name(u.type));
+        std::printf("    %-24s %-6s", u.name.c_str(), uniform_type_text(u.type, u.array_length).c_str());
         if (u.semantic != TAM_SEMANTIC_NONE) {
             std::printf(" semantic %s\n", semantic_name(u.semantic));
             continue;
         }
-        std::printf(" default %s", numbers(u.default_value.data(), component_count(u.type)).c_str());
+        std::printf(" default %s", numbers(u.default_value.data(), u.default_value.size()).c_str());
         if (u.has_range())
             std::printf("  range [%g, %g]", static_cast<double>(u.min_value), static_cast<double>(u.max_value));
-        if (u.period > 0.0) std::printf("  period %g", u.period);
+        if (u.period > 0.0) std::printf("  period %.17g", u.period);
+        if (!u.period_sampler.empty()) std::printf(" (where '%s' repeats)", u.period_sampler.c_str());
         std::printf("\n");
     }
     if (!d.textures.empty()) std::printf("  textures:\n");

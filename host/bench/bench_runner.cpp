@@ -62,7 +62,7 @@ void environment_only(TechniqueDesc& t, const fs::path& black) {
     }
     if (t.plugin.rfind("sphere_map", 0) == 0) {
         std::erase_if(t.uniforms, [](const UniformSetting& u) { return u.name == "u_reflection"; });
-        t.uniforms.push_back({"u_reflection", {0.5}, t.where});
+        t.uniforms.push_back({"u_reflection", {0.5}, {}, t.where});
     }
 }
 

@@ -51,18 +51,12 @@ tam_result environment(tam_reference_context* ctx, const double direction[3], do
     return TAM_OK;
 }
 
+// The plan's resolved value, as the renderer uploads it: one precedence for both.
 tam_result uniform(tam_reference_context* ctx, const char* name, double* out, uint32_t count) {
     if (!name || !out) return TAM_ERROR_INVALID_ARGUMENT;
-    for (const auto& setting : ctx->plan->entry.uniforms) {
-        if (setting.name != name) continue;
-        if (setting.values.size() != count) return TAM_ERROR_INVALID_ARGUMENT;
-        std::copy(setting.values.begin(), setting.values.end(), out);
-        return TAM_OK;
-    }
-    const UniformDescription* declared = ctx->plan->description.find_uniform(name);
-    if (!declared || declared->semantic != TAM_SEMANTIC_NONE || component_count(declared->type) != count)
-        return TAM_ERROR_INVALID_ARGUMENT;
-    for (uint32_t k = 0; k < count; ++k) out[k] = declared->default_value[k];
+    const PlannedValue* value = ctx->plan->find_value(name);
+    if (!value || count == 0 || count > value->values.size()) return TAM_ERROR_INVALID_ARGUMENT;
+    std::copy_n(value->values.begin(), count, out);
     return TAM_OK;
 }
 

@@ -34,22 +34,27 @@ PluginInstance::~PluginInstance() {
         (void)m_library->call_guarded("destroy()", [&] { table.destroy(m_state); });
 }
 
-tam_result PluginInstance::set_floats(tam_uniform_sink* sink, const char* name,
-                                      const float* values, uint32_t count) {
+// Both setters check the name and the count alike; values are kept as doubles, so set_doubles
+// reaches an int uniform exactly and set_floats is widened without loss.
+template <class T>
+tam_result PluginInstance::set_values(tam_uniform_sink* sink, const char* function, const char* name,
+                                      const T* values, uint32_t count) {
     auto* self = reinterpret_cast<PluginInstance*>(sink);
     const tam_host& host = self->m_library->host();
     const UniformDescription* uniform = name ? self->m_description->find_uniform(name) : nullptr;
     if (!uniform || uniform->semantic != TAM_SEMANTIC_NONE) {
         host.log(host.log_user, TAM_LOG_ERROR,
-                 (std::string("update: set_floats('") + (name ? name : "NULL") +
+                 (std::string("update: ") + function + "('" + (name ? name : "NULL") +
                   "'): not a value uniform declared by describe()").c_str());
         return TAM_ERROR_INVALID_ARGUMENT;
     }
-    if (values == nullptr || count != component_count(uniform->type)) {
+    const std::size_t expected = std::size_t{component_count(uniform->type)} * uniform->elements();
+    if (values == nullptr || count != expected) {
         host.log(host.log_user, TAM_LOG_ERROR,
-                 ("update: set_floats('" + uniform->name + "'): expected " +
-                  std::to_string(component_count(uniform->type)) + " values for a " +
-                  uniform_type_name(uniform->type) + ", got " + std::to_string(count))
+                 ("update: " + std::string(function) + "('" + uniform->name + "'): expected " +
+                  std::to_string(expected) + " values for a " + uniform_type_name(uniform->type) +
+                  (uniform->array_length ? "[" + std::to_string(uniform->array_length) + "]" : "") +
+                  ", got " + std::to_string(count))
                      .c_str());
         return TAM_ERROR_INVALID_ARGUMENT;
     }
@@ -57,11 +62,22 @@ tam_result PluginInstance::set_floats(tam_uniform_sink* sink, const char* name,
     return TAM_OK;
 }
 
+tam_result PluginInstance::set_floats(tam_uniform_sink* sink, const char* name, const float* values,
+                                      uint32_t count) {
+    return set_values(sink, "set_floats", name, values, count);
+}
+
+tam_result PluginInstance::set_doubles(tam_uniform_sink* sink, const char* name, const double* values,
+                                       uint32_t count) {
+    return set_values(sink, "set_doubles", name, values, count);
+}
+
 Status PluginInstance::update(const tam_frame& frame) {
     const tam_plugin& table = m_library->table();
     if (!table.update) return ok_status();
     static const tam_uniform_sink_api api{&PluginInstance::set_floats,
-                                          static_cast<uint32_t>(sizeof(tam_uniform_sink_api))};
+                                          static_cast<uint32_t>(sizeof(tam_uniform_sink_api)),
+                                          &PluginInstance::set_doubles};
     tam_result result = TAM_ERROR_FAILED;
     if (auto called = m_library->call_guarded(
             "update()", [&] { result = table.update(m_state, &frame, &api, reinterpret_cast<tam_uniform_sink*>(this)); });

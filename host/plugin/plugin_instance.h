@@ -25,18 +25,23 @@ public:
     // Runs update() for a frame; afterwards values() holds every value uniform it set (the
     // last value wins). A failing update() is an error naming the plugin.
     Status update(const tam_frame& frame);
-    const std::map<std::string, std::vector<float>>& values() const { return m_values; }
+    const std::map<std::string, std::vector<double>>& values() const { return m_values; }
 
 private:
     PluginInstance() = default;
+    template <class T>
+    static tam_result set_values(tam_uniform_sink* sink, const char* function, const char* name,
+                                 const T* values, uint32_t count);
     static tam_result set_floats(tam_uniform_sink* sink, const char* name, const float* values,
                                  uint32_t count);
+    static tam_result set_doubles(tam_uniform_sink* sink, const char* name, const double* values,
+                                  uint32_t count);
 
     std::shared_ptr<PluginLibrary> m_library;
     const TechniqueDescription* m_description = nullptr;
     void* m_state = nullptr;
     bool m_created = true;  // false when create() crashed: destroy() is not called
-    std::map<std::string, std::vector<float>> m_values;
+    std::map<std::string, std::vector<double>> m_values;
 };
 
 }  // namespace tamarin

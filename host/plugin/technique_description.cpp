@@ -1,5 +1,7 @@
 #include "plugin/technique_description.h"
 
+#include "plugin/uniform_type.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -111,31 +113,13 @@ bool is_identifier(const char* text) {
 }
 
 unsigned component_count(tam_uniform_type type) {
-    switch (type) {
-        case TAM_TYPE_FLOAT: case TAM_TYPE_INT: return 1;
-        case TAM_TYPE_VEC2: case TAM_TYPE_IVEC2: return 2;
-        case TAM_TYPE_VEC3: case TAM_TYPE_IVEC3: return 3;
-        case TAM_TYPE_VEC4: case TAM_TYPE_IVEC4: return 4;
-        case TAM_TYPE_MAT3: return 9;
-        case TAM_TYPE_MAT4: return 16;
-        default: return 0;
-    }
+    const UniformTypeInfo* info = uniform_type_info(type);
+    return info ? info->components() : 0;
 }
 
 const char* uniform_type_name(tam_uniform_type type) {
-    switch (type) {
-        case TAM_TYPE_FLOAT: return "float";
-        case TAM_TYPE_VEC2: return "vec2";
-        case TAM_TYPE_VEC3: return "vec3";
-        case TAM_TYPE_VEC4: return "vec4";
-        case TAM_TYPE_INT: return "int";
-        case TAM_TYPE_IVEC2: return "ivec2";
-        case TAM_TYPE_IVEC3: return "ivec3";
-        case TAM_TYPE_IVEC4: return "ivec4";
-        case TAM_TYPE_MAT3: return "mat3";
-        case TAM_TYPE_MAT4: return "mat4";
-        default: return "invalid";
-    }
+    const UniformTypeInfo* info = uniform_type_info(type);
+    return info ? info->name : "invalid";
 }
 
 const char* semantic_name(tam_semantic semantic) {
@@ -323,29 +307,80 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
             return v.fail(field + ".semantic",
                           std::string("semantic '") + semantic_name(u.semantic) +
                               "' cannot feed a " + uniform_type_name(u.type));
-        for (float value : u.default_value)
+        if (u.array_length > 4096)
+            return v.fail(field + ".array_length", "expected 0 (not an array) or a length up to 4096, got " +
+                                                       std::to_string(u.array_length));
+        if (u.array_length > 0 && u.semantic != TAM_SEMANTIC_NONE)
+            return v.fail(field + ".array_length", "a semantic feeds one value, not an array: expected 0");
+        const unsigned elements = u.array_length == 0 ? 1u : u.array_length;
+        const std::size_t expected_count = std::size_t{component_count(u.type)} * elements;
+        UniformDescription uniform;
+        if (u.defaults != nullptr) {
+            if (u.default_count != expected_count)
+                return v.fail(field + ".default_count",
+                              "expected " + std::to_string(expected_count) + " (" +
+                                  std::to_string(component_count(u.type)) + " components of a " +
+                                  uniform_type_name(u.type) + " x " + std::to_string(elements) +
+                                  " element" + (elements == 1 ? "" : "s") + "), got " +
+                                  std::to_string(u.default_count));
+            uniform.default_value.assign(u.defaults, u.defaults + u.default_count);
+        } else {
+            if (u.default_count != 0)
+                return v.fail(field + ".default_count", "expected 0 when defaults is NULL, got " +
+                                                            std::to_string(u.default_count));
+            if (u.array_length > 0 && std::any_of(std::begin(u.default_value), std::end(u.default_value),
+                                                  [](float f) { return f != 0.0f; }))
+                return v.fail(field + ".default_value",
+                              "an array's default needs defaults and default_count (default_value "
+                              "holds one element); expected zeros");
+            uniform.default_value.assign(expected_count, 0.0);
+            if (u.array_length == 0)
+                for (std::size_t k = 0; k < expected_count && k < 16; ++k) uniform.default_value[k] = u.default_value[k];
+        }
+        for (double value : uniform.default_value)
             if (!std::isfinite(value))
-                return v.fail(field + ".default_value", "expected finite numbers");
+                return v.fail(field + (u.defaults ? ".defaults" : ".default_value"), "expected finite numbers");
+        const UniformTypeInfo& info = *uniform_type_info(u.type);
+        if (is_integer_scalar(info.scalar))
+            for (double value : uniform.default_value) {
+                const double low = info.scalar == ScalarKind::int32 ? -2147483648.0 : 0.0;
+                const double high = info.scalar == ScalarKind::int32 ? 2147483647.0
+                                    : info.scalar == ScalarKind::uint32 ? 4294967295.0 : 1.0;
+                if (u.defaults && (value != std::floor(value) || value < low || value > high))
+                    return v.fail(field + ".defaults", std::string("expected ") +
+                                                           (info.scalar == ScalarKind::boolean ? "0 or 1" : "integers") +
+                                                           " for a " + info.name + ", got " + std::to_string(value));
+            }
         if (!std::isfinite(u.min_value) || !std::isfinite(u.max_value) || u.min_value > u.max_value)
             return v.fail(field + ".min_value/max_value", "expected finite min <= max");
         if (!std::isfinite(u.period) || u.period < 0.0f)
             return v.fail(field + ".period", "expected a finite period >= 0 (0 = none)");
-        if (u.period > 0.0f && !(u.semantic == TAM_SEMANTIC_TIME ||
-                                 (u.semantic == TAM_SEMANTIC_NONE && u.type >= TAM_TYPE_FLOAT &&
-                                  u.type <= TAM_TYPE_VEC4)))
+        if (!std::isfinite(u.period_exact) || u.period_exact < 0.0)
+            return v.fail(field + ".period_exact", "expected a finite period >= 0 (0 = period)");
+        const double period = u.period_exact > 0.0 ? u.period_exact : static_cast<double>(u.period);
+        const bool float_value = u.semantic == TAM_SEMANTIC_NONE &&
+                                 (info.scalar == ScalarKind::float32 || info.scalar == ScalarKind::float64);
+        if (period > 0.0 && !(u.semantic == TAM_SEMANTIC_TIME || float_value))
             return v.fail(field + ".period", "a period applies to TIME or to float value uniforms only");
-        UniformDescription uniform;
-        uniform.period = u.period;
+        if (u.period_sampler != nullptr) {
+            if (period == 0.0)
+                return v.fail(field + ".period_sampler", "expected NULL without a period");
+            if (!is_identifier(u.period_sampler))
+                return v.fail(field + ".period_sampler", "expected a sampler name, got '" +
+                                                             std::string(u.period_sampler) + "'");
+            uniform.period_sampler = u.period_sampler;  // checked against the textures below
+        }
+        uniform.period = period;
+        uniform.array_length = u.array_length;
         uniform.name = u.name;
         uniform.type = u.type;
         uniform.semantic = u.semantic;
-        std::memcpy(uniform.default_value.data(), u.default_value, sizeof(u.default_value));
         uniform.min_value = u.min_value;
         uniform.max_value = u.max_value;
         if (uniform.semantic == TAM_SEMANTIC_NONE && uniform.has_range())
-            for (unsigned k = 0; k < component_count(u.type); ++k)
-                if (u.default_value[k] < u.min_value || u.default_value[k] > u.max_value)
-                    return v.fail(field + ".default_value",
+            for (double value : uniform.default_value)
+                if (value < u.min_value || value > u.max_value)
+                    return v.fail(field + (u.defaults ? ".defaults" : ".default_value"),
                                   "expected values within [" + std::to_string(u.min_value) + ", " +
                                       std::to_string(u.max_value) + "]");
         out.uniforms.push_back(std::move(uniform));
@@ -408,6 +443,12 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
         texture.filter = t.filter == TAM_FILTER_DEFAULT ? TAM_FILTER_TRILINEAR : t.filter;
         texture.wrap = t.wrap == TAM_WRAP_DEFAULT ? TAM_WRAP_REPEAT : t.wrap;
         out.textures.push_back(std::move(texture));
+    }
+    for (std::size_t i = 0; i < out.uniforms.size(); ++i) {
+        const UniformDescription& u = out.uniforms[i];
+        if (!u.period_sampler.empty() && !out.find_texture(u.period_sampler))
+            return v.fail("uniforms[" + std::to_string(i) + "] '" + u.name + "'.period_sampler",
+                          "expected the name of one of the plugin's textures, got '" + u.period_sampler + "'");
     }
     return out;
 }

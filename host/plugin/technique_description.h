@@ -29,11 +29,15 @@ struct UniformDescription {
     std::string name;
     tam_uniform_type type = TAM_TYPE_FLOAT;
     tam_semantic semantic = TAM_SEMANTIC_NONE;
-    std::array<float, 16> default_value{};
+    // Every component of every element, exact (doubles hold any float, int32 and uint32).
+    std::vector<double> default_value;
+    unsigned array_length = 0;    // 0 = not an array
     float min_value = 0.0f;
     float max_value = 0.0f;
-    double period = 0.0;          // 0 = none
+    double period = 0.0;          // 0 = none; the double field where the plugin gave one
+    std::string period_sampler;   // "" = the period is the value's own; else the slot it offsets
     bool has_range() const { return min_value != 0.0f || max_value != 0.0f; }
+    unsigned elements() const { return array_length == 0 ? 1u : array_length; }
 };
 
 struct TextureDescription {
@@ -71,7 +75,7 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                                                     const std::string& plugin,
                                                     const std::string& file);
 
-// Number of floats (or ints) a value of this type holds; 0 for TAM_TYPE_INVALID.
+// Number of components a value of this type holds (mat2x3: 6); 0 for TAM_TYPE_INVALID.
 unsigned component_count(tam_uniform_type type);
 const char* uniform_type_name(tam_uniform_type type);
 

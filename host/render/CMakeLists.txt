@@ -1,4 +1,4 @@
 tamarin_add_module(render
   SOURCES gpu_mesh.cpp texture_library.cpp frame_target.cpp technique_plan.cpp
-          technique_renderer.cpp workspace_renderer.cpp
+          technique_renderer.cpp workspace_renderer.cpp uniform_plan.cpp uniform_upload.cpp
   PUBLIC_LIBS tamarin::gl tamarin::plugin tamarin::workspace tamarin::scene tamarin::model tamarin::image)

@@ -35,6 +35,12 @@ bool TechniquePlan::needs_compatibility() const {
     return false;
 }
 
+const PlannedValue* TechniquePlan::find_value(const std::string& name) const {
+    for (const auto& v : values)
+        if (v.name == name) return &v;
+    return nullptr;
+}
+
 std::vector<fs::path> TechniquePlan::dependencies() const {
     std::vector<fs::path> files;
     for (const auto& pass : passes) {
@@ -96,6 +102,10 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
                                          " (known: " + names + ")");
         }
     }
+
+    auto values = plan_uniform_values(entry, plan.description);
+    if (!values) return values.error();
+    plan.values = std::move(*values);
 
     const std::string plugin_file = plan.plugin->origin().string();
     std::vector<fs::path> shader_dirs = plan.plugin->shader_dirs();

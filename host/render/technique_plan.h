@@ -9,6 +9,7 @@
 
 #include "gl/shader_source.h"
 #include "plugin/plugin_registry.h"
+#include "render/uniform_plan.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {
@@ -31,6 +32,9 @@ struct TechniquePlan {
     TechniqueDescription description;
     std::vector<PassPlan> passes;
     std::vector<std::string> include_dirs;
+    std::vector<PlannedValue> values;       // every value uniform's resolved value
+
+    const PlannedValue* find_value(const std::string& name) const;
 
     bool needs_compatibility() const;
     std::vector<std::filesystem::path> dependencies() const;  // every file the passes read

@@ -11,25 +11,27 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl/program_builder.h"
+#include "plugin/uniform_type.h"
+#include "render/uniform_upload.h"
 #include "scene/frame_matrices.h"
 
 namespace tamarin {
 
 // [SECTION] Types and GL mapping
 
+// Values stay double up to upload_uniform, which converts each scalar once for its own GL call.
 struct TechniqueRenderer::UniformSlot {
     enum class Source { semantic, value };
-    std::string name;
+    std::string name;             // the plan's name: "u_color", "Offset", "Offset[2]", "l.position"
     GLint location = -1;
-    GLenum gl_type = 0;
-    unsigned count = 0;           // components
+    tam_uniform_type type = TAM_TYPE_FLOAT;
+    GLsizei elements = 1;         // consecutive array elements from `location`
     Source source = Source::value;
     tam_semantic semantic = TAM_SEMANTIC_NONE;
-    std::array<float, 16> value{};
+    std::vector<double> value;    // value uniforms: as the plan resolved it
     bool plugin_driven = false;   // update() may set it
-    double period = 0.0;          // > 0: reduced modulo the period in double before upload
-    std::array<double, 16> exact{};  // value uniforms as the workspace wrote them
-    std::array<float, 16> last{};
+    double period = 0.0;          // > 0: update()'s values and TIME reduced modulo it in double
+    std::vector<double> last;
     bool uploaded = false;
 };
 
@@ -67,38 +69,6 @@ struct TechniqueRenderer::Pass {
 
 namespace {
 
-// The tam type a reflected GL type accepts values as (bool takes int).
-std::optional<tam_uniform_type> tam_type_of(GLenum type) {
-    switch (type) {
-        case GL_FLOAT: return TAM_TYPE_FLOAT;
-        case GL_FLOAT_VEC2: return TAM_TYPE_VEC2;
-        case GL_FLOAT_VEC3: return TAM_TYPE_VEC3;
-        case GL_FLOAT_VEC4: return TAM_TYPE_VEC4;
-        case GL_INT: case GL_BOOL: return TAM_TYPE_INT;
-        case GL_INT_VEC2: case GL_BOOL_VEC2: return TAM_TYPE_IVEC2;
-        case GL_INT_VEC3: case GL_BOOL_VEC3: return TAM_TYPE_IVEC3;
-        case GL_INT_VEC4: case GL_BOOL_VEC4: return TAM_TYPE_IVEC4;
-        case GL_FLOAT_MAT3: return TAM_TYPE_MAT3;
-        case GL_FLOAT_MAT4: return TAM_TYPE_MAT4;
-        default: return std::nullopt;
-    }
-}
-
-bool is_int_type(GLenum type) {
-    switch (type) {
-        case GL_INT: case GL_INT_VEC2: case GL_INT_VEC3: case GL_INT_VEC4:
-        case GL_BOOL: case GL_BOOL_VEC2: case GL_BOOL_VEC3: case GL_BOOL_VEC4:
-            return true;
-        default: return false;
-    }
-}
-
-// x modulo period in [0, period), exact in double for any x a workspace can write.
-double reduce_periodic(double x, double period) {
-    const double r = std::fmod(x, period);
-    return r < 0.0 ? r + period : r;
-}
-
 bool depends_on_model(tam_semantic s) {
     return s == TAM_SEMANTIC_MODEL || s == TAM_SEMANTIC_MODEL_VIEW ||
            s == TAM_SEMANTIC_MODEL_VIEW_PROJECTION || s == TAM_SEMANTIC_NORMAL_MATRIX ||
@@ -109,17 +79,19 @@ bool depends_on_time(tam_semantic s) {
     return s == TAM_SEMANTIC_TIME || s == TAM_SEMANTIC_TIME_DELTA || s == TAM_SEMANTIC_FRAME;
 }
 
+using SemanticValue = std::array<double, 16>;
+
 template <class M>
-void copy_matrix(const M& m, std::array<float, 16>& out) {
+void copy_matrix(const M& m, SemanticValue& out) {
     const auto* p = glm::value_ptr(m);
-    for (std::size_t i = 0; i < sizeof(M) / sizeof(double); ++i) out[i] = static_cast<float>(p[i]);
+    for (std::size_t i = 0; i < sizeof(M) / sizeof(double); ++i) out[i] = p[i];
 }
 
-void colour_value(const glm::dvec3& c, std::array<float, 16>& out) {
-    out[0] = static_cast<float>(c.r);
-    out[1] = static_cast<float>(c.g);
-    out[2] = static_cast<float>(c.b);
-    out[3] = 1.0f;
+void colour_value(const glm::dvec3& c, SemanticValue& out) {
+    out[0] = c.r;
+    out[1] = c.g;
+    out[2] = c.b;
+    out[3] = 1.0;
 }
 
 struct SemanticContext {
@@ -131,7 +103,8 @@ struct SemanticContext {
     const MaterialDesc& material;
 };
 
-void semantic_value(tam_semantic semantic, const SemanticContext& c, std::array<float, 16>& out) {
+// In double: the one conversion to float is upload_uniform's.
+void semantic_value(tam_semantic semantic, const SemanticContext& c, SemanticValue& out) {
     out = {};
     const FrameMatrices& m = c.matrices;
     const FrameInfo& frame = c.frame;
@@ -145,17 +118,17 @@ void semantic_value(tam_semantic semantic, const SemanticContext& c, std::array<
         case TAM_SEMANTIC_NORMAL_MATRIX: copy_matrix(m.normal, out); break;
         case TAM_SEMANTIC_MODEL_NORMAL_MATRIX: copy_matrix(m.model_normal, out); break;
         case TAM_SEMANTIC_CAMERA_POSITION:
-            out[0] = static_cast<float>(m.camera_position.x);
-            out[1] = static_cast<float>(m.camera_position.y);
-            out[2] = static_cast<float>(m.camera_position.z);
-            out[3] = 1.0f;
+            out[0] = m.camera_position.x;
+            out[1] = m.camera_position.y;
+            out[2] = m.camera_position.z;
+            out[3] = 1.0;
             break;
-        case TAM_SEMANTIC_TIME: out[0] = static_cast<float>(frame.time); break;
-        case TAM_SEMANTIC_TIME_DELTA: out[0] = static_cast<float>(frame.time_delta); break;
-        case TAM_SEMANTIC_FRAME: out[0] = static_cast<float>(frame.index); break;
+        case TAM_SEMANTIC_TIME: out[0] = frame.time; break;
+        case TAM_SEMANTIC_TIME_DELTA: out[0] = frame.time_delta; break;
+        case TAM_SEMANTIC_FRAME: out[0] = frame.index; break;
         case TAM_SEMANTIC_RESOLUTION:
-            out[0] = static_cast<float>(c.width);
-            out[1] = static_cast<float>(c.height);
+            out[0] = c.width;
+            out[1] = c.height;
             break;
         case TAM_SEMANTIC_INVERSE_VIEW_PROJECTION: copy_matrix(glm::inverse(m.view_projection), out); break;
         case TAM_SEMANTIC_LIGHT_POSITION: colour_value(c.light.position, out); break;
@@ -165,41 +138,10 @@ void semantic_value(tam_semantic semantic, const SemanticContext& c, std::array<
         case TAM_SEMANTIC_MATERIAL_AMBIENT: colour_value(c.material.ambient, out); break;
         case TAM_SEMANTIC_MATERIAL_DIFFUSE: colour_value(c.material.diffuse, out); break;
         case TAM_SEMANTIC_MATERIAL_SPECULAR: colour_value(c.material.specular, out); break;
-        case TAM_SEMANTIC_MATERIAL_SHININESS: out[0] = static_cast<float>(c.material.shininess); break;
-        case TAM_SEMANTIC_FAR_DEPTH: out[0] = c.reversed_depth ? 0.0f : 1.0f; break;
+        case TAM_SEMANTIC_MATERIAL_SHININESS: out[0] = c.material.shininess; break;
+        case TAM_SEMANTIC_FAR_DEPTH: out[0] = c.reversed_depth ? 0.0 : 1.0; break;
         default: break;
     }
-}
-
-void upload(GLuint program, const TechniqueRenderer::UniformSlot& slot,
-            const std::array<float, 16>& v) {
-    const GLint loc = slot.location;
-    if (is_int_type(slot.gl_type)) {
-        GLint i[4];
-        for (unsigned k = 0; k < slot.count && k < 4; ++k) i[k] = static_cast<GLint>(std::lround(v[k]));
-        switch (slot.count) {
-            case 1: glProgramUniform1iv(program, loc, 1, i); break;
-            case 2: glProgramUniform2iv(program, loc, 1, i); break;
-            case 3: glProgramUniform3iv(program, loc, 1, i); break;
-            default: glProgramUniform4iv(program, loc, 1, i); break;
-        }
-        return;
-    }
-    switch (slot.gl_type) {
-        case GL_FLOAT: glProgramUniform1fv(program, loc, 1, v.data()); break;
-        case GL_FLOAT_VEC2: glProgramUniform2fv(program, loc, 1, v.data()); break;
-        case GL_FLOAT_VEC3: glProgramUniform3fv(program, loc, 1, v.data()); break;
-        case GL_FLOAT_VEC4: glProgramUniform4fv(program, loc, 1, v.data()); break;
-        case GL_FLOAT_MAT3: glProgramUniformMatrix3fv(program, loc, 1, GL_FALSE, v.data()); break;
-        case GL_FLOAT_MAT4: glProgramUniformMatrix4fv(program, loc, 1, GL_FALSE, v.data()); break;
-        default: break;
-    }
-}
-
-const UniformSetting* find_setting(const TechniqueDesc& entry, const std::string& name) {
-    for (const auto& u : entry.uniforms)
-        if (u.name == name) return &u;
-    return nullptr;
 }
 
 const SemanticBinding* find_semantic(const TechniqueDesc& entry, const std::string& name) {
@@ -239,86 +181,123 @@ Diagnostic at(const SourceLocation& where, std::string message) {
 
 // [SECTION] Binding: a source for every active uniform and sampler
 
-// Gives the uniform a source; returns false (with an error in `report`) for a wrong binding.
-bool bind_uniform(const gl::ActiveUniform& active, const TechniquePlan& plan,
-                  TechniqueRenderer::UniformSlot& slot, Diagnostics& report,
+// Whether a plugin's declaration fits the reflected type: the same type, or (as plugins built
+// before bool types existed declared them) an int for a bool of as many components.
+bool declared_type_fits(tam_uniform_type declared, tam_uniform_type reflected) {
+    if (declared == reflected) return true;
+    const UniformTypeInfo* d = uniform_type_info(declared);
+    const UniformTypeInfo* r = uniform_type_info(reflected);
+    return d && r && d->scalar == ScalarKind::int32 && r->scalar == ScalarKind::boolean && d->rows == r->rows;
+}
+
+// Gives the active uniform its sources: a semantic, or the plan's value for the whole array (or
+// the uniform), then the plan's values for single elements ("Offset[2]"). Returns false (with an
+// error in `report`) for a wrong binding. A uniform nothing sets gets no slot: it is never
+// uploaded, so it keeps the initializer its declaration gives it.
+bool bind_uniform(const gl::ActiveUniform& active, GLuint program, const TechniquePlan& plan,
+                  std::vector<TechniqueRenderer::UniformSlot>& slots, Diagnostics& report,
                   const std::string& program_file) {
     using Slot = TechniqueRenderer::UniformSlot;
-    const auto accepted = tam_type_of(active.type);
+    const auto accepted = uniform_type_of(active.type);
     const std::string type_name = gl::glsl_type_name(active.type);
-    slot.name = active.name;
-    slot.location = active.location;
-    slot.gl_type = active.type;
     if (!accepted) {
         report.add(Diagnostic::warning(program_file, 0, 0,
                                        "active uniform '" + active.name + "' has type " + type_name +
                                            ", which the host cannot supply"));
         return true;
     }
-    slot.count = component_count(*accepted);
+    const unsigned array_size = active.array_size > 1 ? static_cast<unsigned>(active.array_size) : 0u;
+    const std::string where_type = "in " + program_file;
+    Slot slot;
+    slot.name = active.name;
+    slot.location = active.location;
+    slot.type = *accepted;
+    slot.elements = std::max<GLint>(active.array_size, 1);
 
-    if (const SemanticBinding* binding = find_semantic(plan.entry, active.name)) {
-        const tam_semantic semantic = *semantic_from_name(binding->semantic);  // checked by the plan
-        if (!semantic_accepts(semantic, *accepted)) {
-            report.add(at(binding->where, "semantic '" + binding->semantic + "' cannot feed uniform '" +
-                                              active.name + "', a " + type_name + " in " + program_file));
+    const UniformDescription* declared = plan.description.find_uniform(active.name);
+    const SemanticBinding* binding = find_semantic(plan.entry, active.name);
+    if (binding || (declared && declared->semantic != TAM_SEMANTIC_NONE)) {
+        const tam_semantic semantic = binding ? *semantic_from_name(binding->semantic)  // checked by the plan
+                                              : declared->semantic;
+        const std::string semantic_text = binding ? binding->semantic : semantic_name(semantic);
+        if (array_size > 0 || !semantic_accepts(semantic, *accepted)) {
+            const std::string message = "semantic '" + semantic_text + "' cannot feed uniform '" + active.name +
+                                        "', a " + uniform_type_text(*accepted, array_size) + " in " + program_file;
+            if (binding) report.add(at(binding->where, message));
+            else report.add(Diagnostic::error(plan.plugin->path().string(), 0, 0,
+                                              "plugin '" + plan.plugin->name() + "': " + message));
             return false;
         }
         slot.source = Slot::Source::semantic;
         slot.semantic = semantic;
+        if (declared) slot.period = declared->period;
+        slots.push_back(std::move(slot));
         return true;
     }
-    const UniformDescription* declared = plan.description.find_uniform(active.name);
-    if (declared && *accepted != declared->type) {
+    if (declared && !declared_type_fits(declared->type, *accepted)) {
         report.add(Diagnostic::error(plan.plugin->path().string(), 0, 0,
                                      "plugin '" + plan.plugin->name() + "': uniform '" + active.name +
-                                         "' is declared " + uniform_type_name(declared->type) +
-                                         " but " + program_file + " declares it " + type_name));
+                                         "' is declared " + uniform_type_text(declared->type, declared->array_length) +
+                                         " but " + program_file + " declares it " +
+                                         uniform_type_text(*accepted, array_size)));
         return false;
     }
-    if (declared) slot.period = declared->period;
-    if (declared && declared->semantic != TAM_SEMANTIC_NONE) {
-        slot.source = Slot::Source::semantic;
-        slot.semantic = declared->semantic;
-        return true;
+    // The compiler may report fewer elements than the declaration has (those up to the last
+    // one used); a declaration or a workspace value for the whole array is then cut to them.
+    if (declared && array_size > declared->array_length) {
+        report.add(Diagnostic::error(plan.plugin->path().string(), 0, 0,
+                                     "plugin '" + plan.plugin->name() + "': uniform '" + active.name +
+                                         "' is declared " + uniform_type_text(declared->type, declared->array_length) +
+                                         " but " + program_file + " declares it " +
+                                         uniform_type_text(*accepted, array_size)));
+        return false;
     }
-    slot.source = Slot::Source::value;
-    if (declared) {
-        slot.value = declared->default_value;
-        for (unsigned k = 0; k < 16; ++k) slot.exact[k] = declared->default_value[k];
-        slot.plugin_driven = plan.plugin->has_update();
-    }
-    if (const UniformSetting* setting = find_setting(plan.entry, active.name)) {
-        if (setting->values.size() != slot.count) {
-            report.add(at(setting->where, "uniform '" + active.name + "' is a " + type_name + " in " +
-                                              program_file + "; expected " + std::to_string(slot.count) +
-                                              " number" + (slot.count == 1 ? "" : "s") + ", got " +
-                                              std::to_string(setting->values.size())));
-            return false;
-        }
-        for (unsigned k = 0; k < slot.count; ++k) {
-            const double v = setting->values[k];
-            if (declared && declared->has_range() &&
-                (v < declared->min_value || v > declared->max_value)) {
-                report.add(at(setting->where, "uniform '" + active.name + "': " + std::to_string(v) +
-                                                  " is outside the plugin's range [" +
-                                                  std::to_string(declared->min_value) + ", " +
-                                                  std::to_string(declared->max_value) + "]"));
+    const unsigned components = component_count(*accepted);
+    bool has_source = false;
+    if (const PlannedValue* value = plan.find_value(active.name)) {
+        if (!declared && value->setting) {
+            const std::size_t given = value->values.size();
+            unsigned length = array_size;
+            if (array_size > 0 && given % components == 0 && given / components > array_size)
+                length = static_cast<unsigned>(given / components);
+            if (auto e = value_shape_error(active.name, value->values, value->setting->shape, *accepted, length,
+                                           where_type)) {
+                report.add(at(value->setting->where, *e));
                 return false;
             }
-            slot.exact[k] = v;
         }
-        // Reduced in double once: a float cannot hold 1e5 + 0.25 and its fraction both.
-        for (unsigned k = 0; k < slot.count; ++k)
-            slot.value[k] = static_cast<float>(slot.period > 0.0 ? reduce_periodic(slot.exact[k], slot.period)
-                                                                 : slot.exact[k]);
-        return true;
+        slot.source = Slot::Source::value;
+        slot.value.assign(value->values.begin(),
+                          value->values.begin() + static_cast<std::ptrdiff_t>(std::size_t{components} *
+                                                                              static_cast<std::size_t>(slot.elements)));
+        slot.period = value->period;
+        slot.plugin_driven = declared && plan.plugin->has_update();
+        slots.push_back(std::move(slot));
+        has_source = true;
     }
-    if (!declared)
+    // Single elements the workspace sets on their own (after the whole array, so they win).
+    for (unsigned i = 0; array_size > 0 && i < array_size; ++i) {
+        const std::string element = active.name + "[" + std::to_string(i) + "]";
+        const PlannedValue* value = plan.find_value(element);
+        if (!value || !value->setting || declared) continue;  // a declared array's elements are in its value
+        if (auto e = value_shape_error(element, value->values, value->setting->shape, *accepted, 0, where_type)) {
+            report.add(at(value->setting->where, *e));
+            return false;
+        }
+        Slot element_slot;
+        element_slot.name = element;
+        element_slot.location = glGetUniformLocation(program, element.c_str());
+        element_slot.type = *accepted;
+        element_slot.value = value->values;
+        slots.push_back(std::move(element_slot));
+        has_source = true;
+    }
+    if (!has_source)
         report.add(Diagnostic::warning(program_file, 0, 0,
                                        "active uniform '" + active.name +
                                            "' has no source: neither the plugin nor the workspace "
-                                           "gives it a value or a semantic; it stays zero"));
+                                           "gives it a value or a semantic; it keeps its initializer "
+                                           "from the shader (zero without one)"));
     return true;
 }
 
@@ -527,17 +506,18 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                 ++next_unit;
                 continue;
             }
-            UniformSlot slot;
-            if (!bind_uniform(active, p, slot, report, pass->display)) {
+            std::vector<UniformSlot> slots;
+            if (!bind_uniform(active, pass->program.name(), p, slots, report, pass->display)) {
                 ok = false;
                 continue;
             }
-            if (slot.count == 0) continue;
-            if (slot.source == UniformSlot::Source::semantic &&
-                (depends_on_time(slot.semantic) || (animated_model && depends_on_model(slot.semantic))))
-                renderer->m_time_dependent = true;
-            if (slot.plugin_driven) renderer->m_time_dependent = true;
-            pass->uniforms.push_back(slot);
+            for (auto& slot : slots) {
+                if (slot.source == UniformSlot::Source::semantic &&
+                    (depends_on_time(slot.semantic) || (animated_model && depends_on_model(slot.semantic))))
+                    renderer->m_time_dependent = true;
+                if (slot.plugin_driven) renderer->m_time_dependent = true;
+                pass->uniforms.push_back(std::move(slot));
+            }
         }
         renderer->m_passes.push_back(std::move(pass));
     }
@@ -545,9 +525,23 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
 
     // Declared but used by no pass: the plugin and its shaders disagree, or the shader changed.
     const auto active_anywhere = [&](const std::string& name) {
-        for (const auto& pass : renderer->m_passes)
+        for (const auto& pass : renderer->m_passes) {
             if (pass->reflection.find_uniform(name)) return true;
+            // An element "Offset[2]" of an active array.
+            if (const std::size_t open = name.rfind('['); open != std::string::npos && name.back() == ']')
+                if (const auto* array = pass->reflection.find_uniform(name.substr(0, open)))
+                    if (std::atoi(name.c_str() + open + 1) < array->array_size) return true;
+        }
         return false;
+    };
+    // "did you mean": the nearest name the programs do use, so a typo is named as one.
+    const auto nearest_active = [&](const std::string& name) {
+        std::vector<std::string> names;
+        for (const auto& pass : renderer->m_passes)
+            for (const auto& u : pass->reflection.uniforms)
+                if (!u.is_builtin()) names.push_back(u.name);
+        const std::string hint = nearest_word(name, names);
+        return hint.empty() ? std::string() : "; did you mean '" + hint + "'?";
     };
     // With the workspace's own shaders in place of the plugin's, unused declarations are
     // expected (the thesis's GLSL 1.10 reads gl_ state instead), so they are only notes.
@@ -567,7 +561,13 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     for (const auto& u : p.entry.uniforms)
         if (!active_anywhere(u.name))
             report.add(Diagnostic::warning(u.where.file, u.where.line, u.where.column,
-                                           "uniform '" + u.name + "' is not active in any pass"));
+                                           "uniform '" + u.name + "' is not active in any pass" +
+                                               nearest_active(u.name)));
+    for (const auto& s : p.entry.semantics)
+        if (!active_anywhere(s.uniform))
+            report.add(Diagnostic::warning(s.where.file, s.where.line, s.where.column,
+                                           "semantic '" + s.semantic + "' is bound to uniform '" + s.uniform +
+                                               "', which is not active in any pass" + nearest_active(s.uniform)));
     for (const auto& t : p.entry.textures)
         if (!active_anywhere(t.sampler))
             report.add(Diagnostic::warning(t.where.file, t.where.line, t.where.column,
@@ -673,19 +673,27 @@ void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, con
         load_legacy_state(matrices, m_workspace->scene.light, m_plan.entry.material, pass.legacy_lighting);
     const SemanticContext context{m_workspace->scene.camera.reversed_depth, matrices, frame, width, height,
                                   m_workspace->scene.light, m_plan.entry.material};
+    std::vector<double> value;
     for (auto& slot : pass.uniforms) {
-        std::array<float, 16> value = slot.value;
         if (slot.source == UniformSlot::Source::semantic) {
-            semantic_value(slot.semantic, context, value);
+            SemanticValue computed{};
+            semantic_value(slot.semantic, context, computed);
             if (slot.semantic == TAM_SEMANTIC_TIME && slot.period > 0.0)
-                value[0] = static_cast<float>(reduce_periodic(frame.time, slot.period));
-        } else if (slot.plugin_driven) {
-            const auto& set = m_instance->values();
-            if (auto it = set.find(slot.name); it != set.end())
-                std::copy(it->second.begin(), it->second.end(), value.begin());
+                computed[0] = reduce_periodic(frame.time, slot.period);
+            value.assign(computed.begin(), computed.begin() + component_count(slot.type));
+        } else {
+            value = slot.value;
+            if (slot.plugin_driven) {
+                const auto& set = m_instance->values();
+                if (auto it = set.find(slot.name); it != set.end()) {
+                    std::copy_n(it->second.begin(), std::min(value.size(), it->second.size()), value.begin());
+                    if (slot.period > 0.0)
+                        for (double& v : value) v = reduce_periodic(v, slot.period);
+                }
+            }
         }
         if (slot.uploaded && value == slot.last) continue;
-        upload(pass.program.name(), slot, value);
+        upload_uniform(pass.program.name(), slot.location, slot.type, slot.elements, value.data());
         slot.last = value;
         slot.uploaded = true;
         ++m_uniform_uploads;

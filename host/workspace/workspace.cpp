@@ -769,32 +769,91 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     }
 }
 
+// A value is a number, a boolean or an array of them, nested to any rectangular shape
+// (`Offset = [[-1, -1], [0, -1], …]` for a vec2[9]); the renderer checks the count against the
+// GLSL type. A table sets a struct's members (`l = { position = […] }` or `l.position = […]`:
+// "l.position"), an array of tables an array of structs ("lights[2].color").
 void ManifestReader::read_uniforms(const toml::table& table, std::vector<UniformSetting>& uniforms) {
-    for (const auto& [key, node] : in_file_order(table)) {
+    constexpr std::size_t k_max_numbers = 65536;  // 4096 elements of a mat4
+    const auto flatten = [&](const auto& self, const toml::node& node, const std::string& name,
+                             std::vector<double>& values, std::vector<std::size_t>& shape,
+                             std::size_t depth) -> bool {
+        if (const auto* array = node.as_array()) {
+            if (array->empty()) {
+                error(node, "'" + name + "' must not be an empty array");
+                return false;
+            }
+            if (shape.size() == depth) shape.push_back(array->size());
+            else if (shape[depth] != array->size()) {
+                error(node, "'" + name + "': the nested arrays must all have the same length; expected " +
+                                std::to_string(shape[depth]) + " numbers here, got " + std::to_string(array->size()));
+                return false;
+            }
+            for (std::size_t i = 0; i < array->size(); ++i)
+                if (!self(self, *array->get(i), name, values, shape, depth + 1)) return false;
+            return true;
+        }
+        if (depth < shape.size()) {
+            error(node, "'" + name + "': the nested arrays must all have the same depth; expected an array here, got " +
+                            type_name(node));
+            return false;
+        }
+        double value = 0.0;
+        if (const auto* i = node.as_integer()) value = static_cast<double>(i->get());
+        else if (const auto* f = node.as_floating_point()) value = f->get();
+        else if (const auto* b = node.as_boolean()) value = b->get() ? 1.0 : 0.0;
+        else {
+            error(node, "'" + name + "' must be a number, a boolean, an array of them (nested for arrays, "
+                                     "e.g. [[-1, -1], [0, -1]]) or a table of struct members, got " +
+                            type_name(node));
+            return false;
+        }
+        if (!std::isfinite(value)) {
+            error(node, "'" + name + "' must hold finite numbers, got " + number_text(node));
+            return false;
+        }
+        if (values.size() == k_max_numbers) {
+            error(node, "'" + name + "' has more than " + std::to_string(k_max_numbers) + " numbers");
+            return false;
+        }
+        values.push_back(value);
+        return true;
+    };
+    const auto read = [&](const auto& self, const std::string& name, const toml::key& key,
+                          const toml::node& node) -> void {
+        if (const auto* members = node.as_table()) {
+            for (const auto& [member_key, member] : in_file_order(*members)) {
+                if (member_key->str().empty()) {
+                    error(*member_key, "a struct member name must not be empty");
+                    continue;
+                }
+                self(self, name + "." + std::string(member_key->str()), *member_key, *member);
+            }
+            return;
+        }
+        if (const auto* array = node.as_array(); array && !array->empty() && array->get(0)->is_table()) {
+            for (std::size_t i = 0; i < array->size(); ++i) {
+                if (!array->get(i)->is_table()) {
+                    error(*array->get(i), "'" + name + "' is an array of structs: expected a table of members at element " +
+                                              std::to_string(i + 1) + ", got " + type_name(*array->get(i)));
+                    return;
+                }
+                self(self, name + "[" + std::to_string(i) + "]", key, *array->get(i));
+            }
+            return;
+        }
         UniformSetting uniform;
-        uniform.name = std::string(key->str());
-        uniform.where = location(pos_of(key->source()));
-        if (uniform.name.empty()) {
+        uniform.name = name;
+        uniform.where = location(pos_of(key.source()));
+        if (!flatten(flatten, node, name, uniform.values, uniform.shape, 0)) return;
+        uniforms.push_back(std::move(uniform));
+    };
+    for (const auto& [key, node] : in_file_order(table)) {
+        if (key->str().empty()) {
             error(*key, "a uniform name must not be empty");
             continue;
         }
-        if (const auto* i = node->as_integer()) uniform.values = {static_cast<double>(i->get())};
-        else if (const auto* f = node->as_floating_point()) uniform.values = {f->get()};
-        else if (const auto* b = node->as_boolean()) uniform.values = {b->get() ? 1.0 : 0.0};
-        else if (node->is_array()) {
-            const auto values = numbers(*node, uniform.name, 1, 16, true);
-            if (!values) continue;
-            uniform.values = *values;
-        } else {
-            error(*node, "'" + uniform.name + "' must be a number, a boolean or an array of 1 to 16 numbers, got " +
-                             type_name(*node));
-            continue;
-        }
-        if (!std::isfinite(uniform.values.front())) {
-            error(*node, "'" + uniform.name + "' must be a finite number, got " + number_text(*node));
-            continue;
-        }
-        uniforms.push_back(std::move(uniform));
+        read(read, std::string(key->str()), *key, *node);
     }
 }
 

@@ -110,8 +110,13 @@ struct TextureBinding {
 };
 
 struct UniformSetting {
+    // "u_color", an array's element "Offset[2]", a struct's member "l.position" or
+    // "lights[2].color" (a table of members in the manifest)
     std::string name;
-    std::vector<double> values;          // a number, or an array of numbers (column-major)
+    std::vector<double> values;          // every number, flattened in order (column-major)
+    // The lengths of the nested arrays as written, outermost first: {} for a number, {18} for a
+    // flat array, {9, 2} for [[x, y], …] × 9.
+    std::vector<std::size_t> shape;
     SourceLocation where;
 };
 

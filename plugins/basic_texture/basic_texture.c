@@ -14,10 +14,11 @@ static const tam_uniform_desc k_uniforms[] = {
     {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
      .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
     /* What gl_TextureMatrix[0] did for the thesis: a scale and an offset of (u, v). Under repeat
-     * wrap the offset has period 1, and the host reduces it in double before the shader sees it. */
+     * wrap the offset has period 1 (2 under mirror), and the host reduces it in double before the
+     * shader sees it; under clamp it has none, and the host leaves it as it is. */
     {.name = "u_texcoord_scale", .type = TAM_TYPE_VEC2, .default_value = {1.0f, 1.0f},
      .min_value = -1024.0f, .max_value = 1024.0f},
-    {.name = "u_texcoord_offset", .type = TAM_TYPE_VEC2, .period = 1.0f},
+    {.name = "u_texcoord_offset", .type = TAM_TYPE_VEC2, .period = 1.0f, .period_sampler = "tex"},
 };
 
 static const tam_texture_desc k_textures[] = {

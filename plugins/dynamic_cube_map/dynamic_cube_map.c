@@ -32,10 +32,12 @@ static const tam_uniform_desc k_uniforms[] = {
     {.name = "u_inverse_view_projection", .type = TAM_TYPE_MAT4,
      .semantic = TAM_SEMANTIC_INVERSE_VIEW_PROJECTION},
     /* The sun turns at 0.5 rad/s: one turn per 4π s, so the host hands over time modulo 4π,
-     * reduced in double, and a long run never loses the sun's precision. */
+     * reduced in double, and a long run never loses the sun's precision. The float period is
+     * for hosts before period_exact: 4π rounded to float is 3.5e-7 long, an error that grows
+     * by that much every turn. */
     {.name = "u_far_depth", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_FAR_DEPTH},
     {.name = "u_time", .type = TAM_TYPE_FLOAT, .semantic = TAM_SEMANTIC_TIME,
-     .period = 12.566370614359172f},
+     .period = 12.566370614359172f, .period_exact = 12.566370614359172},
 };
 
 static const tam_texture_desc k_textures[] = {

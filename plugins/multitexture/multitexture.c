@@ -11,13 +11,14 @@ static const tam_pass_desc k_passes[] = {
 static const tam_uniform_desc k_uniforms[] = {
     {.name = "u_model_view_projection", .type = TAM_TYPE_MAT4,
      .semantic = TAM_SEMANTIC_MODEL_VIEW_PROJECTION},
-    /* gl_TextureMatrix[0] and [1]: scale and offset per unit; offsets reduced modulo 1. */
+    /* gl_TextureMatrix[0] and [1]: scale and offset per unit; offsets reduced modulo 1 where
+     * their texture repeats (2 where it mirrors, not at all where it clamps). */
     {.name = "u_texcoord_scale0", .type = TAM_TYPE_VEC2, .default_value = {1.0f, 1.0f},
      .min_value = -1024.0f, .max_value = 1024.0f},
-    {.name = "u_texcoord_offset0", .type = TAM_TYPE_VEC2, .period = 1.0f},
+    {.name = "u_texcoord_offset0", .type = TAM_TYPE_VEC2, .period = 1.0f, .period_sampler = "tex1"},
     {.name = "u_texcoord_scale1", .type = TAM_TYPE_VEC2, .default_value = {1.0f, 1.0f},
      .min_value = -1024.0f, .max_value = 1024.0f},
-    {.name = "u_texcoord_offset1", .type = TAM_TYPE_VEC2, .period = 1.0f},
+    {.name = "u_texcoord_offset1", .type = TAM_TYPE_VEC2, .period = 1.0f, .period_sampler = "tex2"},
 };
 
 static const tam_texture_desc k_textures[] = {

@@ -1,7 +1,7 @@
 # Deliberately broken (and a few good) test plugins, built as MODULE libraries beside the tests.
 set(test_plugin_dir ${CMAKE_BINARY_DIR}/test_plugins)
 foreach(plugin wrong_abi small_struct no_entry refuses_host name_mismatch bad_descriptor
-               failing_describe pulse bad_update before_reference two_layers misbehaving)
+               failing_describe pulse bad_update before_reference two_layers misbehaving uniform_probe)
   tamarin_add_plugin(test_plugin_${plugin} SOURCES plugins/${plugin}.c OUTPUT_DIR ${test_plugin_dir})
   set_target_properties(test_plugin_${plugin} PROPERTIES OUTPUT_NAME ${plugin})
   list(APPEND test_plugins test_plugin_${plugin})

@@ -205,10 +205,10 @@ TEST_F(PluginUpdate, UpdateSetsDeclaredValueUniforms) {
     tam_frame frame{sizeof(tam_frame), 0, 0.0, 0.0, 64, 64};
     ASSERT_TRUE((*instance)->update(frame).ok());
     ASSERT_EQ((*instance)->values().count("u_tint"), 1u);
-    EXPECT_FLOAT_EQ((*instance)->values().at("u_tint")[0], 1.0f);  // 0.5 + 0.5·cos 0
+    EXPECT_DOUBLE_EQ((*instance)->values().at("u_tint")[0], 1.0);  // 0.5 + 0.5·cos 0
     frame.time = 3.14159265358979;
     ASSERT_TRUE((*instance)->update(frame).ok());
-    EXPECT_NEAR((*instance)->values().at("u_tint")[0], 0.0f, 1e-6);
+    EXPECT_NEAR((*instance)->values().at("u_tint")[0], 0.0, 1e-6);
 }
 
 TEST_F(PluginUpdate, UndeclaredUniformIsRefusedByTheSink) {

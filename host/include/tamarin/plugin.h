@@ -93,6 +93,37 @@ typedef enum tam_uniform_type {
     TAM_TYPE_IVEC4,
     TAM_TYPE_MAT3,
     TAM_TYPE_MAT4,
+    /* Appended: every other type a GLSL uniform can have. Matrices are named columns x rows
+     * as in GLSL (mat2x3: two columns of three). Double types need GL_ARB_gpu_shader_fp64 (GL
+     * 4.0); bool takes int values (0 = false). */
+    TAM_TYPE_BOOL,
+    TAM_TYPE_BVEC2,
+    TAM_TYPE_BVEC3,
+    TAM_TYPE_BVEC4,
+    TAM_TYPE_UINT,
+    TAM_TYPE_UVEC2,
+    TAM_TYPE_UVEC3,
+    TAM_TYPE_UVEC4,
+    TAM_TYPE_DOUBLE,
+    TAM_TYPE_DVEC2,
+    TAM_TYPE_DVEC3,
+    TAM_TYPE_DVEC4,
+    TAM_TYPE_MAT2,
+    TAM_TYPE_MAT2X3,
+    TAM_TYPE_MAT2X4,
+    TAM_TYPE_MAT3X2,
+    TAM_TYPE_MAT3X4,
+    TAM_TYPE_MAT4X2,
+    TAM_TYPE_MAT4X3,
+    TAM_TYPE_DMAT2,
+    TAM_TYPE_DMAT3,
+    TAM_TYPE_DMAT4,
+    TAM_TYPE_DMAT2X3,
+    TAM_TYPE_DMAT2X4,
+    TAM_TYPE_DMAT3X2,
+    TAM_TYPE_DMAT3X4,
+    TAM_TYPE_DMAT4X2,
+    TAM_TYPE_DMAT4X3,
     TAM_TYPE_COUNT_
 } tam_uniform_type;
 
@@ -138,6 +169,26 @@ typedef struct tam_uniform_desc {
      * sub-millisecond steps) and value uniforms such as texture offsets under repeat wrap
      * (an offset of 1e5 + 0.25 reaches the shader as 0.25). */
     float period;
+    /* Appended 2026-12-21 (0 in each = as before). */
+    uint32_t reserved0;         /* the v1 tail padding; 0 */
+    /* 0 = not an array. Else the GLSL array's length (`uniform vec2 Offset[9]` -> 9); the
+     * default then needs `defaults`, which holds every element. */
+    uint32_t array_length;
+    /* 0 = default_value. Else the default as doubles, which hold every float, int, uint and
+     * bool exactly (default_value's floats cannot: 1270617403 is not a float): every component
+     * of every element in GLSL order (column-major, element after element), default_count of
+     * them = components of the type x max(array_length, 1). */
+    const double* defaults;
+    uint32_t default_count;
+    uint32_t reserved1;         /* 0 */
+    /* 0 = period. Else the period in double: 4*pi itself, not 4*pi rounded to a float, whose
+     * error grows with every period (at t = 1e5 s it is 2.8e-3 rad, no better than float time). */
+    double period_exact;
+    /* 0 = the period is the value's own (an angle, a time of day): always reduced. Else the
+     * sampler whose coordinates the value offsets: the period then holds only while that slot
+     * wraps, so the host reduces modulo the period under repeat, twice the period under
+     * mirror, and not at all under clamp (an offset of 1.6 clamps unlike 0.6). */
+    const char* period_sampler;
 } tam_uniform_desc;
 
 typedef enum tam_texture_kind {
@@ -328,6 +379,12 @@ typedef struct tam_uniform_sink_api {
      * the other tables, because v1 plugins read set_floats at offset 0. Functions appended
      * later are called only where struct_size covers them. */
     uint32_t struct_size;
+    /* Appended: set a value uniform of any type from doubles, exact for int, uint, bool and
+     * double types (set_floats rounds 1270617403 to 1270617344). `count` is every component of
+     * every element: components of the type x max(array_length, 1). Read only where
+     * struct_size covers it. */
+    tam_result (*set_doubles)(tam_uniform_sink* sink, const char* name, const double* values,
+                              uint32_t count);
 } tam_uniform_sink_api;
 
 /* [SECTION] Reference shading (optional)
@@ -358,7 +415,9 @@ typedef struct tam_reference_api {
     /* The environment seen in a world direction, evaluated exactly (not through any map). */
     tam_result (*environment)(tam_reference_context* ctx, const double direction[3],
                               double out_rgb[3]);
-    /* A value uniform as the technique runs it: the plugin's default, then the workspace's. */
+    /* A value uniform as the technique runs it: the plugin's default, then the workspace's,
+     * as the plan the renderer uses resolved them (periodic values reduced). `count` is at most
+     * every component of every element; an array's elements follow each other. */
     tam_result (*uniform)(tam_reference_context* ctx, const char* name, double* out,
                           uint32_t count);
 } tam_reference_api;
@@ -431,6 +490,16 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               _RENDER_TARGETS, which also write the element sizes.
  *               Before: TAM_SET_TECHNIQUE(out, …); return TAM_OK;
  *               After:  return TAM_SET_TECHNIQUE(out, …);
+ * 2026-12-21  v1 kept, appended only:
+ *             - tam_uniform_type: bool/bvec, uint/uvec, double/dvec, mat2 and every non-square
+ *               matrix, dmat*. Before: a mat2 or uint uniform could not be declared.
+ *             - tam_uniform_desc: reserved0, array_length, defaults + default_count (exact
+ *               double defaults, arrays), reserved1, period_exact (double period),
+ *               period_sampler (the reduction only where the sampler's wrap makes it exact).
+ *               Before: .default_value = {3.0f}, .period = 12.566371f.
+ *               After:  .defaults = k_default, .default_count = 1 (k_default[] = {1270617403.0}),
+ *                       .period_exact = 4.0 * 3.14159265358979323846.
+ *             - tam_uniform_sink_api: set_doubles, after struct_size.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,
