@@ -48,14 +48,16 @@ ProgramReflection reflect_program(GLuint program) {
     }
     glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
     for (GLint i = 0; i < count; ++i) {
-        const GLenum props[] = {GL_NAME_LENGTH, GL_TYPE, GL_ARRAY_SIZE, GL_LOCATION, GL_BLOCK_INDEX};
-        GLint values[5] = {0, 0, 1, -1, -1};
-        glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 5, props, 5, nullptr,
+        const GLenum props[] = {GL_NAME_LENGTH, GL_TYPE, GL_ARRAY_SIZE, GL_LOCATION, GL_BLOCK_INDEX,
+                                GL_REFERENCED_BY_VERTEX_SHADER, GL_REFERENCED_BY_FRAGMENT_SHADER};
+        GLint values[7] = {0, 0, 1, -1, -1, 0, 0};
+        glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 7, props, 7, nullptr,
                                values);
         if (values[4] != -1) continue;  // uniform blocks are bound as blocks, not here
         out.uniforms.push_back({strip_array_suffix(resource_name(program, GL_UNIFORM,
                                                                  static_cast<GLuint>(i), values[0])),
-                                static_cast<GLenum>(values[1]), values[2], values[3]});
+                                static_cast<GLenum>(values[1]), values[2], values[3], values[5] != 0,
+                                values[6] != 0});
     }
     return out;
 }
@@ -90,6 +92,26 @@ const char* glsl_type_name(GLenum type) {
         case GL_FLOAT_MAT2: return "mat2";
         case GL_FLOAT_MAT3: return "mat3";
         case GL_FLOAT_MAT4: return "mat4";
+        case GL_FLOAT_MAT2x3: return "mat2x3";
+        case GL_FLOAT_MAT2x4: return "mat2x4";
+        case GL_FLOAT_MAT3x2: return "mat3x2";
+        case GL_FLOAT_MAT3x4: return "mat3x4";
+        case GL_FLOAT_MAT4x2: return "mat4x2";
+        case GL_FLOAT_MAT4x3: return "mat4x3";
+        case GL_BOOL_VEC2: return "bvec2";
+        case GL_BOOL_VEC3: return "bvec3";
+        case GL_BOOL_VEC4: return "bvec4";
+        case GL_UNSIGNED_INT: return "uint";
+        case GL_UNSIGNED_INT_VEC2: return "uvec2";
+        case GL_UNSIGNED_INT_VEC3: return "uvec3";
+        case GL_UNSIGNED_INT_VEC4: return "uvec4";
+        case GL_DOUBLE: return "double";
+        case GL_DOUBLE_VEC2: return "dvec2";
+        case GL_DOUBLE_VEC3: return "dvec3";
+        case GL_DOUBLE_VEC4: return "dvec4";
+        case GL_DOUBLE_MAT2: return "dmat2";
+        case GL_DOUBLE_MAT3: return "dmat3";
+        case GL_DOUBLE_MAT4: return "dmat4";
         case GL_SAMPLER_2D: return "sampler2D";
         case GL_SAMPLER_CUBE: return "samplerCube";
         case GL_SAMPLER_3D: return "sampler3D";

@@ -22,6 +22,8 @@ struct ActiveUniform {
     GLenum type = 0;
     GLint array_size = 1;
     GLint location = -1;  // -1 for built-in state (gl_ModelViewMatrix …)
+    bool in_vertex = false;    // referenced by the vertex stage (messages name that file)
+    bool in_fragment = false;
     bool is_builtin() const { return name.rfind("gl_", 0) == 0; }
 };
 

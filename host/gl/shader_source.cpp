@@ -228,7 +228,8 @@ bool has_version_directive(const std::string& text) {
 Expected<ShaderSource> preprocess_shader_text(const std::string& text, const std::string& display,
                                               const fs::path& folder,
                                               const std::vector<fs::path>& include_dirs,
-                                              int assumed_version, const std::vector<fs::path>& roots) {
+                                              int assumed_version, const std::vector<fs::path>& roots,
+                                              bool assumed_compatibility) {
     ShaderSource out;
     out.compatibility = true;  // no #version means GLSL 1.10
     const bool versionless = !has_version_directive(text);
@@ -241,23 +242,26 @@ Expected<ShaderSource> preprocess_shader_text(const std::string& text, const std
     auto status = preprocessor.expand(std::move(root));
     if (!status) return status.error();
     if (versionless && assumed_version > 0) {
-        out.text = "#version " + std::to_string(assumed_version) + "\n" +
+        const bool profile = assumed_compatibility && assumed_version >= 150;
+        out.text = "#version " + std::to_string(assumed_version) + (profile ? " compatibility" : "") + "\n" +
                    line_directive(1, 0, assumed_version) + out.text;
-        out.compatibility = assumed_version < 150;
+        out.compatibility = assumed_version < 150 || profile;
     }
     return out;
 }
 
 Expected<ShaderSource> load_shader_source(const fs::path& file, const std::string& display,
                                           const std::vector<fs::path>& include_dirs,
-                                          int assumed_version, const std::vector<fs::path>& roots) {
+                                          int assumed_version, const std::vector<fs::path>& roots,
+                                          bool assumed_compatibility) {
     auto text = read_file_contents(file, FileLimits{k_max_shader_file_bytes, roots});
     if (!text) {
         Diagnostic d = text.error();
         d.file = display;
         return d;
     }
-    auto source = preprocess_shader_text(*text, display, file.parent_path(), include_dirs, assumed_version, roots);
+    auto source = preprocess_shader_text(*text, display, file.parent_path(), include_dirs, assumed_version, roots,
+                                         assumed_compatibility);
     if (!source) return source.error();
     source->dependencies.insert(source->dependencies.begin(), fs::weakly_canonical(file));
     return source;

@@ -35,17 +35,21 @@ constexpr std::size_t k_max_include_depth = 32;
 //
 // `assumed_version` (when not 0) is the #version put in front of a file that has none, with a
 // #line so line numbers stay the file's own; the file's text itself is never changed.
+// `assumed_compatibility` adds the compatibility profile (150 and later; before 150 there is
+// no profile and the text needs a compatibility context anyway).
 Expected<ShaderSource> load_shader_source(const std::filesystem::path& file,
                                           const std::string& display,
                                           const std::vector<std::filesystem::path>& include_dirs,
                                           int assumed_version = 0,
-                                          const std::vector<std::filesystem::path>& roots = {});
+                                          const std::vector<std::filesystem::path>& roots = {},
+                                          bool assumed_compatibility = false);
 
 // The same from text already in memory (tests, generated shaders).
 Expected<ShaderSource> preprocess_shader_text(const std::string& text, const std::string& display,
                                               const std::filesystem::path& folder,
                                               const std::vector<std::filesystem::path>& include_dirs,
                                               int assumed_version = 0,
-                                              const std::vector<std::filesystem::path>& roots = {});
+                                              const std::vector<std::filesystem::path>& roots = {},
+                                              bool assumed_compatibility = false);
 
 }  // namespace tamarin::gl

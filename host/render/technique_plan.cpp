@@ -29,9 +29,18 @@ std::string display_path(const fs::path& file) {
     return file.string();
 }
 
+std::vector<const gl::ShaderSource*> PassPlan::sources() const {
+    std::vector<const gl::ShaderSource*> out{&vertex};
+    for (const auto& s : extra_vertex) out.push_back(&s);
+    out.push_back(&fragment);
+    for (const auto& s : extra_fragment) out.push_back(&s);
+    return out;
+}
+
 bool TechniquePlan::needs_compatibility() const {
     for (const auto& pass : passes)
-        if (pass.vertex.compatibility || pass.fragment.compatibility) return true;
+        for (const auto* source : pass.sources())
+            if (source->compatibility) return true;
     return false;
 }
 
@@ -43,10 +52,9 @@ const PlannedValue* TechniquePlan::find_value(const std::string& name) const {
 
 std::vector<fs::path> TechniquePlan::dependencies() const {
     std::vector<fs::path> files;
-    for (const auto& pass : passes) {
-        files.insert(files.end(), pass.vertex.dependencies.begin(), pass.vertex.dependencies.end());
-        files.insert(files.end(), pass.fragment.dependencies.begin(), pass.fragment.dependencies.end());
-    }
+    for (const auto& pass : passes)
+        for (const auto* source : pass.sources())
+            files.insert(files.end(), source->dependencies.begin(), source->dependencies.end());
     return files;
 }
 
@@ -121,7 +129,7 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
     }
     for (std::size_t i = 0; i < plan.description.passes.size(); ++i) {
         const PassDescription& pass = plan.description.passes[i];
-        PassPlan pass_plan{pass, {}, {}};
+        PassPlan pass_plan{pass, {}, {}, {}, {}};
         const auto load = [&](const std::optional<fs::path>& override_file,
                               const std::string& library_file, const char* field,
                               gl::ShaderSource& out) -> Status {
@@ -135,7 +143,7 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
                 file = *found;
             }
             auto source = gl::load_shader_source(file, display_path(file), shader_dirs,
-                                                 entry.assume_version, roots);
+                                                 entry.assume_version, roots, entry.assume_compatibility);
             if (!source) return source.error();
             out = std::move(*source);
             return ok_status();
@@ -144,6 +152,12 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
             return s.error();
         if (auto s = load(entry.fragment, pass.fragment_shader, "fragment_shader", pass_plan.fragment); !s)
             return s.error();
+        for (std::size_t k = 0; i == 0 && k < entry.extra_vertex.size(); ++k)
+            if (auto s = load(entry.extra_vertex[k], "", "vertex", pass_plan.extra_vertex.emplace_back()); !s)
+                return s.error();
+        for (std::size_t k = 0; i == 0 && k < entry.extra_fragment.size(); ++k)
+            if (auto s = load(entry.extra_fragment[k], "", "fragment", pass_plan.extra_fragment.emplace_back()); !s)
+                return s.error();
         plan.passes.push_back(std::move(pass_plan));
     }
     return plan;

@@ -24,6 +24,11 @@ struct PassPlan {
     PassDescription pass;
     gl::ShaderSource vertex;
     gl::ShaderSource fragment;
+    // Further shaders of each stage linked into the same program (the workspace's
+    // `vertex = ["common.vert", "main.vert"]`).
+    std::vector<gl::ShaderSource> extra_vertex;
+    std::vector<gl::ShaderSource> extra_fragment;
+    std::vector<const gl::ShaderSource*> sources() const;  // every one of them, vertex first
 };
 
 struct TechniquePlan {

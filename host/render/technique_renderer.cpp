@@ -56,6 +56,7 @@ struct TechniqueRenderer::RenderTarget {
 struct TechniqueRenderer::Pass {
     PassDescription desc;
     std::string display;  // fragment shader path, for messages
+    std::string vertex_display;  // vertex shader path, for messages about what it declares
     gl::Program program;
     gl::ProgramReflection reflection;
     gl::VertexArray vao;
@@ -417,8 +418,11 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     };
 
     for (const auto& pass_plan : p.passes) {
-        auto build = gl::build_program({{GL_VERTEX_SHADER, pass_plan.vertex},
-                                        {GL_FRAGMENT_SHADER, pass_plan.fragment}});
+        std::vector<gl::ShaderStage> stages{{GL_VERTEX_SHADER, pass_plan.vertex}};
+        for (const auto& s : pass_plan.extra_vertex) stages.push_back({GL_VERTEX_SHADER, s});
+        stages.push_back({GL_FRAGMENT_SHADER, pass_plan.fragment});
+        for (const auto& s : pass_plan.extra_fragment) stages.push_back({GL_FRAGMENT_SHADER, s});
+        auto build = gl::build_program(stages);
         report.append(build.diagnostics);
         if (!build.ok()) {
             ok = false;
@@ -427,6 +431,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         auto pass = std::make_unique<Pass>();
         pass->desc = pass_plan.pass;
         pass->display = pass_plan.fragment.files.empty() ? "" : pass_plan.fragment.files[0];
+        pass->vertex_display = pass_plan.vertex.files.empty() ? "" : pass_plan.vertex.files[0];
         pass->program = std::move(build.program);
         pass->reflection = gl::reflect_program(pass->program.name());
         pass->target = pass->desc.target.empty() ? nullptr : find_target(pass->desc.target);
@@ -445,69 +450,86 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         for (const auto& active : pass->reflection.uniforms) {
             if (active.is_builtin()) continue;
             if (gl::is_sampler_type(active.type)) {
-                const TextureDescription* declared = p.description.find_texture(active.name);
-                const TextureBinding* bound = find_texture_binding(p.entry, active.name);
-                const bool cube_sampler = gl::is_cube_sampler_type(active.type);
-                const SourceLocation where = bound ? bound->where : p.entry.where;
-                GLuint texture = 0;
-                std::shared_ptr<const gl::Texture> keep_alive;
-                std::string what;
-                if (!bound && declared && !declared->render_target.empty()) {
-                    RenderTarget* target = find_target(declared->render_target);
-                    if (target == pass->target) {
-                        report.add(Diagnostic::error(pass->display, 0, 0,
-                                                     "pass '" + pass->desc.name + "' samples render target '" +
-                                                         target->desc.name + "' while drawing into it"));
-                        ok = false;
+                // A sampler array binds each element by its own name ("tex[1]"); element 0 and
+                // a plain sampler also by the array's name.
+                const GLint elements = std::max<GLint>(active.array_size, 1);
+                for (GLint element = 0; element < elements; ++element) {
+                    std::string sampler_name = active.name;
+                    GLint sampler_location = active.location;
+                    if (active.array_size > 1) {
+                        const std::string indexed = active.name + "[" + std::to_string(element) + "]";
+                        sampler_location = glGetUniformLocation(pass->program.name(), indexed.c_str());
+                        const bool by_base = element == 0 && !find_texture_binding(p.entry, indexed) &&
+                                             !p.description.find_texture(indexed);
+                        if (!by_base) sampler_name = indexed;
+                    }
+                    const TextureDescription* declared = p.description.find_texture(sampler_name);
+                    const TextureBinding* bound = find_texture_binding(p.entry, sampler_name);
+                    const bool cube_sampler = gl::is_cube_sampler_type(active.type);
+                    const SourceLocation where = bound ? bound->where : p.entry.where;
+                    GLuint texture = 0;
+                    std::shared_ptr<const gl::Texture> keep_alive;
+                    std::string what;
+                    if (!bound && declared && !declared->render_target.empty()) {
+                        RenderTarget* target = find_target(declared->render_target);
+                        if (target == pass->target) {
+                            report.add(Diagnostic::error(pass->display, 0, 0,
+                                                         "pass '" + pass->desc.name + "' samples render target '" +
+                                                             target->desc.name + "' while drawing into it"));
+                            ok = false;
+                            continue;
+                        }
+                        if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
+                            report.add(Diagnostic::error(pass->display, 0, 0,
+                                                         "sampler '" + sampler_name + "' is a " +
+                                                             gl::glsl_type_name(active.type) + " but render target '" +
+                                                             target->desc.name + "' is " +
+                                                             (cube_sampler ? "2D" : "a cube")));
+                            ok = false;
+                            continue;
+                        }
+                        texture = target->color.name();
+                    } else if (auto binding = resolve_sampler_binding(p, sampler_name, workspace)) {
+                        const TextureSource& source = binding->source;
+                        what = source.describe();
+                        if (source.is_cube() != cube_sampler) {
+                            report.add(at(where, "sampler '" + sampler_name + "' is a " +
+                                                     gl::glsl_type_name(active.type) + " in " + pass->display +
+                                                     " but " + what + " is " +
+                                                     (source.is_cube() ? "a cube map" : "a 2D image") +
+                                                     (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
+                                                                     "{ equirect = \"…\" } or { generate = \"environment\", "
+                                                                     "layout = \"cube\" }"
+                                                                   : "")));
+                            ok = false;
+                            continue;
+                        }
+                        auto bound_texture = shared.textures.get(source, binding->sampler);
+                        if (!bound_texture) {
+                            report.add(at(where, "texture '" + sampler_name + "': " +
+                                                     format_diagnostic(bound_texture.error())));
+                            ok = false;
+                            continue;
+                        }
+                        texture = bound_texture->name();
+                        keep_alive = bound_texture->texture;
+                    } else {
+                        report.add(Diagnostic::warning(pass->display, 0, 0,
+                                                       "active sampler '" + sampler_name +
+                                                           "' has no texture: bind one in [technique.textures]"));
                         continue;
                     }
-                    if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
-                        report.add(Diagnostic::error(pass->display, 0, 0,
-                                                     "sampler '" + active.name + "' is a " +
-                                                         gl::glsl_type_name(active.type) + " but render target '" +
-                                                         target->desc.name + "' is " +
-                                                         (cube_sampler ? "2D" : "a cube")));
-                        ok = false;
-                        continue;
-                    }
-                    texture = target->color.name();
-                } else if (auto binding = resolve_sampler_binding(p, active.name, workspace)) {
-                    const TextureSource& source = binding->source;
-                    what = source.describe();
-                    if (source.is_cube() != cube_sampler) {
-                        report.add(at(where, "sampler '" + active.name + "' is a " +
-                                                 gl::glsl_type_name(active.type) + " in " + pass->display +
-                                                 " but " + what + " is " +
-                                                 (source.is_cube() ? "a cube map" : "a 2D image") +
-                                                 (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
-                                                                 "{ equirect = \"…\" } or { generate = \"environment\", "
-                                                                 "layout = \"cube\" }"
-                                                               : "")));
-                        ok = false;
-                        continue;
-                    }
-                    auto bound_texture = shared.textures.get(source, binding->sampler);
-                    if (!bound_texture) {
-                        report.add(at(where, "texture '" + active.name + "': " +
-                                                 format_diagnostic(bound_texture.error())));
-                        ok = false;
-                        continue;
-                    }
-                    texture = bound_texture->name();
-                    keep_alive = bound_texture->texture;
-                } else {
-                    report.add(Diagnostic::warning(pass->display, 0, 0,
-                                                   "active sampler '" + active.name +
-                                                       "' has no texture: bind one in [technique.textures]"));
-                    continue;
+                    pass->samplers.push_back({sampler_name, sampler_location, texture, next_unit, keep_alive});
+                    glProgramUniform1i(pass->program.name(), sampler_location, next_unit);
+                    ++next_unit;
                 }
-                pass->samplers.push_back({active.name, active.location, texture, next_unit, keep_alive});
-                glProgramUniform1i(pass->program.name(), active.location, next_unit);
-                ++next_unit;
                 continue;
             }
             std::vector<UniformSlot> slots;
-            if (!bind_uniform(active, pass->program.name(), p, slots, report, pass->display)) {
+            // Messages name the file that declares it: the vertex shader's when only it reads it.
+            const std::string& declaring = active.in_vertex && !active.in_fragment ? pass->vertex_display
+                                                                                   : pass->display;
+            if (!bind_uniform(active, pass->program.name(), p, slots, report, declaring)) {
                 ok = false;
                 continue;
             }

@@ -604,16 +604,59 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
         name_node = plugin;
     }
 
-    if (const auto* node = table.get("vertex")) technique.vertex = existing_file(*node, "vertex");
-    if (const auto* node = table.get("fragment")) technique.fragment = existing_file(*node, "fragment");
+    // A file, or several files of one stage linked into one program.
+    const auto stage_files = [&](const char* key, std::optional<fs::path>& first, std::vector<fs::path>& extra) {
+        const auto* node = table.get(key);
+        if (!node) return;
+        const auto* array = node->as_array();
+        if (!array) {
+            first = existing_file(*node, key);
+            return;
+        }
+        if (array->empty() || array->size() > 16) {
+            error(*node, "'" + std::string(key) + "' must be a file or an array of 1 to 16 files, got " +
+                             std::to_string(array->size()));
+            return;
+        }
+        for (std::size_t i = 0; i < array->size(); ++i) {
+            auto file = existing_file(*array->get(i), key);
+            if (!file) return;
+            if (i == 0) first = std::move(*file);
+            else extra.push_back(std::move(*file));
+        }
+    };
+    stage_files("vertex", technique.vertex, technique.extra_vertex);
+    stage_files("fragment", technique.fragment, technique.extra_fragment);
     if (const auto* node = table.get("assume_version")) {
-        if (node->is_integer()) {
-            const auto v = node->value<int64_t>().value_or(0);
-            if (v == 110 || v == 120) technique.assume_version = static_cast<int>(v);
-            else error(*node, "'assume_version' must be 110 or 120 (legacy GLSL without #version), got " +
-                                  std::to_string(v));
+        // Every desktop GLSL version; from 150 on with a profile, core when unsaid as GLSL has it.
+        static constexpr int k_versions[] = {110, 120, 130, 140, 150, 330, 400, 410, 420, 430, 440, 450, 460};
+        const std::string expected = "'assume_version' must be a desktop GLSL version (110, 120, 130, 140, 150, "
+                                     "330, 400 … 460), optionally with a profile from 150 on: 330 or "
+                                     "\"330 compatibility\"";
+        std::optional<int64_t> number;
+        std::string profile;
+        if (node->is_integer()) number = node->value<int64_t>();
+        else if (const auto* text = node->as_string()) {
+            const std::string s = text->get();
+            const std::size_t space = s.find(' ');
+            const std::string digits = s.substr(0, space);
+            if (!digits.empty() && digits.size() <= 3 && digits.find_first_not_of("0123456789") == std::string::npos)
+                number = std::stoll(digits);
+            if (space != std::string::npos) profile = s.substr(space + 1);
+        }
+        if (!number) {
+            error(*node, expected + ", got " + (node->is_string() ? "'" + node->value<std::string>().value_or("") + "'"
+                                                                  : std::string(type_name(*node))));
+        } else if (std::find(std::begin(k_versions), std::end(k_versions), *number) == std::end(k_versions)) {
+            error(*node, expected + ", got " + std::to_string(*number));
+        } else if (!profile.empty() && profile != "core" && profile != "compatibility") {
+            error(*node, "'assume_version': the profile must be 'core' or 'compatibility', got '" + profile + "'");
+        } else if (!profile.empty() && *number < 150) {
+            error(*node, "'assume_version': GLSL " + std::to_string(*number) +
+                             " has no profiles (they start at 150); write " + std::to_string(*number));
         } else {
-            error(*node, std::string("'assume_version' must be an integer, got ") + type_name(*node));
+            technique.assume_version = static_cast<int>(*number);
+            technique.assume_compatibility = profile == "compatibility";
         }
     }
     if (const auto* node = table.get("textures"))
@@ -775,10 +818,16 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
 // "l.position"), an array of tables an array of structs ("lights[2].color").
 void ManifestReader::read_uniforms(const toml::table& table, std::vector<UniformSetting>& uniforms) {
     constexpr std::size_t k_max_numbers = 65536;  // 4096 elements of a mat4
+    std::size_t leaf_depth = 0;  // where the first number was: every number must be as deep
     const auto flatten = [&](const auto& self, const toml::node& node, const std::string& name,
                              std::vector<double>& values, std::vector<std::size_t>& shape,
                              std::size_t depth) -> bool {
         if (const auto* array = node.as_array()) {
+            if (!values.empty() && depth >= leaf_depth) {
+                error(node, "'" + name + "': the nested arrays must all have the same depth; expected a number here, "
+                                         "got an array");
+                return false;
+            }
             if (array->empty()) {
                 error(node, "'" + name + "' must not be an empty array");
                 return false;
@@ -793,7 +842,8 @@ void ManifestReader::read_uniforms(const toml::table& table, std::vector<Uniform
                 if (!self(self, *array->get(i), name, values, shape, depth + 1)) return false;
             return true;
         }
-        if (depth < shape.size()) {
+        if (values.empty()) leaf_depth = depth;
+        if (depth < shape.size() || depth != leaf_depth) {
             error(node, "'" + name + "': the nested arrays must all have the same depth; expected an array here, got " +
                             type_name(node));
             return false;

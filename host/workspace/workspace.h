@@ -140,9 +140,14 @@ struct TechniqueDesc {
     std::string plugin;                  // plugin name, found on the plugin path
     std::optional<std::filesystem::path> vertex;   // overrides of the first pass, resolved
     std::optional<std::filesystem::path> fragment;
+    // `vertex = ["common.vert", "main.vert"]`: the files after the first, compiled as further
+    // shaders of the same stage and linked into the one program (GLSL allows it; one has main).
+    std::vector<std::filesystem::path> extra_vertex;
+    std::vector<std::filesystem::path> extra_fragment;
     // The #version assumed for shader files that have none (0 = GLSL's own rule: 110). The
     // thesis's cube-map shader divides a vec3 by the int 2, which 1.10 forbids and 1.20 allows.
     int assume_version = 0;
+    bool assume_compatibility = false;   // "150 compatibility" and later: the profile too
     std::vector<TextureBinding> textures;
     std::vector<UniformSetting> uniforms;
     std::vector<SemanticBinding> semantics;

@@ -31,8 +31,12 @@ protected:
         EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
         if (!workspace) return nullptr;
         auto plan = plan_workspace(std::move(*workspace), m_plugins, m_library, "");
-        EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
-        if (!plan) return nullptr;
+        // Values for declared uniforms are checked by the plan, before any GL: its error is
+        // reported like the renderer's.
+        if (!plan) {
+            m_report.add(plan.error());
+            return nullptr;
+        }
         return WorkspaceRenderer::create(std::move(*plan), 64, 64, FramePrecision::srgb8, m_report);
     }
 

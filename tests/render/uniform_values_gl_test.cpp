@@ -331,3 +331,106 @@ TEST_F(UniformValues, LargeTimesKeepTheirPhaseThroughTheDoublePeriod) {
 
 }  // namespace
 }  // namespace tamarin
+
+namespace tamarin {
+namespace {
+
+// [SECTION] Shaders as GLSL allows them: several files per stage, any desktop #version assumed,
+// sampler arrays, and messages that name the stage's file.
+
+const char* const k_green_if = "  c = ok ? vec4(0.0, 1.0, 0.0, 1.0) : vec4(1.0, 0.0, 0.0, 1.0);\n";
+
+bool all_green(const Image& image) {
+    for (std::size_t p = 0; p < image.pixels.size(); p += 3)
+        if (!(image.pixels[p] < 10 && image.pixels[p + 1] > 245)) return false;
+    return true;
+}
+
+TEST_F(UniformValues, SeveralFilesOfOneStageAreLinkedIntoOneProgram) {
+    write("common.frag", "#version 450 core\nuniform uint u_large;\nbool big_is_right() { return u_large == 3000000000u; }\n");
+    write("main.frag", std::string("#version 450 core\nbool big_is_right();\nout vec4 c;\nvoid main() {\n  bool ok = big_is_right();\n") +
+                           k_green_if + "}\n");
+    auto renderer = build("[[technique]]\nplugin = \"uniform_probe\"\nfragment = [\"common.frag\", \"main.frag\"]\n"
+                          "[technique.uniforms]\nu_large = 3000000000\n");
+    ASSERT_NE(renderer, nullptr) << report_text();
+    auto image = renderer->render_image(0, {0, 0.0, 0.0});
+    ASSERT_TRUE(image.ok());
+    EXPECT_TRUE(all_green(*image));
+}
+
+TEST_F(UniformValues, AssumeVersionCoversEveryDesktopVersionAndItsProfile) {
+    // Without a #version line: uint needs 1.30, double 4.00; gl_FragColor needs compatibility.
+    write("uint.frag", std::string("uniform uint u;\nout vec4 c;\nvoid main() {\n  bool ok = u == 3000000000u;\n") + k_green_if + "}\n");
+    write("double.frag", std::string("uniform double d;\nout vec4 c;\nvoid main() {\n  bool ok = d == 0.1lf;\n") + k_green_if + "}\n");
+    write("legacy.frag", "uniform uint u;\nvoid main() { gl_FragColor = u == 3000000000u ? vec4(0.0, 1.0, 0.0, 1.0) : vec4(1.0, 0.0, 0.0, 1.0); }\n");
+    const auto technique = [](const std::string& name, const std::string& file, const std::string& version,
+                              const std::string& value) {
+        return "[[technique]]\nplugin = \"uniform_probe\"\nname = \"" + name + "\"\nfragment = \"" + file +
+               "\"\nassume_version = " + version + "\n[technique.uniforms]\n" + value + "\n";
+    };
+    auto renderer = build(technique("v130", "uint.frag", "130", "u = 3000000000") +
+                          technique("v330", "uint.frag", "330", "u = 3000000000") +
+                          technique("v400", "double.frag", "400", "d = 0.1") +
+                          technique("v450_core", "double.frag", "\"450 core\"", "d = 0.1") +
+                          technique("v150_compatibility", "legacy.frag", "\"150 compatibility\"", "u = 3000000000"));
+    ASSERT_NE(renderer, nullptr) << report_text();
+    for (std::size_t i = 0; i < renderer->technique_count(); ++i) {
+        auto image = renderer->render_image(i, {0, 0.0, 0.0});
+        ASSERT_TRUE(image.ok());
+        EXPECT_TRUE(all_green(*image)) << renderer->technique(i).name();
+    }
+    EXPECT_FALSE(renderer->technique(1).plan().needs_compatibility());  // 330: core
+    EXPECT_TRUE(renderer->technique(0).plan().needs_compatibility());   // 130: before profiles
+    EXPECT_TRUE(renderer->technique(4).plan().needs_compatibility());   // "150 compatibility"
+
+    // 1.20 has no uint: the version assumed is the one the text is compiled as.
+    auto old = build(technique("v120", "uint.frag", "120", "u = 3000000000"));
+    EXPECT_EQ(old, nullptr);
+    EXPECT_TRUE(reported(Severity::error, "uint.frag:1:")) << report_text();
+}
+
+TEST_F(UniformValues, AnUnknownAssumedVersionIsAnErrorListingTheVersions) {
+    write("workspace.toml", "[[technique]]\nplugin = \"uniform_probe\"\nassume_version = 135\n");
+    auto workspace = load_workspace(m_dir);
+    ASSERT_FALSE(workspace.ok());
+    EXPECT_NE(format_diagnostic(workspace.error()).find("workspace.toml:3:18: error: 'assume_version' must be a desktop "
+                                                        "GLSL version (110, 120, 130, 140, 150, 330, 400 … 460)"),
+              std::string::npos)
+        << format_diagnostic(workspace.error());
+    write("workspace.toml", "[[technique]]\nplugin = \"uniform_probe\"\nassume_version = \"120 compatibility\"\n");
+    auto profiled = load_workspace(m_dir);
+    ASSERT_FALSE(profiled.ok());
+    EXPECT_NE(format_diagnostic(profiled.error()).find("GLSL 120 has no profiles (they start at 150)"), std::string::npos)
+        << format_diagnostic(profiled.error());
+}
+
+TEST_F(UniformValues, AnErrorAboutAVertexUniformNamesTheVertexShader) {
+    write("shift.vert", "#version 450 core\nin vec3 a_position;\nuniform vec3 u_shift;\n"
+                        "void main() { gl_Position = vec4(a_position.xy + u_shift.xy, 0.0, 1.0); }\n");
+    write("plain.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+    auto renderer = build("[[technique]]\nplugin = \"uniform_probe\"\nvertex = \"shift.vert\"\nfragment = \"plain.frag\"\n"
+                          "[technique.uniforms]\nu_shift = [1, 2]\n");
+    EXPECT_EQ(renderer, nullptr);
+    EXPECT_TRUE(reported(Severity::error, "uniform 'u_shift' is a vec3 in " + (m_dir / "shift.vert").string()))
+        << report_text();
+}
+
+TEST_F(UniformValues, EachElementOfASamplerArrayIsBoundByItsName) {
+    write("two.frag", "#version 450 core\nuniform sampler2D texs[2];\nout vec4 c;\n"
+                      "void main() { int k = gl_FragCoord.x < 64.0 ? 0 : 1;\n"
+                      "  c = vec4(texture(texs[k], vec2(0.3, 0.7)).rgb, 1.0); }\n");
+    auto renderer = build("[[technique]]\nplugin = \"uniform_probe\"\nfragment = \"two.frag\"\n[technique.textures]\n"
+                          "\"texs[0]\" = { generate = \"checker\" }\n\"texs[1]\" = { generate = \"gradient\" }\n");
+    ASSERT_NE(renderer, nullptr) << report_text();
+    EXPECT_FALSE(reported(Severity::warning, "has no texture")) << report_text();
+    auto image = renderer->render_image(0, {0, 0.0, 0.0});
+    ASSERT_TRUE(image.ok());
+    const std::size_t left = (4 * 128 + 10) * 3, right = (4 * 128 + 100) * 3;
+    const bool same = std::equal(image->pixels.begin() + static_cast<std::ptrdiff_t>(left),
+                                 image->pixels.begin() + static_cast<std::ptrdiff_t>(left + 3),
+                                 image->pixels.begin() + static_cast<std::ptrdiff_t>(right));
+    EXPECT_FALSE(same) << "texs[0] and texs[1] read the same texture";
+}
+
+}  // namespace
+}  // namespace tamarin

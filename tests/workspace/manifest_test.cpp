@@ -574,12 +574,45 @@ TEST(WorkspaceManifest, UniformValues) {
     EXPECT_EQ(mixed->techniques[0].uniforms[0].values, (std::vector<double>{1, 2.5, 0, 1}));
 
     expect_error(folder, uniform("tint = \"red\""), 4, 8,
-                 "'tint' must be a number, a boolean or an array of 1 to 16 numbers, got string");
-    expect_error(folder, uniform("m = []"), 4, 5, "'m' must be an array of 1 to 16 numbers, got 0");
-    expect_error(folder, uniform("m = [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17]"), 4, 5,
-                 "'m' must be an array of 1 to 16 numbers, got 17");
-    expect_error(folder, uniform("m = [1, [2]]"), 4, 9, "'m' must be an array of 1 to 16 numbers; got array at element 2");
-    expect_error(folder, uniform("m = -inf"), 4, 5, "'m' must be a finite number, got -inf");
+                 "'tint' must be a number, a boolean, an array of them (nested for arrays, e.g. [[-1, -1], [0, -1]]) "
+                 "or a table of struct members, got string");
+    expect_error(folder, uniform("m = []"), 4, 5, "'m' must not be an empty array");
+    expect_error(folder, uniform("m = [[1, 2], [3]]"), 4, 14,
+                 "'m': the nested arrays must all have the same length; expected 2 numbers here, got 1");
+    expect_error(folder, uniform("m = [1, [2]]"), 4, 9,
+                 "'m': the nested arrays must all have the same depth; expected a number here, got an array");
+    expect_error(folder, uniform("m = [[1], 2]"), 4, 11,
+                 "'m': the nested arrays must all have the same depth; expected an array here, got integer");
+    expect_error(folder, uniform("m = -inf"), 4, 5, "'m' must hold finite numbers, got -inf");
+}
+
+TEST(WorkspaceManifest, UniformArraysAndStructsAreFlattenedWithTheirShape) {
+    testing::TempFolder folder;
+    folder.write("workspace.toml", R"([[technique]]
+plugin = "basic_texture"
+[technique.uniforms]
+Offset = [[-1, -1], [0, -1], [1, -1]]
+flat = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18]
+"elem[1]" = 5
+l = { position = [1, 2, 3], power = 4 }
+lights = [{ color = [1, 0, 0] }, { color = [0, 1, 0] }]
+)");
+    auto workspace = load_workspace(folder.path());
+    ASSERT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
+    const auto& u = workspace->techniques[0].uniforms;
+    ASSERT_EQ(u.size(), 7u);
+    EXPECT_EQ(u[0].name, "Offset");
+    EXPECT_EQ(u[0].values, (std::vector<double>{-1, -1, 0, -1, 1, -1}));
+    EXPECT_EQ(u[0].shape, (std::vector<std::size_t>{3, 2}));
+    EXPECT_EQ(u[1].values.size(), 18u);
+    EXPECT_EQ(u[1].shape, (std::vector<std::size_t>{18}));
+    EXPECT_EQ(u[2].name, "elem[1]");
+    EXPECT_EQ(u[3].name, "l.position");
+    EXPECT_EQ(u[4].name, "l.power");
+    EXPECT_EQ(u[4].where.line, 7);
+    EXPECT_EQ(u[5].name, "lights[0].color");
+    EXPECT_EQ(u[6].name, "lights[1].color");
+    EXPECT_EQ(u[6].values, (std::vector<double>{0, 1, 0}));
 }
 
 TEST(WorkspaceManifest, SemanticValues) {
