@@ -416,20 +416,34 @@ TEST_F(UniformValues, AnErrorAboutAVertexUniformNamesTheVertexShader) {
 }
 
 TEST_F(UniformValues, EachElementOfASamplerArrayIsBoundByItsName) {
+    // The left half reads texs[0], the right half texs[1]; each must show what a plain sampler
+    // bound to the same image shows.
     write("two.frag", "#version 450 core\nuniform sampler2D texs[2];\nout vec4 c;\n"
                       "void main() { int k = gl_FragCoord.x < 64.0 ? 0 : 1;\n"
                       "  c = vec4(texture(texs[k], vec2(0.3, 0.7)).rgb, 1.0); }\n");
-    auto renderer = build("[[technique]]\nplugin = \"uniform_probe\"\nfragment = \"two.frag\"\n[technique.textures]\n"
-                          "\"texs[0]\" = { generate = \"checker\" }\n\"texs[1]\" = { generate = \"gradient\" }\n");
+    write("one.frag", "#version 450 core\nuniform sampler2D one;\nout vec4 c;\n"
+                      "void main() { c = vec4(texture(one, vec2(0.3, 0.7)).rgb, 1.0); }\n");
+    auto renderer = build("[[technique]]\nplugin = \"uniform_probe\"\nname = \"array\"\nfragment = \"two.frag\"\n"
+                          "[technique.textures]\n\"texs[0]\" = { generate = \"checker\" }\n\"texs[1]\" = { generate = \"gradient\" }\n"
+                          "[[technique]]\nplugin = \"uniform_probe\"\nname = \"checker\"\nfragment = \"one.frag\"\n"
+                          "[technique.textures]\none = { generate = \"checker\" }\n"
+                          "[[technique]]\nplugin = \"uniform_probe\"\nname = \"gradient\"\nfragment = \"one.frag\"\n"
+                          "[technique.textures]\none = { generate = \"gradient\" }\n");
     ASSERT_NE(renderer, nullptr) << report_text();
     EXPECT_FALSE(reported(Severity::warning, "has no texture")) << report_text();
-    auto image = renderer->render_image(0, {0, 0.0, 0.0});
-    ASSERT_TRUE(image.ok());
-    const std::size_t left = (4 * 128 + 10) * 3, right = (4 * 128 + 100) * 3;
-    const bool same = std::equal(image->pixels.begin() + static_cast<std::ptrdiff_t>(left),
-                                 image->pixels.begin() + static_cast<std::ptrdiff_t>(left + 3),
-                                 image->pixels.begin() + static_cast<std::ptrdiff_t>(right));
-    EXPECT_FALSE(same) << "texs[0] and texs[1] read the same texture";
+    std::vector<Image> images;
+    for (std::size_t i = 0; i < 3; ++i) {
+        auto image = renderer->render_image(i, {0, 0.0, 0.0});
+        ASSERT_TRUE(image.ok());
+        images.push_back(std::move(*image));
+    }
+    const auto pixel = [](const Image& image, int x) {
+        const std::size_t p = static_cast<std::size_t>((4 * image.width + x) * 3);
+        return std::array<int, 3>{image.pixels[p], image.pixels[p + 1], image.pixels[p + 2]};
+    };
+    ASSERT_NE(pixel(images[1], 10), pixel(images[2], 10)) << "the two images must differ at the probe point";
+    EXPECT_EQ(pixel(images[0], 10), pixel(images[1], 10)) << "texs[0] should read the checker";
+    EXPECT_EQ(pixel(images[0], 100), pixel(images[2], 100)) << "texs[1] should read the gradient";
 }
 
 }  // namespace
