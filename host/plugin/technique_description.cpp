@@ -319,7 +319,8 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
             if (u.default_count != expected_count)
                 return v.fail(field + ".default_count",
                               "expected " + std::to_string(expected_count) + " (" +
-                                  std::to_string(component_count(u.type)) + " components of a " +
+                                  std::to_string(component_count(u.type)) +
+                                  (component_count(u.type) == 1 ? " component" : " components") + " of a " +
                                   uniform_type_name(u.type) + " x " + std::to_string(elements) +
                                   " element" + (elements == 1 ? "" : "s") + "), got " +
                                   std::to_string(u.default_count));

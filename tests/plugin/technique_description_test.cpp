@@ -110,6 +110,54 @@ TEST_F(PluginDescriptor, DefaultOutsideRange) {
     EXPECT_NE(error().find("'u_gain'.default_value: expected values within [0"), std::string::npos);
 }
 
+TEST_F(PluginDescriptor, ArrayDefaultsAreExactAndCounted) {
+    static const double weights[] = {0.1, 1270617403.0, 3.0};
+    uniforms[0].name = "u_weights";
+    uniforms[0].type = TAM_TYPE_DOUBLE;
+    uniforms[0].array_length = 3;
+    uniforms[0].defaults = weights;
+    uniforms[0].default_count = 3;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->uniforms[0].array_length, 3u);
+    EXPECT_EQ(result->uniforms[0].default_value, (std::vector<double>{0.1, 1270617403.0, 3.0}));
+
+    uniforms[0].default_count = 2;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_weights'.default_count: expected 3 (1 component of a double x 3 "
+                       "elements), got 2");
+    uniforms[0].default_count = 3;
+    uniforms[0].type = TAM_TYPE_INT;  // 0.1 is not an int
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_weights'.defaults: expected integers for a int, got 0.100000");
+}
+
+TEST_F(PluginDescriptor, APeriodSamplerMustBeATextureOfThePlugin) {
+    uniforms[0].name = "u_offset";
+    uniforms[0].type = TAM_TYPE_VEC2;
+    uniforms[0].period_exact = 1.0;
+    uniforms[0].period_sampler = "texture_that_is_not_there";
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_offset'.period_sampler: expected the name of one of the plugin's "
+                       "textures, got 'texture_that_is_not_there'");
+    uniforms[0].period_exact = 0.0;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_offset'.period_sampler: expected NULL without a period");
+}
+
+TEST_F(PluginDescriptor, TheDoublePeriodWinsOverTheFloatOne) {
+    uniforms[0].name = "u_time";
+    uniforms[0].type = TAM_TYPE_FLOAT;
+    uniforms[0].semantic = TAM_SEMANTIC_TIME;
+    uniforms[0].period = 12.566370614359172f;
+    uniforms[0].period_exact = 12.566370614359172;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->uniforms[0].period, 12.566370614359172);
+}
+
 TEST_F(PluginDescriptor, TextureDefaultImageMustBeKnown) {
     texture.sampler = "tex";
     texture.default_image = "http://example.invalid/x.png";
@@ -178,7 +226,9 @@ TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
     // Appended fields start past the v1 sizeof, never in its tail padding (plugin.h, "How to
     // append a field"): else a struct_size check could not tell a v1 host from a newer one.
     EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, offsetof(tam_texture_desc, default_generator));
+    EXPECT_EQ(TAM_UNIFORM_DESC_V1_SIZE, offsetof(tam_uniform_desc, array_length));  // after reserved0
     EXPECT_EQ(offsetof(tam_uniform_sink_api, struct_size), sizeof(void*));
+    EXPECT_GE(offsetof(tam_uniform_sink_api, set_doubles), offsetof(tam_uniform_sink_api, struct_size) + 4);
     if constexpr (sizeof(void*) == 8) {
         EXPECT_EQ(offsetof(tam_technique_desc, pass_size), 80u);
     }
