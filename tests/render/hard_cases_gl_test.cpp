@@ -92,10 +92,11 @@ TEST_F(HardCases, UnreducedOffsetInFloatIsVisiblyWrong) {
 TEST_F(HardCases, TimeAfterLongRunsKeepsThePeriodicAnimation) {
     // The dynamic cube map's sun turns once per 4π s. At t = 1e5 s a float time has steps of
     // 1/128 s, 4 ms of sun; the host reduces t modulo the period in double, so frame t0 and
-    // frame t0 + 7958 periods (≈ 1e5 s) are the same picture.
+    // frame t0 + 7958 periods (≈ 1e5 s) are the same picture. (This scene is too coarse to
+    // show the error of an unreduced time; uniform_values_gl_test measures it on the phase.)
     auto renderer = build("[[technique]]\nplugin = \"dynamic_cube_map\"\n");
     ASSERT_NE(renderer, nullptr);
-    const double period = static_cast<double>(12.566370614359172f);
+    const double period = 4.0 * 3.14159265358979323846;  // the plugin's period_exact
     const double t0 = 1.234;
     auto early = renderer->render_image(0, {0, t0, 0.0});
     auto late = renderer->render_image(0, {1, t0 + 7958.0 * period, 0.0});
