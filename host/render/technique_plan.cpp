@@ -31,18 +31,32 @@ std::string display_path(const fs::path& file) {
     return file.string();
 }
 
+std::vector<const gl::ShaderSource*> PassPlan::sources() const {
+    std::vector<const gl::ShaderSource*> out{&vertex};
+    for (const auto& s : extra_vertex) out.push_back(&s);
+    out.push_back(&fragment);
+    for (const auto& s : extra_fragment) out.push_back(&s);
+    return out;
+}
+
 bool TechniquePlan::needs_compatibility() const {
     for (const auto& pass : passes)
-        if (pass.vertex.compatibility || pass.fragment.compatibility) return true;
+        for (const auto* source : pass.sources())
+            if (source->compatibility) return true;
     return false;
+}
+
+const PlannedValue* TechniquePlan::find_value(const std::string& name) const {
+    for (const auto& v : values)
+        if (v.name == name) return &v;
+    return nullptr;
 }
 
 std::vector<fs::path> TechniquePlan::dependencies() const {
     std::vector<fs::path> files;
-    for (const auto& pass : passes) {
-        files.insert(files.end(), pass.vertex.dependencies.begin(), pass.vertex.dependencies.end());
-        files.insert(files.end(), pass.fragment.dependencies.begin(), pass.fragment.dependencies.end());
-    }
+    for (const auto& pass : passes)
+        for (const auto* source : pass.sources())
+            files.insert(files.end(), source->dependencies.begin(), source->dependencies.end());
     return files;
 }
 
@@ -144,6 +158,10 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
         return Diagnostic::error(entry.where.file, entry.where.line, entry.where.column,
                                  "technique '" + entry.name + "' has no passes: name a plugin or add a [[technique.pass]]");
 
+    auto values = plan_uniform_values(entry, plan.description);
+    if (!values) return values.error();
+    plan.values = std::move(*values);
+
     const std::string plugin_file = plan.plugin ? plan.plugin->origin().string() : entry.where.file;
     std::vector<fs::path> shader_dirs = plan.plugin ? plan.plugin->shader_dirs() : std::vector<fs::path>{};
     shader_dirs.insert(shader_dirs.end(), library.dirs.begin(), library.dirs.end());
@@ -174,7 +192,7 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
                 file = *found;
             }
             auto source = gl::load_shader_source(file, display_path(file), shader_dirs,
-                                                 entry.assume_version, roots);
+                                                 entry.assume_version, roots, entry.assume_compatibility);
             if (!source) return source.error();
             out = std::move(*source);
             return ok_status();
@@ -188,6 +206,12 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
             if (!mesh) return mesh.error();
             pass_plan.mesh = std::move(*mesh);
         }
+        for (std::size_t k = 0; i == 0 && k < entry.extra_vertex.size(); ++k)
+            if (auto s = load(entry.extra_vertex[k], "", "vertex", pass_plan.extra_vertex.emplace_back()); !s)
+                return s.error();
+        for (std::size_t k = 0; i == 0 && k < entry.extra_fragment.size(); ++k)
+            if (auto s = load(entry.extra_fragment[k], "", "fragment", pass_plan.extra_fragment.emplace_back()); !s)
+                return s.error();
         plan.passes.push_back(std::move(pass_plan));
     }
     if (auto s = plan_sampler_sources(entry, plan.description, *laid, plan.passes); !s) return s.error();

@@ -13,6 +13,7 @@
 #include "gl/shader_source.h"
 #include "plugin/plugin_registry.h"
 #include "scene/mesh.h"
+#include "render/uniform_plan.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {
@@ -43,6 +44,11 @@ struct PassPlan {
     std::map<std::string, SamplerSource> samplers;
     SourceLocation where;              // its [[technique.pass]] entry; empty = the plugin's alone
     const SamplerSource* sampler(const std::string& name) const;
+    // Further shaders of each stage linked into the same program (the workspace's
+    // `vertex = ["common.vert", "main.vert"]`).
+    std::vector<gl::ShaderSource> extra_vertex;
+    std::vector<gl::ShaderSource> extra_fragment;
+    std::vector<const gl::ShaderSource*> sources() const;  // every one of them, vertex first
 };
 
 struct TechniquePlan {
@@ -51,6 +57,9 @@ struct TechniquePlan {
     TechniqueDescription description;       // the plugin's, with the workspace's passes and targets laid over
     std::vector<PassPlan> passes;
     ColorMode color = ColorMode::linear;    // resolved: the manifest's, else by the shaders' GLSL
+    std::vector<PlannedValue> values;       // every value uniform's resolved value
+
+    const PlannedValue* find_value(const std::string& name) const;
 
     bool needs_compatibility() const;
     std::vector<std::filesystem::path> dependencies() const;  // every file the passes read

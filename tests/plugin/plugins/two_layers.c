@@ -19,6 +19,7 @@ static tam_result describe(const tam_host* h, tam_technique_desc* d) {
     d->pass_size = sizeof(tam_pass_desc);  /* the stride of k_passes, as TAM_SET_PASSES writes it */
     d->uniforms = k_uniforms;
     d->uniform_count = sizeof k_uniforms / sizeof k_uniforms[0];
+    d->uniform_size = sizeof(tam_uniform_desc); /* the elements grew after v1: say how big */
     return TAM_OK;
 }
 TEST_PLUGIN_TABLE("two_layers", describe);
