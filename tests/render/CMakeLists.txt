@@ -8,3 +8,6 @@ add_dependencies(render_gl_test test_plugin_pulse test_plugin_two_layers test_pl
 # The plan's pass step: no GL context.
 tamarin_add_test(pass_plan_test SOURCES pass_plan_test.cpp LIBS tamarin::render LABEL unit)
 add_dependencies(pass_plan_test basic_texture dynamic_cube_map)
+
+# The plan's value resolution, without a GL context.
+tamarin_add_test(uniform_plan_test SOURCES uniform_plan_test.cpp LIBS tamarin::render LABEL unit)
