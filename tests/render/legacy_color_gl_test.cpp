@@ -11,6 +11,7 @@
 #include <epoxy/gl.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "headless_gl.h"
@@ -152,7 +153,8 @@ Image raw_gl_render(const Mesh& mesh, const Image& checker) {
 class LegacyColor : public testing::HeadlessGl {
 protected:
     // Tamarin's rendering of the manifest; `mode` receives the plan's resolved colour mode.
-    Image tamarin_render(const std::string& color_line, ColorMode& mode) {
+    Image tamarin_render(const std::string& color_line, ColorMode& mode,
+                         FramePrecision precision = FramePrecision::srgb8) {
         m_folder.write("legacy.vert", k_vert);
         m_folder.write("legacy.frag", k_frag);
         m_folder.write("workspace.toml", manifest(color_line));
@@ -165,7 +167,7 @@ protected:
         if (!plan) return {};
         mode = plan->techniques[0].color;
         Diagnostics report;
-        auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::srgb8, report);
+        auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, precision, report);
         for (const auto& d : report) EXPECT_NE(d.severity, Severity::error) << format_diagnostic(d);
         if (!renderer) return {};
         auto image = renderer->render_image(0, {0, 0.0, 0.0});
@@ -209,6 +211,18 @@ TEST_F(LegacyColor, LinearColourOfTheSameShadersIsNotAPlainContexts) {
     std::size_t differing = 0;
     for (std::size_t i = 0; i < raw.pixels.size(); ++i) differing += tamarin.pixels[i] != raw.pixels[i];
     EXPECT_GT(differing, raw.pixels.size() / 2);
+}
+
+// A float (EXR) frame is linear light everywhere: a legacy frame's stored values are display
+// values, so it is decoded, and its background is the linear value of byte 128's colour.
+TEST_F(LegacyColor, AFloatFrameOfALegacyTechniqueIsLinearLight) {
+    ColorMode mode = ColorMode::linear;
+    const Image frame = tamarin_render("", mode, FramePrecision::float32);
+    ASSERT_FALSE(frame.empty());
+    ASSERT_EQ(frame.type, PixelType::f32);
+    float first = 0.0f;
+    std::memcpy(&first, frame.pixels.data(), sizeof first);
+    EXPECT_NEAR(first, srgb_to_linear(k_clear[0]), 1e-4);
 }
 
 }  // namespace
