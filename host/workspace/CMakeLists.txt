@@ -1,4 +1,4 @@
 tamarin_add_module(workspace
-  SOURCES workspace.cpp path_guard.cpp nearest_word.cpp manifest_limits.cpp
+  SOURCES workspace.cpp path_guard.cpp nearest_word.cpp manifest_limits.cpp manifest_edit.cpp
   PUBLIC_LIBS tamarin::core glm::glm
   PRIVATE_LIBS tomlplusplus::tomlplusplus)
