@@ -334,8 +334,15 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                                  (u.semantic == TAM_SEMANTIC_NONE && u.type >= TAM_TYPE_FLOAT &&
                                   u.type <= TAM_TYPE_VEC4)))
             return v.fail(field + ".period", "a period applies to TIME or to float value uniforms only");
+        constexpr uint32_t known_hints = TAM_WIDGET_COLOR | TAM_WIDGET_LOGARITHMIC | TAM_WIDGET_HIDDEN;
+        if ((u.widget_hints & ~known_hints) != 0)
+            return v.fail(field + ".widget_hints", "expected TAM_WIDGET_* flags, got " + std::to_string(u.widget_hints));
+        if (!std::isfinite(u.widget_step) || u.widget_step < 0.0f)
+            return v.fail(field + ".widget_step", "expected a finite step >= 0 (0 = from the range)");
         UniformDescription uniform;
         uniform.period = u.period;
+        uniform.widget_hints = u.widget_hints;
+        uniform.widget_step = u.widget_step;
         uniform.name = u.name;
         uniform.type = u.type;
         uniform.semantic = u.semantic;

@@ -33,6 +33,8 @@ struct UniformDescription {
     float min_value = 0.0f;
     float max_value = 0.0f;
     double period = 0.0;          // 0 = none
+    std::uint32_t widget_hints = 0;  // TAM_WIDGET_* (the window's panel)
+    float widget_step = 0.0f;        // 0 = from the range
     bool has_range() const { return min_value != 0.0f || max_value != 0.0f; }
 };
 

@@ -169,6 +169,7 @@ private:
     void read_texture(const toml::key& key, const toml::node& node, TextureBinding& binding);
     void read_uniforms(const toml::table& table, std::vector<UniformSetting>& uniforms);
     void read_semantics(const toml::table& table, std::vector<SemanticBinding>& semantics);
+    void read_widgets(const toml::table& table, std::vector<WidgetSetting>& widgets);
     void read_replay(const toml::table& table, ReplayDesc& replay);
     void read_size(const toml::node& node, ReplayDesc& replay);
 
@@ -569,7 +570,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                                     const toml::node*& name_node) {
     check_keys(table, "in [[technique]]",
                {"plugin", "name", "vertex", "fragment", "assume_version", "textures", "uniforms",
-                "semantics", "material", "attributes"});
+                "semantics", "material", "attributes", "widgets"});
     technique.where = location(pos_of(table.source()));
     bool usable = true;
 
@@ -622,6 +623,8 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
         if (const auto* t = table_value(*node, "uniforms")) read_uniforms(*t, technique.uniforms);
     if (const auto* node = table.get("semantics"))
         if (const auto* t = table_value(*node, "semantics")) read_semantics(*t, technique.semantics);
+    if (const auto* node = table.get("widgets"))
+        if (const auto* t = table_value(*node, "widgets")) read_widgets(*t, technique.widgets);
     if (const auto* node = table.get("material"))
         if (const auto* t = table_value(*node, "material")) read_material(*t, technique.material);
     if (const auto* node = table.get("attributes")) {
@@ -766,6 +769,29 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
                                             {"height", TextureData::height},
                                             {"mask", TextureData::mask}};
         if (const auto v = choice(*node_data, "data", kinds)) binding.data = *v;
+    }
+}
+
+void ManifestReader::read_widgets(const toml::table& table, std::vector<WidgetSetting>& widgets) {
+    for (const auto& [key, node] : in_file_order(table)) {
+        WidgetSetting widget;
+        widget.uniform = std::string(key->str());
+        widget.where = location(pos_of(key->source()));
+        const auto* fields = table_value(*node, widget.uniform);
+        if (!fields) continue;
+        check_keys(*fields, "in widget '" + widget.uniform + "'", {"color", "min", "max", "step", "log", "hidden"});
+        if (const auto* n = fields->get("color")) widget.color = boolean_value(*n, "color");
+        if (const auto* n = fields->get("log")) widget.logarithmic = boolean_value(*n, "log");
+        if (const auto* n = fields->get("hidden")) widget.hidden = boolean_value(*n, "hidden");
+        if (const auto* n = fields->get("min")) widget.min = number_value(*n, "min");
+        if (const auto* n = fields->get("max")) widget.max = number_value(*n, "max");
+        if (const auto* n = fields->get("step")) widget.step = positive(*n, "step");
+        if (widget.min && widget.max && *widget.min > *widget.max) {
+            error(*node, "widget '" + widget.uniform + "': expected min <= max, got min " + number_text(*fields->get("min")) +
+                             " and max " + number_text(*fields->get("max")));
+            continue;
+        }
+        widgets.push_back(std::move(widget));
     }
 }
 

@@ -115,6 +115,15 @@ struct UniformSetting {
     SourceLocation where;
 };
 
+// How the window's panel edits one uniform ([technique.widgets] name = { color = true, min = 0,
+// max = 2, step = 0.01, log = true, hidden = true }): each field set overrides the plugin's hint.
+struct WidgetSetting {
+    std::string uniform;
+    std::optional<bool> color, logarithmic, hidden;
+    std::optional<double> min, max, step;
+    SourceLocation where;
+};
+
 // Binds a uniform name the shader uses to a host semantic (RenderMonkey's predefined variables).
 struct SemanticBinding {
     std::string uniform;
@@ -140,6 +149,7 @@ struct TechniqueDesc {
     int assume_version = 0;
     std::vector<TextureBinding> textures;
     std::vector<UniformSetting> uniforms;
+    std::vector<WidgetSetting> widgets;  // the window's panel only; replay ignores them
     std::vector<SemanticBinding> semantics;
     // Vertex input name -> mesh stream ("position", "normal", "tangent", "texcoord", "color"),
     // for shaders written for other hosts (RenderMonkey's rm_Vertex, Tangent, TexCoord0 …).

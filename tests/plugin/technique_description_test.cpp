@@ -48,6 +48,34 @@ TEST_F(PluginDescriptor, ZeroMeansDefault) {
     EXPECT_FALSE(p.clear_color.has_value());
 }
 
+// The window's panel reads these; an older plugin (a smaller uniform_size) gets zeros.
+TEST_F(PluginDescriptor, WidgetHintsAreReadAndAnOlderUniformSizeLeavesThemZero) {
+    uniforms[0].name = "u_tint";
+    uniforms[0].type = TAM_TYPE_VEC4;
+    uniforms[0].widget_hints = TAM_WIDGET_COLOR | TAM_WIDGET_LOGARITHMIC;
+    uniforms[0].widget_step = 0.5f;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->uniforms[0].widget_hints, TAM_WIDGET_COLOR | TAM_WIDGET_LOGARITHMIC);
+    EXPECT_EQ(result->uniforms[0].widget_step, 0.5f);
+    desc.uniform_size = TAM_UNIFORM_DESC_V1_SIZE;
+    auto v1 = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(v1.ok()) << v1.error().message;
+    EXPECT_EQ(v1->uniforms[0].widget_hints, 0u);
+    EXPECT_EQ(v1->uniforms[0].widget_step, 0.0f);
+}
+
+TEST_F(PluginDescriptor, UnknownWidgetHintsAreRefused) {
+    uniforms[0].name = "u_tint";
+    uniforms[0].type = TAM_TYPE_VEC4;
+    uniforms[0].widget_hints = 1u << 7;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_tint'.widget_hints: expected TAM_WIDGET_* flags, got 128");
+}
+
 TEST_F(PluginDescriptor, NoPasses) {
     desc.pass_count = 0;
     EXPECT_EQ(error(), "plugin 'p': pass_count: expected at least one pass, got 0");
@@ -178,6 +206,7 @@ TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
     // Appended fields start past the v1 sizeof, never in its tail padding (plugin.h, "How to
     // append a field"): else a struct_size check could not tell a v1 host from a newer one.
     EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, offsetof(tam_texture_desc, default_generator));
+    EXPECT_EQ(TAM_UNIFORM_DESC_V1_SIZE, offsetof(tam_uniform_desc, widget_hints));
     EXPECT_EQ(offsetof(tam_uniform_sink_api, struct_size), sizeof(void*));
     if constexpr (sizeof(void*) == 8) {
         EXPECT_EQ(offsetof(tam_technique_desc, pass_size), 80u);

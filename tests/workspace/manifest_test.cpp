@@ -262,6 +262,38 @@ TEST(WorkspaceManifest, MalformedTomlDuplicateKey) {
     EXPECT_EQ(result.error().message.rfind("malformed TOML: ", 0), 0u) << result.error().message;
 }
 
+// The window's panel reads these; each field is optional and overrides the plugin's hint.
+TEST(WorkspaceManifest, WidgetHints) {
+    testing::TempFolder folder;
+    const auto result = load(folder, R"([[technique]]
+plugin = "basic"
+[technique.widgets]
+u_tint = { color = true }
+u_gain = { min = 0.5, max = 4, step = 0.25, log = true, hidden = false }
+)");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    const auto& widgets = result->techniques[0].widgets;
+    ASSERT_EQ(widgets.size(), 2u);
+    EXPECT_EQ(widgets[0].uniform, "u_tint");
+    EXPECT_EQ(widgets[0].color, true);
+    EXPECT_FALSE(widgets[0].min.has_value());
+    EXPECT_EQ(widgets[1].uniform, "u_gain");
+    EXPECT_EQ(widgets[1].min, 0.5);
+    EXPECT_EQ(widgets[1].max, 4.0);
+    EXPECT_EQ(widgets[1].step, 0.25);
+    EXPECT_EQ(widgets[1].logarithmic, true);
+    EXPECT_EQ(widgets[1].hidden, false);
+    EXPECT_EQ(widgets[1].where.line, 5);
+}
+
+TEST(WorkspaceManifest, WidgetHintErrors) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.widgets]\nu = { colour = true }\n"), 4,
+                 7, "unknown key 'colour' in widget 'u'; did you mean 'color'?");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.widgets]\nu = { min = 2, max = 1 }\n"), 4,
+                 5, "widget 'u': expected min <= max, got min 2 and max 1");
+}
+
 TEST(WorkspaceManifest, UnknownKeyWithSuggestion) {
     testing::TempFolder folder;
     const auto result = load(folder, R"(

@@ -138,7 +138,20 @@ typedef struct tam_uniform_desc {
      * sub-millisecond steps) and value uniforms such as texture offsets under repeat wrap
      * (an offset of 1e5 + 0.25 reaches the shader as 0.25). */
     float period;
+    /* The v1 struct's tail padding, named so the fields below start past the v1 sizeof. */
+    uint32_t reserved0;
+    /* Appended: how the window's panel edits a value uniform (the workspace's [technique.widgets]
+     * overrides each). 0 = chosen from the type: checkbox, slider within min/max, else drag. */
+    uint32_t widget_hints;      /* TAM_WIDGET_* flags, or-ed */
+    float widget_step;          /* drag speed per pixel; 0 = a hundredth of the range, or 0.01 */
 } tam_uniform_desc;
+
+/* tam_uniform_desc.widget_hints. */
+enum {
+    TAM_WIDGET_COLOR = 1u << 0,        /* vec3/vec4: a colour picker (vec4 with alpha) */
+    TAM_WIDGET_LOGARITHMIC = 1u << 1,  /* the slider's steps are even in the logarithm */
+    TAM_WIDGET_HIDDEN = 1u << 2        /* not shown in the panel (still set by the workspace) */
+};
 
 typedef enum tam_texture_kind {
     TAM_TEXTURE_2D = 0,         /* default */
@@ -431,6 +444,12 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               _RENDER_TARGETS, which also write the element sizes.
  *               Before: TAM_SET_TECHNIQUE(out, …); return TAM_OK;
  *               After:  return TAM_SET_TECHNIQUE(out, …);
+ * 2026-12-21  v1 kept, appended: tam_uniform_desc.reserved0 (the v1 tail padding), widget_hints
+ *             (TAM_WIDGET_COLOR / _LOGARITHMIC / _HIDDEN) and widget_step, for the window's
+ *             panel. Before/after: a plugin built with the older header (uniform_size = its
+ *             sizeof, or 0 = v1) gets widgets chosen from type and range alone. A plugin that
+ *             fills the arrays by hand must set uniform_size = sizeof(tam_uniform_desc) when
+ *             rebuilt with this header (the TAM_SET_* helpers do); four test plugins did not.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,

@@ -23,6 +23,7 @@ static tam_result describe(const tam_host* h, tam_technique_desc* d) {
     d->pass_count = 1;
     d->uniforms = k_uniforms;
     d->uniform_count = sizeof k_uniforms / sizeof k_uniforms[0];
+    d->uniform_size = sizeof k_uniforms[0];  /* the stride: this header's size */
     d->textures = k_textures;
     d->texture_count = 1;
     return TAM_OK;

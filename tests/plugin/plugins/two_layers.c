@@ -18,6 +18,7 @@ static tam_result describe(const tam_host* h, tam_technique_desc* d) {
     d->pass_count = 2;
     d->uniforms = k_uniforms;
     d->uniform_count = sizeof k_uniforms / sizeof k_uniforms[0];
+    d->uniform_size = sizeof k_uniforms[0];  /* the stride: this header's size */
     return TAM_OK;
 }
 TEST_PLUGIN_TABLE("two_layers", describe);

@@ -35,6 +35,7 @@ static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     out->pass_count = TAM_ARRAY_COUNT(k_passes);
     out->uniforms = k_uniforms;
     out->uniform_count = TAM_ARRAY_COUNT(k_uniforms);
+    out->uniform_size = sizeof k_uniforms[0];  /* the stride: this header's size */
     return TAM_OK;
 }
 
