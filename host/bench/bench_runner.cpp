@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "gl/gpu_timer.h"
 #include "render/texture_library.h"
 #include "render/workspace_renderer.h"
 
@@ -146,19 +147,8 @@ double percentile(std::vector<double> v, double p) {
     return v[lo] + (v[hi] - v[lo]) * (index - static_cast<double>(lo));
 }
 
-// A CPU rasteriser answers GL_TIME_ELAPSED with the time to record the commands, not to run
-// them: llvmpipe (Mesa 22.3) reports 0.002 ms for a 256² frame whose glFinish takes 0.2 ms, and
-// anywhere in between when its threads happen to finish early. Its frames are timed by the
-// wall clock around glFinish, which is what the CPU really spends.
-bool timer_measures_rasterisation() {
-    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    if (!renderer) return false;
-    const std::string name = renderer;
-    for (const char* software : {"llvmpipe", "softpipe", "swrast", "SWR"})
-        if (name.find(software) != std::string::npos) return false;
-    return true;
-}
-
+// A CPU rasteriser's GL_TIME_ELAPSED is not its frame time (gl/gpu_timer.h): its frames are
+// timed by the wall clock around glFinish, which is what the CPU really spends.
 Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int frames, int warm_up_ms) {
     gl::Query query = gl::Query::create();
     std::vector<double> gpu, wall;
@@ -184,7 +174,7 @@ Timing time_frames(TechniqueRenderer& technique, const FrameTarget& target, int 
     }
     Timing t;
     // A driver without a working timer reports zeros; fall back to the wall clock then.
-    t.gpu = timer_measures_rasterisation() && percentile(gpu, 0.5) > 0.0;
+    t.gpu = gl::timer_measures_rasterisation() && percentile(gpu, 0.5) > 0.0;
     const auto& v = t.gpu ? gpu : wall;
     std::vector<double> blocks;
     for (int b = 0; b < k_blocks; ++b) {
