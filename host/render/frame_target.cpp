@@ -43,4 +43,9 @@ void FrameTarget::blit_to_default(int window_width, int window_height) const {
                            window_height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 
+void FrameTarget::blit_to_default(int x, int y, int width, int height) const {
+    glBlitNamedFramebuffer(m_framebuffer.name(), 0, 0, 0, m_width, m_height, x, y, x + width, y + height,
+                           GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
 }  // namespace tamarin

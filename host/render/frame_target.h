@@ -16,6 +16,8 @@ public:
     void bind() const;  // binds the framebuffer, sets the viewport, enables sRGB encoding
     Image read() const; // RGB, top row first
     void blit_to_default(int window_width, int window_height) const;
+    // Into a rectangle of the default framebuffer (pixels, origin at the bottom left).
+    void blit_to_default(int x, int y, int width, int height) const;
 
     int width() const { return m_width; }
     int height() const { return m_height; }

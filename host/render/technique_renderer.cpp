@@ -3,6 +3,7 @@
 // [SECTION] Drawing
 #include "render/technique_renderer.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -759,6 +760,50 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
         return Diagnostic::error("technique '" + name() + "': OpenGL error " + code);
     }
     return ok_status();
+}
+
+// The window's view of the slots: read and written between frames on the render thread.
+std::vector<TechniqueRenderer::UniformState> TechniqueRenderer::uniform_states() const {
+    std::vector<UniformState> states;
+    for (const auto& pass : m_passes)
+        for (const auto& slot : pass->uniforms) {
+            if (std::any_of(states.begin(), states.end(), [&](const UniformState& s) { return s.name == slot.name; }))
+                continue;
+            UniformState state{slot.name, static_cast<unsigned>(slot.gl_type), slot.count, TAM_SEMANTIC_NONE,
+                               slot.plugin_driven, {}};
+            if (slot.source == UniformSlot::Source::semantic) {
+                state.semantic = slot.semantic;
+                for (unsigned k = 0; k < 16; ++k) state.value[k] = slot.last[k];
+            } else {
+                state.value = slot.exact;
+            }
+            states.push_back(std::move(state));
+        }
+    return states;
+}
+
+bool TechniqueRenderer::set_uniform_value(const std::string& name, const std::vector<double>& values) {
+    bool found = false;
+    for (auto& pass : m_passes)
+        for (auto& slot : pass->uniforms) {
+            if (slot.name != name || slot.source != UniformSlot::Source::value || values.size() != slot.count) continue;
+            for (unsigned k = 0; k < slot.count; ++k) {
+                slot.exact[k] = values[k];
+                slot.value[k] = static_cast<float>(slot.period > 0.0 ? reduce_periodic(values[k], slot.period) : values[k]);
+            }
+            found = true;
+        }
+    return found;
+}
+
+std::vector<TechniqueRenderer::TextureView> TechniqueRenderer::texture_views() const {
+    std::vector<TextureView> views;
+    for (const auto& pass : m_passes)
+        for (const auto& sampler : pass->samplers)
+            if (std::none_of(views.begin(), views.end(), [&](const TextureView& v) { return v.name == sampler.name; }))
+                views.push_back({sampler.name, sampler.texture, false});
+    for (const auto& target : m_targets) views.push_back({target->desc.name, target->color.name(), true});
+    return views;
 }
 
 }  // namespace tamarin

@@ -62,6 +62,29 @@ public:
     // every frame.
     std::size_t uniform_slot_count() const;
 
+    // What the window's panel shows and edits (no GL needed to read it). Each uniform once,
+    // from the first pass that reads it.
+    struct UniformState {
+        std::string name;
+        unsigned gl_type = 0;           // GL_FLOAT_VEC3, GL_BOOL, GL_FLOAT_MAT4 …
+        unsigned count = 0;             // components
+        tam_semantic semantic = TAM_SEMANTIC_NONE;  // not NONE: read-only, `value` is the live one
+        bool plugin_driven = false;     // the plugin's update() may override the value
+        std::array<double, 16> value{}; // the workspace's (or tweaked) value; a semantic's last upload
+    };
+    std::vector<UniformState> uniform_states() const;
+    // Sets a value uniform in every pass that reads it, exactly as the same value in the
+    // manifest would (periodic values reduced in double); uploaded by the next render. False
+    // when no pass reads a value uniform of that name with that many components.
+    bool set_uniform_value(const std::string& name, const std::vector<double>& values);
+    // The GL textures the programs sample and the plugin's render targets, for thumbnails.
+    struct TextureView {
+        std::string name;          // sampler name, or the render target's
+        unsigned texture = 0;      // GL texture name, valid while this renderer lives
+        bool render_target = false;
+    };
+    std::vector<TextureView> texture_views() const;
+
     struct UniformSlot;
     struct SamplerSlot;
     struct RenderTarget;
