@@ -46,7 +46,6 @@ std::vector<fs::path> texture_files(const TechniqueDesc& entry) {
     return files;
 }
 
-constexpr int k_default_size = 512;
 
 }  // namespace
 
@@ -113,17 +112,14 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
         live->m_watchers.push_back(std::move(*watcher));
     }
 
-    // A window's size is known before the workspace builds: it opens even when the first build
-    // fails, and shows the error in its title.
-    int width = session.width, height = session.height;
-    if (width <= 0 || height <= 0) {
-        auto peek = load_workspace(live->m_manifest);
-        width = peek ? peek->replay.width : k_default_size;
-        height = peek ? peek->replay.height : k_default_size;
-    }
+    // The window opens before the workspace builds: it shows the build's status, and its
+    // errors when the first build fails.
     GlContextRequest request;
     request.profile = GlProfile::compatibility;
-    auto backend = session.window ? create_window_backend(request, width, height, "Tamarin — " + live->m_root.filename().string())
+    // A window opens at --size, else at a size that suits the monitor (its viewport renders at
+    // whatever size the window then has, beside the panel).
+    auto backend = session.window ? create_window_backend(request, session.width, session.height,
+                                                          "Tamarin — " + live->m_root.filename().string())
                                   : create_headless_backend(request);
     if (!backend) {
         print_diagnostic(backend.error());
@@ -131,6 +127,7 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     }
     live->m_backend = std::move(*backend);
     live->m_backend->make_current();
+    if (live->m_options.before_first_build) live->m_options.before_first_build(*live->m_backend);
     live->reload_workspace(false);
     return live;
 }
@@ -450,6 +447,7 @@ void LiveWorkspace::report(Diagnostic d) {
         replace_all(d.message, copy.string(), library.string());
     }
     if (d.severity == Severity::error && m_first_error.empty()) m_first_error = format_diagnostic(d);
+    if (m_options.on_diagnostic && !m_capture) m_options.on_diagnostic(d);
     if (m_capture) m_capture->push_back(std::move(d));
     else print_diagnostic(d);
 }

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -31,6 +32,11 @@ struct LiveOptions {
     FileWatcherOptions watch;
     std::optional<ShaderLibrary> library;       // default: ShaderLibrary::default_library()
     std::vector<std::filesystem::path> ignore;  // folders whose changes mean nothing (the output)
+    // The window's console: every diagnostic as it is printed (shadow paths already mapped).
+    std::function<void(const Diagnostic&)> on_diagnostic;
+    // Called once the context exists and before the first build, which takes seconds: the
+    // window shows a status line instead of staying black.
+    std::function<void(GlBackend&)> before_first_build;
 };
 
 // What one change set did.

@@ -25,6 +25,9 @@ enum class Key { escape, space, left, right, r, s, other };
 struct WindowCallbacks {
     std::function<void(Key)> on_key;              // key pressed
     std::function<void()> on_refresh;             // window damaged or resized: redraw
+    // Any key, character, button, wheel or pointer motion (drags too): the window's panel
+    // redraws to follow it, since its widgets react to what the host's keys ignore.
+    std::function<void()> on_input;
 };
 
 struct PointerCallbacks {
@@ -62,6 +65,9 @@ public:
     // Makes a wait_events() in progress, or the next one, return. Unlike every other member it
     // may be called from any thread (a thread blocked on a file watcher wakes the window loop).
     virtual void post_empty_event() {}
+    // The GLFWwindow, for the window module's Dear ImGui backend (the one other code that
+    // speaks GLFW); null when headless.
+    virtual void* native_window() const { return nullptr; }
 };
 
 // EGL without any X server: EGL_MESA_platform_surfaceless, else EGL_EXT_platform_device.
@@ -75,7 +81,8 @@ enum class HeadlessPlatform { automatic, surfaceless, device };
 Expected<std::unique_ptr<GlBackend>> create_headless_backend(const GlContextRequest& request,
                                                              HeadlessPlatform platform);
 
-// A GLFW window (needs $DISPLAY or Wayland), vsync on.
+// A GLFW window (needs $DISPLAY or Wayland), vsync on. A width or height of 0 opens it at a
+// size that suits the monitor: 1280×800 screen units, or 85 % of a smaller work area.
 Expected<std::unique_ptr<GlBackend>> create_window_backend(const GlContextRequest& request,
                                                            int width, int height,
                                                            const std::string& title);

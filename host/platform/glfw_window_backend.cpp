@@ -4,6 +4,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <utility>
@@ -108,6 +109,10 @@ public:
         // GLFW makes the new context current while creating it, which an EGL one would block.
         release_current_egl_context();
         last_glfw_error().clear();
+        if (width <= 0 || height <= 0) sensible_size(width, height);
+        // Framebuffer pixels follow the monitor's content scale (high DPI): the host renders
+        // at framebuffer_size(), so a 2× display gets 2× the pixels, not a blurred image.
+        glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
         m_window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
         if (m_window == nullptr) return Diagnostic::error(failure + take_glfw_error());
         glfwSetWindowUserPointer(m_window, this);
@@ -126,6 +131,7 @@ public:
         glfwSetMouseButtonCallback(m_window, on_mouse_button);
         glfwSetCursorPosCallback(m_window, on_cursor);
         glfwSetScrollCallback(m_window, on_scroll);
+        glfwSetCharCallback(m_window, on_char);
         return ok_status();
     }
 
@@ -169,6 +175,7 @@ public:
     }
     // glfwPostEmptyEvent is the one GLFW call documented as callable from any thread.
     void post_empty_event() override { glfwPostEmptyEvent(); }
+    void* native_window() const override { return m_window; }
 
 private:
     static GlfwWindowBackend& self(GLFWwindow* window) {
@@ -177,7 +184,26 @@ private:
 
     // Presses only: auto-repeat would re-trigger reloads and screenshots. Escape does not
     // close the window here; the host decides what each key means.
+    static void sensible_size(int& width, int& height) {
+        width = 1280, height = 800;
+        int x = 0, y = 0, area_width = 0, area_height = 0;
+        if (GLFWmonitor* monitor = glfwGetPrimaryMonitor())
+            glfwGetMonitorWorkarea(monitor, &x, &y, &area_width, &area_height);
+        if (area_width > 0 && area_height > 0) {
+            width = std::min(width, area_width * 85 / 100);
+            height = std::min(height, area_height * 85 / 100);
+        }
+    }
+
+    static void input(GLFWwindow* window) {
+        auto& backend = self(window);
+        if (backend.m_callbacks.on_input) backend.m_callbacks.on_input();
+    }
+
+    static void on_char(GLFWwindow* window, unsigned) { input(window); }
+
     static void on_key(GLFWwindow* window, int key, int, int action, int) {
+        input(window);
         auto& backend = self(window);
         if (action == GLFW_PRESS && backend.m_callbacks.on_key) {
             backend.m_callbacks.on_key(translate_key(key));
@@ -193,6 +219,7 @@ private:
 
     // A drag starts where the button went down, so the first motion has no jump.
     static void on_mouse_button(GLFWwindow* window, int button, int action, int) {
+        input(window);
         if (button != GLFW_MOUSE_BUTTON_LEFT) return;
         auto& backend = self(window);
         backend.m_dragging = action == GLFW_PRESS;
@@ -200,6 +227,7 @@ private:
     }
 
     static void on_cursor(GLFWwindow* window, double x, double y) {
+        input(window);
         auto& backend = self(window);
         if (!backend.m_dragging) return;
         const double dx = x - std::exchange(backend.m_cursor_x, x);
@@ -208,6 +236,7 @@ private:
     }
 
     static void on_scroll(GLFWwindow* window, double, double y_offset) {
+        input(window);
         auto& backend = self(window);
         if (backend.m_pointer.on_scroll && y_offset != 0.0) backend.m_pointer.on_scroll(y_offset);
     }
