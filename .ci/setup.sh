@@ -10,15 +10,18 @@
 #   pkg-config     libepoxy-dev libegl-dev
 #   image I/O      libpng-dev libjpeg-dev: PNG and JPEG without OpenImageIO's ~255-library closure
 #   models         libassimp-dev (OBJ, 3DS, PLY, glTF … in host/model/)
+#   window         libimgui-dev (Dear ImGui 1.86 and the sources of its GLFW and OpenGL 3
+#                  backends, compiled by host/window/: the artist's panel of `tamarin run`)
 #   at run time    libegl-mesa0 (Mesa's EGL, surfaceless platform) libgl1-mesa-dri (llvmpipe)
 #                  fonts-dejavu-core (contact sheet labels) gnuplot-nox (bench.png, pngcairo)
 #   tests          xvfb (test.sh starts one for the window tests)
+#                  xdotool (the window tests move the pointer, click and type in the panel)
 tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
   libcli11-dev libpng-dev libjpeg-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
-  libassimp-dev
-  fonts-dejavu-core gnuplot-nox xvfb
+  libassimp-dev libimgui-dev
+  fonts-dejavu-core gnuplot-nox xvfb xdotool
 )
 
 tamarin_install_missing() {

@@ -6,7 +6,7 @@ tamarin_add_module(live
 
 add_executable(tamarin main.cpp command_line_hints.cpp compare_report.cpp replay_command.cpp run_command.cpp
   watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp)
-target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live CLI11::CLI11 Threads::Threads)
+target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live tamarin::window CLI11::CLI11 Threads::Threads)
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAMARIN_VERSION="${PROJECT_VERSION}")
 tamarin_set_warnings(tamarin)

@@ -1,8 +1,9 @@
-// tamarin run: the workspace in a window, following its files. It draws only when something
-// changed (a key, the mouse, a damaged window, a rebuilt technique) unless the technique reads
-// time, and then at most at the display's rate (or --fps); otherwise it blocks in the window's
-// event wait, which a watcher thread interrupts when an inotify descriptor becomes readable.
-// All GL and all reloading happen on the main thread.
+// tamarin run: the workspace in a window, following its files, with the artist's panel beside
+// the viewport (window/: Dear ImGui). It draws only when something changed (a key, the mouse,
+// a damaged window, a rebuilt technique) unless the technique reads time, and then at most at
+// the display's rate (or --fps); otherwise it blocks in the window's event wait, which a
+// watcher thread interrupts when an inotify descriptor becomes readable. All GL and all
+// reloading happen on the main thread; the GL itself is in window/ and render/.
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <unistd.h>
@@ -14,12 +15,18 @@
 #include <cstdio>
 #include <thread>
 
-#include <epoxy/gl.h>
-
 #include "app/commands.h"
 #include "app/live_workspace.h"
 #include "app/orbit_camera.h"
 #include "app/stop_signal.h"
+#include "core/atomic_file.h"
+#include "window/artist_panel.h"
+#include "window/dear_imgui.h"
+#include "window/editor_command.h"
+#include "window/manifest_saver.h"
+#include "window/playback_clock.h"
+#include "window/tweak_set.h"
+#include "window/viewport.h"
 
 namespace tamarin {
 
@@ -93,17 +100,6 @@ bool same_camera(const CameraDesc& a, const CameraDesc& b) {
            a.near_plane == b.near_plane && a.far_plane == b.far_plane;
 }
 
-// The window's own pixels (the back buffer, after the blit), top row first.
-Image read_window(int width, int height) {
-    Image image = make_image(width, height, 3, PixelType::u8, ColorEncoding::srgb);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, image.pixels.data());
-    flip_rows(image);
-    return image;
-}
-
 bool save(const Image& image, const fs::path& file) {
     if (auto saved = save_image(image, file); !saved) {
         print_diagnostic(saved.error());
@@ -115,9 +111,36 @@ bool save(const Image& image, const fs::path& file) {
 
 // Frames per second when neither --fps nor the display says (Xvfb reports no rate).
 constexpr double k_fallback_refresh_rate = 60.0;
+// Frames drawn after the last input: ImGui settles hover and release states over a few.
+constexpr int k_frames_after_input = 3;
+// The console keeps the diagnostics of the newest change set, at most this many.
+constexpr std::size_t k_console_lines = 200;
 
 // First line of an error, for the title bar.
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// The newest write among a technique's files and the manifest: when the save happened.
+std::optional<fs::file_time_type> newest_write(const TechniqueRenderer& technique, const fs::path& manifest) {
+    std::optional<fs::file_time_type> newest;
+    std::vector<fs::path> files = technique.plan().dependencies();
+    files.push_back(manifest);
+    for (const auto& file : files) {
+        std::error_code ec;
+        const auto t = fs::last_write_time(file, ec);
+        if (!ec && (!newest || t > *newest)) newest = t;
+    }
+    return newest;
+}
+
+// The UI dies before the window it draws in: members go in reverse order.
+struct WindowSession {
+    std::unique_ptr<LiveWorkspace> live;
+    std::unique_ptr<DearImGui> ui;
+    ~WindowSession() {
+        if (live && ui) live->backend().make_current();
+        ui.reset();
+    }
+};
 
 }  // namespace
 
@@ -126,19 +149,77 @@ int run_command(const RunOptions& options) {
     const int stop_fd = install_stop_signals();
     const fs::path screenshots =
         options.screenshot_dir.empty() ? default_output(options.session.workspace) : options.screenshot_dir;
+    // Tests and automation: where the panel put its controls, rewritten after each frame.
+    const char* layout_env = std::getenv("TAMARIN_PANEL_LAYOUT");
+    const fs::path layout_file = layout_env && *layout_env ? fs::path(layout_env) : fs::path();
+
+    WindowSession session;
+    std::vector<Diagnostic> console;
+    bool console_fresh = false;  // the next diagnostic starts a new change set's list
     LiveOptions live_options;
     live_options.session = options.session;
     live_options.session.window = true;
     live_options.ignore.push_back(screenshots);
-    auto live = LiveWorkspace::open(std::move(live_options));
+    live_options.on_diagnostic = [&](const Diagnostic& d) {
+        if (console_fresh) console.clear(), console_fresh = false;
+        if (console.size() < k_console_lines) console.push_back(d);
+    };
+    live_options.before_first_build = [&](GlBackend& backend) {
+        auto ui = DearImGui::attach(backend);
+        if (!ui) {
+            print_diagnostic(ui.error());
+            return;
+        }
+        session.ui = std::move(*ui);
+        int w = 0, h = 0;
+        backend.framebuffer_size(w, h);
+        session.ui->begin_frame();
+        ArtistPanel::draw_status("building " + options.session.workspace.filename().string() + " ...");
+        clear_window(w, h);
+        session.ui->render();
+        backend.present();
+    };
+    const auto build_start = std::chrono::steady_clock::now();
+    session.live = LiveWorkspace::open(std::move(live_options));
+    auto& live = session.live;
     if (!live) return k_exit_error;
+    if (!session.ui) return k_exit_error;
     if (options.screenshot_and_exit && (!live->ready() || !live->missing_techniques().empty())) return k_exit_error;
     GlBackend& window = live->backend();
+    DearImGui& ui = *session.ui;
+    ArtistPanel panel;
+    Viewport viewport;
+    TweakSet tweaks;
+    ManifestSaver saver(live->root() / "workspace.toml");
+    if (auto read = saver.snapshot(); !read) print_diagnostic(read.error());
+    FrameStats stats;
+    stats.gpu_timer_meaningful = viewport.gpu_timer_meaningful();
+    stats.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
+    bool save_conflict = false;
+    std::string save_status;
+    std::optional<fs::file_time_type> awaited_write;  // a rebuild waiting to be shown
+
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    PlaybackClock playback;
 
     std::size_t current = 0;
     bool dirty = true, screenshot = false, reload = false, quit = false;
+    int input_frames = 0;
     CameraDesc workspace_camera;
     OrbitCamera camera;
+    const auto current_name = [&]() -> std::string {
+        return live->ready() ? live->renderer().technique(current).name() : std::string();
+    };
+    // Tweaks outlive rebuilds: a shader save must not undo the artist's values.
+    const auto apply_tweaks = [&] {
+        if (!live->ready()) return;
+        WorkspaceRenderer& renderer = live->renderer();
+        for (std::size_t i = 0; i < renderer.technique_count(); ++i)
+            for (const auto& [uniform, value] : tweaks.values_of(renderer.technique(i).name()))
+                renderer.technique(i).set_uniform_value(uniform, value);
+    };
     // A new renderer starts from the workspace's camera: keep the user's orbit unless the
     // workspace moved its camera.
     const auto adopt_renderer = [&] {
@@ -151,6 +232,7 @@ int run_command(const RunOptions& options) {
             camera = OrbitCamera(fresh);
         }
         renderer.set_camera(camera.desc());
+        apply_tweaks();
     };
     adopt_renderer();
     const auto move_camera = [&] {
@@ -160,11 +242,13 @@ int run_command(const RunOptions& options) {
     const auto show_technique = [&] {
         if (!live->ready()) return;
         const std::string missing = live->missing_list();
-        std::fprintf(stderr, "tamarin: technique %s (%zu of %zu)%s%s\n", live->renderer().technique(current).name().c_str(),
-                     current + 1, live->renderer().technique_count(), missing.empty() ? "" : "; not drawn until they build: ",
+        std::fprintf(stderr, "tamarin: technique %s (%zu of %zu)%s%s\n", current_name().c_str(), current + 1,
+                     live->renderer().technique_count(), missing.empty() ? "" : "; not drawn until they build: ",
                      missing.c_str());
     };
     window.set_callbacks({[&](Key key) {
+                              // Typing into a field of the panel is not a command.
+                              if (ui.wants_keyboard()) return;
                               const std::size_t n = live->ready() ? live->renderer().technique_count() : 1;
                               if (key == Key::escape) quit = true;
                               if (key == Key::right || key == Key::space) current = (current + 1) % n;
@@ -174,24 +258,98 @@ int run_command(const RunOptions& options) {
                               if (key == Key::r) reload = true;
                               dirty = true;
                           },
-                          [&] { dirty = true; }});
+                          [&] { dirty = true; },
+                          [&] {
+                              input_frames = k_frames_after_input;
+                              dirty = true;
+                          }});
     window.set_pointer_callbacks({[&](double dx, double dy) {
+                                      if (ui.wants_mouse()) return;  // a slider, not the camera
                                       camera.drag(dx, dy);
                                       move_camera();
                                   },
                                   [&](double steps) {
+                                      if (ui.wants_mouse()) return;  // scrolling the panel
                                       camera.zoom(steps);
                                       move_camera();
                                   }});
-    const auto apply = [&](const LiveUpdate& update) {
+    const auto apply = [&](const LiveUpdate& update, std::chrono::steady_clock::time_point started) {
         if (!update.handled) return;
+        if (update.changed())
+            stats.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
         if (update.reloaded) {
             adopt_renderer();
+            if (auto read = saver.snapshot(); !read) print_diagnostic(read.error());
             std::fprintf(stderr, "tamarin: reloaded %s\n", live->renderer().workspace().name.c_str());
         }
-        for (std::size_t i : update.rebuilt)
+        for (std::size_t i : update.rebuilt) {
+            for (const auto& [uniform, value] : tweaks.values_of(live->renderer().technique(i).name()))
+                live->renderer().technique(i).set_uniform_value(uniform, value);
             std::fprintf(stderr, "tamarin: rebuilt %s\n", live->renderer().technique(i).name().c_str());
+        }
+        if (update.changed() && live->ready())
+            awaited_write = newest_write(live->renderer().technique(current), saver.manifest());
         dirty = true;  // the title shows the newest error, or none
+    };
+    const auto handle = [&](const PanelActions& actions) {
+        if (actions.pick && live->ready()) {
+            current = *actions.pick;
+            show_technique();
+        }
+        if (!actions.changed.empty() && live->ready()) {
+            TechniqueRenderer& technique = live->renderer().technique(current);
+            const auto states = technique.uniform_states();
+            for (const auto& [uniform, value] : actions.changed) {
+                std::vector<double> original;
+                for (const auto& state : states)
+                    if (state.name == uniform)
+                        original.assign(state.value.begin(), state.value.begin() + state.count);
+                // The file's value is known only before the first tweak: later states are tweaks.
+                for (const auto& [name, kept] : tweaks.originals_of(technique.name()))
+                    if (name == uniform) original = kept;
+                tweaks.set(technique.name(), uniform, value, original);
+                technique.set_uniform_value(uniform, value);
+            }
+            save_status.clear();
+        }
+        if (actions.save || actions.overwrite) {
+            const auto edits = tweaks.edits();
+            auto saved = saver.save(edits, actions.overwrite);
+            if (!saved) {
+                print_diagnostic(saved.error());
+                save_status = format_diagnostic(saved.error());
+            } else if (*saved == ManifestSaver::Outcome::conflict) {
+                save_conflict = true;
+                save_status.clear();
+            } else {
+                save_conflict = false;
+                save_status = "saved " + std::to_string(edits.size()) + " value" + (edits.size() == 1 ? "" : "s") +
+                              " into workspace.toml";
+                std::fprintf(stderr, "tamarin: %s\n", save_status.c_str());
+                tweaks.clear();  // the file holds them now; its reload brings the same values
+            }
+        }
+        if (actions.revert && live->ready()) {
+            WorkspaceRenderer& renderer = live->renderer();
+            for (std::size_t i = 0; i < renderer.technique_count(); ++i)
+                for (const auto& [uniform, value] : tweaks.originals_of(renderer.technique(i).name()))
+                    renderer.technique(i).set_uniform_value(uniform, value);
+            tweaks.clear();
+            // A manifest changed on disk is read again: revert means "as the file says".
+            if (save_conflict) reload = true;
+            save_conflict = false;
+            save_status = "reverted to workspace.toml";
+        }
+        if (actions.toggle_pause) playback.paused() ? playback.resume(wall()) : playback.pause(wall());
+        if (actions.step) playback.step(wall());
+        if (actions.scrub) playback.scrub(*actions.scrub, wall());
+        if (actions.open_in_editor) {
+            const auto argv = editor_command(*actions.open_in_editor, std::getenv("VISUAL"), std::getenv("EDITOR"));
+            if (auto started = start_editor(argv); !started) {
+                print_diagnostic(started.error());
+                save_status = format_diagnostic(started.error());
+            }
+        }
     };
 
     std::vector<int> fds = live->fds();
@@ -202,71 +360,130 @@ int run_command(const RunOptions& options) {
     // Frame pacing: an animated technique is drawn at most `fps` times a second. present() waits
     // for vsync where the driver does it; where it returns at once (llvmpipe, Xvfb) this cap is
     // what keeps the loop from drawing frames the display never shows.
-    using Clock = std::chrono::steady_clock;
     const double fps = options.fps > 0.0 ? options.fps
                        : window.refresh_rate() > 0.0 ? window.refresh_rate()
                                                      : k_fallback_refresh_rate;
     const auto frame_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps));
     Clock::time_point next_frame = Clock::now();
-    const auto start = Clock::now();
     double last_time = 0.0;
     std::uint32_t frame = 0;
+    std::vector<Clock::time_point> recent_frames;  // for fps: the frames of the last second
+    std::string last_layout;
     while (!window.should_close() && !quit && !stop_requested()) {
         if (reload) {
             reload = false;
-            apply(live->reload_all());
+            console_fresh = true;
+            const auto started = Clock::now();
+            const LiveUpdate update = live->reload_all();
+            if (console_fresh) console.clear();
+            console_fresh = false;
+            apply(update, started);
         }
         bool animate = false;
-        const bool time_dependent = live->ready() && live->renderer().technique(current).is_time_dependent();
+        const bool time_dependent = live->ready() && live->renderer().technique(current).is_time_dependent() &&
+                                    !playback.paused();
         // A change (key, drag, rebuild) is drawn at once; time alone waits for the next frame slot.
-        if (dirty || (time_dependent && Clock::now() >= next_frame)) {
+        if (dirty || input_frames > 0 || (time_dependent && Clock::now() >= next_frame)) {
             next_frame = std::max(next_frame + frame_period, Clock::now());
+            if (input_frames > 0) --input_frames;
+            reap_editors();
             std::string title = "Tamarin — " + live->root().filename().string();
             int w = 0, h = 0;
             window.framebuffer_size(w, h);
-            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-            glDisable(GL_FRAMEBUFFER_SRGB);  // the target already holds encoded values
-            glViewport(0, 0, w, h);
-            glClearColor(0, 0, 0, 1);
-            glClear(GL_COLOR_BUFFER_BIT);
+            ui.begin_frame();
+            const double now = playback.time(wall());
+            PanelInput input;
+            input.workspace = live->root().filename().string();
+            if (live->ready())
+                for (std::size_t i = 0; i < live->renderer().technique_count(); ++i)
+                    input.techniques.push_back(live->renderer().technique(i).name());
+            // The first error the console holds says why what is missing did not build.
+            std::string first_error;
+            for (const auto& d : console)
+                if (d.severity == Severity::error && first_error.empty()) first_error = format_diagnostic(d);
+            for (const auto& name : live->missing_techniques()) input.missing.emplace_back(name, first_error);
+            if (!live->ready() && input.missing.empty())
+                input.missing.emplace_back(input.workspace, first_error.empty() ? "the workspace did not build" : first_error);
+            input.current = current;
+            input.technique = live->ready() ? &live->renderer().technique(current) : nullptr;
+            input.error = live->error_of(current);
+            input.console = &console;
+            input.stats = stats;
+            input.paused = playback.paused();
+            input.time = now;
+            input.camera = camera.desc();
+            input.has_tweaks = tweaks.has_changes();
+            input.save_conflict = save_conflict;
+            input.save_status = save_status;
+            handle(panel.draw(input));
+            if (!layout_file.empty()) {
+                std::string text;
+                for (const auto& line : panel.layout()) text += line + "\n";
+                if (text != last_layout && write_file_atomically(layout_file, text)) last_layout = text;
+            }
+
+            const PixelRect rect = viewport_rect(w, h, panel.width_pixels(ui.framebuffer_scale()));
+            clear_window(w, h);
             std::string error = live->error_of(current);
             if (live->ready()) {
                 WorkspaceRenderer& renderer = live->renderer();
                 TechniqueRenderer& technique = renderer.technique(current);
-                animate = technique.is_time_dependent();
-                const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                auto status = technique.render({frame++, now, now - last_time}, renderer.target());
+                animate = technique.is_time_dependent() && !playback.paused();
+                const auto cpu_start = Clock::now();
+                const FrameTarget& target = viewport.target_for(rect);
+                viewport.begin_timing();
+                auto status = technique.render({frame++, now, now - last_time}, target);
+                viewport.end_timing();
                 last_time = now;
                 if (!status) {
                     print_diagnostic(status.error());
                     if (error.empty()) error = format_diagnostic(status.error());
                 }
                 title += " — " + technique.name();
-                glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-                glDisable(GL_FRAMEBUFFER_SRGB);
-                renderer.target().blit_to_default(w, h);
+                viewport.present();
+                stats.cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - cpu_start).count();
+                stats.gpu_ms = viewport.gpu_milliseconds();
                 if (screenshot || options.screenshot_and_exit) {
                     screenshot = false;
-                    save(renderer.target().read(), screenshots / (technique.name() + "_screenshot.png"));
+                    save(target.read(), screenshots / (technique.name() + "_screenshot.png"));
                     if (options.screenshot_and_exit) {
-                        save(read_window(w, h), screenshots / (technique.name() + "_window.png"));
+                        save(viewport.read_window(), screenshots / (technique.name() + "_window.png"));
                         quit = true;
                     }
                 }
             }
+            ui.render();
             window.set_title(title + (error.empty() ? "" : " — " + first_line(error)));
             window.present();
+            const auto presented = Clock::now();
+            if (awaited_write) {
+                // file_clock and system_clock share their epoch's meaning through to_sys.
+                const auto written = std::chrono::file_clock::to_sys(*awaited_write);
+                stats.save_to_frame_ms =
+                    std::chrono::duration<double, std::milli>(std::chrono::system_clock::now() - written).count();
+                awaited_write.reset();
+            }
+            recent_frames.push_back(presented);
+            std::erase_if(recent_frames, [&](Clock::time_point t) { return presented - t > std::chrono::seconds(1); });
+            stats.fps = static_cast<double>(recent_frames.size());
             dirty = false;
         }
         if (quit) break;
         if (time_dependent || animate) {
             const double until_next = std::chrono::duration<double>(next_frame - Clock::now()).count();
             window.wait_events(until_next > 0.0 ? until_next : 0.0);
+        } else if (input_frames > 0) {
+            window.wait_events(0.0);
         } else {
             window.wait_events(-1.0);
         }
         if (waker.take()) {
-            apply(live->process());
+            console_fresh = true;
+            const auto started = Clock::now();
+            const LiveUpdate update = live->process();
+            if (update.handled && console_fresh) console.clear();  // a clean change set: no errors left
+            console_fresh = false;
+            apply(update, started);
             const auto interval = live->wake_interval();
             waker.set_interval(interval ? static_cast<int>(interval->count()) : -1);
             waker.done();

@@ -34,18 +34,23 @@ class Window : public ScratchTest, public ::testing::WithParamInterface<const ch
                                          << " by more than 1.5/255 (max " << result->max_error << ")";
 }
 
+// The viewport renders at its own size (the window beside the panel), so the headless image
+// to match is rendered at that size: a stretched or scaled blit would not match.
 TEST_P(Window, AScreenshotMatchesTheHeadlessImage) {
     if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
     const std::string technique = GetParam();
-    ChildProcess replay(k_tamarin,
-                        {"replay", k_workspace.string(), "--technique", technique, "--out", (m_dir / "headless").string()},
-                        m_dir / "replay.log");
-    ASSERT_EQ(replay.finish(0), 0) << replay.output();
     ChildProcess run(k_tamarin,
                      {"run", k_workspace.string(), "--technique", technique, "--screenshot-and-exit",
                       "--screenshots", (m_dir / "window").string()},
                      m_dir / "run.log");
     ASSERT_EQ(run.finish(0), 0) << run.output();
+    auto shot = load_image(m_dir / "window" / (technique + "_screenshot.png"));
+    ASSERT_TRUE(shot.ok()) << run.output();
+    ChildProcess replay(k_tamarin,
+                        {"replay", k_workspace.string(), "--technique", technique, "--out", (m_dir / "headless").string(),
+                         "--size", std::to_string(shot->width) + "x" + std::to_string(shot->height)},
+                        m_dir / "replay.log");
+    ASSERT_EQ(replay.finish(0), 0) << replay.output();
     const fs::path headless = m_dir / "headless" / technique / "frame_0000.png";
     // The frame the window drew, read back from its target and from the window itself.
     EXPECT_TRUE(matches(m_dir / "window" / (technique + "_screenshot.png"), headless)) << run.output();

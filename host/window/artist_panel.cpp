@@ -1,0 +1,323 @@
+// [SECTION] index: helpers · uniforms · textures · console · the panel · status line
+#include "window/artist_panel.h"
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+
+#include "window/widget_choice.h"
+
+namespace tamarin {
+
+namespace {
+
+constexpr float k_label_width = 130.0f;  // screen units left of a uniform's widget
+
+// [SECTION] helpers
+const WidgetSetting* find_widget(const TechniqueDesc& entry, const std::string& uniform) {
+    for (const auto& w : entry.widgets)
+        if (w.uniform == uniform) return &w;
+    return nullptr;
+}
+
+std::string numbers_text(const std::array<double, 16>& value, unsigned count) {
+    std::string out;
+    char buffer[32];
+    for (unsigned k = 0; k < count; ++k) {
+        std::snprintf(buffer, sizeof buffer, "%s%.4g", k ? ", " : "", value[k]);
+        out += buffer;
+    }
+    return out;
+}
+
+ImTextureID texture_id(unsigned texture) {
+    return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture));
+}
+
+// [SECTION] uniforms
+// One widget; true when the artist changed the value (written back into `value`).
+bool edit_value(const std::string& label, const WidgetSpec& spec, std::array<double, 16>& value) {
+    std::array<float, 16> f{};
+    for (unsigned k = 0; k < 16; ++k) f[k] = static_cast<float>(value[k]);
+    const int n = static_cast<int>(std::min(spec.components, 4u));
+    const float min = static_cast<float>(spec.min), max = static_cast<float>(spec.max);
+    const float step = static_cast<float>(spec.step);
+    bool changed = false;
+    switch (spec.kind) {
+        case WidgetKind::hidden:
+        case WidgetKind::read_only: return false;
+        case WidgetKind::checkbox:
+            for (unsigned k = 0; k < spec.components; ++k) {
+                bool on = value[k] != 0.0;
+                if (k) ImGui::SameLine();
+                if (ImGui::Checkbox((label + "_" + std::to_string(k)).c_str(), &on)) {
+                    value[k] = on ? 1.0 : 0.0;
+                    changed = true;
+                }
+            }
+            return changed;
+        case WidgetKind::integer: {
+            std::array<int, 4> i{};
+            for (int k = 0; k < n; ++k) i[static_cast<std::size_t>(k)] = static_cast<int>(value[static_cast<std::size_t>(k)]);
+            const int low = static_cast<int>(spec.min), high = static_cast<int>(spec.max);
+            changed = low < high ? ImGui::SliderScalarN(label.c_str(), ImGuiDataType_S32, i.data(), n, &low, &high)
+                                 : ImGui::DragScalarN(label.c_str(), ImGuiDataType_S32, i.data(), n, step);
+            if (changed)
+                for (int k = 0; k < n; ++k) value[static_cast<std::size_t>(k)] = i[static_cast<std::size_t>(k)];
+            return changed;
+        }
+        case WidgetKind::slider:
+            changed = ImGui::SliderScalarN(label.c_str(), ImGuiDataType_Float, f.data(), n, &min, &max, "%.4g",
+                                           spec.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+            break;
+        case WidgetKind::drag:
+            changed = ImGui::DragScalarN(label.c_str(), ImGuiDataType_Float, f.data(), n, step, nullptr, nullptr, "%.4g");
+            break;
+        case WidgetKind::color:
+            changed = spec.alpha ? ImGui::ColorEdit4(label.c_str(), f.data(), ImGuiColorEditFlags_Float | ImGuiColorEditFlags_AlphaBar)
+                                 : ImGui::ColorEdit3(label.c_str(), f.data(), ImGuiColorEditFlags_Float);
+            break;
+        case WidgetKind::matrix: {
+            // Shown as rows, stored column-major (GLSL order).
+            ImGui::BeginGroup();
+            ImGui::PushItemWidth(-1.0f);
+            for (unsigned r = 0; r < spec.rows; ++r) {
+                std::array<float, 4> row{};
+                for (unsigned c = 0; c < spec.columns; ++c) row[c] = f[c * spec.rows + r];
+                const std::string row_label = "##" + label + "row" + std::to_string(r);
+                if (ImGui::DragScalarN(row_label.c_str(), ImGuiDataType_Float, row.data(), static_cast<int>(spec.columns), step,
+                                       nullptr, nullptr, "%.3g")) {
+                    for (unsigned c = 0; c < spec.columns; ++c) f[c * spec.rows + r] = row[c];
+                    changed = true;
+                }
+            }
+            ImGui::PopItemWidth();
+            ImGui::EndGroup();
+            break;
+        }
+    }
+    if (changed)
+        for (unsigned k = 0; k < spec.components; ++k) value[k] = f[k];
+    return changed;
+}
+
+}  // namespace
+
+void ArtistPanel::draw_uniforms(const PanelInput& input, PanelActions& actions) {
+    TechniqueRenderer& technique = *input.technique;
+    const TechniquePlan& plan = technique.plan();
+    for (auto state : technique.uniform_states()) {
+        const UniformDescription* declared = plan.description.find_uniform(state.name);
+        const WidgetHints hints = merge_widget_hints(declared, find_widget(plan.entry, state.name));
+        const WidgetSpec spec = choose_widget(state.gl_type, state.count, state.semantic != TAM_SEMANTIC_NONE, hints);
+        if (spec.kind == WidgetKind::hidden) continue;
+        ImGui::PushID(state.name.c_str());
+        if (spec.kind == WidgetKind::read_only) {
+            ImGui::TextDisabled("%s = %s  (%s)", state.name.c_str(), numbers_text(state.value, state.count).c_str(),
+                                semantic_name(state.semantic));
+        } else {
+            // The name on the left, the widget filling the rest: its rectangle is the control alone.
+            ImGui::TextUnformatted(state.name.c_str());
+            ImGui::SameLine(k_label_width);
+            ImGui::SetNextItemWidth(-1.0f);
+            if (edit_value("##" + state.name, spec, state.value))
+                actions.changed.emplace_back(state.name,
+                                             std::vector<double>(state.value.begin(), state.value.begin() + state.count));
+            record("uniform", state.name);
+        }
+        if (state.plugin_driven && ImGui::IsItemHovered())
+            ImGui::SetTooltip("the plugin's update() may set this value each frame");
+        ImGui::PopID();
+    }
+}
+
+void ArtistPanel::record(const char* kind, const std::string& name) {
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    char rect[96];
+    std::snprintf(rect, sizeof rect, " %.0f %.0f %.0f %.0f", min.x, min.y, max.x - min.x, max.y - min.y);
+    m_layout.push_back(std::string(kind) + " " + name + rect);
+}
+
+// [SECTION] textures
+void ArtistPanel::draw_textures(const PanelInput& input) {
+    const TechniqueDesc& entry = input.technique->plan().entry;
+    for (const auto& view : input.technique->texture_views()) {
+        GLint target = 0, width = 0, height = 0, format = 0;
+        glGetTextureParameteriv(view.texture, GL_TEXTURE_TARGET, &target);
+        glGetTextureLevelParameteriv(view.texture, 0, GL_TEXTURE_WIDTH, &width);
+        glGetTextureLevelParameteriv(view.texture, 0, GL_TEXTURE_HEIGHT, &height);
+        glGetTextureLevelParameteriv(view.texture, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
+        const bool srgb = format == GL_SRGB8_ALPHA8 || format == GL_SRGB8;
+        const char* format_name = format == GL_RGBA8 ? "RGBA8" : format == GL_SRGB8_ALPHA8 ? "SRGB8_A8"
+                                  : format == GL_RGBA16F ? "RGBA16F" : format == GL_RGBA32F ? "RGBA32F"
+                                  : format == GL_RGB8 ? "RGB8" : format == GL_SRGB8 ? "SRGB8" : "other";
+        std::string source = view.render_target ? "render target" : "plugin default";
+        for (const auto& binding : entry.textures)
+            if (binding.sampler == view.name)
+                source = binding.file ? binding.file->filename().string()
+                         : binding.cross ? binding.cross->filename().string() + " (cross)"
+                         : binding.equirect ? binding.equirect->filename().string() + " (equirect)"
+                         : !binding.cube_faces.empty() ? binding.cube_faces.front().filename().string() + " ... (6 faces)"
+                         : "generated: " + binding.generator;
+        const bool cube = target == GL_TEXTURE_CUBE_MAP;
+        // ImGui's shader samples a 2D texture: a cube map is listed without a thumbnail.
+        if (!cube) {
+            ImGui::Image(texture_id(view.texture), ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));
+            ImGui::SameLine();
+        }
+        ImGui::BeginGroup();
+        ImGui::Text("%s", view.name.c_str());
+        ImGui::TextDisabled("%s", source.c_str());
+        ImGui::TextDisabled("%s %dx%d %s, %s", cube ? "cube" : "2D", width, height, format_name, srgb ? "sRGB" : "linear");
+        if (view.render_target && !cube) {
+            const bool shown = m_viewed_target == view.name;
+            if (ImGui::SmallButton(shown ? "hide" : "view full size")) m_viewed_target = shown ? "" : view.name;
+        }
+        ImGui::EndGroup();
+        if (m_viewed_target == view.name) {
+            bool open = true;
+            ImGui::SetNextWindowSize(ImVec2(static_cast<float>(width) + 16, static_cast<float>(height) + 40), ImGuiCond_Appearing);
+            if (ImGui::Begin(("target " + view.name).c_str(), &open, ImGuiWindowFlags_HorizontalScrollbar))
+                ImGui::Image(texture_id(view.texture), ImVec2(static_cast<float>(width), static_cast<float>(height)),
+                             ImVec2(0, 1), ImVec2(1, 0));
+            ImGui::End();
+            if (!open) m_viewed_target.clear();
+        }
+    }
+}
+
+// [SECTION] console
+void ArtistPanel::draw_console(const PanelInput& input, PanelActions& actions) {
+    if (!input.console || input.console->empty()) {
+        ImGui::TextDisabled("no diagnostics");
+        return;
+    }
+    int i = 0;
+    for (const Diagnostic& d : *input.console) {
+        ImGui::PushID(i++);
+        const ImVec4 colour = d.severity == Severity::error ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f)
+                              : d.severity == Severity::warning ? ImVec4(1.0f, 0.8f, 0.3f, 1.0f)
+                                                                : ImVec4(0.7f, 0.7f, 0.7f, 1.0f);
+        const std::string text = format_diagnostic(d);
+        ImGui::PushStyleColor(ImGuiCol_Text, colour);
+        ImGui::PushTextWrapPos(0.0f);
+        if (ImGui::Selectable(text.c_str(), false)) ImGui::SetClipboardText(text.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::PopStyleColor();
+        record("console", text);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("click: copy · right click: open in $VISUAL/$EDITOR at the line");
+        if (ImGui::IsItemClicked(ImGuiMouseButton_Right) && !d.file.empty()) actions.open_in_editor = d;
+        ImGui::PopID();
+    }
+}
+
+// [SECTION] the panel
+PanelActions ArtistPanel::draw(const PanelInput& input) {
+    PanelActions actions;
+    m_layout.clear();
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(k_width, io.DisplaySize.y));
+    ImGui::Begin("Tamarin", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Text("%s", input.workspace.c_str());
+
+    if (ImGui::CollapsingHeader("Technique", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const char* preview = input.current < input.techniques.size() ? input.techniques[input.current].c_str() : "(none built)";
+        if (ImGui::BeginCombo("technique", preview)) {
+            for (std::size_t i = 0; i < input.techniques.size(); ++i)
+                if (ImGui::Selectable(input.techniques[i].c_str(), i == input.current)) actions.pick = i;
+            for (const auto& [name, error] : input.missing) {
+                ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s (not built)", name.c_str());
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", error.c_str());
+            }
+            ImGui::EndCombo();
+        }
+        if (input.technique) {
+            const TechniquePlan& plan = input.technique->plan();
+            ImGui::TextDisabled("plugin %s", plan.entry.plugin.c_str());
+            for (const auto& pass : plan.passes)
+                ImGui::BulletText("pass %s -> %s", pass.pass.name.c_str(), pass.pass.target.empty() ? "frame" : pass.pass.target.c_str());
+            for (const auto& target : plan.description.render_targets)
+                ImGui::BulletText("target %s (%s %ux%u)", target.name.c_str(), target.kind == TAM_TARGET_CUBE ? "cube" : "2D",
+                                  target.width, target.height);
+        }
+    }
+    if (input.technique && ImGui::CollapsingHeader("Uniforms", ImGuiTreeNodeFlags_DefaultOpen)) {
+        draw_uniforms(input, actions);
+        ImGui::Separator();
+        ImGui::BeginDisabled(!input.has_tweaks);
+        if (ImGui::Button("save to workspace.toml")) actions.save = true;
+        record("button", "save");
+        ImGui::SameLine();
+        if (ImGui::Button("revert")) actions.revert = true;
+        record("button", "revert");
+        ImGui::EndDisabled();
+        if (input.save_conflict) {
+            ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "workspace.toml changed on disk since it was read.");
+            if (ImGui::Button("overwrite it")) actions.overwrite = true;
+            record("button", "overwrite");
+            ImGui::SameLine();
+            if (ImGui::Button("revert to the file")) actions.revert = true;
+            record("button", "revert-to-file");
+        }
+        if (!input.save_status.empty()) ImGui::TextWrapped("%s", input.save_status.c_str());
+    }
+    if (input.technique && ImGui::CollapsingHeader("Textures")) draw_textures(input);
+    if (ImGui::CollapsingHeader("Camera")) {
+        const CameraDesc& c = input.camera;
+        ImGui::Text("eye    %.3f %.3f %.3f", c.eye.x, c.eye.y, c.eye.z);
+        ImGui::Text("target %.3f %.3f %.3f", c.target.x, c.target.y, c.target.z);
+        ImGui::Text("fov %.1f deg  near %.3g  far %.3g", c.fov_y_degrees, c.near_plane, c.far_plane);
+        ImGui::TextDisabled("drag to orbit, wheel to zoom");
+    }
+    if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const FrameStats& s = input.stats;
+        ImGui::Text("CPU %.2f ms   %.1f fps", s.cpu_ms, s.fps);
+        if (s.gpu_ms) ImGui::Text("GPU %.2f ms", *s.gpu_ms);
+        else ImGui::TextDisabled(s.gpu_timer_meaningful ? "GPU timer: waiting" : "GPU: n/a (a CPU rasteriser's timer measures command recording)");
+        if (s.build_ms) ImGui::Text("last build %.0f ms", *s.build_ms);
+        if (s.save_to_frame_ms) ImGui::Text("save to frame %.0f ms", *s.save_to_frame_ms);
+        if (ImGui::Button(input.paused ? "play" : "pause")) actions.toggle_pause = true;
+        record("button", "pause");
+        ImGui::SameLine();
+        if (ImGui::Button("step")) actions.step = true;
+        record("button", "step");
+        float time = static_cast<float>(input.time);
+        if (ImGui::SliderFloat("time", &time, 0.0f, std::max(60.0f, time), "%.2f s")) actions.scrub = time;
+    }
+    if (ImGui::CollapsingHeader("Console", ImGuiTreeNodeFlags_DefaultOpen)) draw_console(input, actions);
+    ImGui::End();
+
+    // The banner over the viewport: an error keeps the last good image visible beneath it.
+    const std::string banner = !input.error.empty() ? input.error
+                               : input.technique == nullptr && !input.missing.empty() ? input.missing.front().second
+                                                                                      : std::string();
+    if (!banner.empty()) {
+        ImGui::SetNextWindowPos(ImVec2(k_width + 8.0f, 8.0f));
+        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(io.DisplaySize.x - k_width - 16.0f, io.DisplaySize.y / 2));
+        ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.45f, 0.05f, 0.05f, 0.9f));
+        ImGui::Begin("##banner", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                              ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+        ImGui::TextUnformatted(input.technique ? "showing the last good image:" : "this technique has not built yet:");
+        ImGui::PushTextWrapPos(io.DisplaySize.x - k_width - 32.0f);
+        ImGui::TextUnformatted(banner.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::End();
+        ImGui::PopStyleColor();
+    }
+    return actions;
+}
+
+// [SECTION] status line
+void ArtistPanel::draw_status(const std::string& text) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoNav);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::End();
+}
+
+}  // namespace tamarin

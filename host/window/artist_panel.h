@@ -1,0 +1,79 @@
+// The artist's panel, drawn with Dear ImGui each frame from what the run loop hands it:
+// techniques (pick; passes and targets listed), a widget per value uniform, semantics with
+// their live values, textures as thumbnails, the camera, frame stats with pause/step/scrub,
+// save/revert, and the error console. It changes nothing itself: what the artist did comes
+// back as PanelActions for the run loop to apply.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/diagnostic.h"
+#include "render/technique_renderer.h"
+#include "window/tweak_set.h"
+
+namespace tamarin {
+
+struct FrameStats {
+    double cpu_ms = 0.0;                  // render + blit of the last frame, CPU clock
+    double fps = 0.0;                     // frames drawn in the last second
+    std::optional<double> gpu_ms;         // GL_TIME_ELAPSED, where it measures rasterisation
+    bool gpu_timer_meaningful = false;
+    std::optional<double> build_ms;       // compile and link of the last reload
+    std::optional<double> save_to_frame_ms;  // newest file write → the frame that shows it
+};
+
+struct PanelInput {
+    std::string workspace;
+    std::vector<std::string> techniques;   // drawn
+    std::vector<std::pair<std::string, std::string>> missing;  // never built: name, error
+    std::size_t current = 0;
+    TechniqueRenderer* technique = nullptr;  // null until something builds
+    std::string error;                     // what keeps the current technique from its newest state
+    const std::vector<Diagnostic>* console = nullptr;
+    FrameStats stats;
+    bool paused = false;
+    double time = 0.0;
+    CameraDesc camera;
+    bool has_tweaks = false;
+    bool save_conflict = false;            // the manifest changed on disk since it was read
+    std::string save_status;               // the last save's or revert's outcome
+};
+
+struct PanelActions {
+    std::optional<std::size_t> pick;
+    std::vector<std::pair<std::string, std::vector<double>>> changed;  // uniform → new value
+    bool save = false, overwrite = false, revert = false;
+    bool toggle_pause = false, step = false;
+    std::optional<double> scrub;
+    std::optional<Diagnostic> open_in_editor;
+};
+
+class ArtistPanel {
+public:
+    // Panel width in framebuffer pixels at this content scale: the viewport starts there.
+    int width_pixels(float scale) const { return static_cast<int>(k_width * scale + 0.5f); }
+    PanelActions draw(const PanelInput& input);
+    // Before the first build: one line where the image will be.
+    static void draw_status(const std::string& text);
+
+    static constexpr float k_width = 380.0f;  // screen units
+
+    // Where the last frame put each control, one line each: "KIND NAME x y width height"
+    // (window coordinates, screen units; KIND uniform, button or console, whose NAME is the
+    // diagnostic's text). What input-injection tests and automation click on.
+    const std::vector<std::string>& layout() const { return m_layout; }
+
+private:
+    void record(const char* kind, const std::string& name);
+    void draw_uniforms(const PanelInput& input, PanelActions& actions);
+    void draw_textures(const PanelInput& input);
+    void draw_console(const PanelInput& input, PanelActions& actions);
+    std::string m_viewed_target;  // a render target shown full size, "" = none
+    std::vector<std::string> m_layout;
+};
+
+}  // namespace tamarin

@@ -1,0 +1,52 @@
+#include "window/dear_imgui.h"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+namespace tamarin {
+
+Expected<std::unique_ptr<DearImGui>> DearImGui::attach(GlBackend& window) {
+    auto* native = static_cast<GLFWwindow*>(window.native_window());
+    if (native == nullptr) return Diagnostic::error("cannot show the panel: the backend has no window");
+    IMGUI_CHECKVERSION();
+    std::unique_ptr<DearImGui> ui(new DearImGui);
+    ui->m_context = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini written into the user's folder
+    ImGui::StyleColorsDark();
+    ui->m_glfw = ImGui_ImplGlfw_InitForOpenGL(native, true);
+    if (!ui->m_glfw) return Diagnostic::error("cannot show the panel: Dear ImGui's GLFW backend failed");
+    // GLSL 1.30 runs on every context the host makes (compatibility 4.5 included).
+    ui->m_opengl = ImGui_ImplOpenGL3_Init("#version 130");
+    if (!ui->m_opengl) return Diagnostic::error("cannot show the panel: Dear ImGui's OpenGL 3 backend failed");
+    return ui;
+}
+
+DearImGui::~DearImGui() {
+    if (m_opengl) ImGui_ImplOpenGL3_Shutdown();
+    if (m_glfw) ImGui_ImplGlfw_Shutdown();
+    if (m_context) ImGui::DestroyContext(m_context);
+}
+
+void DearImGui::begin_frame() {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+}
+
+void DearImGui::render() {
+    ImGui::Render();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glDisable(GL_FRAMEBUFFER_SRGB);  // ImGui's colours are already encoded
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+bool DearImGui::wants_mouse() const { return m_context && ImGui::GetIO().WantCaptureMouse; }
+float DearImGui::framebuffer_scale() const { return m_context ? ImGui::GetIO().DisplayFramebufferScale.x : 1.0f; }
+bool DearImGui::wants_keyboard() const { return m_context && ImGui::GetIO().WantCaptureKeyboard; }
+
+}  // namespace tamarin

@@ -1,0 +1,31 @@
+#include "window/manifest_saver.h"
+
+#include "core/atomic_file.h"
+#include "core/file_access.h"
+
+namespace tamarin {
+
+namespace {
+// A manifest is small: the reader's own cap (workspace.cpp) is far below this.
+const FileLimits k_manifest_limits{16u << 20, {}};
+}  // namespace
+
+Status ManifestSaver::snapshot() {
+    auto text = read_file_contents(m_manifest, k_manifest_limits);
+    if (!text) return text.error();
+    m_read = std::move(*text);
+    return ok_status();
+}
+
+Expected<ManifestSaver::Outcome> ManifestSaver::save(const std::vector<UniformEdit>& edits, bool overwrite) {
+    auto now = read_file_contents(m_manifest, k_manifest_limits);
+    if (!now) return now.error();
+    if (*now != m_read && !overwrite) return Outcome::conflict;
+    auto edited = apply_uniform_edits(*now, edits, m_manifest.string());
+    if (!edited) return edited.error();
+    if (auto written = write_file_atomically(m_manifest, *edited); !written) return written.error();
+    m_read = std::move(*edited);
+    return Outcome::saved;
+}
+
+}  // namespace tamarin

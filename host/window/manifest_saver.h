@@ -1,0 +1,35 @@
+// The window's save and its guard: workspace.toml is edited in place (manifest_edit) only when
+// it still holds the text this session last read, so an edit made meanwhile in the user's
+// editor is never silently overwritten; the caller then asks, and may overwrite, which applies
+// the same targeted edits to the text now on disk (the other edit survives too).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/expected.h"
+#include "workspace/manifest_edit.h"
+
+namespace tamarin {
+
+class ManifestSaver {
+public:
+    explicit ManifestSaver(std::filesystem::path manifest) : m_manifest(std::move(manifest)) {}
+
+    // The text the session now works from: at start and after every reload of the workspace.
+    Status snapshot();
+
+    enum class Outcome { saved, conflict };
+    // Writes `edits` (atomically). conflict: the file changed on disk since snapshot() and
+    // `overwrite` is false; nothing was written.
+    Expected<Outcome> save(const std::vector<UniformEdit>& edits, bool overwrite);
+
+    const std::filesystem::path& manifest() const { return m_manifest; }
+
+private:
+    std::filesystem::path m_manifest;
+    std::string m_read;  // the text as last read or written by this session
+};
+
+}  // namespace tamarin

@@ -1,0 +1,143 @@
+// What the artist's panel decides without ImGui or GL: which widget a uniform gets, what save
+// writes and revert restores, the playback clock, the editor command, the save guard.
+#include <gtest/gtest.h>
+
+#include <epoxy/gl.h>  // GL type constants only
+
+#include <fstream>
+#include <sstream>
+
+#include "temp_folder.h"
+#include "window/editor_command.h"
+#include "window/manifest_saver.h"
+#include "window/playback_clock.h"
+#include "window/tweak_set.h"
+#include "window/widget_choice.h"
+
+namespace tamarin {
+namespace {
+
+TEST(WidgetChoice, FollowsTheTypeAndTheRange) {
+    EXPECT_EQ(choose_widget(GL_BOOL, 1, false, {}).kind, WidgetKind::checkbox);
+    EXPECT_EQ(choose_widget(GL_INT_VEC2, 2, false, {}).kind, WidgetKind::integer);
+    EXPECT_EQ(choose_widget(GL_FLOAT, 1, false, {}).kind, WidgetKind::drag);
+    WidgetHints ranged;
+    ranged.min = 0.0, ranged.max = 2.0;
+    const WidgetSpec slider = choose_widget(GL_FLOAT, 1, false, ranged);
+    EXPECT_EQ(slider.kind, WidgetKind::slider);
+    EXPECT_DOUBLE_EQ(slider.step, 0.02);  // a hundredth of the range
+    const WidgetSpec matrix = choose_widget(GL_FLOAT_MAT3x2, 6, false, {});
+    EXPECT_EQ(matrix.kind, WidgetKind::matrix);
+    EXPECT_EQ(matrix.columns, 3u);
+    EXPECT_EQ(matrix.rows, 2u);
+}
+
+TEST(WidgetChoice, HintsPickColourLogAndHidden) {
+    WidgetHints colour;
+    colour.color = true;
+    EXPECT_EQ(choose_widget(GL_FLOAT_VEC3, 3, false, colour).kind, WidgetKind::color);
+    EXPECT_FALSE(choose_widget(GL_FLOAT_VEC3, 3, false, colour).alpha);
+    EXPECT_TRUE(choose_widget(GL_FLOAT_VEC4, 4, false, colour).alpha);
+    EXPECT_EQ(choose_widget(GL_FLOAT_VEC2, 2, false, colour).kind, WidgetKind::drag);  // no colour has two
+    WidgetHints log;
+    log.min = 0.01, log.max = 100.0, log.logarithmic = true;
+    EXPECT_TRUE(choose_widget(GL_FLOAT, 1, false, log).logarithmic);
+    WidgetHints hidden;
+    hidden.hidden = true;
+    EXPECT_EQ(choose_widget(GL_FLOAT, 1, false, hidden).kind, WidgetKind::hidden);
+    EXPECT_EQ(choose_widget(GL_FLOAT_MAT4, 16, true, {}).kind, WidgetKind::read_only);  // a semantic
+}
+
+TEST(WidgetChoice, TheWorkspaceOverridesThePluginFieldByField) {
+    UniformDescription declared;
+    declared.min_value = 0.0f, declared.max_value = 1.0f;
+    declared.widget_hints = TAM_WIDGET_COLOR;
+    declared.widget_step = 0.5f;
+    WidgetSetting setting;
+    setting.max = 4.0;
+    setting.color = false;
+    const WidgetHints merged = merge_widget_hints(&declared, &setting);
+    EXPECT_FALSE(merged.color);
+    EXPECT_EQ(merged.min, 0.0);
+    EXPECT_EQ(merged.max, 4.0);
+    EXPECT_EQ(merged.step, 0.5);
+    EXPECT_TRUE(merge_widget_hints(&declared, nullptr).color);
+    EXPECT_FALSE(merge_widget_hints(nullptr, nullptr).has_range());
+}
+
+TEST(TweakSet, SavesOnlyWhatDiffersFromTheFileAndRevertsToIt) {
+    TweakSet tweaks;
+    tweaks.set("glow", "u_gain", {0.75}, {0.5});
+    tweaks.set("glow", "u_gain", {0.9}, {0.9});  // the original is the first one's
+    tweaks.set("glow", "u_bias", {0.1}, {0.1});  // moved and put back: not a change
+    const auto edits = tweaks.edits();
+    ASSERT_EQ(edits.size(), 1u);
+    EXPECT_EQ(edits[0].technique, "glow");
+    EXPECT_EQ(edits[0].uniform, "u_gain");
+    EXPECT_EQ(edits[0].values, std::vector<double>{0.9});
+    const auto originals = tweaks.originals_of("glow");
+    ASSERT_EQ(originals.size(), 2u);
+    EXPECT_EQ(originals[1].first, "u_gain");
+    EXPECT_EQ(originals[1].second, std::vector<double>{0.5});
+    EXPECT_TRUE(tweaks.values_of("other").empty());
+}
+
+TEST(PlaybackClock, PausesStepsAndScrubsWithoutJumps) {
+    PlaybackClock clock;
+    EXPECT_DOUBLE_EQ(clock.time(2.0), 2.0);
+    clock.pause(2.0);
+    EXPECT_DOUBLE_EQ(clock.time(5.0), 2.0);
+    clock.step(5.0);
+    EXPECT_DOUBLE_EQ(clock.time(6.0), 2.0 + PlaybackClock::k_step_seconds);
+    clock.resume(10.0);
+    EXPECT_DOUBLE_EQ(clock.time(11.0), 3.0 + PlaybackClock::k_step_seconds);
+    clock.scrub(0.5, 11.0);
+    EXPECT_DOUBLE_EQ(clock.time(12.0), 1.5);
+    clock.scrub(-3.0, 12.0);
+    EXPECT_DOUBLE_EQ(clock.time(12.0), 0.0);
+}
+
+TEST(EditorCommand, VisualWinsAndTheLineUsesThePlusConvention) {
+    const Diagnostic d = Diagnostic::error("shaders/a.frag", 12, 5, "x");
+    EXPECT_EQ(editor_command(d, "emacsclient -n", "vi"),
+              (std::vector<std::string>{"emacsclient", "-n", "+12", "shaders/a.frag"}));
+    EXPECT_EQ(editor_command(d, "", "nano"), (std::vector<std::string>{"nano", "+12", "shaders/a.frag"}));
+    EXPECT_TRUE(editor_command(d, nullptr, nullptr).empty());
+    EXPECT_TRUE(editor_command(Diagnostic::error("no file"), "vi", nullptr).empty());
+    EXPECT_EQ(editor_command(Diagnostic::error("a.frag", 0, 0, "x"), "vi", nullptr),
+              (std::vector<std::string>{"vi", "a.frag"}));
+    EXPECT_FALSE(start_editor({}).ok());
+}
+
+std::string read(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+TEST(ManifestSaver, RefusesWhenTheFileChangedSinceItWasReadThenOverwritesKeepingThatChange) {
+    testing::TempFolder folder;
+    folder.write("workspace.toml", "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 1.0\n");
+    ManifestSaver saver(folder.path() / "workspace.toml");
+    ASSERT_TRUE(saver.snapshot().ok());
+    auto saved = saver.save({{"glow", "k", {2.0}}}, false);
+    ASSERT_TRUE(saved.ok());
+    EXPECT_EQ(*saved, ManifestSaver::Outcome::saved);
+    EXPECT_EQ(read(folder.path() / "workspace.toml"), "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 2.0\n");
+    // Saved again without a reload: what it wrote itself is not a change on disk.
+    EXPECT_EQ(*saver.save({{"glow", "k", {3.0}}}, false), ManifestSaver::Outcome::saved);
+
+    folder.write("workspace.toml", "# edited elsewhere\n[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 3.0\n");
+    auto refused = saver.save({{"glow", "k", {4.0}}}, false);
+    ASSERT_TRUE(refused.ok());
+    EXPECT_EQ(*refused, ManifestSaver::Outcome::conflict);
+    EXPECT_EQ(read(folder.path() / "workspace.toml"),
+              "# edited elsewhere\n[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 3.0\n");
+    EXPECT_EQ(*saver.save({{"glow", "k", {4.0}}}, true), ManifestSaver::Outcome::saved);
+    EXPECT_EQ(read(folder.path() / "workspace.toml"),
+              "# edited elsewhere\n[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 4.0\n");
+}
+
+}  // namespace
+}  // namespace tamarin

@@ -1,0 +1,237 @@
+// The artist's panel in a real window under Xvfb, driven as a user would: xdotool moves the
+// pointer and clicks the controls where the panel says it drew them (TAMARIN_PANEL_LAYOUT),
+// and presses keys. Screenshots are compared with headless replays within the golden
+// tolerance (1.5/255: the window and replay run the same GL on the same driver; the margin is
+// for the 8-bit round trip of the blit). Skipped where no display or no xdotool exists.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "image/image.h"
+#include "../watch/watch_process.h"
+
+namespace tamarin::testing {
+namespace {
+
+const fs::path k_tamarin{TAMARIN_EXECUTABLE};
+constexpr double k_tolerance = 1.5 / 255.0;
+
+std::string run_xdotool(const std::string& arguments) {
+    std::string out;
+    if (FILE* pipe = ::popen(("xdotool " + arguments + " 2>/dev/null").c_str(), "r")) {
+        char buffer[256];
+        while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+        ::pclose(pipe);
+    }
+    return out;
+}
+
+bool have_xdotool() { return std::system("command -v xdotool >/dev/null 2>&1") == 0; }
+
+struct Control {
+    double x = 0, y = 0, width = 0, height = 0;
+};
+
+// "KIND NAME x y width height"; NAME may hold spaces (a console line), so the numbers are
+// read from the end.
+std::optional<Control> find_control(const fs::path& layout, const std::string& kind, const std::string& name_part) {
+    std::ifstream in(layout);
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind(kind + " ", 0) != 0) continue;
+        std::size_t end = line.size();
+        double numbers[4];
+        bool ok = true;
+        for (int i = 3; i >= 0 && ok; --i) {
+            const std::size_t space = line.rfind(' ', end - 1);
+            ok = space != std::string::npos && std::sscanf(line.c_str() + space + 1, "%lf", &numbers[i]) == 1;
+            end = space;
+        }
+        const std::string name = line.substr(kind.size() + 1, end - kind.size() - 1);
+        if (ok && name.find(name_part) != std::string::npos) return Control{numbers[0], numbers[1], numbers[2], numbers[3]};
+    }
+    return std::nullopt;
+}
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+::testing::AssertionResult images_match(const fs::path& actual_file, const fs::path& expected_file) {
+    auto actual = load_image(actual_file);
+    auto expected = load_image(expected_file);
+    if (!actual) return ::testing::AssertionFailure() << format_diagnostic(actual.error());
+    if (!expected) return ::testing::AssertionFailure() << format_diagnostic(expected.error());
+    auto result = compare_images(*actual, *expected, k_tolerance);
+    if (!result) return ::testing::AssertionFailure() << format_diagnostic(result.error());
+    if (result->failing_pixels == 0) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << actual_file << ": " << result->failing_pixels << " of " << result->pixel_count
+                                         << " pixels differ from " << expected_file << " (max " << result->max_error << ")";
+}
+
+class WindowPanel : public ScratchTest {
+protected:
+    void SetUp() override {
+        ScratchTest::SetUp();
+        if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
+        if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (.ci/setup.sh lists it)";
+        m_layout = m_dir / "layout.txt";
+        ::setenv("TAMARIN_PANEL_LAYOUT", m_layout.c_str(), 1);
+    }
+    void TearDown() override {
+        ::unsetenv("TAMARIN_PANEL_LAYOUT");
+        ::unsetenv("VISUAL");
+        ScratchTest::TearDown();
+    }
+    // A full-screen pass whose red is u_gain, with a slider for it from the workspace.
+    void write_gain_workspace(const std::string& folder, const std::string& fragment) {
+        write(folder + "/workspace.toml",
+              "# tweaked by the window test\n[scene.mesh]\nkind = \"plane\"\n\n[[technique]]\nplugin = \"solid\"\n"
+              "name = \"a\"   # the only one\nvertex = \"fullscreen.vert\"\nfragment = \"a.frag\"\n"
+              "[technique.uniforms]\nu_gain   =  0.2  # dim\nu_blue = 0.5\n[technique.widgets]\n"
+              "u_gain = { min = 0.0, max = 1.0 }\n");
+        write(folder + "/fullscreen.vert",
+              "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n");
+        write(folder + "/a.frag", fragment);
+    }
+    std::string window_of(const std::string& folder) {
+        std::string id;
+        eventually([&] {
+            id = run_xdotool("search --onlyvisible --name '" + folder + "'");
+            return !id.empty();
+        });
+        return id.substr(0, id.find('\n'));
+    }
+    std::optional<Control> wait_for_control(const std::string& kind, const std::string& name) {
+        std::optional<Control> control;
+        eventually([&] { return (control = find_control(m_layout, kind, name)).has_value(); });
+        return control;
+    }
+    void click(const std::string& window, const Control& c, double fraction_x, int button = 1) {
+        const int x = static_cast<int>(c.x + c.width * fraction_x), y = static_cast<int>(c.y + c.height / 2);
+        run_xdotool("mousemove --window " + window + " " + std::to_string(x) + " " + std::to_string(y));
+        ::usleep(200 * 1000);  // a frame to see the hover, as a hand would give it
+        run_xdotool("click --window " + window + " " + std::to_string(button));
+    }
+    fs::path m_layout;
+};
+
+const std::string k_gain_shader =
+    "#version 450 core\nuniform float u_gain;\nuniform float u_blue;\nout vec4 c;\n"
+    "void main() { c = vec4(u_gain, 0.25, u_blue, 1.0); }\n";
+
+// A slider moved in the panel draws what the same value in the manifest draws; saving then
+// writes exactly that value into workspace.toml, every other byte as it was.
+TEST_F(WindowPanel, ASliderChangesTheImageAsTheManifestValueWouldAndSaveWritesOnlyThatKey) {
+    write_gain_workspace("slider_ws", k_gain_shader);
+    const std::string before = read_text(m_dir / "slider_ws/workspace.toml");
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "slider_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
+                      "--screenshots", (m_dir / "shots").string()},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    const std::string window = window_of("slider_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    const auto slider = wait_for_control("uniform", "u_gain");
+    ASSERT_TRUE(slider) << read_text(m_layout);
+    click(window, *slider, 0.8);
+    ::usleep(300 * 1000);
+    run_xdotool("key --window " + window + " s");
+    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
+    const auto save = wait_for_control("button", "save");
+    ASSERT_TRUE(save) << read_text(m_layout);
+    click(window, *save, 0.5);
+    ASSERT_TRUE(run.wait_for_output("tamarin: saved 1 value into workspace.toml")) << run.output();
+
+    // Exactly one value changed: the text before and after it is the file's own.
+    const std::string after = read_text(m_dir / "slider_ws/workspace.toml");
+    const std::string key = "u_gain   =  ";
+    const std::size_t at = before.find(key) + key.size();
+    ASSERT_EQ(after.substr(0, at), before.substr(0, at));
+    const std::size_t value_end = after.find(' ', at);
+    ASSERT_NE(value_end, std::string::npos) << after;
+    EXPECT_EQ(after.substr(value_end), before.substr(at + std::string("0.2").size())) << after;
+    const double gain = std::stod(after.substr(at, value_end - at));
+    EXPECT_GT(gain, 0.6) << after;  // the click at 80 % of the slider moved it from 0.2
+    EXPECT_LT(gain, 0.95) << after;
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+
+    // The saved manifest, replayed headless at the viewport's size, is what the window showed.
+    auto shot = load_image(m_dir / "shots/a_screenshot.png");
+    ASSERT_TRUE(shot.ok());
+    ChildProcess replay(k_tamarin,
+                        {"replay", (m_dir / "slider_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--out",
+                         (m_dir / "headless").string(), "--size",
+                         std::to_string(shot->width) + "x" + std::to_string(shot->height)},
+                        m_dir / "replay.log");
+    ASSERT_EQ(replay.finish(0), 0) << replay.output();
+    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "headless/a/frame_0000.png"));
+}
+
+// Resized, the viewport renders at its new size: the image is the headless one at that size,
+// not the old one stretched (a sphere stays round).
+TEST_F(WindowPanel, AResizedWindowRendersAtTheNewSizeWithItsAspect) {
+    const fs::path workspace = fs::path(TAMARIN_SOURCE_DIR) / "workspaces/basic_texture";
+    write("resize_ws/workspace.toml", read_text(workspace / "workspace.toml"));
+    for (const auto& entry : fs::directory_iterator(workspace))
+        if (entry.path().filename() != "workspace.toml") fs::copy(entry.path(), m_dir / "resize_ws" / entry.path().filename(),
+                                                                 fs::copy_options::recursive);
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "resize_ws").string(), "--technique", "basic_texture", "--size", "800x600",
+                      "--screenshots", (m_dir / "shots").string()},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique basic_texture")) << run.output();
+    const std::string window = window_of("resize_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    run_xdotool("windowsize --sync " + window + " 1000 450");
+    ::usleep(500 * 1000);
+    run_xdotool("key --window " + window + " s");
+    ASSERT_TRUE(run.wait_for_output("basic_texture_screenshot.png")) << run.output();
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+    auto shot = load_image(m_dir / "shots/basic_texture_screenshot.png");
+    ASSERT_TRUE(shot.ok());
+    EXPECT_EQ(shot->width, 1000 - 380);  // the window less the panel (380 screen units at scale 1)
+    EXPECT_EQ(shot->height, 450);
+    ChildProcess replay(k_tamarin,
+                        {"replay", (m_dir / "resize_ws").string(), "--technique", "basic_texture", "--out",
+                         (m_dir / "headless").string(), "--size", std::to_string(shot->width) + "x" + std::to_string(shot->height)},
+                        m_dir / "replay.log");
+    ASSERT_EQ(replay.finish(0), 0) << replay.output();
+    EXPECT_TRUE(images_match(m_dir / "shots/basic_texture_screenshot.png", m_dir / "headless/basic_texture/frame_0000.png"));
+}
+
+// A shader broken at start: the console lists the error at its line, and a right click opens
+// $VISUAL there with the +LINE convention.
+TEST_F(WindowPanel, TheConsoleShowsAShaderErrorAtItsLineAndOpensTheEditorThere) {
+    write_gain_workspace("console_ws", "#version 450 core\nout vec4 c;\nvoid main() { c = nope; }\n");
+    write("editor.sh", "#!/bin/sh\nprintf '%s\\n' \"$@\" > \"$(dirname \"$0\")/editor_args.txt\"\n");
+    fs::permissions(m_dir / "editor.sh", fs::perms::owner_all);
+    ::setenv("VISUAL", (m_dir / "editor.sh").c_str(), 1);
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "console_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "800x600"},
+                     m_dir / "run.log");
+    const auto line = wait_for_control("console", "a.frag:3:");
+    ASSERT_TRUE(line) << read_text(m_layout) << run.output();
+    EXPECT_TRUE(find_control(m_layout, "console", "nope")) << read_text(m_layout);
+    const std::string window = window_of("console_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    click(window, *line, 0.3, 3);
+    ASSERT_TRUE(eventually([&] { return fs::exists(m_dir / "editor_args.txt") && !read_text(m_dir / "editor_args.txt").empty(); }))
+        << run.output();
+    const std::string args = read_text(m_dir / "editor_args.txt");
+    EXPECT_EQ(args.substr(0, args.find('\n')), "+3") << args;
+    EXPECT_NE(args.find("a.frag\n"), std::string::npos) << args;
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+}
+
+}  // namespace
+}  // namespace tamarin::testing
