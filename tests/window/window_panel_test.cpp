@@ -2,7 +2,9 @@
 // pointer and clicks the controls where the panel says it drew them (TAMARIN_PANEL_LAYOUT),
 // and presses keys. Screenshots are compared with headless replays within the golden
 // tolerance (1.5/255: the window and replay run the same GL on the same driver; the margin is
-// for the 8-bit round trip of the blit). Skipped where no display or no xdotool exists.
+// for the 8-bit round trip of the blit). Each test starts its own Xvfb (-displayfd picks a
+// free display), so no other test's window can sit over the controls it clicks. Skipped where
+// no display, Xvfb or xdotool exists.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -11,7 +13,12 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "image/image.h"
@@ -33,7 +40,52 @@ std::string run_xdotool(const std::string& arguments) {
     return out;
 }
 
-bool have_xdotool() { return std::system("command -v xdotool >/dev/null 2>&1") == 0; }
+bool have(const char* program) {
+    return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// An X server of the test's own; its display number comes back through -displayfd.
+class PrivateXServer {
+public:
+    PrivateXServer() {
+        int fds[2];
+        if (::pipe(fds) != 0) return;
+        std::vector<std::string> args{"Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x1024x24",
+                                      "-nolisten", "tcp"};
+        std::vector<char*> argv;
+        for (auto& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addclose(&actions, fds[0]);
+        posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+        if (posix_spawnp(&m_pid, "Xvfb", &actions, nullptr, argv.data(), environ) != 0) m_pid = -1;
+        posix_spawn_file_actions_destroy(&actions);
+        ::close(fds[1]);
+        char number[16] = {};
+        std::size_t got = 0;
+        while (m_pid > 0 && got < sizeof number - 1) {
+            const ssize_t n = ::read(fds[0], number + got, 1);
+            if (n <= 0 || number[got] == '\n') break;
+            ++got;
+        }
+        ::close(fds[0]);
+        if (got > 0) m_display = ":" + std::string(number, got);
+    }
+    ~PrivateXServer() {
+        if (m_pid <= 0) return;
+        ::kill(m_pid, SIGTERM);
+        int status = 0;
+        ::waitpid(m_pid, &status, 0);
+    }
+    PrivateXServer(const PrivateXServer&) = delete;
+    PrivateXServer& operator=(const PrivateXServer&) = delete;
+    const std::string& display() const { return m_display; }
+
+private:
+    pid_t m_pid = -1;
+    std::string m_display;
+};
 
 struct Control {
     double x = 0, y = 0, width = 0, height = 0;
@@ -83,13 +135,19 @@ protected:
     void SetUp() override {
         ScratchTest::SetUp();
         if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
-        if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (.ci/setup.sh lists it)";
+        if (!have("xdotool") || !have("Xvfb")) GTEST_SKIP() << "xdotool or Xvfb is not installed (.ci/setup.sh lists both)";
+        m_old_display = std::getenv("DISPLAY");
+        m_server.emplace();
+        ASSERT_FALSE(m_server->display().empty()) << "Xvfb -displayfd did not say its display";
+        ::setenv("DISPLAY", m_server->display().c_str(), 1);
         m_layout = m_dir / "layout.txt";
         ::setenv("TAMARIN_PANEL_LAYOUT", m_layout.c_str(), 1);
     }
     void TearDown() override {
         ::unsetenv("TAMARIN_PANEL_LAYOUT");
         ::unsetenv("VISUAL");
+        if (!m_old_display.empty()) ::setenv("DISPLAY", m_old_display.c_str(), 1);
+        m_server.reset();
         ScratchTest::TearDown();
     }
     // A full-screen pass whose red is u_gain, with a slider for it from the workspace.
@@ -123,6 +181,8 @@ protected:
         run_xdotool("click --window " + window + " " + std::to_string(button));
     }
     fs::path m_layout;
+    std::string m_old_display;
+    std::optional<PrivateXServer> m_server;
 };
 
 const std::string k_gain_shader =
