@@ -164,6 +164,7 @@ int run_command(const RunOptions& options) {
         if (console_fresh) console.clear(), console_fresh = false;
         if (console.size() < k_console_lines) console.push_back(d);
     };
+    auto build_start = std::chrono::steady_clock::now();
     live_options.before_first_build = [&](GlBackend& backend) {
         auto ui = DearImGui::attach(backend);
         if (!ui) {
@@ -178,8 +179,8 @@ int run_command(const RunOptions& options) {
         clear_window(w, h);
         session.ui->render();
         backend.present();
+        build_start = std::chrono::steady_clock::now();  // the build alone, not the window's opening
     };
-    const auto build_start = std::chrono::steady_clock::now();
     session.live = LiveWorkspace::open(std::move(live_options));
     auto& live = session.live;
     if (!live) return k_exit_error;
