@@ -490,6 +490,13 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
                                                              std::string(u.period_sampler) + "'");
             uniform.period_sampler = u.period_sampler;  // checked against the textures below
         }
+        constexpr uint32_t known_hints = TAM_WIDGET_COLOR | TAM_WIDGET_LOGARITHMIC | TAM_WIDGET_HIDDEN;
+        if ((u.widget_hints & ~known_hints) != 0)
+            return v.fail(field + ".widget_hints", "expected TAM_WIDGET_* flags, got " + std::to_string(u.widget_hints));
+        if (!std::isfinite(u.widget_step) || u.widget_step < 0.0f)
+            return v.fail(field + ".widget_step", "expected a finite step >= 0 (0 = from the range)");
+        uniform.widget_hints = u.widget_hints;
+        uniform.widget_step = u.widget_step;
         uniform.period = period;
         uniform.array_length = u.array_length;
         uniform.name = u.name;

@@ -51,6 +51,8 @@ struct UniformDescription {
     float max_value = 0.0f;
     double period = 0.0;          // 0 = none; the double field where the plugin gave one
     std::string period_sampler;   // "" = the period is the value's own; else the slot it offsets
+    std::uint32_t widget_hints = 0;  // TAM_WIDGET_* (the window's panel)
+    float widget_step = 0.0f;        // 0 = from the range
     bool has_range() const { return min_value != 0.0f || max_value != 0.0f; }
     unsigned elements() const { return array_length == 0 ? 1u : array_length; }
 };

@@ -102,6 +102,32 @@ TEST_F(PluginDescriptor, ATargetsScaleAndAttachments) {
     EXPECT_TRUE(t.depth);
     target.color_attachments = 9;
     EXPECT_EQ(error(), "plugin 'p': render_targets[0] 'half'.color_attachments: expected 0 (= 1) to 8, got 9");
+// The window's panel reads these; an older plugin (a smaller uniform_size) gets zeros.
+TEST_F(PluginDescriptor, WidgetHintsAreReadAndAnOlderUniformSizeLeavesThemZero) {
+    uniforms[0].name = "u_tint";
+    uniforms[0].type = TAM_TYPE_VEC4;
+    uniforms[0].widget_hints = TAM_WIDGET_COLOR | TAM_WIDGET_LOGARITHMIC;
+    uniforms[0].widget_step = 0.5f;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->uniforms[0].widget_hints, TAM_WIDGET_COLOR | TAM_WIDGET_LOGARITHMIC);
+    EXPECT_EQ(result->uniforms[0].widget_step, 0.5f);
+    desc.uniform_size = TAM_UNIFORM_DESC_V1_SIZE;
+    auto v1 = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(v1.ok()) << v1.error().message;
+    EXPECT_EQ(v1->uniforms[0].widget_hints, 0u);
+    EXPECT_EQ(v1->uniforms[0].widget_step, 0.0f);
+}
+
+TEST_F(PluginDescriptor, UnknownWidgetHintsAreRefused) {
+    uniforms[0].name = "u_tint";
+    uniforms[0].type = TAM_TYPE_VEC4;
+    uniforms[0].widget_hints = 1u << 7;
+    desc.uniforms = uniforms;
+    desc.uniform_count = 1;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_tint'.widget_hints: expected TAM_WIDGET_* flags, got 128");
 }
 
 TEST_F(PluginDescriptor, NoPasses) {
@@ -285,6 +311,7 @@ TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
     EXPECT_EQ(TAM_PASS_DESC_V1_SIZE, offsetof(tam_pass_desc, blend_src));
     EXPECT_EQ(TAM_RENDER_TARGET_DESC_V1_SIZE, offsetof(tam_render_target_desc, scale));
     EXPECT_EQ(TAM_UNIFORM_DESC_V1_SIZE, offsetof(tam_uniform_desc, array_length));  // after reserved0
+    EXPECT_EQ(offsetof(tam_uniform_desc, widget_hints), offsetof(tam_uniform_desc, period_sampler) + sizeof(const char*));
     EXPECT_EQ(offsetof(tam_uniform_sink_api, struct_size), sizeof(void*));
     EXPECT_GE(offsetof(tam_uniform_sink_api, set_doubles), offsetof(tam_uniform_sink_api, struct_size) + 4);
     if constexpr (sizeof(void*) == 8) {

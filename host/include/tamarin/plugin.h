@@ -189,7 +189,19 @@ typedef struct tam_uniform_desc {
      * wraps, so the host reduces modulo the period under repeat, twice the period under
      * mirror, and not at all under clamp (an offset of 1.6 clamps unlike 0.6). */
     const char* period_sampler;
+    /* Appended 2026-12-21, after the above: how the window's panel edits a value uniform (the
+     * workspace's [technique.widgets] overrides each). 0 = chosen from the type: checkbox, slider
+     * within min/max, else drag. */
+    uint32_t widget_hints;      /* TAM_WIDGET_* flags, or-ed */
+    float widget_step;          /* drag speed per pixel; 0 = a hundredth of the range, or 0.01 */
 } tam_uniform_desc;
+
+/* tam_uniform_desc.widget_hints. */
+enum {
+    TAM_WIDGET_COLOR = 1u << 0,        /* vec3/vec4: a colour picker (vec4 with alpha) */
+    TAM_WIDGET_LOGARITHMIC = 1u << 1,  /* the slider's steps are even in the logarithm */
+    TAM_WIDGET_HIDDEN = 1u << 2        /* not shown in the panel (still set by the workspace) */
+};
 
 typedef enum tam_texture_kind {
     TAM_TEXTURE_2D = 0,         /* default */
@@ -611,6 +623,9 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               After:  .defaults = k_default, .default_count = 1 (k_default[] = {1270617403.0}),
  *                       .period_exact = 4.0 * 3.14159265358979323846.
  *             - tam_uniform_sink_api: set_doubles, after struct_size.
+ *             - tam_uniform_desc, after the above: widget_hints (TAM_WIDGET_COLOR /
+ *               _LOGARITHMIC / _HIDDEN) and widget_step, for the window's panel. A plugin built
+ *               with an older header gets widgets chosen from type and range alone.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,
