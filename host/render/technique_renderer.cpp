@@ -26,6 +26,7 @@ struct TechniqueRenderer::UniformSlot {
     std::string name;             // the plan's name: "u_color", "Offset", "Offset[2]", "l.position"
     GLint location = -1;
     tam_uniform_type type = TAM_TYPE_FLOAT;
+    GLenum gl_type = GL_FLOAT;    // as reflected, for the window's widgets
     GLsizei elements = 1;         // consecutive array elements from `location`
     Source source = Source::value;
     tam_semantic semantic = TAM_SEMANTIC_NONE;
@@ -215,6 +216,7 @@ bool bind_uniform(const gl::ActiveUniform& active, GLuint program, const Techniq
     slot.name = active.name;
     slot.location = active.location;
     slot.type = *accepted;
+    slot.gl_type = active.type;
     slot.elements = std::max<GLint>(active.array_size, 1);
 
     const UniformDescription* declared = plan.description.find_uniform(active.name);
@@ -291,6 +293,7 @@ bool bind_uniform(const gl::ActiveUniform& active, GLuint program, const Techniq
         element_slot.name = element;
         element_slot.location = glGetUniformLocation(program, element.c_str());
         element_slot.type = *accepted;
+        element_slot.gl_type = active.type;
         element_slot.value = value->values;
         slots.push_back(std::move(element_slot));
         has_source = true;
@@ -910,14 +913,14 @@ std::vector<TechniqueRenderer::UniformState> TechniqueRenderer::uniform_states()
         for (const auto& slot : pass->uniforms) {
             if (std::any_of(states.begin(), states.end(), [&](const UniformState& s) { return s.name == slot.name; }))
                 continue;
-            UniformState state{slot.name, static_cast<unsigned>(slot.gl_type), slot.count, TAM_SEMANTIC_NONE,
+            const unsigned components = component_count(slot.type);
+            UniformState state{slot.name, static_cast<unsigned>(slot.gl_type), components, TAM_SEMANTIC_NONE,
                                slot.plugin_driven, {}};
-            if (slot.source == UniformSlot::Source::semantic) {
-                state.semantic = slot.semantic;
-                for (unsigned k = 0; k < 16; ++k) state.value[k] = slot.last[k];
-            } else {
-                state.value = slot.exact;
-            }
+            // Element 0 of an array: the panel edits one element's components.
+            const std::vector<double>& shown = slot.source == UniformSlot::Source::semantic ? slot.last : slot.value;
+            if (slot.source == UniformSlot::Source::semantic) state.semantic = slot.semantic;
+            for (std::size_t k = 0; k < components && k < shown.size() && k < state.value.size(); ++k)
+                state.value[k] = shown[k];
             states.push_back(std::move(state));
         }
     return states;
@@ -927,11 +930,13 @@ bool TechniqueRenderer::set_uniform_value(const std::string& name, const std::ve
     bool found = false;
     for (auto& pass : m_passes)
         for (auto& slot : pass->uniforms) {
-            if (slot.name != name || slot.source != UniformSlot::Source::value || values.size() != slot.count) continue;
-            for (unsigned k = 0; k < slot.count; ++k) {
-                slot.exact[k] = values[k];
-                slot.value[k] = static_cast<float>(slot.period > 0.0 ? reduce_periodic(values[k], slot.period) : values[k]);
-            }
+            if (slot.name != name || slot.source != UniformSlot::Source::value) continue;
+            const std::size_t components = component_count(slot.type);
+            if (values.size() != components || slot.value.size() < components) continue;
+            // Element 0 (the one the panel shows); the others keep their values. In double,
+            // reduced as the plan reduces the manifest's value: upload_uniform converts once.
+            for (std::size_t k = 0; k < components; ++k)
+                slot.value[k] = slot.period > 0.0 ? reduce_periodic(values[k], slot.period) : values[k];
             found = true;
         }
     return found;
@@ -943,7 +948,7 @@ std::vector<TechniqueRenderer::TextureView> TechniqueRenderer::texture_views() c
         for (const auto& sampler : pass->samplers)
             if (std::none_of(views.begin(), views.end(), [&](const TextureView& v) { return v.name == sampler.name; }))
                 views.push_back({sampler.name, sampler.texture, false});
-    for (const auto& target : m_targets) views.push_back({target->desc.name, target->color.name(), true});
+    for (const auto& target : m_targets) views.push_back({target->desc.name, target->colors.front().name(), true});
     return views;
 }
 

@@ -102,6 +102,8 @@ TEST_F(PluginDescriptor, ATargetsScaleAndAttachments) {
     EXPECT_TRUE(t.depth);
     target.color_attachments = 9;
     EXPECT_EQ(error(), "plugin 'p': render_targets[0] 'half'.color_attachments: expected 0 (= 1) to 8, got 9");
+}
+
 // The window's panel reads these; an older plugin (a smaller uniform_size) gets zeros.
 TEST_F(PluginDescriptor, WidgetHintsAreReadAndAnOlderUniformSizeLeavesThemZero) {
     uniforms[0].name = "u_tint";
