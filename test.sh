@@ -6,6 +6,7 @@ cd "$(dirname "$0")"
 source .ci/setup.sh
 tamarin_install_missing
 tamarin_build
+tamarin_unpack_samples
 
 xvfb_pid=""
 cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }

@@ -10,6 +10,7 @@
 #   pkg-config     libepoxy-dev libegl-dev
 #   image I/O      libpng-dev libjpeg-dev: PNG and JPEG without OpenImageIO's ~255-library closure
 #   models         libassimp-dev (OBJ, 3DS, PLY, glTF … in host/model/)
+#   importers      libpugixml-dev (RenderMonkey .rfx and Shader Designer .gdp in host/import/)
 #   at run time    libegl-mesa0 (Mesa's EGL, surfaceless platform) libgl1-mesa-dri (llvmpipe)
 #                  fonts-dejavu-core (contact sheet labels) gnuplot-nox (bench.png, pngcairo)
 #   tests          xvfb (test.sh starts one for the window tests)
@@ -17,7 +18,7 @@ tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
   libcli11-dev libpng-dev libjpeg-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
-  libassimp-dev
+  libassimp-dev libpugixml-dev
   fonts-dejavu-core gnuplot-nox xvfb
 )
 
@@ -64,5 +65,24 @@ tamarin_build() {
   local start=$SECONDS
   cmake --build build -j "$(nproc)" --target "$target"
   [ -n "$first" ] && echo "tamarin: first build took $((SECONDS - start)) s" >&2
+  return 0
+}
+
+# tamarin_unpack_samples: Debian's meshlab package carries 19 Shader Designer projects that the
+# import tests read. The package is downloaded and unpacked (never installed) into build/samples
+# once; without the archive the tests that need it skip and say why.
+tamarin_unpack_samples() {
+  local dest=build/samples/meshlab/usr/share/meshlab
+  [ -d "$dest/shaders" ] && return 0
+  local scratch
+  scratch=$(mktemp -d)
+  if (cd "$scratch" && apt-get download -qq meshlab >/dev/null 2>&1) &&
+     dpkg-deb -x "$scratch"/meshlab_*.deb "$scratch/unpacked"; then
+    mkdir -p "$dest"
+    mv "$scratch/unpacked/usr/share/meshlab/shaders" "$dest/shaders"
+  else
+    echo "tamarin: note: Debian's meshlab package could not be downloaded; the Shader Designer import tests will skip" >&2
+  fi
+  rm -rf "$scratch"
   return 0
 }

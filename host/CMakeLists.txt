@@ -1,7 +1,7 @@
 # Host modules, each a folder with one responsibility (see README "Architecture").
-# Only platform/ includes GLFW or EGL; only image/ includes OpenImageIO; only model/ Assimp.
+# Only platform/ includes GLFW or EGL; only image/ includes OpenImageIO; only model/ Assimp; only import/ pugixml.
 # Order matters: a module's dependencies come before it.
-foreach(module core workspace image scene model platform gl plugin reload reference render bench app)
+foreach(module core workspace image scene model import platform gl plugin reload reference render bench app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
