@@ -1,0 +1,43 @@
+// Finding the files a project names. RenderMonkey and Shader Designer ran on Windows: paths use
+// backslashes, letter case does not matter, and RenderMonkey's examples point into its own
+// install ("..\..\..\Program Files\AMD\RenderMonkey 1.81\Examples\Media\Models\Teapot.3ds").
+// Such media paths are looked up in a folder the user names (`tamarin import --media DIR`,
+// RenderMonkey's Examples/Media folder or a copy of it), the rest beside the project.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tamarin::import {
+
+struct AssetSearch {
+    std::filesystem::path project_folder;           // relative paths start here
+    std::optional<std::filesystem::path> media;     // RenderMonkey's Media folder, if the user has one
+    // A file found outside every root is not used (a project naming "..\..\..\etc\passwd"
+    // must not have it copied into a workspace). Empty: project_folder and media.
+    std::vector<std::filesystem::path> roots;
+};
+
+struct FoundAsset {
+    std::optional<std::filesystem::path> file;      // the existing file (canonical), if found
+    std::string written;                            // the path as the project wrote it
+    std::string normalised;                         // forward slashes, "." and ".." folded
+    std::vector<std::filesystem::path> tried;       // where it was looked for, for the report
+    std::optional<std::filesystem::path> outside;   // found, but outside the roots: not used
+};
+
+// "a\\b/../c" -> "a/c"; a drive letter ("C:") is dropped, leading ".." kept.
+std::string normalise_windows_path(const std::string& written);
+
+// The part of a path after RenderMonkey's Media folder ("Models/Teapot.3ds"), when the path
+// goes through a folder named "Media" (any case); empty otherwise.
+std::string render_monkey_media_part(const std::string& normalised);
+
+// Looks for the file the project names: as written beside the project, then (for a path into a
+// Media folder) under search.media; each component matched ignoring case when the exact name is
+// absent, as Windows would have found it.
+FoundAsset find_asset(const std::string& written, const AssetSearch& search);
+
+}  // namespace tamarin::import
