@@ -1,3 +1,3 @@
-tamarin_add_test(project_reader_test SOURCES project_reader_test.cpp asset_paths_test.cpp gl_states_test.cpp LIBS tamarin::import LABEL unit)
+tamarin_add_test(project_reader_test SOURCES project_reader_test.cpp asset_paths_test.cpp gl_states_test.cpp glsl_declarations_test.cpp LIBS tamarin::import LABEL unit)
 # test.sh unpacks Debian's meshlab package here for its Shader Designer projects.
 target_compile_definitions(project_reader_test PRIVATE TAMARIN_SAMPLES_DIR="${CMAKE_BINARY_DIR}/samples")
