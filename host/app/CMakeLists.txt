@@ -5,8 +5,8 @@ tamarin_add_module(live
   PUBLIC_LIBS tamarin::render tamarin::platform tamarin::reload)
 
 add_executable(tamarin main.cpp command_line_hints.cpp compare_report.cpp replay_command.cpp run_command.cpp
-  watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp)
-target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live CLI11::CLI11 Threads::Threads)
+  watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp import_command.cpp)
+target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live tamarin::import CLI11::CLI11 Threads::Threads)
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAMARIN_VERSION="${PROJECT_VERSION}")
 tamarin_set_warnings(tamarin)

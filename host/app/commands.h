@@ -23,6 +23,15 @@ struct ReplayOptions {
 
 int replay_command(const ReplayOptions& options);
 
+struct ImportOptions {
+    std::filesystem::path project;                // .rfx or .gdp
+    std::filesystem::path out;                    // "" = ./<project name>
+    std::optional<std::filesystem::path> media;   // RenderMonkey's Examples/Media folder
+    bool replace = false;
+};
+
+int import_command(const ImportOptions& options);
+
 struct RunOptions {
     SessionOptions session;
     std::filesystem::path screenshot_dir;  // "" = ./out/<workspace name>

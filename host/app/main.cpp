@@ -141,6 +141,14 @@ int tamarin_main(int argc, char** argv) {
     new_plugin_cmd->add_option("name", new_plugin.name, "Plugin name, [a-z][a-z0-9_]*")->required();
     new_plugin_cmd->add_option("dir", new_plugin.dir, "Folder to create (default ./NAME)");
 
+    tamarin::ImportOptions import_options;
+    std::string import_media;
+    CLI::App* import_cmd = app.add_subcommand("import", "Turn a RenderMonkey .rfx or Shader Designer .gdp project into a workspace");
+    import_cmd->add_option("project", import_options.project, "The .rfx or .gdp file")->required();
+    import_cmd->add_option("--out", import_options.out, "Workspace folder to create (default ./NAME)");
+    import_cmd->add_option("--media", import_media, "RenderMonkey's Examples/Media folder, for its models and textures");
+    import_cmd->add_flag("--replace", import_options.replace, "Replace the --out folder if it exists");
+
     if (auto hint = tamarin::unknown_word_hint(app, argc, argv)) {
         std::fprintf(stderr, "tamarin: error: %s\n", hint->c_str());
         return tamarin::k_exit_error;
@@ -195,6 +203,10 @@ int tamarin_main(int argc, char** argv) {
     if (run_cmd->parsed()) return tamarin::run_command(run);
     if (watch_cmd->parsed()) return tamarin::watch_command(watch);
 
+    if (import_cmd->parsed()) {
+        if (!import_media.empty()) import_options.media = import_media;
+        return tamarin::import_command(import_options);
+    }
     if (describe_cmd->parsed()) return tamarin::plugins_command(describe);
     if (new_plugin_cmd->parsed()) return tamarin::new_plugin_command(new_plugin);
     return tamarin::plugins_command(plugins);

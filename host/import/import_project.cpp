@@ -1,0 +1,855 @@
+// From an EffectProject to a workspace folder. Decisions taken here, each said in the report
+// when it changes what the user sees:
+// - one technique per OpenGL effect, passes in PASS_INDEX order, disabled passes left out; a
+//   pass without shaders reuses the previous pass's program, as RenderMonkey did;
+// - only the variables a pass's shaders declare are carried over, cut to the declared type;
+//   variables with a semantic RenderMonkey computes become semantics, RenderMonkey's matrices
+//   (stored row by row) are written column-major;
+// - every file the project names is copied into the workspace (textures/, models/), found as
+//   Windows would have found it; a missing one is replaced by a stand-in (a checker texture,
+//   the procedural environment, a built-in mesh of similar shape framed by the camera).
+#include "import/import_project.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unistd.h>
+
+#include "core/atomic_file.h"
+#include "core/file_access.h"
+#include "import/asset_paths.h"
+#include "import/gl_states.h"
+#include "import/glsl_declarations.h"
+#include "import/project_readers.h"
+
+namespace fs = std::filesystem;
+
+namespace tamarin::import {
+
+namespace {
+
+// ---- TOML text -------------------------------------------------------------------------------
+
+std::string toml_string(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20) {
+                char escape[8];
+                std::snprintf(escape, sizeof escape, "\\u%04x", c);
+                out += escape;
+            } else {
+                out += c;
+            }
+        }
+    }
+    return out + "\"";
+}
+
+// The shortest text that reads back as the same double.
+std::string number(double value) {
+    if (!std::isfinite(value)) return "0";
+    char text[32];
+    auto [end, error] = std::to_chars(text, text + sizeof text, value);
+    std::string out(text, end);
+    if (out.find_first_of(".e") == std::string::npos && out.find("inf") == std::string::npos) out += ".0";
+    return out;
+}
+
+std::string numbers(const std::vector<double>& values) {
+    if (values.size() == 1) return number(values[0]);
+    std::string out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + number(values[i]);
+    return out + "]";
+}
+
+template <std::size_t N>
+std::string numbers(const std::array<double, N>& values, std::size_t count = N) {
+    return numbers(std::vector<double>(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(count)));
+}
+
+// TOML bare keys are [A-Za-z0-9_-]; anything else (RenderMonkey allows spaces) is quoted.
+std::string key(std::string_view name) {
+    bool bare = !name.empty();
+    for (char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) bare = false;
+    return bare ? std::string(name) : toml_string(name);
+}
+
+std::string slug(std::string_view name) {
+    std::string out;
+    for (char c : name) {
+        if (std::isalnum(static_cast<unsigned char>(c)))
+            out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        else if (!out.empty() && out.back() != '_')
+            out += '_';
+    }
+    while (!out.empty() && out.back() == '_') out.pop_back();
+    return out.empty() ? "effect" : out;
+}
+
+// ---- what the workspace will hold --------------------------------------------------------------
+
+struct PassDraft {
+    std::string name;
+    std::vector<std::string> vertex, fragment;     // workspace-relative files
+    std::string target;                            // "" = the frame
+    std::string clear = "default";                 // "default" | "none" | "color_depth" …
+    std::array<double, 4> clear_color{0, 0, 0, 1};
+    double clear_depth = 1.0;
+    PassStates states;
+    std::string geometry;                          // "" = the scene's mesh; or a model file
+};
+
+struct TargetDraft {
+    std::string name;
+    uint32_t width = 0, height = 0;                // 0: the frame's size
+    bool mipmaps = false;
+    std::string format = "rgba8";
+};
+
+struct TextureDraft {
+    std::string sampler;
+    std::string inline_table;                      // { file = … } or { generate = … } or { target = … }
+};
+
+struct WidgetDraft {
+    std::string uniform;
+    std::optional<double> min, max, step;
+    bool color = false;
+};
+
+struct TechniqueDraft {
+    std::string name;
+    std::vector<PassDraft> passes;
+    std::vector<TargetDraft> targets;
+    std::vector<TextureDraft> textures;
+    std::vector<std::pair<std::string, std::vector<double>>> uniforms;
+    std::vector<std::pair<std::string, std::string>> semantics;
+    std::vector<std::pair<std::string, std::string>> attributes;
+    std::vector<WidgetDraft> widgets;
+    std::optional<FixedMaterial> material;
+    int source_line = 0;
+};
+
+struct SceneDraft {
+    std::optional<std::string> model_file;         // workspace-relative
+    std::string stand_in_kind;                     // when the model is missing
+    std::optional<Camera> camera;
+    bool frame_camera = false;
+    std::optional<std::array<double, 4>> clear_color;
+    std::optional<double> spin_degrees_per_second;
+    std::optional<FixedFunctionState> lights;      // Shader Designer's eight lights
+};
+
+// RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name.
+std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
+    static const std::map<std::string, std::string> names = {
+        {"World", "model"},
+        {"View", "view"},
+        {"Projection", "projection"},
+        {"WorldView", "model_view"},
+        {"ViewProjection", "view_projection"},
+        {"WorldViewProjection", "model_view_projection"},
+        {"WorldViewInverseTranspose", "normal_matrix"},
+        {"WorldInverseTranspose", "model_normal_matrix"},
+        {"ViewProjectionInverse", "inverse_view_projection"},
+        {"ViewPosition", "camera_position"},
+        {"Time0_X", "time"},
+        {"TimeElapsed", "time_delta"},
+        {"ViewportDimensions", "resolution"},
+    };
+    auto found = names.find(render_monkey);
+    if (found == names.end()) return std::nullopt;
+    return found->second;
+}
+
+// D3DDECLUSAGE, as RmStreamChannel USAGE stores it, to a mesh stream.
+std::optional<std::string> stream_for_usage(int usage, int index) {
+    switch (usage) {
+    case 0: return std::string("position");
+    case 3: return std::string("normal");
+    case 5: return index == 0 ? std::string("texcoord") : "texcoord" + std::to_string(index);
+    case 6: return std::string("tangent");
+    case 10: return std::string("color");
+    default: return std::nullopt;
+    }
+}
+
+// RenderMonkey's conventional attribute names, for 1.5 projects whose channels have none.
+std::optional<std::string> stream_for_conventional_name(const std::string& name) {
+    if (name == "rm_Vertex") return std::string("position");
+    if (name == "rm_Normal") return std::string("normal");
+    if (name == "rm_TexCoord0" || name == "rm_TexCoord") return std::string("texcoord");
+    if (name == "rm_Tangent") return std::string("tangent");
+    if (name == "rm_Color") return std::string("color");
+    return std::nullopt;
+}
+
+// A model that is missing is replaced by the built-in whose shape is closest by its name.
+std::string stand_in_mesh(const std::string& file) {
+    std::string name = fs::path(normalise_windows_path(file)).stem().string();
+    for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (name.find("torus") != std::string::npos || name.find("donut") != std::string::npos) return "torus";
+    if (name.find("cube") != std::string::npos || name.find("box") != std::string::npos) return "cube";
+    if (name.find("plane") != std::string::npos || name.find("quad") != std::string::npos ||
+        name.find("disc") != std::string::npos)
+        return "plane";
+    return "uv_sphere";  // spheres, teapots, heads, elephants: round and closed
+}
+
+// RmRenderableTexture FORMAT (D3DFORMAT codes RenderMonkey uses for GL too) -> target format.
+std::optional<std::string> target_format(uint32_t code) {
+    switch (code) {
+    case 21: case 22: case 20: case 0: return std::string("rgba8");   // A8R8G8B8, X8R8G8B8, R8G8B8, default
+    case 113: return std::string("rgba16f");                          // A16B16G16R16F
+    case 116: return std::string("rgba32f");                          // A32B32G32R32F
+    default: return std::nullopt;
+    }
+}
+
+class Translator {
+public:
+    Translator(const EffectProject& project, const AssetSearch& search, const fs::path& staging)
+        : m_project(project), m_search(search), m_staging(staging), m_file(project.file.string()) {}
+
+    Status translate();
+    std::string workspace_toml() const;
+
+    Diagnostics report;
+    int techniques() const { return static_cast<int>(m_techniques.size()); }
+    int skipped = 0;
+
+private:
+    void warn(int line, std::string message) { report.add(Diagnostic::warning(m_file, line, 0, std::move(message))); }
+    Status write_text(const std::string& relative, std::string_view text);
+    std::optional<std::string> copy_asset(const std::string& written, const std::string& folder, int line,
+                                          const std::string& what);
+
+    Status translate_render_monkey(const Effect& effect);
+    Status translate_shader_designer(const Effect& effect);
+    void bind_values(const Effect& effect, const Pass* pass, const GlslDeclarations& declared, TechniqueDraft& technique);
+    void bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler, TechniqueDraft& technique);
+    void bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared, TechniqueDraft& technique);
+    void use_model(const Effect& effect, const Pass& pass, PassDraft& draft);
+    std::string unique_slug(const std::string& name);
+
+    const EffectProject& m_project;
+    AssetSearch m_search;
+    fs::path m_staging;
+    std::string m_file;
+    std::vector<TechniqueDraft> m_techniques;
+    SceneDraft m_scene;
+    std::map<fs::path, std::string> m_copied;      // source file -> workspace-relative copy
+    std::set<std::string> m_used_names;
+    std::set<std::string> m_reported_models;
+};
+
+Status Translator::write_text(const std::string& relative, std::string_view text) {
+    return write_file_atomically(m_staging / relative, text);
+}
+
+std::string Translator::unique_slug(const std::string& name) {
+    std::string base = slug(name), candidate = base;
+    for (int n = 2; !m_used_names.insert(candidate).second; ++n) candidate = base + "_" + std::to_string(n);
+    return candidate;
+}
+
+std::optional<std::string> Translator::copy_asset(const std::string& written, const std::string& folder, int line,
+                                                  const std::string& what) {
+    auto found = find_asset(written, m_search);
+    if (!found.file) {
+        std::string where;
+        for (const auto& tried : found.tried) where += (where.empty() ? "" : ", ") + tried.string();
+        if (found.outside)
+            warn(line, what + " \"" + written + "\" is " + found.outside->string() +
+                           ", outside the folders the import may read (the project's folder and --media)");
+        else if (!render_monkey_media_part(found.normalised).empty() && !m_search.media)
+            warn(line, what + " \"" + written + "\" is in RenderMonkey's media folder; pass --media DIR (its Examples/Media) to use it" +
+                           (where.empty() ? "" : "; looked in " + where));
+        else
+            warn(line, what + " \"" + written + "\" was not found" + (where.empty() ? "" : " (looked in " + where + ")"));
+        return std::nullopt;
+    }
+    auto known = m_copied.find(*found.file);
+    if (known != m_copied.end()) return known->second;
+    std::string relative = folder + "/" + found.file->filename().string();
+    for (int n = 2; m_used_names.count(relative); ++n)
+        relative = folder + "/" + found.file->stem().string() + "_" + std::to_string(n) + found.file->extension().string();
+    m_used_names.insert(relative);
+    std::error_code error;
+    fs::create_directories((m_staging / relative).parent_path(), error);
+    fs::copy_file(*found.file, m_staging / relative, fs::copy_options::overwrite_existing, error);
+    if (error) {
+        warn(line, what + " \"" + written + "\" could not be copied: " + error.message());
+        return std::nullopt;
+    }
+    m_copied.emplace(*found.file, relative);
+    return relative;
+}
+
+// Values cut or reordered to what the shader declares.
+std::optional<std::vector<double>> shaped_values(const Variable& variable, const GlslDeclaration& declared) {
+    int components = glsl_component_count(declared.type);
+    if (components == 0) return std::nullopt;
+    const auto& values = variable.values;
+    if (variable.kind == VariableKind::matrix && values.size() == 16) {
+        int n = declared.type == "mat4" ? 4 : declared.type == "mat3" ? 3 : declared.type == "mat2" ? 2 : 0;
+        if (n == 0) return std::nullopt;
+        std::vector<double> column_major;
+        for (int column = 0; column < n; ++column)
+            for (int row = 0; row < n; ++row) column_major.push_back(values[static_cast<std::size_t>(row * 4 + column)]);
+        return column_major;
+    }
+    if (static_cast<int>(values.size()) < components) return std::nullopt;
+    return std::vector<double>(values.begin(), values.begin() + components);
+}
+
+void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslDeclarations& declared,
+                             TechniqueDraft& technique) {
+    for (const auto& uniform : declared.uniforms) {
+        if (is_glsl_sampler(uniform.type)) continue;
+        bool done = false;
+        for (const auto& [name, values] : technique.uniforms) done |= name == uniform.name;
+        for (const auto& [name, semantic] : technique.semantics) done |= name == uniform.name;
+        if (done) continue;
+        const Variable* variable = effect.find_variable(pass, uniform.name);
+        if (!variable) {
+            warn(effect.line, "uniform " + uniform.type + " " + uniform.name + " has no variable in the project; the shader's initializer (or zero) is used");
+            continue;
+        }
+        if (!variable->semantic.empty()) {
+            if (auto semantic = tamarin_semantic(variable->semantic)) {
+                technique.semantics.emplace_back(uniform.name, *semantic);
+                continue;
+            }
+            warn(variable->line, "variable \"" + variable->name + "\" has RenderMonkey's semantic " + variable->semantic +
+                                     ", which Tamarin does not compute; the value stored in the project is used");
+        }
+        if (uniform.array_length != 0) {
+            warn(variable->line, "uniform " + uniform.name + " is an array; RenderMonkey's variable \"" + variable->name +
+                                     "\" is one value and is not carried over");
+            continue;
+        }
+        auto values = shaped_values(*variable, uniform);
+        if (!values) {
+            warn(variable->line, "variable \"" + variable->name + "\" (" + std::to_string(variable->values.size()) +
+                                     " numbers) does not fit the shader's " + uniform.type + "; it is not carried over");
+            continue;
+        }
+        technique.uniforms.emplace_back(uniform.name, *values);
+        if (variable->artist_editable || variable->kind == VariableKind::color || variable->min || variable->max || variable->step) {
+            WidgetDraft widget{uniform.name, variable->min, variable->max, variable->step, variable->kind == VariableKind::color};
+            // RenderMonkey writes MIN/MAX on every variable (-10..10 by default); only an
+            // artist-editable one means them as a range.
+            if (m_project.format == ProjectFormat::render_monkey && !variable->artist_editable) widget.min = widget.max = std::nullopt;
+            if (widget.min || widget.max || widget.step || widget.color) technique.widgets.push_back(widget);
+        }
+    }
+}
+
+void Translator::bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler,
+                              TechniqueDraft& technique) {
+    for (const auto& texture : technique.textures)
+        if (texture.sampler == sampler.name) return;
+    bool cube = sampler.type == "samplerCube";
+    const TextureObject* object = nullptr;
+    for (const auto& candidate : pass.textures)
+        if (candidate.sampler == sampler.name) object = &candidate;
+    const Variable* variable = object ? effect.find_variable(&pass, object->texture) : nullptr;
+    std::string stand_in = cube ? "{ generate = \"environment\", layout = \"cube\" }" : "{ generate = \"checker\", size = 256, cells = 8 }";
+    if (!object || !variable) {
+        warn(object ? object->line : pass.line,
+             "sampler " + sampler.name + " of pass \"" + pass.name + "\" has no texture in the project; a " +
+                 (cube ? "procedural environment" : "checker") + " stands in");
+        technique.textures.push_back({sampler.name, stand_in});
+        return;
+    }
+    std::string states;
+    Diagnostics state_notes;
+    auto sampler_states = translate_sampler_states(object->states, m_file, state_notes);
+    report.append(state_notes);
+    if (sampler_states.filter) states += ", filter = " + toml_string(*sampler_states.filter);
+    if (sampler_states.wrap_s) states += ", wrap = " + toml_string(*sampler_states.wrap_s);
+    if (sampler_states.wrap_t && sampler_states.wrap_s && *sampler_states.wrap_t != *sampler_states.wrap_s)
+        warn(object->line, "sampler " + sampler.name + " wraps S and T differently; both use S's " + *sampler_states.wrap_s);
+    if (sampler_states.lod_bias && *sampler_states.lod_bias != 0)
+        warn(object->line, "sampler " + sampler.name + "'s LOD bias is not carried over");
+
+    if (variable->kind == VariableKind::renderable) {
+        technique.textures.push_back({sampler.name, "{ target = " + toml_string(slug(variable->name)) + " }"});
+        return;
+    }
+    if (variable->kind == VariableKind::texture_3d) {
+        warn(variable->line, "3D texture \"" + variable->name + "\" cannot be carried over; a checker stands in");
+        technique.textures.push_back({sampler.name, stand_in});
+        return;
+    }
+    auto copied = copy_asset(variable->file, "textures", variable->line, std::string(cube ? "cube map" : "texture"));
+    std::string extension = copied ? fs::path(*copied).extension().string() : "";
+    for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (copied && extension == ".dds") {
+        warn(variable->line, std::string(cube ? "cube map" : "texture") + " \"" + variable->file +
+                                 "\" is a DDS file, which Tamarin cannot read yet");
+        copied.reset();
+    }
+    if (!copied) {
+        warn(variable->line, std::string("a ") + (cube ? "procedural environment" : "checker") + " stands in for " + sampler.name);
+        technique.textures.push_back({sampler.name, stand_in});
+        return;
+    }
+    // A single-file cube map other than DDS is a cross (horizontal 4:3 or vertical 3:4).
+    technique.textures.push_back({sampler.name, std::string("{ ") + (cube ? "cross" : "file") + " = " + toml_string(*copied) + states + " }"});
+}
+
+void Translator::bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared,
+                                 TechniqueDraft& technique) {
+    const StreamMap* streams = pass.stream_map.empty() ? nullptr : effect.find_stream_map(pass.stream_map);
+    for (const auto& input : declared.inputs) {
+        if (input.name.rfind("gl_", 0) == 0) continue;
+        bool done = false;
+        for (const auto& [name, stream] : technique.attributes) done |= name == input.name;
+        if (done) continue;
+        std::optional<std::string> stream;
+        if (streams)
+            for (const auto& channel : streams->channels)
+                if (channel.attribute == input.name) {
+                    stream = stream_for_usage(channel.usage, channel.usage_index);
+                    if (!stream)
+                        warn(channel.line, "stream channel " + channel.name + " (usage " + std::to_string(channel.usage) +
+                                               ") feeds " + input.name + ", which no mesh stream provides");
+                }
+        if (!stream) stream = stream_for_conventional_name(input.name);
+        if (stream) technique.attributes.emplace_back(input.name, *stream);
+    }
+}
+
+void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& draft) {
+    if (pass.model.empty()) return;
+    const Model* model = effect.find_model(pass.model);
+    if (!model) {
+        warn(pass.line, "pass \"" + pass.name + "\" names model \"" + pass.model + "\", which the project does not define");
+        return;
+    }
+    if (model->orientation != 0)
+        warn(model->line, "model \"" + model->name + "\" has ORIENTATION " + std::to_string(model->orientation) +
+                              ", which is not carried over");
+    if (!m_reported_models.insert(model->name).second && !m_scene.model_file) return;  // reported once
+    if (m_scene.model_file || !m_scene.stand_in_kind.empty()) {
+        // The scene already has its mesh; another model becomes this pass's geometry.
+        if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
+            if (m_scene.model_file != copied) draft.geometry = *copied;
+        }
+        return;
+    }
+    if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
+        m_scene.model_file = copied;
+    } else {
+        m_scene.stand_in_kind = stand_in_mesh(model->file);
+        m_scene.frame_camera = true;
+        warn(model->line, "the built-in " + m_scene.stand_in_kind + " stands in for model \"" + model->name +
+                              "\", framed by the camera (its size differs from the original)");
+    }
+}
+
+Status Translator::translate_render_monkey(const Effect& effect) {
+    TechniqueDraft technique;
+    technique.name = effect.name;
+    technique.source_line = effect.line;
+    std::string folder = unique_slug(effect.name);
+    std::vector<std::string> previous_vertex, previous_fragment;
+    std::string previous_vertex_code, previous_fragment_code;
+    bool first_screen_pass = true;
+    for (const auto& pass : effect.passes) {
+        if (!pass.enabled) {
+            warn(pass.line, "pass \"" + pass.name + "\" is disabled in the project and left out");
+            continue;
+        }
+        PassDraft draft;
+        draft.name = pass.name;
+        std::string vertex_code = previous_vertex_code, fragment_code = previous_fragment_code;
+        draft.vertex = previous_vertex;
+        draft.fragment = previous_fragment;
+        std::string pass_slug = slug(pass.name);
+        for (const auto& shader : pass.shaders) {
+            bool vertex = shader.stage == ShaderStage::vertex;
+            std::string relative = folder + "/" + pass_slug + (vertex ? ".vert" : ".frag");
+            // The code as written; a #line would break GLSL 1.10 code that starts with #version.
+            if (auto written = write_text(relative, shader.code); !written) return written.error();
+            (vertex ? draft.vertex : draft.fragment) = {relative};
+            (vertex ? vertex_code : fragment_code) = shader.code;
+        }
+        if (draft.vertex.empty() || draft.fragment.empty()) {
+            warn(pass.line, "pass \"" + pass.name + "\" has no " + (draft.vertex.empty() ? "vertex" : "fragment") +
+                                " shader and no earlier pass to take one from; it is left out");
+            continue;
+        }
+        previous_vertex = draft.vertex;
+        previous_fragment = draft.fragment;
+        previous_vertex_code = vertex_code;
+        previous_fragment_code = fragment_code;
+
+        auto vertex_declared = scan_glsl_declarations(vertex_code, true);
+        auto fragment_declared = scan_glsl_declarations(fragment_code, false);
+        bind_values(effect, &pass, vertex_declared, technique);
+        bind_values(effect, &pass, fragment_declared, technique);
+        for (const auto* declared : {&vertex_declared, &fragment_declared})
+            for (const auto& uniform : declared->uniforms)
+                if (is_glsl_sampler(uniform.type)) bind_sampler(effect, pass, uniform, technique);
+        bind_attributes(effect, pass, vertex_declared, technique);
+
+        Diagnostics state_notes;
+        draft.states = translate_pass_states(pass.states, m_file, state_notes);
+        report.append(state_notes);
+
+        if (pass.target && !pass.target->to_screen) {
+            const Variable* target = effect.find_variable(&pass, pass.target->name);
+            if (!target || target->kind != VariableKind::renderable) {
+                warn(pass.target->line, "pass \"" + pass.name + "\" draws into \"" + pass.target->name +
+                                            "\", which is not a renderable texture; it draws into the frame");
+            } else {
+                draft.target = slug(target->name);
+                bool known = false;
+                for (const auto& existing : technique.targets) known |= existing.name == draft.target;
+                if (!known) {
+                    TargetDraft out{draft.target, target->use_viewport_size ? 0 : target->width,
+                                    target->use_viewport_size ? 0 : target->height, target->mipmaps, "rgba8"};
+                    if (auto format = target_format(target->format)) out.format = *format;
+                    else warn(target->line, "render target \"" + target->name + "\" has format code " + std::to_string(target->format) + "; rgba8 is used");
+                    technique.targets.push_back(out);
+                }
+            }
+        }
+        if (pass.target) {
+            const auto& use = *pass.target;
+            draft.clear = use.clear_color && use.clear_depth ? "color_depth" : use.clear_color ? "color" : use.clear_depth ? "depth" : "none";
+            draft.clear_color = use.color;
+            draft.clear_depth = use.depth;
+        } else if (!first_screen_pass) {
+            draft.clear = "none";  // later passes draw over the frame, as in RenderMonkey's preview
+        }
+        if (draft.target.empty()) first_screen_pass = false;
+
+        use_model(effect, pass, draft);
+        std::string camera_name = pass.camera.empty() ? effect.active_camera : pass.camera;
+        if (!camera_name.empty() && !m_scene.camera) {
+            if (const Camera* camera = effect.find_camera(camera_name)) m_scene.camera = *camera;
+            else warn(pass.line, "camera \"" + camera_name + "\" is not defined in the project");
+            if (draft.target.empty() == false && m_scene.camera)
+                warn(m_scene.camera->line, "camera \"" + camera_name + "\" of pass \"" + pass.name +
+                                               "\" becomes the scene's camera for every pass");
+        }
+        technique.passes.push_back(std::move(draft));
+    }
+    if (technique.passes.empty()) {
+        warn(effect.line, "effect \"" + effect.name + "\" has no pass that can be drawn; it is left out");
+        ++skipped;
+        return ok_status();
+    }
+    m_techniques.push_back(std::move(technique));
+    return ok_status();
+}
+
+Status Translator::translate_shader_designer(const Effect& effect) {
+    TechniqueDraft technique;
+    technique.name = effect.name;
+    technique.source_line = effect.line;
+    std::string folder = unique_slug(effect.name);
+    const Pass& pass = effect.passes.at(0);
+    PassDraft draft;
+    draft.name = "main";
+    GlslDeclarations vertex_declared, fragment_declared;
+    for (const auto& shader : pass.shaders) {
+        auto text = read_file_contents(shader.file, FileLimits{4u << 20, {m_search.project_folder}});
+        if (!text) {
+            warn(shader.line, "shader " + shader.name + ": " + text.error().message);
+            continue;
+        }
+        std::string relative = folder + "/" + shader.file.filename().string();
+        if (auto written = write_text(relative, *text); !written) return written.error();
+        bool vertex = shader.stage == ShaderStage::vertex;
+        (vertex ? draft.vertex : draft.fragment).push_back(relative);
+        auto declared = scan_glsl_declarations(*text, vertex);
+        auto& into = vertex ? vertex_declared : fragment_declared;
+        into.uniforms.insert(into.uniforms.end(), declared.uniforms.begin(), declared.uniforms.end());
+        into.inputs.insert(into.inputs.end(), declared.inputs.begin(), declared.inputs.end());
+    }
+    if (draft.vertex.empty() || draft.fragment.empty()) {
+        warn(effect.line, "project has no readable " + std::string(draft.vertex.empty() ? "vertex" : "fragment") +
+                              " shader; nothing to draw");
+        ++skipped;
+        return ok_status();
+    }
+    bind_values(effect, &pass, vertex_declared, technique);
+    bind_values(effect, &pass, fragment_declared, technique);
+    // A sampler's integer uniform names its texture unit.
+    for (const auto* declared : {&vertex_declared, &fragment_declared})
+        for (const auto& uniform : declared->uniforms) {
+            if (!is_glsl_sampler(uniform.type)) continue;
+            technique.uniforms.erase(std::remove_if(technique.uniforms.begin(), technique.uniforms.end(),
+                                                    [&](const auto& entry) { return entry.first == uniform.name; }),
+                                     technique.uniforms.end());
+            const Variable* unit_variable = effect.find_variable(nullptr, uniform.name);
+            int unit = unit_variable && !unit_variable->values.empty() ? static_cast<int>(unit_variable->values[0]) : 0;
+            const TextureUnit* texture = nullptr;
+            for (const auto& candidate : effect.texture_units)
+                if (candidate.unit == unit) texture = &candidate;
+            bool cube = uniform.type == "samplerCube";
+            std::string stand_in = cube ? "{ generate = \"environment\", layout = \"cube\" }" : "{ generate = \"checker\", size = 256, cells = 8 }";
+            std::optional<std::string> binding;
+            if (texture && !cube && !texture->file.empty()) {
+                if (auto copied = copy_asset(texture->file, "textures", texture->line, "texture")) {
+                    binding = "{ file = " + toml_string(*copied) + ", filter = " +
+                              toml_string(filter_name(texture->min_filter, texture->mag_filter)) +
+                              (wrap_name(texture->wrap_s) ? ", wrap = " + toml_string(*wrap_name(texture->wrap_s)) : "") + " }";
+                }
+            } else if (texture && cube) {
+                std::vector<std::string> faces;
+                for (const auto& face : texture->faces)
+                    if (auto copied = copy_asset(face, "textures", texture->line, "cube face")) faces.push_back(*copied);
+                if (faces.size() == 6) {
+                    binding = "{ cube = [";
+                    for (std::size_t i = 0; i < 6; ++i) *binding += (i ? ", " : "") + toml_string(faces[i]);
+                    *binding += "] }";
+                }
+            }
+            if (!binding) {
+                warn(texture ? texture->line : effect.line, "sampler " + uniform.name + " (texture unit " + std::to_string(unit) +
+                                                                ") has no readable image; a " +
+                                                                (cube ? "procedural environment" : "checker") + " stands in");
+                binding = stand_in;
+            }
+            technique.textures.push_back({uniform.name, *binding});
+        }
+    technique.widgets.erase(std::remove_if(technique.widgets.begin(), technique.widgets.end(),
+                                           [&](const WidgetDraft& widget) {
+                                               for (const auto& texture : technique.textures)
+                                                   if (texture.sampler == widget.uniform) return true;
+                                               return false;
+                                           }),
+                            technique.widgets.end());
+    bind_attributes(effect, pass, vertex_declared, technique);
+
+    const auto& fixed = *effect.fixed_function;
+    draft.states.cull = fixed.cull_face;
+    draft.states.polygon = polygon_mode_name(fixed.polygon_mode_front);
+    if (fixed.polygon_mode_back != fixed.polygon_mode_front)
+        warn(fixed.line, "front and back faces use different polygon modes; both use the front's");
+    draft.states.blend = fixed.blending;
+    if (fixed.blending) {
+        draft.states.blend_source = blend_factor_name(fixed.blend_src);
+        draft.states.blend_destination = blend_factor_name(fixed.blend_dst);
+        draft.states.blend_equation = blend_equation_name(fixed.blend_equation);
+    }
+    draft.states.depth_test = fixed.depth_test;
+    if (fixed.depth_test) draft.states.depth_function = compare_function_name(fixed.depth_func);
+    if (fixed.alpha_test) warn(fixed.line, "the alpha test is not carried over (GLSL shaders discard instead)");
+    if (!fixed.background_image.empty())
+        warn(fixed.line, "the background image \"" + fixed.background_image + "\" is not carried over; the clear colour is used");
+    if (!m_scene.clear_color) m_scene.clear_color = fixed.clear_color;
+    if (fixed.motion_rotation && !m_scene.spin_degrees_per_second) {
+        // Shader Designer turns the model by Speed radians per frame at its 60 Hz preview.
+        m_scene.spin_degrees_per_second = fixed.motion_speed * 60.0 * 180.0 / 3.14159265358979323846;
+    }
+    if (!m_scene.lights) m_scene.lights = fixed;
+    technique.material = fixed.front;
+    if (m_scene.stand_in_kind.empty() && !m_scene.model_file) {
+        m_scene.stand_in_kind = "uv_sphere";
+        m_scene.frame_camera = true;
+    }
+    technique.passes.push_back(std::move(draft));
+    m_techniques.push_back(std::move(technique));
+    return ok_status();
+}
+
+Status Translator::translate() {
+    for (const auto& effect : m_project.effects) {
+        if (!effect.opengl) {
+            warn(effect.line, "DirectX effect \"" + effect.name + "\" is skipped (Tamarin runs OpenGL effects)");
+            ++skipped;
+            continue;
+        }
+        auto done = m_project.format == ProjectFormat::render_monkey ? translate_render_monkey(effect)
+                                                                     : translate_shader_designer(effect);
+        if (!done) return done;
+    }
+    return ok_status();
+}
+
+std::string pass_toml(const PassDraft& pass) {
+    auto files = [](const std::vector<std::string>& list) {
+        if (list.size() == 1) return toml_string(list[0]);
+        std::string out = "[";
+        for (std::size_t i = 0; i < list.size(); ++i) out += (i ? ", " : "") + toml_string(list[i]);
+        return out + "]";
+    };
+    std::string out = "[[technique.pass]]\nname = " + toml_string(pass.name) + "\nvertex = " + files(pass.vertex) +
+                      "\nfragment = " + files(pass.fragment) + "\n";
+    if (!pass.target.empty()) out += "target = " + toml_string(pass.target) + "\n";
+    if (pass.clear == "none") out += "clear = \"none\"\n";
+    else if (pass.clear != "default") {
+        out += "clear = {";
+        bool color = pass.clear == "color" || pass.clear == "color_depth";
+        bool depth = pass.clear == "depth" || pass.clear == "color_depth";
+        if (color) out += " color = " + numbers(pass.clear_color);
+        if (depth) out += std::string(color ? "," : "") + " depth = " + number(pass.clear_depth);
+        out += " }\n";
+    }
+    const auto& s = pass.states;
+    if (s.blend.value_or(false)) {
+        out += "blend = { src = " + toml_string(s.blend_source.value_or("one")) + ", dst = " +
+               toml_string(s.blend_destination.value_or("zero")) + ", op = " + toml_string(s.blend_equation.value_or("add")) + " }\n";
+    }
+    if (s.depth_test == false) out += "depth = \"off\"\n";
+    else if (s.depth_function || s.depth_write)
+        out += "depth = { test = " + toml_string(s.depth_function.value_or("less")) + ", write = " +
+               (s.depth_write.value_or(true) ? "true" : "false") + " }\n";
+    if (s.cull.has_value()) out += "cull = " + toml_string(*s.cull ? s.cull_face.value_or("back") : "none") + "\n";
+    if (s.front_face) out += "front_face = " + toml_string(*s.front_face) + "\n";
+    if (s.polygon && *s.polygon != "fill") out += "polygon = " + toml_string(*s.polygon) + "\n";
+    if (s.color_mask) {
+        out += "color_mask = [";
+        for (std::size_t i = 0; i < 4; ++i) out += std::string(i ? ", " : "") + ((*s.color_mask)[i] ? "true" : "false");
+        out += "]\n";
+    }
+    if (!pass.geometry.empty()) out += "geometry = " + toml_string(pass.geometry) + "\n";
+    return out;
+}
+
+std::string Translator::workspace_toml() const {
+    std::string out = "# Imported from " + m_project.file.filename().string() + " (" + m_project.version +
+                      ") by `tamarin import`.\n# What could not be carried over is listed in import-report.txt.\n\n";
+    out += "[scene]\n";
+    if (m_scene.clear_color) out += "clear_color = " + numbers(*m_scene.clear_color) + "\n";
+    out += "\n[scene.mesh]\n";
+    if (m_scene.model_file) out += "file = " + toml_string(*m_scene.model_file) + "\n";
+    else out += "kind = " + toml_string(m_scene.stand_in_kind.empty() ? "uv_sphere" : m_scene.stand_in_kind) + "\n";
+    if (m_scene.spin_degrees_per_second)
+        out += "\n[scene.transform]\nspin = [0, " + number(*m_scene.spin_degrees_per_second) + ", 0]\n";
+    out += "\n[scene.camera]\n";
+    if (m_scene.camera) {
+        const auto& camera = *m_scene.camera;
+        out += "eye = " + numbers(camera.position) + "\ntarget = " + numbers(camera.look_at) + "\nup = " +
+               numbers(camera.up) + "\nfov_y = " + number(camera.fov_degrees) + "\nnear = " + number(camera.near_plane) +
+               "\nfar = " + number(camera.far_plane) + "\n";
+    }
+    if (m_scene.frame_camera || !m_scene.camera) out += "frame = true\n";
+
+    for (const auto& technique : m_techniques) {
+        out += "\n[[technique]]\nname = " + toml_string(technique.name) + "\ncolor = \"legacy\"\n";
+        for (const auto& target : technique.targets) {
+            out += "\n[[technique.target]]\nname = " + toml_string(target.name) + "\n";
+            if (target.width && target.height)
+                out += "size = [" + std::to_string(target.width) + ", " + std::to_string(target.height) + "]\n";
+            out += "format = " + toml_string(target.format) + "\n";
+            if (target.mipmaps) out += "mipmaps = true\n";
+        }
+        for (const auto& pass : technique.passes) out += "\n" + pass_toml(pass);
+        if (!technique.textures.empty()) {
+            out += "\n[technique.textures]\n";
+            for (const auto& texture : technique.textures) out += key(texture.sampler) + " = " + texture.inline_table + "\n";
+        }
+        if (!technique.uniforms.empty()) {
+            out += "\n[technique.uniforms]\n";
+            for (const auto& [name, values] : technique.uniforms) out += key(name) + " = " + numbers(values) + "\n";
+        }
+        if (!technique.semantics.empty()) {
+            out += "\n[technique.semantics]\n";
+            for (const auto& [name, semantic] : technique.semantics) out += key(name) + " = " + toml_string(semantic) + "\n";
+        }
+        if (!technique.attributes.empty()) {
+            out += "\n[technique.attributes]\n";
+            for (const auto& [name, stream] : technique.attributes) out += key(name) + " = " + toml_string(stream) + "\n";
+        }
+        if (!technique.widgets.empty()) {
+            out += "\n[technique.widgets]\n";
+            for (const auto& widget : technique.widgets) {
+                std::string fields;
+                if (widget.color) fields += ", color = true";
+                if (widget.min) fields += ", min = " + number(*widget.min);
+                if (widget.max) fields += ", max = " + number(*widget.max);
+                if (widget.step) fields += ", step = " + number(*widget.step);
+                out += key(widget.uniform) + " = {" + fields.substr(1) + " }\n";
+            }
+        }
+        if (technique.material) {
+            const auto& material = *technique.material;
+            out += "\n[technique.material]\nambient = " + numbers(material.ambient, 3) + "\ndiffuse = " +
+                   numbers(material.diffuse, 3) + "\nspecular = " + numbers(material.specular, 3) +
+                   "\nshininess = " + number(material.shininess) + "\n";
+        }
+    }
+    return out;
+}
+
+// The folder is built under a hidden name beside `out` and renamed into place at the end.
+fs::path staging_folder(const fs::path& out) {
+    return out.parent_path() / ("." + out.filename().string() + ".import-" + std::to_string(::getpid()));
+}
+
+}  // namespace
+
+Expected<ImportSummary> import_project(const ImportOptions& options) {
+    auto project = read_effect_project(options.project);
+    if (!project) return project.error();
+    std::error_code error;
+    fs::path out = fs::absolute(options.out, error);
+    if (fs::exists(out, error) && !options.replace && !fs::is_empty(out, error))
+        return Diagnostic::error(options.out.string(), 0, 0,
+                                 "the folder exists and is not empty; choose another --out or pass --replace");
+    fs::path staging = staging_folder(out);
+    fs::remove_all(staging, error);
+    fs::create_directories(staging, error);
+    if (error) return Diagnostic::error(staging.string(), 0, 0, "cannot create the workspace folder: " + error.message());
+
+    AssetSearch search;
+    search.project_folder = fs::weakly_canonical(fs::absolute(options.project).parent_path(), error);
+    search.media = options.media;
+    // RenderMonkey's projects reach one folder up for their media ("..\textures\base.tga").
+    search.roots = {search.project_folder.parent_path()};
+    if (options.media) search.roots.push_back(*options.media);
+
+    Translator translator(*project, search, staging);
+    ImportSummary summary;
+    summary.report = project->notes;
+    auto done = translator.translate();
+    summary.report.append(translator.report);
+    auto fail = [&](Diagnostic diagnostic) -> Expected<ImportSummary> {
+        fs::remove_all(staging, error);
+        return diagnostic;
+    };
+    if (!done) return fail(done.error());
+    summary.techniques = translator.techniques();
+    summary.skipped_effects = translator.skipped;
+    if (summary.techniques == 0)
+        return fail(Diagnostic::error(options.project.string(), 0, 0,
+                                      "nothing renderable: the project holds no OpenGL effect with a pass that can be drawn"));
+
+    std::string report_text;
+    for (const auto& item : summary.report) report_text += format_diagnostic(item) + "\n";
+    if (auto written = write_file_atomically(staging / "workspace.toml", translator.workspace_toml()); !written)
+        return fail(written.error());
+    if (auto written = write_file_atomically(staging / "import-report.txt", report_text.empty() ? "nothing was lost\n" : report_text); !written)
+        return fail(written.error());
+
+    fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));
+    bool had_previous = fs::exists(out, error);
+    if (had_previous) fs::rename(out, previous, error);
+    if (!error) fs::rename(staging, out, error);
+    if (error) {
+        if (had_previous) fs::rename(previous, out, error);
+        return fail(Diagnostic::error(options.out.string(), 0, 0, "cannot move the workspace into place: " + error.message()));
+    }
+    if (had_previous) fs::remove_all(previous, error);
+    summary.workspace = out;
+    return summary;
+}
+
+}  // namespace tamarin::import
