@@ -1,3 +1,5 @@
 tamarin_add_test(project_reader_test SOURCES project_reader_test.cpp asset_paths_test.cpp gl_states_test.cpp glsl_declarations_test.cpp LIBS tamarin::import LABEL unit)
 # test.sh unpacks Debian's meshlab package here for its Shader Designer projects.
 target_compile_definitions(project_reader_test PRIVATE TAMARIN_SAMPLES_DIR="${CMAKE_BINARY_DIR}/samples")
+tamarin_add_test(import_project_test SOURCES import_project_test.cpp
+  LIBS tamarin::import tomlplusplus::tomlplusplus LABEL unit)

@@ -1,0 +1,248 @@
+// tamarin import without GL: the workspace it writes holds the project's passes, values, files
+// and states; what is lost is reported at the project's lines; failures leave nothing behind.
+// (The replay round trip of imported workspaces is in import_replay_test.)
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "import/import_project.h"
+#include "temp_folder.h"
+
+namespace fs = std::filesystem;
+using namespace tamarin;
+using namespace tamarin::import;
+using tamarin::testing::TempFolder;
+
+namespace {
+
+fs::path render_monkey_samples() { return fs::path(TAMARIN_SOURCE_DIR).parent_path() / "shared/samples/rendermonkey"; }
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+toml::table parse_manifest(const fs::path& workspace) {
+    try {
+        return toml::parse_file((workspace / "workspace.toml").string());
+    } catch (const toml::parse_error& error) {
+        ADD_FAILURE() << "workspace.toml does not parse: " << error.description() << "\n" << read_text(workspace / "workspace.toml");
+        return {};
+    }
+}
+
+bool reports(const Diagnostics& report, int line, const std::string& text) {
+    for (const auto& item : report)
+        if (item.line == line && item.message.find(text) != std::string::npos) return true;
+    return false;
+}
+
+std::string dump(const Diagnostics& report) {
+    std::string out;
+    for (const auto& item : report) out += format_diagnostic(item) + "\n";
+    return out;
+}
+
+const std::string rfx_head = R"(<?xml version="1.0" encoding="UTF-8"?>
+<RENDER_MONKEY>
+<RmEffectWorkspace NAME="W" XML_VERSION="RenderMonkey 1.71">
+)";
+const std::string rfx_tail = "</RmEffectWorkspace>\n</RENDER_MONKEY>\n";
+
+std::string pass(const std::string& name, int index, const std::string& vertex, const std::string& fragment,
+                 const std::string& extra = "") {
+    return "<RmGLPass NAME=\"" + name + "\" PASS_INDEX=\"" + std::to_string(index) + "\" ENABLED=\"TRUE\">\n" + extra +
+           "<RmGLShader NAME=\"V\" PIXEL_SHADER=\"FALSE\"><RmShaderCode><![CDATA[" + vertex + "]]></RmShaderCode></RmGLShader>\n"
+           "<RmGLShader NAME=\"F\" PIXEL_SHADER=\"TRUE\"><RmShaderCode><![CDATA[" + fragment + "]]></RmShaderCode></RmGLShader>\n"
+           "</RmGLPass>\n";
+}
+
+const std::string plain_vertex = "void main() { gl_Position = ftransform(); gl_TexCoord[0] = gl_MultiTexCoord0; }";
+
+}  // namespace
+
+TEST(ImportProject, TheRenderToTextureSampleBecomesTwoPassesWithItsTargetAndAReportOfTheMissingMedia) {
+    if (!fs::exists(render_monkey_samples() / "RenderToTexture.rfx")) GTEST_SKIP() << "no ../shared/samples/rendermonkey";
+    TempFolder folder;
+    auto summary = import_project({render_monkey_samples() / "RenderToTexture.rfx", folder.path() / "rtt", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_EQ(summary->techniques, 1);
+    auto manifest = parse_manifest(folder.path() / "rtt");
+    auto* passes = manifest["technique"][0]["pass"].as_array();
+    ASSERT_NE(passes, nullptr);
+    ASSERT_EQ(passes->size(), 2u);
+    EXPECT_EQ(manifest["technique"][0]["pass"][0]["name"].value_or(std::string()), "RenderToTexture");
+    EXPECT_EQ(manifest["technique"][0]["pass"][0]["target"].value_or(std::string()), "rendertexture");
+    EXPECT_EQ(manifest["technique"][0]["pass"][1]["name"].value_or(std::string()), "Final Render");
+    EXPECT_EQ(manifest["technique"][0]["target"][0]["size"][0].value_or(0), 512);
+    EXPECT_EQ(manifest["technique"][0]["textures"]["Texture0"]["target"].value_or(std::string()), "rendertexture");
+    // The shaders are the project's, byte for byte.
+    auto vertex = manifest["technique"][0]["pass"][0]["vertex"].value_or(std::string());
+    EXPECT_NE(read_text(folder.path() / "rtt" / vertex).find("vTC = gl_MultiTexCoord0.st;"), std::string::npos);
+    // The teapot is in RenderMonkey's media folder: said once, at its line, with the way out.
+    EXPECT_TRUE(reports(summary->report, 847, "--media")) << dump(summary->report);
+    EXPECT_TRUE(reports(summary->report, 847, "uv_sphere stands in")) << dump(summary->report);
+    EXPECT_EQ(manifest["scene"]["mesh"]["kind"].value_or(std::string()), "uv_sphere");
+    EXPECT_EQ(manifest["scene"]["camera"]["frame"].value_or(false), true);
+    EXPECT_EQ(read_text(folder.path() / "rtt/import-report.txt"), dump(summary->report));
+}
+
+TEST(ImportProject, FilesAreFoundIgnoringCaseCopiedInAndMediaPathsMappedToTheMediaFolder) {
+    TempFolder folder;
+    folder.write("project/Textures/Brick.PNG", "png bytes");
+    folder.write("rm/Media/Models/Ball.obj", "v 0 0 0\n");
+    folder.write("project/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="Bricks">
+<Rm2DTextureVariable NAME="brick" FILE_NAME="textures\brick.png" ORIGIN="0"/>
+<RmModelData NAME="Ball" FILE_NAME="C:\Program Files\AMD\RenderMonkey 1.81\Examples\Media\Models\ball.obj" ORIENTATION="0"/>
+)" + pass("P", 0, plain_vertex,
+          "uniform sampler2D base; void main() { gl_FragColor = texture2D(base, gl_TexCoord[0].st); }",
+          "<RmModelReference NAME=\"Ball\"/><RmTextureObject NAME=\"base\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"brick\"/>"
+          "<RmState NAME=\"GL_TEXTURE_MIN_FILTER\" STATE=\"10241\" VALUE=\"9728\"/></RmTextureObject>\n") +
+                                          "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({folder.path() / "project/effect.rfx", folder.path() / "out", folder.path() / "rm/Media", false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_TRUE(summary->report.empty()) << dump(summary->report);
+    auto manifest = parse_manifest(folder.path() / "out");
+    EXPECT_EQ(manifest["technique"][0]["textures"]["base"]["file"].value_or(std::string()), "textures/Brick.PNG");
+    EXPECT_EQ(manifest["technique"][0]["textures"]["base"]["filter"].value_or(std::string()), "nearest");
+    EXPECT_EQ(read_text(folder.path() / "out/textures/Brick.PNG"), "png bytes");
+    EXPECT_EQ(manifest["scene"]["mesh"]["file"].value_or(std::string()), "models/Ball.obj");
+    EXPECT_TRUE(fs::exists(folder.path() / "out/models/Ball.obj"));
+}
+
+TEST(ImportProject, OnlyTheValuesTheShadersDeclareAreCarriedCutToTheirTypeAndSemanticsBecomeSemantics) {
+    TempFolder folder;
+    folder.write("effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="Lit">
+<RmVectorVariable NAME="lightDir" ARTIST_EDITABLE="FALSE" VARIABLE_SEMANTIC="" VALUE_0="0" VALUE_1="0.5" VALUE_2="1" VALUE_3="0" MIN="-10" MAX="10" CLAMP="FALSE"/>
+<RmColorVariable NAME="tint" ARTIST_EDITABLE="TRUE" VARIABLE_SEMANTIC="" VALUE_0="1" VALUE_1="0.5" VALUE_2="0.25" VALUE_3="1"/>
+<RmFloatVariable NAME="gloss" ARTIST_EDITABLE="TRUE" VARIABLE_SEMANTIC="" VALUE="8" MIN="1" MAX="64" CLAMP="FALSE"/>
+<RmFloatVariable NAME="unused" ARTIST_EDITABLE="TRUE" VARIABLE_SEMANTIC="" VALUE="3"/>
+<RmMatrixVariable NAME="vp" ARTIST_EDITABLE="FALSE" VARIABLE_SEMANTIC="ViewProjection" VALUE_0="1" VALUE_1="0" VALUE_2="0" VALUE_3="0" VALUE_4="0" VALUE_5="1" VALUE_6="0" VALUE_7="0" VALUE_8="0" VALUE_9="0" VALUE_10="1" VALUE_11="0" VALUE_12="0" VALUE_13="0" VALUE_14="0" VALUE_15="1"/>
+<RmMatrixVariable NAME="shift" ARTIST_EDITABLE="FALSE" VARIABLE_SEMANTIC="" VALUE_0="1" VALUE_1="0" VALUE_2="0" VALUE_3="7" VALUE_4="0" VALUE_5="1" VALUE_6="0" VALUE_7="8" VALUE_8="0" VALUE_9="0" VALUE_10="1" VALUE_11="9" VALUE_12="0" VALUE_13="0" VALUE_14="0" VALUE_15="1"/>
+)" + pass("P", 0, "uniform mat4 vp; uniform mat4 shift; attribute vec4 rm_Vertex; void main() { gl_Position = vp * shift * rm_Vertex; }",
+          "uniform vec3 lightDir; uniform vec4 tint; uniform float gloss; void main() { gl_FragColor = tint * gloss * lightDir.z; }") +
+                                "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({folder.path() / "effect.rfx", folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    auto manifest = parse_manifest(folder.path() / "out");
+    auto uniforms = manifest["technique"][0]["uniforms"];
+    ASSERT_TRUE(uniforms["lightDir"].is_array());
+    EXPECT_EQ(uniforms["lightDir"].as_array()->size(), 3u);  // the shader's vec3, not RenderMonkey's four
+    EXPECT_EQ(uniforms["lightDir"][1].value_or(0.0), 0.5);
+    EXPECT_FALSE(uniforms["unused"]);
+    // Row-major in the project, column-major in the workspace: the translation is elements 12–14.
+    EXPECT_EQ(uniforms["shift"][12].value_or(0.0), 7.0);
+    EXPECT_EQ(uniforms["shift"][14].value_or(0.0), 9.0);
+    EXPECT_EQ(manifest["technique"][0]["semantics"]["vp"].value_or(std::string()), "view_projection");
+    EXPECT_EQ(manifest["technique"][0]["attributes"]["rm_Vertex"].value_or(std::string()), "position");
+    // Artist metadata: the colour is a colour, the editable float keeps its range.
+    EXPECT_EQ(manifest["technique"][0]["widgets"]["tint"]["color"].value_or(false), true);
+    EXPECT_EQ(manifest["technique"][0]["widgets"]["gloss"]["max"].value_or(0.0), 64.0);
+    EXPECT_FALSE(manifest["technique"][0]["widgets"]["lightDir"]);  // RenderMonkey's default -10..10 is no range
+}
+
+TEST(ImportProject, RenderStatesClearsAndProgramReuseFollowTheProject) {
+    TempFolder folder;
+    std::string states = R"(<RmRenderStateBlock><RmState NAME="GL_BLEND" STATE="3042" VALUE="1"/>
+<RmState NAME="GL_BLEND_SRC" STATE="3041" VALUE="770"/><RmState NAME="GL_BLEND_DST" STATE="3040" VALUE="771"/>
+<RmState NAME="GL_DEPTH_WRITEMASK" STATE="2930" VALUE="0"/><RmState NAME="GL_CULL_FACE" STATE="2884" VALUE="0"/>
+<RmState NAME="GL_FOG" STATE="2912" VALUE="1"/></RmRenderStateBlock>
+)";
+    folder.write("effect.rfx", rfx_head + "<RmOpenGLEffect NAME=\"Glass\">\n" +
+                                   pass("Back", 0, plain_vertex, "void main() { gl_FragColor = vec4(0.2); }") +
+                                   "<RmGLPass NAME=\"Front\" PASS_INDEX=\"1\" ENABLED=\"TRUE\">\n" + states + "</RmGLPass>\n" +
+                                   "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({folder.path() / "effect.rfx", folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    auto manifest = parse_manifest(folder.path() / "out");
+    auto front = manifest["technique"][0]["pass"][1];
+    EXPECT_EQ(front["vertex"].value_or(std::string()), manifest["technique"][0]["pass"][0]["vertex"].value_or(std::string("x")));
+    EXPECT_EQ(front["blend"]["src"].value_or(std::string()), "src_alpha");
+    EXPECT_EQ(front["blend"]["dst"].value_or(std::string()), "one_minus_src_alpha");
+    EXPECT_EQ(front["depth"]["write"].value_or(true), false);
+    EXPECT_EQ(front["cull"].value_or(std::string()), "none");
+    EXPECT_EQ(front["clear"].value_or(std::string()), "none");  // draws over the first pass
+    EXPECT_TRUE(reports(summary->report, 13, "GL_FOG")) << dump(summary->report);
+}
+
+TEST(ImportProject, ShaderDesignerProjectsBringTheirFilesWidgetsMaterialAndFixedState) {
+    TempFolder folder;
+    folder.write("sd/toon.vert", "varying vec3 n; void main() { n = gl_NormalMatrix * gl_Normal; gl_Position = ftransform(); }\n");
+    folder.write("sd/toon.frag", "uniform vec4 Ink; uniform float Bands; varying vec3 n;\nvoid main() { gl_FragColor = Ink * floor(n.z * Bands) / Bands; }\n");
+    folder.write("sd/toon.gdp", R"(<?xml version="1.0" encoding="utf-8"?>
+<GLSLang>
+  <VPCount numero="1"><Filenames><Filename0 VertexProgram="toon.vert" /></Filenames></VPCount>
+  <FPCount numero="1"><Filenames><Filename0 FragmentProgram="toon.frag" /></Filenames></FPCount>
+  <UniformVariables NumberOfVariables="2">
+    <Uniform0 Type="8" Name="Ink" ArraySize="1" Widget="1" Min="0" Max="1" Step="0.01"><Values Value0="0.2" Value1="0.4" Value2="0.8" Value3="1" /></Uniform0>
+    <Uniform1 Type="5" Name="Bands" ArraySize="1" Widget="2" Min="1" Max="8" Step="1"><Values Value0="4" /></Uniform1>
+  </UniformVariables>
+  <VertexProcessor CullFace="True" PolygonModeFront="6914" PolygonModeBack="6914" />
+  <FragmentProcessor Blending="True" BlendFuncSRC="770" BlendFuncDST="1" BlendEquation="32774" DepthTest="True" DepthFunc="515" ClearColorR="0.502" ClearColorG="0.25" ClearColorB="0" ClearColorA="1" />
+  <BuiltInStates><FrontMaterial AmbR="0.1" AmbG="0.1" AmbB="0.1" AmbA="1" DifR="0.7" DifG="0.6" DifB="0.5" DifA="1" SpecR="1" SpecG="1" SpecB="1" SpecA="1" EmiR="0" EmiG="0" EmiB="0" EmiA="1" Shininess="32" /></BuiltInStates>
+</GLSLang>
+)");
+    auto summary = import_project({folder.path() / "sd/toon.gdp", folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_TRUE(summary->report.empty()) << dump(summary->report);
+    auto manifest = parse_manifest(folder.path() / "out");
+    auto technique = manifest["technique"][0];
+    EXPECT_EQ(read_text(folder.path() / "out" / technique["pass"][0]["fragment"].value_or(std::string())),
+              read_text(folder.path() / "sd/toon.frag"));
+    EXPECT_EQ(technique["uniforms"]["Bands"].value_or(0.0), 4.0);
+    EXPECT_EQ(technique["widgets"]["Ink"]["color"].value_or(false), true);
+    EXPECT_EQ(technique["widgets"]["Bands"]["step"].value_or(0.0), 1.0);
+    EXPECT_EQ(technique["pass"][0]["blend"]["dst"].value_or(std::string()), "one");
+    EXPECT_EQ(technique["pass"][0]["depth"]["test"].value_or(std::string()), "lequal");
+    EXPECT_EQ(technique["pass"][0]["cull"].value_or(std::string()), "back");
+    EXPECT_EQ(technique["material"]["shininess"].value_or(0.0), 32.0);
+    EXPECT_EQ(technique["material"]["diffuse"][1].value_or(0.0), 0.6);
+    EXPECT_EQ(manifest["scene"]["clear_color"][0].value_or(0.0), 0.502);
+}
+
+TEST(ImportProject, FailuresLeaveNothingBehindAndAnExistingFolderIsKeptUnlessReplaced) {
+    TempFolder folder;
+    auto broken = folder.write("broken.rfx", "<RENDER_MONKEY><RmEffectWorkspace>\n");
+    auto directx = folder.write("dx.rfx", rfx_head + "<RmDirectXEffect NAME=\"Hlsl\"/>\n" + rfx_tail);
+    for (const auto& project : {broken, directx}) {
+        auto summary = import_project({project, folder.path() / "out", {}, false});
+        ASSERT_FALSE(summary.ok()) << project;
+        EXPECT_FALSE(fs::exists(folder.path() / "out"));
+    }
+    auto dx = import_project({directx, folder.path() / "out", {}, false});
+    EXPECT_NE(dx.error().message.find("nothing renderable"), std::string::npos);
+    for (const auto& entry : fs::directory_iterator(folder.path()))
+        EXPECT_EQ(entry.path().filename().string().find(".out.import"), std::string::npos) << entry.path();
+
+    auto good = folder.write("good.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
+                                             pass("P", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
+                                             "</RmOpenGLEffect>\n" + rfx_tail);
+    folder.write("out/notes.txt", "mine");
+    auto refused = import_project({good, folder.path() / "out", {}, false});
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("--replace"), std::string::npos);
+    EXPECT_EQ(read_text(folder.path() / "out/notes.txt"), "mine");
+    auto replaced = import_project({good, folder.path() / "out", {}, true});
+    ASSERT_TRUE(replaced.ok()) << format_diagnostic(replaced.error());
+    EXPECT_FALSE(fs::exists(folder.path() / "out/notes.txt"));
+    EXPECT_TRUE(fs::exists(folder.path() / "out/workspace.toml"));
+}
+
+TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {
+    TempFolder folder;
+    folder.write("secret/id_rsa.png", "private");
+    folder.write("a/b/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="E">
+<Rm2DTextureVariable NAME="t" FILE_NAME="..\..\secret\id_rsa.png" ORIGIN="0"/>
+)" + pass("P", 0, plain_vertex, "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }",
+          "<RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"t\"/></RmTextureObject>\n") +
+                                       "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({folder.path() / "a/b/effect.rfx", folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_TRUE(reports(summary->report, 5, "outside the folders the import may read")) << dump(summary->report);
+    EXPECT_FALSE(fs::exists(folder.path() / "out/textures/id_rsa.png"));
+}
