@@ -2,11 +2,15 @@
 
 #include <pthread.h>
 #include <setjmp.h>
+#include <dlfcn.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <sys/time.h>
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -118,6 +122,47 @@ Status guarded_plugin_call(const std::string& plugin_file, const std::string& pl
     return Diagnostic::error(plugin_file, 0, 0,
                              "plugin '" + plugin + "' " + reason + " in " + what +
                                  "; its technique is left out and the plugin is not called again");
+}
+
+Status probe_plugin_load(const std::string& plugin_file, std::chrono::milliseconds limit) {
+    int report[2];
+    if (::pipe(report) != 0) return ok_status();  // cannot probe: load as before
+    std::fflush(nullptr);  // the child must not write the parent's buffered output twice
+    const pid_t child = ::fork();
+    if (child < 0) {
+        ::close(report[0]);
+        ::close(report[1]);
+        return ok_status();
+    }
+    if (child == 0) {
+        // Default dispositions, so a fault kills the child where it happens; then load, report
+        // and leave without running anything of the parent's (atexit, destructors, buffers).
+        for (int signal_number : k_fault_signals) ::signal(signal_number, SIG_DFL);
+        ::close(report[0]);
+        void* handle = ::dlopen(plugin_file.c_str(), RTLD_NOW | RTLD_LOCAL);
+        const char verdict = handle ? 'L' : 'F';
+        (void)!::write(report[1], &verdict, 1);
+        ::_exit(0);
+    }
+    ::close(report[1]);
+    pollfd wait_for{report[0], POLLIN, 0};
+    const int ready = ::poll(&wait_for, 1, static_cast<int>(limit.count()));
+    char verdict = 0;
+    const bool reported = ready > 0 && ::read(report[0], &verdict, 1) == 1;
+    ::close(report[0]);
+    if (ready == 0) ::kill(child, SIGKILL);
+    int status = 0;
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (reported) return ok_status();  // loaded, or failed in a way dlopen will explain
+    std::string what;
+    if (ready == 0)
+        what = "did not finish loading within " + std::to_string(limit.count()) + " ms (a constructor hung?)";
+    else if (WIFSIGNALED(status))
+        what = std::string(signal_text(WTERMSIG(status))) + " while loading (in a library constructor)";
+    else
+        what = "called exit(" + std::to_string(WEXITSTATUS(status)) + ") while loading (in a library constructor)";
+    return Diagnostic::error(plugin_file, 0, 0, "plugin " + what + "; it is not loaded");
 }
 
 }  // namespace tamarin

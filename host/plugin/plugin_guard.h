@@ -7,9 +7,9 @@
 // How: sigsetjmp before the call, handlers for SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT and
 // SIGALRM (the time limit, an interval timer) that siglongjmp back, on an alternate signal stack
 // so a stack overflow is caught too. The plugin's own state may be broken afterwards, so a
-// caller must not call that plugin again (PluginLibrary marks itself failed). Not covered: a
-// crash inside the dynamic loader (a library constructor during dlopen), where jumping out would
-// leave the loader's lock held. Calls are from the host's one plugin thread (see plugin.h);
+// caller must not call that plugin again (PluginLibrary marks itself failed). A crash inside the
+// dynamic loader (a library constructor during dlopen), where jumping out would leave the
+// loader's lock held, is caught beforehand by probe_plugin_load instead. Calls are from the host's one plugin thread (see plugin.h);
 // guarded calls do not nest.
 #pragma once
 
@@ -31,5 +31,12 @@ constexpr std::chrono::milliseconds k_plugin_call_limit{10000};
 Status guarded_plugin_call(const std::string& plugin_file, const std::string& plugin, const char* what,
                            const std::function<void()>& call,
                            std::chrono::milliseconds limit = k_plugin_call_limit);
+
+// What the fence above cannot cover: a library constructor that crashes, exits or hangs inside
+// dlopen. The library is loaded first in a forked child, which reports back through a pipe once
+// dlopen has returned; a child that dies, exits before reporting or outlives `limit` (killed)
+// is an error naming the file and what happened, and the host never maps the library. A
+// dlopen that merely fails (a missing symbol) is left for the caller's own dlopen to explain.
+Status probe_plugin_load(const std::string& plugin_file, std::chrono::milliseconds limit = k_plugin_call_limit);
 
 }  // namespace tamarin

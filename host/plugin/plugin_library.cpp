@@ -34,6 +34,7 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
         return Diagnostic::error(where, 0, 0,
                                  "cannot load plugin: not a complete ELF shared library (truncated, or still "
                                  "being written?)");
+    if (auto probed = probe_plugin_load(where); !probed) return probed.error();
     dlerror();
     void* handle = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {

@@ -77,3 +77,16 @@ TEST(PluginGuard, ExitInsideAPluginCallIsExitCode2AndSaysSo) {
 
 }  // namespace
 }  // namespace tamarin
+
+TEST(PluginLoadProbe, AConstructorThatHangsInsideDlopenIsKilledAndReportedNotWaitedFor) {
+    const std::string file = std::string(TAMARIN_TEST_PLUGIN_DIR) + "/misbehaving.so";
+    ::setenv("TAMARIN_TEST_MISBEHAVE", "load-hang", 1);
+    auto hung = tamarin::probe_plugin_load(file, std::chrono::milliseconds(300));
+    ::setenv("TAMARIN_TEST_MISBEHAVE", "reference", 1);
+    auto fine = tamarin::probe_plugin_load(file, std::chrono::milliseconds(10000));
+    ::unsetenv("TAMARIN_TEST_MISBEHAVE");
+    ASSERT_FALSE(hung.ok());
+    EXPECT_EQ(hung.error().file, file);
+    EXPECT_NE(hung.error().message.find("did not finish loading within 300 ms"), std::string::npos) << hung.error().message;
+    EXPECT_TRUE(fine.ok()) << tamarin::format_diagnostic(fine.error());
+}

@@ -177,5 +177,16 @@ TEST_F(MisbehavingPlugin, ExitInDescribeIsExitCode2WithAMessageNeverASilentZero)
     EXPECT_NE(r.output.find("in describe() called exit(); the run is incomplete"), std::string::npos) << r.output;
 }
 
+TEST_F(MisbehavingPlugin, ALibraryConstructorThatCrashesOrExitsInsideDlopenFailsOnlyItsTechnique) {
+    for (const auto& [mode, cause] : {std::pair{"load-segv", "crashed (SIGSEGV, an invalid memory access) while loading"},
+                                      std::pair{"load-exit", "called exit(7) while loading"}}) {
+        fs::remove_all(m_dir / "out");
+        const auto r = replay_with(mode);
+        expect_error(r, cause);
+        EXPECT_NE(r.output.find("misbehaving.so"), std::string::npos) << r.output;
+        EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << mode << ":\n" << r.output;
+    }
+}
+
 }  // namespace
 }  // namespace tamarin::testing

@@ -1,8 +1,10 @@
 /* Misbehaves as $TAMARIN_TEST_MISBEHAVE says: in describe(), "segv" (default), "abort" or
  * "exit"; with "reference", describe() is honest (pulse's description) and shade_reference()
- * segfaults. The host must fail this plugin's technique with a message and go on. */
+ * segfaults; "load-segv", "load-exit" and "load-hang" misbehave in a library constructor,
+ * inside dlopen. The host must fail this plugin's technique with a message and go on. */
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "test_plugin_common.h"
 
 static const tam_pass_desc k_passes[] = {
@@ -17,6 +19,15 @@ static const tam_texture_desc k_textures[] = {{.sampler = "tex", .default_image 
 static void crash(void) {
     volatile int* null_pointer = 0;
     *null_pointer = 1;
+}
+
+__attribute__((constructor)) static void on_load(void) {
+    const char* mode = getenv("TAMARIN_TEST_MISBEHAVE");
+    if (!mode) return;
+    if (strcmp(mode, "load-segv") == 0) crash();
+    if (strcmp(mode, "load-exit") == 0) exit(7);
+    if (strcmp(mode, "load-hang") == 0)
+        for (;;) pause();
 }
 
 static tam_result describe(const tam_host* h, tam_technique_desc* d) {
