@@ -658,7 +658,15 @@ Status Translator::translate_shader_designer(const Effect& effect) {
         // Shader Designer turns the model by Speed radians per frame at its 60 Hz preview.
         m_scene.spin_degrees_per_second = fixed.motion_speed * 60.0 * 180.0 / 3.14159265358979323846;
     }
-    if (!m_scene.lights) m_scene.lights = fixed;
+    if (!m_scene.lights) {
+        m_scene.lights = fixed;
+        int enabled = 0;
+        for (const auto& light : fixed.lights) enabled += light.enabled ? 1 : 0;
+        // Until workspaces can declare lights, gl_LightSource reads the scene's one light.
+        if (enabled > 0)
+            warn(fixed.line, "the project's " + std::to_string(enabled) + " enabled light" + (enabled == 1 ? "" : "s") +
+                                 " (eye space) and light-model ambient are not carried over; the scene's light is used");
+    }
     technique.material = fixed.front;
     if (m_scene.stand_in_kind.empty() && !m_scene.model_file) {
         m_scene.stand_in_kind = "uv_sphere";
