@@ -95,6 +95,31 @@ std::string slug(std::string_view name) {
     return out.empty() ? "effect" : out;
 }
 
+// A pass name is a GLSL-style identifier: "Single Pass" -> "Single_Pass", "0" -> fallback.
+std::string identifier(std::string_view name, const std::string& fallback) {
+    std::string out;
+    for (char c : name) {
+        bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+        if (ok) out += c;
+        else if (!out.empty() && out.back() != '_') out += '_';
+    }
+    while (!out.empty() && out.back() == '_') out.pop_back();
+    if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) return fallback;
+    return out;
+}
+
+// A technique name is [A-Za-z0-9_-]+ (it names the output folder): "NPR Hatch.Hatching" ->
+// "NPR_Hatch-Hatching", the group kept apart by the dash.
+std::string technique_name(std::string_view name) {
+    std::string out;
+    for (char c : name) {
+        if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') out += c;
+        else if (c == '.') out += '-';
+        else if (!out.empty() && out.back() != '_') out += '_';
+    }
+    return out.empty() ? "effect" : out;
+}
+
 // ---- what the workspace will hold --------------------------------------------------------------
 
 struct PassDraft {
@@ -106,6 +131,8 @@ struct PassDraft {
     double clear_depth = 1.0;
     PassStates states;
     std::string geometry;                          // "" = the scene's mesh; or a model file
+    std::string project_name;                      // the pass's name in the project, when it differs
+    std::vector<std::pair<std::string, std::string>> samplers;  // sampler -> render target
 };
 
 struct TargetDraft {
@@ -236,7 +263,8 @@ private:
     Status translate_render_monkey(const Effect& effect);
     Status translate_shader_designer(const Effect& effect);
     void bind_values(const Effect& effect, const Pass* pass, const GlslDeclarations& declared, TechniqueDraft& technique);
-    void bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler, TechniqueDraft& technique);
+    void bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler, TechniqueDraft& technique,
+                      PassDraft& draft);
     void bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared, TechniqueDraft& technique);
     void use_model(const Effect& effect, const Pass& pass, PassDraft& draft);
     std::string unique_slug(const std::string& name);
@@ -356,9 +384,9 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
 }
 
 void Translator::bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler,
-                              TechniqueDraft& technique) {
-    for (const auto& texture : technique.textures)
-        if (texture.sampler == sampler.name) return;
+                              TechniqueDraft& technique, PassDraft& draft) {
+    for (const auto& [name, target] : draft.samplers)
+        if (name == sampler.name) return;
     bool cube = sampler.type == "samplerCube";
     const TextureObject* object = nullptr;
     for (const auto& candidate : pass.textures)
@@ -384,9 +412,18 @@ void Translator::bind_sampler(const Effect& effect, const Pass& pass, const Glsl
         warn(object->line, "sampler " + sampler.name + "'s LOD bias is not carried over");
 
     if (variable->kind == VariableKind::renderable) {
-        technique.textures.push_back({sampler.name, "{ target = " + toml_string(slug(variable->name)) + " }"});
+        draft.samplers.emplace_back(sampler.name, slug(variable->name));
         return;
     }
+    // [technique.textures] binds a sampler name for every pass: a second pass binding another
+    // image to the same name cannot be said.
+    for (const auto& texture : technique.textures)
+        if (texture.sampler == sampler.name) {
+            if (object && object->texture != variable->name)
+                warn(object->line, "sampler " + sampler.name + " of pass \"" + pass.name + "\" reads \"" + variable->name +
+                                       "\", but an earlier pass binds that sampler name to another texture; both passes read the earlier one");
+            return;
+        }
     if (variable->kind == VariableKind::texture_3d) {
         warn(variable->line, "3D texture \"" + variable->name + "\" cannot be carried over; a checker stands in");
         technique.textures.push_back({sampler.name, stand_in});
@@ -461,7 +498,7 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
 
 Status Translator::translate_render_monkey(const Effect& effect) {
     TechniqueDraft technique;
-    technique.name = effect.name;
+    technique.name = technique_name(effect.name);
     technique.source_line = effect.line;
     std::string folder = unique_slug(effect.name);
     std::vector<std::string> previous_vertex, previous_fragment;
@@ -473,7 +510,12 @@ Status Translator::translate_render_monkey(const Effect& effect) {
             continue;
         }
         PassDraft draft;
-        draft.name = pass.name;
+        draft.name = identifier(pass.name, "pass_" + std::to_string(pass.index));
+        for (int n = 2; std::any_of(technique.passes.begin(), technique.passes.end(),
+                                    [&](const PassDraft& other) { return other.name == draft.name; });
+             ++n)
+            draft.name = identifier(pass.name, "pass") + "_" + std::to_string(n);
+        if (draft.name != pass.name) draft.project_name = pass.name;
         std::string vertex_code = previous_vertex_code, fragment_code = previous_fragment_code;
         draft.vertex = previous_vertex;
         draft.fragment = previous_fragment;
@@ -502,7 +544,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         bind_values(effect, &pass, fragment_declared, technique);
         for (const auto* declared : {&vertex_declared, &fragment_declared})
             for (const auto& uniform : declared->uniforms)
-                if (is_glsl_sampler(uniform.type)) bind_sampler(effect, pass, uniform, technique);
+                if (is_glsl_sampler(uniform.type)) bind_sampler(effect, pass, uniform, technique, draft);
         bind_attributes(effect, pass, vertex_declared, technique);
 
         Diagnostics state_notes;
@@ -559,7 +601,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
 
 Status Translator::translate_shader_designer(const Effect& effect) {
     TechniqueDraft technique;
-    technique.name = effect.name;
+    technique.name = technique_name(effect.name);
     technique.source_line = effect.line;
     std::string folder = unique_slug(effect.name);
     const Pass& pass = effect.passes.at(0);
@@ -698,8 +740,9 @@ std::string pass_toml(const PassDraft& pass) {
         for (std::size_t i = 0; i < list.size(); ++i) out += (i ? ", " : "") + toml_string(list[i]);
         return out + "]";
     };
-    std::string out = "[[technique.pass]]\nname = " + toml_string(pass.name) + "\nvertex = " + files(pass.vertex) +
-                      "\nfragment = " + files(pass.fragment) + "\n";
+    std::string out = pass.project_name.empty() ? "" : "# \"" + pass.project_name + "\" in the project\n";
+    out += "[[technique.pass]]\nname = " + toml_string(pass.name) + "\nvertex = " + files(pass.vertex) +
+           "\nfragment = " + files(pass.fragment) + "\n";
     if (!pass.target.empty()) out += "target = " + toml_string(pass.target) + "\n";
     if (pass.clear == "none") out += "clear = \"none\"\n";
     else if (pass.clear != "default") {
@@ -728,6 +771,12 @@ std::string pass_toml(const PassDraft& pass) {
         out += "]\n";
     }
     if (!pass.geometry.empty()) out += "geometry = " + toml_string(pass.geometry) + "\n";
+    if (!pass.samplers.empty()) {
+        out += "samplers = {";
+        for (std::size_t i = 0; i < pass.samplers.size(); ++i)
+            out += std::string(i ? "," : "") + " " + key(pass.samplers[i].first) + " = " + toml_string(pass.samplers[i].second);
+        out += " }\n";
+    }
     return out;
 }
 
@@ -757,7 +806,7 @@ std::string Translator::workspace_toml() const {
             if (target.width && target.height)
                 out += "size = [" + std::to_string(target.width) + ", " + std::to_string(target.height) + "]\n";
             out += "format = " + toml_string(target.format) + "\n";
-            if (target.mipmaps) out += "mipmaps = true\n";
+            out += std::string("mipmapped = ") + (target.mipmaps ? "true" : "false") + "\n";
         }
         for (const auto& pass : technique.passes) out += "\n" + pass_toml(pass);
         if (!technique.textures.empty()) {

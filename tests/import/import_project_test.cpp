@@ -78,9 +78,10 @@ TEST(ImportProject, TheRenderToTextureSampleBecomesTwoPassesWithItsTargetAndARep
     ASSERT_EQ(passes->size(), 2u);
     EXPECT_EQ(manifest["technique"][0]["pass"][0]["name"].value_or(std::string()), "RenderToTexture");
     EXPECT_EQ(manifest["technique"][0]["pass"][0]["target"].value_or(std::string()), "rendertexture");
-    EXPECT_EQ(manifest["technique"][0]["pass"][1]["name"].value_or(std::string()), "Final Render");
+    EXPECT_EQ(manifest["technique"][0]["pass"][1]["name"].value_or(std::string()), "Final_Render");  // an identifier
     EXPECT_EQ(manifest["technique"][0]["target"][0]["size"][0].value_or(0), 512);
-    EXPECT_EQ(manifest["technique"][0]["textures"]["Texture0"]["target"].value_or(std::string()), "rendertexture");
+    EXPECT_EQ(manifest["technique"][0]["pass"][1]["samplers"]["Texture0"].value_or(std::string()), "rendertexture");
+    EXPECT_EQ(manifest["technique"][0]["target"][0]["mipmapped"].value_or(false), true);
     // The shaders are the project's, byte for byte.
     auto vertex = manifest["technique"][0]["pass"][0]["vertex"].value_or(std::string());
     EXPECT_NE(read_text(folder.path() / "rtt" / vertex).find("vTC = gl_MultiTexCoord0.st;"), std::string::npos);

@@ -1,0 +1,92 @@
+// The round trip a user makes: `tamarin import` a project, then `tamarin replay` the folder as it
+// was written, no edits. Every OpenGL effect of the RenderMonkey samples and of MeshLab's 19
+// Shader Designer projects must build (its programs link) and render; the samples' frames are
+// compared with committed goldens (1.5/255 per channel, the tolerance of every golden here:
+// one-step rounding differences of other llvmpipe builds, nothing more).
+#include "../replay/run_tamarin.h"
+
+#include "image/image.h"
+
+namespace tamarin::testing {
+namespace {
+
+const fs::path k_source_dir = TAMARIN_SOURCE_DIR;
+const fs::path k_render_monkey = k_source_dir.parent_path() / "shared/samples/rendermonkey";
+
+fs::path shader_designer_samples() {
+    if (const char* folder = std::getenv("TAMARIN_MESHLAB_SHADERS")) return folder;
+    return fs::path(TAMARIN_SAMPLES_DIR) / "meshlab/usr/share/meshlab/shaders";
+}
+
+class ImportReplay : public ScratchFolder, public ::testing::WithParamInterface<std::string> {
+protected:
+    RunResult import_and_replay(const fs::path& project, const std::string& extra = "") {
+        const auto imported = run_tamarin("import " + quoted(project) + " --out " + quoted(m_dir / "ws"));
+        EXPECT_EQ(imported.exit_code, 0) << imported.output;
+        return run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 96x96 " + extra);
+    }
+};
+
+TEST_P(ImportReplay, EachRenderMonkeySampleImportsAndReplaysToItsGoldenWithoutEdits) {
+    const fs::path project = k_render_monkey / (GetParam() + ".rfx");
+    if (!fs::exists(project)) GTEST_SKIP() << "no ../shared/samples/rendermonkey beside this checkout";
+    const auto r = import_and_replay(project, "--compare " + quoted(k_source_dir / "tests/golden/import" / GetParam()));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("error:"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("MISMATCH"), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, ImportReplay,
+                         ::testing::Values("RenderToTexture", "Plastic", "cubeenvmap", "NormalMapping", "hatching"));
+
+using ImportReplayAll = ScratchFolder;
+
+// slicingplane.frag is not GLSL: it tests ints as conditions (`if (useXslice)`), adds an int
+// to a float and assigns to a varying in the fragment shader, which NVIDIA's compiler of the
+// time let through and Mesa's (rightly) refuses. Its workspace imports; its replay must show the
+// compiler's errors at the lines of the copied shader, so the user can fix them there.
+TEST_F(ImportReplayAll, EveryShaderDesignerProjectMeshLabShipsImportsAndItsProgramLinks) {
+    const auto folder = shader_designer_samples();
+    if (!fs::is_directory(folder)) GTEST_SKIP() << "MeshLab's Shader Designer projects are not unpacked in " << folder;
+    int linked = 0;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        if (entry.path().extension() != ".gdp") continue;
+        const fs::path ws = m_dir / entry.path().stem();
+        const auto imported = run_tamarin("import " + quoted(entry.path()) + " --out " + quoted(ws));
+        ASSERT_EQ(imported.exit_code, 0) << entry.path() << "\n" << imported.output;
+        const auto r = run_tamarin("replay " + quoted(ws) + " --out " + quoted(m_dir / "out") + " --size 64x64");
+        if (entry.path().stem() == "slicingplane") {
+            EXPECT_EQ(r.exit_code, 2) << r.output;
+            EXPECT_NE(r.output.find("slicingplane/slicingplane.frag:47:5: error: if-statement condition must be scalar boolean"),
+                      std::string::npos) << r.output;
+            continue;
+        }
+        EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+        EXPECT_EQ(r.output.find("error:"), std::string::npos) << entry.path() << "\n" << r.output;
+        ++linked;
+    }
+    EXPECT_EQ(linked, 18);
+}
+
+TEST_F(ImportReplayAll, RenderToTexturesFinalPassShowsWhatItsFirstPassDrewIntoTheTarget) {
+    const fs::path project = k_render_monkey / "RenderToTexture.rfx";
+    if (!fs::exists(project)) GTEST_SKIP() << "no ../shared/samples/rendermonkey beside this checkout";
+    const auto imported = run_tamarin("import " + quoted(project) + " --out " + quoted(m_dir / "ws"));
+    ASSERT_EQ(imported.exit_code, 0) << imported.output;
+    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 96x96");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto frame = load_image(m_dir / "out/Render_To_Texture/frame_0000.png");
+    ASSERT_TRUE(frame.ok()) << r.output;
+    // The first pass clears its target to RenderMonkey's green (0x2D7831) and draws the teapot's
+    // stand-in over it; the second pass samples that target on the same mesh. So green must
+    // reach the frame: no pixel of it comes from anywhere else.
+    int greenish = 0;
+    for (std::size_t i = 0; i + 3 < frame->pixels.size(); i += frame->bytes_per_pixel()) {
+        int red = frame->pixels[i], green = frame->pixels[i + 1], blue = frame->pixels[i + 2];
+        if (green > red + 20 && green > blue + 20) ++greenish;
+    }
+    EXPECT_GT(greenish, 50) << "the render target's content does not reach the final pass";
+}
+
+}  // namespace
+}  // namespace tamarin::testing
