@@ -242,6 +242,24 @@ std::optional<std::string> target_format(uint32_t code) {
     }
 }
 
+// The background pass's shaders (GLSL 1.10, like the projects they join): the image stretched
+// over the frame, as Shader Designer showed it.
+constexpr std::string_view background_vertex_shader =
+    "// Written by tamarin import: Shader Designer's background image, behind the model.\n"
+    "attribute vec3 a_position;  // geometry = \"fullscreen\": already in clip space\n"
+    "varying vec2 tamarin_uv;\n"
+    "void main() {\n"
+    "    gl_Position = vec4(a_position.xy, 0.0, 1.0);\n"
+    "    tamarin_uv = a_position.xy * 0.5 + 0.5;\n"
+    "}\n";
+constexpr std::string_view background_fragment_shader =
+    "// Written by tamarin import: Shader Designer's background image, behind the model.\n"
+    "uniform sampler2D tamarin_background;\n"
+    "varying vec2 tamarin_uv;\n"
+    "void main() {\n"
+    "    gl_FragColor = texture2D(tamarin_background, tamarin_uv);\n"
+    "}\n";
+
 class Translator {
 public:
     Translator(const EffectProject& project, const AssetSearch& search, const fs::path& staging)
@@ -693,8 +711,27 @@ Status Translator::translate_shader_designer(const Effect& effect) {
     draft.states.depth_test = fixed.depth_test;
     if (fixed.depth_test) draft.states.depth_function = compare_function_name(fixed.depth_func);
     if (fixed.alpha_test) warn(fixed.line, "the alpha test is not carried over (GLSL shaders discard instead)");
-    if (!fixed.background_image.empty())
-        warn(fixed.line, "the background image \"" + fixed.background_image + "\" is not carried over; the clear colour is used");
+    // Shader Designer draws its background image behind the model: a fullscreen pass first,
+    // depth off, then the effect's pass over it without clearing the colour.
+    std::optional<PassDraft> background;
+    if (!fixed.background_image.empty()) {
+        if (auto copied = copy_asset(fixed.background_image, "textures", fixed.line, "background image")) {
+            PassDraft back;
+            back.name = "background";
+            back.vertex = {folder + "/background.vert"};
+            back.fragment = {folder + "/background.frag"};
+            back.geometry = "fullscreen";
+            back.states.depth_test = false;
+            if (auto written = write_text(back.vertex[0], background_vertex_shader); !written) return written.error();
+            if (auto written = write_text(back.fragment[0], background_fragment_shader); !written) return written.error();
+            technique.textures.push_back({"tamarin_background", "{ file = " + toml_string(*copied) + ", filter = \"bilinear\", wrap = \"clamp\" }"});
+            background = std::move(back);
+            draft.clear = "depth";
+            draft.clear_depth = 1.0;
+        } else {
+            warn(fixed.line, "the clear colour is used instead of the background image");
+        }
+    }
     if (!m_scene.clear_color) m_scene.clear_color = fixed.clear_color;
     if (fixed.motion_rotation && !m_scene.spin_degrees_per_second) {
         // Shader Designer turns the model by Speed radians per frame at its 60 Hz preview.
@@ -714,6 +751,7 @@ Status Translator::translate_shader_designer(const Effect& effect) {
         m_scene.stand_in_kind = "uv_sphere";
         m_scene.frame_camera = true;
     }
+    if (background) technique.passes.push_back(std::move(*background));
     technique.passes.push_back(std::move(draft));
     m_techniques.push_back(std::move(technique));
     return ok_status();

@@ -88,5 +88,40 @@ TEST_F(ImportReplayAll, RenderToTexturesFinalPassShowsWhatItsFirstPassDrewIntoTh
     EXPECT_GT(greenish, 50) << "the render target's content does not reach the final pass";
 }
 
+TEST_F(ImportReplayAll, AShaderDesignerBackgroundImageIsDrawnBehindTheModelTheRightWayUp) {
+    // Top half red, bottom half blue; the model (a sphere, framed) covers the middle only.
+    Image picture = make_image(32, 32, 3, PixelType::u8, ColorEncoding::srgb);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            std::uint8_t* p = &picture.pixels[(static_cast<std::size_t>(y) * 32 + x) * 3];
+            p[0] = y < 16 ? 255 : 0;
+            p[2] = y < 16 ? 0 : 255;
+        }
+    fs::create_directories(m_dir / "sd/Art");
+    ASSERT_TRUE(save_image(picture, m_dir / "sd/Art/sky.png").ok());
+    write("sd/plain.vert", "void main() { gl_Position = ftransform(); }\n");
+    write("sd/plain.frag", "void main() { gl_FragColor = vec4(0.0, 1.0, 0.0, 1.0); }\n");
+    write("sd/back.gdp", R"(<GLSLang>
+  <VPCount numero="1"><Filenames><Filename0 VertexProgram="plain.vert" /></Filenames></VPCount>
+  <FPCount numero="1"><Filenames><Filename0 FragmentProgram="plain.frag" /></Filenames></FPCount>
+  <FragmentProcessor DepthTest="True" DepthFunc="513" ClearColorR="1" ClearColorG="1" ClearColorB="1" ClearColorA="1" />
+  <BackGround><BackGroundMode Mode="1" BackGround=".\Art\sky.png" /></BackGround>
+</GLSLang>
+)");
+    const auto imported = run_tamarin("import " + quoted(m_dir / "sd/back.gdp") + " --out " + quoted(m_dir / "ws"));
+    ASSERT_EQ(imported.exit_code, 0) << imported.output;
+    EXPECT_EQ(imported.output.find(": warning:"), std::string::npos) << imported.output;
+    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 64x64");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto frame = load_image(m_dir / "out/back/frame_0000.png");
+    ASSERT_TRUE(frame.ok()) << r.output;
+    auto pixel = [&](int x, int y) { return &frame->pixels[(static_cast<std::size_t>(y) * 64 + x) * frame->bytes_per_pixel()]; };
+    EXPECT_GT(pixel(1, 1)[0], 200);    // top-left: the image's red top, not the white clear colour
+    EXPECT_LT(pixel(1, 1)[1], 60);
+    EXPECT_GT(pixel(1, 62)[2], 200);   // bottom-left: its blue bottom
+    EXPECT_LT(pixel(1, 62)[0], 60);
+    EXPECT_GT(pixel(32, 32)[1], 200);  // the model over it, drawn by the project's own shader
+}
+
 }  // namespace
 }  // namespace tamarin::testing
