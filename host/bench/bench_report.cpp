@@ -36,6 +36,12 @@ std::string plain(std::string text) {
     return text;
 }
 
+// For a gnuplot string in single quotes: no quote of its own.
+std::string quote_free(std::string text) {
+    std::erase_if(text, [](char c) { return c == '\'' || c == '"' || c == '\\'; });
+    return text;
+}
+
 // Which clock timed the frames, for the report's header.
 std::string clock_used(const BenchReport& report) {
     const auto gpu = std::count_if(report.points.begin(), report.points.end(), [](const BenchPoint& p) { return p.gpu_timer; });
@@ -56,7 +62,7 @@ std::vector<std::size_t> pareto_front(const std::vector<BenchPoint>& points) {
         if (!points[i].scored) continue;
         bool dominated = false;
         for (std::size_t j = 0; j < points.size() && !dominated; ++j) {
-            if (i == j || !points[j].scored) continue;
+            if (i == j || !points[j].scored || points[j].family != points[i].family) continue;
             const auto& a = points[j];
             const auto& b = points[i];
             dominated = a.best_ms <= b.best_ms && a.error.interior.rmse <= b.error.interior.rmse &&
@@ -65,6 +71,7 @@ std::vector<std::size_t> pareto_front(const std::vector<BenchPoint>& points) {
         if (!dominated) front.push_back(i);
     }
     std::sort(front.begin(), front.end(), [&](std::size_t a, std::size_t b) {
+        if (points[a].family != points[b].family) return points[a].family < points[b].family;
         return points[a].best_ms < points[b].best_ms;
     });
     return front;
@@ -79,11 +86,11 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
     const std::set<std::size_t> on_front(front.begin(), front.end());
 
     std::ostringstream csv;
-    csv << "workspace,technique,knob,value,best_ms,block_median_ms,block_worst_ms,timer,scored,"
+    csv << "workspace,technique,family,knob,value,best_ms,block_median_ms,block_worst_ms,timer,scored,"
            "interior_max,interior_rmse,interior_psnr,silhouette_max,silhouette_rmse,nan_or_inf,pareto\n";
     for (std::size_t i = 0; i < report.points.size(); ++i) {
         const BenchPoint& p = report.points[i];
-        csv << p.workspace << ',' << p.technique << ',' << p.knob << ',' << p.value << ','
+        csv << p.workspace << ',' << p.technique << ',' << p.family << ',' << p.knob << ',' << p.value << ','
             << number(p.best_ms, "%.5f") << ',' << number(p.block_median_ms, "%.5f") << ',' << number(p.block_worst_ms, "%.5f")
             << ',' << (p.gpu_timer ? "gpu" : "wall") << ',' << (p.scored ? 1 : 0) << ',';
         // A technique without reference shading has no error: empty fields, never a 0 that
@@ -104,7 +111,8 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
        << ". Time per frame: the fastest of 5 blocks of frames (the median and slowest block in brackets; configurations of one technique that draw the same pixels are timed once), " << clock_used(report)
        << ". Error: linear colour against the double-precision reference; "
           "interior pixels apart from silhouette pixels, whose coverage differs for reasons that "
-          "are not shading error. ★ = on the Pareto front of time against interior RMSE.\n\n";
+          "are not shading error. ★ = on its family's Pareto front of time against interior RMSE (a "
+          "family: the techniques that solve the same problem, as each plugin declares).\n\n";
     md << "| workspace | technique | knob | value | time ms | interior max | interior RMSE | PSNR dB | "
           "silhouette RMSE | NaN/Inf |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < report.points.size(); ++i) {
@@ -168,10 +176,17 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
                      << number(std::max(p.error.interior.rmse, 1e-6), "%.8f") << '\n';
         data << "\n\n";
     }
-    data << "# pareto\n";
+    std::vector<std::string> families;  // one front line each, in the front's order
     for (std::size_t i : front)
-        data << number(std::max(report.points[i].best_ms, 1e-4), "%.6f") << ' '
-             << number(std::max(report.points[i].error.interior.rmse, 1e-6), "%.8f") << '\n';
+        if (families.empty() || families.back() != report.points[i].family) families.push_back(report.points[i].family);
+    for (const auto& family : families) {
+        data << "# pareto " << family << '\n';
+        for (std::size_t i : front)
+            if (report.points[i].family == family)
+                data << number(std::max(report.points[i].best_ms, 1e-4), "%.6f") << ' '
+                     << number(std::max(report.points[i].error.interior.rmse, 1e-6), "%.8f") << '\n';
+        data << "\n\n";
+    }
     if (auto s = write_file_atomically(dir / "bench.dat", data.str()); !s) return s.error();
     std::ostringstream script;
     script << "set terminal pngcairo size 1100,750 font 'DejaVu Sans,11'\n"
@@ -192,8 +207,11 @@ Expected<std::vector<fs::path>> write_bench_report(const BenchReport& report, co
         for (std::size_t i = 0; i < techniques.size(); ++i)
             script << "'" << (dir / "bench.dat").string() << "' index " << i << " with points pt " << (i % 13) + 1
                    << " ps 1.4 title '" << techniques[i] << "', ";
-        script << "'" << (dir / "bench.dat").string() << "' index " << techniques.size()
-               << " with linespoints lw 2 lc rgb 'black' pt 7 ps 0.6 title 'Pareto front'\n";
+        for (std::size_t f = 0; f < families.size(); ++f)
+            script << "'" << (dir / "bench.dat").string() << "' index " << techniques.size() + f
+                   << " with linespoints lw 2 dt " << (f % 5) + 1 << " lc rgb 'black' pt 7 ps 0.6 title 'Pareto front: "
+                   << quote_free(families[f]) << "'" << (f + 1 < families.size() ? ", " : "\n");
+        if (families.empty()) script << "1e9 notitle\n";
     }
     if (auto s = write_file_atomically(dir / "bench.gnuplot", script.str()); !s) return s.error();
     written.push_back(dir / "bench.gnuplot");

@@ -1,6 +1,6 @@
 // The bench report: a CSV of every point, a Markdown table with the sphere / cube /
 // equirectangular comparison and the cost of unneeded work, and a PNG plot of error against
-// time with the Pareto front marked (gnuplot, from Debian's gnuplot-nox).
+// time with each family's Pareto front marked (gnuplot, from Debian's gnuplot-nox).
 #pragma once
 
 #include <filesystem>
@@ -10,7 +10,10 @@
 
 namespace tamarin {
 
-// Indices of the points no other scored point beats on both time and interior RMSE.
+// Indices of the scored points that no other scored point of the same family beats on both
+// time and interior RMSE, by family, then by time. A front across families would set a cheap
+// technique for one problem (plain texturing) against the costly ones for another
+// (environment mapping) and say nothing about either.
 std::vector<std::size_t> pareto_front(const std::vector<BenchPoint>& points);
 
 // Writes bench.csv, bench.md, and bench.png (through gnuplot) into `dir`; returns the paths

@@ -334,6 +334,8 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 BenchPoint point;
                 point.workspace = workspace->name;
                 point.technique = technique.name;
+                const std::string& family = plan->techniques[0].description.family;
+                point.family = family.empty() ? technique.name : family;
                 point.knob = config.knob;
                 point.value = config.value;
                 auto image = renderer->render_image(0, {0, 0.0, 0.0});

@@ -22,6 +22,7 @@ struct BenchOptions {
 
 struct BenchPoint {
     std::string workspace, technique, knob, value;
+    std::string family;       // the plugin's family of techniques, else the technique: its own front
     // Frames are timed in 5 consecutive blocks: the fastest block's mean frame time (the
     // estimate: load only adds time), and the median and slowest blocks' (the noise).
     double best_ms = 0.0, block_median_ms = 0.0, block_worst_ms = 0.0;

@@ -293,6 +293,13 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
     TechniqueDescription out;
     out.plugin = plugin;
     if (desc.description) out.description = desc.description;
+    if (desc.struct_size >= offsetof(tam_technique_desc, family) + sizeof desc.family && desc.family) {
+        const std::string family = desc.family;
+        if (family.empty() || family.size() > 64 ||
+            std::any_of(family.begin(), family.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+            return v.fail("family", "expected a name of 1 to 64 printable characters, got '" + family.substr(0, 64) + "'");
+        out.family = family;
+    }
 
     if (desc.pass_count == 0) return v.fail("pass_count", "expected at least one pass, got 0");
     if (desc.passes == nullptr)

@@ -86,6 +86,7 @@ std::pair<std::string, uint32_t> split_target_reference(const std::string& refer
 struct TechniqueDescription {
     std::string plugin;
     std::string description;
+    std::string family;           // techniques that solve the same problem; "" = the plugin's own
     std::vector<PassDescription> passes;
     std::vector<UniformDescription> uniforms;
     std::vector<TextureDescription> textures;

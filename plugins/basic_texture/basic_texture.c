@@ -27,6 +27,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
+    TAM_SET_FAMILY(out, "texturing");  /* bench: one Pareto front per family */
     return TAM_SET_TECHNIQUE(out, "Basic texturing: one 2D texture (seed §2.1)", k_passes, k_uniforms, k_textures);
 }
 

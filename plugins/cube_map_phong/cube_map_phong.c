@@ -21,6 +21,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
+    TAM_SET_FAMILY(out, "environment mapping");  /* bench: one Pareto front per family */
     return TAM_SET_TECHNIQUE(out, "Cube mapping with Phong lighting (seed §2.4)", k_passes, k_uniforms, k_textures);
 }
 

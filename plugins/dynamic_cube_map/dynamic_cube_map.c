@@ -47,6 +47,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
+    TAM_SET_FAMILY(out, "environment mapping");  /* bench: one Pareto front per family */
     const tam_result result = TAM_SET_TECHNIQUE(
         out, "Dynamic cube map: surroundings rendered into a cube target, then sampled", k_passes,
         k_uniforms, k_textures);

@@ -28,6 +28,7 @@ static const tam_texture_desc k_textures[] = {
 
 static tam_result describe(const tam_host* host, tam_technique_desc* out) {
     (void)host;
+    TAM_SET_FAMILY(out, "texturing");  /* bench: one Pareto front per family */
     return TAM_SET_TECHNIQUE(out, "Multitexturing: two 2D textures multiplied (seed §2.2)", k_passes, k_uniforms, k_textures);
 }
 

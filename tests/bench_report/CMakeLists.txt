@@ -13,3 +13,5 @@ add_dependencies(bench_quick_test tamarin basic_texture multitexture sphere_map 
                  sphere_map_phong cube_map cube_map_phong dynamic_cube_map equirect_map test_plugin_misbehaving)
 add_test(NAME BenchQuick.Report COMMAND bench_quick_test)
 set_tests_properties(BenchQuick.Report PROPERTIES LABELS gl TIMEOUT 300)
+
+tamarin_add_test(pareto_front_test SOURCES pareto_front_test.cpp LIBS tamarin::bench LABEL unit)

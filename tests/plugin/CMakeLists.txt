@@ -17,7 +17,7 @@ foreach(plugin v1_header future_header)
 endforeach()
 target_include_directories(test_plugin_v1_header BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/v1_2026_12_12)
 
-tamarin_add_test(plugin_test SOURCES plugin_library_test.cpp technique_description_test.cpp plugin_guard_test.cpp
+tamarin_add_test(plugin_test SOURCES plugin_library_test.cpp technique_description_test.cpp technique_family_test.cpp plugin_guard_test.cpp
                  header_cxx_check.cpp
                  LIBS tamarin::plugin LABEL unit)
 add_dependencies(plugin_test ${test_plugins} basic_texture multitexture sphere_map sphere_map_fragment

@@ -461,6 +461,12 @@ typedef struct tam_technique_desc {
     uint32_t uniform_size;
     uint32_t texture_size;
     uint32_t render_target_size;
+    /* Appended 2026-12-21: the family of techniques this one belongs to, those that solve the
+     * same problem ("environment mapping"): `tamarin bench` draws one Pareto front of time
+     * against error per family, since a front across unlike problems says nothing. 0 = a
+     * family of its own (the plugin's name). Written through TAM_SET_FAMILY, which checks that
+     * the host's struct_size has the field. */
+    const char* family;
 } tam_technique_desc;
 
 /* [SECTION] Per-frame update */
@@ -623,6 +629,8 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               After:  .defaults = k_default, .default_count = 1 (k_default[] = {1270617403.0}),
  *                       .period_exact = 4.0 * 3.14159265358979323846.
  *             - tam_uniform_sink_api: set_doubles, after struct_size.
+ *             - tam_technique_desc: family (bench's Pareto front per family of techniques),
+ *               set with TAM_SET_FAMILY. 0 = a family of its own.
  *             - tam_uniform_desc, after the above: widget_hints (TAM_WIDGET_COLOR /
  *               _LOGARITHMIC / _HIDDEN) and widget_step, for the window's panel. A plugin built
  *               with an older header gets widgets chosen from type and range alone.

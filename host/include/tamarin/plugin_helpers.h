@@ -14,6 +14,8 @@
 #ifndef TAMARIN_PLUGIN_HELPERS_H
 #define TAMARIN_PLUGIN_HELPERS_H
 
+#include <stddef.h>
+
 #include "tamarin/plugin.h"
 
 #ifdef __cplusplus
@@ -65,6 +67,13 @@ static inline tam_result tam_set_technique_(tam_technique_desc* out, const char*
 #define TAM_SET_TECHNIQUE(out, text, passes_, uniforms_, textures_)                           \
     tam_set_technique_((out), (text), TAM_SET_PASSES(out, passes_), TAM_SET_UNIFORMS(out, uniforms_), \
                        TAM_SET_TEXTURES(out, textures_))
+
+/* The family of techniques this one belongs to (see tam_technique_desc.family), written only
+ * where the host's struct has the field: an older host never sees it. */
+static inline void tam_set_family_(tam_technique_desc* out, const char* family) {
+    if (out->struct_size >= offsetof(tam_technique_desc, family) + sizeof out->family) out->family = family;
+}
+#define TAM_SET_FAMILY(out, family_) tam_set_family_((out), (family_))
 
 #ifdef __cplusplus
 }
