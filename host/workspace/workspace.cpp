@@ -2,6 +2,7 @@
 // TOML node; the reader keeps going after one so that it can return the problem nearest the top
 // of the file, which is the one the user meets first when reading the manifest.
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <climits>
@@ -32,6 +33,9 @@ namespace tamarin {
 namespace fs = std::filesystem;
 
 namespace {
+
+// gl_LightSource[0..7]: the lights a scene may declare.
+constexpr std::size_t k_workspace_max_lights = 8;
 
 struct Pos {
     int line = 0;
@@ -161,8 +165,10 @@ private:
     void read_mesh(const toml::table& table, MeshDesc& mesh);
     void read_transform(const toml::table& table, TransformDesc& transform);
     void read_camera(const toml::table& table, CameraDesc& camera);
-    void read_light(const toml::table& table, LightDesc& light);
+    void read_lights(const toml::table& table, SceneDesc& scene);
+    void read_light(const toml::table& table, LightDesc& light, const std::string& context);
     void read_material(const toml::table& table, MaterialDesc& material);
+    void read_texture_matrices(const toml::table& table, std::vector<TextureMatrixDesc>& matrices);
     std::optional<glm::dvec3> colour(const toml::node& node, std::string_view key);
     void read_techniques(const toml::node& node, std::vector<TechniqueDesc>& techniques);
     bool read_technique(const toml::table& table, TechniqueDesc& technique, const toml::node*& name_node);
@@ -344,7 +350,8 @@ void ManifestReader::read(const toml::table& document, Workspace& workspace) {
 }
 
 void ManifestReader::read_scene(const toml::table& table, SceneDesc& scene) {
-    check_keys(table, "in [scene]", {"clear_color", "mesh", "transform", "camera", "light"});
+    check_keys(table, "in [scene]", {"clear_color", "mesh", "transform", "camera", "light", "lights",
+                                     "light_model_ambient", "time_cycle"});
     if (const auto* node = table.get("clear_color")) {
         if (const auto values = numbers(*node, "clear_color", 3, 4))
             scene.clear_color = glm::dvec4((*values)[0], (*values)[1], (*values)[2],
@@ -356,8 +363,46 @@ void ManifestReader::read_scene(const toml::table& table, SceneDesc& scene) {
         if (const auto* t = table_value(*node, "transform")) read_transform(*t, scene.transform);
     if (const auto* node = table.get("camera"))
         if (const auto* t = table_value(*node, "camera")) read_camera(*t, scene.camera);
-    if (const auto* node = table.get("light"))
-        if (const auto* t = table_value(*node, "light")) read_light(*t, scene.light);
+    read_lights(table, scene);
+    if (const auto* node = table.get("light_model_ambient"))
+        if (const auto v = colour(*node, "light_model_ambient")) scene.light_model_ambient = *v;
+    if (const auto* node = table.get("time_cycle"))
+        if (const auto v = positive(*node, "time_cycle")) scene.time_cycle = *v;
+}
+
+// [scene.light] is light 0 (what workspaces have always written); [[scene.lights]] lists up to
+// eight. Both at once would leave it unclear which is light 0, so that is an error.
+void ManifestReader::read_lights(const toml::table& table, SceneDesc& scene) {
+    const auto* single = table.get("light");
+    const auto* list = table.get("lights");
+    if (single && list) {
+        error(*list, "[scene.light] and [[scene.lights]] both given: write light 0 as the first [[scene.lights]]");
+        return;
+    }
+    if (single) {
+        if (const auto* t = table_value(*single, "light")) {
+            LightDesc light;
+            read_light(*t, light, "[scene.light]");
+            scene.lights.push_back(light);
+        }
+    } else if (list) {
+        const auto* array = list->as_array();
+        if (!array || !array->is_array_of_tables()) {
+            error(*list, "'lights' must be an array of tables ([[scene.lights]]), one per light");
+            return;
+        }
+        if (array->size() > k_workspace_max_lights) {
+            error(*list, "[[scene.lights]] lists " + std::to_string(array->size()) + " lights; at most " +
+                             std::to_string(k_workspace_max_lights) + " (gl_LightSource[0..7])");
+            return;
+        }
+        for (const auto& element : *array) {
+            LightDesc light;
+            read_light(*element.as_table(), light, "[[scene.lights]]");
+            scene.lights.push_back(light);
+        }
+    }
+    if (!scene.lights.empty()) scene.light = scene.lights.front();
 }
 
 // A colour: one number (grey) or three.
@@ -376,20 +421,128 @@ std::optional<glm::dvec3> ManifestReader::colour(const toml::node& node, std::st
     return glm::dvec3((*values)[0], (*values)[1], (*values)[2]);
 }
 
-void ManifestReader::read_light(const toml::table& table, LightDesc& light) {
-    check_keys(table, "in [scene.light]", {"position", "ambient", "diffuse", "specular"});
-    if (const auto* node = table.get("position"))
-        if (const auto v = vec3(*node, "position")) light.position = *v;
+void ManifestReader::read_light(const toml::table& table, LightDesc& light, const std::string& context) {
+    check_keys(table, "in " + context, {"type", "space", "position", "direction", "ambient", "diffuse", "specular",
+                                        "attenuation", "spot_direction", "spot_exponent", "spot_cutoff"});
+    light.where = location(pos_of(table.source()));
+    if (const auto* node = table.get("type")) {
+        const Choices<LightKind> kinds = {{"point", LightKind::point},
+                                          {"directional", LightKind::directional},
+                                          {"spot", LightKind::spot}};
+        if (const auto v = choice(*node, "type", kinds)) light.kind = *v;
+    }
+    if (light.kind == LightKind::spot) light.spot_cutoff = 30.0;
+    if (const auto* node = table.get("space")) {
+        const Choices<LightSpace> spaces = {{"world", LightSpace::world}, {"eye", LightSpace::eye}};
+        if (const auto v = choice(*node, "space", spaces)) light.space = *v;
+    }
+    const auto* position = table.get("position");
+    const auto* direction = table.get("direction");
+    if (position && direction)
+        error(*direction, "a light has a 'position' (point, spot) or a 'direction' (directional), not both");
+    else if (direction && light.kind != LightKind::directional)
+        error(*direction, "'direction' is for type = \"directional\"; a point or spot light has a 'position'");
+    else if (position && light.kind == LightKind::directional)
+        error(*position, "a directional light has a 'direction' (towards the light), not a 'position'");
+    if (position)
+        if (const auto v = vec3(*position, "position")) light.position = *v;
+    if (direction)
+        if (const auto v = vec3(*direction, "direction")) {
+            if (glm::dot(*v, *v) == 0.0) error(*direction, "'direction' must not be [0, 0, 0]");
+            else light.position = *v;
+        }
+    if (light.kind == LightKind::directional && !direction && light.space == LightSpace::eye)
+        light.position = {0.0, 0.0, 1.0};  // GL's default light: towards the viewer
     if (const auto* node = table.get("ambient"))
         if (const auto v = colour(*node, "ambient")) light.ambient = *v;
     if (const auto* node = table.get("diffuse"))
         if (const auto v = colour(*node, "diffuse")) light.diffuse = *v;
     if (const auto* node = table.get("specular"))
         if (const auto v = colour(*node, "specular")) light.specular = *v;
+    if (const auto* node = table.get("attenuation")) {
+        if (const auto v = vec3(*node, "attenuation")) {
+            if (v->x < 0 || v->y < 0 || v->z < 0 || (v->x == 0 && v->y == 0 && v->z == 0))
+                error(*node, "'attenuation' is [constant, linear, quadratic], each at least 0 and not all 0");
+            else light.attenuation = *v;
+        }
+    }
+    const bool spot = light.kind == LightKind::spot;
+    for (const char* key : {"spot_direction", "spot_exponent", "spot_cutoff"})
+        if (const auto* node = table.get(key); node && !spot)
+            error(*node, "'" + std::string(key) + "' is for type = \"spot\"");
+    if (const auto* node = table.get("spot_direction"); node && spot)
+        if (const auto v = vec3(*node, "spot_direction")) {
+            if (glm::dot(*v, *v) == 0.0) error(*node, "'spot_direction' must not be [0, 0, 0]");
+            else light.spot_direction = *v;
+        }
+    if (const auto* node = table.get("spot_exponent"); node && spot)
+        if (const auto v = number_value(*node, "spot_exponent")) {
+            if (*v < 0 || *v > 128) error(*node, "'spot_exponent' must be in [0, 128] (GL's range)");
+            else light.spot_exponent = *v;
+        }
+    if (const auto* node = table.get("spot_cutoff"); node && spot)
+        if (const auto v = number_value(*node, "spot_cutoff")) {
+            if (!(*v >= 0 && *v <= 90)) error(*node, "'spot_cutoff' must be in [0, 90] degrees (GL's range for a spot)");
+            else light.spot_cutoff = *v;
+        }
+}
+
+// [technique.texture_matrices]: unit = [[c0], [c1], [c2], [c3]] (a 4×4 by columns) or
+// unit = { scale = [2, 2], offset = [0.5, 0], rotate = 30, scroll = [0.1, 0], spin = 45 }.
+void ManifestReader::read_texture_matrices(const toml::table& table, std::vector<TextureMatrixDesc>& matrices) {
+    for (const auto& [key, node] : table) {
+        TextureMatrixDesc desc;
+        desc.where = location(pos_of(key.source()));
+        const std::string name(key.str());
+        const bool digits = !name.empty() && name.size() <= 2 && std::all_of(name.begin(), name.end(), [](unsigned char ch) { return std::isdigit(ch) != 0; });
+        if (!digits || std::stoi(name) > 7) {
+            error(key, "texture_matrices: '" + name + "' is not a texture unit; expected 0 to 7 (gl_TextureMatrix[0..7])");
+            continue;
+        }
+        desc.unit = static_cast<unsigned>(std::stoi(name));
+        if (node.is_array()) {
+            const auto* columns = node.as_array();
+            bool ok = columns->size() == 4;
+            glm::dmat4 m(1.0);
+            for (std::size_t c = 0; ok && c < 4; ++c) {
+                const auto column = numbers(*columns->get(c), name, 4, 4);
+                if (!column) {
+                    ok = false;
+                    break;
+                }
+                for (int r = 0; r < 4; ++r) m[static_cast<int>(c)][r] = (*column)[static_cast<std::size_t>(r)];
+            }
+            if (!ok) {
+                error(node, "texture_matrices." + name + ": expected a 4x4 matrix as 4 columns of 4 numbers "
+                            "([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) or a table "
+                            "{ scale, offset, rotate, scroll, spin }");
+                continue;
+            }
+            desc.matrix = m;
+        } else if (const auto* t = table_value(node, name)) {
+            check_keys(*t, "in texture_matrices." + name, {"scale", "offset", "rotate", "scroll", "spin"});
+            const auto st = [&](const char* k, glm::dvec3& out) {
+                if (const auto* v = t->get(k))
+                    if (const auto values = numbers(*v, k, 2, 3))
+                        out = glm::dvec3((*values)[0], (*values)[1], values->size() == 3 ? (*values)[2] : out.z);
+            };
+            st("scale", desc.scale);
+            st("offset", desc.offset);
+            st("scroll", desc.scroll);
+            if (const auto* v = t->get("rotate"))
+                if (const auto x = number_value(*v, "rotate")) desc.rotate = *x;
+            if (const auto* v = t->get("spin"))
+                if (const auto x = number_value(*v, "spin")) desc.spin = *x;
+        } else {
+            continue;
+        }
+        matrices.push_back(desc);
+    }
 }
 
 void ManifestReader::read_material(const toml::table& table, MaterialDesc& material) {
     check_keys(table, "in [technique.material]", {"ambient", "diffuse", "specular", "shininess"});
+    material.declared = true;
     if (const auto* node = table.get("ambient"))
         if (const auto v = colour(*node, "ambient")) material.ambient = *v;
     if (const auto* node = table.get("diffuse"))
@@ -571,7 +724,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                                     const toml::node*& name_node) {
     check_keys(table, "in [[technique]]",
                {"plugin", "name", "vertex", "fragment", "assume_version", "textures", "uniforms",
-                "semantics", "material", "attributes", "color", "pass", "target", "widgets"});
+                "semantics", "material", "attributes", "color", "pass", "target", "widgets", "texture_matrices"});
     technique.where = location(pos_of(table.source()));
     bool usable = true;
 
@@ -683,6 +836,8 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
         if (const auto* t = table_value(*node, "widgets")) read_widgets(*t, technique.widgets);
     if (const auto* node = table.get("material"))
         if (const auto* t = table_value(*node, "material")) read_material(*t, technique.material);
+    if (const auto* node = table.get("texture_matrices"))
+        if (const auto* t = table_value(*node, "texture_matrices")) read_texture_matrices(*t, technique.texture_matrices);
     if (const auto* node = table.get("attributes")) {
         if (const auto* t = table_value(*node, "attributes")) {
             const Choices<std::string_view> streams = {{"position", "position"}, {"normal", "normal"},

@@ -58,19 +58,37 @@ struct CameraDesc {
     bool frame = false;
 };
 
-// One point light, the thesis's gl_LightSource[0]: I = Ia·ka + Id·kd·(L·N) + Is·ks·(R·V)^n.
+enum class LightKind { point, directional, spot };
+// Where a light's position and spot direction are given: world space, or eye space (a headlight
+// that moves with the camera, as GL's own default light and MeshLab's are).
+enum class LightSpace { world, eye };
+
+// One light: the thesis's gl_LightSource[0] (I = Ia·ka + Id·kd·(L·N) + Is·ks·(R·V)^n), grown to
+// what fixed-function GL has. The defaults are the scene light Tamarin has always had.
 struct LightDesc {
-    glm::dvec3 position{3.0, 4.0, 5.0};  // world space
+    LightKind kind = LightKind::point;
+    LightSpace space = LightSpace::world;
+    glm::dvec3 position{3.0, 4.0, 5.0};  // a point or spot's place; a directional light's direction *towards* it
     glm::dvec3 ambient{0.2};             // Ia
     glm::dvec3 diffuse{0.8};             // Id
     glm::dvec3 specular{1.0};            // Is
+    glm::dvec3 attenuation{1.0, 0.0, 0.0};  // constant, linear, quadratic
+    glm::dvec3 spot_direction{0.0, 0.0, -1.0};
+    double spot_exponent = 0.0;
+    double spot_cutoff = 180.0;          // degrees; a spot's default is 30 (GL's 180 is "not a spot")
+    SourceLocation where;                // the manifest's table, for warnings
 };
 
 struct SceneDesc {
     MeshDesc mesh;
     TransformDesc transform;
     CameraDesc camera;
-    LightDesc light;
+    LightDesc light;                     // light 0 of the light_* semantics (= lights[0] when declared)
+    // What [scene.light] and [[scene.lights]] declare, at most eight. Empty: gl_LightSource
+    // reads GL's defaults while the light_* semantics keep `light` (README, "Lights").
+    std::vector<LightDesc> lights;
+    std::optional<glm::dvec3> light_model_ambient;  // gl_LightModel.ambient; GL's 0.2 when unset
+    double time_cycle = 120.0;           // seconds: the period of time_cycle (RenderMonkey's Time0_1)
     glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
 };
 
@@ -138,6 +156,22 @@ struct MaterialDesc {
     glm::dvec3 diffuse{1.0};
     glm::dvec3 specular{1.0};
     double shininess = 32.0;
+    bool declared = false;  // [technique.material] given; otherwise gl_FrontMaterial is GL's default
+};
+
+// gl_TextureMatrix[unit] for legacy shaders: a matrix as written, or T(offset + scroll·t) ·
+// Rz(rotate + spin·t) · S(scale) applied to the texture coordinates (angles in degrees,
+// reduced modulo 360 in double).
+struct TextureMatrixDesc {
+    unsigned unit = 0;                    // 0..7
+    std::optional<glm::dmat4> matrix;     // columns, as written
+    glm::dvec3 scale{1.0};
+    glm::dvec3 offset{0.0};
+    double rotate = 0.0;                  // degrees about the r axis (in the s-t plane)
+    glm::dvec3 scroll{0.0};               // offset per second
+    double spin = 0.0;                    // degrees per second
+    SourceLocation where;
+    bool animated() const { return spin != 0.0 || scroll != glm::dvec3(0.0); }
 };
 
 struct TechniqueDesc {
@@ -161,6 +195,7 @@ struct TechniqueDesc {
     // for shaders written for other hosts (RenderMonkey's rm_Vertex, Tangent, TexCoord0 …).
     std::map<std::string, std::string> attributes;
     MaterialDesc material;
+    std::vector<TextureMatrixDesc> texture_matrices;  // [technique.texture_matrices]
     SourceLocation where;
     // `color`: unset = by the shaders (legacy for GLSL <= 1.20 or compatibility, else linear).
     std::optional<Located<ColorMode>> color;

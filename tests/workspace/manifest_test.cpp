@@ -828,3 +828,81 @@ lut = { file = "n.png", color = "linear" }
 
 }  // namespace
 }  // namespace tamarin
+
+namespace tamarin {
+namespace {
+
+TEST(WorkspaceManifest, EightLightsOfEveryKindAndSpaceAreRead) {
+    testing::TempFolder folder;
+    std::string manifest = "[scene]\nlight_model_ambient = 0.1\ntime_cycle = 30\n";
+    manifest += "[[scene.lights]]\ntype = \"spot\"\nspace = \"eye\"\nposition = [0, 0, 1]\nspot_direction = [0, 0, -1]\n"
+                "spot_exponent = 8\nspot_cutoff = 20\nattenuation = [1, 0.5, 0.25]\ndiffuse = [1, 0, 0]\n";
+    manifest += "[[scene.lights]]\ntype = \"directional\"\ndirection = [0, 1, 0]\n";
+    for (int i = 2; i < 8; ++i) manifest += "[[scene.lights]]\nposition = [" + std::to_string(i) + ", 0, 0]\n";
+    const auto result = load(folder, manifest + std::string(one_technique));
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    const SceneDesc& scene = result->scene;
+    ASSERT_EQ(scene.lights.size(), 8u);
+    EXPECT_EQ(scene.lights[0].kind, LightKind::spot);
+    EXPECT_EQ(scene.lights[0].space, LightSpace::eye);
+    EXPECT_EQ(scene.lights[0].spot_cutoff, 20.0);
+    EXPECT_EQ(scene.lights[0].spot_exponent, 8.0);
+    EXPECT_EQ(scene.lights[0].attenuation, glm::dvec3(1, 0.5, 0.25));
+    EXPECT_EQ(scene.lights[0].where.line, 4);
+    EXPECT_EQ(scene.lights[1].kind, LightKind::directional);
+    EXPECT_EQ(scene.lights[1].position, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(scene.lights[7].position, glm::dvec3(7, 0, 0));
+    EXPECT_EQ(scene.light.diffuse, glm::dvec3(1, 0, 0)) << "light 0 is also the light_* semantics' light";
+    EXPECT_EQ(scene.light_model_ambient, glm::dvec3(0.1));
+    EXPECT_EQ(scene.time_cycle, 30.0);
+    // [scene.light] alone is still light 0, and a spot's cutoff defaults to 30 degrees.
+    const auto single = load(folder, "[scene.light]\ntype = \"spot\"\nposition = [1, 2, 3]\n" + std::string(one_technique));
+    ASSERT_TRUE(single.ok()) << format_diagnostic(single.error());
+    ASSERT_EQ(single->scene.lights.size(), 1u);
+    EXPECT_EQ(single->scene.lights[0].spot_cutoff, 30.0);
+    EXPECT_EQ(single->scene.light.position, glm::dvec3(1, 2, 3));
+    // No light declared: none listed (gl_LightSource then reads GL's defaults).
+    const auto none = load(folder, std::string(one_technique));
+    ASSERT_TRUE(none.ok());
+    EXPECT_TRUE(none->scene.lights.empty());
+}
+
+TEST(WorkspaceManifest, BadLightsAreErrorsAtTheirKey) {
+    testing::TempFolder folder;
+    const std::string t(one_technique);
+    std::string nine;
+    for (int i = 0; i < 9; ++i) nine += "[[scene.lights]]\n";
+    expect_error(folder, load(folder, nine + t), 1, 1, "[[scene.lights]] lists 9 lights; at most 8 (gl_LightSource[0..7])");
+    expect_error(folder, load(folder, "[scene.light]\n[[scene.lights]]\n" + t), 2, 1,
+                 "[scene.light] and [[scene.lights]] both given: write light 0 as the first [[scene.lights]]");
+    expect_error(folder, load(folder, "[[scene.lights]]\ndirection = [0, 1, 0]\n" + t), 2, 13,
+                 "'direction' is for type = \"directional\"; a point or spot light has a 'position'");
+    expect_error(folder, load(folder, "[[scene.lights]]\nspot_cutoff = 20\n" + t), 2, 15, "'spot_cutoff' is for type = \"spot\"");
+    expect_error(folder, load(folder, "[[scene.lights]]\ntype = \"spot\"\nspot_cutoff = 120\n" + t), 3, 15,
+                 "'spot_cutoff' must be in [0, 90] degrees (GL's range for a spot)");
+    expect_error(folder, load(folder, "[[scene.lights]]\ntype = 7\n" + t), 2, 8,
+                 "'type' must be one of point, directional, spot; got integer");
+    expect_error(folder, load(folder, "[[scene.lights]]\nattenuation = [0, 0, 0]\n" + t), 2, 15,
+                 "'attenuation' is [constant, linear, quadratic], each at least 0 and not all 0");
+}
+
+TEST(WorkspaceManifest, TextureMatricesAreReadByUnit) {
+    testing::TempFolder folder;
+    const auto result = load(folder, std::string(one_technique) +
+                                         "[technique.texture_matrices]\n0 = { scale = [2, 3], rotate = 30, spin = 10 }\n"
+                                         "2 = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0.5, 0, 0, 1]]\n");
+    ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
+    const auto& m = result->techniques[0].texture_matrices;
+    ASSERT_EQ(m.size(), 2u);
+    EXPECT_EQ(m[0].unit, 0u);
+    EXPECT_EQ(m[0].scale, glm::dvec3(2, 3, 1));
+    EXPECT_TRUE(m[0].animated());
+    EXPECT_EQ(m[1].unit, 2u);
+    ASSERT_TRUE(m[1].matrix.has_value());
+    EXPECT_EQ((*m[1].matrix)[3][0], 0.5);
+    expect_error(folder, load(folder, std::string(one_technique) + "[technique.texture_matrices]\n8 = { rotate = 1 }\n"), 4, 1,
+                 "texture_matrices: '8' is not a texture unit; expected 0 to 7 (gl_TextureMatrix[0..7])");
+}
+
+}  // namespace
+}  // namespace tamarin
