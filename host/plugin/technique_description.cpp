@@ -1,5 +1,6 @@
 #include "plugin/technique_description.h"
 
+#include "plugin/semantic_table.h"
 #include "plugin/uniform_type.h"
 
 #include <algorithm>
@@ -10,38 +11,6 @@
 namespace tamarin {
 namespace {
 
-struct SemanticInfo {
-    tam_semantic semantic;
-    const char* name;
-};
-
-constexpr SemanticInfo k_semantics[] = {
-    {TAM_SEMANTIC_NONE, "none"},
-    {TAM_SEMANTIC_MODEL, "model"},
-    {TAM_SEMANTIC_VIEW, "view"},
-    {TAM_SEMANTIC_PROJECTION, "projection"},
-    {TAM_SEMANTIC_MODEL_VIEW, "model_view"},
-    {TAM_SEMANTIC_VIEW_PROJECTION, "view_projection"},
-    {TAM_SEMANTIC_MODEL_VIEW_PROJECTION, "model_view_projection"},
-    {TAM_SEMANTIC_NORMAL_MATRIX, "normal_matrix"},
-    {TAM_SEMANTIC_MODEL_NORMAL_MATRIX, "model_normal_matrix"},
-    {TAM_SEMANTIC_CAMERA_POSITION, "camera_position"},
-    {TAM_SEMANTIC_TIME, "time"},
-    {TAM_SEMANTIC_TIME_DELTA, "time_delta"},
-    {TAM_SEMANTIC_FRAME, "frame"},
-    {TAM_SEMANTIC_RESOLUTION, "resolution"},
-    {TAM_SEMANTIC_INVERSE_VIEW_PROJECTION, "inverse_view_projection"},
-    {TAM_SEMANTIC_LIGHT_POSITION, "light_position"},
-    {TAM_SEMANTIC_LIGHT_AMBIENT, "light_ambient"},
-    {TAM_SEMANTIC_LIGHT_DIFFUSE, "light_diffuse"},
-    {TAM_SEMANTIC_LIGHT_SPECULAR, "light_specular"},
-    {TAM_SEMANTIC_MATERIAL_AMBIENT, "material_ambient"},
-    {TAM_SEMANTIC_MATERIAL_DIFFUSE, "material_diffuse"},
-    {TAM_SEMANTIC_MATERIAL_SPECULAR, "material_specular"},
-    {TAM_SEMANTIC_MATERIAL_SHININESS, "material_shininess"},
-    {TAM_SEMANTIC_FAR_DEPTH, "far_depth"},
-};
-static_assert(std::size(k_semantics) == TAM_SEMANTIC_COUNT_);
 
 class Validator {
 public:
@@ -226,46 +195,79 @@ const char* uniform_type_name(tam_uniform_type type) {
 }
 
 const char* semantic_name(tam_semantic semantic) {
-    for (const auto& s : k_semantics)
-        if (s.semantic == semantic) return s.name;
-    return "invalid";
+    const SemanticInfo* info = semantic_info(semantic);
+    return info ? info->name : "invalid";
 }
 
 std::optional<tam_semantic> semantic_from_name(const std::string& name) {
-    for (const auto& s : k_semantics)
+    for (const auto& s : k_semantic_table)
         if (name == s.name && s.semantic != TAM_SEMANTIC_NONE) return s.semantic;
     return std::nullopt;
 }
 
 std::vector<std::string> semantic_names() {
     std::vector<std::string> names;
-    for (const auto& s : k_semantics)
+    for (const auto& s : k_semantic_table)
         if (s.semantic != TAM_SEMANTIC_NONE) names.emplace_back(s.name);
     return names;
 }
 
-bool semantic_accepts(tam_semantic semantic, tam_uniform_type type) {
-    switch (semantic) {
-        case TAM_SEMANTIC_NONE: return true;
-        case TAM_SEMANTIC_MODEL: case TAM_SEMANTIC_VIEW: case TAM_SEMANTIC_PROJECTION:
-        case TAM_SEMANTIC_MODEL_VIEW: case TAM_SEMANTIC_VIEW_PROJECTION:
-        case TAM_SEMANTIC_MODEL_VIEW_PROJECTION: case TAM_SEMANTIC_INVERSE_VIEW_PROJECTION:
-            return type == TAM_TYPE_MAT4;
-        case TAM_SEMANTIC_NORMAL_MATRIX: case TAM_SEMANTIC_MODEL_NORMAL_MATRIX:
-            return type == TAM_TYPE_MAT3;
-        case TAM_SEMANTIC_CAMERA_POSITION: case TAM_SEMANTIC_LIGHT_POSITION:
-            return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
-        case TAM_SEMANTIC_LIGHT_AMBIENT: case TAM_SEMANTIC_LIGHT_DIFFUSE:
-        case TAM_SEMANTIC_LIGHT_SPECULAR: case TAM_SEMANTIC_MATERIAL_AMBIENT:
-        case TAM_SEMANTIC_MATERIAL_DIFFUSE: case TAM_SEMANTIC_MATERIAL_SPECULAR:
-            return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
-        case TAM_SEMANTIC_TIME: case TAM_SEMANTIC_TIME_DELTA: case TAM_SEMANTIC_MATERIAL_SHININESS:
-        case TAM_SEMANTIC_FAR_DEPTH:
-            return type == TAM_TYPE_FLOAT;
-        case TAM_SEMANTIC_FRAME: return type == TAM_TYPE_INT || type == TAM_TYPE_FLOAT;
-        case TAM_SEMANTIC_RESOLUTION: return type == TAM_TYPE_VEC2;
-        default: return false;
+std::optional<tam_semantic> semantic_from_render_monkey(std::string_view name) {
+    for (const auto& s : k_semantic_table) {
+        std::string_view names = s.render_monkey;
+        while (!names.empty()) {
+            const std::size_t space = names.find(' ');
+            if (names.substr(0, space) == name) return s.semantic;
+            names = space == std::string_view::npos ? std::string_view() : names.substr(space + 1);
+        }
     }
+    return std::nullopt;
+}
+
+std::vector<std::string> semantic_render_monkey_names(tam_semantic semantic) {
+    std::vector<std::string> names;
+    const SemanticInfo* info = semantic_info(semantic);
+    std::string_view rest = info ? info->render_monkey : "";
+    while (!rest.empty()) {
+        const std::size_t space = rest.find(' ');
+        names.emplace_back(rest.substr(0, space));
+        rest = space == std::string_view::npos ? std::string_view() : rest.substr(space + 1);
+    }
+    return names;
+}
+
+std::string semantic_type_rule(tam_semantic semantic) {
+    const SemanticInfo* info = semantic_info(semantic);
+    if (!info) return "nothing";
+    const std::string arrays = info->flags & k_semantic_per_light ? " (or an array of up to 8: one per light)" : "";
+    switch (info->shape) {
+        case SemanticShape::none: return "any type";
+        case SemanticShape::matrix: return "a mat4 or a mat3 (its upper-left 3x3)";
+        case SemanticShape::vector: return "a vec3 or vec4" + arrays;
+        case SemanticShape::vec2: return "a vec2";
+        case SemanticShape::scalar: return "a float" + arrays;
+        case SemanticShape::count: return "an int or a float";
+        case SemanticShape::random: return "a float, vec2, vec3 or vec4";
+    }
+    return "nothing";
+}
+
+bool semantic_accepts(tam_semantic semantic, tam_uniform_type type, unsigned array_length) {
+    const SemanticInfo* info = semantic_info(semantic);
+    if (!info) return false;
+    if (array_length > 0 && !(info->flags & k_semantic_per_light)) return false;
+    if (array_length > k_max_lights) return false;
+    switch (info->shape) {
+        case SemanticShape::none: return true;
+        case SemanticShape::matrix: return type == TAM_TYPE_MAT4 || type == TAM_TYPE_MAT3;
+        case SemanticShape::vector: return type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
+        case SemanticShape::vec2: return type == TAM_TYPE_VEC2;
+        case SemanticShape::scalar: return type == TAM_TYPE_FLOAT;
+        case SemanticShape::count: return type == TAM_TYPE_INT || type == TAM_TYPE_FLOAT;
+        case SemanticShape::random:
+            return type == TAM_TYPE_FLOAT || type == TAM_TYPE_VEC2 || type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
+    }
+    return false;
 }
 
 const RenderTargetDescription* TechniqueDescription::find_target(const std::string& name) const {
@@ -422,10 +424,11 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
         if (!in_range(u.semantic, TAM_SEMANTIC_COUNT_))
             return v.fail(field + ".semantic", "expected a tam_semantic, got " +
                                                    std::to_string(static_cast<int>(u.semantic)));
-        if (!semantic_accepts(u.semantic, u.type))
+        if (!semantic_accepts(u.semantic, u.type, u.array_length))
             return v.fail(field + ".semantic",
-                          std::string("semantic '") + semantic_name(u.semantic) +
-                              "' cannot feed a " + uniform_type_name(u.type));
+                          std::string("semantic '") + semantic_name(u.semantic) + "' cannot feed a " +
+                              uniform_type_name(u.type) + (u.array_length ? "[" + std::to_string(u.array_length) + "]" : "") +
+                              "; it feeds " + semantic_type_rule(u.semantic));
         if (u.array_length > 4096)
             return v.fail(field + ".array_length", "expected 0 (not an array) or a length up to 4096, got " +
                                                        std::to_string(u.array_length));

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <optional>
+#include <string_view>
 #include <string>
 #include <utility>
 #include <vector>
@@ -109,8 +110,20 @@ const char* uniform_type_name(tam_uniform_type type);
 const char* semantic_name(tam_semantic semantic);
 std::optional<tam_semantic> semantic_from_name(const std::string& name);
 std::vector<std::string> semantic_names();
-// Whether a uniform of `type` can receive `semantic` (e.g. model → mat4 only).
-bool semantic_accepts(tam_semantic semantic, tam_uniform_type type);
+// RenderMonkey's predefined variable ("WorldInverse", "Time0_1", "RandomFraction2PerPass") to
+// the semantic that computes it; its names for one semantic (none: empty).
+std::optional<tam_semantic> semantic_from_render_monkey(std::string_view name);
+std::vector<std::string> semantic_render_monkey_names(tam_semantic semantic);
+
+// The most lights a scene has: gl_LightSource[0..7], and the length a light_* array may have.
+inline constexpr unsigned k_max_lights = 8;
+
+// Whether a uniform of `type` (an array of `array_length`, 0 = not an array) can receive
+// `semantic`: matrices feed mat4 or mat3, only per-light semantics feed arrays (element i =
+// light i, at most eight).
+bool semantic_accepts(tam_semantic semantic, tam_uniform_type type, unsigned array_length = 0);
+// What semantic_accepts takes, for messages: "a mat4 or a mat3 (its upper-left 3x3)".
+std::string semantic_type_rule(tam_semantic semantic);
 
 bool is_identifier(const char* text);  // [A-Za-z_][A-Za-z0-9_]*
 

@@ -144,7 +144,8 @@ typedef enum tam_semantic {
     TAM_SEMANTIC_FRAME,             /* int or float: frame index from 0 */
     TAM_SEMANTIC_RESOLUTION,        /* vec2: size of the pass's target in pixels */
     TAM_SEMANTIC_INVERSE_VIEW_PROJECTION, /* mat4: clip → world (sky and fullscreen passes) */
-    TAM_SEMANTIC_LIGHT_POSITION,    /* vec3 or vec4 (w = 1): the scene light in world space */
+    TAM_SEMANTIC_LIGHT_POSITION,    /* vec3 or vec4: light 0 in world space (w = 0: directional); an
+                                     * array uniform gets light i in element i (all light_*) */
     TAM_SEMANTIC_LIGHT_AMBIENT,     /* vec3: Ia */
     TAM_SEMANTIC_LIGHT_DIFFUSE,     /* vec3: Id */
     TAM_SEMANTIC_LIGHT_SPECULAR,    /* vec3: Is */
@@ -154,6 +155,57 @@ typedef enum tam_semantic {
     TAM_SEMANTIC_MATERIAL_SHININESS, /* float: n */
     TAM_SEMANTIC_FAR_DEPTH,         /* float: gl_Position.z / w of the far plane (1 with the
                                      * default standard depth, 0 with reversed depth) */
+    /* Appended 2026-12-21 (issue 11): RenderMonkey's predefined variables and eight lights.
+     * Every matrix semantic feeds a mat4, or a mat3 with its upper-left 3×3. */
+    TAM_SEMANTIC_INVERSE_MODEL,     /* mat4/mat3: world → object */
+    TAM_SEMANTIC_TRANSPOSE_MODEL,
+    TAM_SEMANTIC_INVERSE_TRANSPOSE_MODEL,
+    TAM_SEMANTIC_INVERSE_VIEW,      /* eye → world */
+    TAM_SEMANTIC_TRANSPOSE_VIEW,
+    TAM_SEMANTIC_INVERSE_TRANSPOSE_VIEW,
+    TAM_SEMANTIC_INVERSE_PROJECTION,
+    TAM_SEMANTIC_TRANSPOSE_PROJECTION,
+    TAM_SEMANTIC_INVERSE_TRANSPOSE_PROJECTION,
+    TAM_SEMANTIC_INVERSE_MODEL_VIEW,
+    TAM_SEMANTIC_TRANSPOSE_MODEL_VIEW,
+    TAM_SEMANTIC_INVERSE_TRANSPOSE_MODEL_VIEW,
+    TAM_SEMANTIC_TRANSPOSE_VIEW_PROJECTION,
+    TAM_SEMANTIC_INVERSE_TRANSPOSE_VIEW_PROJECTION,
+    TAM_SEMANTIC_INVERSE_MODEL_VIEW_PROJECTION,
+    TAM_SEMANTIC_TRANSPOSE_MODEL_VIEW_PROJECTION,
+    TAM_SEMANTIC_INVERSE_TRANSPOSE_MODEL_VIEW_PROJECTION,
+    TAM_SEMANTIC_CAMERA_DIRECTION,  /* vec3 or vec4 (w = 0): where the camera looks, world space */
+    TAM_SEMANTIC_CAMERA_UP,         /* screen up in world space */
+    TAM_SEMANTIC_CAMERA_SIDE,       /* screen right in world space */
+    TAM_SEMANTIC_CAMERA_POSITION_EYE,  /* (0, 0, 0, 1): the same vectors in eye space */
+    TAM_SEMANTIC_CAMERA_DIRECTION_EYE, /* (0, 0, −1, 0) */
+    TAM_SEMANTIC_CAMERA_UP_EYE,        /* (0, 1, 0, 0) */
+    TAM_SEMANTIC_VIEWPORT_WIDTH,    /* float: pixels of the pass's target */
+    TAM_SEMANTIC_VIEWPORT_HEIGHT,
+    TAM_SEMANTIC_VIEWPORT_WIDTH_INVERSE,
+    TAM_SEMANTIC_VIEWPORT_HEIGHT_INVERSE,
+    TAM_SEMANTIC_RESOLUTION_INVERSE, /* vec2: 1 / resolution */
+    TAM_SEMANTIC_TIME_CYCLE,        /* float: time modulo the cycle period, divided by it: [0, 1) */
+    TAM_SEMANTIC_TIME_CYCLE_2PI,    /* float: time_cycle · 2π */
+    TAM_SEMANTIC_TIME_CYCLE_PERIOD, /* float: the period in seconds ([scene] time_cycle) */
+    TAM_SEMANTIC_SIN_TIME,          /* float: sin, cos, tan of time, time_cycle, time_cycle_2pi */
+    TAM_SEMANTIC_COS_TIME,
+    TAM_SEMANTIC_TAN_TIME,
+    TAM_SEMANTIC_SIN_TIME_CYCLE,
+    TAM_SEMANTIC_COS_TIME_CYCLE,
+    TAM_SEMANTIC_TAN_TIME_CYCLE,
+    TAM_SEMANTIC_SIN_TIME_CYCLE_2PI,
+    TAM_SEMANTIC_COS_TIME_CYCLE_2PI,
+    TAM_SEMANTIC_TAN_TIME_CYCLE_2PI,
+    TAM_SEMANTIC_PASS_INDEX,        /* int or float: the pass's index in the technique, from 0 */
+    TAM_SEMANTIC_RANDOM,            /* float … vec4 in [0, 1): new each frame and pass, replayable */
+    TAM_SEMANTIC_RANDOM_PER_TECHNIQUE, /* the same for every pass of a frame */
+    TAM_SEMANTIC_LIGHT_POSITION_EYE, /* vec3/vec4: the light in eye space (w = 0: directional) */
+    TAM_SEMANTIC_LIGHT_ATTENUATION, /* vec3: constant, linear, quadratic */
+    TAM_SEMANTIC_LIGHT_SPOT_DIRECTION, /* vec3: world space */
+    TAM_SEMANTIC_LIGHT_SPOT_EXPONENT,  /* float */
+    TAM_SEMANTIC_LIGHT_SPOT_CUTOFF,    /* float: degrees, 180 = not a spot */
+    TAM_SEMANTIC_LIGHT_SPOT_COS_CUTOFF, /* float: cos of the cutoff (−1 = not a spot) */
     TAM_SEMANTIC_COUNT_
 } tam_semantic;
 
@@ -626,6 +678,11 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *             - tam_uniform_desc, after the above: widget_hints (TAM_WIDGET_COLOR /
  *               _LOGARITHMIC / _HIDDEN) and widget_step, for the window's panel. A plugin built
  *               with an older header gets widgets chosen from type and range alone.
+ *             - tam_semantic, appended before _COUNT_ (issue 11): inverse, transpose and
+ *               inverse-transpose of every matrix, camera direction/up/side (world and eye),
+ *               viewport sizes and inverses, RenderMonkey's time forms, pass index, replayable
+ *               random values, per-light position (eye), attenuation and spot parameters. The
+ *               light_* semantics feed arrays (element i = light i). Existing values unchanged.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,
