@@ -13,6 +13,7 @@
 
 #include "gl/program_builder.h"
 #include "plugin/uniform_type.h"
+#include "render/semantic_value.h"
 #include "render/uniform_upload.h"
 #include "scene/frame_matrices.h"
 
@@ -67,86 +68,12 @@ struct TechniqueRenderer::Pass {
     bool legacy_matrices = false;  // reads gl_ModelViewMatrix & co. (or calls ftransform)
     bool legacy_lighting = false;  // reads gl_LightSource / gl_FrontMaterial
     RenderTarget* target = nullptr;  // null = the frame
+    int index = 0;                   // in the technique's pass order: the pass_index semantic
     const GpuMesh* geometry = nullptr;
     std::unique_ptr<GpuMesh> own_mesh;  // geometry of its own (a built-in kind, a model)
 };
 
 namespace {
-
-bool depends_on_model(tam_semantic s) {
-    return s == TAM_SEMANTIC_MODEL || s == TAM_SEMANTIC_MODEL_VIEW ||
-           s == TAM_SEMANTIC_MODEL_VIEW_PROJECTION || s == TAM_SEMANTIC_NORMAL_MATRIX ||
-           s == TAM_SEMANTIC_MODEL_NORMAL_MATRIX;
-}
-
-bool depends_on_time(tam_semantic s) {
-    return s == TAM_SEMANTIC_TIME || s == TAM_SEMANTIC_TIME_DELTA || s == TAM_SEMANTIC_FRAME;
-}
-
-using SemanticValue = std::array<double, 16>;
-
-template <class M>
-void copy_matrix(const M& m, SemanticValue& out) {
-    const auto* p = glm::value_ptr(m);
-    for (std::size_t i = 0; i < sizeof(M) / sizeof(double); ++i) out[i] = p[i];
-}
-
-void colour_value(const glm::dvec3& c, SemanticValue& out) {
-    out[0] = c.r;
-    out[1] = c.g;
-    out[2] = c.b;
-    out[3] = 1.0;
-}
-
-struct SemanticContext {
-    bool reversed_depth;
-    const FrameMatrices& matrices;
-    const FrameInfo& frame;
-    int width, height;
-    const LightDesc& light;
-    const MaterialDesc& material;
-};
-
-// In double: the one conversion to float is upload_uniform's.
-void semantic_value(tam_semantic semantic, const SemanticContext& c, SemanticValue& out) {
-    out = {};
-    const FrameMatrices& m = c.matrices;
-    const FrameInfo& frame = c.frame;
-    switch (semantic) {
-        case TAM_SEMANTIC_MODEL: copy_matrix(m.model, out); break;
-        case TAM_SEMANTIC_VIEW: copy_matrix(m.view, out); break;
-        case TAM_SEMANTIC_PROJECTION: copy_matrix(m.projection, out); break;
-        case TAM_SEMANTIC_MODEL_VIEW: copy_matrix(m.model_view, out); break;
-        case TAM_SEMANTIC_VIEW_PROJECTION: copy_matrix(m.view_projection, out); break;
-        case TAM_SEMANTIC_MODEL_VIEW_PROJECTION: copy_matrix(m.model_view_projection, out); break;
-        case TAM_SEMANTIC_NORMAL_MATRIX: copy_matrix(m.normal, out); break;
-        case TAM_SEMANTIC_MODEL_NORMAL_MATRIX: copy_matrix(m.model_normal, out); break;
-        case TAM_SEMANTIC_CAMERA_POSITION:
-            out[0] = m.camera_position.x;
-            out[1] = m.camera_position.y;
-            out[2] = m.camera_position.z;
-            out[3] = 1.0;
-            break;
-        case TAM_SEMANTIC_TIME: out[0] = frame.time; break;
-        case TAM_SEMANTIC_TIME_DELTA: out[0] = frame.time_delta; break;
-        case TAM_SEMANTIC_FRAME: out[0] = frame.index; break;
-        case TAM_SEMANTIC_RESOLUTION:
-            out[0] = c.width;
-            out[1] = c.height;
-            break;
-        case TAM_SEMANTIC_INVERSE_VIEW_PROJECTION: copy_matrix(glm::inverse(m.view_projection), out); break;
-        case TAM_SEMANTIC_LIGHT_POSITION: colour_value(c.light.position, out); break;
-        case TAM_SEMANTIC_LIGHT_AMBIENT: colour_value(c.light.ambient, out); break;
-        case TAM_SEMANTIC_LIGHT_DIFFUSE: colour_value(c.light.diffuse, out); break;
-        case TAM_SEMANTIC_LIGHT_SPECULAR: colour_value(c.light.specular, out); break;
-        case TAM_SEMANTIC_MATERIAL_AMBIENT: colour_value(c.material.ambient, out); break;
-        case TAM_SEMANTIC_MATERIAL_DIFFUSE: colour_value(c.material.diffuse, out); break;
-        case TAM_SEMANTIC_MATERIAL_SPECULAR: colour_value(c.material.specular, out); break;
-        case TAM_SEMANTIC_MATERIAL_SHININESS: out[0] = c.material.shininess; break;
-        case TAM_SEMANTIC_FAR_DEPTH: out[0] = c.reversed_depth ? 0.0 : 1.0; break;
-        default: break;
-    }
-}
 
 const SemanticBinding* find_semantic(const TechniqueDesc& entry, const std::string& name) {
     for (const auto& s : entry.semantics)
@@ -225,9 +152,10 @@ bool bind_uniform(const gl::ActiveUniform& active, GLuint program, const Techniq
         const tam_semantic semantic = binding ? *semantic_from_name(binding->semantic)  // checked by the plan
                                               : declared->semantic;
         const std::string semantic_text = binding ? binding->semantic : semantic_name(semantic);
-        if (array_size > 0 || !semantic_accepts(semantic, *accepted)) {
+        if (!semantic_accepts(semantic, *accepted, array_size)) {
             const std::string message = "semantic '" + semantic_text + "' cannot feed uniform '" + active.name +
-                                        "', a " + uniform_type_text(*accepted, array_size) + " in " + program_file;
+                                        "', a " + uniform_type_text(*accepted, array_size) + " in " + program_file +
+                                        "; it feeds " + semantic_type_rule(semantic);
             if (binding) report.add(at(binding->where, message));
             else report.add(Diagnostic::error(plan.source_file(), 0, 0,
                                               "plugin '" + plan.plugin->name() + "': " + message));
@@ -475,6 +403,8 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                                 pass->reflection.uses_builtin("gl_FrontLightProduct") ||
                                 pass->reflection.uses_builtin("gl_LightModel");
         if (pass->legacy_matrices && animated_model) renderer->m_time_dependent = true;
+        for (const auto& t : p.entry.texture_matrices)
+            if (pass->legacy_matrices && t.animated()) renderer->m_time_dependent = true;
 
         for (const auto& active : pass->reflection.uniforms) {
             if (active.is_builtin()) continue;
@@ -574,12 +504,14 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
             }
             for (auto& slot : slots) {
                 if (slot.source == UniformSlot::Source::semantic &&
-                    (depends_on_time(slot.semantic) || (animated_model && depends_on_model(slot.semantic))))
+                    (semantic_depends_on_time(slot.semantic) ||
+                     (animated_model && semantic_depends_on_model(slot.semantic))))
                     renderer->m_time_dependent = true;
                 if (slot.plugin_driven) renderer->m_time_dependent = true;
                 pass->uniforms.push_back(std::move(slot));
             }
         }
+        pass->index = static_cast<int>(renderer->m_passes.size());
         renderer->m_passes.push_back(std::move(pass));
     }
     if (!ok) return nullptr;
@@ -774,27 +706,57 @@ void to_gpu_depth(FrameMatrices& m, bool reversed) {
     m.model_view_projection = remap * m.model_view_projection;
 }
 
-void load_legacy_state(const FrameMatrices& m, const LightDesc& light, const MaterialDesc& material,
-                       bool lighting) {
+std::array<float, 4> rgba(const glm::dvec3& c, double alpha = 1.0) {
+    return {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), static_cast<float>(alpha)};
+}
+
+// The fixed-function state legacy shaders read. Every light and the material are written on
+// every draw (not only the declared ones): another technique on the same context may have left
+// its own in GL's state.
+void load_legacy_state(const FrameMatrices& m, const SceneLights& lights, const glm::dvec3& model_ambient,
+                       const MaterialDesc& material, bool lighting,
+                       const std::vector<TextureMatrixDesc>& texture_matrices, double time) {
+    // gl_TextureMatrix[0..7]: the declared ones, the identity elsewhere (as another technique
+    // may have left its own).
+    glMatrixMode(GL_TEXTURE);
+    for (unsigned unit = 0; unit < 8; ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glm::dmat4 matrix(1.0);
+        for (const auto& desc : texture_matrices)
+            if (desc.unit == unit) matrix = texture_matrix(desc, time);
+        glLoadMatrixd(glm::value_ptr(matrix));
+    }
+    glActiveTexture(GL_TEXTURE0);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(glm::value_ptr(m.projection));
     glMatrixMode(GL_MODELVIEW);
     if (lighting) {
-        // GL transforms the light position by the modelview current at the call: the view
-        // alone, so the world-space position lands in eye space as gl_LightSource expects.
-        glLoadMatrixd(glm::value_ptr(m.view));
-        const auto rgba = [](const glm::dvec3& c) {
-            return std::array<float, 4>{static_cast<float>(c.r), static_cast<float>(c.g),
-                                        static_cast<float>(c.b), 1.0f};
-        };
-        const auto position = rgba(light.position);
-        glLightfv(GL_LIGHT0, GL_POSITION, position.data());
-        glLightfv(GL_LIGHT0, GL_AMBIENT, rgba(light.ambient).data());
-        glLightfv(GL_LIGHT0, GL_DIFFUSE, rgba(light.diffuse).data());
-        glLightfv(GL_LIGHT0, GL_SPECULAR, rgba(light.specular).data());
+        // GL transforms a light's position and spot direction by the modelview current at the
+        // call: the view for world-space lights, so they land in eye space as gl_LightSource
+        // expects; the identity for eye-space ones, which stay where the camera is.
+        for (unsigned i = 0; i < lights.size(); ++i) {
+            const LightDesc& light = lights[i];
+            const GLenum id = GL_LIGHT0 + i;
+            glLoadMatrixd(glm::value_ptr(light.space == LightSpace::world ? m.view : glm::dmat4(1.0)));
+            const glm::dvec4 p(light.position, light.kind == LightKind::directional ? 0.0 : 1.0);
+            const std::array<float, 4> position{static_cast<float>(p.x), static_cast<float>(p.y),
+                                                static_cast<float>(p.z), static_cast<float>(p.w)};
+            glLightfv(id, GL_POSITION, position.data());
+            glLightfv(id, GL_SPOT_DIRECTION, rgba(light.spot_direction).data());
+            glLightf(id, GL_SPOT_EXPONENT, static_cast<float>(light.spot_exponent));
+            glLightf(id, GL_SPOT_CUTOFF, static_cast<float>(light_spot_cutoff(light)));
+            glLightf(id, GL_CONSTANT_ATTENUATION, static_cast<float>(light.attenuation.x));
+            glLightf(id, GL_LINEAR_ATTENUATION, static_cast<float>(light.attenuation.y));
+            glLightf(id, GL_QUADRATIC_ATTENUATION, static_cast<float>(light.attenuation.z));
+            glLightfv(id, GL_AMBIENT, rgba(light.ambient).data());
+            glLightfv(id, GL_DIFFUSE, rgba(light.diffuse).data());
+            glLightfv(id, GL_SPECULAR, rgba(light.specular).data());
+        }
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, rgba(model_ambient).data());
         glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, rgba(material.ambient).data());
         glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, rgba(material.diffuse).data());
         glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, rgba(material.specular).data());
+        glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, rgba(glm::dvec3(0.0)).data());
         glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, static_cast<float>(material.shininess));
     }
     glLoadMatrixd(glm::value_ptr(m.model_view));
@@ -806,18 +768,27 @@ void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, con
                                   int width, int height) {
     apply_pass_state(pass.desc, m_workspace->scene.clear_color, m_workspace->scene.camera.reversed_depth,
                      m_plan.color, width, height);
+    const SceneDesc& scene = m_workspace->scene;
     if (pass.legacy_matrices)
-        load_legacy_state(matrices, m_workspace->scene.light, m_plan.entry.material, pass.legacy_lighting);
-    const SemanticContext context{m_workspace->scene.camera.reversed_depth, matrices, frame, width, height,
-                                  m_workspace->scene.light, m_plan.entry.material};
+        load_legacy_state(matrices, legacy_lights(scene), light_model_ambient(scene),
+                          m_plan.entry.material.declared ? m_plan.entry.material : gl_default_material(),
+                          pass.legacy_lighting, m_plan.entry.texture_matrices, frame.time);
+    const SceneLights lights = semantic_lights(scene);
+    const SemanticContext context{scene.camera.reversed_depth,
+                                  matrices,
+                                  {frame.index, frame.time, frame.time_delta},
+                                  width,
+                                  height,
+                                  pass.index,
+                                  lights,
+                                  m_plan.entry.material,
+                                  scene.time_cycle};
     std::vector<double> value;
     for (auto& slot : pass.uniforms) {
         if (slot.source == UniformSlot::Source::semantic) {
-            SemanticValue computed{};
-            semantic_value(slot.semantic, context, computed);
+            semantic_value(slot.semantic, context, slot.type, static_cast<unsigned>(slot.elements), value);
             if (slot.semantic == TAM_SEMANTIC_TIME && slot.period > 0.0)
-                computed[0] = reduce_periodic(frame.time, slot.period);
-            value.assign(computed.begin(), computed.begin() + component_count(slot.type));
+                value[0] = reduce_periodic(frame.time, slot.period);
         } else {
             value = slot.value;
             if (slot.plugin_driven) {

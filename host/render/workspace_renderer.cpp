@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "model/model_import.h"
+#include "render/semantic_value.h"
 #include "scene/frame_matrices.h"
 #include "scene/mesh.h"
 
@@ -65,6 +66,7 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
         workspace.scene.camera = framed_camera(workspace.scene.camera, workspace.scene.transform, bounds.centre,
                                                bounds.radius > 0.0 ? bounds.radius : 1.0, aspect);
     }
+    check_light_placement(workspace.scene, plan.notes);
     plan.workspace = std::move(workspace);
     return plan;
 }
