@@ -255,6 +255,7 @@ std::string semantic_type_rule(tam_semantic semantic) {
 bool semantic_accepts(tam_semantic semantic, tam_uniform_type type, unsigned array_length) {
     const SemanticInfo* info = semantic_info(semantic);
     if (!info) return false;
+    if (info->shape == SemanticShape::none) return true;  // a value uniform: any type and array
     if (array_length > 0 && !(info->flags & k_semantic_per_light)) return false;
     if (array_length > k_max_lights) return false;
     switch (info->shape) {
