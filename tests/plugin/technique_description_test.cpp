@@ -171,7 +171,23 @@ TEST_F(PluginDescriptor, SemanticMustFitType) {
     uniforms[0].semantic = TAM_SEMANTIC_MODEL;
     desc.uniforms = uniforms;
     desc.uniform_count = 1;
-    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_model'.semantic: semantic 'model' cannot feed a vec3");
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_model'.semantic: semantic 'model' cannot feed a vec3; "
+                       "it feeds a mat4 or a mat3 (its upper-left 3x3)");
+    // Only per-light semantics feed arrays: element i is light i.
+    uniforms[0].type = TAM_TYPE_MAT4;
+    uniforms[0].array_length = 2;
+    EXPECT_EQ(error(), "plugin 'p': uniforms[0] 'u_model'.semantic: semantic 'model' cannot feed a mat4[2]; "
+                       "it feeds a mat4 or a mat3 (its upper-left 3x3)");
+}
+
+TEST(SemanticTypes, MatricesFeedMat3AndLightsFeedArraysOfUpToEight) {
+    EXPECT_TRUE(semantic_accepts(TAM_SEMANTIC_INVERSE_MODEL, TAM_TYPE_MAT3));
+    EXPECT_TRUE(semantic_accepts(TAM_SEMANTIC_INVERSE_MODEL, TAM_TYPE_MAT4));
+    EXPECT_FALSE(semantic_accepts(TAM_SEMANTIC_INVERSE_MODEL, TAM_TYPE_MAT2));
+    EXPECT_TRUE(semantic_accepts(TAM_SEMANTIC_LIGHT_POSITION, TAM_TYPE_VEC4, 8));
+    EXPECT_FALSE(semantic_accepts(TAM_SEMANTIC_LIGHT_POSITION, TAM_TYPE_VEC4, 9));
+    EXPECT_FALSE(semantic_accepts(TAM_SEMANTIC_TIME, TAM_TYPE_FLOAT, 2));
+    EXPECT_TRUE(semantic_accepts(TAM_SEMANTIC_RANDOM, TAM_TYPE_VEC3));
 }
 
 TEST_F(PluginDescriptor, DuplicateNames) {
