@@ -23,6 +23,7 @@
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
 #include "import/project_readers.h"
+#include "plugin/technique_description.h"
 
 namespace fs = std::filesystem;
 
@@ -176,26 +177,11 @@ struct SceneDraft {
     std::optional<FixedFunctionState> lights;      // Shader Designer's eight lights
 };
 
-// RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name.
+// RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name: the
+// host's semantic table knows each one's RenderMonkey names.
 std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
-    static const std::map<std::string, std::string> names = {
-        {"World", "model"},
-        {"View", "view"},
-        {"Projection", "projection"},
-        {"WorldView", "model_view"},
-        {"ViewProjection", "view_projection"},
-        {"WorldViewProjection", "model_view_projection"},
-        {"WorldViewInverseTranspose", "normal_matrix"},
-        {"WorldInverseTranspose", "model_normal_matrix"},
-        {"ViewProjectionInverse", "inverse_view_projection"},
-        {"ViewPosition", "camera_position"},
-        {"Time0_X", "time"},
-        {"TimeElapsed", "time_delta"},
-        {"ViewportDimensions", "resolution"},
-    };
-    auto found = names.find(render_monkey);
-    if (found == names.end()) return std::nullopt;
-    return found->second;
+    if (auto semantic = semantic_from_render_monkey(render_monkey)) return std::string(semantic_name(*semantic));
+    return std::nullopt;
 }
 
 // D3DDECLUSAGE, as RmStreamChannel USAGE stores it, to a mesh stream.
@@ -737,15 +723,7 @@ Status Translator::translate_shader_designer(const Effect& effect) {
         // Shader Designer turns the model by Speed radians per frame at its 60 Hz preview.
         m_scene.spin_degrees_per_second = fixed.motion_speed * 60.0 * 180.0 / 3.14159265358979323846;
     }
-    if (!m_scene.lights) {
-        m_scene.lights = fixed;
-        int enabled = 0;
-        for (const auto& light : fixed.lights) enabled += light.enabled ? 1 : 0;
-        // Until workspaces can declare lights, gl_LightSource reads the scene's one light.
-        if (enabled > 0)
-            warn(fixed.line, "the project's " + std::to_string(enabled) + " enabled light" + (enabled == 1 ? "" : "s") +
-                                 " (eye space) and light-model ambient are not carried over; the scene's light is used");
-    }
+    if (!m_scene.lights) m_scene.lights = fixed;
     technique.material = fixed.front;
     if (m_scene.stand_in_kind.empty() && !m_scene.model_file) {
         m_scene.stand_in_kind = "uv_sphere";
@@ -769,6 +747,38 @@ Status Translator::translate() {
         if (!done) return done;
     }
     return ok_status();
+}
+
+// Shader Designer's eight lights are OpenGL's, given in eye space: each becomes a light of the
+// same index (gl_LightSource[i] reads it), up to the last one enabled; GLSL sees a disabled
+// light's values too, so they are written as they are.
+std::string lights_toml(const FixedFunctionState& state) {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < state.lights.size(); ++i)
+        if (state.lights[i].enabled) count = i + 1;
+    std::string out;
+    for (std::size_t i = 0; i < count; ++i) {
+        const FixedLight& light = state.lights[i];
+        const bool directional = light.position[3] == 0.0;
+        const bool spot = !directional && light.spot_cutoff >= 0.0 && light.spot_cutoff <= 90.0;
+        out += "\n[[scene.lights]]" + std::string(light.enabled ? "" : "  # disabled in the project") + "\ntype = " +
+               toml_string(directional ? "directional" : spot ? "spot" : "point") + "\nspace = \"eye\"\n";
+        if (directional) {
+            out += "direction = " + numbers(light.position, 3) + "\n";
+        } else {
+            std::array<double, 3> position{light.position[0] / light.position[3], light.position[1] / light.position[3],
+                                           light.position[2] / light.position[3]};
+            out += "position = " + numbers(position) + "\n";
+            out += "attenuation = " + numbers(std::array<double, 3>{light.constant_attenuation, light.linear_attenuation,
+                                                                    light.quadratic_attenuation}) + "\n";
+        }
+        out += "ambient = " + numbers(light.ambient, 3) + "\ndiffuse = " + numbers(light.diffuse, 3) + "\nspecular = " +
+               numbers(light.specular, 3) + "\n";
+        if (spot)
+            out += "spot_direction = " + numbers(light.spot_direction) + "\nspot_exponent = " + number(light.spot_exponent) +
+                   "\nspot_cutoff = " + number(light.spot_cutoff) + "\n";
+    }
+    return out;
 }
 
 std::string pass_toml(const PassDraft& pass) {
@@ -823,6 +833,7 @@ std::string Translator::workspace_toml() const {
                       ") by `tamarin import`.\n# What could not be carried over is listed in import-report.txt.\n\n";
     out += "[scene]\n";
     if (m_scene.clear_color) out += "clear_color = " + numbers(*m_scene.clear_color) + "\n";
+    if (m_scene.lights) out += "light_model_ambient = " + numbers(m_scene.lights->light_model_ambient, 3) + "\n";
     out += "\n[scene.mesh]\n";
     if (m_scene.model_file) out += "file = " + toml_string(*m_scene.model_file) + "\n";
     else out += "kind = " + toml_string(m_scene.stand_in_kind.empty() ? "uv_sphere" : m_scene.stand_in_kind) + "\n";
@@ -836,6 +847,7 @@ std::string Translator::workspace_toml() const {
                "\nfar = " + number(camera.far_plane) + "\n";
     }
     if (m_scene.frame_camera || !m_scene.camera) out += "frame = true\n";
+    if (m_scene.lights) out += lights_toml(*m_scene.lights);
 
     for (const auto& technique : m_techniques) {
         out += "\n[[technique]]\nname = " + toml_string(technique.name) + "\ncolor = \"legacy\"\n";
