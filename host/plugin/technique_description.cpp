@@ -574,6 +574,28 @@ Expected<TechniqueDescription> validate_description(const tam_technique_desc& de
         }
         texture.filter = t.filter == TAM_FILTER_DEFAULT ? TAM_FILTER_TRILINEAR : t.filter;
         texture.wrap = t.wrap == TAM_WRAP_DEFAULT ? TAM_WRAP_REPEAT : t.wrap;
+        for (const auto& [value, name] : {std::pair{t.wrap_t, ".wrap_t"}, std::pair{t.wrap_r, ".wrap_r"}})
+            if (!in_range(value, TAM_WRAP_COUNT_))
+                return v.fail(field + name, "expected a tam_wrap, got " + std::to_string(static_cast<int>(value)));
+        texture.wrap_t = t.wrap_t == TAM_WRAP_DEFAULT ? texture.wrap : t.wrap_t;
+        texture.wrap_r = t.wrap_r == TAM_WRAP_DEFAULT ? texture.wrap_t : t.wrap_r;
+        if (!(t.lod_bias >= -16.0f && t.lod_bias <= 16.0f))
+            return v.fail(field + ".lod_bias", "expected -16 to 16, got " + std::to_string(t.lod_bias));
+        texture.lod_bias = t.lod_bias;
+        if (t.anisotropy > 16)
+            return v.fail(field + ".anisotropy", "expected 0 (by the filter) or 1 to 16, got " + std::to_string(t.anisotropy));
+        if (t.anisotropy > 1 && (texture.filter == TAM_FILTER_NEAREST || texture.filter == TAM_FILTER_BILINEAR))
+            return v.fail(field + ".anisotropy", "expected a mipmapped filter (trilinear or anisotropic) for anisotropy " +
+                                                     std::to_string(t.anisotropy));
+        texture.anisotropy = static_cast<int>(t.anisotropy);
+        if (!in_range(t.flip_y, TAM_SWITCH_COUNT_))
+            return v.fail(field + ".flip_y", "expected a tam_switch, got " + std::to_string(static_cast<int>(t.flip_y)));
+        if (t.flip_y == TAM_SWITCH_ON && t.kind == TAM_TEXTURE_CUBE)
+            return v.fail(field + ".flip_y", "expected 0 or TAM_SWITCH_OFF for a cube slot (flip_y is for 2D images)");
+        texture.flip_y = t.flip_y == TAM_SWITCH_ON;
+        if (!in_range(t.data, TAM_DATA_COUNT_))
+            return v.fail(field + ".data", "expected a tam_texture_data, got " + std::to_string(static_cast<int>(t.data)));
+        texture.data = t.data;
         out.textures.push_back(std::move(texture));
     }
     for (std::size_t i = 0; i < out.uniforms.size(); ++i) {

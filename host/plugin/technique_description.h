@@ -62,7 +62,13 @@ struct TextureDescription {
     tam_texture_kind kind = TAM_TEXTURE_2D;
     std::string default_image;    // "" = the workspace must bind one
     tam_filter filter = TAM_FILTER_TRILINEAR;
-    tam_wrap wrap = TAM_WRAP_REPEAT;
+    tam_wrap wrap = TAM_WRAP_REPEAT;   // s
+    tam_wrap wrap_t = TAM_WRAP_REPEAT;
+    tam_wrap wrap_r = TAM_WRAP_REPEAT;
+    float lod_bias = 0.0f;
+    int anisotropy = 0;           // 0 = by the filter (16 when anisotropic)
+    bool flip_y = false;
+    tam_texture_data data = TAM_DATA_COLOR;
     std::string render_target;    // "" = an image
 };
 

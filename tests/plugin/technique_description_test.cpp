@@ -298,6 +298,60 @@ TEST_F(PluginDescriptor, FieldsBeyondAV1ElementSizeAreNotRead) {
     EXPECT_EQ(result->textures[0].default_image, "");
 }
 
+TEST_F(PluginDescriptor, TextureSamplerStateAndDataFields) {
+    texture.sampler = "tex";
+    texture.wrap = TAM_WRAP_CLAMP;
+    texture.wrap_t = TAM_WRAP_MIRROR;
+    texture.lod_bias = -1.5f;
+    texture.filter = TAM_FILTER_TRILINEAR;
+    texture.anisotropy = 4;
+    texture.flip_y = TAM_SWITCH_ON;
+    texture.data = TAM_DATA_NORMAL;
+    desc.textures = &texture;
+    desc.texture_count = 1;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    const TextureDescription& t = result->textures[0];
+    EXPECT_EQ(t.wrap, TAM_WRAP_CLAMP);
+    EXPECT_EQ(t.wrap_t, TAM_WRAP_MIRROR);
+    EXPECT_EQ(t.wrap_r, TAM_WRAP_MIRROR);  // 0 follows t
+    EXPECT_EQ(t.lod_bias, -1.5f);
+    EXPECT_EQ(t.anisotropy, 4);
+    EXPECT_TRUE(t.flip_y);
+    EXPECT_EQ(t.data, TAM_DATA_NORMAL);
+
+    texture.anisotropy = 17;
+    EXPECT_NE(error().find("textures[0] 'tex'.anisotropy: expected 0 (by the filter) or 1 to 16, got 17"), std::string::npos)
+        << error();
+    texture.anisotropy = 2;
+    texture.filter = TAM_FILTER_BILINEAR;
+    EXPECT_NE(error().find(".anisotropy: expected a mipmapped filter"), std::string::npos) << error();
+    texture.filter = TAM_FILTER_DEFAULT;
+    texture.data = TAM_DATA_COUNT_;
+    EXPECT_NE(error().find(".data: expected a tam_texture_data"), std::string::npos) << error();
+    texture.data = TAM_DATA_COLOR;
+    texture.kind = TAM_TEXTURE_CUBE;
+    EXPECT_NE(error().find(".flip_y: expected 0 or TAM_SWITCH_OFF for a cube slot"), std::string::npos) << error();
+    texture.flip_y = TAM_SWITCH_DEFAULT;
+    texture.lod_bias = 100.0f;
+    EXPECT_NE(error().find(".lod_bias: expected -16 to 16"), std::string::npos) << error();
+}
+
+TEST_F(PluginDescriptor, APluginBuiltBeforeTheSamplerFieldsGetsTheirDefaults) {
+    texture.sampler = "tex";
+    texture.wrap = TAM_WRAP_CLAMP;
+    texture.data = TAM_DATA_COUNT_;   // would be refused if it were read
+    texture.anisotropy = 99;
+    desc.textures = &texture;
+    desc.texture_count = 1;
+    desc.texture_size = offsetof(tam_texture_desc, wrap_t);  // the header of 2026-12-15
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->textures[0].wrap_t, TAM_WRAP_CLAMP);  // one wrap for every axis, as before
+    EXPECT_EQ(result->textures[0].data, TAM_DATA_COLOR);
+    EXPECT_EQ(result->textures[0].anisotropy, 0);
+}
+
 TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
     // The frozen sizes must not follow the structs as fields are appended: these are the
     // sizeof values of the v1 header of 2026-12-12 on LP64 (tests/plugin/abi/v1_2026_12_12).
@@ -311,6 +365,10 @@ TEST_F(PluginDescriptor, V1SizesAreTheSizesV1Shipped) {
     // append a field"): else a struct_size check could not tell a v1 host from a newer one.
     EXPECT_EQ(TAM_TEXTURE_DESC_V1_SIZE, offsetof(tam_texture_desc, default_generator));
     EXPECT_EQ(TAM_PASS_DESC_V1_SIZE, offsetof(tam_pass_desc, blend_src));
+    // The sampler fields start past the 2026-12-15 sizeof (default_generator and its padding).
+    EXPECT_EQ(offsetof(tam_texture_desc, wrap_t),
+              (offsetof(tam_texture_desc, default_generator) + sizeof(tam_generator) + sizeof(void*) - 1) /
+                  sizeof(void*) * sizeof(void*));
     EXPECT_EQ(TAM_RENDER_TARGET_DESC_V1_SIZE, offsetof(tam_render_target_desc, scale));
     EXPECT_EQ(TAM_UNIFORM_DESC_V1_SIZE, offsetof(tam_uniform_desc, array_length));  // after reserved0
     EXPECT_EQ(offsetof(tam_uniform_desc, widget_hints), offsetof(tam_uniform_desc, period_sampler) + sizeof(const char*));

@@ -203,6 +203,14 @@ enum {
     TAM_WIDGET_HIDDEN = 1u << 2        /* not shown in the panel (still set by the workspace) */
 };
 
+/* A yes/no whose 0 keeps the field's documented default. */
+typedef enum tam_switch {
+    TAM_SWITCH_DEFAULT = 0,
+    TAM_SWITCH_ON,
+    TAM_SWITCH_OFF,
+    TAM_SWITCH_COUNT_
+} tam_switch;
+
 typedef enum tam_texture_kind {
     TAM_TEXTURE_2D = 0,         /* default */
     TAM_TEXTURE_CUBE = 1,
@@ -226,6 +234,16 @@ typedef enum tam_wrap {
     TAM_WRAP_COUNT_
 } tam_wrap;
 
+/* What a texture slot holds. Anything but colour is data: decoded linear (not sRGB) unless the
+ * workspace says otherwise, its mipmaps averaged as stored values. */
+typedef enum tam_texture_data {
+    TAM_DATA_COLOR = 0,         /* default: colour, decoded as the file says (else sRGB) */
+    TAM_DATA_NORMAL,            /* xyz = 2·rgb − 1; mip levels renormalised */
+    TAM_DATA_HEIGHT,
+    TAM_DATA_MASK,
+    TAM_DATA_COUNT_
+} tam_texture_data;
+
 /* An image the host generates for a texture slot the workspace leaves unbound. */
 typedef enum tam_generator {
     TAM_GENERATOR_NONE = 0,     /* default: the workspace must bind an image */
@@ -244,12 +262,24 @@ typedef struct tam_texture_desc {
      * before default_generator; setting both is refused. */
     const char* default_image;
     tam_filter filter;          /* 0 = trilinear */
-    tam_wrap wrap;              /* 0 = repeat (cube maps always clamp, with seamless filtering) */
+    tam_wrap wrap;              /* 0 = repeat; s, and t and r unless wrap_t/wrap_r say (cube maps
+                                 * always clamp, with seamless filtering) */
     /* Sample this technique's render target (by name) instead of an image; 0 = an image. */
     const char* render_target;
     /* Appended. The image used when the workspace binds none; 0 = none (the workspace must
      * bind one). A cube slot takes only TAM_GENERATOR_ENVIRONMENT. */
     tam_generator default_generator;
+    /* The tail padding after default_generator, named so the fields below start past it; 0. */
+    uint32_t reserved0;
+    /* Appended 2026-12-21 (0 in each = as before). The workspace's entry overrides each. */
+    tam_wrap wrap_t;            /* 0 = wrap (which is then s's alone) */
+    tam_wrap wrap_r;            /* 0 = wrap_t */
+    float lod_bias;             /* added to the level of detail; 0 = none; -16 … 16 */
+    uint32_t anisotropy;        /* 1 … 16; 0 = 16 with TAM_FILTER_ANISOTROPIC, else 1 */
+    /* TAM_SWITCH_ON: the image's stored first row is at t = 0 (Direct3D's and RenderMonkey's
+     * upper-left origin); 0 = off: the picture's top at t = 1, as GL draws it. 2D only. */
+    tam_switch flip_y;
+    tam_texture_data data;      /* 0 = colour */
 } tam_texture_desc;
 
 typedef enum tam_target_kind {
@@ -267,14 +297,6 @@ typedef enum tam_target_format {
 } tam_target_format;
 
 /* An offscreen colour (+ depth) target that passes draw into and later passes sample. */
-/* A yes/no whose 0 keeps the field's documented default. */
-typedef enum tam_switch {
-    TAM_SWITCH_DEFAULT = 0,
-    TAM_SWITCH_ON,
-    TAM_SWITCH_OFF,
-    TAM_SWITCH_COUNT_
-} tam_switch;
-
 typedef struct tam_render_target_desc {
     const char* name;           /* required: identifier used by passes and texture slots */
     tam_target_kind kind;       /* 0 = 2D */
@@ -623,6 +645,12 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               After:  .defaults = k_default, .default_count = 1 (k_default[] = {1270617403.0}),
  *                       .period_exact = 4.0 * 3.14159265358979323846.
  *             - tam_uniform_sink_api: set_doubles, after struct_size.
+ *             - tam_texture_desc: reserved0 (the tail padding), wrap_t, wrap_r, lod_bias,
+ *               anisotropy (1..16), flip_y (tam_switch) and data (new enum tam_texture_data:
+ *               a slot holding normals, heights or masks is linear). 0 = as before.
+ *               Before: .wrap = TAM_WRAP_CLAMP (every axis), .filter = TAM_FILTER_ANISOTROPIC (16x).
+ *               After:  .wrap = TAM_WRAP_CLAMP, .wrap_t = TAM_WRAP_REPEAT,
+ *                       .filter = TAM_FILTER_ANISOTROPIC, .anisotropy = 4, .data = TAM_DATA_NORMAL.
  *             - tam_uniform_desc, after the above: widget_hints (TAM_WIDGET_COLOR /
  *               _LOGARITHMIC / _HIDDEN) and widget_step, for the window's panel. A plugin built
  *               with an older header gets widgets chosen from type and range alone.
