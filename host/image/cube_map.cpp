@@ -280,14 +280,15 @@ dvec3 sphere_map_direction(double s, double t) {
     return 2.0 * n.z * n - dvec3(0.0, 0.0, 1.0);
 }
 
-Expected<CubeImage> load_cube_faces(const std::array<std::filesystem::path, 6>& files) {
+Expected<CubeImage> load_cube_faces(const std::array<std::filesystem::path, 6>& files,
+                                    const ImageLimits& limits) {
     CubeImage cube;
     auto quoted = [&](int face) {
         return std::string("face ") + cube_face_name(face) + " '" +
                files[face].filename().string() + "'";
     };
     for (int f = 0; f < 6; ++f) {
-        Expected<Image> loaded = load_image(files[f]);
+        Expected<Image> loaded = load_image(files[f], limits);
         if (!loaded) return loaded.error();
         Image& face = cube.faces[f] = std::move(loaded).value();
         auto fail = [&](std::string message) {
@@ -310,6 +311,23 @@ Expected<CubeImage> load_cube_faces(const std::array<std::filesystem::path, 6>& 
     }
     const int channels = (colour ? 3 : 1) + (alpha ? 1 : 0);
     for (Image& face : cube.faces) face = widen_channels(face, channels);
+    return cube;
+}
+
+Expected<CubeImage> cube_from_strip(const Image& strip, const std::string& display_name) {
+    if (auto error = check_valid(strip, display_name)) return *error;
+    if (!strip.cube_strip || strip.height != 6 * strip.width)
+        return Diagnostic::error(display_name, 0, 0,
+                                 "'" + display_name + "' is a " + size_text(strip) +
+                                     " image, not a cube map; 'cube' takes a DDS cube map, six files, a folder "
+                                     "of faces or a pattern (a 4:3 or 3:4 cross is 'cross')");
+    CubeImage cube;
+    const int n = strip.width;
+    const std::size_t face_bytes = static_cast<std::size_t>(n) * n * strip.bytes_per_pixel();
+    for (int f = 0; f < 6; ++f) {
+        cube.faces[f] = make_image(n, n, strip.channels, strip.type, strip.encoding);
+        std::memcpy(cube.faces[f].pixels.data(), strip.pixels.data() + f * face_bytes, face_bytes);
+    }
     return cube;
 }
 

@@ -91,7 +91,12 @@ struct CubeImage {
 // (grey → RGB, opaque alpha added). Errors name the face and file: the diagnostic's file is
 // the offending face's path, and the message quotes file names, e.g.
 // "face -Y 'ny.png' is 32x32 but face +X 'px.png' is 64x64".
-Expected<CubeImage> load_cube_faces(const std::array<std::filesystem::path, 6>& files);
+Expected<CubeImage> load_cube_faces(const std::array<std::filesystem::path, 6>& files,
+                                    const ImageLimits& limits = {});
+
+// The faces of a single-file cube map (load_image's cube_strip: six N × N faces stacked, GL's
+// order). An image that is not one is an error naming it: "'x.png' is not a cube map …".
+Expected<CubeImage> cube_from_strip(const Image& strip, const std::string& display_name);
 
 // Cross layouts, in blocks of N × N (all faces keep their stored orientation unless noted):
 //   horizontal (4N × 3N):   . +Y .  .         vertical (3N × 4N):   . +Y .

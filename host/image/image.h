@@ -23,6 +23,9 @@ struct Image {
     PixelType type = PixelType::u8;
     ColorEncoding encoding = ColorEncoding::srgb;
     std::vector<std::uint8_t> pixels;   // rows top to bottom, tightly packed, native-endian floats
+    // A single-file cube map (DDS): the six square faces stacked top to bottom in GL's order
+    // (+X −X +Y −Y +Z −Z), each stored top row first as GL's cube-map table expects.
+    bool cube_strip = false;
 
     std::size_t bytes_per_channel() const { return type == PixelType::u8 ? 1 : 4; }
     std::size_t bytes_per_pixel() const { return bytes_per_channel() * channels; }
@@ -41,9 +44,16 @@ float linear_to_srgb(float linear);
 struct ImageLimits {
     int max_dimension = 16384;              // per side
     std::uint64_t max_pixels = 64ull << 20; // 64 Mpixel
+    std::uint64_t max_file_bytes = 1ull << 30;  // checked before the decoder opens the file
+    // When not empty, the file's real path (symlinks and `..` resolved when it is read) must lie
+    // in one of these folders: the workspace and its asset folders.
+    std::vector<std::filesystem::path> roots;
 };
 
-// PNG, JPEG, EXR, HDR, TGA, TIFF … through OpenImageIO. 8-bit files stay u8 sRGB (u8 linear
+// PNG, JPEG, EXR, HDR, TGA, TIFF, DDS … through OpenImageIO (DDS block compression decoded;
+// a DDS cube map comes back as a cube_strip, its faces in the order DDS stores them).
+// Only a regular file within limits.max_file_bytes and limits.roots is opened (a FIFO would
+// block the decoder). 8-bit files stay u8 sRGB (u8 linear
 // when the file's colour space says linear); 16-bit and float files become f32 linear (16-bit
 // integers are decoded from sRGB). A missing, corrupt, truncated or oversized file is an error
 // naming the file and what was wrong. Alpha is kept as the file stores it (straight for PNG, not

@@ -6,6 +6,7 @@
 #include <string>
 #include <system_error>
 
+#include "core/file_access.h"
 #include "image/atomic_write.h"
 #include "image/image.h"
 #include "image/oiio_module.h"
@@ -33,6 +34,14 @@ Expected<Image> load_image(const fs::path& file, const ImageLimits& limits, std:
     const fs::file_status status = fs::status(file, ec);
     if (!fs::exists(status)) return Diagnostic::error(name, 0, 0, "cannot open image: no such file");
     if (fs::is_directory(status)) return Diagnostic::error(name, 0, 0, "cannot open image: is a directory");
+    // The same confinement as shaders, at the moment of reading: a file swapped for a FIFO or a
+    // symlink out of the workspace since the manifest was read is refused, not opened.
+    if (auto readable = check_readable_file(file, FileLimits{limits.max_file_bytes, limits.roots}); !readable) {
+        Diagnostic d = readable.error();
+        d.file = name;
+        d.message = "cannot open image: " + d.message;
+        return d;
+    }
 
     Expected<Image> image = Diagnostic::error("");
     switch (detail::file_signature(file)) {

@@ -104,6 +104,23 @@ Expected<Image> oiio_load_image(const fs::path& file, const ImageLimits& limits,
     if (spec.depth > 1) return fail("unsupported image: volume images are not supported");
     if (spec.deep) return fail("unsupported image: deep images are not supported");
 
+    // OpenImageIO 2.4 hands a DDS cube map over as one image of the six faces stacked
+    // vertically (width N, height 6N, tiles of N × N), the faces present named in
+    // dds:CubeMapSides in DDS's order, which is GL's.
+    const bool cube = spec.get_string_attribute("textureformat") == "CubeFace Environment";
+    if (cube) {
+        const std::string sides = spec.get_string_attribute("dds:CubeMapSides");
+        if (sides != "+x -x +y -y +z -z") {
+            std::string missing;
+            for (const char* face : {"+x", "-x", "+y", "-y", "+z", "-z"})
+                if (sides.find(face) == std::string::npos) missing += std::string(missing.empty() ? "" : ", ") + face;
+            return fail("the cube map has faces '" + sides + "' but no " + (missing.empty() ? "faces in GL's order" : missing) +
+                        "; a cube map needs all six");
+        }
+        if (spec.height != 6 * spec.width)
+            return fail("the cube map's faces are stored as " + size_text(spec.width, spec.height) +
+                        "; expected six square faces stacked (N x 6N)");
+    }
     const std::string color_space = spec.get_string_attribute("oiio:ColorSpace");
     const int channels = std::min(spec.nchannels, 4);  // extra channels (AOVs, masks) dropped
     const bool u8 = is_8bit(spec.format);
@@ -119,6 +136,7 @@ Expected<Image> oiio_load_image(const fs::path& file, const ImageLimits& limits,
     if (!ok || in->has_error() || OIIO::has_error())
         return fail("corrupt or unsupported image: " + oiio_error(in.get()));
     if (!in->close()) return fail("corrupt or unsupported image: " + oiio_error(in.get()));
+    image.cube_strip = cube;
 
     // 16-bit (and other wide integer) files hold sRGB-encoded colour like 8-bit ones, unless
     // the file says otherwise; float data (EXR, HDR) is linear already.
