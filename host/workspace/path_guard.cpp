@@ -1,5 +1,6 @@
 // Keeps every file a manifest names inside its workspace, so that a shared workspace cannot make
 // the host read (and hot-reload, and show in diagnostics) files from elsewhere on the machine.
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -44,6 +45,36 @@ Expected<fs::path> resolve_inside(const fs::path& root, const std::string& relat
         return fail(quoted + " leads outside the workspace folder through a symbolic link (to '" +
                     resolved.string() + "')");
     return resolved;
+}
+
+Expected<fs::path> resolve_asset(const fs::path& root, const std::vector<fs::path>& assets,
+                                 const std::string& relative, const SourceLocation& where) {
+    if (assets.empty()) return resolve_inside(root, relative, where);
+    const auto fail = [&](const std::string& message) {
+        return Diagnostic::error(where.file, where.line, where.column, message);
+    };
+    std::error_code ec;
+    const fs::path given(relative);
+    if (relative.empty()) return resolve_inside(root, relative, where);
+    if (relative.find('\0') != std::string::npos || given.has_root_path()) return resolve_inside(root, relative, where);
+    // First as written from the workspace folder ("../shared-media/wood.png" lands in an asset
+    // folder), then inside each asset folder in order ("wood.png" found in one of them).
+    const auto inside_a_root = [&](const fs::path& p) {
+        if (is_within(p, root)) return true;
+        return std::any_of(assets.begin(), assets.end(), [&](const fs::path& a) { return is_within(p, a); });
+    };
+    const fs::path from_workspace = fs::weakly_canonical(root / given.lexically_normal(), ec);
+    const bool workspace_ok = !ec && inside_a_root(from_workspace);
+    if (workspace_ok && fs::exists(from_workspace, ec)) return from_workspace;
+    for (const auto& asset : assets) {
+        auto in_asset = resolve_inside(asset, relative, where);
+        if (in_asset && fs::exists(*in_asset, ec)) return in_asset;
+    }
+    if (workspace_ok) return from_workspace;  // inside, but missing: the caller says so
+    std::string folders;
+    for (const auto& asset : assets) folders += (folders.empty() ? "'" : ", '") + asset.string() + "'";
+    return fail("'" + relative + "' leads outside the workspace folder and its asset folders (" + folders +
+                ") to '" + from_workspace.string() + "'");
 }
 
 }  // namespace tamarin

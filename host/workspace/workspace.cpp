@@ -6,6 +6,7 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,7 @@
 #include "workspace/workspace.h"
 
 #include "core/file_access.h"
+#include "workspace/cube_face_names.h"
 #include "workspace/manifest_limits.h"
 #include "workspace/pass_table_reader.h"
 
@@ -156,6 +158,12 @@ private:
     template <class E>
     std::optional<E> choice(const toml::node& node, std::string_view key, Choices<E> choices);
     std::optional<fs::path> existing_file(const toml::node& node, std::string_view key);
+    // A texture or model: inside the workspace or one of its asset folders.
+    std::optional<fs::path> existing_asset(const toml::node& node, std::string_view key);
+    std::optional<fs::path> existing_path(const toml::node& node, std::string_view key,
+                                          const std::vector<fs::path>& assets);
+    void read_cube(const toml::node& cube, TextureBinding& binding);
+    void read_workspace_table(const toml::table& table, Workspace& workspace);
 
     void read_scene(const toml::table& table, SceneDesc& scene);
     void read_mesh(const toml::table& table, MeshDesc& mesh);
@@ -176,6 +184,7 @@ private:
 
     std::string m_file;
     fs::path m_root;
+    std::vector<fs::path> m_assets;  // [workspace] assets, read first
     std::vector<Diagnostic> m_errors;
 };
 
@@ -307,9 +316,18 @@ std::optional<E> ManifestReader::choice(const toml::node& node, std::string_view
 }
 
 std::optional<fs::path> ManifestReader::existing_file(const toml::node& node, std::string_view key) {
+    return existing_path(node, key, {});
+}
+
+std::optional<fs::path> ManifestReader::existing_asset(const toml::node& node, std::string_view key) {
+    return existing_path(node, key, m_assets);
+}
+
+std::optional<fs::path> ManifestReader::existing_path(const toml::node& node, std::string_view key,
+                                                      const std::vector<fs::path>& assets) {
     const auto relative = string_value(node, key);
     if (!relative) return std::nullopt;
-    auto resolved = resolve_inside(m_root, *relative, location(pos_of(node.source())));
+    auto resolved = resolve_asset(m_root, assets, *relative, location(pos_of(node.source())));
     if (!resolved) {
         m_errors.push_back(resolved.error());
         return std::nullopt;
@@ -328,7 +346,10 @@ std::optional<fs::path> ManifestReader::existing_file(const toml::node& node, st
 }
 
 void ManifestReader::read(const toml::table& document, Workspace& workspace) {
-    check_keys(document, "at the top level", {"scene", "technique", "replay"});
+    check_keys(document, "at the top level", {"workspace", "scene", "technique", "replay"});
+    // First: the asset folders decide where the textures and models below are found.
+    if (const auto* node = document.get("workspace"))
+        if (const auto* table = table_value(*node, "workspace")) read_workspace_table(*table, workspace);
     if (const auto* node = document.get("scene"))
         if (const auto* table = table_value(*node, "scene")) read_scene(*table, workspace.scene);
     if (const auto* node = document.get("technique")) read_techniques(*node, workspace.techniques);
@@ -341,6 +362,55 @@ void ManifestReader::read(const toml::table& document, Workspace& workspace) {
         error(node ? pos_of(node->source()) : Pos{1, 1},
               "expected at least one [[technique]] with a 'plugin' key");
     }
+}
+
+// `assets = ["../shared-media", "~/RenderMonkey/Examples/Media"]`: each relative to the
+// workspace folder, absolute, or from the home folder; each must be an existing folder.
+void ManifestReader::read_workspace_table(const toml::table& table, Workspace& workspace) {
+    check_keys(table, "in [workspace]", {"assets"});
+    const auto* node = table.get("assets");
+    if (!node) return;
+    const auto* array = node->as_array();
+    if (!array) {
+        error(*node, std::string("'assets' must be an array of folders, e.g. [\"../shared-media\"], got ") +
+                         type_name(*node));
+        return;
+    }
+    if (array->size() > 64) {
+        error(*node, "'assets' must list at most 64 folders, got " + std::to_string(array->size()));
+        return;
+    }
+    for (const auto& element : *array) {
+        const auto text = string_value(element, "assets");
+        if (!text) continue;
+        if (text->empty() || text->find('\0') != std::string::npos) {
+            error(element, "'assets' entries must be folder paths, got '" + *text + "'");
+            continue;
+        }
+        fs::path folder(*text);
+        if (*text == "~" || text->rfind("~/", 0) == 0) {
+            const char* home = std::getenv("HOME");
+            if (!home || !*home) {
+                error(element, "'" + *text + "' starts with '~' but HOME is not set");
+                continue;
+            }
+            folder = fs::path(home) / text->substr(std::min<std::size_t>(2, text->size()));
+        } else if (folder.is_relative()) {
+            folder = m_root / folder;
+        }
+        std::error_code ec;
+        const fs::path canonical = fs::canonical(folder, ec);
+        if (ec) {
+            error(element, "asset folder '" + *text + "' does not exist (" + folder.lexically_normal().string() + ")");
+            continue;
+        }
+        if (!fs::is_directory(canonical, ec)) {
+            error(element, "asset folder '" + *text + "' is a file, not a folder");
+            continue;
+        }
+        m_assets.push_back(canonical);
+    }
+    workspace.asset_roots = m_assets;
 }
 
 void ManifestReader::read_scene(const toml::table& table, SceneDesc& scene) {
@@ -420,7 +490,9 @@ void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
             if (const auto* n = table.get(other))
                 error(*n, "'" + std::string(other) + "' does not apply to a model 'file'; remove one of them");
         mesh.where = location(pos_of(node->source()));
-        mesh.file = existing_file(*node, "file");
+        mesh.file = existing_asset(*node, "file");
+        mesh.read_roots = {m_root};
+        mesh.read_roots.insert(mesh.read_roots.end(), m_assets.begin(), m_assets.end());
     } else {
         for (const char* model_only : {"name", "normalize"})
             if (const auto* n = table.get(model_only))
@@ -716,7 +788,7 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     if (binding.sampler.empty()) error(key, "a texture's sampler name must not be empty");
 
     if (node.is_string()) {
-        binding.file = existing_file(node, binding.sampler);
+        binding.file = existing_asset(node, binding.sampler);
         return;
     }
     const auto* table = node.as_table();
@@ -727,7 +799,7 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     }
     check_keys(*table, "in " + texture,
                {"file", "cube", "cross", "equirect", "face_size", "generate", "layout", "size", "cells",
-                "filter", "wrap", "color", "data"});
+                "filter", "wrap", "color", "data", "lod_bias", "anisotropy", "flip_y"});
     const auto* file = table->get("file");
     const auto* cube = table->get("cube");
     const auto* cross = table->get("cross");
@@ -760,21 +832,13 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     if (face_size)
         if (const auto v = integer_in(*face_size, "face_size", 1, 8192)) binding.face_size = *v;
     if (file) {
-        binding.file = existing_file(*file, "file");
+        binding.file = existing_asset(*file, "file");
     } else if (cross) {
-        binding.cross = existing_file(*cross, "cross");
+        binding.cross = existing_asset(*cross, "cross");
     } else if (equirect) {
-        binding.equirect = existing_file(*equirect, "equirect");
+        binding.equirect = existing_asset(*equirect, "equirect");
     } else if (cube) {
-        const auto* faces = cube->as_array();
-        if (!faces || faces->size() != 6) {
-            error(*cube, "'cube' must be an array of 6 image paths (+X, -X, +Y, -Y, +Z, -Z), got " +
-                             (faces ? std::to_string(faces->size()) + " entries" : std::string(type_name(*cube))));
-        } else {
-            for (const auto& face : *faces)
-                if (auto path = existing_file(face, "cube")) binding.cube_faces.push_back(*path);
-            if (binding.cube_faces.size() != 6) binding.cube_faces.clear();
-        }
+        read_cube(*cube, binding);
     } else {
         const Choices<std::string_view> generators = {
             {"checker", "checker"}, {"gradient", "gradient"}, {"environment", "environment"}};
@@ -813,7 +877,41 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
         const Choices<TextureWrap> wraps = {{"repeat", TextureWrap::repeat},
                                             {"clamp", TextureWrap::clamp},
                                             {"mirror", TextureWrap::mirror}};
-        binding.wrap = choice(*node_wrap, "wrap", wraps);
+        if (const auto* axes = node_wrap->as_array()) {
+            // Per axis: [s, t] or [s, t, r].
+            if (axes->size() < 2 || axes->size() > 3) {
+                error(*node_wrap, "'wrap' must be one mode or an array of 2 or 3 ([s, t] or [s, t, r]), got " +
+                                      std::to_string(axes->size()));
+            } else {
+                std::optional<TextureWrap>* slots[3] = {&binding.wrap, &binding.wrap_t, &binding.wrap_r};
+                for (std::size_t i = 0; i < axes->size(); ++i) *slots[i] = choice(*axes->get(i), "wrap", wraps);
+            }
+        } else {
+            binding.wrap = choice(*node_wrap, "wrap", wraps);
+        }
+    }
+    if (const auto* node_bias = table->get("lod_bias")) {
+        // GL clamps the bias to ±GL_MAX_TEXTURE_LOD_BIAS (at least 2, 16 on Mesa); beyond ±16 it
+        // is a typo, not a look.
+        if (const auto v = number_value(*node_bias, "lod_bias")) {
+            if (*v < -16.0 || *v > 16.0) error(*node_bias, "'lod_bias' must be in -16..16, got " + number_text(*node_bias));
+            else binding.lod_bias = *v;
+        }
+    }
+    if (const auto* node_aniso = table->get("anisotropy")) {
+        if (const auto v = integer_in(*node_aniso, "anisotropy", 1, 16)) {
+            if (binding.filter == TextureFilter::nearest || binding.filter == TextureFilter::bilinear)
+                error(*node_aniso, "'anisotropy' needs mipmaps: filter \"trilinear\" or \"anisotropic\" (or leave "
+                                   "'filter' out)");
+            else binding.anisotropy = *v;
+        }
+    }
+    if (const auto* node_flip = table->get("flip_y")) {
+        if (const auto v = boolean_value(*node_flip, "flip_y")) {
+            if (*v && !file && !generate)
+                error(*node_flip, "'flip_y' applies to 2D textures ('file' or 'generate'), not to cube maps");
+            else binding.flip_y = *v;
+        }
     }
     if (const auto* node_color = table->get("color")) {
         const Choices<TextureColor> colors = {{"srgb", TextureColor::srgb}, {"linear", TextureColor::linear}};
@@ -825,6 +923,79 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
                                             {"height", TextureData::height},
                                             {"mask", TextureData::mask}};
         if (const auto v = choice(*node_data, "data", kinds)) binding.data = *v;
+    }
+}
+
+// `cube` is six files (+X, -X, +Y, -Y, +Z, -Z), one file holding all six (a DDS cube map), a
+// folder ("sky/") whose files are named by a face-naming convention, or such a pattern
+// ("sky/env_*.png").
+void ManifestReader::read_cube(const toml::node& cube, TextureBinding& binding) {
+    if (const auto* faces = cube.as_array()) {
+        if (faces->size() != 6) {
+            error(cube, "'cube' must be an array of 6 image paths (+X, -X, +Y, -Y, +Z, -Z), a DDS cube map, a "
+                        "folder (\"sky/\") or a pattern (\"sky/*.png\"), got " + std::to_string(faces->size()) + " entries");
+            return;
+        }
+        for (const auto& face : *faces)
+            if (auto path = existing_asset(face, "cube")) binding.cube_faces.push_back(*path);
+        if (binding.cube_faces.size() != 6) binding.cube_faces.clear();
+        return;
+    }
+    const auto text = string_value(cube, "cube");
+    if (!text) return;
+    const std::size_t star = text->find('*');
+    const bool pattern = star != std::string::npos;
+    if (pattern && (text->find('*', star + 1) != std::string::npos || text->find('/', star) != std::string::npos)) {
+        error(cube, "'cube' pattern '" + *text + "' must have one '*', in the file name (\"sky/env_*.png\")");
+        return;
+    }
+    const SourceLocation where = location(pos_of(cube.source()));
+    const std::string folder_text = pattern ? fs::path(*text).parent_path().string()
+                                            : *text;
+    const std::string file_pattern = pattern ? fs::path(*text).filename().string() : "";
+    std::error_code ec;
+    if (!pattern) {
+        auto resolved = resolve_asset(m_root, m_assets, *text, where);
+        if (!resolved) {
+            m_errors.push_back(resolved.error());
+            return;
+        }
+        if (!fs::is_directory(*resolved, ec)) {
+            if (text->back() == '/') {
+                error(cube, "cube folder '" + *text + "' does not exist");
+                return;
+            }
+            binding.cube_file = existing_asset(cube, "cube");  // one file: a DDS cube map
+            return;
+        }
+    }
+    auto folder = resolve_asset(m_root, m_assets, folder_text.empty() ? "." : folder_text, where);
+    if (!folder) {
+        m_errors.push_back(folder.error());
+        return;
+    }
+    if (!fs::is_directory(*folder, ec)) {
+        error(cube, "cube folder '" + folder_text + "' does not exist");
+        return;
+    }
+    std::vector<std::string> names;
+    for (fs::directory_iterator it(*folder, ec), end; !ec && it != end; it.increment(ec))
+        if (it->is_regular_file(ec) || it->is_symlink(ec)) names.push_back(it->path().filename().string());
+    auto faces = match_cube_faces(names, file_pattern, "'" + *text + "'");
+    if (!faces) {
+        error(cube, faces.error().message);
+        return;
+    }
+    std::string prefix = folder_text.empty() ? "" : folder_text;
+    if (!prefix.empty() && prefix.back() != '/') prefix += '/';
+    for (const auto& name : *faces) {
+        // Each face as if written out: the same confinement (a face symlinked out is refused).
+        auto face = resolve_asset(m_root, m_assets, prefix + name, where);
+        if (!face) {
+            m_errors.push_back(face.error());
+            return;
+        }
+        binding.cube_faces.push_back(*face);
     }
 }
 
@@ -967,7 +1138,9 @@ void ManifestReader::read_semantics(const toml::table& table, std::vector<Semant
 }
 
 void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
-    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format", "png_compression", "exr_half"});
+    check_keys(table, "in [replay]", {"size", "frames", "time_step", "format", "png_compression", "exr_half", "alpha"});
+    if (const auto* node = table.get("alpha"))
+        if (const auto v = boolean_value(*node, "alpha")) replay.alpha = *v;
     if (const auto* node = table.get("exr_half"))
         if (const auto v = boolean_value(*node, "exr_half")) replay.exr_half = *v;
     if (const auto* node = table.get("size")) read_size(*node, replay);
@@ -1045,6 +1218,12 @@ void ManifestReader::read_size(const toml::node& node, ReplayDesc& replay) {
 }
 
 }  // namespace
+
+std::vector<fs::path> Workspace::read_roots() const {
+    std::vector<fs::path> roots{root};
+    roots.insert(roots.end(), asset_roots.begin(), asset_roots.end());
+    return roots;
+}
 
 Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
     std::error_code ec;

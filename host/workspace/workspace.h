@@ -26,6 +26,9 @@ struct MeshDesc {
     std::optional<std::filesystem::path> file;
     std::string select;         // one mesh (or node) of the file by name; "" = every mesh, merged
     bool normalize = false;     // centre on the bounding sphere and scale it to radius 1
+    // Where the model and the files it names (.mtl, .bin) may be read from: the workspace and
+    // its asset folders; empty = anywhere.
+    std::vector<std::filesystem::path> read_roots;
     SourceLocation where;
     int segments = 64;          // around (sphere, torus major circle); plane: grid cells per side
     int rings = 32;             // pole to pole (sphere), around the tube (torus)
@@ -88,6 +91,8 @@ struct TextureBinding {
     std::string sampler;                 // GLSL sampler name
     std::optional<std::filesystem::path> file;  // resolved, inside the workspace
     std::vector<std::filesystem::path> cube_faces;  // +X −X +Y −Y +Z −Z, or empty
+    // `cube = "sky.dds"`: one file holding all six faces (a DDS cube map).
+    std::optional<std::filesystem::path> cube_file;
     std::optional<std::filesystem::path> cross;     // a horizontal (4:3) or vertical (3:4) cross
     std::optional<std::filesystem::path> equirect;  // 2:1, resampled to cube faces on load
     int face_size = 0;                   // equirect and generated cube faces; 0 = 256
@@ -96,12 +101,20 @@ struct TextureBinding {
     int generator_size = 256;            // generated image is size × size
     int generator_cells = 8;             // checker squares per side
     std::optional<TextureFilter> filter; // unset = the plugin's default
-    std::optional<TextureWrap> wrap;
+    // `wrap = "clamp"` sets every axis; `wrap = ["clamp", "repeat"]` s then t (a third: r).
+    std::optional<TextureWrap> wrap;     // s, and t and r where they are unset
+    std::optional<TextureWrap> wrap_t;
+    std::optional<TextureWrap> wrap_r;
+    std::optional<double> lod_bias;      // added to the level of detail (GL_TEXTURE_LOD_BIAS)
+    std::optional<int> anisotropy;       // 1 … 16; unset = 16 with filter "anisotropic", else 1
+    // RenderMonkey's ORIGIN = upper-left: the stored first row is at t = 0 (Direct3D's rule),
+    // not at the top of the picture (t = 1) as Tamarin uploads it otherwise. 2D only.
+    bool flip_y = false;
     std::optional<TextureColor> color;   // unset: what the file says, else by `data`, else sRGB
     TextureData data = TextureData::color;
     SourceLocation where;
     bool is_cube() const {
-        return !cube_faces.empty() || cross || equirect || (generator == "environment" && layout == "cube");
+        return !cube_faces.empty() || cube_file || cross || equirect || (generator == "environment" && layout == "cube");
     }
 };
 
@@ -178,10 +191,18 @@ struct ReplayDesc {
     ImageFormat format = ImageFormat::png;
     int png_compression = 1;  // zlib level 0..9: 1 is the fastest that compresses, 9 the smallest
     bool exr_half = false;               // format = "exr": half floats instead of 32-bit
+    // `alpha = true`: frames are written RGBA with the alpha the technique left in the frame
+    // (PNG and EXR); default RGB, as before.
+    bool alpha = false;
 };
 
 struct Workspace {
     std::filesystem::path root;          // canonical folder
+    // [workspace] assets = ["../shared-media", "~/RenderMonkey/Examples/Media"]: more folders
+    // (canonical) that textures and models are read from; never shaders.
+    std::vector<std::filesystem::path> asset_roots;
+    // The folders a texture or model may be read from: root, then the asset folders.
+    std::vector<std::filesystem::path> read_roots() const;
     std::filesystem::path manifest;      // root / "workspace.toml"
     std::string name;                    // the folder's name
     SceneDesc scene;
@@ -197,6 +218,15 @@ Expected<Workspace> load_workspace(const std::filesystem::path& folder_or_manife
 Expected<std::filesystem::path> resolve_inside(const std::filesystem::path& root,
                                                const std::string& relative,
                                                const SourceLocation& where);
+
+// resolve_inside for textures and models, which may also come from the workspace's asset
+// folders ([workspace] assets, canonical): the path as written from the workspace folder when it
+// lands inside the workspace or an asset folder and exists, else the first asset folder holding
+// it; nothing outside those folders (after symlinks and `..`) is ever returned. Empty `assets`:
+// resolve_inside exactly.
+Expected<std::filesystem::path> resolve_asset(const std::filesystem::path& root,
+                                              const std::vector<std::filesystem::path>& assets,
+                                              const std::string& relative, const SourceLocation& where);
 
 // Levenshtein-nearest of `candidates` to `word`, or "" when none is close enough to suggest.
 std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates);

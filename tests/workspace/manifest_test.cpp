@@ -315,7 +315,7 @@ colour = 3
 plugin = "basic"
 )");
     expect_error(folder, result, 2, 1,
-                 "unknown key 'colour' in [replay]; expected one of size, frames, time_step, format, png_compression, exr_half");
+                 "unknown key 'colour' in [replay]; expected one of size, frames, time_step, format, png_compression, exr_half, alpha");
 }
 
 TEST(WorkspaceManifest, UnknownKeyAtEveryLevel) {
@@ -723,7 +723,8 @@ TEST(WorkspaceManifest, CubeMapBindingErrors) {
         return load(folder, std::string(one_technique) + "[technique.textures]\n" + std::string(binding) + "\n");
     };
     expect_error(folder, texture("t = { cube = [\"px.png\", \"px.png\"] }"), 4, 14,
-                 "'cube' must be an array of 6 image paths (+X, -X, +Y, -Y, +Z, -Z), got 2 entries");
+                 "'cube' must be an array of 6 image paths (+X, -X, +Y, -Y, +Z, -Z), a DDS cube map, a folder "
+                 "(\"sky/\") or a pattern (\"sky/*.png\"), got 2 entries");
     expect_error(folder, texture("t = { cube = [\"px.png\", \"px.png\", \"px.png\", \"px.png\", \"px.png\", \"nz.png\"] }"),
                  4, 65, "file 'nz.png' does not exist");
     expect_error(folder, texture("t = { cross = \"px.png\", face_size = 64 }"), 4, 37,
