@@ -40,6 +40,7 @@ std::vector<fs::path> texture_files(const TechniqueDesc& entry) {
     for (const auto& t : entry.textures) {
         if (t.file) files.push_back(*t.file);
         if (t.cross) files.push_back(*t.cross);
+        if (t.cube_file) files.push_back(*t.cube_file);
         if (t.equirect) files.push_back(*t.equirect);
         files.insert(files.end(), t.cube_faces.begin(), t.cube_faces.end());
     }
@@ -102,6 +103,10 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     // shaders/ beside it too, even when that is a link to the plugin's source folder (the
     // watcher does not follow links below a root, so the link's target becomes a root).
     for (const auto& dir : search_path) add_root(dir / "shaders", nullptr);
+    // The asset folders ([workspace] assets) the manifest names now: their textures and models
+    // re-upload on save like the workspace's own (one added later is watched after a restart).
+    if (auto declared = load_workspace(live->m_manifest))
+        for (const auto& dir : declared->asset_roots) add_root(dir, nullptr);
     for (const auto& root : roots) {
         auto watcher = FileWatcher::create(root, live->m_options.watch);
         if (!watcher) {

@@ -25,13 +25,13 @@ void FrameTarget::bind() const {
     glEnable(GL_FRAMEBUFFER_SRGB);
 }
 
-Image FrameTarget::read() const {
+Image FrameTarget::read(bool alpha) const {
     const bool u8 = m_precision == FramePrecision::srgb8;
-    Image image = make_image(m_width, m_height, 3, u8 ? PixelType::u8 : PixelType::f32,
+    Image image = make_image(m_width, m_height, alpha ? 4 : 3, u8 ? PixelType::u8 : PixelType::f32,
                              u8 ? ColorEncoding::srgb : ColorEncoding::linear);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_framebuffer.name());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, m_width, m_height, GL_RGB, u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
+    glReadPixels(0, 0, m_width, m_height, alpha ? GL_RGBA : GL_RGB, u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
                  image.pixels.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     flip_rows(image);

@@ -14,7 +14,9 @@ public:
     FrameTarget(int width, int height, FramePrecision precision);
 
     void bind() const;  // binds the framebuffer, sets the viewport, enables sRGB encoding
-    Image read() const; // RGB, top row first
+    // RGB, top row first; with `alpha` RGBA, the alpha the passes left in the frame (the
+    // clear colour's where nothing drew).
+    Image read(bool alpha = false) const;
     void blit_to_default(int window_width, int window_height) const;
     // Into a rectangle of the default framebuffer (pixels, origin at the bottom left).
     void blit_to_default(int x, int y, int width, int height) const;

@@ -354,6 +354,8 @@ std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan,
     if (bound) {
         if (bound->file) source.file = *bound->file;
         source.faces = bound->cube_faces;
+        if (bound->cube_file) source.cube_file = *bound->cube_file;
+        source.flip_y = bound->flip_y;
         if (bound->cross) source.cross = *bound->cross;
         if (bound->equirect) source.equirect = *bound->equirect;
         source.size = bound->generator_size;
@@ -366,12 +368,19 @@ std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan,
         else if (bound->data != TextureData::color) source.encoding = ColorEncoding::linear;
         source.normal_map = bound->data == TextureData::normal;
     }
+    // A plugin's slot that declares data (and that the workspace leaves as colour) is linear too.
+    if (declared && declared->data != TAM_DATA_COLOR && !(bound && (bound->color || bound->data != TextureData::color))) {
+        source.encoding = ColorEncoding::linear;
+        source.normal_map = declared->data == TAM_DATA_NORMAL;
+    }
+    if (declared && !bound) source.flip_y = declared->flip_y;
+    source.roots = workspace.read_roots();
     // Legacy colour samples texels as stored, unless the workspace names the encoding.
     if (plan.color == ColorMode::legacy && !(bound && bound->color)) {
         source.encoding = ColorEncoding::linear;
         source.display_referred = true;
     }
-    const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cross.empty() ||
+    const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cube_file.empty() || !source.cross.empty() ||
                            !source.equirect.empty();
     source.generator = from_file ? "" : generator;
     if (source.generator == "environment" && source.layout.empty())
@@ -379,9 +388,21 @@ std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan,
     // A sphere map is the environment seen by this camera: eye space → world is the inverse
     // (transpose) of the view's rotation.
     source.eye_to_world = glm::transpose(glm::dmat3(view_matrix(workspace.scene.camera)));
-    if (declared) out.sampler = {declared->filter, declared->wrap};
+    if (declared) {
+        out.sampler.filter = declared->filter;
+        out.sampler.wrap = declared->wrap;
+        out.sampler.wrap_t = declared->wrap_t;
+        out.sampler.wrap_r = declared->wrap_r;
+        out.sampler.lod_bias = declared->lod_bias;
+        out.sampler.anisotropy = declared->anisotropy;
+    }
     if (bound && bound->filter) out.sampler.filter = to_tam(*bound->filter);
-    if (bound && bound->wrap) out.sampler.wrap = to_tam(*bound->wrap);
+    // One mode for s sets t and r too, as `wrap = "clamp"` reads.
+    if (bound && bound->wrap) out.sampler.wrap = out.sampler.wrap_t = out.sampler.wrap_r = to_tam(*bound->wrap);
+    if (bound && bound->wrap_t) out.sampler.wrap_t = out.sampler.wrap_r = to_tam(*bound->wrap_t);
+    if (bound && bound->wrap_r) out.sampler.wrap_r = to_tam(*bound->wrap_r);
+    if (bound && bound->lod_bias) out.sampler.lod_bias = static_cast<float>(*bound->lod_bias);
+    if (bound && bound->anisotropy) out.sampler.anisotropy = *bound->anisotropy;
     return out;
 }
 

@@ -45,14 +45,21 @@ GLint gl_wrap(tam_wrap wrap) {
 
 }  // namespace
 
+std::string SamplerState::key() const {
+    return std::to_string(static_cast<int>(filter)) + "|" + std::to_string(static_cast<int>(wrap)) + "," +
+           std::to_string(static_cast<int>(wrap_t)) + "," + std::to_string(static_cast<int>(wrap_r)) + "|" +
+           std::to_string(lod_bias) + "|" + std::to_string(max_anisotropy());
+}
+
 bool TextureSource::is_cube() const {
-    return !faces.empty() || !cross.empty() || !equirect.empty() ||
+    return !faces.empty() || !cube_file.empty() || !cross.empty() || !equirect.empty() ||
            (generator == "environment" && layout == "cube");
 }
 
 std::string TextureSource::describe() const {
     if (!file.empty()) return "'" + file.string() + "'";
     if (!cross.empty()) return "cross '" + cross.string() + "'";
+    if (!cube_file.empty()) return "cube map '" + cube_file.string() + "'";
     if (!equirect.empty()) return "equirectangular '" + equirect.string() + "'";
     if (!faces.empty()) return "cube faces '" + faces[0].string() + "' …";
     return "generated " + generator + (layout.empty() ? "" : " (" + layout + ")");
@@ -63,12 +70,14 @@ std::string TextureSource::key() const {
     if (encoding) k += *encoding == ColorEncoding::linear ? "|linear" : "|srgb";
     if (normal_map) k += "|normal";
     if (display_referred) k += "|display";
+    if (flip_y) k += "|flip_y";
     return k;
 }
 
 std::string TextureSource::pixels_key() const {
     if (!file.empty()) return "file:" + file.string();
     if (!cross.empty()) return "cross:" + cross.string();
+    if (!cube_file.empty()) return "cube:" + cube_file.string();
     if (!equirect.empty()) return "equirect:" + equirect.string() + ":" + std::to_string(face_size);
     if (!faces.empty()) {
         std::string k = "faces";
@@ -94,16 +103,18 @@ bool wants_mipmaps(const SamplerState& sampler) {
     return sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
 }
 
-// Minification and magnification from the binding's filter, 2D and cube alike. Anisotropic is
-// trilinear with a 16× limit; without the extension it stays trilinear (bench reports which ran).
+// Minification and magnification from the binding's filter, 2D and cube alike, with its LOD
+// bias. Anisotropic is trilinear with a 16× limit (or the binding's degree); without the
+// extension it stays trilinear (bench reports which ran).
 void set_filtering(GLuint texture, const SamplerState& sampler) {
     const GLint min_filter = sampler.filter == TAM_FILTER_NEAREST    ? GL_NEAREST
                              : sampler.filter == TAM_FILTER_BILINEAR ? GL_LINEAR
                                                                      : GL_LINEAR_MIPMAP_LINEAR;
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, min_filter);
     glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
-    if (sampler.filter == TAM_FILTER_ANISOTROPIC && anisotropic_filtering_available())
-        glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, 16.0f);
+    if (sampler.max_anisotropy() > 1 && anisotropic_filtering_available())
+        glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, static_cast<float>(sampler.max_anisotropy()));
+    if (sampler.lod_bias != 0.0f) glTextureParameterf(texture, GL_TEXTURE_LOD_BIAS, sampler.lod_bias);
 }
 
 }  // namespace
@@ -139,9 +150,11 @@ Image next_normal_map_level(const Image& level) {
     return out;
 }
 
-gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler, bool normal_map) {
+gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler, bool normal_map, bool flip_y) {
     Image image = to_rgba(source);
-    flip_rows(image);  // GL's first row is t = 0, the bottom of the picture
+    // GL's first row is t = 0, the bottom of the picture; flip_y keeps the stored first row
+    // there, as Direct3D (and RenderMonkey's upper-left origin) reads it.
+    if (!flip_y) flip_rows(image);
     const bool mipmaps = wants_mipmaps(sampler);
     const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(std::max(image.width, image.height))) : 1;
     gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D);
@@ -166,7 +179,7 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler, 
     }
     set_filtering(texture.name(), sampler);
     glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, gl_wrap(sampler.wrap));
-    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap));
+    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap_t));
     return texture;
 }
 
@@ -220,18 +233,25 @@ std::shared_ptr<const T> generated_once(const std::string& key, const std::funct
 }  // namespace
 
 Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits) {
+    ImageLimits confined = limits;
+    confined.roots = source.roots;
     if (!source.faces.empty()) {
         std::array<std::filesystem::path, 6> files;
         std::copy_n(source.faces.begin(), 6, files.begin());
-        auto cube = load_cube_faces(files);
+        auto cube = load_cube_faces(files, confined);
         if (cube && source.encoding)
             for (auto& face : cube->faces)
                 if (face.type == PixelType::u8) face.encoding = *source.encoding;
         return cube;
     }
+    if (!source.cube_file.empty()) {
+        auto image = load_image(source.cube_file, confined, source.encoding);
+        if (!image) return image.error();
+        return cube_from_strip(*image, source.cube_file.string());
+    }
     if (!source.cross.empty() || !source.equirect.empty()) {
         const auto& file = source.cross.empty() ? source.equirect : source.cross;
-        auto image = load_image(file, limits, source.encoding);
+        auto image = load_image(file, confined, source.encoding);
         if (!image) return image.error();
         return source.cross.empty() ? cube_from_equirect(*image, source.face_size, file.string())
                                     : cube_from_cross(*image, file.string());
@@ -251,7 +271,16 @@ Expected<Image> load_image_source(const TextureSource& source, const ImageLimits
                                                : generate_sphere_map(radiance, source.eye_to_world, source.size);
         });
     }
-    if (!source.file.empty()) return load_image(source.file, limits, source.encoding);
+    if (!source.file.empty()) {
+        ImageLimits confined = limits;
+        confined.roots = source.roots;
+        auto image = load_image(source.file, confined, source.encoding);
+        if (image && image->cube_strip)
+            return Diagnostic::error(source.file.string(), 0, 0,
+                                     "'" + source.file.filename().string() + "' is a cube map; bind it as { cube = \"" +
+                                         source.file.filename().string() + "\" } to a samplerCube");
+        return image;
+    }
     const auto decoded_as = [&](Image image) {
         if (source.encoding) image.encoding = *source.encoding;
         return image;
@@ -263,8 +292,7 @@ Expected<Image> load_image_source(const TextureSource& source, const ImageLimits
 }
 
 Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const SamplerState& sampler) {
-    const std::string key = source.key() + "|" + std::to_string(static_cast<int>(sampler.filter)) +
-                            "|" + std::to_string(static_cast<int>(sampler.wrap));
+    const std::string key = source.key() + "|" + sampler.key();
     if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second};
     gl::Texture texture;
     // Float texels as the sRGB values an 8-bit file of them would store (legacy colour).
@@ -295,7 +323,7 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
         if (source.normal_map && !(image->type == PixelType::u8 && image->encoding == ColorEncoding::linear))
             return Diagnostic::error(source.describe() + ": a normal map must be 8-bit linear data (data = \"normal\" "
                                      "with color = \"linear\" or unset)");
-        texture = upload_texture_2d(*image, sampler, source.normal_map);
+        texture = upload_texture_2d(*image, sampler, source.normal_map, source.flip_y);
     }
     auto [it, inserted] = m_textures.emplace(key, std::make_shared<const gl::Texture>(std::move(texture)));
     ++m_uploads;

@@ -24,6 +24,7 @@ namespace tamarin {
 struct TextureSource {
     std::filesystem::path file;                // a 2D image
     std::vector<std::filesystem::path> faces;  // +X −X +Y −Y +Z −Z
+    std::filesystem::path cube_file;           // six faces in one file (a DDS cube map)
     std::filesystem::path cross;
     std::filesystem::path equirect;
     std::string generator;       // "checker" | "gradient" | "environment"
@@ -40,6 +41,10 @@ struct TextureSource {
     // then not decoded (encoding = linear), and float images (generated environments, EXR) are
     // encoded to sRGB values first, the bytes such a file would hold.
     bool display_referred = false;
+    bool flip_y = false;  // 2D: the stored first row at t = 0 (RenderMonkey's upper-left origin)
+    // Where files may be read from (the workspace and its asset folders), checked again when
+    // each file is opened; empty = anywhere (tests, generated images). Not part of the key.
+    std::vector<std::filesystem::path> roots;
 
     bool is_cube() const;
     std::string describe() const;  // for messages: the file(s) or the generator
@@ -57,7 +62,14 @@ struct BoundTexture {
 
 struct SamplerState {
     tam_filter filter = TAM_FILTER_TRILINEAR;
-    tam_wrap wrap = TAM_WRAP_REPEAT;
+    tam_wrap wrap = TAM_WRAP_REPEAT;    // s
+    tam_wrap wrap_t = TAM_WRAP_REPEAT;
+    tam_wrap wrap_r = TAM_WRAP_REPEAT;
+    float lod_bias = 0.0f;              // GL_TEXTURE_LOD_BIAS
+    // GL_TEXTURE_MAX_ANISOTROPY: 1 … 16; 0 = 16 for TAM_FILTER_ANISOTROPIC, else 1.
+    int anisotropy = 0;
+    int max_anisotropy() const { return anisotropy > 0 ? anisotropy : filter == TAM_FILTER_ANISOTROPIC ? 16 : 1; }
+    std::string key() const;
 };
 
 class TextureLibrary {
@@ -86,7 +98,8 @@ Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLim
 // Uploads an image as a 2D texture with a full mip chain (top row of the image at v = 1). A
 // normal map's levels are made here instead of by the driver: each texel of a level is the
 // normalised mean of the unit vectors below it (averaged encoded values would shorten them).
-gl::Texture upload_texture_2d(const Image& image, const SamplerState& sampler, bool normal_map = false);
+gl::Texture upload_texture_2d(const Image& image, const SamplerState& sampler, bool normal_map = false,
+                              bool flip_y = false);
 
 // The mip level below `level` of an 8-bit linear RGBA normal map (xyz = 2·rgb − 1): 2×2 means
 // of the decoded vectors, renormalised, re-encoded; alpha averaged. Sizes halve as GL's do.

@@ -117,12 +117,15 @@ bool WorkspaceRenderer::replace_technique(std::size_t i, TechniquePlan plan, Dia
 
 Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& frame) {
     if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
-    Image image = m_target->read();
+    Image image = m_target->read(m_workspace.replay.alpha);
     // A legacy technique's frame holds display values, what its 8-bit frame would store: a
-    // float (EXR) frame of it is decoded to linear light like every other EXR.
+    // float (EXR) frame of it is decoded to linear light like every other EXR (alpha is not
+    // colour and stays as written).
     if (m_techniques[i]->plan().color == ColorMode::legacy && image.type == PixelType::f32) {
         auto* p = reinterpret_cast<float*>(image.pixels.data());
-        for (std::size_t k = 0; k < image.pixels.size() / sizeof(float); ++k) p[k] = srgb_to_linear(p[k]);
+        const std::size_t channels = static_cast<std::size_t>(image.channels);
+        for (std::size_t k = 0; k < image.pixels.size() / sizeof(float); ++k)
+            if (channels != 4 || k % 4 != 3) p[k] = srgb_to_linear(p[k]);
     }
     return image;
 }

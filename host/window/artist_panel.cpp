@@ -160,6 +160,7 @@ void ArtistPanel::draw_textures(const PanelInput& input) {
                 source = binding.file ? binding.file->filename().string()
                          : binding.cross ? binding.cross->filename().string() + " (cross)"
                          : binding.equirect ? binding.equirect->filename().string() + " (equirect)"
+                         : binding.cube_file ? binding.cube_file->filename().string() + " (cube map)"
                          : !binding.cube_faces.empty() ? binding.cube_faces.front().filename().string() + " ... (6 faces)"
                          : "generated: " + binding.generator;
         const bool cube = target == GL_TEXTURE_CUBE_MAP;
