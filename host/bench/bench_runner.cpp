@@ -50,7 +50,9 @@ CameraDesc at_elevation(const CameraDesc& camera, double degrees) {
 // For the environment comparison the surface colour is black and every technique weighs the
 // environment by ½ (cube and equirect: (base + env) / 2; sphere: base + env · reflection), so
 // the three lookups are compared on the environment alone.
-void environment_only(TechniqueDesc& t, const fs::path& black) {
+void environment_only(Workspace& w, TechniqueDesc& t, const fs::path& black) {
+    // The black image is the bench's own, in a folder of its own: a read root for this run.
+    w.asset_roots.push_back(black.parent_path());
     for (auto& b : t.textures) {
         if (b.generator == "environment" || b.is_cube()) continue;
         TextureBinding solid;
@@ -92,13 +94,13 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
         for (int degrees : quick ? std::vector{0, 60} : std::vector{0, 30, 60, 85}) {
             add("view_elevation", std::to_string(degrees), [degrees, &black](Workspace& w, TechniqueDesc& t) {
                 w.scene.camera = at_elevation(w.scene.camera, degrees);
-                environment_only(t, black);
+                environment_only(w, t, black);
             });
             // The seed's point: a sphere map is made for one view. Made for the workspace's
             // camera, then seen from another.
             if (degrees != 0) {
                 add("view_elevation_fixed_map", std::to_string(degrees),
-                    [&black](Workspace&, TechniqueDesc& t) { environment_only(t, black); });
+                    [&black](Workspace& w, TechniqueDesc& t) { environment_only(w, t, black); });
                 out.back().render_camera = at_elevation(base.scene.camera, degrees);
             }
         }
@@ -263,12 +265,18 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
     const ShaderLibrary library = ShaderLibrary::default_library();
 
     // A 1×1 black image for the environment-only configurations.
-    const fs::path black = fs::temp_directory_path() / ("tamarin_bench_black_" + std::to_string(::getpid()) + ".png");
-    if (auto s = save_image(make_image(1, 1, 3, PixelType::u8, ColorEncoding::srgb), black); !s) return s.error();
+    // In a folder of its own, which the configurations add to their read roots (textures are
+    // read only inside the workspace and its asset folders).
+    std::error_code made_ec;
+    const fs::path black_dir = fs::weakly_canonical(fs::temp_directory_path(), made_ec) /
+                               ("tamarin_bench_" + std::to_string(::getpid()));
+    fs::create_directories(black_dir, made_ec);
+    const fs::path black = black_dir / "black.png";
     struct Cleanup {
-        fs::path file;
-        ~Cleanup() { std::error_code ec; fs::remove(file, ec); }
-    } cleanup{black};
+        fs::path folder;
+        ~Cleanup() { std::error_code ec; fs::remove_all(folder, ec); }
+    } cleanup{black_dir};
+    if (auto s = save_image(make_image(1, 1, 3, PixelType::u8, ColorEncoding::srgb), black); !s) return s.error();
 
     // Every configuration first, so that progress can say how far along the run is.
     struct Planned {

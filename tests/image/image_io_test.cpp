@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include <sys/stat.h>
+
 #include "image/image.h"
 #include "temp_folder.h"
 
@@ -378,6 +380,30 @@ TEST(ImageIo, SavingIsDeterministic) {
         for (const char* tag : {"tIME", "DateTime", "Software", "OpenImageIO", "HostComputer"})
             EXPECT_EQ(a.find(tag), std::string::npos) << ext << " contains " << tag;
     }
+}
+
+// Textures are read under the shaders' rules when they are opened, whatever the manifest saw:
+// a FIFO is refused without blocking, and a file outside the read roots (here through a
+// symlink inside them) is never decoded.
+TEST(ImageIo, OnlyARegularFileInsideTheReadRootsIsOpened) {
+    testing::TempFolder inside, outside;
+    ASSERT_TRUE(save_image(generate_checker(4, 2), outside.path() / "secret.png").ok());
+    ASSERT_TRUE(save_image(generate_checker(4, 2), inside.path() / "wood.png").ok());
+    std::filesystem::create_symlink(outside.path() / "secret.png", inside.path() / "linked.png");
+    ImageLimits confined;
+    confined.roots = {inside.path()};
+    EXPECT_TRUE(load_image(inside.path() / "wood.png", confined).ok());
+    auto linked = load_image(inside.path() / "linked.png", confined);
+    ASSERT_FALSE(linked.ok());
+    EXPECT_EQ(linked.error().file, (inside.path() / "linked.png").string());
+    EXPECT_NE(linked.error().message.find("cannot open image"), std::string::npos) << linked.error().message;
+    EXPECT_TRUE(load_image(inside.path() / "linked.png").ok());  // no roots: anywhere, as before
+
+    const auto fifo = inside.path() / "fifo.png";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    auto blocked = load_image(fifo, confined);  // would block in the decoder's open()
+    ASSERT_FALSE(blocked.ok());
+    EXPECT_NE(blocked.error().message.find("FIFO"), std::string::npos) << blocked.error().message;
 }
 
 }  // namespace
