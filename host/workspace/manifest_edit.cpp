@@ -141,8 +141,9 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
 
     // Edits grouped by technique, in the order given, so new keys keep that order.
     std::vector<Replacement> replacements;
-    std::map<const toml::table*, std::vector<const UniformEdit*>> missing;
-    std::vector<const toml::table*> order;
+    using Section = std::pair<const toml::table*, std::string>;  // a technique, one of its tables
+    std::map<Section, std::vector<const UniformEdit*>> missing;
+    std::vector<Section> order;
     for (const UniformEdit& edit : edits) {
         const toml::table* technique = nullptr;
         for (std::size_t i = 0; techniques && i < techniques->size(); ++i) {
@@ -160,24 +161,26 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
                                                      edit.technique + "' in the manifest");
         if (edit.values.empty())
             return Diagnostic::error(path, 0, 0, "cannot save uniform '" + edit.uniform + "': it has no value");
-        const toml::table* uniforms = (*technique)["uniforms"].as_table();
+        const toml::table* uniforms = (*technique)[edit.table].as_table();
         if (const toml::node* value = uniforms ? uniforms->get(edit.uniform) : nullptr) {
             replacements.push_back({offset_of(text, value->source().begin), offset_of(text, value->source().end),
                                     format_value(edit.values)});
             continue;
         }
-        if (!missing.contains(technique)) order.push_back(technique);
-        missing[technique].push_back(&edit);
+        const Section section{technique, edit.table};
+        if (!missing.contains(section)) order.push_back(section);
+        missing[section].push_back(&edit);
     }
 
-    for (const toml::table* technique : order) {
-        const auto& keys = missing[technique];
-        const toml::node* uniforms_node = (*technique).get("uniforms");
+    for (const Section& section : order) {
+        const auto& [technique, table] = section;
+        const auto& keys = missing[section];
+        const toml::node* uniforms_node = (*technique).get(table);
         const toml::table* uniforms = uniforms_node ? uniforms_node->as_table() : nullptr;
         if (uniforms_node && !uniforms) {
             const auto at = uniforms_node->source().begin;
             return Diagnostic::error(path, static_cast<int>(at.line), static_cast<int>(at.column),
-                                     "cannot save uniforms: expected 'uniforms' to be a table");
+                                     "cannot save " + table + ": expected '" + table + "' to be a table");
         }
         if (uniforms && uniforms->is_inline()) {
             // `uniforms = { a = 1.0 }`: the new keys go before the closing brace.
@@ -200,10 +203,10 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
             const bool header = opened_by_header(text, *uniforms);
             at = end_of_line(text, start_of_line(text, last));
             for (const UniformEdit* edit : keys)
-                lines += (header ? "" : "uniforms.") + format_key(edit->uniform) + " = " + format_value(edit->values) + "\n";
+                lines += (header ? "" : table + ".") + format_key(edit->uniform) + " = " + format_value(edit->values) + "\n";
         } else {
             at = end_of_line(text, start_of_line(text, section_last_line(text, *technique, headers)));
-            lines = "[technique.uniforms]\n";
+            lines = "[technique." + table + "]\n";
             for (const UniformEdit* edit : keys)
                 lines += format_key(edit->uniform) + " = " + format_value(edit->values) + "\n";
         }

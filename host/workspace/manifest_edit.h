@@ -12,18 +12,20 @@
 
 namespace tamarin {
 
-// One uniform of one technique, to be written as `uniform = value` (one number) or
-// `uniform = [a, b, …]` under that technique's [technique.uniforms].
+// One value of one technique, to be written as `uniform = value` (one number) or
+// `uniform = [a, b, …]` under that technique's [technique.uniforms] (or the sub-table `table`
+// names: "material" for [technique.material]'s ambient, diffuse, specular and shininess).
 struct UniformEdit {
     std::string technique;  // the technique's name (its `name`, else its plugin's)
-    std::string uniform;
+    std::string uniform;    // the key
     std::vector<double> values;
+    std::string table = "uniforms";
 };
 
 // Applies `edits` to the manifest `text`. A key that exists has its value's text replaced
 // (whatever it spanned, multi-line arrays included); a missing key is added after the last key
-// of the technique's uniforms table, which is created at the end of the technique's section
-// when it has none. Errors (named after `path`) when the text does not parse or a technique is
+// of the technique's table (uniforms, material), which is created at the end of the
+// technique's section when it has none. Errors (named after `path`) when the text does not parse or a technique is
 // not in it; the text is then not changed at all.
 Expected<std::string> apply_uniform_edits(std::string_view text, const std::vector<UniformEdit>& edits,
                                           const std::string& path);

@@ -53,6 +53,20 @@ TEST(ManifestEdit, CreatesTheUniformsTableAtTheEndOfTheTechniquesSection) {
               "[replay]\nsize = [8, 8]\n");
 }
 
+// The material editor's values go into [technique.material] the same targeted way: a key there
+// is replaced in place, a missing one added to that table (created when the technique has
+// none), and a uniform of the same name is not touched.
+TEST(ManifestEdit, WritesMaterialValuesIntoTheTechniquesMaterialTable) {
+    const std::string text = "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\ndiffuse = 1.0\n"
+                             "[technique.material]\ndiffuse = [1.0, 0.5, 0.25]  # warm\n\n"
+                             "[[technique]]\nplugin = \"other\"\n";
+    EXPECT_EQ(edited(text, {{"glow", "diffuse", {0.5, 0.5, 0.5}, "material"}, {"glow", "shininess", {8.0}, "material"},
+                            {"other", "ambient", {0.25, 0.25, 0.25}, "material"}}),
+              "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\ndiffuse = 1.0\n"
+              "[technique.material]\ndiffuse = [0.5, 0.5, 0.5]  # warm\nshininess = 8.0\n\n"
+              "[[technique]]\nplugin = \"other\"\n[technique.material]\nambient = [0.25, 0.25, 0.25]\n");
+}
+
 TEST(ManifestEdit, AddsToTheLastTechniqueAtTheEndOfAFileWithoutANewline) {
     EXPECT_EQ(edited("[[technique]]\nplugin = \"glow\"", {{"glow", "a", {1.0}}}),
               "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\na = 1.0\n");
