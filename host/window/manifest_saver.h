@@ -17,7 +17,10 @@ class ManifestSaver {
 public:
     explicit ManifestSaver(std::filesystem::path manifest) : m_manifest(std::move(manifest)) {}
 
-    // The text the session now works from: at start and after every reload of the workspace.
+    // The text the session now works from: the bytes the loader parsed (Workspace's
+    // manifest_text), at start and after every reload of the workspace.
+    void adopt(std::string parsed) { m_read = std::move(parsed); }
+    // Reads the file now as that text: only where no parsed text is at hand.
     Status snapshot();
 
     enum class Outcome { saved, conflict };

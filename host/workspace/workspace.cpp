@@ -1101,6 +1101,7 @@ Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
     ManifestReader reader(file, workspace.root);
     reader.read(document, workspace);
     if (auto problem = reader.first_error()) return std::move(*problem);
+    workspace.manifest_text = text;
     return workspace;
 }
 

@@ -187,6 +187,9 @@ struct Workspace {
     SceneDesc scene;
     std::vector<TechniqueDesc> techniques;  // at least one
     ReplayDesc replay;
+    // The manifest's bytes exactly as parsed: the window's save compares the file with these,
+    // not with a read made later, which a save in between would have slipped into.
+    std::string manifest_text;
 };
 
 // Reads `folder/workspace.toml` (or the .toml file itself when given one).
