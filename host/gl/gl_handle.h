@@ -87,6 +87,24 @@ public:
         glCreateTextures(target, 1, &n);
         return Texture(n, target);
     }
+    // A view of `layers` layers of an immutable texture from `min_layer` (a cube map's face is
+    // a layer), every level, in the texture's own format; empty when GL refuses. The view
+    // shares the texture's storage, so it stays valid while the texture is deleted under it.
+    static Texture view_of(GLuint original, GLenum target, GLuint min_layer, GLuint layers) {
+        GLint format = 0, levels = 0;
+        glGetTextureLevelParameteriv(original, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
+        glGetTextureParameteriv(original, GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
+        if (levels <= 0) return {};
+        GLuint n = 0;
+        glGenTextures(1, &n);  // glTextureView wants a name that was never bound
+        glTextureView(n, target, original, static_cast<GLenum>(format), 0, static_cast<GLuint>(levels), min_layer, layers);
+        if (glIsTexture(n) == GL_FALSE) {
+            while (glGetError() != GL_NO_ERROR) {}  // the refusal is the empty view, not a frame's error
+            glDeleteTextures(1, &n);
+            return {};
+        }
+        return Texture(n, target);
+    }
     Texture(Texture&& o) noexcept
         : m_name(std::exchange(o.m_name, 0)), m_target(o.m_target) {}
     Texture& operator=(Texture&& o) noexcept {
