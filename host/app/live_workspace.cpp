@@ -310,13 +310,18 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
         }
         // A technique whose plugin or plan fails is left out like one that fails to build.
         std::vector<std::string> failed;
+        std::map<std::string, std::string> failed_errors;  // each one's own, for the window
+        const auto fail = [&](const std::string& name, const Diagnostic& error) {
+            failed.push_back(name);
+            failed_errors.try_emplace(name, format_diagnostic(with_library_paths(error)));
+        };
         std::erase_if(workspace->techniques, [&](const TechniqueDesc& entry) {
             if (!only.empty() && entry.name != only) return false;
             if (entry.plugin.empty()) return false;  // passes as data: no library to load
             auto loaded = load_plugin(entry.plugin, fresh_plugins);
             if (loaded) return false;
             report(loaded.error());
-            failed.push_back(entry.name);
+            fail(entry.name, loaded.error());
             return true;
         });
         if (workspace->techniques.empty()) return;
@@ -325,7 +330,7 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
         auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only, &unplanned);
         for (const auto& f : unplanned) {
             report(f.error);
-            failed.push_back(f.name);
+            fail(f.name, f.error);
         }
         if (!plan) {
             if (unplanned.empty()) report(plan.error());  // else it is the first of those
@@ -339,11 +344,12 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
         auto renderer = WorkspaceRenderer::create(
             std::move(*plan), session.width > 0 ? session.width : replay.width,
             session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics, &unbuilt);
-        for (const auto& f : unbuilt) failed.push_back(f.name);
+        for (const auto& f : unbuilt) fail(f.name, f.error);
         report_all(diagnostics);
         if (!renderer || (!failed.empty() && !may_adopt_partial(*renderer))) return;
         m_renderer = std::move(renderer);
         m_missing = std::move(failed);
+        m_missing_errors = std::move(failed_errors);
         m_technique_errors.clear();  // indices of the old renderer
         result.adopted = true;
         result.complete = m_missing.empty();
@@ -442,11 +448,21 @@ bool LiveWorkspace::is_plugin_folder(const fs::path& folder) const {
     return std::find(m_plugin_folders.begin(), m_plugin_folders.end(), folder) != m_plugin_folders.end();
 }
 
-void LiveWorkspace::report(Diagnostic d) {
+std::string LiveWorkspace::missing_error(const std::string& name) const {
+    const auto found = m_missing_errors.find(name);
+    return found == m_missing_errors.end() ? std::string() : found->second;
+}
+
+Diagnostic LiveWorkspace::with_library_paths(Diagnostic d) const {
     for (const auto& [copy, library] : m_shadow_names) {
         replace_all(d.file, copy.string(), library.string());
         replace_all(d.message, copy.string(), library.string());
     }
+    return d;
+}
+
+void LiveWorkspace::report(Diagnostic d) {
+    d = with_library_paths(std::move(d));
     if (d.severity == Severity::error && m_first_error.empty()) m_first_error = format_diagnostic(d);
     if (m_options.on_diagnostic && !m_capture) m_options.on_diagnostic(d);
     if (m_capture) m_capture->push_back(std::move(d));

@@ -89,6 +89,9 @@ public:
     const std::vector<std::string>& missing_techniques() const { return m_missing; }
     // Those names joined by ", " for messages; "" when none.
     std::string missing_list() const;
+    // Why the missing technique `name` did not build: its own first error (the plugin's, the
+    // plan's or the build's), formatted `path:line:col: error: message`; "" when not missing.
+    std::string missing_error(const std::string& name) const;
 
 private:
     LiveWorkspace() = default;
@@ -116,6 +119,7 @@ private:
     // Every message goes through here: shadow-copy paths become the library's own path, and
     // errors are remembered for the window title.
     void report(Diagnostic d);
+    Diagnostic with_library_paths(Diagnostic d) const;
     void report_all(const Diagnostics& diagnostics);
     void note(const std::filesystem::path& file, const std::string& message);
 
@@ -134,6 +138,7 @@ private:
     std::unique_ptr<WorkspaceRenderer> m_renderer;  // null until the workspace first builds
 
     std::vector<std::string> m_missing;  // techniques of the workspace m_renderer lacks
+    std::map<std::string, std::string> m_missing_errors;  // missing technique → its first error
     bool m_workspace_failed = false;  // the newest workspace.toml did not build completely
     std::string m_workspace_error;
     std::map<std::size_t, std::string> m_technique_errors;  // techniques stuck on an old build
