@@ -24,6 +24,7 @@
 #include "window/dear_imgui.h"
 #include "window/editor_command.h"
 #include "window/manifest_saver.h"
+#include "window/material_fields.h"
 #include "window/playback_clock.h"
 #include "window/tweak_set.h"
 #include "window/viewport.h"
@@ -192,7 +193,8 @@ int run_command(const RunOptions& options) {
     Viewport viewport;
     TweakSet tweaks;
     ManifestSaver saver(live->root() / "workspace.toml");
-    if (auto read = saver.snapshot(); !read) print_diagnostic(read.error());
+    if (live->ready()) saver.adopt(live->renderer().workspace().manifest_text);
+    else if (auto read = saver.snapshot(); !read) print_diagnostic(read.error());
     FrameStats stats;
     stats.gpu_timer_meaningful = viewport.gpu_timer_meaningful();
     stats.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
@@ -207,6 +209,10 @@ int run_command(const RunOptions& options) {
 
     std::size_t current = 0;
     bool dirty = true, screenshot = false, reload = false, quit = false;
+    // Bumped by everything that changes what the viewport shows (camera, values, rebuilds,
+    // picks, time jumps): a frame drawn for the panel alone (the pointer moving over it)
+    // shows the image already in the viewport instead of rendering the technique again.
+    std::uint64_t scene_generation = 0;
     int input_frames = 0;
     CameraDesc workspace_camera;
     OrbitCamera camera;
@@ -214,12 +220,20 @@ int run_command(const RunOptions& options) {
         return live->ready() ? live->renderer().technique(current).name() : std::string();
     };
     // Tweaks outlive rebuilds: a shader save must not undo the artist's values.
+    const auto set_material = [](TechniqueRenderer& technique, const auto& fields) {
+        MaterialDesc material = technique.material();
+        for (const auto& [field, value] : fields) set_material_field(material, field, value);
+        technique.set_material(material);
+    };
+    const auto reapply_tweaks = [&](TechniqueRenderer& technique) {
+        for (const auto& [uniform, value] : tweaks.values_of(technique.name()))
+            technique.set_uniform_value(uniform, value);
+        set_material(technique, tweaks.values_of(technique.name(), TweakSet::k_material));
+    };
     const auto apply_tweaks = [&] {
         if (!live->ready()) return;
         WorkspaceRenderer& renderer = live->renderer();
-        for (std::size_t i = 0; i < renderer.technique_count(); ++i)
-            for (const auto& [uniform, value] : tweaks.values_of(renderer.technique(i).name()))
-                renderer.technique(i).set_uniform_value(uniform, value);
+        for (std::size_t i = 0; i < renderer.technique_count(); ++i) reapply_tweaks(renderer.technique(i));
     };
     // A new renderer starts from the workspace's camera: keep the user's orbit unless the
     // workspace moved its camera.
@@ -238,6 +252,7 @@ int run_command(const RunOptions& options) {
     adopt_renderer();
     const auto move_camera = [&] {
         if (live->ready()) live->renderer().set_camera(camera.desc());
+        ++scene_generation;
         dirty = true;
     };
     const auto show_technique = [&] {
@@ -257,6 +272,7 @@ int run_command(const RunOptions& options) {
                               if (key == Key::right || key == Key::space || key == Key::left) show_technique();
                               if (key == Key::s) screenshot = true;
                               if (key == Key::r) reload = true;
+                              ++scene_generation;
                               dirty = true;
                           },
                           [&] { dirty = true; },
@@ -276,16 +292,16 @@ int run_command(const RunOptions& options) {
                                   }});
     const auto apply = [&](const LiveUpdate& update, std::chrono::steady_clock::time_point started) {
         if (!update.handled) return;
+        ++scene_generation;
         if (update.changed())
             stats.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
         if (update.reloaded) {
             adopt_renderer();
-            if (auto read = saver.snapshot(); !read) print_diagnostic(read.error());
+            saver.adopt(live->renderer().workspace().manifest_text);  // what this renderer was built from
             std::fprintf(stderr, "tamarin: reloaded %s\n", live->renderer().workspace().name.c_str());
         }
         for (std::size_t i : update.rebuilt) {
-            for (const auto& [uniform, value] : tweaks.values_of(live->renderer().technique(i).name()))
-                live->renderer().technique(i).set_uniform_value(uniform, value);
+            reapply_tweaks(live->renderer().technique(i));
             std::fprintf(stderr, "tamarin: rebuilt %s\n", live->renderer().technique(i).name().c_str());
         }
         if (update.changed() && live->ready())
@@ -293,6 +309,9 @@ int run_command(const RunOptions& options) {
         dirty = true;  // the title shows the newest error, or none
     };
     const auto handle = [&](const PanelActions& actions) {
+        if (actions.pick || !actions.changed.empty() || !actions.material_changed.empty() || actions.save || actions.overwrite || actions.revert ||
+            actions.toggle_pause || actions.step || actions.scrub)
+            ++scene_generation;
         if (actions.pick && live->ready()) {
             current = *actions.pick;
             show_technique();
@@ -303,14 +322,27 @@ int run_command(const RunOptions& options) {
             for (const auto& [uniform, value] : actions.changed) {
                 std::vector<double> original;
                 for (const auto& state : states)
-                    if (state.name == uniform)
-                        original.assign(state.value.begin(), state.value.begin() + state.count);
+                    if (state.name == uniform) original = state.value;
                 // The file's value is known only before the first tweak: later states are tweaks.
                 for (const auto& [name, kept] : tweaks.originals_of(technique.name()))
                     if (name == uniform) original = kept;
                 tweaks.set(technique.name(), uniform, value, original);
                 technique.set_uniform_value(uniform, value);
             }
+            save_status.clear();
+        }
+        if (!actions.material_changed.empty() && live->ready()) {
+            TechniqueRenderer& technique = live->renderer().technique(current);
+            const auto fields = material_fields(technique.material());
+            for (const auto& [field, value] : actions.material_changed) {
+                std::vector<double> original;
+                for (const auto& [name, now] : fields)
+                    if (name == field) original = now;
+                for (const auto& [name, kept] : tweaks.originals_of(technique.name(), TweakSet::k_material))
+                    if (name == field) original = kept;
+                tweaks.set(technique.name(), field, value, original, TweakSet::k_material);
+            }
+            set_material(technique, actions.material_changed);
             save_status.clear();
         }
         if (actions.save || actions.overwrite) {
@@ -332,9 +364,12 @@ int run_command(const RunOptions& options) {
         }
         if (actions.revert && live->ready()) {
             WorkspaceRenderer& renderer = live->renderer();
-            for (std::size_t i = 0; i < renderer.technique_count(); ++i)
-                for (const auto& [uniform, value] : tweaks.originals_of(renderer.technique(i).name()))
-                    renderer.technique(i).set_uniform_value(uniform, value);
+            for (std::size_t i = 0; i < renderer.technique_count(); ++i) {
+                TechniqueRenderer& technique = renderer.technique(i);
+                for (const auto& [uniform, value] : tweaks.originals_of(technique.name()))
+                    technique.set_uniform_value(uniform, value);
+                set_material(technique, tweaks.originals_of(technique.name(), TweakSet::k_material));
+            }
             tweaks.clear();
             // A manifest changed on disk is read again: revert means "as the file says".
             if (save_conflict) reload = true;
@@ -367,7 +402,17 @@ int run_command(const RunOptions& options) {
     const auto frame_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps));
     Clock::time_point next_frame = Clock::now();
     double last_time = 0.0;
-    std::uint32_t frame = 0;
+    std::uint32_t frame = 0;          // technique renders: the FRAME semantic
+    std::uint32_t window_frames = 0;  // the window's, panel-only ones included
+    struct ViewportKey {
+        const TechniqueRenderer* technique = nullptr;
+        PixelRect rect;
+        double time = 0.0;  // of a time-dependent technique; 0 for a still one
+        std::uint64_t generation = 0;
+        bool operator==(const ViewportKey&) const = default;
+    };
+    ViewportKey shown;          // what the viewport's image was rendered for
+    bool shown_valid = false;   // false: nothing yet, or the last render failed
     std::vector<Clock::time_point> recent_frames;  // for fps: the frames of the last second
     std::string last_layout;
     while (!window.should_close() && !quit && !stop_requested()) {
@@ -398,11 +443,15 @@ int run_command(const RunOptions& options) {
             if (live->ready())
                 for (std::size_t i = 0; i < live->renderer().technique_count(); ++i)
                     input.techniques.push_back(live->renderer().technique(i).name());
-            // The first error the console holds says why what is missing did not build.
+            // Each technique left out says its own error; the console's first error says why
+            // the workspace as a whole did not build.
             std::string first_error;
             for (const auto& d : console)
                 if (d.severity == Severity::error && first_error.empty()) first_error = format_diagnostic(d);
-            for (const auto& name : live->missing_techniques()) input.missing.emplace_back(name, first_error);
+            for (const auto& name : live->missing_techniques()) {
+                const std::string own = live->missing_error(name);
+                input.missing.emplace_back(name, own.empty() ? first_error : own);
+            }
             if (!live->ready() && input.missing.empty())
                 input.missing.emplace_back(input.workspace, first_error.empty() ? "the workspace did not build" : first_error);
             input.current = current;
@@ -432,13 +481,19 @@ int run_command(const RunOptions& options) {
                 animate = technique.is_time_dependent() && !playback.paused();
                 const auto cpu_start = Clock::now();
                 const FrameTarget& target = viewport.target_for(rect);
-                viewport.begin_timing();
-                auto status = technique.render({frame++, now, now - last_time}, target);
-                viewport.end_timing();
-                last_time = now;
-                if (!status) {
-                    print_diagnostic(status.error());
-                    if (error.empty()) error = format_diagnostic(status.error());
+                const ViewportKey key{&technique, rect, technique.is_time_dependent() ? now : 0.0, scene_generation};
+                if (!shown_valid || shown != key || screenshot || options.screenshot_and_exit) {
+                    viewport.begin_timing();
+                    auto status = technique.render({frame++, now, now - last_time}, target);
+                    viewport.end_timing();
+                    last_time = now;
+                    shown = key;
+                    shown_valid = true;
+                    if (!status) {
+                        print_diagnostic(status.error());
+                        if (error.empty()) error = format_diagnostic(status.error());
+                        shown_valid = false;  // tried again next frame, not shown as if it were drawn
+                    }
                 }
                 title += " — " + technique.name();
                 viewport.present();
@@ -467,6 +522,7 @@ int run_command(const RunOptions& options) {
             recent_frames.push_back(presented);
             std::erase_if(recent_frames, [&](Clock::time_point t) { return presented - t > std::chrono::seconds(1); });
             stats.fps = static_cast<double>(recent_frames.size());
+            ++window_frames;
             dirty = false;
         }
         if (quit) break;
@@ -491,8 +547,8 @@ int run_command(const RunOptions& options) {
         }
     }
     if (verbose())
-        std::fprintf(stderr, "tamarin: %u frames drawn in %.2f s (at most %g per second)\n", frame,
-                     std::chrono::duration<double>(Clock::now() - start).count(), fps);
+        std::fprintf(stderr, "tamarin: %u frames drawn in %.2f s (at most %g per second), %u technique renders\n",
+                     window_frames, std::chrono::duration<double>(Clock::now() - start).count(), fps, frame);
     return k_exit_ok;
 }
 

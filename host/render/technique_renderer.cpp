@@ -915,12 +915,12 @@ std::vector<TechniqueRenderer::UniformState> TechniqueRenderer::uniform_states()
                 continue;
             const unsigned components = component_count(slot.type);
             UniformState state{slot.name, static_cast<unsigned>(slot.gl_type), components, TAM_SEMANTIC_NONE,
-                               slot.plugin_driven, {}};
-            // Element 0 of an array: the panel edits one element's components.
+                               slot.plugin_driven, static_cast<unsigned>(slot.elements), {}};
             const std::vector<double>& shown = slot.source == UniformSlot::Source::semantic ? slot.last : slot.value;
             if (slot.source == UniformSlot::Source::semantic) state.semantic = slot.semantic;
-            for (std::size_t k = 0; k < components && k < shown.size() && k < state.value.size(); ++k)
-                state.value[k] = shown[k];
+            // Every element, padded with zeros where a semantic has not been uploaded yet.
+            state.value.assign(std::size_t{components} * state.elements, 0.0);
+            std::copy_n(shown.begin(), std::min(shown.size(), state.value.size()), state.value.begin());
             states.push_back(std::move(state));
         }
     return states;
@@ -932,10 +932,9 @@ bool TechniqueRenderer::set_uniform_value(const std::string& name, const std::ve
         for (auto& slot : pass->uniforms) {
             if (slot.name != name || slot.source != UniformSlot::Source::value) continue;
             const std::size_t components = component_count(slot.type);
-            if (values.size() != components || slot.value.size() < components) continue;
-            // Element 0 (the one the panel shows); the others keep their values. In double,
-            // reduced as the plan reduces the manifest's value: upload_uniform converts once.
-            for (std::size_t k = 0; k < components; ++k)
+            if (values.empty() || values.size() % components != 0 || values.size() > slot.value.size()) continue;
+            // In double, reduced as the plan reduces the manifest's value: upload_uniform converts once.
+            for (std::size_t k = 0; k < values.size(); ++k)
                 slot.value[k] = slot.period > 0.0 ? reduce_periodic(values[k], slot.period) : values[k];
             found = true;
         }

@@ -67,16 +67,25 @@ public:
     struct UniformState {
         std::string name;
         unsigned gl_type = 0;           // GL_FLOAT_VEC3, GL_BOOL, GL_FLOAT_MAT4 …
-        unsigned count = 0;             // components
+        unsigned count = 0;             // components of one element
         tam_semantic semantic = TAM_SEMANTIC_NONE;  // not NONE: read-only, `value` is the live one
         bool plugin_driven = false;     // the plugin's update() may override the value
-        std::array<double, 16> value{}; // the workspace's (or tweaked) value; a semantic's last upload
+        unsigned elements = 1;          // of an array; 1 for a plain uniform
+        // The workspace's (or tweaked) value, element after element (elements × count); a
+        // semantic's last upload.
+        std::vector<double> value;
     };
     std::vector<UniformState> uniform_states() const;
     // Sets a value uniform in every pass that reads it, exactly as the same value in the
-    // manifest would (periodic values reduced in double); uploaded by the next render. False
-    // when no pass reads a value uniform of that name with that many components.
+    // manifest would (periodic values reduced in double); uploaded by the next render. `values`
+    // holds whole elements from element 0 (all of an array's, or its first ones: the others
+    // keep theirs). False when no pass reads a value uniform of that name that many fit.
     bool set_uniform_value(const std::string& name, const std::vector<double>& values);
+    // The material (ka, kd, ks, n) its material semantics and gl_FrontMaterial read: the
+    // manifest's [technique.material] until the window's material editor sets another, which
+    // the next render uses exactly as the same values in the manifest would.
+    const MaterialDesc& material() const { return m_plan.entry.material; }
+    void set_material(const MaterialDesc& material) { m_plan.entry.material = material; }
     // The GL textures the programs sample and the plugin's render targets, for thumbnails.
     struct TextureView {
         std::string name;          // sampler name, or the render target's

@@ -1,13 +1,15 @@
-// [SECTION] index: helpers · uniforms · textures · console · the panel · status line
+// [SECTION] index: helpers · uniforms · material · textures · console · the panel · status line
 #include "window/artist_panel.h"
 
 #include <epoxy/gl.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
 
+#include "window/material_fields.h"
 #include "window/widget_choice.h"
 
 namespace tamarin {
@@ -23,7 +25,7 @@ const WidgetSetting* find_widget(const TechniqueDesc& entry, const std::string& 
     return nullptr;
 }
 
-std::string numbers_text(const std::array<double, 16>& value, unsigned count) {
+std::string numbers_text(const double* value, unsigned count) {
     std::string out;
     char buffer[32];
     for (unsigned k = 0; k < count; ++k) {
@@ -38,10 +40,11 @@ ImTextureID texture_id(unsigned texture) {
 }
 
 // [SECTION] uniforms
-// One widget; true when the artist changed the value (written back into `value`).
-bool edit_value(const std::string& label, const WidgetSpec& spec, std::array<double, 16>& value) {
+// One widget for one element's `spec.components` values (at most a mat4's 16); true when the
+// artist changed them (written back into `value`).
+bool edit_value(const std::string& label, const WidgetSpec& spec, double* value) {
     std::array<float, 16> f{};
-    for (unsigned k = 0; k < 16; ++k) f[k] = static_cast<float>(value[k]);
+    for (unsigned k = 0; k < spec.components && k < 16; ++k) f[k] = static_cast<float>(value[k]);
     const int n = static_cast<int>(std::min(spec.components, 4u));
     const float min = static_cast<float>(spec.min), max = static_cast<float>(spec.max);
     const float step = static_cast<float>(spec.step);
@@ -100,7 +103,7 @@ bool edit_value(const std::string& label, const WidgetSpec& spec, std::array<dou
         }
     }
     if (changed)
-        for (unsigned k = 0; k < spec.components; ++k) value[k] = f[k];
+        for (unsigned k = 0; k < spec.components && k < 16; ++k) value[k] = f[k];
     return changed;
 }
 
@@ -115,19 +118,23 @@ void ArtistPanel::draw_uniforms(const PanelInput& input, PanelActions& actions) 
         const WidgetSpec spec = choose_widget(state.gl_type, state.count, state.semantic != TAM_SEMANTIC_NONE, hints);
         if (spec.kind == WidgetKind::hidden) continue;
         ImGui::PushID(state.name.c_str());
-        if (spec.kind == WidgetKind::read_only) {
-            ImGui::TextDisabled("%s = %s  (%s)", state.name.c_str(), numbers_text(state.value, state.count).c_str(),
-                                semantic_name(state.semantic));
-        } else {
+        // An array shows one row per element; all of its elements travel as one value.
+        bool changed = false;
+        for (const WidgetRow& row : widget_rows(state.name, state.elements, state.count)) {
+            double* element = state.value.data() + row.offset;
+            if (spec.kind == WidgetKind::read_only) {
+                ImGui::TextDisabled("%s = %s  (%s)", row.label.c_str(), numbers_text(element, state.count).c_str(),
+                                    semantic_name(state.semantic));
+                continue;
+            }
             // The name on the left, the widget filling the rest: its rectangle is the control alone.
-            ImGui::TextUnformatted(state.name.c_str());
+            ImGui::TextUnformatted(row.label.c_str());
             ImGui::SameLine(k_label_width);
             ImGui::SetNextItemWidth(-1.0f);
-            if (edit_value("##" + state.name, spec, state.value))
-                actions.changed.emplace_back(state.name,
-                                             std::vector<double>(state.value.begin(), state.value.begin() + state.count));
-            record("uniform", state.name);
+            if (edit_value("##" + row.label, spec, element)) changed = true;
+            record("uniform", row.label);
         }
+        if (changed) actions.changed.emplace_back(state.name, state.value);
         if (state.plugin_driven && ImGui::IsItemHovered())
             ImGui::SetTooltip("the plugin's update() may set this value each frame");
         ImGui::PopID();
@@ -138,10 +145,62 @@ void ArtistPanel::record(const char* kind, const std::string& name) {
     const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
     char rect[96];
     std::snprintf(rect, sizeof rect, " %.0f %.0f %.0f %.0f", min.x, min.y, max.x - min.x, max.y - min.y);
-    m_layout.push_back(std::string(kind) + " " + name + rect);
+    std::string line = std::string(kind) + " " + name;
+    std::replace(line.begin(), line.end(), '\n', ' ');  // one control per line, whatever its text
+    m_layout.push_back(line + rect);
+}
+
+// [SECTION] material
+// ka, kd, ks as colour pickers and n as a slider: what the material semantics and
+// gl_FrontMaterial read, saved into [technique.material].
+void ArtistPanel::draw_material(const PanelInput& input, PanelActions& actions) {
+    for (auto [field, value] : material_fields(input.technique->material())) {
+        ImGui::PushID(field.c_str());
+        ImGui::TextUnformatted(field.c_str());
+        ImGui::SameLine(k_label_width);
+        ImGui::SetNextItemWidth(-1.0f);
+        WidgetSpec spec;
+        spec.components = static_cast<unsigned>(value.size());
+        if (value.size() == 3) {
+            spec.kind = WidgetKind::color;
+        } else {
+            // GL's range for GL_SHININESS; the thesis's shaders read it as the Phong exponent.
+            spec.kind = WidgetKind::slider;
+            spec.min = 0.0, spec.max = 128.0;
+        }
+        if (edit_value("##" + field, spec, value.data())) actions.material_changed.emplace_back(field, value);
+        record("material", field);
+        ImGui::PopID();
+    }
 }
 
 // [SECTION] textures
+// A cube map as the usual cross: +Y above, -X +Z +X -Z across, -Y below, each face a 2D view
+// of its layer. Cube faces are stored top row first, so they are drawn without the flip a 2D
+// texture needs. False (nothing drawn) where GL makes no views.
+bool ArtistPanel::draw_cube_cross(unsigned texture) {
+    constexpr float k_face = 20.0f;  // screen units: the cross is 4 × 3 faces
+    // GL's face (layer) order: +X −X +Y −Y +Z −Z; where each sits in the cross (column, row).
+    constexpr std::array<std::array<float, 2>, 6> k_cell{{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}}};
+    std::array<ImTextureID, 6> faces{};
+    for (GLuint face = 0; face < 6; ++face) {
+        gl::Texture view = gl::Texture::view_of(texture, GL_TEXTURE_2D, face, 1);
+        if (!view) return false;
+        glTextureParameteri(view.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        faces[face] = texture_id(view.name());
+        m_face_views.push_back(std::move(view));
+    }
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    for (std::size_t face = 0; face < 6; ++face) {
+        const ImVec2 min(origin.x + k_cell[face][0] * k_face, origin.y + k_cell[face][1] * k_face);
+        draw->AddImage(faces[face], min, ImVec2(min.x + k_face, min.y + k_face));
+    }
+    ImGui::Dummy(ImVec2(4 * k_face, 3 * k_face));
+    record("thumbnail", "cube cross");
+    return true;
+}
+
 void ArtistPanel::draw_textures(const PanelInput& input) {
     const TechniqueDesc& entry = input.technique->plan().entry;
     for (const auto& view : input.technique->texture_views()) {
@@ -163,9 +222,10 @@ void ArtistPanel::draw_textures(const PanelInput& input) {
                          : !binding.cube_faces.empty() ? binding.cube_faces.front().filename().string() + " ... (6 faces)"
                          : "generated: " + binding.generator;
         const bool cube = target == GL_TEXTURE_CUBE_MAP;
-        // ImGui's shader samples a 2D texture: a cube map is listed without a thumbnail.
         if (!cube) {
             ImGui::Image(texture_id(view.texture), ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));
+            ImGui::SameLine();
+        } else if (draw_cube_cross(view.texture)) {
             ImGui::SameLine();
         }
         ImGui::BeginGroup();
@@ -218,6 +278,7 @@ void ArtistPanel::draw_console(const PanelInput& input, PanelActions& actions) {
 PanelActions ArtistPanel::draw(const PanelInput& input) {
     PanelActions actions;
     m_layout.clear();
+    m_face_views.clear();  // the last frame, which sampled them, has been rendered
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImVec2(k_width, io.DisplaySize.y));
@@ -234,6 +295,13 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
                 if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", error.c_str());
             }
             ImGui::EndCombo();
+        }
+        // Left out of the list because they did not build: each with its own error.
+        for (const auto& [name, error] : input.missing) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s not built: %s", name.c_str(), error.c_str());
+            ImGui::PopTextWrapPos();
+            record("missing", name + ": " + error);
         }
         if (input.technique) {
             const TechniquePlan& plan = input.technique->plan();
@@ -265,6 +333,14 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
         }
         if (!input.save_status.empty()) ImGui::TextWrapped("%s", input.save_status.c_str());
     }
+    if (input.technique) {
+        const bool open = ImGui::CollapsingHeader("Material");
+        record("header", "Material");
+        if (open) {
+            draw_material(input, actions);
+            ImGui::TextDisabled("saved with the uniforms, into [technique.material]");
+        }
+    }
     if (input.technique && ImGui::CollapsingHeader("Textures")) draw_textures(input);
     if (ImGui::CollapsingHeader("Camera")) {
         const CameraDesc& c = input.camera;
@@ -278,8 +354,14 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
         ImGui::Text("CPU %.2f ms   %.1f fps", s.cpu_ms, s.fps);
         if (s.gpu_ms) ImGui::Text("GPU %.2f ms", *s.gpu_ms);
         else ImGui::TextDisabled(s.gpu_timer_meaningful ? "GPU timer: waiting" : "GPU: n/a (a CPU rasteriser's timer measures command recording)");
-        if (s.build_ms) ImGui::Text("last build %.0f ms", *s.build_ms);
-        if (s.save_to_frame_ms) ImGui::Text("save to frame %.0f ms", *s.save_to_frame_ms);
+        if (s.build_ms) {
+            ImGui::Text("last build %.0f ms", *s.build_ms);
+            record("stats", "last build");
+        }
+        if (s.save_to_frame_ms) {
+            ImGui::Text("save to frame %.0f ms", *s.save_to_frame_ms);
+            record("stats", "save to frame");
+        }
         if (ImGui::Button(input.paused ? "play" : "pause")) actions.toggle_pause = true;
         record("button", "pause");
         ImGui::SameLine();
@@ -287,6 +369,7 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
         record("button", "step");
         float time = static_cast<float>(input.time);
         if (ImGui::SliderFloat("time", &time, 0.0f, std::max(60.0f, time), "%.2f s")) actions.scrub = time;
+        record("slider", "time");
     }
     if (ImGui::CollapsingHeader("Console", ImGuiTreeNodeFlags_DefaultOpen)) draw_console(input, actions);
     ImGui::End();
@@ -305,6 +388,7 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
         ImGui::PushTextWrapPos(io.DisplaySize.x - k_width - 32.0f);
         ImGui::TextUnformatted(banner.c_str());
         ImGui::PopTextWrapPos();
+        record("banner", banner);
         ImGui::End();
         ImGui::PopStyleColor();
     }

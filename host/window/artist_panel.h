@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/diagnostic.h"
+#include "gl/gl_handle.h"
 #include "render/technique_renderer.h"
 #include "window/tweak_set.h"
 
@@ -46,6 +47,7 @@ struct PanelInput {
 struct PanelActions {
     std::optional<std::size_t> pick;
     std::vector<std::pair<std::string, std::vector<double>>> changed;  // uniform → new value
+    std::vector<std::pair<std::string, std::vector<double>>> material_changed;  // field → new value
     bool save = false, overwrite = false, revert = false;
     bool toggle_pause = false, step = false;
     std::optional<double> scrub;
@@ -63,16 +65,23 @@ public:
     static constexpr float k_width = 380.0f;  // screen units
 
     // Where the last frame put each control, one line each: "KIND NAME x y width height"
-    // (window coordinates, screen units; KIND uniform, button or console, whose NAME is the
-    // diagnostic's text). What input-injection tests and automation click on.
+    // (window coordinates, screen units; KIND uniform (an array element's NAME is "u[2]"),
+    // material (a field), header (a collapsible section), button, console (NAME: the
+    // diagnostic's text), missing ("technique: its error") or banner (its text); newlines
+    // become spaces). What input-injection tests and automation click on.
     const std::vector<std::string>& layout() const { return m_layout; }
 
 private:
     void record(const char* kind, const std::string& name);
     void draw_uniforms(const PanelInput& input, PanelActions& actions);
+    void draw_material(const PanelInput& input, PanelActions& actions);
     void draw_textures(const PanelInput& input);
+    bool draw_cube_cross(unsigned texture);
     void draw_console(const PanelInput& input, PanelActions& actions);
     std::string m_viewed_target;  // a render target shown full size, "" = none
+    // 2D views of cube map faces for this frame's thumbnails: ImGui's shader samples 2D
+    // textures. Made while drawing, kept until the next frame has been rendered.
+    std::vector<gl::Texture> m_face_views;
     std::vector<std::string> m_layout;
 };
 

@@ -75,4 +75,12 @@ WidgetSpec choose_widget(unsigned gl_type, unsigned components, bool semantic, c
     return spec;
 }
 
+std::vector<WidgetRow> widget_rows(const std::string& name, unsigned elements, unsigned components) {
+    if (elements <= 1) return {{name, 0}};
+    std::vector<WidgetRow> rows;
+    for (unsigned e = 0; e < elements; ++e)
+        rows.push_back({name + "[" + std::to_string(e) + "]", std::size_t{e} * components});
+    return rows;
+}
+
 }  // namespace tamarin

@@ -5,7 +5,10 @@
 // this one function.
 #pragma once
 
+#include <cstddef>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "plugin/technique_description.h"
 #include "workspace/workspace.h"
@@ -39,5 +42,14 @@ struct WidgetSpec {
 // `gl_type` as reflected (GL_FLOAT_VEC3 …), `components` its component count, `semantic`
 // whether the host feeds it (then it is shown read-only with its live value).
 WidgetSpec choose_widget(unsigned gl_type, unsigned components, bool semantic, const WidgetHints& hints);
+
+// One row of the panel per array element, each edited with the element's widget: its label
+// ("u_gain" for a plain uniform, "u_gain[2]" for element 2) and where its components start
+// in the flat value (element after element, `components` each).
+struct WidgetRow {
+    std::string label;
+    std::size_t offset = 0;
+};
+std::vector<WidgetRow> widget_rows(const std::string& name, unsigned elements, unsigned components);
 
 }  // namespace tamarin
