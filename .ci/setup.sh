@@ -17,12 +17,13 @@
 #                  fonts-dejavu-core (contact sheet labels) gnuplot-nox (bench.png, pngcairo)
 #   tests          xvfb (test.sh starts one for the window tests)
 #                  xdotool (the window tests move the pointer, click and type in the panel)
+#                  xclip (the window tests read what a click on a console line copied)
 tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
   libcli11-dev libpng-dev libjpeg-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
   libassimp-dev libimgui-dev libpugixml-dev
-  fonts-dejavu-core gnuplot-nox xvfb xdotool
+  fonts-dejavu-core gnuplot-nox xvfb xdotool xclip
 )
 
 tamarin_install_missing() {

@@ -10,9 +10,11 @@
 #include "temp_folder.h"
 #include "window/editor_command.h"
 #include "window/manifest_saver.h"
+#include "window/material_fields.h"
 #include "window/playback_clock.h"
 #include "window/tweak_set.h"
 #include "window/widget_choice.h"
+#include "workspace/workspace.h"
 
 namespace tamarin {
 namespace {
@@ -65,6 +67,20 @@ TEST(WidgetChoice, TheWorkspaceOverridesThePluginFieldByField) {
     EXPECT_FALSE(merge_widget_hints(nullptr, nullptr).has_range());
 }
 
+// An array is edited element by element: one labelled row each, over its own components.
+TEST(WidgetChoice, AnArrayHasOneRowPerElementOverItsComponents) {
+    const auto rows = widget_rows("u_offset", 3, 2);
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[0].label, "u_offset[0]");
+    EXPECT_EQ(rows[2].label, "u_offset[2]");
+    EXPECT_EQ(rows[1].offset, 2u);
+    EXPECT_EQ(rows[2].offset, 4u);
+    const auto plain = widget_rows("u_gain", 1, 4);
+    ASSERT_EQ(plain.size(), 1u);
+    EXPECT_EQ(plain[0].label, "u_gain");  // no index on a plain uniform, nor on a struct member
+    EXPECT_EQ(plain[0].offset, 0u);
+}
+
 TEST(TweakSet, SavesOnlyWhatDiffersFromTheFileAndRevertsToIt) {
     TweakSet tweaks;
     tweaks.set("glow", "u_gain", {0.75}, {0.5});
@@ -80,6 +96,36 @@ TEST(TweakSet, SavesOnlyWhatDiffersFromTheFileAndRevertsToIt) {
     EXPECT_EQ(originals[1].first, "u_gain");
     EXPECT_EQ(originals[1].second, std::vector<double>{0.5});
     EXPECT_TRUE(tweaks.values_of("other").empty());
+}
+
+// The material editor's fields are the manifest's keys, and a tweak of one is saved into
+// [technique.material], not into the uniforms (where a uniform may have the same name).
+TEST(MaterialFields, EachFieldIsAManifestKeySavedIntoTheMaterialTable) {
+    MaterialDesc material;
+    material.diffuse = {0.5, 0.25, 0.125};
+    const auto fields = material_fields(material);
+    ASSERT_EQ(fields.size(), 4u);
+    EXPECT_EQ(fields[1].first, "diffuse");
+    EXPECT_EQ(fields[1].second, (std::vector<double>{0.5, 0.25, 0.125}));
+    EXPECT_EQ(fields[3].first, "shininess");
+    EXPECT_EQ(fields[3].second, std::vector<double>{32.0});
+    EXPECT_TRUE(set_material_field(material, "specular", {0.1, 0.2, 0.3}));
+    EXPECT_EQ(material.specular, glm::dvec3(0.1, 0.2, 0.3));
+    EXPECT_TRUE(set_material_field(material, "shininess", {8.0}));
+    EXPECT_EQ(material.shininess, 8.0);
+    EXPECT_FALSE(set_material_field(material, "shininess", {8.0, 1.0}));
+    EXPECT_FALSE(set_material_field(material, "emission", {1.0, 1.0, 1.0}));
+
+    TweakSet tweaks;
+    tweaks.set("glow", "diffuse", {0.5, 0.5, 0.5}, {1.0, 1.0, 1.0}, TweakSet::k_material);
+    tweaks.set("glow", "diffuse", {0.2}, {0.1});  // a uniform of the same name
+    const auto edits = tweaks.edits();
+    ASSERT_EQ(edits.size(), 2u);
+    EXPECT_EQ(edits[0].table, "material");
+    EXPECT_EQ(edits[0].values, (std::vector<double>{0.5, 0.5, 0.5}));
+    EXPECT_EQ(edits[1].table, "uniforms");
+    EXPECT_EQ(tweaks.values_of("glow", TweakSet::k_material).size(), 1u);
+    EXPECT_EQ(tweaks.originals_of("glow").front().second, std::vector<double>{0.1});
 }
 
 TEST(PlaybackClock, PausesStepsAndScrubsWithoutJumps) {
@@ -137,6 +183,25 @@ TEST(ManifestSaver, RefusesWhenTheFileChangedSinceItWasReadThenOverwritesKeeping
     EXPECT_EQ(*saver.save({{"glow", "k", {4.0}}}, true), ManifestSaver::Outcome::saved);
     EXPECT_EQ(read(folder.path() / "workspace.toml"),
               "# edited elsewhere\n[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 4.0\n");
+}
+
+// The guard compares with the bytes the loader parsed, not a later read: a save made between
+// the load and the window's snapshot (the race a read at reload time had) is a conflict.
+TEST(ManifestSaver, GuardsWithTheBytesTheLoaderParsed) {
+    testing::TempFolder folder;
+    const std::string parsed = "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 1.0\n";
+    folder.write("workspace.toml", parsed);
+    auto workspace = load_workspace(folder.path());
+    ASSERT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
+    EXPECT_EQ(workspace->manifest_text, parsed);
+    folder.write("workspace.toml", "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 5.0  # saved meanwhile\n");
+    ManifestSaver saver(folder.path() / "workspace.toml");
+    saver.adopt(workspace->manifest_text);
+    auto refused = saver.save({{"glow", "k", {2.0}}}, false);
+    ASSERT_TRUE(refused.ok());
+    EXPECT_EQ(*refused, ManifestSaver::Outcome::conflict);
+    EXPECT_EQ(read(folder.path() / "workspace.toml"),
+              "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 5.0  # saved meanwhile\n");
 }
 
 }  // namespace

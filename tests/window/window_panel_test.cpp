@@ -111,6 +111,19 @@ std::optional<Control> find_control(const fs::path& layout, const std::string& k
     return std::nullopt;
 }
 
+// The NAME of every control of `kind`, in the order the panel drew them.
+std::vector<std::string> control_names(const fs::path& layout, const std::string& kind) {
+    std::vector<std::string> names;
+    std::ifstream in(layout);
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind(kind + " ", 0) != 0) continue;
+        std::size_t end = line.size();
+        for (int i = 0; i < 4 && end != std::string::npos && end > 0; ++i) end = line.rfind(' ', end - 1);
+        if (end != std::string::npos && end > kind.size()) names.push_back(line.substr(kind.size() + 1, end - kind.size() - 1));
+    }
+    return names;
+}
+
 std::string read_text(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
     std::stringstream text;
@@ -237,6 +250,274 @@ TEST_F(WindowPanel, ASliderChangesTheImageAsTheManifestValueWouldAndSaveWritesOn
     EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "headless/a/frame_0000.png"));
 }
 
+// An array uniform shows a row per element: moving element 1's slider draws what that
+// element's value in the manifest draws, and saving writes the whole array with only that
+// element changed.
+TEST_F(WindowPanel, AnArrayElementsSliderChangesOnlyThatElement) {
+    write("array_ws/workspace.toml",
+          "[scene.mesh]\nkind = \"plane\"\n\n[[technique]]\nplugin = \"solid\"\nname = \"a\"\n"
+          "vertex = \"fullscreen.vert\"\nfragment = \"a.frag\"\n"
+          "[technique.uniforms]\nu_gain = [0.1, 0.2, 0.3]  # red, green, blue\n[technique.widgets]\n"
+          "u_gain = { min = 0.0, max = 1.0 }\n");
+    write("array_ws/fullscreen.vert",
+          "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n");
+    write("array_ws/a.frag",
+          "#version 450 core\nuniform float u_gain[3];\nout vec4 c;\n"
+          "void main() { c = vec4(u_gain[0], u_gain[1], u_gain[2], 1.0); }\n");
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "array_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
+                      "--screenshots", (m_dir / "shots").string()},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    const std::string window = window_of("array_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    const auto slider = wait_for_control("uniform", "u_gain[1]");
+    ASSERT_TRUE(slider) << read_text(m_layout);
+    EXPECT_TRUE(find_control(m_layout, "uniform", "u_gain[0]")) << read_text(m_layout);
+    EXPECT_TRUE(find_control(m_layout, "uniform", "u_gain[2]")) << read_text(m_layout);
+    click(window, *slider, 0.8);
+    ::usleep(300 * 1000);
+    run_xdotool("key --window " + window + " s");
+    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
+    const auto save = wait_for_control("button", "save");
+    ASSERT_TRUE(save) << read_text(m_layout);
+    click(window, *save, 0.5);
+    ASSERT_TRUE(run.wait_for_output("tamarin: saved 1 value into workspace.toml")) << run.output();
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+
+    const std::string after = read_text(m_dir / "array_ws/workspace.toml");
+    const std::string key = "u_gain = [0.1, ";
+    const std::size_t at = after.find(key);
+    ASSERT_NE(at, std::string::npos) << after;
+    const std::size_t comma = after.find(", 0.3]  # red, green, blue\n", at + key.size());
+    ASSERT_NE(comma, std::string::npos) << after;
+    const double green = std::stod(after.substr(at + key.size(), comma - at - key.size()));
+    EXPECT_GT(green, 0.6) << after;  // the click at 80 % moved element 1 from 0.2
+    EXPECT_LT(green, 0.95) << after;
+
+    auto shot = load_image(m_dir / "shots/a_screenshot.png");
+    ASSERT_TRUE(shot.ok());
+    ChildProcess replay(k_tamarin,
+                        {"replay", (m_dir / "array_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--out",
+                         (m_dir / "headless").string(), "--size",
+                         std::to_string(shot->width) + "x" + std::to_string(shot->height)},
+                        m_dir / "replay.log");
+    ASSERT_EQ(replay.finish(0), 0) << replay.output();
+    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "headless/a/frame_0000.png"));
+}
+
+// The material editor: shininess moved in the panel draws what the same value in
+// [technique.material] draws, and saving writes it there, the uniforms untouched.
+TEST_F(WindowPanel, TheMaterialEditorChangesTheImageAsTheManifestMaterialWould) {
+    write("material_ws/workspace.toml",
+          "[scene.mesh]\nkind = \"plane\"\n\n[[technique]]\nplugin = \"solid\"\nname = \"a\"\n"
+          "vertex = \"fullscreen.vert\"\nfragment = \"a.frag\"\n"
+          "[technique.semantics]\nu_n = \"material_shininess\"\nu_kd = \"material_diffuse\"\n"
+          "[technique.material]\ndiffuse = [0.2, 0.4, 0.6]  # blue-ish\nshininess = 16.0\n");
+    write("material_ws/fullscreen.vert",
+          "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n");
+    write("material_ws/a.frag",
+          "#version 450 core\nuniform float u_n;\nuniform vec3 u_kd;\nout vec4 c;\n"
+          "void main() { c = vec4(u_n / 128.0, u_kd.gb, 1.0); }\n");
+    const std::string before = read_text(m_dir / "material_ws/workspace.toml");
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "material_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
+                      "--screenshots", (m_dir / "shots").string()},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    const std::string window = window_of("material_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    const auto header = wait_for_control("header", "Material");
+    ASSERT_TRUE(header) << read_text(m_layout);
+    click(window, *header, 0.5);
+    const auto slider = wait_for_control("material", "shininess");
+    ASSERT_TRUE(slider) << read_text(m_layout);
+    click(window, *slider, 0.75);
+    ::usleep(300 * 1000);
+    run_xdotool("key --window " + window + " s");
+    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
+    const auto save = wait_for_control("button", "save");
+    ASSERT_TRUE(save) << read_text(m_layout);
+    click(window, *save, 0.5);
+    ASSERT_TRUE(run.wait_for_output("tamarin: saved 1 value into workspace.toml")) << run.output();
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+
+    const std::string after = read_text(m_dir / "material_ws/workspace.toml");
+    const std::string key = "shininess = ";
+    const std::size_t at = after.find(key);
+    ASSERT_NE(at, std::string::npos) << after;
+    EXPECT_EQ(after.substr(0, at), before.substr(0, before.find(key)));  // everything above as it was
+    const double shininess = std::stod(after.substr(at + key.size()));
+    EXPECT_GT(shininess, 80.0) << after;  // the click at 75 % of 0…128 moved it from 16
+    EXPECT_LT(shininess, 112.0) << after;
+
+    auto shot = load_image(m_dir / "shots/a_screenshot.png");
+    ASSERT_TRUE(shot.ok());
+    ChildProcess replay(k_tamarin,
+                        {"replay", (m_dir / "material_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--out",
+                         (m_dir / "headless").string(), "--size",
+                         std::to_string(shot->width) + "x" + std::to_string(shot->height)},
+                        m_dir / "replay.log");
+    ASSERT_EQ(replay.finish(0), 0) << replay.output();
+    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "headless/a/frame_0000.png"));
+}
+
+// Techniques that did not build are listed, each with its own error (not the console's first):
+// b's names b.frag and its line, c's names c.frag and its line, while a draws.
+TEST_F(WindowPanel, EachTechniqueThatDidNotBuildShowsItsOwnError) {
+    write_gain_workspace("missing_ws", k_gain_shader);
+    const std::string manifest = read_text(m_dir / "missing_ws/workspace.toml");
+    write("missing_ws/workspace.toml",
+          manifest + "\n[[technique]]\nplugin = \"solid\"\nname = \"b\"\nvertex = \"fullscreen.vert\"\nfragment = \"b.frag\"\n"
+                     "\n[[technique]]\nplugin = \"solid\"\nname = \"c\"\nvertex = \"fullscreen.vert\"\nfragment = \"c.frag\"\n");
+    write("missing_ws/b.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = not_b; }\n");
+    write("missing_ws/c.frag", "#version 450 core\nout vec4 c; void main() { c = not_c; }\n");
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "missing_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "800x600"},
+                     m_dir / "run.log");
+    ASSERT_TRUE(wait_for_control("missing", "c: ")) << read_text(m_layout) << run.output();
+    std::string b, c;
+    for (const auto& name : control_names(m_layout, "missing")) {
+        if (name.rfind("b: ", 0) == 0) b = name;
+        if (name.rfind("c: ", 0) == 0) c = name;
+    }
+    EXPECT_NE(b.find("b.frag:3:"), std::string::npos) << b;
+    EXPECT_NE(c.find("c.frag:2:"), std::string::npos) << c;
+    EXPECT_EQ(c.find("b.frag"), std::string::npos) << c;
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+}
+
+// A shader broken after it built: the viewport keeps its last good image (the screenshot is the
+// one taken before the break) under a banner naming the error's file and line.
+TEST_F(WindowPanel, ABrokenShaderKeepsItsLastGoodImageUnderABanner) {
+    write_gain_workspace("banner_ws", k_gain_shader);
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "banner_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
+                      "--screenshots", (m_dir / "shots").string()},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    const std::string window = window_of("banner_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    run_xdotool("key --window " + window + " s");
+    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
+    fs::copy_file(m_dir / "shots/a_screenshot.png", m_dir / "good.png");
+    EXPECT_TRUE(control_names(m_layout, "banner").empty()) << read_text(m_layout);
+
+    write("banner_ws/a.frag", "#version 450 core\nout vec4 c;\n\nvoid main() { c = broken; }\n");
+    ASSERT_TRUE(wait_for_control("banner", "a.frag:4:")) << read_text(m_layout) << run.output();
+    run_xdotool("key --window " + window + " s");
+    ASSERT_TRUE(run.wait_for_output("a_screenshot.png", 2)) << run.output();
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "good.png"));
+    auto shot = load_image(m_dir / "shots/a_screenshot.png");
+    ASSERT_TRUE(shot.ok());
+    // The kept image is the good one's red (u_gain 0.2), not a black viewport.
+    EXPECT_GT(shot->pixels[0], 25) << "red of the first pixel";
+}
+
+// Pause holds the time an animated technique sees (two screenshots apart in wall time are the
+// same image) and step moves it on by one frame (the next one differs); the frame stats show
+// the first build's time.
+TEST_F(WindowPanel, PauseHoldsTheTimeAndStepMovesItOneFrame) {
+    write_gain_workspace("pause_ws",
+                         "#version 450 core\nuniform float u_time;\nout vec4 c;\n"
+                         "void main() { c = vec4(fract(u_time * 6.0), 0.25, 0.5, 1.0); }\n");
+    write("pause_ws/workspace.toml", read_text(m_dir / "pause_ws/workspace.toml") + "[technique.semantics]\nu_time = \"time\"\n");
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "pause_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
+                      "--screenshots", (m_dir / "shots").string()},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    const std::string window = window_of("pause_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    EXPECT_TRUE(wait_for_control("stats", "last build")) << read_text(m_layout);
+    const auto pause = wait_for_control("button", "pause");
+    ASSERT_TRUE(pause) << read_text(m_layout);
+    click(window, *pause, 0.5);
+    const auto shoot = [&](const std::string& name, std::size_t times) {
+        run_xdotool("key --window " + window + " s");
+        ASSERT_TRUE(run.wait_for_output("a_screenshot.png", times)) << run.output();
+        fs::copy_file(m_dir / "shots/a_screenshot.png", m_dir / name, fs::copy_options::overwrite_existing);
+    };
+    ::usleep(300 * 1000);
+    shoot("paused_1.png", 1);
+    ::usleep(450 * 1000);  // 2.7 periods of fract(6t): running, the red would have moved by 0.7
+    shoot("paused_2.png", 2);
+    EXPECT_TRUE(images_match(m_dir / "paused_2.png", m_dir / "paused_1.png"));
+    const auto step = wait_for_control("button", "step");
+    ASSERT_TRUE(step) << read_text(m_layout);
+    click(window, *step, 0.5);
+    ::usleep(300 * 1000);
+    shoot("stepped.png", 3);
+    EXPECT_FALSE(images_match(m_dir / "stepped.png", m_dir / "paused_2.png"))
+        << "a step of 1/60 s moves fract(6t) by 0.1";
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+}
+
+// Save while workspace.toml changed on disk in a way this session could not take in (the
+// reload failed): the panel asks; "overwrite it" writes the tweak into the text on disk, so
+// the other edit survives too.
+TEST_F(WindowPanel, SavingOverAnEditMadeElsewhereAsksThenKeepsBoth) {
+    write_gain_workspace("conflict_ws", k_gain_shader);
+    ChildProcess run(k_tamarin,
+                     {"run", (m_dir / "conflict_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400"},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    const std::string window = window_of("conflict_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    const auto slider = wait_for_control("uniform", "u_gain");
+    ASSERT_TRUE(slider) << read_text(m_layout);
+    click(window, *slider, 0.8);
+    // Elsewhere: a comment, and a key the reader rejects ('sizes'), so this session keeps its old state.
+    const std::string elsewhere = "# edited elsewhere\n" + read_text(m_dir / "conflict_ws/workspace.toml") + "[replay]\nsizes = [8, 8]\n";
+    write("conflict_ws/workspace.toml", std::string(elsewhere));
+    ASSERT_TRUE(wait_for_control("banner", "workspace.toml")) << read_text(m_layout) << run.output();
+    const auto save = wait_for_control("button", "save");
+    ASSERT_TRUE(save) << read_text(m_layout);
+    click(window, *save, 0.5);
+    const auto overwrite = wait_for_control("button", "overwrite");
+    ASSERT_TRUE(overwrite) << read_text(m_layout) << run.output();
+    EXPECT_EQ(read_text(m_dir / "conflict_ws/workspace.toml"), elsewhere);  // asked, not written
+    click(window, *overwrite, 0.5);
+    ASSERT_TRUE(run.wait_for_output("tamarin: saved 1 value into workspace.toml")) << run.output();
+    EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
+    const std::string after = read_text(m_dir / "conflict_ws/workspace.toml");
+    EXPECT_EQ(after.rfind("# edited elsewhere\n", 0), 0u) << after;
+    EXPECT_NE(after.find("[replay]\nsizes = [8, 8]\n"), std::string::npos) << after;
+    EXPECT_EQ(after.find("u_gain   =  0.2 "), std::string::npos) << after;  // the tweak replaced it
+}
+
+// The pointer moving over the panel redraws the panel (its hover states) but shows the image
+// already in the viewport: a still technique is not rendered again for it. Counted, not timed.
+TEST_F(WindowPanel, MovingThePointerOverThePanelDoesNotRenderTheTechniqueAgain) {
+    write_gain_workspace("still_ws", k_gain_shader);
+    ChildProcess run(k_tamarin,
+                     {"--verbose", "run", (m_dir / "still_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size",
+                      "640x400"},
+                     m_dir / "run.log");
+    ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
+    const std::string window = window_of("still_ws");
+    ASSERT_FALSE(window.empty()) << run.output();
+    ASSERT_TRUE(wait_for_control("uniform", "u_gain")) << read_text(m_layout);
+    for (int i = 0; i < 30; ++i) {
+        run_xdotool("mousemove --window " + window + " " + std::to_string(40 + 8 * i) + " " + std::to_string(60 + 10 * i));
+        ::usleep(30 * 1000);
+    }
+    ASSERT_EQ(run.finish(SIGTERM), 0) << run.output();
+    const std::string output = run.output();
+    const std::size_t line = output.find("frames drawn in");
+    ASSERT_NE(line, std::string::npos) << output;
+    unsigned frames = 0, renders = 0;
+    double seconds = 0.0, fps = 0.0;
+    ASSERT_EQ(std::sscanf(output.c_str() + output.rfind("tamarin: ", line),
+                          "tamarin: %u frames drawn in %lf s (at most %lf per second), %u technique renders", &frames,
+                          &seconds, &fps, &renders),
+              4)
+        << output;
+    EXPECT_GE(frames, 20u) << output;  // the panel followed the pointer
+    EXPECT_LE(renders, 4u) << output;  // the first frame, and what start-up events changed
+}
+
 // Resized, the viewport renders at its new size: the image is the headless one at that size,
 // not the old one stretched (a sphere stays round).
 TEST_F(WindowPanel, AResizedWindowRendersAtTheNewSizeWithItsAspect) {
@@ -269,9 +550,10 @@ TEST_F(WindowPanel, AResizedWindowRendersAtTheNewSizeWithItsAspect) {
     EXPECT_TRUE(images_match(m_dir / "shots/basic_texture_screenshot.png", m_dir / "headless/basic_texture/frame_0000.png"));
 }
 
-// A shader broken at start: the console lists the error at its line, and a right click opens
-// $VISUAL there with the +LINE convention.
-TEST_F(WindowPanel, TheConsoleShowsAShaderErrorAtItsLineAndOpensTheEditorThere) {
+// A shader broken at start: the console lists the error at its line, a click copies the line
+// (read back with xclip where it is installed), and a right click opens $VISUAL there with the
+// +LINE convention.
+TEST_F(WindowPanel, TheConsoleShowsAShaderErrorAtItsLineCopiesItAndOpensTheEditorThere) {
     write_gain_workspace("console_ws", "#version 450 core\nout vec4 c;\nvoid main() { c = nope; }\n");
     write("editor.sh", "#!/bin/sh\nprintf '%s\\n' \"$@\" > \"$(dirname \"$0\")/editor_args.txt\"\n");
     fs::permissions(m_dir / "editor.sh", fs::perms::owner_all);
@@ -284,6 +566,24 @@ TEST_F(WindowPanel, TheConsoleShowsAShaderErrorAtItsLineAndOpensTheEditorThere) 
     EXPECT_TRUE(find_control(m_layout, "console", "nope")) << read_text(m_layout);
     const std::string window = window_of("console_ws");
     ASSERT_FALSE(window.empty()) << run.output();
+    if (have("xclip")) {
+        click(window, *line, 0.3);
+        std::string copied;
+        eventually([&] {
+            copied.clear();
+            if (FILE* pipe = ::popen("xclip -o -selection clipboard 2>/dev/null", "r")) {
+                char buffer[512];
+                while (std::fgets(buffer, sizeof buffer, pipe)) copied += buffer;
+                ::pclose(pipe);
+            }
+            return copied.find("a.frag:3:") != std::string::npos;
+        });
+        EXPECT_NE(copied.find("a.frag:3:"), std::string::npos) << copied;
+        EXPECT_NE(copied.find("error"), std::string::npos) << copied;
+        EXPECT_NE(copied.find("nope"), std::string::npos) << copied;
+    } else {
+        ADD_FAILURE() << "xclip is not installed (.ci/setup.sh lists it): the copy is not checked";
+    }
     click(window, *line, 0.3, 3);
     ASSERT_TRUE(eventually([&] { return fs::exists(m_dir / "editor_args.txt") && !read_text(m_dir / "editor_args.txt").empty(); }))
         << run.output();

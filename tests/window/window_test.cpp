@@ -62,6 +62,44 @@ INSTANTIATE_TEST_SUITE_P(BasicTexture, Window, ::testing::Values("basic_texture"
 
 using WindowReload = ScratchTest;
 
+// Colour modes in the window: a legacy technique's 0.5 is stored as written (byte 128) and a
+// linear one's is encoded to sRGB (byte 188), and the window shows each with the bytes its
+// replay writes. A blit that decoded or encoded once more would move one of them far off.
+TEST_F(WindowReload, TheWindowShowsEachColourModeWithTheBytesItsReplayWrites) {
+    if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
+    write("ws/workspace.toml",
+          "[scene.mesh]\nkind = \"plane\"\n[replay]\nsize = [32, 32]\n"
+          "[[technique]]\nplugin = \"solid\"\nname = \"legacy\"\ncolor = \"legacy\"\nvertex = \"fullscreen.vert\"\n"
+          "fragment = \"grey.frag\"\n"
+          "[[technique]]\nplugin = \"solid\"\nname = \"linear\"\ncolor = \"linear\"\nvertex = \"fullscreen.vert\"\n"
+          "fragment = \"grey.frag\"\n");
+    write("ws/fullscreen.vert",
+          "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n");
+    write("ws/grey.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(0.5, 0.5, 0.5, 1.0); }\n");
+    for (const auto& [technique, byte] : {std::pair<std::string, int>{"legacy", 128}, {"linear", 188}}) {
+        SCOPED_TRACE(technique);
+        ChildProcess run(k_tamarin,
+                         {"run", (m_dir / "ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--technique",
+                          technique, "--screenshot-and-exit", "--screenshots", (m_dir / "window").string()},
+                         m_dir / ("run_" + technique + ".log"));
+        ASSERT_EQ(run.finish(0), 0) << run.output();
+        auto shot = load_image(m_dir / "window" / (technique + "_window.png"));
+        ASSERT_TRUE(shot.ok()) << run.output();
+        ChildProcess replay(k_tamarin,
+                            {"replay", (m_dir / "ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--technique",
+                             technique, "--out", (m_dir / "headless").string(), "--size",
+                             std::to_string(shot->width) + "x" + std::to_string(shot->height)},
+                            m_dir / ("replay_" + technique + ".log"));
+        ASSERT_EQ(replay.finish(0), 0) << replay.output();
+        auto headless = load_image(m_dir / "headless" / technique / "frame_0000.png");
+        ASSERT_TRUE(headless.ok());
+        EXPECT_NEAR(headless->pixels[0], byte, 1);
+        EXPECT_NEAR(shot->pixels[0], byte, 1) << "the window's first pixel";
+        EXPECT_TRUE(matches(m_dir / "window" / (technique + "_window.png"), m_dir / "headless" / technique / "frame_0000.png"))
+            << run.output();
+    }
+}
+
 // The window follows its files: a save wakes the event wait (through the watcher thread), the
 // technique is rebuilt, a broken save keeps it, and SIGTERM ends the window cleanly.
 TEST_F(WindowReload, ASaveRebuildsTheShownTechnique) {
