@@ -408,12 +408,29 @@ void Translator::bind_sampler(const Effect& effect, const Pass& pass, const Glsl
     Diagnostics state_notes;
     auto sampler_states = translate_sampler_states(object->states, m_file, state_notes);
     report.append(state_notes);
-    if (sampler_states.filter) states += ", filter = " + toml_string(*sampler_states.filter);
-    if (sampler_states.wrap_s) states += ", wrap = " + toml_string(*sampler_states.wrap_s);
-    if (sampler_states.wrap_t && sampler_states.wrap_s && *sampler_states.wrap_t != *sampler_states.wrap_s)
-        warn(object->line, "sampler " + sampler.name + " wraps S and T differently; both use S's " + *sampler_states.wrap_s);
+    // Anisotropy needs a mipmapped filter; RenderMonkey's MAXANISOTROPY comes with whatever
+    // MIN_FILTER the project set.
+    std::optional<std::string> filter = sampler_states.filter;
+    if (sampler_states.anisotropy && (!filter || *filter == "nearest" || *filter == "bilinear")) filter = "trilinear";
+    if (filter && *filter == "anisotropic" && sampler_states.anisotropy) filter = "trilinear";
+    if (filter) states += ", filter = " + toml_string(*filter);
+    if (sampler_states.anisotropy)
+        states += ", anisotropy = " + std::to_string(std::clamp(static_cast<int>(std::lround(*sampler_states.anisotropy)), 1, 16));
+    if (sampler_states.wrap_s || sampler_states.wrap_t || sampler_states.wrap_r) {
+        // GL's default for an axis the project leaves unset is repeat.
+        const std::string s_axis = sampler_states.wrap_s.value_or("repeat"), t_axis = sampler_states.wrap_t.value_or("repeat");
+        if (sampler_states.wrap_r && *sampler_states.wrap_r != t_axis)
+            states += ", wrap = [" + toml_string(s_axis) + ", " + toml_string(t_axis) + ", " + toml_string(*sampler_states.wrap_r) + "]";
+        else if (s_axis != t_axis)
+            states += ", wrap = [" + toml_string(s_axis) + ", " + toml_string(t_axis) + "]";
+        else
+            states += ", wrap = " + toml_string(s_axis);
+    }
     if (sampler_states.lod_bias && *sampler_states.lod_bias != 0)
-        warn(object->line, "sampler " + sampler.name + "'s LOD bias is not carried over");
+        states += ", lod_bias = " + number(std::clamp(*sampler_states.lod_bias, -16.0, 16.0));
+    if (variable && variable->origin != 0)
+        warn(variable->line, "texture \"" + variable->name + "\" has ORIGIN " + std::to_string(variable->origin) +
+                                 ", which is not carried over");
 
     if (variable->kind == VariableKind::renderable) {
         draft.samplers.emplace_back(sampler.name, slug(variable->name));
@@ -436,10 +453,10 @@ void Translator::bind_sampler(const Effect& effect, const Pass& pass, const Glsl
     auto copied = copy_asset(variable->file, "textures", variable->line, std::string(cube ? "cube map" : "texture"));
     std::string extension = copied ? fs::path(*copied).extension().string() : "";
     for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (copied && extension == ".dds") {
-        warn(variable->line, std::string(cube ? "cube map" : "texture") + " \"" + variable->file +
-                                 "\" is a DDS file, which Tamarin cannot read yet");
-        copied.reset();
+    // A DDS file holds a cube map's six faces itself; any other single file is a cross.
+    if (copied && cube && extension == ".dds") {
+        technique.textures.push_back({sampler.name, "{ cube = " + toml_string(*copied) + " }"});
+        return;
     }
     if (!copied) {
         warn(variable->line, std::string("a ") + (cube ? "procedural environment" : "checker") + " stands in for " + sampler.name);

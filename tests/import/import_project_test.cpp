@@ -234,6 +234,37 @@ TEST(ImportProject, FailuresLeaveNothingBehindAndAnExistingFolderIsKeptUnlessRep
     EXPECT_TRUE(fs::exists(folder.path() / "out/workspace.toml"));
 }
 
+TEST(ImportProject, SamplerStatesCarryPerAxisWrapLodBiasAndAnisotropyAndADdsCubeMapIsBoundAsACube) {
+    TempFolder folder;
+    folder.write("p/wall.png", "png");
+    folder.write("p/sky.dds", "dds");
+    // RenderMonkey writes floats as their IEEE bits: -0.5f = 0xBF000000, 8.0f = 0x41000000.
+    folder.write("p/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="E">
+<Rm2DTextureVariable NAME="wall" FILE_NAME="wall.png" ORIGIN="0"/>
+<RmCubemapVariable NAME="sky" FILE_NAME="sky.dds" ORIGIN="0"/>
+)" + pass("P", 0, plain_vertex,
+          "uniform sampler2D w; uniform samplerCube e; void main() { gl_FragColor = texture2D(w, vec2(0.5)) + textureCube(e, vec3(1.0)); }",
+          "<RmTextureObject NAME=\"w\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"wall\"/>"
+          "<RmState NAME=\"GL_TEXTURE_WRAP_S\" STATE=\"10242\" VALUE=\"33071\"/>"
+          "<RmState NAME=\"GL_TEXTURE_WRAP_T\" STATE=\"10243\" VALUE=\"10497\"/>"
+          "<RmState NAME=\"GL_TEXTURE_LOD_BIAS\" STATE=\"34049\" VALUE=\"3204448256\"/>"
+          "<RmState NAME=\"GL_TEXTURE_MAX_ANISOTROPY_EXT\" STATE=\"34046\" VALUE=\"1090519040\"/></RmTextureObject>\n"
+          "<RmTextureObject NAME=\"e\" STATE_INDEX=\"1\"><RmTextureReference NAME=\"sky\"/></RmTextureObject>\n") +
+                                          "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({folder.path() / "p/effect.rfx", folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_TRUE(summary->report.empty()) << dump(summary->report);
+    auto manifest = parse_manifest(folder.path() / "out");
+    auto wall = manifest["technique"][0]["textures"]["w"];
+    EXPECT_EQ(wall["wrap"][0].value_or(std::string()), "clamp");
+    EXPECT_EQ(wall["wrap"][1].value_or(std::string()), "repeat");
+    EXPECT_EQ(wall["lod_bias"].value_or(0.0), -0.5);
+    EXPECT_EQ(wall["anisotropy"].value_or(0), 8);
+    EXPECT_EQ(wall["filter"].value_or(std::string()), "trilinear");
+    auto sky = manifest["technique"][0]["textures"]["e"];
+    EXPECT_EQ(sky["cube"].value_or(std::string()), "textures/sky.dds");
+}
+
 TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {
     TempFolder folder;
     folder.write("secret/id_rsa.png", "private");
