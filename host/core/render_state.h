@@ -16,6 +16,23 @@ struct BlendState {
     bool operator==(const BlendState&) const = default;
 };
 
+
+// The v1 blend shorthands spelt out as GL factors: the one expansion the descriptor (a plugin's
+// .blend) and the pass table (blend = "alpha") share.
+inline BlendState blend_state_of(tam_blend blend) {
+    BlendState s;
+    switch (blend) {
+        case TAM_BLEND_ALPHA: s = {true, TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD,
+                                   TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD}; break;
+        case TAM_BLEND_ADDITIVE: s = {true, TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD,
+                                      TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD}; break;
+        case TAM_BLEND_MULTIPLY: s = {true, TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD,
+                                      TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD}; break;
+        default: break;
+    }
+    return s;
+}
+
 struct DepthState {
     bool test = true;
     tam_compare func = TAM_COMPARE_LESS;  // as for standard depth; reversed depth mirrors it

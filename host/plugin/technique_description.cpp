@@ -134,19 +134,6 @@ Status pass_state(const tam_pass_desc& p, uint32_t i, const Validator& v, PassDe
 
 }  // namespace
 
-BlendState blend_state_of(tam_blend blend) {
-    BlendState s;
-    switch (blend) {
-        case TAM_BLEND_ALPHA: s = {true, TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD,
-                                   TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD}; break;
-        case TAM_BLEND_ADDITIVE: s = {true, TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD,
-                                      TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD}; break;
-        case TAM_BLEND_MULTIPLY: s = {true, TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD,
-                                      TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD}; break;
-        default: break;
-    }
-    return s;
-}
 
 DepthState depth_state_of(tam_depth depth) {
     switch (depth) {

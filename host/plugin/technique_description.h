@@ -37,8 +37,6 @@ struct PassDescription {
     tam_geometry geometry = TAM_GEOMETRY_MESH;
 };
 
-// The v1 shorthands in GL terms: what TAM_BLEND_ALPHA or TAM_DEPTH_TEST_ONLY mean.
-BlendState blend_state_of(tam_blend blend);
 DepthState depth_state_of(tam_depth depth);
 
 struct UniformDescription {

@@ -226,17 +226,7 @@ std::optional<BlendState> read_blend(NodeReader& r, const toml::node& node) {
                                                                 {"additive", TAM_BLEND_ADDITIVE},
                                                                 {"multiply", TAM_BLEND_MULTIPLY}});
         if (!preset) return std::nullopt;
-        BlendState s;
-        switch (*preset) {  // the v1 shorthands, spelt out (as technique_description expands them)
-            case TAM_BLEND_ALPHA: s = {true, TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD,
-                                       TAM_FACTOR_SRC_ALPHA, TAM_FACTOR_ONE_MINUS_SRC_ALPHA, TAM_OP_ADD}; break;
-            case TAM_BLEND_ADDITIVE: s = {true, TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD,
-                                          TAM_FACTOR_ONE, TAM_FACTOR_ONE, TAM_OP_ADD}; break;
-            case TAM_BLEND_MULTIPLY: s = {true, TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD,
-                                          TAM_FACTOR_DST_COLOR, TAM_FACTOR_ZERO, TAM_OP_ADD}; break;
-            default: break;
-        }
-        return s;
+        return blend_state_of(*preset);
     }
     const auto* t = node.as_table();
     if (!t) {
