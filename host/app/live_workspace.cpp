@@ -392,7 +392,7 @@ bool LiveWorkspace::rebuild(std::size_t i) {
     // A copy: the technique being replaced owns the entry.
     const TechniqueDesc entry = m_renderer->technique(i).plan().entry;
     bool built = false;
-    auto plan = plan_technique(entry, *m_plugins, m_library);
+    auto plan = plan_technique(entry, m_renderer->workspace(), *m_plugins, m_library);
     if (!plan) {
         report(plan.error());
     } else {

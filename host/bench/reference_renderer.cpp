@@ -1,4 +1,5 @@
 // [SECTION] The context the plugin's reference shading calls back into
+// [SECTION] What the reference models
 // [SECTION] The ray-cast loop
 #include "bench/reference_renderer.h"
 
@@ -9,7 +10,8 @@
 
 #include "reference/gl_sampling.h"
 #include "reference/surface_intersection.h"
-#include "render/technique_renderer.h"
+#include "render/technique_plan.h"
+#include "render/texture_library.h"
 #include "scene/frame_matrices.h"
 #include "scene/procedural_environment.h"
 
@@ -71,6 +73,38 @@ void copy3(const glm::dvec3& v, double out[3]) {
     out[2] = v.z;
 }
 
+// [SECTION] What the reference models
+
+// The reference is one pass of filled triangles into the whole frame, each pixel the nearest
+// surface the pass's culling keeps, nothing blended or masked. It reads that state from the
+// plan (culling and winding choose which surface is nearest) and refuses a technique whose
+// passes say anything else, rather than score it against a different picture.
+Expected<FaceCull> modelled_culling(const TechniquePlan& plan) {
+    const auto refuse = [&](const std::string& why) -> Expected<FaceCull> {
+        return Diagnostic::error(plan.source_file(), 0, 0,
+                                 "technique '" + plan.entry.name + "' has no reference for its passes: " + why +
+                                     " (the reference models one opaque, filled pass into the frame)");
+    };
+    if (plan.passes.size() != 1) return refuse(std::to_string(plan.passes.size()) + " passes");
+    const PassPlan& only = plan.passes[0];
+    const PassDescription& pass = only.pass;
+    const std::string named = "pass '" + pass.name + "' ";
+    if (!pass.target.empty()) return refuse(named + "draws into render target '" + pass.target + "'");
+    if (pass.blend.enabled) return refuse(named + "blends");
+    if (pass.polygon == TAM_POLYGON_LINE || pass.polygon == TAM_POLYGON_POINT)
+        return refuse(named + "draws " + (pass.polygon == TAM_POLYGON_LINE ? "lines" : "points"));
+    if (!pass.depth.test || !pass.depth.write ||
+        (pass.depth.func != TAM_COMPARE_LESS && pass.depth.func != TAM_COMPARE_LEQUAL))
+        return refuse(named + "does not keep the nearest surface (depth test less or lequal, written)");
+    if (pass.color_mask != std::array<bool, 4>{true, true, true, true}) return refuse(named + "masks colour channels");
+    if (pass.viewport) return refuse(named + "draws into a viewport of the frame");
+    if (pass.geometry != TAM_GEOMETRY_MESH || only.mesh) return refuse(named + "draws geometry other than the scene's mesh");
+    if (pass.cull == TAM_CULL_NONE) return FaceCull::none;
+    // Clockwise winding makes GL's front faces the ones the mesh calls back faces.
+    const bool cull_front = pass.cull == TAM_CULL_FRONT;
+    return cull_front != (pass.front_face == TAM_FRONT_CW) ? FaceCull::front : FaceCull::back;
+}
+
 }  // namespace
 
 // [SECTION] The ray-cast loop
@@ -82,19 +116,23 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
         return Diagnostic::error(plan.source_file(), 0, 0,
                                  "technique '" + plan.entry.name + "' has no reference shading" +
                                      (plan.plugin ? " (plugin '" + plan.plugin->name() + "')" : " (no plugin)"));
+    const auto cull = modelled_culling(plan);
+    if (!cull) return cull.error();
     tam_reference_context ctx;
     ctx.plan = &plan;
+    // The images the plan resolved for the pass: the same files, decoding and wrap GL samples.
     for (const auto& texture : plan.description.textures) {
-        auto binding = resolve_sampler_binding(plan, texture.sampler, workspace);
-        if (!binding || binding->source.is_cube()) continue;  // environments are evaluated exactly
-        auto image = load_image_source(binding->source);
+        const SamplerSource* source = plan.passes[0].sampler(texture.sampler);
+        if (!source || source->kind != SamplerSource::Kind::image || source->image.is_cube())
+            continue;  // environments are evaluated exactly
+        auto image = load_image_source(source->image);
         if (!image) return image.error();
         tam_reference_context::Texture t;
         t.width = image->width;
         t.height = image->height;
         t.filter = SampleFilter::bilinear;  // the pixel's area is integrated by supersampling
         t.texture = std::make_unique<ReferenceTexture2D>(*image, false);
-        t.wrap = wrap_of(binding->sampler.wrap);
+        t.wrap = wrap_of(source->state.wrap);
         ctx.textures.emplace(texture.sampler, std::move(t));
     }
     static const tam_reference_api api{sizeof(tam_reference_api), &sample_2d, &environment, &uniform};
@@ -122,7 +160,7 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
     frame.coverage.assign(frame.color.size(), 0);
     const auto hit_at = [&](double px, double py) {
         return intersect_surface(workspace.scene.mesh, m.model,
-                                 camera_ray_at(m.view, m.projection, {px, py}, width, height));
+                                 camera_ray_at(m.view, m.projection, {px, py}, width, height), *cull);
     };
     const auto fill = [&](const SurfaceHit& hit) {
         copy3(hit.position, sample.position);

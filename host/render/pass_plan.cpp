@@ -3,6 +3,7 @@
 #include "render/pass_plan.h"
 
 #include "render/technique_plan.h"
+#include "scene/frame_matrices.h"
 
 namespace tamarin {
 
@@ -61,6 +62,96 @@ void apply(const PassEntry& e, PassDescription& p) {
     if (e.viewport) p.viewport = e.viewport;
     if (e.geometry) p.geometry = e.geometry->value.kind;
 }
+
+const TextureBinding* find_texture_binding(const TechniqueDesc& entry, const std::string& sampler) {
+    for (const auto& t : entry.textures)
+        if (t.sampler == sampler) return &t;
+    return nullptr;
+}
+
+tam_filter to_tam(TextureFilter f) {
+    switch (f) {
+        case TextureFilter::nearest: return TAM_FILTER_NEAREST;
+        case TextureFilter::bilinear: return TAM_FILTER_BILINEAR;
+        case TextureFilter::trilinear: return TAM_FILTER_TRILINEAR;
+        case TextureFilter::anisotropic: return TAM_FILTER_ANISOTROPIC;
+    }
+    return TAM_FILTER_TRILINEAR;
+}
+
+tam_wrap to_tam(TextureWrap w) {
+    switch (w) {
+        case TextureWrap::repeat: return TAM_WRAP_REPEAT;
+        case TextureWrap::clamp: return TAM_WRAP_CLAMP;
+        case TextureWrap::mirror: return TAM_WRAP_MIRROR;
+    }
+    return TAM_WRAP_REPEAT;
+}
+
+// The image an image-kind sampler reads: the workspace's binding, else the plugin's default,
+// with the plugin's slot supplying what the binding leaves unsaid.
+void resolve_image(const TechniqueDesc& entry, const TechniqueDescription& description, const std::string& sampler,
+                   ColorMode color, const Workspace& workspace, SamplerSource& out) {
+    const TextureDescription* declared = description.find_texture(sampler);
+    const TextureBinding* bound = find_texture_binding(entry, sampler);
+    if (!bound && !(declared && !declared->default_image.empty())) return;  // not planned as an image
+    TextureSource& source = out.image;
+    const std::string generator =
+        bound ? bound->generator : declared->default_image.substr(std::string("generate:").size());
+    if (bound) {
+        if (bound->file) source.file = *bound->file;
+        source.faces = bound->cube_faces;
+        if (bound->cube_file) source.cube_file = *bound->cube_file;
+        source.flip_y = bound->flip_y;
+        if (bound->cross) source.cross = *bound->cross;
+        if (bound->equirect) source.equirect = *bound->equirect;
+        source.size = bound->generator_size;
+        source.cells = bound->generator_cells;
+        if (bound->face_size > 0) source.face_size = bound->face_size;
+        source.layout = bound->layout;
+        // Data (normal, height, mask) is linear unless the workspace says otherwise; colour is
+        // what the file says, else sRGB.
+        if (bound->color) source.encoding = *bound->color == TextureColor::linear ? ColorEncoding::linear : ColorEncoding::srgb;
+        else if (bound->data != TextureData::color) source.encoding = ColorEncoding::linear;
+        source.normal_map = bound->data == TextureData::normal;
+    }
+    // A plugin's slot that declares data (and that the workspace leaves as colour) is linear too.
+    if (declared && declared->data != TAM_DATA_COLOR && !(bound && (bound->color || bound->data != TextureData::color))) {
+        source.encoding = ColorEncoding::linear;
+        source.normal_map = declared->data == TAM_DATA_NORMAL;
+    }
+    if (declared && !bound) source.flip_y = declared->flip_y;
+    source.roots = workspace.read_roots();
+    // Legacy colour samples texels as stored, unless the workspace names the encoding.
+    if (color == ColorMode::legacy && !(bound && bound->color)) {
+        source.encoding = ColorEncoding::linear;
+        source.display_referred = true;
+    }
+    const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cube_file.empty() || !source.cross.empty() ||
+                           !source.equirect.empty();
+    source.generator = from_file ? "" : generator;
+    if (source.generator == "environment" && source.layout.empty())
+        source.layout = declared && declared->kind == TAM_TEXTURE_CUBE ? "cube" : "sphere";
+    // A sphere map is the environment seen by this camera: eye space → world is the inverse
+    // (transpose) of the view's rotation.
+    source.eye_to_world = glm::transpose(glm::dmat3(view_matrix(workspace.scene.camera)));
+    if (declared) {
+        out.state.filter = declared->filter;
+        out.state.wrap = declared->wrap;
+        out.state.wrap_t = declared->wrap_t;
+        out.state.wrap_r = declared->wrap_r;
+        out.state.lod_bias = declared->lod_bias;
+        out.state.anisotropy = declared->anisotropy;
+    }
+    if (bound && bound->filter) out.state.filter = to_tam(*bound->filter);
+    // One mode for s sets t and r too, as `wrap = "clamp"` reads.
+    if (bound && bound->wrap) out.state.wrap = out.state.wrap_t = out.state.wrap_r = to_tam(*bound->wrap);
+    if (bound && bound->wrap_t) out.state.wrap_t = out.state.wrap_r = to_tam(*bound->wrap_t);
+    if (bound && bound->wrap_r) out.state.wrap_r = to_tam(*bound->wrap_r);
+    if (bound && bound->lod_bias) out.state.lod_bias = static_cast<float>(*bound->lod_bias);
+    if (bound && bound->anisotropy) out.state.anisotropy = *bound->anisotropy;
+}
+
 
 }  // namespace
 
@@ -166,7 +257,8 @@ Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::strin
 // [SECTION] Sampler sources and target checks
 
 Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescription& description,
-                            const LaidPasses& laid, std::vector<PassPlan>& passes) {
+                            const LaidPasses& laid, ColorMode color, const Workspace& workspace,
+                            std::vector<PassPlan>& passes) {
     for (std::size_t i = 0; i < passes.size(); ++i) {
         PassPlan& pass = passes[i];
         // The plugin's slots first, then the workspace's images, then this pass's own
@@ -183,7 +275,10 @@ Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescripti
             }
             pass.samplers[t.sampler] = source;
         }
-        for (const auto& binding : entry.textures) pass.samplers[binding.sampler] = SamplerSource{SamplerSource::Kind::image, "", 0, binding.where};
+        for (const auto& binding : entry.textures) {
+            SamplerSource& source = pass.samplers[binding.sampler] = SamplerSource{};
+            source.where = binding.where;
+        }
         if (const PassEntry* e = laid.entries[i])
             for (const auto& [sampler, reference] : e->samplers) {
                 const auto [name, attachment] = split_target_reference(reference.value);
@@ -199,8 +294,14 @@ Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescripti
                     return at(reference.where, "pass '" + pass.pass.name + "' samples render target '" + name +
                                                    "' (sampler '" + sampler + "') while drawing into it; draw into "
                                                    "another target, or sample it in a later pass");
-                pass.samplers[sampler] = SamplerSource{SamplerSource::Kind::target, name, attachment, reference.where};
+                SamplerSource& source = pass.samplers[sampler] = SamplerSource{};
+                source.kind = SamplerSource::Kind::target;
+                source.target = name;
+                source.attachment = attachment;
+                source.where = reference.where;
             }
+        for (auto& [sampler, source] : pass.samplers)
+            if (source.kind == SamplerSource::Kind::image) resolve_image(entry, description, sampler, color, workspace, source);
     }
     return ok_status();
 }

@@ -25,8 +25,11 @@ Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::strin
                                     TechniqueDescription& description);
 
 // Decides each pass's sampler sources and checks targets: a pass reading the target it draws
-// into, a target that does not exist (with the nearest name), an attachment it lacks.
+// into, a target that does not exist (with the nearest name), an attachment it lacks. An image
+// source is resolved in full: file or generator, colour decoding (`color` decides how legacy
+// techniques sample), filter and wrap.
 Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescription& description,
-                            const LaidPasses& laid, std::vector<PassPlan>& passes);
+                            const LaidPasses& laid, ColorMode color, const Workspace& workspace,
+                            std::vector<PassPlan>& passes);
 
 }  // namespace tamarin

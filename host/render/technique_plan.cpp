@@ -116,8 +116,8 @@ Expected<std::shared_ptr<const Mesh>> pass_mesh(const PassEntry& e) {
 
 }  // namespace
 
-Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistry& plugins,
-                                       const ShaderLibrary& library) {
+Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspace& workspace,
+                                       PluginRegistry& plugins, const ShaderLibrary& library) {
     TechniquePlan plan;
     plan.entry = entry;
     if (!entry.plugin.empty()) {
@@ -214,8 +214,6 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
                 return s.error();
         plan.passes.push_back(std::move(pass_plan));
     }
-    if (auto s = plan_sampler_sources(entry, plan.description, *laid, plan.passes); !s) return s.error();
-
     // Legacy GLSL was written for a plain framebuffer: the stored byte is what the shader
     // wrote. Shaders of GLSL 1.20 or older, or of the compatibility profile, get that unless
     // the manifest says otherwise.
@@ -227,6 +225,8 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistr
             for (const auto* source : {&pass.vertex, &pass.fragment})
                 if (source->version <= 120 || source->compatibility) plan.color = ColorMode::legacy;
     }
+    if (auto s = plan_sampler_sources(entry, plan.description, *laid, plan.color, workspace, plan.passes); !s)
+        return s.error();
     return plan;
 }
 

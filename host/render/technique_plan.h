@@ -13,6 +13,7 @@
 #include "gl/shader_source.h"
 #include "plugin/plugin_registry.h"
 #include "scene/mesh.h"
+#include "render/texture_source.h"
 #include "render/uniform_plan.h"
 #include "workspace/workspace.h"
 
@@ -26,14 +27,16 @@ struct ShaderLibrary {
 
 // Where one sampler of one pass reads its texels, decided before any GL: a render target of
 // the technique (and which colour attachment), or an image (a workspace binding or the
-// plugin's default; TextureSource is resolved from it when the texture is uploaded). A sampler
-// with no entry here has no source: the renderer refuses it if the pass's program reads it.
+// plugin's default) with its decoding, filter and wrap resolved. A sampler with no entry here
+// has no source: the renderer refuses it if the pass's program reads it.
 struct SamplerSource {
     enum class Kind { image, target };
     Kind kind = Kind::image;
     std::string target;           // Kind::target
     uint32_t attachment = 0;
     SourceLocation where;         // the manifest entry that chose it; empty = the plugin
+    TextureSource image;          // Kind::image: the pixels and how they are decoded
+    SamplerState state;           // Kind::image: filter, wrap, LOD bias, anisotropy
 };
 
 struct PassPlan {
@@ -67,8 +70,10 @@ struct TechniquePlan {
     std::string source_file() const;
 };
 
-Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, PluginRegistry& plugins,
-                                       const ShaderLibrary& library);
+// `workspace` gives what an image source depends on beyond the entry: the folders files may be
+// read from, and the camera a generated sphere map is made for.
+Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspace& workspace,
+                                       PluginRegistry& plugins, const ShaderLibrary& library);
 
 // How diagnostics name a file: relative to the working folder when inside it, else absolute.
 std::string display_path(const std::filesystem::path& file);

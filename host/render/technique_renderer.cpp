@@ -81,31 +81,6 @@ const SemanticBinding* find_semantic(const TechniqueDesc& entry, const std::stri
     return nullptr;
 }
 
-const TextureBinding* find_texture_binding(const TechniqueDesc& entry, const std::string& sampler) {
-    for (const auto& t : entry.textures)
-        if (t.sampler == sampler) return &t;
-    return nullptr;
-}
-
-tam_filter to_tam(TextureFilter f) {
-    switch (f) {
-        case TextureFilter::nearest: return TAM_FILTER_NEAREST;
-        case TextureFilter::bilinear: return TAM_FILTER_BILINEAR;
-        case TextureFilter::trilinear: return TAM_FILTER_TRILINEAR;
-        case TextureFilter::anisotropic: return TAM_FILTER_ANISOTROPIC;
-    }
-    return TAM_FILTER_TRILINEAR;
-}
-
-tam_wrap to_tam(TextureWrap w) {
-    switch (w) {
-        case TextureWrap::repeat: return TAM_WRAP_REPEAT;
-        case TextureWrap::clamp: return TAM_WRAP_CLAMP;
-        case TextureWrap::mirror: return TAM_WRAP_MIRROR;
-    }
-    return TAM_WRAP_REPEAT;
-}
-
 Diagnostic at(const SourceLocation& where, std::string message) {
     return Diagnostic::error(where.file, where.line, where.column, std::move(message));
 }
@@ -270,70 +245,6 @@ glm::dmat4 cube_face_view(int face, const glm::dvec3& center) {
 
 }  // namespace
 
-std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan, const std::string& sampler,
-                                                      const Workspace& workspace) {
-    const TextureDescription* declared = plan.description.find_texture(sampler);
-    const TextureBinding* bound = find_texture_binding(plan.entry, sampler);
-    if (!bound && !(declared && !declared->default_image.empty())) return std::nullopt;
-    SamplerBinding out;
-    TextureSource& source = out.source;
-    const std::string generator =
-        bound ? bound->generator : declared->default_image.substr(std::string("generate:").size());
-    if (bound) {
-        if (bound->file) source.file = *bound->file;
-        source.faces = bound->cube_faces;
-        if (bound->cube_file) source.cube_file = *bound->cube_file;
-        source.flip_y = bound->flip_y;
-        if (bound->cross) source.cross = *bound->cross;
-        if (bound->equirect) source.equirect = *bound->equirect;
-        source.size = bound->generator_size;
-        source.cells = bound->generator_cells;
-        if (bound->face_size > 0) source.face_size = bound->face_size;
-        source.layout = bound->layout;
-        // Data (normal, height, mask) is linear unless the workspace says otherwise; colour is
-        // what the file says, else sRGB.
-        if (bound->color) source.encoding = *bound->color == TextureColor::linear ? ColorEncoding::linear : ColorEncoding::srgb;
-        else if (bound->data != TextureData::color) source.encoding = ColorEncoding::linear;
-        source.normal_map = bound->data == TextureData::normal;
-    }
-    // A plugin's slot that declares data (and that the workspace leaves as colour) is linear too.
-    if (declared && declared->data != TAM_DATA_COLOR && !(bound && (bound->color || bound->data != TextureData::color))) {
-        source.encoding = ColorEncoding::linear;
-        source.normal_map = declared->data == TAM_DATA_NORMAL;
-    }
-    if (declared && !bound) source.flip_y = declared->flip_y;
-    source.roots = workspace.read_roots();
-    // Legacy colour samples texels as stored, unless the workspace names the encoding.
-    if (plan.color == ColorMode::legacy && !(bound && bound->color)) {
-        source.encoding = ColorEncoding::linear;
-        source.display_referred = true;
-    }
-    const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cube_file.empty() || !source.cross.empty() ||
-                           !source.equirect.empty();
-    source.generator = from_file ? "" : generator;
-    if (source.generator == "environment" && source.layout.empty())
-        source.layout = declared && declared->kind == TAM_TEXTURE_CUBE ? "cube" : "sphere";
-    // A sphere map is the environment seen by this camera: eye space → world is the inverse
-    // (transpose) of the view's rotation.
-    source.eye_to_world = glm::transpose(glm::dmat3(view_matrix(workspace.scene.camera)));
-    if (declared) {
-        out.sampler.filter = declared->filter;
-        out.sampler.wrap = declared->wrap;
-        out.sampler.wrap_t = declared->wrap_t;
-        out.sampler.wrap_r = declared->wrap_r;
-        out.sampler.lod_bias = declared->lod_bias;
-        out.sampler.anisotropy = declared->anisotropy;
-    }
-    if (bound && bound->filter) out.sampler.filter = to_tam(*bound->filter);
-    // One mode for s sets t and r too, as `wrap = "clamp"` reads.
-    if (bound && bound->wrap) out.sampler.wrap = out.sampler.wrap_t = out.sampler.wrap_r = to_tam(*bound->wrap);
-    if (bound && bound->wrap_t) out.sampler.wrap_t = out.sampler.wrap_r = to_tam(*bound->wrap_t);
-    if (bound && bound->wrap_r) out.sampler.wrap_r = to_tam(*bound->wrap_r);
-    if (bound && bound->lod_bias) out.sampler.lod_bias = static_cast<float>(*bound->lod_bias);
-    if (bound && bound->anisotropy) out.sampler.anisotropy = *bound->anisotropy;
-    return out;
-}
-
 std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                                                              const Workspace& workspace,
                                                              SharedResources shared,
@@ -442,12 +353,9 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                         const bool by_base = element == 0 && !pass_plan.sampler(indexed);
                         if (!by_base) sampler_name = indexed;
                     }
-                    const TextureBinding* bound = find_texture_binding(p.entry, sampler_name);
                     const bool cube_sampler = gl::is_cube_sampler_type(active.type);
                     const SamplerSource* planned = pass_plan.sampler(sampler_name);
-                    const SourceLocation where = planned && !planned->where.file.empty() ? planned->where
-                                                 : bound                                 ? bound->where
-                                                                                         : p.entry.where;
+                    const SourceLocation where = planned && !planned->where.file.empty() ? planned->where : p.entry.where;
                     GLuint texture = 0;
                     std::shared_ptr<const gl::Texture> keep_alive;
                     std::string what;
@@ -479,8 +387,8 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                             continue;
                         }
                         texture = target->colors[planned->attachment].name();
-                    } else if (auto binding = resolve_sampler_binding(p, sampler_name, workspace)) {
-                        const TextureSource& source = binding->source;
+                    } else {
+                        const TextureSource& source = planned->image;
                         what = source.describe();
                         if (source.is_cube() != cube_sampler) {
                             report.add(at(where, "sampler '" + sampler_name + "' is a " +
@@ -494,7 +402,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                             ok = false;
                             continue;
                         }
-                        auto bound_texture = shared.textures.get(source, binding->sampler);
+                        auto bound_texture = shared.textures.get(source, planned->state);
                         if (!bound_texture) {
                             report.add(at(where, "texture '" + sampler_name + "': " +
                                                      format_diagnostic(bound_texture.error())));
@@ -503,11 +411,6 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                         }
                         texture = bound_texture->name();
                         keep_alive = bound_texture->texture;
-                    } else {
-                        report.add(at(where, "sampler '" + sampler_name + "' of pass '" + pass->desc.name + "' (" +
-                                                 pass->display + ") has no image: bind one in [technique.textures]"));
-                        ok = false;
-                        continue;
                     }
                     pass->samplers.push_back({sampler_name, sampler_location, texture, next_unit, keep_alive});
                     glProgramUniform1i(pass->program.name(), sampler_location, next_unit);

@@ -24,15 +24,6 @@ struct FrameInfo {
     double time_delta = 0.0;
 };
 
-// The image a sampler reads, as the workspace binds it or the plugin defaults it, with its
-// filter and wrap. nullopt when neither gives one (render targets are not images).
-struct SamplerBinding {
-    TextureSource source;
-    SamplerState sampler;
-};
-std::optional<SamplerBinding> resolve_sampler_binding(const TechniquePlan& plan, const std::string& sampler,
-                                                      const Workspace& workspace);
-
 // What every technique of a workspace shares.
 struct SharedResources {
     const GpuMesh& mesh;        // the scene's mesh

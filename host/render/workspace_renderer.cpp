@@ -20,10 +20,31 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
                                        const ShaderLibrary& library, const std::string& only,
                                        std::vector<TechniqueFailure>* failed) {
     WorkspacePlan plan;
+    // The mesh first, before any GL (a bad model fails the plan with the file named), and the
+    // camera framed on it: the techniques' image sources are planned for the camera frames use.
+    if (workspace.scene.mesh.file) {
+        auto model = import_model(workspace.scene.mesh);
+        if (!model) {
+            Diagnostic d = model.error();
+            const SourceLocation& at = workspace.scene.mesh.where;
+            if (!at.file.empty()) d.message += " (named at " + at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ")";
+            return d;
+        }
+        plan.mesh = std::move(model->mesh);
+        plan.notes = std::move(model->notes);
+    } else {
+        plan.mesh = build_mesh(workspace.scene.mesh);
+    }
+    if (workspace.scene.camera.frame) {
+        const BoundingSphere bounds = bounding_sphere(plan.mesh);
+        const double aspect = static_cast<double>(workspace.replay.width) / workspace.replay.height;
+        workspace.scene.camera = framed_camera(workspace.scene.camera, workspace.scene.transform, bounds.centre,
+                                               bounds.radius > 0.0 ? bounds.radius : 1.0, aspect);
+    }
     std::optional<Diagnostic> first_error;
     for (const auto& entry : workspace.techniques) {
         if (!only.empty() && entry.name != only) continue;
-        auto technique = plan_technique(entry, plugins, library);
+        auto technique = plan_technique(entry, workspace, plugins, library);
         if (!technique) {
             if (!failed) return technique.error();
             if (!first_error) first_error = technique.error();
@@ -45,26 +66,6 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
                                  "no technique named '" + only + "'" +
                                      (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
                                      " (techniques: " + list + ")");
-    }
-    // The mesh is read here, before any GL: a bad model fails the plan with the file named.
-    if (workspace.scene.mesh.file) {
-        auto model = import_model(workspace.scene.mesh);
-        if (!model) {
-            Diagnostic d = model.error();
-            const SourceLocation& at = workspace.scene.mesh.where;
-            if (!at.file.empty()) d.message += " (named at " + at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ")";
-            return d;
-        }
-        plan.mesh = std::move(model->mesh);
-        plan.notes = std::move(model->notes);
-    } else {
-        plan.mesh = build_mesh(workspace.scene.mesh);
-    }
-    if (workspace.scene.camera.frame) {
-        const BoundingSphere bounds = bounding_sphere(plan.mesh);
-        const double aspect = static_cast<double>(workspace.replay.width) / workspace.replay.height;
-        workspace.scene.camera = framed_camera(workspace.scene.camera, workspace.scene.transform, bounds.centre,
-                                               bounds.radius > 0.0 ? bounds.radius : 1.0, aspect);
     }
     check_light_placement(workspace.scene, plan.notes);
     plan.workspace = std::move(workspace);

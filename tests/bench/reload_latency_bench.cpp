@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
                 save(shader, original + "\n// floor " + nonce + " " + std::to_string(++counter) + "\n", Style::close_after_write);
                 const TechniqueDesc entry = live->renderer().technique(i).plan().entry;
                 const auto start = Clock::now();
-                auto plan = plan_technique(entry, live->plugins(), live->library());
+                auto plan = plan_technique(entry, live->renderer().workspace(), live->plugins(), live->library());
                 Diagnostics report;
                 if (!plan || !live->renderer().replace_technique(i, std::move(*plan), report)) return 2;
                 if (!live->renderer().render_image(i, FrameInfo{})) return 2;

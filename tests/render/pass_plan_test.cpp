@@ -20,7 +20,7 @@ protected:
         auto workspace = load_workspace(m_folder.path());
         EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
         if (!workspace) return workspace.error();
-        return plan_technique(workspace->techniques[0], m_plugins, ShaderLibrary::default_library());
+        return plan_technique(workspace->techniques[0], *workspace, m_plugins, ShaderLibrary::default_library());
     }
     static std::string error_at(const Expected<TechniquePlan>& result, int line, int column) {
         if (result.ok()) return "no error";
@@ -109,6 +109,39 @@ TEST_F(PassPlanTest, LegacyGlslDefaultsToLegacyColourUnlessTheManifestSays) {
     p = plan("color = \"linear\"\n[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"old.frag\"\n");
     ASSERT_TRUE(p.ok());
     EXPECT_EQ(p->color, ColorMode::linear);
+}
+
+// An image sampler's source is resolved in full by the plan: generator or file, decoding,
+// filter, wrap, LOD bias; and legacy colour samples texels as stored. No GL is involved.
+TEST_F(PassPlanTest, ImageSourcesAreResolvedInThePlan) {
+    const std::string textures =
+        "textures = { u_tex = { generate = \"checker\", size = 64, cells = 4, filter = \"nearest\", "
+        "wrap = [\"clamp\", \"mirror\"], lod_bias = 0.5 }, u_normals = { generate = \"gradient\", data = \"normal\" } }\n";
+    auto p = plan(textures + k_pass);
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    const SamplerSource* tex = p->passes[0].sampler("u_tex");
+    ASSERT_NE(tex, nullptr);
+    EXPECT_EQ(tex->kind, SamplerSource::Kind::image);
+    EXPECT_EQ(tex->where.line, 3);  // the [[technique]] line's textures entry
+    EXPECT_EQ(tex->image.generator, "checker");
+    EXPECT_EQ(tex->image.size, 64);
+    EXPECT_EQ(tex->image.cells, 4);
+    EXPECT_FALSE(tex->image.encoding.has_value());  // colour: what the image says, else sRGB
+    EXPECT_FALSE(tex->image.display_referred);
+    EXPECT_EQ(tex->state.filter, TAM_FILTER_NEAREST);
+    EXPECT_EQ(tex->state.wrap, TAM_WRAP_CLAMP);
+    EXPECT_EQ(tex->state.wrap_t, TAM_WRAP_MIRROR);
+    EXPECT_FLOAT_EQ(tex->state.lod_bias, 0.5f);
+    const SamplerSource* normals = p->passes[0].sampler("u_normals");
+    ASSERT_NE(normals, nullptr);
+    EXPECT_EQ(normals->image.encoding, ColorEncoding::linear);  // data is never decoded from sRGB
+    EXPECT_TRUE(normals->image.normal_map);
+
+    p = plan(textures + "[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"old.frag\"\n");
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    ASSERT_NE(p->passes[0].sampler("u_tex"), nullptr);
+    EXPECT_EQ(p->passes[0].sampler("u_tex")->image.encoding, ColorEncoding::linear);  // legacy: as stored
+    EXPECT_TRUE(p->passes[0].sampler("u_tex")->image.display_referred);
 }
 
 }  // namespace
