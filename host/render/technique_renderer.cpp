@@ -616,14 +616,16 @@ void restore_default_state() {
     glEnable(GL_FRAMEBUFFER_SRGB);
 }
 
-// GL's projection maps eye depth to z/w in [−1, 1]. For the GPU the host uses [0, 1] depth
-// (glClipControl), and with `depth = "reversed"` reverses it: near → 1, far → 0. With a float
-// depth buffer that spends its exponent range where perspective compresses depth, so precision
-// stays nearly uniform from 1e-4 to 1e6. The remap is applied in double, before the one
-// conversion.
+// GL's projection maps eye depth to z/w in [−1, 1], and a plain context keeps it: window depth
+// is (z/w + 1) / 2, which shaders with their own clip coordinates, gl_FragCoord.z and
+// depth-reading effects rely on. Only `depth = "reversed"` changes it, to [0, 1] depth
+// (glClipControl) with near → 1 and far → 0: with a float depth buffer that spends its exponent
+// range where perspective compresses depth, so precision stays nearly uniform from 1e-4 to 1e6.
+// The remap is applied in double, before the one conversion.
 void to_gpu_depth(FrameMatrices& m, bool reversed) {
+    if (!reversed) return;
     glm::dmat4 remap(1.0);
-    remap[2][2] = reversed ? -0.5 : 0.5;  // z' = ∓½ z + ½ w
+    remap[2][2] = -0.5;  // z' = −½ z + ½ w
     remap[3][2] = 0.5;
     m.projection = remap * m.projection;
     m.view_projection = remap * m.view_projection;
@@ -752,7 +754,7 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
     FrameMatrices matrices = compute_frame_matrices(m_workspace->scene, frame.time, aspect);
     to_gpu_depth(matrices, reversed);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
 
     for (auto& pass_ptr : m_passes) {
         Pass& pass = *pass_ptr;

@@ -220,5 +220,80 @@ TEST_F(PassTable, ASamplerNothingFeedsIsAnErrorNamingSamplerPassAndShader) {
         << errors;
 }
 
+// One pass over the fullscreen triangle, drawn by a shader that shrinks it into the frame: its
+// vertices land at window (48, 56), (112, 56) and (48, 88) of the 128² frame, at clip depth
+// u_z. The bottom edge runs along row 56, the long one is x-major.
+class PassStatePixels : public PassTable {
+protected:
+    Image draw(const std::string& pass_keys, const std::string& clear = "clear = { color = [0, 0, 0, 1], depth = 1.0 }\n") {
+        testing::TempFolder folder{"tamarin_pass_state_"};
+        folder.write("small.vert", "#version 450 core\nin vec3 a_position;\nuniform float u_z;\n"
+                                   "void main() { gl_Position = vec4(a_position.x * 0.25, a_position.y * 0.125, u_z, 1.0); }\n");
+        folder.write("white.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+        folder.write("workspace.toml", "[[technique]]\nname = \"state\"\ncolor = \"legacy\"\nuniforms = { u_z = 0.2 }\n"
+                                       "[[technique.pass]]\nvertex = \"small.vert\"\nfragment = \"white.frag\"\n"
+                                       "geometry = \"fullscreen\"\ncull = \"none\"\n" + clear + pass_keys);
+        auto workspace = load_workspace(folder.path());
+        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
+        return workspace ? render(*workspace, "state") : Image{};
+    }
+    // Window coordinates (row 0 at the bottom, as GL counts) into the top-first image.
+    static glm::ivec3 at(const Image& image, int x, int window_y) { return bytes(image, x, image.height - 1 - window_y); }
+    static int lit_in_column(const Image& image, int x) {
+        int lit = 0;
+        for (int y = 0; y < image.height; ++y) lit += bytes(image, x, y) != glm::ivec3(0);
+        return lit;
+    }
+    static int lit(const Image& image) {
+        int n = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) n += bytes(image, x, y) != glm::ivec3(0);
+        return n;
+    }
+};
+
+TEST_F(PassStatePixels, AColourMaskKeepsTheMaskedChannelsOfTheTarget) {
+    const Image all = draw("");
+    const Image masked = draw("color_mask = [true, false, true, true]\n");
+    ASSERT_FALSE(all.empty() || masked.empty());
+    EXPECT_EQ(at(all, 70, 60), glm::ivec3(255, 255, 255));     // inside the triangle
+    EXPECT_EQ(at(masked, 70, 60), glm::ivec3(255, 0, 255));    // green kept at its clear value
+    EXPECT_EQ(at(masked, 5, 5), glm::ivec3(0, 0, 0));          // outside: the clear
+}
+
+TEST_F(PassStatePixels, PointsAreDrawnAtTheirSizeCentredOnTheVertex) {
+    const Image one = draw("polygon = \"point\"\n");
+    const Image eight = draw("polygon = \"point\"\npoint_size = 8\n");
+    ASSERT_FALSE(one.empty() || eight.empty());
+    EXPECT_EQ(lit(one), 3);
+    // An 8-pixel point covers the pixels whose centres lie within 4 of its vertex.
+    EXPECT_EQ(lit(eight), 3 * 64);
+    int inside = 0;
+    for (const glm::ivec2 vertex : {glm::ivec2(48, 56), glm::ivec2(112, 56), glm::ivec2(48, 88)})
+        for (int y = vertex.y - 4; y < vertex.y + 4; ++y)
+            for (int x = vertex.x - 4; x < vertex.x + 4; ++x) inside += at(eight, x, y) == glm::ivec3(255);
+    EXPECT_EQ(inside, 3 * 64);
+}
+
+TEST_F(PassStatePixels, LinesAreDrawnAtTheirWidth) {
+    const Image thin = draw("polygon = \"line\"\n");
+    const Image wide = draw("polygon = \"line\"\nline_width = 5\n");
+    ASSERT_FALSE(thin.empty() || wide.empty());
+    // Column 80 crosses two x-major edges (rows 56 and 72): one pixel each thin, and five each
+    // wide (GL's wide x-major lines span `width` pixels in each column).
+    EXPECT_EQ(lit_in_column(thin, 80), 2);
+    EXPECT_EQ(lit_in_column(wide, 80), 10);
+}
+
+// GL's own depth convention, as a plain context has it: clip z 0.2 is window depth
+// (0.2 + 1) / 2 = 0.6, tested with "less" against the pass's clear depth.
+TEST_F(PassStatePixels, TheClearDepthIsWhatTheDepthTestComparesAgainst) {
+    const Image behind = draw("", "clear = { color = [0, 0, 0, 1], depth = 0.55 }\n");
+    const Image in_front = draw("", "clear = { color = [0, 0, 0, 1], depth = 0.65 }\n");
+    ASSERT_FALSE(behind.empty() || in_front.empty());
+    EXPECT_EQ(lit(behind), 0);
+    EXPECT_EQ(at(in_front, 70, 60), glm::ivec3(255));
+}
+
 }  // namespace
 }  // namespace tamarin

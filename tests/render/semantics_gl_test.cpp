@@ -113,11 +113,9 @@ glm::dmat4 test_model() {
     return glm::scale(m, k_scale);
 }
 glm::dmat4 test_view() { return glm::lookAt(k_eye, k_target, k_up); }
+// GL's own projection, depth to [−1, 1], as a plain context gives it (standard depth).
 glm::dmat4 test_projection() {
-    glm::dmat4 remap(1.0);
-    remap[2][2] = 0.5;
-    remap[3][2] = 0.5;
-    return remap * glm::perspective(glm::radians(k_fov), double(k_width) / k_height, k_near, k_far);
+    return glm::perspective(glm::radians(k_fov), double(k_width) / k_height, k_near, k_far);
 }
 
 struct Check {
