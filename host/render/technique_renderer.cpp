@@ -243,6 +243,167 @@ glm::dmat4 cube_face_view(int face, const glm::dvec3& center) {
     return view_matrix(camera);
 }
 
+
+using RenderTarget = TechniqueRenderer::RenderTarget;
+using Pass = TechniqueRenderer::Pass;
+
+// A render target as the plan describes it: its colour attachments (2D or cube, mip-mapped or
+// not), its depth, and one framebuffer per face.
+std::unique_ptr<RenderTarget> make_render_target(const RenderTargetDescription& desc, ColorMode mode,
+                                                 int frame_width, int frame_height) {
+    auto target = std::make_unique<RenderTarget>();
+    target->desc = desc;
+    std::tie(target->width, target->height) = desc.size_for(frame_width, frame_height);
+    const bool cube = desc.kind == TAM_TARGET_CUBE;
+    const int levels = desc.mipmapped
+                           ? std::bit_width(static_cast<unsigned>(std::max(target->width, target->height)))
+                           : 1;
+    for (uint32_t a = 0; a < desc.color_attachments; ++a) {
+        gl::Texture color = gl::Texture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+        glTextureStorage2D(color.name(), levels, target_format(desc.format, mode), target->width, target->height);
+        glTextureParameteri(color.name(), GL_TEXTURE_MIN_FILTER, desc.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTextureParameteri(color.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+            glTextureParameteri(color.name(), wrap, GL_CLAMP_TO_EDGE);
+        target->colors.push_back(std::move(color));
+    }
+    if (desc.depth) {
+        target->depth = gl::Renderbuffer::create();
+        glNamedRenderbufferStorage(target->depth.name(), GL_DEPTH_COMPONENT32F, target->width, target->height);
+    }
+    std::vector<GLenum> draw_buffers;
+    for (uint32_t a = 0; a < desc.color_attachments; ++a) draw_buffers.push_back(GL_COLOR_ATTACHMENT0 + a);
+    for (int face = 0; face < (cube ? 6 : 1); ++face) {
+        gl::Framebuffer fbo = gl::Framebuffer::create();
+        for (uint32_t a = 0; a < desc.color_attachments; ++a) {
+            const GLuint color = target->colors[a].name();
+            if (cube) glNamedFramebufferTextureLayer(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0, face);
+            else glNamedFramebufferTexture(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0);
+        }
+        glNamedFramebufferDrawBuffers(fbo.name(), static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
+        if (desc.depth)
+            glNamedFramebufferRenderbuffer(fbo.name(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth.name());
+        target->framebuffers.push_back(std::move(fbo));
+    }
+    return target;
+}
+
+// Binds one element of an active sampler to the source the plan chose for it, a render
+// target's attachment or an image from the library, on texture unit `unit`. False, with the
+// reason in `report`, when the plan has none (never left unbound: the unit would show whatever
+// another sampler put there) or the source does not fit what the program declares.
+bool bind_sampler(const gl::ActiveUniform& active, const std::string& sampler_name, GLint location, GLint unit,
+                  const TechniquePlan& plan, const PassPlan& pass_plan, Pass& pass,
+                  const std::vector<std::unique_ptr<RenderTarget>>& targets, TextureLibrary& textures,
+                  Diagnostics& report) {
+    const bool cube_sampler = gl::is_cube_sampler_type(active.type);
+    const SamplerSource* planned = pass_plan.sampler(sampler_name);
+    if (!planned) {
+        report.add(at(pass_plan.where.file.empty() ? plan.entry.where : pass_plan.where,
+                      "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' (" + pass.display +
+                          ") has no texture: no image or render target feeds it; bind one in [technique.textures], "
+                          "or samplers = { " + sampler_name + " = \"target\" } in the pass"));
+        return false;
+    }
+    const SourceLocation where = !planned->where.file.empty() ? planned->where : plan.entry.where;
+    GLuint texture = 0;
+    std::shared_ptr<const gl::Texture> keep_alive;
+    if (planned->kind == SamplerSource::Kind::target) {
+        const RenderTarget* target = nullptr;
+        for (const auto& t : targets)
+            if (t->desc.name == planned->target) target = t.get();
+        if (target == pass.target) {
+            report.add(at(where, "pass '" + pass.desc.name + "' samples render target '" + target->desc.name +
+                                     "' (sampler '" + sampler_name + "' in " + pass.display + ") while drawing into it"));
+            return false;
+        }
+        if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
+            report.add(at(where, "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' is a " +
+                                     gl::glsl_type_name(active.type) + " in " + pass.display + " but render target '" +
+                                     target->desc.name + "' is " + (cube_sampler ? "2D" : "a cube")));
+            return false;
+        }
+        texture = target->colors[planned->attachment].name();
+    } else {
+        const TextureSource& source = planned->image;
+        if (source.is_cube() != cube_sampler) {
+            report.add(at(where, "sampler '" + sampler_name + "' is a " + gl::glsl_type_name(active.type) + " in " +
+                                     pass.display + " but " + source.describe() + " is " +
+                                     (source.is_cube() ? "a cube map" : "a 2D image") +
+                                     (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
+                                                     "{ equirect = \"…\" } or { generate = \"environment\", "
+                                                     "layout = \"cube\" }"
+                                                   : "")));
+            return false;
+        }
+        auto bound = textures.get(source, planned->state);
+        if (!bound) {
+            report.add(at(where, "texture '" + sampler_name + "': " + format_diagnostic(bound.error())));
+            return false;
+        }
+        texture = bound->name();
+        keep_alive = bound->texture;
+    }
+    pass.samplers.push_back({sampler_name, location, texture, unit, keep_alive});
+    glProgramUniform1i(pass.program.name(), location, unit);
+    return true;
+}
+
+// What the plugin or the manifest declares that no pass's program uses: the plugin and its
+// shaders disagree, the shader changed, or a name is mistyped ("did you mean").
+void report_unused_declarations(const TechniquePlan& p, const std::vector<std::unique_ptr<Pass>>& passes,
+                                Diagnostics& report) {
+    const auto active_anywhere = [&](const std::string& name) {
+        for (const auto& pass : passes) {
+            if (pass->reflection.find_uniform(name)) return true;
+            // An element "Offset[2]" of an active array.
+            if (const std::size_t open = name.rfind('['); open != std::string::npos && name.back() == ']')
+                if (const auto* array = pass->reflection.find_uniform(name.substr(0, open)))
+                    if (std::atoi(name.c_str() + open + 1) < array->array_size) return true;
+        }
+        return false;
+    };
+    // "did you mean": the nearest name the programs do use, so a typo is named as one.
+    const auto nearest_active = [&](const std::string& name) {
+        std::vector<std::string> names;
+        for (const auto& pass : passes)
+            for (const auto& u : pass->reflection.uniforms)
+                if (!u.is_builtin()) names.push_back(u.name);
+        const std::string hint = nearest_word(name, names);
+        return hint.empty() ? std::string() : "; did you mean '" + hint + "'?";
+    };
+    // With the workspace's own shaders in place of the plugin's, unused declarations are
+    // expected (the thesis's GLSL 1.10 reads gl_ state instead), so they are only notes.
+    const bool overridden = p.entry.vertex || p.entry.fragment;
+    const Severity unused = overridden ? Severity::note : Severity::warning;
+    const std::string plugin_file = p.source_file();
+    const std::string plugin_name = p.plugin ? p.plugin->name() : "";
+    for (const auto& u : p.description.uniforms)
+        if (!active_anywhere(u.name))
+            report.add({unused, plugin_file, 0, 0,
+                        "plugin '" + plugin_name + "': declared uniform '" + u.name +
+                            "' is not active in any pass of technique '" + p.entry.name + "'"});
+    for (const auto& t : p.description.textures)
+        if (!active_anywhere(t.sampler))
+            report.add({unused, plugin_file, 0, 0,
+                        "plugin '" + plugin_name + "': declared texture '" + t.sampler +
+                            "' is not sampled by any pass of technique '" + p.entry.name + "'"});
+    for (const auto& u : p.entry.uniforms)
+        if (!active_anywhere(u.name))
+            report.add(Diagnostic::warning(u.where.file, u.where.line, u.where.column,
+                                           "uniform '" + u.name + "' is not active in any pass" +
+                                               nearest_active(u.name)));
+    for (const auto& s : p.entry.semantics)
+        if (!active_anywhere(s.uniform))
+            report.add(Diagnostic::warning(s.where.file, s.where.line, s.where.column,
+                                           "semantic '" + s.semantic + "' is bound to uniform '" + s.uniform +
+                                               "', which is not active in any pass" + nearest_active(s.uniform)));
+    for (const auto& t : p.entry.textures)
+        if (!active_anywhere(t.sampler))
+            report.add(Diagnostic::warning(t.where.file, t.where.line, t.where.column,
+                                           "sampler '" + t.sampler + "' is not active in any pass"));
+}
+
 }  // namespace
 
 std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
@@ -257,44 +418,8 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     bool ok = true;
     GLint next_unit = 0;
 
-    for (const auto& desc : p.description.render_targets) {
-        auto target = std::make_unique<RenderTarget>();
-        target->desc = desc;
-        std::tie(target->width, target->height) = desc.size_for(shared.frame_width, shared.frame_height);
-        const bool cube = desc.kind == TAM_TARGET_CUBE;
-        const int levels = desc.mipmapped
-                               ? std::bit_width(static_cast<unsigned>(std::max(target->width, target->height)))
-                               : 1;
-        for (uint32_t a = 0; a < desc.color_attachments; ++a) {
-            gl::Texture color = gl::Texture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
-            glTextureStorage2D(color.name(), levels, target_format(desc.format, p.color), target->width,
-                               target->height);
-            glTextureParameteri(color.name(), GL_TEXTURE_MIN_FILTER, desc.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-            glTextureParameteri(color.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-                glTextureParameteri(color.name(), wrap, GL_CLAMP_TO_EDGE);
-            target->colors.push_back(std::move(color));
-        }
-        if (desc.depth) {
-            target->depth = gl::Renderbuffer::create();
-            glNamedRenderbufferStorage(target->depth.name(), GL_DEPTH_COMPONENT32F, target->width, target->height);
-        }
-        std::vector<GLenum> draw_buffers;
-        for (uint32_t a = 0; a < desc.color_attachments; ++a) draw_buffers.push_back(GL_COLOR_ATTACHMENT0 + a);
-        for (int face = 0; face < (cube ? 6 : 1); ++face) {
-            gl::Framebuffer fbo = gl::Framebuffer::create();
-            for (uint32_t a = 0; a < desc.color_attachments; ++a) {
-                const GLuint color = target->colors[a].name();
-                if (cube) glNamedFramebufferTextureLayer(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0, face);
-                else glNamedFramebufferTexture(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0);
-            }
-            glNamedFramebufferDrawBuffers(fbo.name(), static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
-            if (desc.depth)
-                glNamedFramebufferRenderbuffer(fbo.name(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth.name());
-            target->framebuffers.push_back(std::move(fbo));
-        }
-        renderer->m_targets.push_back(std::move(target));
-    }
+    for (const auto& desc : p.description.render_targets)
+        renderer->m_targets.push_back(make_render_target(desc, p.color, shared.frame_width, shared.frame_height));
     const auto find_target = [&](const std::string& name) -> RenderTarget* {
         for (auto& t : renderer->m_targets)
             if (t->desc.name == name) return t.get();
@@ -353,68 +478,11 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                         const bool by_base = element == 0 && !pass_plan.sampler(indexed);
                         if (!by_base) sampler_name = indexed;
                     }
-                    const bool cube_sampler = gl::is_cube_sampler_type(active.type);
-                    const SamplerSource* planned = pass_plan.sampler(sampler_name);
-                    const SourceLocation where = planned && !planned->where.file.empty() ? planned->where : p.entry.where;
-                    GLuint texture = 0;
-                    std::shared_ptr<const gl::Texture> keep_alive;
-                    std::string what;
-                    if (!planned) {
-                        // Never left unbound: unit 0 would show whatever another sampler put there.
-                        report.add(at(pass_plan.where.file.empty() ? p.entry.where : pass_plan.where,
-                                                     "sampler '" + sampler_name + "' of pass '" + pass->desc.name + "' (" +
-                                                         pass->display + ") has no texture: no image or render "
-                                                         "target feeds it; bind one in [technique.textures], or "
-                                                         "samplers = { " + sampler_name + " = \"target\" } in the pass"));
+                    if (bind_sampler(active, sampler_name, sampler_location, next_unit, p, pass_plan, *pass,
+                                     renderer->m_targets, shared.textures, report))
+                        ++next_unit;
+                    else
                         ok = false;
-                        continue;
-                    }
-                    if (planned->kind == SamplerSource::Kind::target) {
-                        RenderTarget* target = find_target(planned->target);
-                        if (target == pass->target) {
-                            report.add(at(where, "pass '" + pass->desc.name + "' samples render target '" +
-                                                     target->desc.name + "' (sampler '" + sampler_name + "' in " +
-                                                     pass->display + ") while drawing into it"));
-                            ok = false;
-                            continue;
-                        }
-                        if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
-                            report.add(at(where, "sampler '" + sampler_name + "' of pass '" + pass->desc.name + "' is a " +
-                                                     gl::glsl_type_name(active.type) + " in " + pass->display +
-                                                     " but render target '" + target->desc.name + "' is " +
-                                                     (cube_sampler ? "2D" : "a cube")));
-                            ok = false;
-                            continue;
-                        }
-                        texture = target->colors[planned->attachment].name();
-                    } else {
-                        const TextureSource& source = planned->image;
-                        what = source.describe();
-                        if (source.is_cube() != cube_sampler) {
-                            report.add(at(where, "sampler '" + sampler_name + "' is a " +
-                                                     gl::glsl_type_name(active.type) + " in " + pass->display +
-                                                     " but " + what + " is " +
-                                                     (source.is_cube() ? "a cube map" : "a 2D image") +
-                                                     (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
-                                                                     "{ equirect = \"…\" } or { generate = \"environment\", "
-                                                                     "layout = \"cube\" }"
-                                                                   : "")));
-                            ok = false;
-                            continue;
-                        }
-                        auto bound_texture = shared.textures.get(source, planned->state);
-                        if (!bound_texture) {
-                            report.add(at(where, "texture '" + sampler_name + "': " +
-                                                     format_diagnostic(bound_texture.error())));
-                            ok = false;
-                            continue;
-                        }
-                        texture = bound_texture->name();
-                        keep_alive = bound_texture->texture;
-                    }
-                    pass->samplers.push_back({sampler_name, sampler_location, texture, next_unit, keep_alive});
-                    glProgramUniform1i(pass->program.name(), sampler_location, next_unit);
-                    ++next_unit;
                 }
                 continue;
             }
@@ -440,56 +508,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     }
     if (!ok) return nullptr;
 
-    // Declared but used by no pass: the plugin and its shaders disagree, or the shader changed.
-    const auto active_anywhere = [&](const std::string& name) {
-        for (const auto& pass : renderer->m_passes) {
-            if (pass->reflection.find_uniform(name)) return true;
-            // An element "Offset[2]" of an active array.
-            if (const std::size_t open = name.rfind('['); open != std::string::npos && name.back() == ']')
-                if (const auto* array = pass->reflection.find_uniform(name.substr(0, open)))
-                    if (std::atoi(name.c_str() + open + 1) < array->array_size) return true;
-        }
-        return false;
-    };
-    // "did you mean": the nearest name the programs do use, so a typo is named as one.
-    const auto nearest_active = [&](const std::string& name) {
-        std::vector<std::string> names;
-        for (const auto& pass : renderer->m_passes)
-            for (const auto& u : pass->reflection.uniforms)
-                if (!u.is_builtin()) names.push_back(u.name);
-        const std::string hint = nearest_word(name, names);
-        return hint.empty() ? std::string() : "; did you mean '" + hint + "'?";
-    };
-    // With the workspace's own shaders in place of the plugin's, unused declarations are
-    // expected (the thesis's GLSL 1.10 reads gl_ state instead), so they are only notes.
-    const bool overridden = p.entry.vertex || p.entry.fragment;
-    const Severity unused = overridden ? Severity::note : Severity::warning;
-    const std::string plugin_file = p.source_file();
-    const std::string plugin_name = p.plugin ? p.plugin->name() : "";
-    for (const auto& u : p.description.uniforms)
-        if (!active_anywhere(u.name))
-            report.add({unused, plugin_file, 0, 0,
-                        "plugin '" + plugin_name + "': declared uniform '" + u.name +
-                            "' is not active in any pass of technique '" + p.entry.name + "'"});
-    for (const auto& t : p.description.textures)
-        if (!active_anywhere(t.sampler))
-            report.add({unused, plugin_file, 0, 0,
-                        "plugin '" + plugin_name + "': declared texture '" + t.sampler +
-                            "' is not sampled by any pass of technique '" + p.entry.name + "'"});
-    for (const auto& u : p.entry.uniforms)
-        if (!active_anywhere(u.name))
-            report.add(Diagnostic::warning(u.where.file, u.where.line, u.where.column,
-                                           "uniform '" + u.name + "' is not active in any pass" +
-                                               nearest_active(u.name)));
-    for (const auto& s : p.entry.semantics)
-        if (!active_anywhere(s.uniform))
-            report.add(Diagnostic::warning(s.where.file, s.where.line, s.where.column,
-                                           "semantic '" + s.semantic + "' is bound to uniform '" + s.uniform +
-                                               "', which is not active in any pass" + nearest_active(s.uniform)));
-    for (const auto& t : p.entry.textures)
-        if (!active_anywhere(t.sampler))
-            report.add(Diagnostic::warning(t.where.file, t.where.line, t.where.column,
-                                           "sampler '" + t.sampler + "' is not active in any pass"));
+    report_unused_declarations(p, renderer->m_passes, report);
 
     if (p.plugin) {
         auto instance = PluginInstance::create(p.plugin, renderer->m_plan.description);
