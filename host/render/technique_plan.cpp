@@ -52,6 +52,12 @@ const PlannedValue* TechniquePlan::find_value(const std::string& name) const {
     return nullptr;
 }
 
+const PlannedSemantic* TechniquePlan::find_semantic(const std::string& uniform) const {
+    for (const auto& s : semantics)
+        if (s.uniform == uniform) return &s;
+    return nullptr;
+}
+
 std::vector<fs::path> TechniquePlan::dependencies() const {
     std::vector<fs::path> files;
     for (const auto& pass : passes)
@@ -139,7 +145,9 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
     }
 
     for (const auto& binding : entry.semantics) {
-        if (!semantic_from_name(binding.semantic)) {
+        if (const auto semantic = semantic_from_name(binding.semantic)) {
+            plan.semantics.push_back({binding.uniform, *semantic, binding.semantic, binding.where});
+        } else {
             std::string names;
             for (const auto& n : semantic_names()) names += (names.empty() ? "" : ", ") + n;
             const std::string suggestion = nearest_word(binding.semantic, semantic_names());
@@ -150,6 +158,10 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
                                          " (known: " + names + ")");
         }
     }
+
+    for (const auto& u : plan.description.uniforms)
+        if (u.semantic != TAM_SEMANTIC_NONE && !plan.find_semantic(u.name))
+            plan.semantics.push_back({u.name, u.semantic, semantic_name(u.semantic), {}});
 
     const std::string plugin_label = plan.plugin ? "plugin '" + plan.plugin->name() + "'" : "the technique";
     auto laid = lay_pass_table(entry, plugin_label, plan.description);

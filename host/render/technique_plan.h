@@ -54,6 +54,15 @@ struct PassPlan {
     std::vector<const gl::ShaderSource*> sources() const;  // every one of them, vertex first
 };
 
+// A uniform fed by a semantic, decided before any GL: the workspace's binding (validated, with
+// its manifest entry) or else the plugin's declaration (`where` empty).
+struct PlannedSemantic {
+    std::string uniform;
+    tam_semantic semantic = TAM_SEMANTIC_NONE;
+    std::string written;   // as the manifest spells it, or the semantic's own name
+    SourceLocation where;  // empty = the plugin's declaration
+};
+
 struct TechniquePlan {
     TechniqueDesc entry;                    // the workspace's [[technique]]
     std::shared_ptr<PluginLibrary> plugin;  // null: the technique's passes are all workspace data
@@ -61,8 +70,10 @@ struct TechniquePlan {
     std::vector<PassPlan> passes;
     ColorMode color = ColorMode::linear;    // resolved: the manifest's, else by the shaders' GLSL
     std::vector<PlannedValue> values;       // every value uniform's resolved value
+    std::vector<PlannedSemantic> semantics; // every uniform a semantic feeds
 
     const PlannedValue* find_value(const std::string& name) const;
+    const PlannedSemantic* find_semantic(const std::string& uniform) const;
 
     bool needs_compatibility() const;
     std::vector<std::filesystem::path> dependencies() const;  // every file the passes read

@@ -75,12 +75,6 @@ struct TechniqueRenderer::Pass {
 
 namespace {
 
-const SemanticBinding* find_semantic(const TechniqueDesc& entry, const std::string& name) {
-    for (const auto& s : entry.semantics)
-        if (s.uniform == name) return &s;
-    return nullptr;
-}
-
 Diagnostic at(const SourceLocation& where, std::string message) {
     return Diagnostic::error(where.file, where.line, where.column, std::move(message));
 }
@@ -122,16 +116,13 @@ bool bind_uniform(const gl::ActiveUniform& active, GLuint program, const Techniq
     slot.elements = std::max<GLint>(active.array_size, 1);
 
     const UniformDescription* declared = plan.description.find_uniform(active.name);
-    const SemanticBinding* binding = find_semantic(plan.entry, active.name);
-    if (binding || (declared && declared->semantic != TAM_SEMANTIC_NONE)) {
-        const tam_semantic semantic = binding ? *semantic_from_name(binding->semantic)  // checked by the plan
-                                              : declared->semantic;
-        const std::string semantic_text = binding ? binding->semantic : semantic_name(semantic);
+    if (const PlannedSemantic* planned = plan.find_semantic(active.name)) {
+        const tam_semantic semantic = planned->semantic;
         if (!semantic_accepts(semantic, *accepted, array_size)) {
-            const std::string message = "semantic '" + semantic_text + "' cannot feed uniform '" + active.name +
+            const std::string message = "semantic '" + planned->written + "' cannot feed uniform '" + active.name +
                                         "', a " + uniform_type_text(*accepted, array_size) + " in " + program_file +
                                         "; it feeds " + semantic_type_rule(semantic);
-            if (binding) report.add(at(binding->where, message));
+            if (!planned->where.file.empty() || !plan.plugin) report.add(at(planned->where, message));
             else report.add(Diagnostic::error(plan.source_file(), 0, 0,
                                               "plugin '" + plan.plugin->name() + "': " + message));
             return false;

@@ -144,5 +144,26 @@ TEST_F(PassPlanTest, ImageSourcesAreResolvedInThePlan) {
     EXPECT_TRUE(p->passes[0].sampler("u_tex")->image.display_referred);
 }
 
+// Semantics are enums in the plan: the workspace's bindings with their manifest entry, then
+// what the plugin declares; the renderer only checks them against the reflected types.
+TEST_F(PassPlanTest, SemanticsAreResolvedInThePlan) {
+    auto p = plan("semantics = { u_view = \"view\", u_time = \"time\" }\n" + std::string(k_pass));
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    ASSERT_NE(p->find_semantic("u_view"), nullptr);
+    EXPECT_EQ(p->find_semantic("u_view")->semantic, TAM_SEMANTIC_VIEW);
+    EXPECT_EQ(p->find_semantic("u_view")->where.line, 3);
+    ASSERT_NE(p->find_semantic("u_time"), nullptr);
+    EXPECT_EQ(p->find_semantic("u_time")->semantic, TAM_SEMANTIC_TIME);
+    EXPECT_EQ(p->find_semantic("u_other"), nullptr);
+
+    p = plan("plugin = \"basic_texture\"\nsemantics = { u_extra = \"projection\" }\n");
+    ASSERT_TRUE(p.ok()) << format_diagnostic(p.error());
+    ASSERT_NE(p->find_semantic("u_model_view_projection"), nullptr);  // the plugin's declaration
+    EXPECT_EQ(p->find_semantic("u_model_view_projection")->semantic, TAM_SEMANTIC_MODEL_VIEW_PROJECTION);
+    EXPECT_TRUE(p->find_semantic("u_model_view_projection")->where.file.empty());
+    ASSERT_NE(p->find_semantic("u_extra"), nullptr);
+    EXPECT_EQ(p->find_semantic("u_extra")->semantic, TAM_SEMANTIC_PROJECTION);
+}
+
 }  // namespace
 }  // namespace tamarin
