@@ -102,6 +102,81 @@ TEST(ManifestEdit, MalformedTomlIsAnErrorWithItsPosition) {
     EXPECT_NE(out.error().message.find("malformed TOML"), std::string::npos);
 }
 
+// The light editor's saves: keys of one [[scene.lights]] entry, addressed by its index, are
+// replaced, added, renamed (removed and added) and removed; the other entries, every comment
+// and the file's spacing stay as they were.
+std::string table_edited(std::string_view text, const std::vector<TableEdit>& edits) {
+    auto out = apply_table_edits(text, edits, "ws/workspace.toml");
+    EXPECT_TRUE(out.ok()) << (out.ok() ? "" : format_diagnostic(out.error()));
+    return out.ok() ? *out : std::string();
+}
+
+const std::string k_lights =
+    "[scene]\nclear_color = [0, 0, 0, 1]\n\n# the key light\n[[scene.lights]]\nposition = [0, 3, 0]  # above\n"
+    "diffuse  =  0.8   # grey\n\n# the rim\n[[scene.lights]]\ntype = \"spot\"\nposition = [1, 1, 1]\nspot_cutoff = 40 # wide\n"
+    "spot_exponent = 2\n\n[replay]\nsize = [8, 8]\n";
+
+TEST(ManifestEdit, ReplacesAKeyOfTheArrayOfTablesEntryGivenByIndex) {
+    EXPECT_EQ(table_edited(k_lights, {TableEdit::set("scene.lights[1]", "position", {2.0, 0.5, 1.0})}),
+              "[scene]\nclear_color = [0, 0, 0, 1]\n\n# the key light\n[[scene.lights]]\nposition = [0, 3, 0]  # above\n"
+              "diffuse  =  0.8   # grey\n\n# the rim\n[[scene.lights]]\ntype = \"spot\"\nposition = [2.0, 0.5, 1.0]\n"
+              "spot_cutoff = 40 # wide\nspot_exponent = 2\n\n[replay]\nsize = [8, 8]\n");
+    EXPECT_EQ(table_edited(k_lights, {TableEdit::set("scene.lights[0]", "diffuse", {0.5, 0.25, 1.0})}),
+              "[scene]\nclear_color = [0, 0, 0, 1]\n\n# the key light\n[[scene.lights]]\nposition = [0, 3, 0]  # above\n"
+              "diffuse  =  [0.5, 0.25, 1.0]   # grey\n\n# the rim\n[[scene.lights]]\ntype = \"spot\"\nposition = [1, 1, 1]\n"
+              "spot_cutoff = 40 # wide\nspot_exponent = 2\n\n[replay]\nsize = [8, 8]\n");
+}
+
+TEST(ManifestEdit, AddsAMissingKeyAfterTheEntrysLastKeyNotAtTheNextOne) {
+    EXPECT_EQ(table_edited(k_lights, {TableEdit::set("scene.lights[0]", "specular", {0.25})}),
+              "[scene]\nclear_color = [0, 0, 0, 1]\n\n# the key light\n[[scene.lights]]\nposition = [0, 3, 0]  # above\n"
+              "diffuse  =  0.8   # grey\nspecular = 0.25\n\n# the rim\n[[scene.lights]]\ntype = \"spot\"\nposition = [1, 1, 1]\n"
+              "spot_cutoff = 40 # wide\nspot_exponent = 2\n\n[replay]\nsize = [8, 8]\n");
+}
+
+// A spot turned directional: `type` written as a string, `position` renamed `direction` (its
+// line goes, the new key comes after the entry's last key) and the spot keys removed with
+// their comments.
+TEST(ManifestEdit, RenamesAndRemovesKeysOfAnEntry) {
+    EXPECT_EQ(table_edited(k_lights, {TableEdit::set_text("scene.lights[1]", "type", "directional"),
+                                      TableEdit::remove("scene.lights[1]", "position"),
+                                      TableEdit::set("scene.lights[1]", "direction", {1.0, 1.0, 1.0}),
+                                      TableEdit::remove("scene.lights[1]", "spot_cutoff"),
+                                      TableEdit::remove("scene.lights[1]", "spot_exponent"),
+                                      TableEdit::remove("scene.lights[1]", "spot_direction")}),
+              "[scene]\nclear_color = [0, 0, 0, 1]\n\n# the key light\n[[scene.lights]]\nposition = [0, 3, 0]  # above\n"
+              "diffuse  =  0.8   # grey\n\n# the rim\n[[scene.lights]]\ntype = \"directional\"\ndirection = [1.0, 1.0, 1.0]\n"
+              "\n[replay]\nsize = [8, 8]\n");
+}
+
+TEST(ManifestEdit, EditsAnEntryWithoutKeysAndASingleTable) {
+    EXPECT_EQ(table_edited("[[scene.lights]] # default\n\n[[scene.lights]]\n",
+                           {TableEdit::set("scene.lights[0]", "ambient", {0.5})}),
+              "[[scene.lights]] # default\nambient = 0.5\n\n[[scene.lights]]\n");
+    EXPECT_EQ(table_edited("[scene.light]\nposition = [3, 4, 5]\n[scene.mesh]\nkind = \"sphere\"\n",
+                           {TableEdit::set("scene.light", "position", {1.0, 2.0, 3.0}),
+                            TableEdit::set_text("scene.light", "space", "eye")}),
+              "[scene.light]\nposition = [1.0, 2.0, 3.0]\nspace = \"eye\"\n[scene.mesh]\nkind = \"sphere\"\n");
+}
+
+TEST(ManifestEdit, EditsInlineAndDottedEntries) {
+    EXPECT_EQ(table_edited("[scene]\nlights = [{ type = \"spot\", spot_cutoff = 20 }, { diffuse = 1 }]\n",
+                           {TableEdit::remove("scene.lights[0]", "spot_cutoff"), TableEdit::set_text("scene.lights[0]", "type", "point"),
+                            TableEdit::remove("scene.lights[1]", "diffuse"), TableEdit::set("scene.lights[1]", "specular", {0.5})}),
+              "[scene]\nlights = [{ type = \"point\" }, { specular = 0.5 }]\n");
+    EXPECT_EQ(table_edited("[scene]\n  light.position = [3, 4, 5]\n[replay]\nframes = 1\n",
+                           {TableEdit::set("scene.light", "diffuse", {0.5})}),
+              "[scene]\n  light.position = [3, 4, 5]\nlight.diffuse = 0.5\n[replay]\nframes = 1\n");
+}
+
+TEST(ManifestEdit, AMissingEntryIsAnErrorNamingItAndNothingIsWritten) {
+    auto out = apply_table_edits(k_lights, {TableEdit::set("scene.lights[2]", "diffuse", {1.0})},
+                                 "ws/workspace.toml");
+    ASSERT_FALSE(out.ok());
+    EXPECT_EQ(format_diagnostic(out.error()),
+              "ws/workspace.toml: error: cannot save 'diffuse': expected a table [scene.lights[2]] in the manifest");
+}
+
 TEST(ManifestEdit, NumbersAreTheShortestTextOfTheirFloat) {
     EXPECT_EQ(format_toml_number(static_cast<double>(0.35f)), "0.35");
     EXPECT_EQ(format_toml_number(2.0), "2.0");
