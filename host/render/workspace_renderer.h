@@ -60,6 +60,12 @@ public:
     void invalidate_texture_file(const std::filesystem::path& file) { m_textures.invalidate_file(file); }
     // The orbit camera of a window; generated sphere maps keep the workspace camera's view.
     void set_camera(const CameraDesc& camera) { m_workspace.scene.camera = camera; }
+    // The window's light editor: the declared lights (as many as the manifest declares), read
+    // by every technique's next draw; light 0 is also the light_* semantics' light.
+    void set_lights(std::vector<LightDesc> lights) {
+        m_workspace.scene.lights = std::move(lights);
+        if (!m_workspace.scene.lights.empty()) m_workspace.scene.light = m_workspace.scene.lights.front();
+    }
 
 private:
     WorkspaceRenderer() = default;

@@ -17,12 +17,17 @@ Status ManifestSaver::snapshot() {
     return ok_status();
 }
 
-Expected<ManifestSaver::Outcome> ManifestSaver::save(const std::vector<UniformEdit>& edits, bool overwrite) {
+Expected<ManifestSaver::Outcome> ManifestSaver::save(const std::vector<UniformEdit>& edits, bool overwrite,
+                                                     const std::vector<TableEdit>& table_edits) {
     auto now = read_file_contents(m_manifest, k_manifest_limits);
     if (!now) return now.error();
     if (*now != m_read && !overwrite) return Outcome::conflict;
     auto edited = apply_uniform_edits(*now, edits, m_manifest.string());
     if (!edited) return edited.error();
+    if (!table_edits.empty()) {
+        edited = apply_table_edits(*edited, table_edits, m_manifest.string());
+        if (!edited) return edited.error();
+    }
     if (auto written = write_file_atomically(m_manifest, *edited); !written) return written.error();
     m_read = std::move(*edited);
     return Outcome::saved;

@@ -24,9 +24,10 @@ public:
     Status snapshot();
 
     enum class Outcome { saved, conflict };
-    // Writes `edits` (atomically). conflict: the file changed on disk since snapshot() and
-    // `overwrite` is false; nothing was written.
-    Expected<Outcome> save(const std::vector<UniformEdit>& edits, bool overwrite);
+    // Writes `edits` and `table_edits` (the lights') in one atomic write. conflict: the file
+    // changed on disk since snapshot() and `overwrite` is false; nothing was written.
+    Expected<Outcome> save(const std::vector<UniformEdit>& edits, bool overwrite,
+                           const std::vector<TableEdit>& table_edits = {});
 
     const std::filesystem::path& manifest() const { return m_manifest; }
 

@@ -454,6 +454,7 @@ void ManifestReader::read_lights(const toml::table& table, SceneDesc& scene) {
             LightDesc light;
             read_light(*t, light, "[scene.light]");
             scene.lights.push_back(light);
+            scene.single_light = true;
         }
     } else if (list) {
         const auto* array = list->as_array();

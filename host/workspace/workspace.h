@@ -90,6 +90,7 @@ struct SceneDesc {
     // What [scene.light] and [[scene.lights]] declare, at most eight. Empty: gl_LightSource
     // reads GL's defaults while the light_* semantics keep `light` (README, "Lights").
     std::vector<LightDesc> lights;
+    bool single_light = false;           // `lights` came from [scene.light], not [[scene.lights]]
     std::optional<glm::dvec3> light_model_ambient;  // gl_LightModel.ambient; GL's 0.2 when unset
     double time_cycle = 120.0;           // seconds: the period of time_cycle (RenderMonkey's Time0_1)
     glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};

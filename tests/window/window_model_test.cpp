@@ -9,6 +9,7 @@
 
 #include "temp_folder.h"
 #include "window/editor_command.h"
+#include "window/light_fields.h"
 #include "window/manifest_saver.h"
 #include "window/material_fields.h"
 #include "window/playback_clock.h"
@@ -126,6 +127,71 @@ TEST(MaterialFields, EachFieldIsAManifestKeySavedIntoTheMaterialTable) {
     EXPECT_EQ(edits[1].table, "uniforms");
     EXPECT_EQ(tweaks.values_of("glow", TweakSet::k_material).size(), 1u);
     EXPECT_EQ(tweaks.originals_of("glow").front().second, std::vector<double>{0.1});
+}
+
+// The light editor: the fields shown follow the light's type; a changed value is saved into
+// that light's [[scene.lights]] entry, only where it differs from the file; revert restores it.
+TEST(LightFields, SavesOnlyTheChangedKeysOfThatLightAndRevertsThem) {
+    LightDesc point;
+    std::vector<std::string> names;
+    for (const auto& [name, value] : light_fields(point)) names.push_back(name);
+    EXPECT_EQ(names, (std::vector<std::string>{"type", "space", "position", "ambient", "diffuse", "specular", "attenuation"}));
+    std::vector<LightDesc> lights(2);
+    LightTweaks tweaks;
+    LightDesc after = lights[1];
+    ASSERT_TRUE(set_light_field(after, "diffuse", {0.5, 0.25, 1.0}));
+    tweaks.set(1, "diffuse", lights[1], after);
+    LightDesc back = after;
+    ASSERT_TRUE(set_light_field(back, "ambient", {0.2, 0.2, 0.2}));  // moved and put back: not a change
+    tweaks.set(1, "ambient", after, back);
+    lights[1] = back;
+    const auto edits = tweaks.edits(false);
+    ASSERT_EQ(edits.size(), 1u);
+    EXPECT_EQ(edits[0].table, "scene.lights[1]");
+    EXPECT_EQ(edits[0].key, "diffuse");
+    EXPECT_EQ(edits[0].numbers, (std::vector<double>{0.5, 0.25, 1.0}));
+    EXPECT_EQ(tweaks.edits(true)[0].table, "scene.light");  // a workspace that wrote [scene.light]
+
+    // A reload of the manifest: the tweak is applied onto the fresh lights, the rest is the file's.
+    std::vector<LightDesc> reloaded(2);
+    reloaded[1].specular = glm::dvec3(0.5);
+    tweaks.apply(reloaded);
+    EXPECT_EQ(reloaded[1].diffuse, glm::dvec3(0.5, 0.25, 1.0));
+    EXPECT_EQ(reloaded[1].specular, glm::dvec3(0.5));
+    tweaks.revert(reloaded);
+    EXPECT_EQ(reloaded[1].diffuse, LightDesc().diffuse);
+    EXPECT_EQ(reloaded[1].specular, glm::dvec3(0.5));
+}
+
+// A spot turned directional writes its type, renames position to direction and drops the spot
+// keys, so the file reads back as the light the window drew; a value the reader refuses is not taken.
+TEST(LightFields, ANewTypeRenamesPositionAndDropsTheSpotKeys) {
+    LightDesc spot;
+    spot.kind = LightKind::spot;
+    spot.spot_cutoff = 40.0;
+    std::vector<std::string> names;
+    for (const auto& [name, value] : light_fields(spot)) names.push_back(name);
+    EXPECT_EQ(names.back(), "spot_cutoff");
+    LightDesc after = spot;
+    ASSERT_TRUE(set_light_field(after, "type", {1.0}));
+    EXPECT_EQ(after.kind, LightKind::directional);
+    EXPECT_EQ(after.spot_cutoff, 180.0);  // GL's "not a spot", as the reader gives a directional light
+    LightTweaks tweaks;
+    tweaks.set(0, "type", spot, after);
+    std::vector<std::string> written;
+    for (const TableEdit& edit : tweaks.edits(false))
+        written.push_back((edit.action == TableEdit::Action::remove ? "-" : "") + edit.key +
+                          (edit.action == TableEdit::Action::text ? "=" + edit.text : ""));
+    EXPECT_EQ(written, (std::vector<std::string>{"type=directional", "-position", "direction", "-spot_direction",
+                                                 "-spot_exponent", "-spot_cutoff"}));
+    LightDesc point;
+    ASSERT_TRUE(set_light_field(point, "type", {2.0}));
+    EXPECT_EQ(point.spot_cutoff, 30.0);  // the reader's default for a spot
+    EXPECT_FALSE(set_light_field(point, "attenuation", {0.0, 0.0, 0.0}));
+    EXPECT_FALSE(set_light_field(point, "attenuation", {1.0, -0.5, 0.0}));
+    EXPECT_FALSE(set_light_field(point, "spot_cutoff", {95.0}));
+    EXPECT_FALSE(set_light_field(point, "type", {3.0}));
+    EXPECT_EQ(point.attenuation, glm::dvec3(1.0, 0.0, 0.0));
 }
 
 TEST(PlaybackClock, PausesStepsAndScrubsWithoutJumps) {
