@@ -44,6 +44,7 @@ struct TechniqueRenderer::SamplerSlot {
     GLuint texture = 0;
     GLint unit = 0;
     std::shared_ptr<const gl::Texture> keep_alive;  // library textures; targets are owned here
+    bool cube = false;                               // a samplerCube's
 };
 
 // A plugin's offscreen target: a colour texture (2D, or a cube with six faces) with mipmaps
@@ -509,7 +510,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                         ok = false;
                         continue;
                     }
-                    pass->samplers.push_back({sampler_name, sampler_location, texture, next_unit, keep_alive});
+                    pass->samplers.push_back({sampler_name, sampler_location, texture, next_unit, keep_alive, cube_sampler});
                     glProgramUniform1i(pass->program.name(), sampler_location, next_unit);
                     ++next_unit;
                 }
@@ -938,8 +939,9 @@ std::vector<TechniqueRenderer::TextureView> TechniqueRenderer::texture_views() c
     for (const auto& pass : m_passes)
         for (const auto& sampler : pass->samplers)
             if (std::none_of(views.begin(), views.end(), [&](const TextureView& v) { return v.name == sampler.name; }))
-                views.push_back({sampler.name, sampler.texture, false});
-    for (const auto& target : m_targets) views.push_back({target->desc.name, target->colors.front().name(), true});
+                views.push_back({sampler.name, sampler.texture, false, sampler.cube});
+    for (const auto& target : m_targets)
+        views.push_back({target->desc.name, target->colors.front().name(), true, target->desc.kind == TAM_TARGET_CUBE});
     return views;
 }
 

@@ -91,6 +91,8 @@ public:
         std::string name;          // sampler name, or the render target's
         unsigned texture = 0;      // GL texture name, valid while this renderer lives
         bool render_target = false;
+        // Known here, not asked of GL: llvmpipe answers GL_TEXTURE_TARGET with 0.
+        bool cube = false;
     };
     std::vector<TextureView> texture_views() const;
 
