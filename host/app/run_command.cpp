@@ -23,6 +23,7 @@
 #include "window/artist_panel.h"
 #include "window/dear_imgui.h"
 #include "window/editor_command.h"
+#include "window/light_fields.h"
 #include "window/manifest_saver.h"
 #include "window/material_fields.h"
 #include "window/playback_clock.h"
@@ -175,11 +176,16 @@ int run_command(const RunOptions& options) {
         session.ui = std::move(*ui);
         int w = 0, h = 0;
         backend.framebuffer_size(w, h);
-        session.ui->begin_frame();
-        ArtistPanel::draw_status("building " + options.session.workspace.filename().string() + " ...");
-        clear_window(w, h);
-        session.ui->render();
-        backend.present();
+        // Two frames: ImGui sizes an auto-resized window on its first frame and shows it on the next.
+        std::string status_line;
+        for (int frame = 0; frame < 2; ++frame) {
+            session.ui->begin_frame();
+            status_line = ArtistPanel::draw_status("building " + options.session.workspace.filename().string() + " ...");
+            clear_window(w, h);
+            session.ui->render();
+            backend.present();
+        }
+        if (!layout_file.empty()) [[maybe_unused]] auto written = write_file_atomically(layout_file, status_line + "\n");
         build_start = std::chrono::steady_clock::now();  // the build alone, not the window's opening
     };
     session.live = LiveWorkspace::open(std::move(live_options));
@@ -192,6 +198,7 @@ int run_command(const RunOptions& options) {
     ArtistPanel panel;
     Viewport viewport;
     TweakSet tweaks;
+    LightTweaks light_tweaks;  // the scene's: shared by every technique
     ManifestSaver saver(live->root() / "workspace.toml");
     if (live->ready()) saver.adopt(live->renderer().workspace().manifest_text);
     else if (auto read = saver.snapshot(); !read) print_diagnostic(read.error());
@@ -248,6 +255,9 @@ int run_command(const RunOptions& options) {
         }
         renderer.set_camera(camera.desc());
         apply_tweaks();
+        std::vector<LightDesc> lights = renderer.workspace().scene.lights;
+        light_tweaks.apply(lights);
+        renderer.set_lights(std::move(lights));
     };
     adopt_renderer();
     const auto move_camera = [&] {
@@ -309,8 +319,8 @@ int run_command(const RunOptions& options) {
         dirty = true;  // the title shows the newest error, or none
     };
     const auto handle = [&](const PanelActions& actions) {
-        if (actions.pick || !actions.changed.empty() || !actions.material_changed.empty() || actions.save || actions.overwrite || actions.revert ||
-            actions.toggle_pause || actions.step || actions.scrub)
+        if (actions.pick || !actions.changed.empty() || !actions.material_changed.empty() || !actions.light_changed.empty() ||
+            actions.save || actions.overwrite || actions.revert || actions.toggle_pause || actions.step || actions.scrub)
             ++scene_generation;
         if (actions.pick && live->ready()) {
             current = *actions.pick;
@@ -345,9 +355,25 @@ int run_command(const RunOptions& options) {
             set_material(technique, actions.material_changed);
             save_status.clear();
         }
+        if (!actions.light_changed.empty() && live->ready()) {
+            WorkspaceRenderer& renderer = live->renderer();
+            std::vector<LightDesc> lights = renderer.workspace().scene.lights;
+            for (const auto& change : actions.light_changed) {
+                if (change.light >= lights.size()) continue;
+                LightDesc after = lights[change.light];
+                // A value the manifest would refuse (a zero direction) is not taken.
+                if (!set_light_field(after, change.field, change.value)) continue;
+                light_tweaks.set(change.light, change.field, lights[change.light], after);
+                lights[change.light] = after;
+            }
+            renderer.set_lights(std::move(lights));
+            save_status.clear();
+        }
         if (actions.save || actions.overwrite) {
             const auto edits = tweaks.edits();
-            auto saved = saver.save(edits, actions.overwrite);
+            const bool single_light = live->ready() && live->renderer().workspace().scene.single_light;
+            const auto light_edits = light_tweaks.edits(single_light);
+            auto saved = saver.save(edits, actions.overwrite, light_edits);
             if (!saved) {
                 print_diagnostic(saved.error());
                 save_status = format_diagnostic(saved.error());
@@ -356,10 +382,11 @@ int run_command(const RunOptions& options) {
                 save_status.clear();
             } else {
                 save_conflict = false;
-                save_status = "saved " + std::to_string(edits.size()) + " value" + (edits.size() == 1 ? "" : "s") +
-                              " into workspace.toml";
+                const std::size_t count = edits.size() + light_edits.size();
+                save_status = "saved " + std::to_string(count) + " value" + (count == 1 ? "" : "s") + " into workspace.toml";
                 std::fprintf(stderr, "tamarin: %s\n", save_status.c_str());
                 tweaks.clear();  // the file holds them now; its reload brings the same values
+                light_tweaks.clear();
             }
         }
         if (actions.revert && live->ready()) {
@@ -370,7 +397,11 @@ int run_command(const RunOptions& options) {
                     technique.set_uniform_value(uniform, value);
                 set_material(technique, tweaks.originals_of(technique.name(), TweakSet::k_material));
             }
+            std::vector<LightDesc> lights = renderer.workspace().scene.lights;
+            light_tweaks.revert(lights);
+            renderer.set_lights(std::move(lights));
             tweaks.clear();
+            light_tweaks.clear();
             // A manifest changed on disk is read again: revert means "as the file says".
             if (save_conflict) reload = true;
             save_conflict = false;
@@ -462,7 +493,8 @@ int run_command(const RunOptions& options) {
             input.paused = playback.paused();
             input.time = now;
             input.camera = camera.desc();
-            input.has_tweaks = tweaks.has_changes();
+            if (live->ready()) input.lights = &live->renderer().workspace().scene.lights;
+            input.has_tweaks = tweaks.has_changes() || light_tweaks.has_changes();
             input.save_conflict = save_conflict;
             input.save_status = save_status;
             handle(panel.draw(input));

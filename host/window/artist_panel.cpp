@@ -1,4 +1,4 @@
-// [SECTION] index: helpers · uniforms · material · textures · console · the panel · status line
+// [SECTION] index: helpers · uniforms · material · lights · textures · console · the panel · status line
 #include "window/artist_panel.h"
 
 #include <epoxy/gl.h>
@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "window/light_fields.h"
 #include "window/material_fields.h"
 #include "window/widget_choice.h"
 
@@ -33,6 +34,16 @@ std::string numbers_text(const double* value, unsigned count) {
         out += buffer;
     }
     return out;
+}
+
+// The last item's layout line: "KIND NAME x y width height", on one line whatever NAME holds.
+std::string layout_line(const char* kind, const std::string& name) {
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    char rect[96];
+    std::snprintf(rect, sizeof rect, " %.0f %.0f %.0f %.0f", min.x, min.y, max.x - min.x, max.y - min.y);
+    std::string line = std::string(kind) + " " + name;
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    return line + rect;
 }
 
 ImTextureID texture_id(unsigned texture) {
@@ -141,14 +152,7 @@ void ArtistPanel::draw_uniforms(const PanelInput& input, PanelActions& actions) 
     }
 }
 
-void ArtistPanel::record(const char* kind, const std::string& name) {
-    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
-    char rect[96];
-    std::snprintf(rect, sizeof rect, " %.0f %.0f %.0f %.0f", min.x, min.y, max.x - min.x, max.y - min.y);
-    std::string line = std::string(kind) + " " + name;
-    std::replace(line.begin(), line.end(), '\n', ' ');  // one control per line, whatever its text
-    m_layout.push_back(line + rect);
-}
+void ArtistPanel::record(const char* kind, const std::string& name) { m_layout.push_back(layout_line(kind, name)); }
 
 // [SECTION] material
 // ka, kd, ks as colour pickers and n as a slider: what the material semantics and
@@ -170,6 +174,57 @@ void ArtistPanel::draw_material(const PanelInput& input, PanelActions& actions) 
         }
         if (edit_value("##" + field, spec, value.data())) actions.material_changed.emplace_back(field, value);
         record("material", field);
+        ImGui::PopID();
+    }
+}
+
+// [SECTION] lights
+// Each declared light's fields, as [[scene.lights]] spells them: type and space as choices,
+// position (a directional light's direction) and attenuation as drag fields, the colours as
+// pickers, the spot's exponent and cutoff as sliders over GL's ranges.
+void ArtistPanel::draw_lights(const PanelInput& input, PanelActions& actions) {
+    if (!input.lights || input.lights->empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("no light declared: gl_LightSource reads GL's default light 0 (a white directional "
+                            "headlight), the light_* semantics the scene light (point (3, 4, 5), world space). "
+                            "Declare [[scene.lights]] in workspace.toml to edit lights here.");
+        ImGui::PopTextWrapPos();
+        record("text", "no light declared");
+        return;
+    }
+    for (std::size_t i = 0; i < input.lights->size(); ++i) {
+        const LightDesc& light = (*input.lights)[i];
+        ImGui::PushID(static_cast<int>(i));
+        ImGui::Text("light %zu", i);
+        for (auto [field, value] : light_fields(light)) {
+            const std::string name = std::to_string(i) + "." + field;
+            const bool directional = light.kind == LightKind::directional;
+            ImGui::TextUnformatted(field == "position" && directional ? "direction" : field.c_str());
+            ImGui::SameLine(k_label_width);
+            ImGui::SetNextItemWidth(-1.0f);
+            bool changed = false;
+            if (field == "type" || field == "space") {
+                const bool type = field == "type";
+                int choice = static_cast<int>(value[0]);
+                changed = type ? ImGui::Combo(("##" + field).c_str(), &choice, k_light_types, 3)
+                               : ImGui::Combo(("##" + field).c_str(), &choice, k_light_spaces, 2);
+                value[0] = choice;
+            } else {
+                WidgetSpec spec;
+                spec.components = static_cast<unsigned>(value.size());
+                spec.kind = field == "ambient" || field == "diffuse" || field == "specular" ? WidgetKind::color
+                            : field == "spot_exponent" || field == "spot_cutoff"           ? WidgetKind::slider
+                                                                                           : WidgetKind::drag;
+                spec.step = field == "attenuation" ? 0.005 : 0.05;
+                spec.min = 0.0, spec.max = field == "spot_cutoff" ? 90.0 : 128.0;  // GL's ranges
+                changed = edit_value("##" + field, spec, value.data());
+                // The manifest's reader refuses negative attenuation: the drag stops at 0.
+                if (field == "attenuation")
+                    for (double& v : value) v = std::max(v, 0.0);
+            }
+            if (changed) actions.light_changed.push_back({i, field, value});
+            record("light", name);
+        }
         ImGui::PopID();
     }
 }
@@ -204,8 +259,7 @@ bool ArtistPanel::draw_cube_cross(unsigned texture) {
 void ArtistPanel::draw_textures(const PanelInput& input) {
     const TechniqueDesc& entry = input.technique->plan().entry;
     for (const auto& view : input.technique->texture_views()) {
-        GLint target = 0, width = 0, height = 0, format = 0;
-        glGetTextureParameteriv(view.texture, GL_TEXTURE_TARGET, &target);
+        GLint width = 0, height = 0, format = 0;
         glGetTextureLevelParameteriv(view.texture, 0, GL_TEXTURE_WIDTH, &width);
         glGetTextureLevelParameteriv(view.texture, 0, GL_TEXTURE_HEIGHT, &height);
         glGetTextureLevelParameteriv(view.texture, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
@@ -222,7 +276,7 @@ void ArtistPanel::draw_textures(const PanelInput& input) {
                          : binding.cube_file ? binding.cube_file->filename().string() + " (cube map)"
                          : !binding.cube_faces.empty() ? binding.cube_faces.front().filename().string() + " ... (6 faces)"
                          : "generated: " + binding.generator;
-        const bool cube = target == GL_TEXTURE_CUBE_MAP;
+        const bool cube = view.cube;
         if (!cube) {
             ImGui::Image(texture_id(view.texture), ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));
             ImGui::SameLine();
@@ -342,7 +396,19 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
             ImGui::TextDisabled("saved with the uniforms, into [technique.material]");
         }
     }
-    if (input.technique && ImGui::CollapsingHeader("Textures")) draw_textures(input);
+    if (input.technique) {
+        const bool open = ImGui::CollapsingHeader("Lights");
+        record("header", "Lights");
+        if (open) {
+            draw_lights(input, actions);
+            ImGui::TextDisabled("saved with the uniforms, into the light's [[scene.lights]] table");
+        }
+    }
+    if (input.technique) {
+        const bool open = ImGui::CollapsingHeader("Textures");
+        record("header", "Textures");
+        if (open) draw_textures(input);
+    }
     if (ImGui::CollapsingHeader("Camera")) {
         const CameraDesc& c = input.camera;
         ImGui::Text("eye    %.3f %.3f %.3f", c.eye.x, c.eye.y, c.eye.z);
@@ -397,12 +463,14 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
 }
 
 // [SECTION] status line
-void ArtistPanel::draw_status(const std::string& text) {
+std::string ArtistPanel::draw_status(const std::string& text) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoNav);
     ImGui::TextUnformatted(text.c_str());
+    std::string line = layout_line("status", text);
     ImGui::End();
+    return line;
 }
 
 }  // namespace tamarin

@@ -1,6 +1,6 @@
 // The artist's panel, drawn with Dear ImGui each frame from what the run loop hands it:
 // techniques (pick; passes and targets listed), a widget per value uniform, semantics with
-// their live values, textures as thumbnails, the camera, frame stats with pause/step/scrub,
+// their live values, the material, the scene's lights, textures as thumbnails, the camera, frame stats with pause/step/scrub,
 // save/revert, and the error console. It changes nothing itself: what the artist did comes
 // back as PanelActions for the run loop to apply.
 #pragma once
@@ -39,6 +39,9 @@ struct PanelInput {
     bool paused = false;
     double time = 0.0;
     CameraDesc camera;
+    // The scene's declared lights as the renderer draws them (tweaks applied); null or empty:
+    // none declared, GL's default light applies.
+    const std::vector<LightDesc>* lights = nullptr;
     bool has_tweaks = false;
     bool save_conflict = false;            // the manifest changed on disk since it was read
     std::string save_status;               // the last save's or revert's outcome
@@ -48,6 +51,12 @@ struct PanelActions {
     std::optional<std::size_t> pick;
     std::vector<std::pair<std::string, std::vector<double>>> changed;  // uniform → new value
     std::vector<std::pair<std::string, std::vector<double>>> material_changed;  // field → new value
+    struct LightChange {
+        std::size_t light;
+        std::string field;  // light_fields' name
+        std::vector<double> value;
+    };
+    std::vector<LightChange> light_changed;
     bool save = false, overwrite = false, revert = false;
     bool toggle_pause = false, step = false;
     std::optional<double> scrub;
@@ -59,14 +68,15 @@ public:
     // Panel width in framebuffer pixels at this content scale: the viewport starts there.
     int width_pixels(float scale) const { return static_cast<int>(k_width * scale + 0.5f); }
     PanelActions draw(const PanelInput& input);
-    // Before the first build: one line where the image will be.
-    static void draw_status(const std::string& text);
+    // Before the first build: one line where the image will be. Returns its layout line
+    // ("status TEXT x y width height").
+    static std::string draw_status(const std::string& text);
 
     static constexpr float k_width = 380.0f;  // screen units
 
     // Where the last frame put each control, one line each: "KIND NAME x y width height"
     // (window coordinates, screen units; KIND uniform (an array element's NAME is "u[2]"),
-    // material (a field), header (a collapsible section), button, console (NAME: the
+    // material (a field), light ("1.diffuse": light 1's field), header (a collapsible section), button, console (NAME: the
     // diagnostic's text), missing ("technique: its error") or banner (its text); newlines
     // become spaces). What input-injection tests and automation click on.
     const std::vector<std::string>& layout() const { return m_layout; }
@@ -75,6 +85,7 @@ private:
     void record(const char* kind, const std::string& name);
     void draw_uniforms(const PanelInput& input, PanelActions& actions);
     void draw_material(const PanelInput& input, PanelActions& actions);
+    void draw_lights(const PanelInput& input, PanelActions& actions);
     void draw_textures(const PanelInput& input);
     bool draw_cube_cross(unsigned texture);
     void draw_console(const PanelInput& input, PanelActions& actions);
