@@ -1,168 +1,13 @@
-// The artist's panel in a real window under Xvfb, driven as a user would: xdotool moves the
-// pointer and clicks the controls where the panel says it drew them (TAMARIN_PANEL_LAYOUT),
-// and presses keys. Screenshots are compared with headless replays within the golden
-// tolerance (1.5/255: the window and replay run the same GL on the same driver; the margin is
-// for the 8-bit round trip of the blit). Each test starts its own Xvfb (-displayfd picks a
-// free display), so no other test's window can sit over the controls it clicks. Skipped where
-// no display, Xvfb or xdotool exists.
-#include <gtest/gtest.h>
-
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <optional>
-#include <sstream>
-#include <string>
-#include <vector>
-
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include "image/image.h"
-#include "../watch/watch_process.h"
+// The artist's panel in a real window under Xvfb, driven as a user would (window_driver.h):
+// controls clicked where the panel says it drew them, keys pressed, screenshots compared with
+// headless replays within the golden tolerance.
+#include "window_driver.h"
 
 namespace tamarin::testing {
 namespace {
 
-const fs::path k_tamarin{TAMARIN_EXECUTABLE};
-constexpr double k_tolerance = 1.5 / 255.0;
-
-std::string run_xdotool(const std::string& arguments) {
-    std::string out;
-    if (FILE* pipe = ::popen(("xdotool " + arguments + " 2>/dev/null").c_str(), "r")) {
-        char buffer[256];
-        while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-        ::pclose(pipe);
-    }
-    return out;
-}
-
-bool have(const char* program) {
-    return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
-}
-
-// An X server of the test's own; its display number comes back through -displayfd.
-class PrivateXServer {
-public:
-    PrivateXServer() {
-        int fds[2];
-        if (::pipe(fds) != 0) return;
-        std::vector<std::string> args{"Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x1024x24",
-                                      "-nolisten", "tcp"};
-        std::vector<char*> argv;
-        for (auto& a : args) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addclose(&actions, fds[0]);
-        posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-        if (posix_spawnp(&m_pid, "Xvfb", &actions, nullptr, argv.data(), environ) != 0) m_pid = -1;
-        posix_spawn_file_actions_destroy(&actions);
-        ::close(fds[1]);
-        char number[16] = {};
-        std::size_t got = 0;
-        while (m_pid > 0 && got < sizeof number - 1) {
-            const ssize_t n = ::read(fds[0], number + got, 1);
-            if (n <= 0 || number[got] == '\n') break;
-            ++got;
-        }
-        ::close(fds[0]);
-        if (got > 0) m_display = ":" + std::string(number, got);
-    }
-    ~PrivateXServer() {
-        if (m_pid <= 0) return;
-        ::kill(m_pid, SIGTERM);
-        int status = 0;
-        ::waitpid(m_pid, &status, 0);
-    }
-    PrivateXServer(const PrivateXServer&) = delete;
-    PrivateXServer& operator=(const PrivateXServer&) = delete;
-    const std::string& display() const { return m_display; }
-
-private:
-    pid_t m_pid = -1;
-    std::string m_display;
-};
-
-struct Control {
-    double x = 0, y = 0, width = 0, height = 0;
-};
-
-// "KIND NAME x y width height"; NAME may hold spaces (a console line), so the numbers are
-// read from the end.
-std::optional<Control> find_control(const fs::path& layout, const std::string& kind, const std::string& name_part) {
-    std::ifstream in(layout);
-    for (std::string line; std::getline(in, line);) {
-        if (line.rfind(kind + " ", 0) != 0) continue;
-        std::size_t end = line.size();
-        double numbers[4];
-        bool ok = true;
-        for (int i = 3; i >= 0 && ok; --i) {
-            const std::size_t space = line.rfind(' ', end - 1);
-            ok = space != std::string::npos && std::sscanf(line.c_str() + space + 1, "%lf", &numbers[i]) == 1;
-            end = space;
-        }
-        const std::string name = line.substr(kind.size() + 1, end - kind.size() - 1);
-        if (ok && name.find(name_part) != std::string::npos) return Control{numbers[0], numbers[1], numbers[2], numbers[3]};
-    }
-    return std::nullopt;
-}
-
-// The NAME of every control of `kind`, in the order the panel drew them.
-std::vector<std::string> control_names(const fs::path& layout, const std::string& kind) {
-    std::vector<std::string> names;
-    std::ifstream in(layout);
-    for (std::string line; std::getline(in, line);) {
-        if (line.rfind(kind + " ", 0) != 0) continue;
-        std::size_t end = line.size();
-        for (int i = 0; i < 4 && end != std::string::npos && end > 0; ++i) end = line.rfind(' ', end - 1);
-        if (end != std::string::npos && end > kind.size()) names.push_back(line.substr(kind.size() + 1, end - kind.size() - 1));
-    }
-    return names;
-}
-
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-::testing::AssertionResult images_match(const fs::path& actual_file, const fs::path& expected_file) {
-    auto actual = load_image(actual_file);
-    auto expected = load_image(expected_file);
-    if (!actual) return ::testing::AssertionFailure() << format_diagnostic(actual.error());
-    if (!expected) return ::testing::AssertionFailure() << format_diagnostic(expected.error());
-    auto result = compare_images(*actual, *expected, k_tolerance);
-    if (!result) return ::testing::AssertionFailure() << format_diagnostic(result.error());
-    if (result->failing_pixels == 0) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << actual_file << ": " << result->failing_pixels << " of " << result->pixel_count
-                                         << " pixels differ from " << expected_file << " (max " << result->max_error << ")";
-}
-
-class WindowPanel : public ScratchTest {
+class WindowPanel : public WindowDriverTest {
 protected:
-    void SetUp() override {
-        ScratchTest::SetUp();
-        if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "$DISPLAY is not set: no X server";
-        if (!have("xdotool") || !have("Xvfb")) GTEST_SKIP() << "xdotool or Xvfb is not installed (.ci/setup.sh lists both)";
-        m_old_display = std::getenv("DISPLAY");
-        m_server.emplace();
-        ASSERT_FALSE(m_server->display().empty()) << "Xvfb -displayfd did not say its display";
-        ::setenv("DISPLAY", m_server->display().c_str(), 1);
-        m_layout = m_dir / "layout.txt";
-        ::setenv("TAMARIN_PANEL_LAYOUT", m_layout.c_str(), 1);
-    }
-    void TearDown() override {
-        ::unsetenv("TAMARIN_PANEL_LAYOUT");
-        ::unsetenv("VISUAL");
-        if (!m_old_display.empty()) ::setenv("DISPLAY", m_old_display.c_str(), 1);
-        m_server.reset();
-        ScratchTest::TearDown();
-    }
     // A full-screen pass whose red is u_gain, with a slider for it from the workspace.
     void write_gain_workspace(const std::string& folder, const std::string& fragment) {
         write(folder + "/workspace.toml",
@@ -174,28 +19,6 @@ protected:
               "#version 450 core\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n");
         write(folder + "/a.frag", fragment);
     }
-    std::string window_of(const std::string& folder) {
-        std::string id;
-        eventually([&] {
-            id = run_xdotool("search --onlyvisible --name '" + folder + "'");
-            return !id.empty();
-        });
-        return id.substr(0, id.find('\n'));
-    }
-    std::optional<Control> wait_for_control(const std::string& kind, const std::string& name) {
-        std::optional<Control> control;
-        eventually([&] { return (control = find_control(m_layout, kind, name)).has_value(); });
-        return control;
-    }
-    void click(const std::string& window, const Control& c, double fraction_x, int button = 1) {
-        const int x = static_cast<int>(c.x + c.width * fraction_x), y = static_cast<int>(c.y + c.height / 2);
-        run_xdotool("mousemove --window " + window + " " + std::to_string(x) + " " + std::to_string(y));
-        ::usleep(200 * 1000);  // a frame to see the hover, as a hand would give it
-        run_xdotool("click --window " + window + " " + std::to_string(button));
-    }
-    fs::path m_layout;
-    std::string m_old_display;
-    std::optional<PrivateXServer> m_server;
 };
 
 const std::string k_gain_shader =
@@ -207,10 +30,7 @@ const std::string k_gain_shader =
 TEST_F(WindowPanel, ASliderChangesTheImageAsTheManifestValueWouldAndSaveWritesOnlyThatKey) {
     write_gain_workspace("slider_ws", k_gain_shader);
     const std::string before = read_text(m_dir / "slider_ws/workspace.toml");
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "slider_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
-                      "--screenshots", (m_dir / "shots").string()},
-                     m_dir / "run.log");
+    ChildProcess run = start("slider_ws");
     ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
     const std::string window = window_of("slider_ws");
     ASSERT_FALSE(window.empty()) << run.output();
@@ -218,12 +38,8 @@ TEST_F(WindowPanel, ASliderChangesTheImageAsTheManifestValueWouldAndSaveWritesOn
     ASSERT_TRUE(slider) << read_text(m_layout);
     click(window, *slider, 0.8);
     ::usleep(300 * 1000);
-    run_xdotool("key --window " + window + " s");
-    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
-    const auto save = wait_for_control("button", "save");
-    ASSERT_TRUE(save) << read_text(m_layout);
-    click(window, *save, 0.5);
-    ASSERT_TRUE(run.wait_for_output("tamarin: saved 1 value into workspace.toml")) << run.output();
+    ASSERT_TRUE(screenshot(run, window, "tweaked.png", 1));
+    ASSERT_TRUE(save(run, window, 1));
 
     // Exactly one value changed: the text before and after it is the file's own.
     const std::string after = read_text(m_dir / "slider_ws/workspace.toml");
@@ -239,15 +55,7 @@ TEST_F(WindowPanel, ASliderChangesTheImageAsTheManifestValueWouldAndSaveWritesOn
     EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
 
     // The saved manifest, replayed headless at the viewport's size, is what the window showed.
-    auto shot = load_image(m_dir / "shots/a_screenshot.png");
-    ASSERT_TRUE(shot.ok());
-    ChildProcess replay(k_tamarin,
-                        {"replay", (m_dir / "slider_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--out",
-                         (m_dir / "headless").string(), "--size",
-                         std::to_string(shot->width) + "x" + std::to_string(shot->height)},
-                        m_dir / "replay.log");
-    ASSERT_EQ(replay.finish(0), 0) << replay.output();
-    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "headless/a/frame_0000.png"));
+    EXPECT_TRUE(matches_replay("slider_ws", m_dir / "tweaked.png"));
 }
 
 // An array uniform shows a row per element: moving element 1's slider draws what that
@@ -264,10 +72,7 @@ TEST_F(WindowPanel, AnArrayElementsSliderChangesOnlyThatElement) {
     write("array_ws/a.frag",
           "#version 450 core\nuniform float u_gain[3];\nout vec4 c;\n"
           "void main() { c = vec4(u_gain[0], u_gain[1], u_gain[2], 1.0); }\n");
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "array_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
-                      "--screenshots", (m_dir / "shots").string()},
-                     m_dir / "run.log");
+    ChildProcess run = start("array_ws");
     ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
     const std::string window = window_of("array_ws");
     ASSERT_FALSE(window.empty()) << run.output();
@@ -277,12 +82,8 @@ TEST_F(WindowPanel, AnArrayElementsSliderChangesOnlyThatElement) {
     EXPECT_TRUE(find_control(m_layout, "uniform", "u_gain[2]")) << read_text(m_layout);
     click(window, *slider, 0.8);
     ::usleep(300 * 1000);
-    run_xdotool("key --window " + window + " s");
-    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
-    const auto save = wait_for_control("button", "save");
-    ASSERT_TRUE(save) << read_text(m_layout);
-    click(window, *save, 0.5);
-    ASSERT_TRUE(run.wait_for_output("tamarin: saved 1 value into workspace.toml")) << run.output();
+    ASSERT_TRUE(screenshot(run, window, "tweaked.png", 1));
+    ASSERT_TRUE(save(run, window, 1));
     EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
 
     const std::string after = read_text(m_dir / "array_ws/workspace.toml");
@@ -295,15 +96,7 @@ TEST_F(WindowPanel, AnArrayElementsSliderChangesOnlyThatElement) {
     EXPECT_GT(green, 0.6) << after;  // the click at 80 % moved element 1 from 0.2
     EXPECT_LT(green, 0.95) << after;
 
-    auto shot = load_image(m_dir / "shots/a_screenshot.png");
-    ASSERT_TRUE(shot.ok());
-    ChildProcess replay(k_tamarin,
-                        {"replay", (m_dir / "array_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--out",
-                         (m_dir / "headless").string(), "--size",
-                         std::to_string(shot->width) + "x" + std::to_string(shot->height)},
-                        m_dir / "replay.log");
-    ASSERT_EQ(replay.finish(0), 0) << replay.output();
-    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "headless/a/frame_0000.png"));
+    EXPECT_TRUE(matches_replay("array_ws", m_dir / "tweaked.png"));
 }
 
 // The material editor: shininess moved in the panel draws what the same value in
@@ -320,10 +113,7 @@ TEST_F(WindowPanel, TheMaterialEditorChangesTheImageAsTheManifestMaterialWould) 
           "#version 450 core\nuniform float u_n;\nuniform vec3 u_kd;\nout vec4 c;\n"
           "void main() { c = vec4(u_n / 128.0, u_kd.gb, 1.0); }\n");
     const std::string before = read_text(m_dir / "material_ws/workspace.toml");
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "material_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
-                      "--screenshots", (m_dir / "shots").string()},
-                     m_dir / "run.log");
+    ChildProcess run = start("material_ws");
     ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
     const std::string window = window_of("material_ws");
     ASSERT_FALSE(window.empty()) << run.output();
@@ -334,12 +124,8 @@ TEST_F(WindowPanel, TheMaterialEditorChangesTheImageAsTheManifestMaterialWould) 
     ASSERT_TRUE(slider) << read_text(m_layout);
     click(window, *slider, 0.75);
     ::usleep(300 * 1000);
-    run_xdotool("key --window " + window + " s");
-    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
-    const auto save = wait_for_control("button", "save");
-    ASSERT_TRUE(save) << read_text(m_layout);
-    click(window, *save, 0.5);
-    ASSERT_TRUE(run.wait_for_output("tamarin: saved 1 value into workspace.toml")) << run.output();
+    ASSERT_TRUE(screenshot(run, window, "tweaked.png", 1));
+    ASSERT_TRUE(save(run, window, 1));
     EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
 
     const std::string after = read_text(m_dir / "material_ws/workspace.toml");
@@ -351,15 +137,7 @@ TEST_F(WindowPanel, TheMaterialEditorChangesTheImageAsTheManifestMaterialWould) 
     EXPECT_GT(shininess, 80.0) << after;  // the click at 75 % of 0…128 moved it from 16
     EXPECT_LT(shininess, 112.0) << after;
 
-    auto shot = load_image(m_dir / "shots/a_screenshot.png");
-    ASSERT_TRUE(shot.ok());
-    ChildProcess replay(k_tamarin,
-                        {"replay", (m_dir / "material_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--out",
-                         (m_dir / "headless").string(), "--size",
-                         std::to_string(shot->width) + "x" + std::to_string(shot->height)},
-                        m_dir / "replay.log");
-    ASSERT_EQ(replay.finish(0), 0) << replay.output();
-    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "headless/a/frame_0000.png"));
+    EXPECT_TRUE(matches_replay("material_ws", m_dir / "tweaked.png"));
 }
 
 // Techniques that did not build are listed, each with its own error (not the console's first):
@@ -372,9 +150,7 @@ TEST_F(WindowPanel, EachTechniqueThatDidNotBuildShowsItsOwnError) {
                      "\n[[technique]]\nplugin = \"solid\"\nname = \"c\"\nvertex = \"fullscreen.vert\"\nfragment = \"c.frag\"\n");
     write("missing_ws/b.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = not_b; }\n");
     write("missing_ws/c.frag", "#version 450 core\nout vec4 c; void main() { c = not_c; }\n");
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "missing_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "800x600"},
-                     m_dir / "run.log");
+    ChildProcess run = start("missing_ws", "800x600");
     ASSERT_TRUE(wait_for_control("missing", "c: ")) << read_text(m_layout) << run.output();
     std::string b, c;
     for (const auto& name : control_names(m_layout, "missing")) {
@@ -391,25 +167,19 @@ TEST_F(WindowPanel, EachTechniqueThatDidNotBuildShowsItsOwnError) {
 // one taken before the break) under a banner naming the error's file and line.
 TEST_F(WindowPanel, ABrokenShaderKeepsItsLastGoodImageUnderABanner) {
     write_gain_workspace("banner_ws", k_gain_shader);
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "banner_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
-                      "--screenshots", (m_dir / "shots").string()},
-                     m_dir / "run.log");
+    ChildProcess run = start("banner_ws");
     ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
     const std::string window = window_of("banner_ws");
     ASSERT_FALSE(window.empty()) << run.output();
-    run_xdotool("key --window " + window + " s");
-    ASSERT_TRUE(run.wait_for_output("a_screenshot.png")) << run.output();
-    fs::copy_file(m_dir / "shots/a_screenshot.png", m_dir / "good.png");
+    ASSERT_TRUE(screenshot(run, window, "good.png", 1));
     EXPECT_TRUE(control_names(m_layout, "banner").empty()) << read_text(m_layout);
 
     write("banner_ws/a.frag", "#version 450 core\nout vec4 c;\n\nvoid main() { c = broken; }\n");
     ASSERT_TRUE(wait_for_control("banner", "a.frag:4:")) << read_text(m_layout) << run.output();
-    run_xdotool("key --window " + window + " s");
-    ASSERT_TRUE(run.wait_for_output("a_screenshot.png", 2)) << run.output();
+    ASSERT_TRUE(screenshot(run, window, "kept.png", 2));
     EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
-    EXPECT_TRUE(images_match(m_dir / "shots/a_screenshot.png", m_dir / "good.png"));
-    auto shot = load_image(m_dir / "shots/a_screenshot.png");
+    EXPECT_TRUE(images_match(m_dir / "kept.png", m_dir / "good.png"));
+    auto shot = load_image(m_dir / "kept.png");
     ASSERT_TRUE(shot.ok());
     // The kept image is the good one's red (u_gain 0.2), not a black viewport.
     EXPECT_GT(shot->pixels[0], 25) << "red of the first pixel";
@@ -423,10 +193,7 @@ TEST_F(WindowPanel, PauseHoldsTheTimeAndStepMovesItOneFrame) {
                          "#version 450 core\nuniform float u_time;\nout vec4 c;\n"
                          "void main() { c = vec4(fract(u_time * 6.0), 0.25, 0.5, 1.0); }\n");
     write("pause_ws/workspace.toml", read_text(m_dir / "pause_ws/workspace.toml") + "[technique.semantics]\nu_time = \"time\"\n");
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "pause_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400",
-                      "--screenshots", (m_dir / "shots").string()},
-                     m_dir / "run.log");
+    ChildProcess run = start("pause_ws");
     ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
     const std::string window = window_of("pause_ws");
     ASSERT_FALSE(window.empty()) << run.output();
@@ -434,21 +201,16 @@ TEST_F(WindowPanel, PauseHoldsTheTimeAndStepMovesItOneFrame) {
     const auto pause = wait_for_control("button", "pause");
     ASSERT_TRUE(pause) << read_text(m_layout);
     click(window, *pause, 0.5);
-    const auto shoot = [&](const std::string& name, std::size_t times) {
-        run_xdotool("key --window " + window + " s");
-        ASSERT_TRUE(run.wait_for_output("a_screenshot.png", times)) << run.output();
-        fs::copy_file(m_dir / "shots/a_screenshot.png", m_dir / name, fs::copy_options::overwrite_existing);
-    };
     ::usleep(300 * 1000);
-    shoot("paused_1.png", 1);
+    ASSERT_TRUE(screenshot(run, window, "paused_1.png", 1));
     ::usleep(450 * 1000);  // 2.7 periods of fract(6t): running, the red would have moved by 0.7
-    shoot("paused_2.png", 2);
+    ASSERT_TRUE(screenshot(run, window, "paused_2.png", 2));
     EXPECT_TRUE(images_match(m_dir / "paused_2.png", m_dir / "paused_1.png"));
     const auto step = wait_for_control("button", "step");
     ASSERT_TRUE(step) << read_text(m_layout);
     click(window, *step, 0.5);
     ::usleep(300 * 1000);
-    shoot("stepped.png", 3);
+    ASSERT_TRUE(screenshot(run, window, "stepped.png", 3));
     EXPECT_FALSE(images_match(m_dir / "stepped.png", m_dir / "paused_2.png"))
         << "a step of 1/60 s moves fract(6t) by 0.1";
     EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
@@ -459,9 +221,7 @@ TEST_F(WindowPanel, PauseHoldsTheTimeAndStepMovesItOneFrame) {
 // the other edit survives too.
 TEST_F(WindowPanel, SavingOverAnEditMadeElsewhereAsksThenKeepsBoth) {
     write_gain_workspace("conflict_ws", k_gain_shader);
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "conflict_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "640x400"},
-                     m_dir / "run.log");
+    ChildProcess run = start("conflict_ws", "640x400");
     ASSERT_TRUE(run.wait_for_output("tamarin: technique a (1 of 1)")) << run.output();
     const std::string window = window_of("conflict_ws");
     ASSERT_FALSE(window.empty()) << run.output();
@@ -526,28 +286,19 @@ TEST_F(WindowPanel, AResizedWindowRendersAtTheNewSizeWithItsAspect) {
     for (const auto& entry : fs::directory_iterator(workspace))
         if (entry.path().filename() != "workspace.toml") fs::copy(entry.path(), m_dir / "resize_ws" / entry.path().filename(),
                                                                  fs::copy_options::recursive);
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "resize_ws").string(), "--technique", "basic_texture", "--size", "800x600",
-                      "--screenshots", (m_dir / "shots").string()},
-                     m_dir / "run.log");
+    ChildProcess run = start("resize_ws", "800x600", {"--technique", "basic_texture"});
     ASSERT_TRUE(run.wait_for_output("tamarin: technique basic_texture")) << run.output();
     const std::string window = window_of("resize_ws");
     ASSERT_FALSE(window.empty()) << run.output();
     run_xdotool("windowsize --sync " + window + " 1000 450");
     ::usleep(500 * 1000);
-    run_xdotool("key --window " + window + " s");
-    ASSERT_TRUE(run.wait_for_output("basic_texture_screenshot.png")) << run.output();
+    ASSERT_TRUE(screenshot(run, window, "resized.png", 1, "basic_texture"));
     EXPECT_EQ(run.finish(SIGTERM), 0) << run.output();
-    auto shot = load_image(m_dir / "shots/basic_texture_screenshot.png");
+    auto shot = load_image(m_dir / "resized.png");
     ASSERT_TRUE(shot.ok());
     EXPECT_EQ(shot->width, 1000 - 380);  // the window less the panel (380 screen units at scale 1)
     EXPECT_EQ(shot->height, 450);
-    ChildProcess replay(k_tamarin,
-                        {"replay", (m_dir / "resize_ws").string(), "--technique", "basic_texture", "--out",
-                         (m_dir / "headless").string(), "--size", std::to_string(shot->width) + "x" + std::to_string(shot->height)},
-                        m_dir / "replay.log");
-    ASSERT_EQ(replay.finish(0), 0) << replay.output();
-    EXPECT_TRUE(images_match(m_dir / "shots/basic_texture_screenshot.png", m_dir / "headless/basic_texture/frame_0000.png"));
+    EXPECT_TRUE(matches_replay("resize_ws", m_dir / "resized.png", "basic_texture", 0, {"--technique", "basic_texture"}));
 }
 
 // A shader broken at start: the console lists the error at its line, a click copies the line
@@ -558,9 +309,7 @@ TEST_F(WindowPanel, TheConsoleShowsAShaderErrorAtItsLineCopiesItAndOpensTheEdito
     write("editor.sh", "#!/bin/sh\nprintf '%s\\n' \"$@\" > \"$(dirname \"$0\")/editor_args.txt\"\n");
     fs::permissions(m_dir / "editor.sh", fs::perms::owner_all);
     ::setenv("VISUAL", (m_dir / "editor.sh").c_str(), 1);
-    ChildProcess run(k_tamarin,
-                     {"run", (m_dir / "console_ws").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR, "--size", "800x600"},
-                     m_dir / "run.log");
+    ChildProcess run = start("console_ws", "800x600");
     const auto line = wait_for_control("console", "a.frag:3:");
     ASSERT_TRUE(line) << read_text(m_layout) << run.output();
     EXPECT_TRUE(find_control(m_layout, "console", "nope")) << read_text(m_layout);
