@@ -18,12 +18,13 @@
 #   tests          xvfb (test.sh starts one for the window tests)
 #                  xdotool (the window tests move the pointer, click and type in the panel)
 #                  xclip (the window tests read what a click on a console line copied)
+#                  libx11-dev (the window tests read the window's pixels with XGetImage)
 tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
   libcli11-dev libpng-dev libjpeg-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
   libassimp-dev libimgui-dev libpugixml-dev
-  fonts-dejavu-core gnuplot-nox xvfb xdotool xclip
+  fonts-dejavu-core gnuplot-nox xvfb xdotool xclip libx11-dev
 )
 
 tamarin_install_missing() {
