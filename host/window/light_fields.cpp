@@ -103,8 +103,9 @@ void LightTweaks::set(std::size_t index, const std::string& field, const LightDe
 }
 
 void LightTweaks::apply(std::vector<LightDesc>& lights) {
+    // A light the file no longer declares takes its tweaks with it: save could not write them.
+    std::erase_if(m_lights, [&](const auto& entry) { return entry.first >= lights.size(); });
     for (auto& [index, tweaked] : m_lights) {
-        if (index >= lights.size()) continue;
         tweaked.file = lights[index];  // freshly read: the file's light now
         for (const std::string& field : tweaked.fields) copy_field(field, tweaked.now, lights[index]);
         tweaked.now = lights[index];

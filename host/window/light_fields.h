@@ -36,7 +36,8 @@ public:
     // first change of a light keeps `before` as the file's light (what revert restores).
     void set(std::size_t index, const std::string& field, const LightDesc& before, const LightDesc& after);
     // The changed fields, onto freshly loaded lights (a manifest reload), which become the
-    // file's lights that save compares with; their other fields keep the file's values.
+    // file's lights that save compares with; their other fields keep the file's values. The
+    // tweaks of a light the file no longer declares are dropped.
     void apply(std::vector<LightDesc>& lights);
     // The changed fields back to the file's values.
     void revert(std::vector<LightDesc>& lights) const;

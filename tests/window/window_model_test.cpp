@@ -161,6 +161,9 @@ TEST(LightFields, SavesOnlyTheChangedKeysOfThatLightAndRevertsThem) {
     tweaks.revert(reloaded);
     EXPECT_EQ(reloaded[1].diffuse, LightDesc().diffuse);
     EXPECT_EQ(reloaded[1].specular, glm::dvec3(0.5));
+    std::vector<LightDesc> one(1);  // the file now declares one light: light 1's tweak has nowhere to go
+    tweaks.apply(one);
+    EXPECT_FALSE(tweaks.has_changes());
 }
 
 // A spot turned directional writes its type, renames position to direction and drops the spot
