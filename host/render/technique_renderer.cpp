@@ -44,6 +44,7 @@ struct TechniqueRenderer::SamplerSlot {
     GLuint texture = 0;
     GLint unit = 0;
     std::shared_ptr<const gl::Texture> keep_alive;  // library textures; targets are owned here
+    bool cube = false;                               // a samplerCube's
 };
 
 // A plugin's offscreen target: a colour texture (2D, or a cube with six faces) with mipmaps
@@ -335,7 +336,7 @@ bool bind_sampler(const gl::ActiveUniform& active, const std::string& sampler_na
         texture = bound->name();
         keep_alive = bound->texture;
     }
-    pass.samplers.push_back({sampler_name, location, texture, unit, keep_alive});
+    pass.samplers.push_back({sampler_name, location, texture, unit, keep_alive, cube_sampler});
     glProgramUniform1i(pass.program.name(), location, unit);
     return true;
 }
@@ -853,8 +854,9 @@ std::vector<TechniqueRenderer::TextureView> TechniqueRenderer::texture_views() c
     for (const auto& pass : m_passes)
         for (const auto& sampler : pass->samplers)
             if (std::none_of(views.begin(), views.end(), [&](const TextureView& v) { return v.name == sampler.name; }))
-                views.push_back({sampler.name, sampler.texture, false});
-    for (const auto& target : m_targets) views.push_back({target->desc.name, target->colors.front().name(), true});
+                views.push_back({sampler.name, sampler.texture, false, sampler.cube});
+    for (const auto& target : m_targets)
+        views.push_back({target->desc.name, target->colors.front().name(), true, target->desc.kind == TAM_TARGET_CUBE});
     return views;
 }
 
