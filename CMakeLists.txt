@@ -24,6 +24,8 @@ set(TAMARIN_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_FULL_DATADIR}/tamarin)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# DEFLATE for the PNG encoder (image/png_codec.cpp): whole-buffer, several times faster than zlib.
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO 2.4 REQUIRED)

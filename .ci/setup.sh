@@ -9,6 +9,7 @@
 #                  /usr/bin/iconvert, oiiotool …, and find_package(OpenImageIO) fails without them
 #   pkg-config     libepoxy-dev libegl-dev
 #   image I/O      libpng-dev libjpeg-dev: PNG and JPEG without OpenImageIO's ~255-library closure
+#                  libdeflate-dev: the DEFLATE of every PNG Tamarin writes (faster than zlib)
 #   models         libassimp-dev (OBJ, 3DS, PLY, glTF … in host/model/)
 #   window         libimgui-dev (Dear ImGui 1.86 and the sources of its GLFW and OpenGL 3
 #                  backends, compiled by host/window/: the artist's panel of `tamarin run`)
@@ -21,7 +22,7 @@
 tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
-  libcli11-dev libpng-dev libjpeg-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
+  libcli11-dev libpng-dev libjpeg-dev libdeflate-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
   libassimp-dev libimgui-dev libpugixml-dev
   fonts-dejavu-core gnuplot-nox xvfb xdotool xclip
 )

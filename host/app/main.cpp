@@ -74,7 +74,7 @@ int tamarin_main(int argc, char** argv) {
     replay_cmd->add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")
         ->check(CLI::Range(1, 100000));
     replay_cmd->add_option("--png-compression", replay.png_compression,
-                           "zlib level 0..9 (overrides [replay] png_compression; default 1, the fastest)")
+                           "PNG compression level 0..9, fastest to smallest as zlib's (overrides [replay] png_compression; default 1, the fastest)")
         ->check(CLI::Range(0, 9));
     replay_cmd->add_option("--compare", replay.compare, "Folder of golden images to compare with");
     replay_cmd->add_option("--tolerance", replay.tolerance,

@@ -64,7 +64,7 @@ Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits&
                            std::optional<ColorEncoding> encoding = std::nullopt);
 
 struct SaveOptions {
-    int png_compression = 1;  // zlib level 0..9 ([replay] png_compression); 1 = fastest that compresses
+    int png_compression = 1;  // 0..9 ([replay] png_compression, png_codec.h): 1 = fastest that compresses
     bool exr_half = false;  // .exr: 16-bit half floats (max 65504, 11-bit mantissa) instead of 32-bit
 };
 

@@ -1,7 +1,9 @@
-// libpng reports errors by longjmp; every libpng call happens inside one function per direction
-// whose locals are trivially destructible, so the jump skips no destructor.
+// Decoding through libpng, which reports errors by longjmp: every libpng call happens inside one
+// function whose locals are trivially destructible, so the jump skips no destructor. Encoding
+// writes the PNG container itself around one libdeflate stream (libpng is not involved).
 #include "image/png_codec.h"
 
+#include <libdeflate.h>
 #include <png.h>
 
 #include <algorithm>
@@ -9,6 +11,9 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <initializer_list>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -28,22 +33,6 @@ struct PngError {
 
 void on_png_warning(png_structp, png_const_charp) {}  // warnings are not errors; libpng's go to stderr
 
-void append_bytes(png_structp png, png_bytep data, png_size_t length) {
-    auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
-    out->insert(out->end(), data, data + length);
-}
-
-void no_flush(png_structp) {}
-
-int color_type(int channels) {
-    switch (channels) {
-        case 1: return PNG_COLOR_TYPE_GRAY;
-        case 2: return PNG_COLOR_TYPE_GRAY_ALPHA;
-        case 3: return PNG_COLOR_TYPE_RGB;
-        default: return PNG_COLOR_TYPE_RGBA;
-    }
-}
-
 // 8-bit sRGB bytes of an f32 linear image; alpha is coverage and only clamped.
 std::vector<std::uint8_t> to_srgb8(const Image& image) {
     const auto* src = reinterpret_cast<const float*>(image.pixels.data());
@@ -59,40 +48,95 @@ std::vector<std::uint8_t> to_srgb8(const Image& image) {
     return bytes;
 }
 
-// Returns false with `error` filled when libpng failed. `rows` points at every row.
-bool write_png(std::vector<std::uint8_t>& out, png_bytep* rows, int width, int height, int channels,
-               bool linear, int level, PngError& error) {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
-    if (!png) {
-        std::snprintf(error.message, sizeof error.message, "out of memory");
-        return false;
+// [SECTION] The encoder: the PNG container written here, DEFLATE by libdeflate. libpng would
+// filter and deflate row by row through zlib and checksum separately; one filter pass and one
+// whole-buffer libdeflate call were 1.7× faster at level 1 on textured 256² goldens (0.73 against
+// 1.27 ms a frame, files 7 % smaller), and libdeflate's adler32 and crc32 are vectorised.
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(v >> 24), static_cast<std::uint8_t>(v >> 16),
+                                   static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
+    out.insert(out.end(), bytes, bytes + 4);
+}
+
+// Appends one chunk: length, type, data, and the CRC-32 of type and data.
+void put_chunk(std::vector<std::uint8_t>& out, const char (&type)[5], const std::uint8_t* data, std::size_t size) {
+    put_u32(out, static_cast<std::uint32_t>(size));
+    const std::size_t type_at = out.size();
+    out.insert(out.end(), type, type + 4);
+    if (size) out.insert(out.end(), data, data + size);
+    put_u32(out, libdeflate_crc32(0, out.data() + type_at, size + 4));
+}
+
+void put_chunk(std::vector<std::uint8_t>& out, const char (&type)[5], std::initializer_list<std::uint32_t> words) {
+    std::vector<std::uint8_t> data;
+    for (std::uint32_t w : words) put_u32(data, w);
+    put_chunk(out, type, data.data(), data.size());
+}
+
+std::uint8_t paeth(int a, int b, int c) {
+    const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+    return static_cast<std::uint8_t>(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+}
+
+enum Filter : std::uint8_t { k_none, k_sub, k_up, k_average, k_paeth };
+
+// One filtered row (without its filter byte). `above` is null for the first row (zeros).
+void filter_row(Filter filter, const std::uint8_t* __restrict row, const std::uint8_t* __restrict above, std::size_t size,
+                std::size_t bpp, std::uint8_t* __restrict out) {  // restrict: lets the compiler vectorise
+    switch (filter) {
+        case k_none: std::memcpy(out, row, size); return;
+        case k_sub:
+            for (std::size_t x = 0; x < bpp; ++x) out[x] = row[x];
+            for (std::size_t x = bpp; x < size; ++x) out[x] = static_cast<std::uint8_t>(row[x] - row[x - bpp]);
+            return;
+        case k_up:
+            for (std::size_t x = 0; x < size; ++x) out[x] = static_cast<std::uint8_t>(row[x] - (above ? above[x] : 0));
+            return;
+        case k_average:
+            for (std::size_t x = 0; x < size; ++x) {
+                const int a = x >= bpp ? row[x - bpp] : 0, b = above ? above[x] : 0;
+                out[x] = static_cast<std::uint8_t>(row[x] - ((a + b) >> 1));
+            }
+            return;
+        case k_paeth:
+            for (std::size_t x = 0; x < size; ++x) {
+                const int a = x >= bpp ? row[x - bpp] : 0, b = above ? above[x] : 0;
+                const int c = above && x >= bpp ? above[x - bpp] : 0;
+                out[x] = static_cast<std::uint8_t>(row[x] - paeth(a, b, c));
+            }
+            return;
     }
-    png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
-        if (!info) std::snprintf(error.message, sizeof error.message, "out of memory");
-        png_destroy_write_struct(&png, &info);
-        return false;
+}
+
+// The sum of the filtered bytes as signed values: the PNG specification's heuristic for choosing
+// a row's filter (smallest wins), as libpng's adaptive choice.
+std::uint64_t filter_cost(const std::uint8_t* filtered, std::size_t size) {
+    std::uint64_t sum = 0;
+    for (std::size_t x = 0; x < size; ++x) sum += static_cast<std::uint64_t>(std::abs(static_cast<std::int8_t>(filtered[x])));
+    return sum;
+}
+
+struct CompressorFree {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+
+// libdeflate's level for ours: the same number, except that our fastest, 1, is its 2. Its level 1
+// (another match finder) was the slowest of 1–4 on rendered frames with flat areas, which the
+// sub filter turns into long runs of zeros (120 animated 512² spheres, best of 5: 2.34 against
+// 1.33 ms a frame, files the same size), and only 15 % faster on textured 256² goldens.
+int libdeflate_level(int level) { return level == 1 ? 2 : level; }
+
+// One compressor per thread and level, kept: allocating one costs more than a small frame's
+// compression (its hash tables are hundreds of KiB, and fresh pages fault in).
+libdeflate_compressor* compressor_for(int level) {
+    thread_local std::unique_ptr<libdeflate_compressor, CompressorFree> compressor;
+    thread_local int compressor_level = -1;
+    if (!compressor || compressor_level != level) {
+        compressor.reset(libdeflate_alloc_compressor(level));
+        compressor_level = compressor ? level : -1;
     }
-    png_set_write_fn(png, &out, append_bytes, no_flush);
-    png_set_compression_level(png, level);
-    // At level 1 the sub predictor alone: on two 256² goldens (best of 15) 2.2–2.8 ms for files
-    // 4–5 % larger than libpng's adaptive choice among all five filters (3.4–17 ms). Whoever asks
-    // for a higher level wants size, and gets the adaptive choice (which can lose on tiny, flat
-    // frames: 48² frames of a cube were 3 % larger at level 9); level 0 stores unfiltered.
-    png_set_filter(png, PNG_FILTER_TYPE_BASE,
-                   level == 0 ? PNG_FILTER_NONE : level == 1 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-                 color_type(channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
-                 PNG_FILTER_TYPE_BASE);
-    if (linear)
-        png_set_gAMA(png, info, 1.0);
-    else
-        png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    png_write_info(png, info);
-    png_write_image(png, rows);
-    png_write_end(png, info);
-    png_destroy_write_struct(&png, &info);
-    return true;
+    return compressor.get();
 }
 
 }  // namespace
@@ -107,18 +151,77 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
     std::vector<std::uint8_t> converted;
     if (image.type == PixelType::f32) converted = to_srgb8(image);
     const std::uint8_t* pixels = converted.empty() ? image.pixels.data() : converted.data();
-    const std::size_t stride = static_cast<std::size_t>(image.width) * image.channels;
-    std::vector<png_bytep> rows(image.height);
-    for (int y = 0; y < image.height; ++y)
-        rows[y] = const_cast<png_bytep>(pixels + stride * y);  // libpng's API is not const
+    const std::size_t bpp = static_cast<std::size_t>(image.channels);
+    const std::size_t stride = static_cast<std::size_t>(image.width) * bpp;
+    const auto height = static_cast<std::size_t>(image.height);
+
+    // Filtered rows, each behind its filter byte: none at level 0 (stored as is), sub alone at
+    // level 1 (2.2–2.8 ms against 3.4–17 ms for the adaptive choice on two 256² goldens, for
+    // files 4–5 % larger), and the adaptive choice among all five above it (whoever asks for a
+    // higher level wants size). Per thread and kept, as the compressor.
+    thread_local std::vector<std::uint8_t> filtered;
+    filtered.resize((stride + 1) * height);
+    std::vector<std::uint8_t> candidate(compression_level >= 2 ? stride : 0);
+    for (std::size_t y = 0; y < height; ++y) {
+        const std::uint8_t* row = pixels + stride * y;
+        const std::uint8_t* above = y ? row - stride : nullptr;
+        std::uint8_t* out = filtered.data() + (stride + 1) * y;
+        if (compression_level < 2) {
+            const Filter filter = compression_level == 0 ? k_none : k_sub;
+            out[0] = filter;
+            filter_row(filter, row, above, stride, bpp, out + 1);
+            continue;
+        }
+        std::uint64_t best = UINT64_MAX;
+        for (Filter filter : {k_none, k_sub, k_up, k_average, k_paeth}) {
+            filter_row(filter, row, above, stride, bpp, candidate.data());
+            if (const std::uint64_t cost = filter_cost(candidate.data(), stride); cost < best) {
+                best = cost;
+                out[0] = filter;
+                std::memcpy(out + 1, candidate.data(), stride);
+            }
+        }
+    }
+
+    libdeflate_compressor* compressor = compressor_for(libdeflate_level(compression_level));
+    if (!compressor) return Diagnostic::error("cannot encode PNG: out of memory");
+    const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered.size());
+    if (bound > 0x7FFFFFFFu) return Diagnostic::error("cannot encode PNG: image too large for one IDAT chunk");
 
     std::vector<std::uint8_t> out;
-    out.reserve(image.width * image.height * image.channels / 2 + 1024);
-    PngError error;
+    out.reserve(128 + bound);
+    static constexpr std::uint8_t k_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    out.insert(out.end(), k_signature, k_signature + 8);
+    static constexpr std::uint8_t k_color_type[5] = {0, 0, 4, 2, 6};  // grey, grey+alpha, RGB, RGBA
+    std::vector<std::uint8_t> header;
+    put_u32(header, static_cast<std::uint32_t>(image.width));
+    put_u32(header, static_cast<std::uint32_t>(image.height));
+    header.insert(header.end(), {8, k_color_type[image.channels], 0, 0, 0});  // 8 bits, deflate, no interlace
+    put_chunk(out, "IHDR", header.data(), header.size());
     const bool linear = image.type == PixelType::u8 && image.encoding == ColorEncoding::linear;
-    if (!write_png(out, rows.data(), image.width, image.height, image.channels, linear,
-                   compression_level, error))
-        return Diagnostic::error(std::string("cannot encode PNG: ") + error.message);
+    if (linear) {
+        put_chunk(out, "gAMA", {100000});  // gamma 1.0
+    } else {
+        // What libpng's png_set_sRGB_gAMA_and_cHRM writes, for readers that ignore sRGB.
+        put_chunk(out, "gAMA", {45455});
+        const std::uint8_t perceptual = 0;
+        put_chunk(out, "sRGB", &perceptual, 1);
+        put_chunk(out, "cHRM", {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000});
+    }
+    // IDAT compressed in place: length and type first, the length patched once known.
+    const std::size_t length_at = out.size();
+    put_u32(out, 0);
+    out.insert(out.end(), {'I', 'D', 'A', 'T'});
+    const std::size_t data_at = out.size();
+    out.resize(data_at + bound);
+    const std::size_t compressed =
+        libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), out.data() + data_at, bound);
+    if (compressed == 0) return Diagnostic::error("cannot encode PNG: compression failed");
+    out.resize(data_at + compressed);
+    for (int i = 0; i < 4; ++i) out[length_at + i] = static_cast<std::uint8_t>(compressed >> (24 - 8 * i));
+    put_u32(out, libdeflate_crc32(0, out.data() + length_at + 4, compressed + 4));
+    put_chunk(out, "IEND", nullptr, 0);
+    if (filtered.capacity() > (std::size_t{64} << 20)) std::vector<std::uint8_t>().swap(filtered);  // a rare huge image's scratch is not kept
     return out;
 }
 

@@ -1,6 +1,6 @@
-// PNG through libpng and JPEG through libjpeg directly (inside image/ only): the encoder every
-// PNG output goes through, and the decoders for PNG and JPEG textures and golden images, so that
-// none of these needs OpenImageIO.
+// PNG and JPEG without OpenImageIO (inside image/ only): the encoder every PNG output goes
+// through (the PNG container written here around one libdeflate stream), and the decoders for
+// PNG and JPEG textures and golden images (libpng and libjpeg).
 #pragma once
 
 #include <cstdint>
@@ -17,9 +17,10 @@ namespace tamarin::detail {
 // time or text chunks, so the same image and level always give the same bytes. u8 images of 1 to
 // 4 channels are written as they are (grey, grey+alpha, RGB, RGBA, straight alpha); f32 images
 // are encoded to 8-bit sRGB first (alpha clamped, not encoded).
-// `compression_level` is zlib's, 0..9: 0 stores, 1 (replay's default) is the fastest that
-// compresses, 9 the smallest. At level 6, as before, deflate was 84 % of a replay's CPU, for
-// files a quarter smaller (120 animated 512² frames: 3.3 MB against 4.3 MB at level 1).
+// `compression_level` 0..9, fastest to smallest as zlib's: 0 stores unfiltered (libdeflate
+// level 0), 1 (replay's default) is the fastest that compresses (sub filter, libdeflate level 2),
+// 2..9 choose each row's filter adaptively and are libdeflate's levels 2..9 (its 10–12, far
+// slower for a few per cent, are not offered).
 Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compression_level);
 
 // What a file's first bytes say it is; `unknown` goes to OpenImageIO.

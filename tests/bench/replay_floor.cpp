@@ -5,8 +5,8 @@
 // and written to a temporary file renamed into place. No plugin, no reflection, no reload
 // engine, no threads: whatever Tamarin spends above this is its own overhead.
 //
-// Built twice: `replay_floor` encodes with Tamarin's exact PNG settings (image/png_codec, libpng,
-// the given zlib level); `replay_floor_oiio` encodes through OpenImageIO at zlib level 6, as
+// Built twice: `replay_floor` encodes with Tamarin's exact PNG encoder and level (image/png_codec:
+// the same bytes as Tamarin, libdeflate inside); `replay_floor_oiio` encodes through OpenImageIO at zlib level 6, as
 // Tamarin did before issue 17 ("today's floor" in that issue's table).
 //
 //   replay_floor WORKSPACE --out DIR [--frames N] [--png-compression N]
