@@ -1,6 +1,7 @@
 // tamarin replay: render every frame of every technique offscreen, write the images
 // atomically, and optionally compare them with golden images (reporting as JSON / JUnit XML)
 // or write them as the new goldens. A technique that fails is reported and the others go on.
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -82,11 +83,27 @@ void compare_frame(const Image& actual, double tolerance, FrameComparison& resul
     }
 }
 
+// A frame image to render into: one of `pool` that only the pool still holds (the writer is done
+// with it), else a new one. Fresh frame memory costs a page fault per page, which on this
+// machine's VM was more than glReadPixels itself (120 512² frames: 2.4 against 0.3 ms a frame).
+std::shared_ptr<Image> recycled_frame(std::vector<std::shared_ptr<Image>>& pool) {
+    for (const auto& frame : pool) {
+        if (frame.use_count() == 1) {
+            // use_count() reads relaxed; the writer's release of its last reference happened
+            // before, and this fence orders our writes into the pixels after its reads.
+            std::atomic_thread_fence(std::memory_order_acquire);
+            return frame;
+        }
+    }
+    return pool.emplace_back(std::make_shared<Image>());
+}
+
 // One technique's frames: rendered (once when nothing reads time), written, then compared or
 // written as goldens. Appends one entry per frame to `results`; false when any frame failed.
 bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
                       const fs::path& out, int frames, FrameWriter& writer,
-                      std::vector<LabeledImage>& first_frames, std::vector<FrameComparison>& results) {
+                      std::vector<std::shared_ptr<Image>>& pool, std::vector<LabeledImage>& first_frames,
+                      std::vector<FrameComparison>& results) {
     TechniqueRenderer& technique = renderer.technique(t);
     const Workspace& workspace = renderer.workspace();
     const double step = workspace.replay.time_step;
@@ -108,9 +125,10 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         };
         if (!image || !static_scene) {
             FrameInfo info{static_cast<std::uint32_t>(f), f * step, f == 0 ? 0.0 : step};
-            auto rendered = renderer.render_image(t, info);
+            std::shared_ptr<Image> frame_image = recycled_frame(pool);
+            auto rendered = renderer.render_image_into(t, info, *frame_image);
             if (rendered) {
-                image = std::make_shared<const Image>(std::move(*rendered));
+                image = std::move(frame_image);
                 if (f == 0) first_frames.push_back({technique.name(), *image});
             } else {
                 image.reset();
@@ -182,8 +200,9 @@ int replay_command(const ReplayOptions& options) {
         if (!options.compare)
             writer_options.on_written = [](const fs::path& file) { std::printf("%s\n", file.string().c_str()); };
         FrameWriter writer(std::move(writer_options));
+        std::vector<std::shared_ptr<Image>> pool;  // at most the writer's queue and threads, plus two
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            if (!replay_technique(renderer, t, options, out, frames, writer, first_frames, report.frames))
+            if (!replay_technique(renderer, t, options, out, frames, writer, pool, first_frames, report.frames))
                 incomplete.push_back(renderer.technique(t).name());
         if (auto written = writer.finish(); !written) {
             print_diagnostic(written.error());

@@ -188,8 +188,16 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
     const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered.size());
     if (bound > 0x7FFFFFFFu) return Diagnostic::error("cannot encode PNG: image too large for one IDAT chunk");
 
+    // Compressed into per-thread scratch, then copied: the file is a few per cent of the bound,
+    // and a fresh bound-sized buffer per frame would be mapped and faulted in every time.
+    thread_local std::vector<std::uint8_t> compressed;
+    if (compressed.size() < bound) compressed.resize(bound);
+    const std::size_t compressed_size =
+        libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), compressed.data(), bound);
+    if (compressed_size == 0) return Diagnostic::error("cannot encode PNG: compression failed");
+
     std::vector<std::uint8_t> out;
-    out.reserve(128 + bound);
+    out.reserve(160 + compressed_size);
     static constexpr std::uint8_t k_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     out.insert(out.end(), k_signature, k_signature + 8);
     static constexpr std::uint8_t k_color_type[5] = {0, 0, 4, 2, 6};  // grey, grey+alpha, RGB, RGBA
@@ -208,20 +216,11 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
         put_chunk(out, "sRGB", &perceptual, 1);
         put_chunk(out, "cHRM", {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000});
     }
-    // IDAT compressed in place: length and type first, the length patched once known.
-    const std::size_t length_at = out.size();
-    put_u32(out, 0);
-    out.insert(out.end(), {'I', 'D', 'A', 'T'});
-    const std::size_t data_at = out.size();
-    out.resize(data_at + bound);
-    const std::size_t compressed =
-        libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), out.data() + data_at, bound);
-    if (compressed == 0) return Diagnostic::error("cannot encode PNG: compression failed");
-    out.resize(data_at + compressed);
-    for (int i = 0; i < 4; ++i) out[length_at + i] = static_cast<std::uint8_t>(compressed >> (24 - 8 * i));
-    put_u32(out, libdeflate_crc32(0, out.data() + length_at + 4, compressed + 4));
+    put_chunk(out, "IDAT", compressed.data(), compressed_size);
     put_chunk(out, "IEND", nullptr, 0);
-    if (filtered.capacity() > (std::size_t{64} << 20)) std::vector<std::uint8_t>().swap(filtered);  // a rare huge image's scratch is not kept
+    const std::size_t k_kept_scratch = std::size_t{64} << 20;  // a rare huge image's scratch is not kept
+    if (compressed.capacity() > k_kept_scratch) std::vector<std::uint8_t>().swap(compressed);
+    if (filtered.capacity() > k_kept_scratch) std::vector<std::uint8_t>().swap(filtered);
     return out;
 }
 

@@ -4,6 +4,7 @@ namespace tamarin {
 
 FrameTarget::FrameTarget(int width, int height, FramePrecision precision)
     : m_width(width), m_height(height), m_precision(precision),
+      m_pack_invert(epoxy_has_gl_extension("GL_MESA_pack_invert")),
       m_framebuffer(gl::Framebuffer::create()), m_color(gl::Renderbuffer::create()),
       m_depth(gl::Renderbuffer::create()) {
     glNamedRenderbufferStorage(m_color.name(),
@@ -26,16 +27,28 @@ void FrameTarget::bind() const {
 }
 
 Image FrameTarget::read(bool alpha) const {
+    Image image;
+    read_into(image, alpha);
+    return image;
+}
+
+void FrameTarget::read_into(Image& image, bool alpha) const {
     const bool u8 = m_precision == FramePrecision::srgb8;
-    Image image = make_image(m_width, m_height, alpha ? 4 : 3, u8 ? PixelType::u8 : PixelType::f32,
-                             u8 ? ColorEncoding::srgb : ColorEncoding::linear);
+    image.width = m_width;
+    image.height = m_height;
+    image.channels = alpha ? 4 : 3;
+    image.type = u8 ? PixelType::u8 : PixelType::f32;
+    image.encoding = u8 ? ColorEncoding::srgb : ColorEncoding::linear;
+    image.cube_strip = false;
+    image.pixels.resize(image.byte_size());  // no zeroing when the size is the same: GL writes every byte
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_framebuffer.name());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    if (m_pack_invert) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
     glReadPixels(0, 0, m_width, m_height, alpha ? GL_RGBA : GL_RGB, u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
                  image.pixels.data());
+    if (m_pack_invert) glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);  // other read-backs expect GL's order
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    flip_rows(image);
-    return image;
+    if (!m_pack_invert) flip_rows(image);
 }
 
 void FrameTarget::blit_to_default(int window_width, int window_height) const {

@@ -17,6 +17,9 @@ public:
     // RGB, top row first; with `alpha` RGBA, the alpha the passes left in the frame (the
     // clear colour's where nothing drew).
     Image read(bool alpha = false) const;
+    // The same into `image`, whose pixel memory is reused when it has the size already: a
+    // replay recycles its frames, since fresh pages cost a page fault each.
+    void read_into(Image& image, bool alpha = false) const;
     void blit_to_default(int window_width, int window_height) const;
     // Into a rectangle of the default framebuffer (pixels, origin at the bottom left).
     void blit_to_default(int x, int y, int width, int height) const;
@@ -28,6 +31,7 @@ public:
 private:
     int m_width, m_height;
     FramePrecision m_precision;
+    bool m_pack_invert = false;  // GL_MESA_pack_invert: GL writes the rows top first, no flip pass
     gl::Framebuffer m_framebuffer;
     gl::Renderbuffer m_color;
     gl::Renderbuffer m_depth;

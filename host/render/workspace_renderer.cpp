@@ -118,8 +118,14 @@ bool WorkspaceRenderer::replace_technique(std::size_t i, TechniquePlan plan, Dia
 }
 
 Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& frame) {
+    Image image;
+    if (auto status = render_image_into(i, frame, image); !status) return status.error();
+    return image;
+}
+
+Status WorkspaceRenderer::render_image_into(std::size_t i, const FrameInfo& frame, Image& image) {
     if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
-    Image image = m_target->read(m_workspace.replay.alpha);
+    m_target->read_into(image, m_workspace.replay.alpha);
     // A legacy technique's frame holds display values, what its 8-bit frame would store: a
     // float (EXR) frame of it is decoded to linear light like every other EXR (alpha is not
     // colour and stays as written).
@@ -129,7 +135,7 @@ Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& 
         for (std::size_t k = 0; k < image.pixels.size() / sizeof(float); ++k)
             if (channels != 4 || k % 4 != 3) p[k] = srgb_to_linear(p[k]);
     }
-    return image;
+    return ok_status();
 }
 
 }  // namespace tamarin

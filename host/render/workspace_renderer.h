@@ -52,6 +52,8 @@ public:
 
     // Renders technique `i` into the frame target and reads it back.
     Expected<Image> render_image(std::size_t i, const FrameInfo& frame);
+    // The same into `image`, reusing its memory (FrameTarget::read_into).
+    Status render_image_into(std::size_t i, const FrameInfo& frame, Image& image);
 
     // Hot reload: builds technique `i` anew from `plan`; on failure the old one stays in use
     // (a bad shader never blanks the view) and `report` says why. Returns whether it changed.
