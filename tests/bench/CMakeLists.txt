@@ -1,9 +1,13 @@
 # Benchmarks: label bench, never in the default run (test.sh passes -LE bench).
-add_executable(reload_latency_bench reload_latency_bench.cpp)
-target_link_libraries(reload_latency_bench PRIVATE tamarin::live)
-target_compile_definitions(reload_latency_bench PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The `run` latency reads the window's pixels from the X server (Xlib, as the window tests'
+# xdotool does; GLFW's own dependency, so no new package).
+pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
+add_executable(reload_latency_bench reload_latency_bench.cpp process_latency.cpp)
+target_link_libraries(reload_latency_bench PRIVATE tamarin::live tamarin::image PkgConfig::X11)
+target_compile_definitions(reload_latency_bench PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>" TAMARIN_PLUGIN_DIR="${TAMARIN_PLUGIN_DIR}")
 tamarin_set_warnings(reload_latency_bench)
-add_dependencies(reload_latency_bench basic_texture multitexture sphere_map sphere_map_fragment
+add_dependencies(reload_latency_bench tamarin basic_texture multitexture sphere_map sphere_map_fragment
                  sphere_map_phong cube_map cube_map_phong dynamic_cube_map)
 add_test(NAME reload_latency_bench COMMAND reload_latency_bench)
 set_tests_properties(reload_latency_bench PROPERTIES LABELS bench TIMEOUT 3600)

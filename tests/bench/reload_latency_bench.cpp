@@ -7,8 +7,11 @@
 // uses it (inotify, settle window, content hash, dependency lookup, re-plan, compile, link, draw).
 // The floor, measured in the same run on the same context: the same technique's re-plan
 // (read + #include), compile, link, draw and read-back, called directly. Overhead = p50 − floor.
+// Then, through real `tamarin watch` and `tamarin run` processes, save → PNG on disk and save →
+// new frame on screen against their floors (process_latency.cpp; `run` needs DISPLAY).
 //
-//   reload_latency_bench [--saves N] [--settle MS]
+//   reload_latency_bench [--saves N] [--settle MS] [--process-saves N] [--no-window]
+//                        [--no-in-process]
 #include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
@@ -26,6 +29,7 @@
 #include <vector>
 
 #include "app/live_workspace.h"
+#include "process_latency.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -95,11 +99,20 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int saves = 30;
+    int saves = 30, process_saves = 20;
     int settle_ms = -1;
-    for (int a = 1; a + 1 < argc; a += 2) {
-        if (std::strcmp(argv[a], "--saves") == 0) saves = std::max(1, std::atoi(argv[a + 1]));
-        if (std::strcmp(argv[a], "--settle") == 0) settle_ms = std::max(0, std::atoi(argv[a + 1]));
+    bool window = true, in_process = true;
+    for (int a = 1; a < argc; ++a) {
+        const bool value = a + 1 < argc;
+        if (std::strcmp(argv[a], "--saves") == 0 && value) saves = std::max(1, std::atoi(argv[++a]));
+        else if (std::strcmp(argv[a], "--settle") == 0 && value) settle_ms = std::max(0, std::atoi(argv[++a]));
+        else if (std::strcmp(argv[a], "--process-saves") == 0 && value) process_saves = std::max(1, std::atoi(argv[++a]));
+        else if (std::strcmp(argv[a], "--no-window") == 0) window = false;
+        else if (std::strcmp(argv[a], "--no-in-process") == 0) in_process = false;
+        else {
+            std::fprintf(stderr, "bench: unknown argument %s\n", argv[a]);
+            return 2;
+        }
     }
     // Mesa's on-disk shader cache may answer a save whose code it compiled before (a new comment
     // is not new code), and writes what it misses, which costs more than llvmpipe's compile of
@@ -121,6 +134,7 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     std::string device;
     for (const char* name : k_workspaces) {
+        if (!in_process) break;
         fs::copy(source / "workspaces" / name, scratch / name, fs::copy_options::recursive);
         LiveOptions options;
         options.session.workspace = scratch / name;
@@ -174,16 +188,27 @@ int main(int argc, char** argv) {
         }
     }
 
-    std::printf("Reload latency, %d saves per style per technique, settle %d ms, "
-                "MESA_SHADER_CACHE_DISABLE=%s; %s\n\n",
-                saves, static_cast<int>(watch.settle.count()), std::getenv("MESA_SHADER_CACHE_DISABLE"),
-                device.c_str());
-    std::printf("| workspace | technique | save | p50 ms | p95 ms | floor ms | overhead ms |\n");
-    std::printf("|---|---|---|---:|---:|---:|---:|\n");
-    for (const Row& r : rows)
-        std::printf("| %s | %s | %s | %.1f | %.1f | %.1f | %.1f |\n", r.workspace.c_str(), r.technique.c_str(),
-                    r.style.c_str(), r.p50, r.p95, r.floor, r.p50 - r.floor);
+    if (in_process) {
+        std::printf("Reload latency, %d saves per style per technique, settle %d ms, "
+                    "MESA_SHADER_CACHE_DISABLE=%s; %s\n\n",
+                    saves, static_cast<int>(watch.settle.count()), std::getenv("MESA_SHADER_CACHE_DISABLE"),
+                    device.c_str());
+        std::printf("| workspace | technique | save | p50 ms | p95 ms | floor ms | overhead ms |\n");
+        std::printf("|---|---|---|---:|---:|---:|---:|\n");
+        for (const Row& r : rows)
+            std::printf("| %s | %s | %s | %.1f | %.1f | %.1f | %.1f |\n", r.workspace.c_str(), r.technique.c_str(),
+                        r.style.c_str(), r.p50, r.p95, r.floor, r.p50 - r.floor);
+        std::fflush(stdout);
+    }
+
+    bench::ProcessLatencyOptions process;
+    process.tamarin = TAMARIN_EXECUTABLE;
+    process.plugin_dir = TAMARIN_PLUGIN_DIR;
+    process.scratch = scratch / "processes";
+    process.saves = process_saves;
+    process.window = window;
+    const int status = bench::measure_process_latency(process);
     std::error_code ec;
     fs::remove_all(scratch, ec);
-    return 0;
+    return status;
 }

@@ -1,12 +1,12 @@
-// Tamarin against its floor (label bench; never part of the default run). Runs, alternately in
-// one session so that machine load hits both alike: `tamarin replay` of one animated
-// basic_texture technique, `replay_floor` (the same draws on raw EGL, encoded on one thread with
-// Tamarin's PNG settings) and `replay_floor_oiio` (the same, encoded through OpenImageIO at zlib
-// level 6, as Tamarin did before issue 17). Then `tamarin --help` against the floor's start, peak
-// RSS, and the reload latency benchmark. Wall time: exec to exit; CPU: user + system of the
-// child (wait4); each figure is the median over the repetitions, and each ratio the median of the
-// per-repetition ratios (pairs run back to back), with the smallest and largest beside it.
-// Outputs go to /dev/shm when it exists (the encoder is measured, not the disk).
+// Tamarin against its floor (label bench; never part of the default run). Runs, alternately in one
+// session so that machine load hits both alike: `tamarin replay` of one animated basic_texture
+// technique, `replay_floor` (the same draws on raw EGL, encoded on one thread with Tamarin's PNG
+// settings) and `replay_floor_oiio` (the same, encoded through OpenImageIO at zlib level 6, as
+// Tamarin did before issue 17). Then `tamarin --help` against the floor's start, peak RSS, and the
+// reload latency benchmark (its `run` row needs DISPLAY). Wall time: exec to exit; CPU: user +
+// system of the child (wait4); each figure is the median over the repetitions, and each ratio the
+// median of the per-repetition ratios (pairs run back to back), with the smallest and largest
+// beside it. Outputs go to /dev/shm when it exists (the encoder is measured, not the disk).
 //
 //   replay_floor_bench [--reps N] [--no-reload]
 #include <fcntl.h>
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
     if (reload) {
         std::printf("\n");
         std::fflush(stdout);
-        const std::string command = std::string(RELOAD_LATENCY_BENCH) + " --saves 10";
+        const std::string command = std::string(RELOAD_LATENCY_BENCH) + " --saves 10 --process-saves 20";
         return std::system(command.c_str()) == 0 ? 0 : 2;
     }
     return 0;
