@@ -33,16 +33,16 @@ fs::path default_output(const fs::path& workspace) {
 
 namespace {
 
-// Renders technique `i` as frame 0 and writes it atomically; prints the path, or why not.
-bool write_frame(LiveWorkspace& live, const fs::path& out, std::size_t i) {
+// Renders technique `i` as frame 0 into `image` (kept between saves: fresh frame memory costs a
+// page fault per page) and writes it atomically; prints the path, or why not.
+bool write_frame(LiveWorkspace& live, const fs::path& out, std::size_t i, Image& image) {
     WorkspaceRenderer& renderer = live.renderer();
-    auto image = renderer.render_image(i, FrameInfo{0, 0.0, 0.0});
-    if (!image) {
-        print_diagnostic(image.error());
+    if (auto rendered = renderer.render_image_into(i, FrameInfo{0, 0.0, 0.0}, image); !rendered) {
+        print_diagnostic(rendered.error());
         return false;
     }
     const fs::path file = frame_file(out, renderer.technique(i).name(), 0, renderer.workspace().replay.format);
-    if (auto saved = save_image(*image, file,
+    if (auto saved = save_image(image, file,
                                 SaveOptions{renderer.workspace().replay.png_compression, renderer.workspace().replay.exr_half});
         !saved) {
         print_diagnostic(saved.error());
@@ -75,8 +75,9 @@ int watch_command(const WatchOptions& options) {
     auto live = LiveWorkspace::open(std::move(live_options));
     if (!live) return k_exit_error;
 
+    Image frame;  // reused by every write
     const auto write_all = [&] {
-        for (std::size_t i = 0; i < live->renderer().technique_count(); ++i) write_frame(*live, out, i);
+        for (std::size_t i = 0; i < live->renderer().technique_count(); ++i) write_frame(*live, out, i, frame);
         const std::string missing = live->missing_list();
         if (!missing.empty()) std::fprintf(stderr, "tamarin: not drawn until they build: %s\n", missing.c_str());
     };
@@ -103,7 +104,7 @@ int watch_command(const WatchOptions& options) {
         if (!update.handled) continue;
         if (update.reloaded) write_all();
         else
-            for (std::size_t i : update.rebuilt) write_frame(*live, out, i);
+            for (std::size_t i : update.rebuilt) write_frame(*live, out, i, frame);
         if (options.exit_after > 0 && ++handled >= options.exit_after) break;
     }
     return k_exit_ok;

@@ -190,10 +190,15 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
 
     // Compressed into per-thread scratch, then copied: the file is a few per cent of the bound,
     // and a fresh bound-sized buffer per frame would be mapped and faulted in every time.
-    thread_local std::vector<std::uint8_t> compressed;
-    if (compressed.size() < bound) compressed.resize(bound);
+    // Not zero-filled (a vector would be): only the pages written count against RSS.
+    thread_local std::unique_ptr<std::uint8_t[]> compressed;
+    thread_local std::size_t compressed_capacity = 0;
+    if (compressed_capacity < bound) {
+        compressed.reset(new std::uint8_t[bound]);
+        compressed_capacity = bound;
+    }
     const std::size_t compressed_size =
-        libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), compressed.data(), bound);
+        libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), compressed.get(), bound);
     if (compressed_size == 0) return Diagnostic::error("cannot encode PNG: compression failed");
 
     std::vector<std::uint8_t> out;
@@ -216,10 +221,10 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
         put_chunk(out, "sRGB", &perceptual, 1);
         put_chunk(out, "cHRM", {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000});
     }
-    put_chunk(out, "IDAT", compressed.data(), compressed_size);
+    put_chunk(out, "IDAT", compressed.get(), compressed_size);
     put_chunk(out, "IEND", nullptr, 0);
     const std::size_t k_kept_scratch = std::size_t{64} << 20;  // a rare huge image's scratch is not kept
-    if (compressed.capacity() > k_kept_scratch) std::vector<std::uint8_t>().swap(compressed);
+    if (compressed_capacity > k_kept_scratch) compressed.reset(), compressed_capacity = 0;
     if (filtered.capacity() > k_kept_scratch) std::vector<std::uint8_t>().swap(filtered);
     return out;
 }

@@ -10,7 +10,8 @@
 //          the measured process little.
 // Floors, in this process, on its own copy of the same workspace and shader (so that the watched
 // processes see none of its writes): plan (read + #include), compile and link (`replace_
-// technique`), one frame (draw and read-back), and for watch the PNG encode at the fastest level.
+// technique`), one frame (draw and read-back into a kept image), and for watch the PNG encode at
+// the fastest level. llvmpipe compiles at the first draw, so "frame" holds most of the compile.
 // Goals: floor + 5 ms, the settle window included. Saves alternate with floor runs so that load
 // hits both alike; each save writes new bytes and alternates the tint, so that the content hash
 // cannot skip it and the screen must change.
@@ -159,10 +160,9 @@ public:
         Diagnostics report;
         if (!plan || !m_live->renderer().replace_technique(0, std::move(*plan), report)) fail("rebuild");
         const auto built = Clock::now();
-        auto image = m_live->renderer().render_image(0, FrameInfo{});
-        if (!image) fail("frame");
+        if (!m_live->renderer().render_image_into(0, FrameInfo{}, m_image)) fail("frame");
         const auto drawn = Clock::now();
-        if (!detail::encode_png(*image, 1)) fail("encode");
+        if (!detail::encode_png(m_image, 1)) fail("encode");
         const auto encoded = Clock::now();
         floor.compile_link.push_back(ms_between(start, built));
         floor.frame.push_back(ms_between(built, drawn));
@@ -177,6 +177,7 @@ private:
     }
     fs::path m_shader;
     std::unique_ptr<LiveWorkspace> m_live;
+    Image m_image;  // kept, as the least the work needs: fresh frame memory would fault in
 };
 
 // Waits up to `timeout` for IN_MOVED_TO of `name`; the moment it was read, or nothing.
