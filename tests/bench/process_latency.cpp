@@ -156,7 +156,7 @@ public:
         save(m_shader, shader);
         const TechniqueDesc entry = m_live->renderer().technique(0).plan().entry;
         const auto start = Clock::now();
-        auto plan = plan_technique(entry, m_live->plugins(), m_live->library());
+        auto plan = plan_technique(entry, m_live->renderer().workspace(), m_live->plugins(), m_live->library());
         Diagnostics report;
         if (!plan || !m_live->renderer().replace_technique(0, std::move(*plan), report)) fail("rebuild");
         const auto built = Clock::now();
