@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "app/live_workspace.h"
 #include "app/stop_signal.h"
+#include "core/file_access.h"
 
 namespace tamarin {
 
@@ -71,7 +72,24 @@ int watch_command(const WatchOptions& options) {
         live_options.watch.settle_limit = std::max(live_options.watch.settle_limit, live_options.watch.settle);
     }
     const fs::path out = options.out.empty() ? default_output(options.session.workspace) : options.out;
-    live_options.ignore.push_back(out);  // our own images are not changes
+    // Our own images are not changes, so an output folder that holds the workspace would hide
+    // every save; one inside it (ws/out) is fine.
+    {
+        std::error_code ec;
+        fs::path folder = options.session.workspace;
+        if (fs::is_regular_file(folder, ec)) folder = folder.parent_path();
+        const fs::path real_workspace = fs::weakly_canonical(folder.empty() ? "." : folder, ec);
+        const fs::path real_out = fs::weakly_canonical(out, ec);
+        if (!ec && is_within(real_workspace, real_out)) {
+            std::fprintf(stderr,
+                         "tamarin: error: --out %s holds the workspace %s: what is written there is not watched, so "
+                         "no save would be noticed; write the images beside the workspace or into a folder inside "
+                         "it (--out %s)\n",
+                         out.string().c_str(), real_workspace.string().c_str(), (real_workspace / "out").string().c_str());
+            return k_exit_error;
+        }
+    }
+    live_options.ignore.push_back(out);
     auto live = LiveWorkspace::open(std::move(live_options));
     if (!live) return k_exit_error;
 

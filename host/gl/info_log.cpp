@@ -1,5 +1,6 @@
 #include "gl/info_log.h"
 
+#include <cstdio>
 #include <regex>
 #include <sstream>
 
@@ -66,6 +67,24 @@ Diagnostics parse_info_log(const std::string& log, const std::vector<std::string
         }
     }
     return out;
+}
+
+std::string error_name(unsigned error) {
+    const char* name = "an unknown error";
+    switch (error) {
+        case 0x0500: name = "GL_INVALID_ENUM"; break;
+        case 0x0501: name = "GL_INVALID_VALUE"; break;
+        case 0x0502: name = "GL_INVALID_OPERATION"; break;
+        case 0x0503: name = "GL_STACK_OVERFLOW"; break;
+        case 0x0504: name = "GL_STACK_UNDERFLOW"; break;
+        case 0x0505: name = "GL_OUT_OF_MEMORY"; break;
+        case 0x0506: name = "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
+        case 0x0507: name = "GL_CONTEXT_LOST"; break;
+        default: break;
+    }
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04X", error);
+    return std::string(name) + " (" + code + ")";
 }
 
 }  // namespace tamarin::gl

@@ -15,4 +15,7 @@ namespace tamarin::gl {
 Diagnostics parse_info_log(const std::string& log, const std::vector<std::string>& files,
                            const std::string& fallback_file);
 
+// glGetError's code by its name, with the number: "GL_INVALID_OPERATION (0x0502)".
+std::string error_name(unsigned error);
+
 }  // namespace tamarin::gl

@@ -11,6 +11,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl/info_log.h"
 #include "gl/program_builder.h"
 #include "plugin/uniform_type.h"
 #include "render/semantic_value.h"
@@ -633,6 +634,12 @@ void restore_default_state() {
 // (glClipControl) with near → 1 and far → 0: with a float depth buffer that spends its exponent
 // range where perspective compresses depth, so precision stays nearly uniform from 1e-4 to 1e6.
 // The remap is applied in double, before the one conversion.
+std::string pass_names(const std::vector<std::unique_ptr<TechniqueRenderer::Pass>>& passes) {
+    std::string names;
+    for (const auto& pass : passes) names += (names.empty() ? "'" : ", '") + pass->desc.name + "'";
+    return names;
+}
+
 void to_gpu_depth(FrameMatrices& m, bool reversed) {
     if (!reversed) return;
     glm::dmat4 remap(1.0);
@@ -806,11 +813,9 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
     glUseProgram(0);
     restore_default_state();
     glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // leave GL's default for others
-    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-        char code[16];
-        std::snprintf(code, sizeof code, "0x%04X", error);
-        return Diagnostic::error("technique '" + name() + "': OpenGL error " + code);
-    }
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+        return Diagnostic::error("technique '" + name() + "': OpenGL reported " + gl::error_name(error) +
+                                 " after drawing its passes (" + pass_names(m_passes) + ")");
     return ok_status();
 }
 

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -155,6 +156,7 @@ private:
     std::optional<int> integer_in(const toml::node& node, std::string_view key, int low, int high);
     std::optional<double> number_value(const toml::node& node, std::string_view key);
     std::optional<double> positive(const toml::node& node, std::string_view key);
+    bool fits_single_precision(const toml::node& node, std::string_view key, double value);
     std::optional<std::vector<double>> numbers(const toml::node& node, std::string_view key,
                                                std::size_t min_count, std::size_t max_count,
                                                bool booleans = false);
@@ -260,7 +262,21 @@ std::optional<double> ManifestReader::positive(const toml::node& node, std::stri
         error(node, "'" + std::string(key) + "' must be > 0, got " + number_text(node));
         return std::nullopt;
     }
+    if (value && !fits_single_precision(node, key, *value)) return std::nullopt;
     return value;
+}
+
+// The scene's numbers reach the GPU as floats: one that is 0 or infinite there (1e-320, 1e300)
+// would give a blank frame with nothing said, so it is refused at its line.
+bool ManifestReader::fits_single_precision(const toml::node& node, std::string_view key, double value) {
+    const double magnitude = std::abs(value);
+    if (magnitude == 0.0 || (magnitude >= std::numeric_limits<float>::min() && magnitude <= std::numeric_limits<float>::max()))
+        return true;
+    error(node, "'" + std::string(key) + "' = " + number_text(node) + " is " +
+                    (magnitude > 1.0 ? "infinite" : "zero or denormal") +
+                    " in single precision, which the GPU computes in, and the frame would be blank; "
+                    "magnitudes from 1.2e-38 to 3.4e38 are representable");
+    return false;
 }
 
 std::optional<std::vector<double>> ManifestReader::numbers(const toml::node& node, std::string_view key,
@@ -302,6 +318,8 @@ std::optional<std::vector<double>> ManifestReader::numbers(const toml::node& nod
 std::optional<glm::dvec3> ManifestReader::vec3(const toml::node& node, std::string_view key) {
     const auto values = numbers(node, key, 3, 3);
     if (!values) return std::nullopt;
+    for (std::size_t i = 0; i < 3; ++i)
+        if (!fits_single_precision(*node.as_array()->get(i), key, (*values)[i])) return std::nullopt;
     return glm::dvec3((*values)[0], (*values)[1], (*values)[2]);
 }
 
@@ -756,6 +774,15 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
             error(*near_node, "'near' must be less than 'far' (" + format_number(camera.far_plane) +
                                   "), got " + number_text(*near_node));
     }
+    // Standard depth is 1 − 2·near/d in float at distance d, so beyond about near·2^24 every
+    // distance rounds to the far plane and the depth test (less) draws nothing.
+    const double distance = glm::length(camera.target - camera.eye);
+    if (!camera.reversed_depth && near_node && distance > camera.near_plane * 16777216.0)
+        error(*near_node, "'near' = " + number_text(*near_node) + " is too small for standard depth at the target's distance (" +
+                              format_number(distance) + "): every depth there rounds to the far plane and the frame "
+                              "would be blank; raise 'near' to " +
+                              format_number(std::pow(10.0, std::ceil(std::log10(distance / 16777216.0)))) +
+                              " or more, or set depth = \"reversed\"");
     // A degenerate view would give the renderer a NaN view matrix and a black frame.
     const glm::dvec3 forward = camera.target - camera.eye;
     const toml::node* view_node = target ? target : eye;
@@ -985,8 +1012,18 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     }
     if (face_size && !equirect && !generate)
         error(*face_size, "'face_size' only applies to 'equirect' and generated cube maps");
-    if (face_size)
-        if (const auto v = integer_in(*face_size, "face_size", 1, 8192)) binding.face_size = *v;
+    // Six float faces of 8192² are 6 GiB on the CPU before an upload of as much again; 2048²
+    // (384 MiB) is past what a shader tool's environment needs.
+    constexpr int max_face_size = 2048;
+    if (face_size) {
+        const auto* n = face_size->as_integer();
+        if (n && n->get() > max_face_size)
+            error(*face_size, "'face_size' = " + std::to_string(n->get()) + " needs " +
+                                  std::to_string(6 * 16 * n->get() / 1024 * n->get() / 1024) +
+                                  " MiB for its six float faces; at most " + std::to_string(max_face_size) + " (384 MiB)");
+        else if (const auto v = integer_in(*face_size, "face_size", 1, max_face_size))
+            binding.face_size = *v;
+    }
     if (file) {
         binding.file = existing_asset(*file, "file");
     } else if (cross) {

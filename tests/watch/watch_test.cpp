@@ -343,4 +343,26 @@ TEST_F(Watch, AMissingFolderIsAnError) {
 }
 
 }  // namespace
+// Written images are not watched, so an output folder holding the workspace would hide every
+// save: refused with the reason. One inside the workspace is watched around.
+TEST_F(Watch, AnOutputFolderHoldingTheWorkspaceIsRefusedAndOneInsideItWorks) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    for (const fs::path& out : {ws(""), m_dir}) {
+        ChildProcess watch(k_tamarin, {"watch", ws("").string(), "--out", out.string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR},
+                           m_dir / "refused.log");
+        EXPECT_EQ(watch.finish(0), 2) << watch.output();
+        EXPECT_NE(watch.output().find("holds the workspace"), std::string::npos) << watch.output();
+        EXPECT_NE(watch.output().find("no save would be noticed"), std::string::npos) << watch.output();
+    }
+    EXPECT_FALSE(fs::exists(ws("a")));
+
+    ChildProcess inside(k_tamarin, {"watch", ws("").string(), "--out", ws("out").string(), "--plugin-path", TAMARIN_WATCH_PLUGIN_DIR},
+                        m_dir / "inside.log");
+    ASSERT_TRUE(eventually([&] { return fs::exists(ws("out/a/frame_0000.png")); })) << inside.output();
+    write("ws/a.frag", colour_shader(k_green_rgb));
+    EXPECT_TRUE(eventually([&] { return centre_colour(ws("out/a/frame_0000.png")) == k_green; })) << inside.output();
+    EXPECT_EQ(inside.finish(SIGINT), 0) << inside.output();
+}
+
 }  // namespace tamarin::testing

@@ -906,4 +906,26 @@ TEST(WorkspaceManifest, TextureMatricesAreReadByUnit) {
 }
 
 }  // namespace
+// Values the manifest's types accept but the GPU's float cannot hold, or that leave standard
+// depth nothing to resolve, would give a blank frame with exit 0: each is an error at its key.
+TEST(WorkspaceManifest, ValuesThatWouldGiveABlankFrameAreRefusedAtTheirKey) {
+    testing::TempFolder folder;
+    expect_error(folder, load(folder, "[scene.transform]\nscale = [1e-320, 1, 1]\n[[technique]]\nplugin = \"basic\"\n"), 2, 10,
+                 "'scale' = 1e-320 is zero or denormal in single precision, which the GPU computes in, and the frame "
+                 "would be blank; magnitudes from 1.2e-38 to 3.4e38 are representable");
+    expect_error(folder, load(folder, "[scene.mesh]\nradius = 1e300\n[[technique]]\nplugin = \"basic\"\n"), 2, 10,
+                 "'radius' = 1e+300 is infinite in single precision, which the GPU computes in, and the frame would be "
+                 "blank; magnitudes from 1.2e-38 to 3.4e38 are representable");
+    expect_error(folder, load(folder, "[scene.camera]\nnear = 1e-9\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
+                 "'near' = 1e-09 is too small for standard depth at the target's distance (3): every depth there "
+                 "rounds to the far plane and the frame would be blank; raise 'near' to 1e-06 or more, or set depth = "
+                 "\"reversed\"");
+    // Reversed depth keeps its precision all the way down.
+    EXPECT_TRUE(load(folder, "[scene.camera]\nnear = 1e-9\ndepth = \"reversed\"\n[[technique]]\nplugin = \"basic\"\n").ok());
+    expect_error(folder,
+                 load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.textures]\n"
+                              "env = { generate = \"environment\", layout = \"cube\", face_size = 8192 }\n"),
+                 4, 64, "'face_size' = 8192 needs 6144 MiB for its six float faces; at most 2048 (384 MiB)");
+}
+
 }  // namespace tamarin
