@@ -77,6 +77,14 @@ void copy3(const glm::dvec3& v, double out[3]) {
 
 Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Workspace& workspace,
                                           int width, int height, double time, bool clamp_to_unit) {
+    // The reference traces the built-in analytic surfaces; anything else would come out blank
+    // and pass for agreement.
+    const MeshDesc& mesh = workspace.scene.mesh;
+    if (mesh.file || mesh.is_inline() || mesh.kind == MeshKind::fullscreen || mesh.kind == MeshKind::fullscreen_quad)
+        return Diagnostic::error(workspace.manifest.string(), 0, 0,
+                                 "the reference renderer traces only the built-in kinds plane, cube, uv_sphere and torus; "
+                                 "[scene.mesh] gives " +
+                                     std::string(mesh.file ? "a model file" : mesh.is_inline() ? "its own vertices" : "a fullscreen kind"));
     const tam_shade_reference_fn shade = plan.plugin ? plan.plugin->shade_reference() : nullptr;
     if (!shade)
         return Diagnostic::error(plan.source_file(), 0, 0,
@@ -100,7 +108,7 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
     static const tam_reference_api api{sizeof(tam_reference_api), &sample_2d, &environment, &uniform};
 
     const FrameMatrices m =
-        compute_frame_matrices(workspace.scene, time, static_cast<double>(width) / height);
+        compute_frame_matrices(workspace.scene, time, width, height);
     const LightDesc& light = workspace.scene.light;
     const MaterialDesc& material = plan.entry.material;
     tam_reference_sample sample{};

@@ -328,6 +328,9 @@ std::optional<SurfaceHit> intersect_surface(const MeshDesc& mesh, const dmat4& m
         case MeshKind::plane: plane_crossings(o, d, radius, crossings); break;
         case MeshKind::cube: cube_crossings(o, d, radius, crossings); break;
         case MeshKind::torus: torus_crossings(o, d, radius, minor, s_max, crossings); break;
+        // Clip-space quads have no surface in the scene to trace (render_reference refuses them).
+        case MeshKind::fullscreen:
+        case MeshKind::fullscreen_quad: return std::nullopt;
     }
     crossings.sort();
 
@@ -364,6 +367,8 @@ std::optional<SurfaceHit> intersect_surface(const MeshDesc& mesh, const dmat4& m
                 break;
             }
             case MeshKind::torus: hit.texcoord = torus_texcoord(c.p, c.n, tangent); break;
+            case MeshKind::fullscreen:
+            case MeshKind::fullscreen_quad: break;
         }
         hit.tangent = dvec4(glm::normalize(linear * tangent), 1.0);
         return hit;

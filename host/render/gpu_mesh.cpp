@@ -64,18 +64,13 @@ std::vector<float> pack(const Mesh& mesh, Attribute a) {
 
 }  // namespace
 
-Mesh fullscreen_triangle() {
-    Mesh mesh;
-    const glm::vec3 n(0.0f, 0.0f, 1.0f);
-    const glm::vec4 t(1.0f, 0.0f, 0.0f, 1.0f);
-    mesh.vertices = {{{-1.0f, -1.0f, 0.0f}, n, t, {0.0f, 0.0f}},
-                     {{3.0f, -1.0f, 0.0f}, n, t, {2.0f, 0.0f}},
-                     {{-1.0f, 3.0f, 0.0f}, n, t, {0.0f, 2.0f}}};
-    mesh.indices = {0, 1, 2};
-    return mesh;
-}
-
 std::string GpuMesh::mesh_streams() const {
+    if (m_source.vertices.empty()) {
+        std::string list;
+        for (const auto& a : m_source.attributes)
+            list += (list.empty() ? "" : ", ") + a.name + " (" + attribute_type_name(a.type) + ")";
+        return list.empty() ? std::string("none") : list;
+    }
     return std::string("position, normal, tangent, texcoord") + (m_source.colors.empty() ? "" : ", color");
 }
 
@@ -85,11 +80,24 @@ const char* GpuMesh::supplied_inputs() {
 }
 
 GpuMesh::GpuMesh(Mesh mesh)
-    : m_source(std::move(mesh)), m_indices(gl::Buffer::create()),
+    : m_source(std::move(mesh)), m_named_streams(m_source.attributes.size()),
       m_index_count(static_cast<GLsizei>(m_source.indices.size())) {
+    // No indices (a workspace's own vertices may have none): glDrawArrays, and no index buffer.
+    if (m_source.indices.empty()) return;
+    m_indices = gl::Buffer::create();
     glNamedBufferStorage(m_indices.name(),
                          static_cast<GLsizeiptr>(m_source.indices.size() * sizeof(std::uint32_t)),
                          m_source.indices.data(), 0);
+}
+
+GLuint GpuMesh::named_stream(std::size_t i) const {
+    gl::Buffer& buffer = m_named_streams[i];
+    if (!buffer) {
+        const std::vector<std::uint32_t>& words = m_source.attributes[i].words;
+        buffer = gl::Buffer::create();
+        glNamedBufferStorage(buffer.name(), static_cast<GLsizeiptr>(words.size() * sizeof(std::uint32_t)), words.data(), 0);
+    }
+    return buffer.name();
 }
 
 GLuint GpuMesh::stream(int attribute) const {
@@ -108,53 +116,125 @@ std::size_t GpuMesh::uploaded_bytes() const {
         if (m_streams[a])
             bytes += m_source.vertices.size() * sizeof(float) *
                      static_cast<std::size_t>(components_of(static_cast<Attribute>(a)));
+    for (std::size_t i = 0; i < m_named_streams.size(); ++i)
+        if (m_named_streams[i]) bytes += m_source.attributes[i].words.size() * sizeof(std::uint32_t);
     return bytes;
 }
 
 std::size_t GpuMesh::all_attribute_bytes() const {
-    return m_source.indices.size() * sizeof(std::uint32_t) + m_source.vertices.size() * sizeof(Vertex) +
-           m_source.colors.size() * sizeof(glm::vec4);
+    std::size_t bytes = m_source.indices.size() * sizeof(std::uint32_t) + m_source.vertices.size() * sizeof(Vertex) +
+                        m_source.colors.size() * sizeof(glm::vec4);
+    for (const auto& a : m_source.attributes) bytes += a.words.size() * sizeof(std::uint32_t);
+    return bytes;
 }
 
 std::string GpuMesh::uploaded_attributes() const {
     std::string list;
     for (std::size_t a = 0; a < m_streams.size(); ++a)
         if (m_streams[a]) list += (list.empty() ? "" : ", ") + std::string(k_attribute_names[a]);
+    for (std::size_t i = 0; i < m_named_streams.size(); ++i)
+        if (m_named_streams[i]) list += (list.empty() ? "" : ", ") + m_source.attributes[i].name;
     return list;
 }
+
+namespace {
+
+// The scalar kind a reflected input type reads: float (and double, matrices: fed as float), int
+// or uint. A stream of another kind would arrive as garbage, so it is refused, not bound.
+AttributeScalar scalar_of(GLenum type) {
+    switch (type) {
+        case GL_INT: case GL_INT_VEC2: case GL_INT_VEC3: case GL_INT_VEC4: return AttributeScalar::i32;
+        case GL_UNSIGNED_INT: case GL_UNSIGNED_INT_VEC2: case GL_UNSIGNED_INT_VEC3: case GL_UNSIGNED_INT_VEC4:
+            return AttributeScalar::u32;
+        default: return AttributeScalar::f32;
+    }
+}
+
+GLenum gl_scalar(AttributeScalar s) {
+    switch (s) {
+        case AttributeScalar::f32: return GL_FLOAT;
+        case AttributeScalar::i32: return GL_INT;
+        case AttributeScalar::u32: return GL_UNSIGNED_INT;
+    }
+    return GL_FLOAT;
+}
+
+GLenum gl_primitive(Primitive p) {
+    switch (p) {
+        case Primitive::points: return GL_POINTS;
+        case Primitive::lines: return GL_LINES;
+        case Primitive::line_strip: return GL_LINE_STRIP;
+        case Primitive::line_loop: return GL_LINE_LOOP;
+        case Primitive::triangles: return GL_TRIANGLES;
+        case Primitive::triangle_strip: return GL_TRIANGLE_STRIP;
+        case Primitive::triangle_fan: return GL_TRIANGLE_FAN;
+    }
+    return GL_TRIANGLES;
+}
+
+}  // namespace
 
 gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflection,
                                            const std::string& program_file,
                                            Diagnostics& report,
                                            const std::map<std::string, std::string>& streams) const {
     gl::VertexArray vao = gl::VertexArray::create();
-    glVertexArrayElementBuffer(vao.name(), m_indices.name());
+    if (m_indices) glVertexArrayElementBuffer(vao.name(), m_indices.name());
+    const bool has_builtin_streams = !m_source.vertices.empty();
     bool bound_legacy_array = false;
     for (const auto& input : reflection.inputs) {
-        Attribute attribute = attribute_for(input.name);
-        if (const auto mapped = streams.find(input.name); mapped != streams.end() && !input.is_builtin())
+        const auto mapped = input.is_builtin() ? streams.end() : streams.find(input.name);
+        const std::string& source_name = mapped != streams.end() ? mapped->second : input.name;
+        // A stream the workspace named wins: an inline a_position is that, not the built-in one.
+        if (const MeshAttribute* named = input.is_builtin() ? nullptr : m_source.attribute(source_name)) {
+            if (scalar_of(input.type) != named->type.scalar) {
+                report.add(Diagnostic::warning(program_file, 0, 0,
+                                               "active input '" + input.name + "' is " + gl::glsl_type_name(input.type) +
+                                                   " but the mesh's attribute '" + named->name + "' is " +
+                                                   attribute_type_name(named->type) +
+                                                   "; integer and float attributes do not convert, so it is not bound"));
+                continue;
+            }
+            const auto index = static_cast<std::size_t>(named - m_source.attributes.data());
+            const auto location = static_cast<GLuint>(input.location);
+            const GLint components = named->type.components;
+            // One buffer binding per input location: at most GL_MAX_VERTEX_ATTRIBS of each.
+            glVertexArrayVertexBuffer(vao.name(), location, named_stream(index), 0,
+                                      static_cast<GLsizei>(components * static_cast<GLint>(sizeof(std::uint32_t))));
+            glEnableVertexArrayAttrib(vao.name(), location);
+            if (named->type.scalar == AttributeScalar::f32)
+                glVertexArrayAttribFormat(vao.name(), location, components, GL_FLOAT, GL_FALSE, 0);
+            else
+                glVertexArrayAttribIFormat(vao.name(), location, components, gl_scalar(named->type.scalar), 0);
+            glVertexArrayAttribBinding(vao.name(), location, location);
+            continue;
+        }
+        Attribute attribute = has_builtin_streams ? attribute_for(input.name) : Attribute::none;
+        if (mapped != streams.end() && has_builtin_streams)
             for (int a = 0; a < static_cast<int>(Attribute::none); ++a)
                 if (mapped->second == k_attribute_names[a]) attribute = static_cast<Attribute>(a);
         if (attribute == Attribute::none) {
-            if (!input.is_builtin())
+            if (!input.is_builtin() || (!has_builtin_streams && attribute_for(input.name) != Attribute::none))
                 report.add(Diagnostic::warning(program_file, 0, 0,
                                                "active input '" + input.name + "' has no source; the mesh has the streams " +
                                                    mesh_streams() + " (map one in [technique.attributes], e.g. " +
-                                                   input.name + " = \"tangent\"); the host supplies " +
-                                                   supplied_inputs()));
+                                                   input.name + " = \"" +
+                                                   (has_builtin_streams ? std::string("tangent")
+                                                                        : m_source.attributes.front().name) +
+                                                   "\")" +
+                                                   (has_builtin_streams ? std::string("; the host supplies ") + supplied_inputs()
+                                                                        : std::string())));
             continue;  // gl_VertexID, gl_InstanceID … need no array
         }
         const GLint components = components_of(attribute);
         const GLuint buffer = stream(static_cast<int>(attribute));
         if (!input.is_builtin()) {
-            // One buffer binding per attribute stream, numbered like the streams.
-            const auto binding = static_cast<GLuint>(attribute);
             const auto location = static_cast<GLuint>(input.location);
-            glVertexArrayVertexBuffer(vao.name(), binding, buffer, 0,
+            glVertexArrayVertexBuffer(vao.name(), location, buffer, 0,
                                       static_cast<GLsizei>(components * static_cast<GLint>(sizeof(float))));
             glEnableVertexArrayAttrib(vao.name(), location);
             glVertexArrayAttribFormat(vao.name(), location, components, GL_FLOAT, GL_FALSE, 0);
-            glVertexArrayAttribBinding(vao.name(), location, binding);
+            glVertexArrayAttribBinding(vao.name(), location, location);
             continue;
         }
         // Compatibility profile built-ins: the fixed-function client arrays, recorded in the VAO.
@@ -189,7 +269,9 @@ gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflecti
 
 void GpuMesh::draw(const gl::VertexArray& vao) const {
     glBindVertexArray(vao.name());
-    glDrawElements(GL_TRIANGLES, m_index_count, GL_UNSIGNED_INT, nullptr);
+    const GLenum mode = gl_primitive(m_source.primitive);
+    if (m_indices) glDrawElements(mode, m_index_count, GL_UNSIGNED_INT, nullptr);
+    else glDrawArrays(mode, 0, static_cast<GLsizei>(m_source.vertex_count()));
     glBindVertexArray(0);
 }
 

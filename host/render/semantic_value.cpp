@@ -190,7 +190,8 @@ void check_light_placement(const SceneDesc& scene, Diagnostics& report) {
                  "direction = [0, 0, 1]");
             continue;
         }
-        if (scene.mesh.file) continue;  // a model's inside is not known without its surface
+        // A model's inside is not known without its surface; the workspace's own vertices likewise.
+        if (scene.mesh.file || scene.mesh.is_inline()) continue;
         const glm::dvec3 local(glm::inverse(model) * light_position_world(light, view));
         const double r = scene.mesh.radius;
         const bool inside = scene.mesh.kind == MeshKind::uv_sphere ? glm::length(local) < r

@@ -844,9 +844,8 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
         f.height = static_cast<uint32_t>(target.height());
         if (auto status = m_instance->update(f); !status) return status;
     }
-    const double aspect = static_cast<double>(target.width()) / target.height();
     const bool reversed = m_workspace->scene.camera.reversed_depth;
-    FrameMatrices matrices = compute_frame_matrices(m_workspace->scene, frame.time, aspect);
+    FrameMatrices matrices = compute_frame_matrices(m_workspace->scene, frame.time, target.width(), target.height());
     to_gpu_depth(matrices, reversed);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
@@ -867,7 +866,7 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
             cube_camera.fov_y_degrees = 90.0;
             cube_camera.near_plane = m_workspace->scene.camera.near_plane;
             cube_camera.far_plane = m_workspace->scene.camera.far_plane;
-            const glm::dmat4 face_projection = projection_matrix(cube_camera, 1.0);
+            const glm::dmat4 face_projection = projection_matrix(cube_camera, 1.0, 1.0);
             face.camera_position = center;
             for (int f = 0; f < 6; ++f) {
                 glBindFramebuffer(GL_FRAMEBUFFER, rt.framebuffers[static_cast<std::size_t>(f)].name());

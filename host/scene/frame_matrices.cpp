@@ -83,8 +83,27 @@ glm::dmat4 view_matrix(const CameraDesc& camera) {
     return m;
 }
 
-glm::dmat4 projection_matrix(const CameraDesc& camera, double aspect) {
-    if (!(aspect > 0.0) || !std::isfinite(aspect)) aspect = 1.0;
+glm::dmat4 projection_matrix(const CameraDesc& camera, double width, double height) {
+    if (!(width > 0.0) || !std::isfinite(width)) width = 1.0;
+    if (!(height > 0.0) || !std::isfinite(height)) height = 1.0;
+    const double aspect = width / height;
+    if (camera.projection == Projection::orthographic) {
+        glm::dvec4 box = camera.ortho_pixels ? glm::dvec4(0.0, width, 0.0, height)
+                                             : camera.ortho.value_or(glm::dvec4(-aspect, aspect, -1.0, 1.0));
+        if (box[0] == box[1] || !std::isfinite(box[1] - box[0])) box[0] = -aspect, box[1] = aspect;
+        if (box[2] == box[3] || !std::isfinite(box[3] - box[2])) box[2] = -1.0, box[3] = 1.0;
+        const double near_plane = camera.near_plane;
+        const double far_plane = camera.far_plane > near_plane ? camera.far_plane : near_plane + 1.0;
+        // glm::orthoRH_NO: view-space z = −near → −1, z = −far → +1.
+        glm::dmat4 m(1.0);
+        m[0][0] = 2.0 / (box[1] - box[0]);
+        m[1][1] = 2.0 / (box[3] - box[2]);
+        m[2][2] = -2.0 / (far_plane - near_plane);
+        m[3][0] = -(box[1] + box[0]) / (box[1] - box[0]);
+        m[3][1] = -(box[3] + box[2]) / (box[3] - box[2]);
+        m[3][2] = -(far_plane + near_plane) / (far_plane - near_plane);
+        return m;
+    }
     // Keep the frustum valid even for nonsense inputs (the manifest parser should reject them).
     double fov = camera.fov_y_degrees;
     if (!(fov > 0.0 && fov < 180.0)) fov = 45.0;
@@ -129,11 +148,11 @@ glm::dmat3 normal_matrix(const glm::dmat4& m) {
     return cof * ((det < 0.0 ? -1.0 : 1.0) / largest);
 }
 
-FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double aspect) {
+FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double width, double height) {
     FrameMatrices f;
     f.model = model_matrix(scene.transform, time);
     f.view = view_matrix(scene.camera);
-    f.projection = projection_matrix(scene.camera, aspect);
+    f.projection = projection_matrix(scene.camera, width, height);
     f.model_view = f.view * f.model;
     f.view_projection = f.projection * f.view;
     f.model_view_projection = f.projection * f.model_view;
@@ -152,6 +171,18 @@ CameraDesc framed_camera(const CameraDesc& camera, const TransformDesc& transfor
     const double r = radius * stretch;
     glm::dvec3 direction = camera.eye - camera.target;
     direction = glm::length(direction) > 0.0 ? glm::normalize(direction) : glm::dvec3(0.0, 0.0, 1.0);
+    if (camera.projection == Projection::orthographic) {
+        CameraDesc framed = camera;
+        const double a = aspect > 0.0 ? aspect : 1.0;
+        const double half_h = a >= 1.0 ? r : r / a;
+        framed.ortho = glm::dvec4(-half_h * a, half_h * a, -half_h, half_h);
+        framed.ortho_pixels = false;
+        framed.target = world_centre;
+        framed.eye = world_centre + direction * (2.0 * r);
+        framed.near_plane = 0.5 * r;
+        framed.far_plane = 3.5 * r;
+        return framed;
+    }
     const double half_y = glm::radians(camera.fov_y_degrees > 0.0 && camera.fov_y_degrees < 180.0
                                            ? camera.fov_y_degrees : 45.0) * 0.5;
     const double half_x = std::atan(std::tan(half_y) * (aspect > 0.0 ? aspect : 1.0));

@@ -29,10 +29,14 @@ glm::dmat4 model_matrix(const TransformDesc& transform, double time);
 // looking down and +Z looking up (+X stays right); otherwise +Y. eye == target looks down −Z.
 glm::dmat4 view_matrix(const CameraDesc& camera);
 
-// OpenGL clip space (z in [-1, 1]), vertical field of view in degrees, like glm::perspective.
-// aspect ≤ 0 counts as 1; a field of view outside (0, 180) counts as 45, near ≤ 0 as 0.1 and
-// far ≤ near as 1000 · near, so the matrix is always finite.
-glm::dmat4 projection_matrix(const CameraDesc& camera, double aspect);
+// OpenGL clip space (z in [-1, 1]) for a frame of width × height pixels (only their ratio
+// matters, except for ortho = "pixels"; a size ≤ 0 counts as 1).
+// perspective: vertical field of view in degrees, like glm::perspective; a field of view
+// outside (0, 180) counts as 45, near ≤ 0 as 0.1 and far ≤ near as 1000 · near.
+// orthographic: like glm::ortho (glOrtho) with the camera's box, [0, width] × [0, height] for
+// "pixels", or 2 units high and aspect · 2 wide when unset; far ≤ near counts as near + 1.
+// The matrix is always finite.
+glm::dmat4 projection_matrix(const CameraDesc& camera, double width, double height);
 
 // The inverse-transpose of m's upper 3×3, computed with cofactors (no division by a tiny
 // determinant before normalisation matters; scale-invariant up to a positive factor).
@@ -46,10 +50,12 @@ glm::dmat3 normal_matrix(const glm::dmat4& m);
 
 // `camera` moved so that a bounding sphere (model space, before the scene transform at time 0)
 // fills the view of aspect `aspect` (width / height): the direction from target to eye is kept
-// (+Z when they coincide), the target is the sphere's centre, and near and far enclose it.
+// (+Z when they coincide), the target is the sphere's centre, and near and far enclose it. An
+// orthographic camera gets the box that the sphere touches on its narrower side.
 CameraDesc framed_camera(const CameraDesc& camera, const TransformDesc& transform, const glm::dvec3& centre,
                          double radius, double aspect);
 
-FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double aspect);
+// `width` × `height`: the frame's size in pixels (projection_matrix).
+FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double width, double height);
 
 }  // namespace tamarin

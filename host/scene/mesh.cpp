@@ -9,6 +9,7 @@
 #include "scene/mesh.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -198,9 +199,64 @@ Mesh build_torus(int segments, int rings, double major, double minor) {
     return b.take();
 }
 
+Mesh build_fullscreen(bool quad) {
+    Mesh mesh;
+    const glm::vec3 n(0.0f, 0.0f, 1.0f);
+    const glm::vec4 t(1.0f, 0.0f, 0.0f, 1.0f);
+    if (quad) {
+        mesh.vertices = {{{-1.0f, -1.0f, 0.0f}, n, t, {0.0f, 0.0f}},
+                         {{1.0f, -1.0f, 0.0f}, n, t, {1.0f, 0.0f}},
+                         {{1.0f, 1.0f, 0.0f}, n, t, {1.0f, 1.0f}},
+                         {{-1.0f, 1.0f, 0.0f}, n, t, {0.0f, 1.0f}}};
+        mesh.indices = {0, 1, 2, 0, 2, 3};
+    } else {
+        mesh.vertices = {{{-1.0f, -1.0f, 0.0f}, n, t, {0.0f, 0.0f}},
+                         {{3.0f, -1.0f, 0.0f}, n, t, {2.0f, 0.0f}},
+                         {{-1.0f, 3.0f, 0.0f}, n, t, {0.0f, 2.0f}}};
+        mesh.indices = {0, 1, 2};
+    }
+    return mesh;
+}
+
+Mesh build_inline(const MeshDesc& desc) {
+    Mesh mesh;
+    mesh.primitive = desc.primitive;
+    mesh.indices = desc.indices;
+    for (const InlineAttribute& a : desc.attributes) {
+        MeshAttribute out{a.name, a.type, {}};
+        out.words.reserve(a.values.size());
+        for (const double v : a.values) {
+            switch (a.type.scalar) {
+                case AttributeScalar::f32: out.words.push_back(std::bit_cast<std::uint32_t>(static_cast<float>(v))); break;
+                case AttributeScalar::i32:
+                    out.words.push_back(static_cast<std::uint32_t>(static_cast<std::int32_t>(v)));
+                    break;
+                case AttributeScalar::u32: out.words.push_back(static_cast<std::uint32_t>(v)); break;
+            }
+        }
+        mesh.attributes.push_back(std::move(out));
+    }
+    return mesh;
+}
+
 }  // namespace
 
+std::size_t Mesh::vertex_count() const {
+    if (!vertices.empty() || attributes.empty()) return vertices.size();
+    const MeshAttribute& a = attributes.front();
+    return a.words.size() / static_cast<std::size_t>(std::max(a.type.components, 1));
+}
+
+const MeshAttribute* Mesh::attribute(const std::string& name) const {
+    for (const auto& a : attributes)
+        if (a.name == name) return &a;
+    return nullptr;
+}
+
+Mesh fullscreen_triangle() { return build_fullscreen(false); }
+
 Mesh build_mesh(const MeshDesc& desc) {
+    if (desc.is_inline()) return build_inline(desc);
     // Written as `x > 0 ? x : fallback` so that NaN is replaced too.
     const double radius = desc.radius > 0.0 ? desc.radius : 1.0;
     const double minor = desc.minor_radius > 0.0 ? desc.minor_radius : 0.25 * radius;
@@ -211,21 +267,35 @@ Mesh build_mesh(const MeshDesc& desc) {
         case MeshKind::uv_sphere: return build_uv_sphere(segments, std::max(desc.rings, 2), radius);
         case MeshKind::torus:
             return build_torus(segments, std::max(desc.rings, 3), radius, minor);
+        case MeshKind::fullscreen: return build_fullscreen(false);
+        case MeshKind::fullscreen_quad: return build_fullscreen(true);
     }
     return build_uv_sphere(segments, std::max(desc.rings, 2), radius);
 }
 
 BoundingSphere bounding_sphere(const Mesh& mesh) {
+    std::vector<glm::dvec3> positions;
+    if (mesh.vertices.empty()) {
+        const MeshAttribute* a = mesh.attribute("a_position");
+        if (!a || a->type.scalar != AttributeScalar::f32) return {};
+        const auto n = static_cast<std::size_t>(a->type.components);
+        for (std::size_t v = 0; v + n <= a->words.size(); v += n) {
+            glm::dvec3 p(0.0);
+            for (std::size_t c = 0; c < n && c < 3; ++c) p[static_cast<glm::length_t>(c)] = std::bit_cast<float>(a->words[v + c]);
+            positions.push_back(p);
+        }
+    } else {
+        for (const Vertex& v : mesh.vertices) positions.emplace_back(v.position);
+    }
     BoundingSphere sphere;
-    if (mesh.vertices.empty()) return sphere;
-    glm::dvec3 low(mesh.vertices.front().position), high = low;
-    for (const Vertex& v : mesh.vertices) {
-        low = glm::min(low, glm::dvec3(v.position));
-        high = glm::max(high, glm::dvec3(v.position));
+    if (positions.empty()) return sphere;
+    glm::dvec3 low(positions.front()), high = low;
+    for (const glm::dvec3& p : positions) {
+        low = glm::min(low, p);
+        high = glm::max(high, p);
     }
     sphere.centre = (low + high) * 0.5;
-    for (const Vertex& v : mesh.vertices)
-        sphere.radius = std::max(sphere.radius, glm::length(glm::dvec3(v.position) - sphere.centre));
+    for (const glm::dvec3& p : positions) sphere.radius = std::max(sphere.radius, glm::length(p - sphere.centre));
     return sphere;
 }
 

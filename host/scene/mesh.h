@@ -2,7 +2,9 @@
 // surface (never from averaging face normals), so the reference renderer can match them.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -18,10 +20,24 @@ struct Vertex {
     glm::vec2 texcoord;   // u right, v up, in [0, 1]
 };
 
+// A named stream of a mesh given in the workspace, packed as it is uploaded: each component's
+// 32 bits (a float's bits, or the integer's two's complement), components × vertex_count words.
+struct MeshAttribute {
+    std::string name;
+    AttributeType type;
+    std::vector<std::uint32_t> words;
+};
+
 struct Mesh {
     std::vector<Vertex> vertices;
-    std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise front faces
+    std::vector<std::uint32_t> indices;  // built-in and model meshes: triangle list, counter-clockwise front faces
     std::vector<glm::vec4> colors;       // per-vertex RGBA as stored in a model file; empty if none
+    // A mesh given in the workspace has only these streams (no `vertices`), drawn as `primitive`:
+    // through `indices`, or the vertices in order when there are none.
+    std::vector<MeshAttribute> attributes;
+    Primitive primitive = Primitive::triangles;
+    std::size_t vertex_count() const;
+    const MeshAttribute* attribute(const std::string& name) const;
 };
 
 // plane: XZ plane facing +Y, side 2·radius, segments × segments cells.
@@ -29,6 +45,10 @@ struct Mesh {
 // uv_sphere: segments around Y, rings pole to pole; a seam column is duplicated at u = 0 and 1
 //            and each pole has one vertex per segment (u at the segment's middle).
 // torus: major radius around Y, minor_radius tube; segments × rings.
+// fullscreen: one triangle (−1,−1), (3,−1), (−1,3) at z = 0, texcoords reaching (0,0)…(1,1)
+//             over the visible part; fullscreen_quad: (−1,−1)…(1,1), texcoords (0,0)…(1,1).
+//             Both face +Z with tangent +X, positions meant as clip space.
+// A desc with attributes (is_inline()) gives those streams, its indices and primitive.
 // Counts below 3 (rings below 2) or non-positive radii are clamped to the smallest valid mesh.
 //
 // Parameterisations (φ is longitude around +Y, from +Z towards +X; seen from outside u grows
@@ -43,7 +63,11 @@ struct Mesh {
 // radius ≤ 0 → 1; minor_radius ≤ 0 → radius / 4. The cube ignores segments and rings.
 Mesh build_mesh(const MeshDesc& desc);
 
-// Centre of the axis-aligned bounds and the distance to the farthest vertex (0 when empty).
+// build_mesh of MeshKind::fullscreen: what a pass's geometry = "fullscreen" draws.
+Mesh fullscreen_triangle();
+
+// Centre of the axis-aligned bounds and the distance to the farthest vertex (0 when empty). A
+// mesh given in the workspace is measured by its float attribute a_position, if it has one.
 struct BoundingSphere {
     glm::dvec3 centre{0.0};
     double radius = 0.0;

@@ -171,6 +171,8 @@ private:
 
     void read_scene(const toml::table& table, SceneDesc& scene);
     void read_mesh(const toml::table& table, MeshDesc& mesh);
+    void read_inline_mesh(const toml::table& mesh_table, const toml::table& attributes, MeshDesc& mesh);
+    std::optional<InlineAttribute> read_inline_attribute(const toml::key& key, const toml::node& node);
     void read_transform(const toml::table& table, TransformDesc& transform);
     void read_camera(const toml::table& table, CameraDesc& camera);
     void read_lights(const toml::table& table, SceneDesc& scene);
@@ -191,6 +193,7 @@ private:
     std::string m_file;
     fs::path m_root;
     std::vector<fs::path> m_assets;  // [workspace] assets, read first
+    std::vector<std::string> m_inline_attributes;  // [scene.mesh.attributes], for [technique.attributes]
     std::vector<Diagnostic> m_errors;
 };
 
@@ -635,8 +638,22 @@ constexpr int max_mesh_divisions = 65536;
 constexpr long long k_max_mesh_vertices = 1ll << 22;
 
 void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
-    check_keys(table, "in [scene.mesh]",
-               {"kind", "segments", "rings", "radius", "minor_radius", "file", "name", "normalize"});
+    check_keys(table, "in [scene.mesh]", {"kind", "segments", "rings", "radius", "minor_radius", "file", "name",
+                                          "normalize", "attributes", "indices", "primitive"});
+    if (const auto* node = table.get("attributes")) {
+        // Vertices of the workspace's own replace the built-in kinds and model files.
+        for (const char* other : {"kind", "segments", "rings", "radius", "minor_radius", "file", "name", "normalize"})
+            if (const auto* n = table.get(other))
+                error(*n, "'" + std::string(other) + "' does not apply to vertices given in [scene.mesh.attributes]; "
+                          "remove one of them");
+        mesh.where = location(pos_of(node->source()));
+        if (const auto* t = table_value(*node, "attributes")) read_inline_mesh(table, *t, mesh);
+        return;
+    }
+    for (const char* inline_only : {"indices", "primitive"})
+        if (const auto* n = table.get(inline_only))
+            error(*n, "'" + std::string(inline_only) + "' only applies to vertices given in [scene.mesh.attributes] "
+                      "(built-in kinds and model files are triangle lists)");
     if (const auto* node = table.get("file")) {
         // A model replaces the built-in kinds; their parameters would be silently ignored.
         for (const char* other : {"kind", "segments", "rings", "radius", "minor_radius"})
@@ -663,7 +680,9 @@ void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
         const Choices<MeshKind> kinds = {{"plane", MeshKind::plane},
                                          {"cube", MeshKind::cube},
                                          {"uv_sphere", MeshKind::uv_sphere},
-                                         {"torus", MeshKind::torus}};
+                                         {"torus", MeshKind::torus},
+                                         {"fullscreen", MeshKind::fullscreen},
+                                         {"fullscreen_quad", MeshKind::fullscreen_quad}};
         if (const auto kind = choice(*node, "kind", kinds)) mesh.kind = *kind;
     }
     if (const auto* node = table.get("segments"))
@@ -683,6 +702,197 @@ void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
         error(where, "a mesh of " + std::to_string(mesh.segments) + " segments and " + std::to_string(mesh.rings) +
                          " rings has " + std::to_string(vertices) + " vertices, over the limit of " +
                          std::to_string(k_max_mesh_vertices) + " (segments+1)*(rings+1)");
+    }
+}
+
+// At most GL's guaranteed number of vertex attributes (GL_MAX_VERTEX_ATTRIBS ≥ 16).
+constexpr std::size_t k_max_inline_attributes = 16;
+
+bool identifier_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool identifier_char(char c) { return identifier_start(c) || (c >= '0' && c <= '9'); }
+
+// `name = { type = "vec3", data = [x, y, z, x, y, z, …] }`, the data flat or one array per
+// vertex ([[x, y, z], …]); integer types take integers in their type's range.
+std::optional<InlineAttribute> ManifestReader::read_inline_attribute(const toml::key& key, const toml::node& node) {
+    InlineAttribute attribute;
+    attribute.name = std::string(key.str());
+    attribute.where = location(pos_of(key.source()));
+    const std::string& name = attribute.name;
+    if (!identifier_start(name.empty() ? '0' : name[0]) || !matches(name, identifier_char) || name.rfind("gl_", 0) == 0) {
+        error(key, "'" + name + "' is not a vertex input name: expected a GLSL identifier (letters, digits, '_', "
+                   "not starting with a digit or 'gl_'), the name of the shader's 'in' variable");
+        return std::nullopt;
+    }
+    const auto* t = node.as_table();
+    if (!t) {
+        error(node, "attribute '" + name + "' must be a table { type = \"vec3\", data = [...] }, got " + type_name(node));
+        return std::nullopt;
+    }
+    check_keys(*t, "in attribute '" + name + "'", {"type", "data"});
+    const auto* type_node = t->get("type");
+    const auto* data_node = t->get("data");
+    if (!type_node || !data_node) {
+        error(node, "attribute '" + name + "' needs a 'type' (float, vec2…4, int, ivec2…4, uint, uvec2…4) and its 'data'");
+        return std::nullopt;
+    }
+    const Choices<AttributeType> types = {
+        {"float", {AttributeScalar::f32, 1}}, {"vec2", {AttributeScalar::f32, 2}},
+        {"vec3", {AttributeScalar::f32, 3}},  {"vec4", {AttributeScalar::f32, 4}},
+        {"int", {AttributeScalar::i32, 1}},   {"ivec2", {AttributeScalar::i32, 2}},
+        {"ivec3", {AttributeScalar::i32, 3}}, {"ivec4", {AttributeScalar::i32, 4}},
+        {"uint", {AttributeScalar::u32, 1}},  {"uvec2", {AttributeScalar::u32, 2}},
+        {"uvec3", {AttributeScalar::u32, 3}}, {"uvec4", {AttributeScalar::u32, 4}}};
+    const auto type = choice(*type_node, "type", types);
+    if (!type) return std::nullopt;
+    attribute.type = *type;
+    const auto* data = data_node->as_array();
+    if (!data || data->empty()) {
+        error(*data_node, "'data' of attribute '" + name + "' must be a non-empty array of numbers, got " +
+                              (data ? std::string("an empty array") : std::string(type_name(*data_node))));
+        return std::nullopt;
+    }
+    const std::string type_text = attribute_type_name(attribute.type);
+    const bool integer = attribute.type.scalar != AttributeScalar::f32;
+    const long long low = attribute.type.scalar == AttributeScalar::i32 ? INT32_MIN : 0;
+    const long long high = attribute.type.scalar == AttributeScalar::i32 ? INT32_MAX : UINT32_MAX;
+    const auto component = [&](const toml::node& element) -> bool {
+        if (integer) {
+            const auto* i = element.as_integer();
+            if (!i || i->get() < low || i->get() > high) {
+                error(element, "'data' of attribute '" + name + "' (" + type_text + ") must hold integers in " +
+                                   std::to_string(low) + ".." + std::to_string(high) + ", got " +
+                                   (i ? std::to_string(i->get()) : std::string(type_name(element))));
+                return false;
+            }
+            attribute.values.push_back(static_cast<double>(i->get()));  // exact: |value| < 2^53
+            return true;
+        }
+        const auto v = number_value(element, "data");
+        if (v) attribute.values.push_back(*v);
+        return v.has_value();
+    };
+    const auto components = static_cast<std::size_t>(attribute.type.components);
+    for (std::size_t e = 0; e < data->size(); ++e) {
+        const toml::node& element = *data->get(e);
+        if (const auto* vertex = element.as_array()) {
+            if (vertex->size() != components) {
+                error(element, "vertex " + std::to_string(e) + " of attribute '" + name + "' has " +
+                                   std::to_string(vertex->size()) + " numbers; a " + type_text + " has " +
+                                   std::to_string(components));
+                return std::nullopt;
+            }
+            for (const auto& c : *vertex)
+                if (!component(c)) return std::nullopt;
+        } else if (!component(element)) {
+            return std::nullopt;
+        }
+        if (attribute.values.size() / components > static_cast<std::size_t>(k_max_mesh_vertices)) {
+            error(*data_node, "attribute '" + name + "' has more than " + std::to_string(k_max_mesh_vertices) +
+                                  " vertices, the limit of a mesh");
+            return std::nullopt;
+        }
+    }
+    if (attribute.values.size() % components != 0) {
+        error(*data_node, "'data' of attribute '" + name + "' has " + std::to_string(attribute.values.size()) +
+                              " numbers, not a multiple of " + std::to_string(components) + " (one " + type_text +
+                              " per vertex)");
+        return std::nullopt;
+    }
+    return attribute;
+}
+
+// Vertices as data: [scene.mesh.attributes], and in [scene.mesh] the optional `indices` and the
+// `primitive` (default "triangles"). Every count that GL would silently truncate or read past
+// is an error here, with the line of the value that breaks it.
+void ManifestReader::read_inline_mesh(const toml::table& mesh_table, const toml::table& attributes, MeshDesc& mesh) {
+    const auto entries = in_file_order(attributes);
+    if (entries.empty()) {
+        error(attributes, "[scene.mesh.attributes] lists no attributes; give at least one, e.g. "
+                          "a_position = { type = \"vec3\", data = [...] }");
+        return;
+    }
+    if (entries.size() > k_max_inline_attributes) {
+        error(*entries[k_max_inline_attributes].key, "[scene.mesh.attributes] lists " + std::to_string(entries.size()) +
+                                                         " attributes; at most " + std::to_string(k_max_inline_attributes) +
+                                                         " (GL_MAX_VERTEX_ATTRIBS)");
+        return;
+    }
+    bool complete = true;
+    for (const auto& entry : entries) {
+        auto attribute = read_inline_attribute(*entry.key, *entry.node);
+        if (!attribute) {
+            complete = false;
+            continue;
+        }
+        m_inline_attributes.push_back(attribute->name);
+        mesh.attributes.push_back(std::move(*attribute));
+    }
+    if (const auto* node = mesh_table.get("primitive")) {
+        const Choices<Primitive> primitives = {
+            {"points", Primitive::points},         {"lines", Primitive::lines},
+            {"line_strip", Primitive::line_strip}, {"line_loop", Primitive::line_loop},
+            {"triangles", Primitive::triangles},   {"triangle_strip", Primitive::triangle_strip},
+            {"triangle_fan", Primitive::triangle_fan}};
+        if (const auto v = choice(*node, "primitive", primitives)) mesh.primitive = *v;
+        else complete = false;
+    }
+    if (!complete) return;
+
+    const InlineAttribute& first = mesh.attributes.front();
+    const std::size_t vertices = first.values.size() / static_cast<std::size_t>(first.type.components);
+    for (const auto& a : mesh.attributes) {
+        const std::size_t count = a.values.size() / static_cast<std::size_t>(a.type.components);
+        if (count != vertices) {
+            error(Pos{a.where.line, a.where.column},
+                  "attribute '" + a.name + "' has " + std::to_string(count) + " vertices but '" + first.name + "' has " +
+                      std::to_string(vertices) + "; every attribute gives one value per vertex");
+            return;
+        }
+    }
+    const toml::node* indices_node = mesh_table.get("indices");
+    if (indices_node) {
+        const auto* array = indices_node->as_array();
+        if (!array || array->empty()) {
+            error(*indices_node, std::string("'indices' must be a non-empty array of vertex numbers (from 0), got ") +
+                                     (array ? "an empty array" : type_name(*indices_node)));
+            return;
+        }
+        if (array->size() > static_cast<std::size_t>(k_max_mesh_vertices) * 4) {
+            error(*indices_node, "'indices' has " + std::to_string(array->size()) + " entries; the limit is " +
+                                     std::to_string(k_max_mesh_vertices * 4));
+            return;
+        }
+        for (std::size_t e = 0; e < array->size(); ++e) {
+            const toml::node& element = *array->get(e);
+            const auto* i = element.as_integer();
+            if (!i || i->get() < 0 || static_cast<unsigned long long>(i->get()) >= vertices) {
+                error(element, "index " + (i ? std::to_string(i->get()) : std::string(type_name(element))) +
+                                   " at element " + std::to_string(e + 1) + " is out of range: the mesh has " +
+                                   std::to_string(vertices) + " vertices, numbered 0.." + std::to_string(vertices - 1));
+                return;
+            }
+            mesh.indices.push_back(static_cast<std::uint32_t>(i->get()));
+        }
+    }
+    // GL draws nothing, or drops the last vertices, for counts that do not fit the primitive.
+    const std::size_t count = indices_node ? mesh.indices.size() : vertices;
+    std::size_t minimum = 1, multiple = 1;
+    const char* primitive_name = "points";
+    switch (mesh.primitive) {
+        case Primitive::points: break;
+        case Primitive::lines: minimum = 2, multiple = 2, primitive_name = "lines"; break;
+        case Primitive::line_strip: minimum = 2, primitive_name = "line_strip"; break;
+        case Primitive::line_loop: minimum = 2, primitive_name = "line_loop"; break;
+        case Primitive::triangles: minimum = 3, multiple = 3, primitive_name = "triangles"; break;
+        case Primitive::triangle_strip: minimum = 3, primitive_name = "triangle_strip"; break;
+        case Primitive::triangle_fan: minimum = 3, primitive_name = "triangle_fan"; break;
+    }
+    if (count < minimum || count % multiple != 0) {
+        const toml::node* at = indices_node ? indices_node : mesh_table.get("primitive");
+        const Pos where = at ? pos_of(at->source()) : Pos{first.where.line, first.where.column};
+        error(where, std::string("primitive '") + primitive_name + "' needs " +
+                         (multiple > 1 ? "a multiple of " + std::to_string(multiple) : "at least " + std::to_string(minimum)) +
+                         (indices_node ? " indices" : " vertices") + ", got " + std::to_string(count));
     }
 }
 
@@ -710,9 +920,39 @@ void ManifestReader::read_transform(const toml::table& table, TransformDesc& tra
 }
 
 void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
-    check_keys(table, "in [scene.camera]", {"eye", "target", "up", "fov_y", "near", "far", "depth", "frame"});
+    check_keys(table, "in [scene.camera]",
+               {"projection", "ortho", "eye", "target", "up", "fov_y", "near", "far", "depth", "frame"});
     if (const auto* node = table.get("frame"))
         if (const auto v = boolean_value(*node, "frame")) camera.frame = *v;
+    const auto* projection = table.get("projection");
+    if (projection) {
+        const Choices<Projection> kinds = {{"perspective", Projection::perspective},
+                                           {"orthographic", Projection::orthographic}};
+        if (const auto v = choice(*projection, "projection", kinds)) camera.projection = *v;
+    }
+    if (const auto* node = table.get("ortho")) {
+        // `ortho` alone means an orthographic camera; with "perspective" it is a contradiction.
+        if (projection && camera.projection == Projection::perspective)
+            error(*node, "'ortho' is for projection = \"orthographic\"; remove it or change 'projection'");
+        camera.projection = Projection::orthographic;
+        if (const auto* s = node->as_string()) {
+            if (s->get() == "pixels") camera.ortho_pixels = true;
+            else error(*node, "'ortho' must be [left, right, bottom, top] or \"pixels\"; got '" + s->get() + "'" +
+                                  suggestion(s->get(), {"pixels"}));
+        } else if (const auto box = numbers(*node, "ortho", 4, 4)) {
+            const glm::dvec4 b((*box)[0], (*box)[1], (*box)[2], (*box)[3]);
+            if (b[0] == b[1] || b[2] == b[3])
+                error(*node, "'ortho' = [left, right, bottom, top] needs left != right and bottom != top, got [" +
+                                 format_number(b[0]) + ", " + format_number(b[1]) + ", " + format_number(b[2]) + ", " +
+                                 format_number(b[3]) + "]");
+            else camera.ortho = b;
+        }
+        if (camera.frame && (camera.ortho || camera.ortho_pixels))
+            error(*node, "'frame = true' chooses the orthographic box itself; remove 'ortho' or 'frame'");
+    }
+    const bool orthographic = camera.projection == Projection::orthographic;
+    if (const auto* node = table.get("fov_y"); node && orthographic)
+        error(*node, "'fov_y' is for a perspective camera; an orthographic one has 'ortho' = [left, right, bottom, top]");
     if (const auto* node = table.get("depth")) {
         const Choices<bool> conventions = {{"reversed", true}, {"standard", false}};
         if (const auto v = choice(*node, "depth", conventions)) camera.reversed_depth = *v;
@@ -731,18 +971,22 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
     read_vec(eye, "eye", camera.eye);
     read_vec(target, "target", camera.target);
     read_vec(up, "up", camera.up);
-    if (const auto* node = table.get("fov_y")) {
+    if (const auto* node = table.get("fov_y"); node && !orthographic) {
         if (const auto v = number_value(*node, "fov_y")) {
             if (*v > 0.0 && *v < 180.0) camera.fov_y_degrees = *v;
             else error(*node, "'fov_y' must be in (0, 180) degrees, got " + number_text(*node));
         }
     }
+    // A perspective divide needs near > 0; an orthographic box may start behind the eye.
+    const auto plane = [&](const toml::node& node, std::string_view key) {
+        return orthographic ? number_value(node, key) : positive(node, key);
+    };
     if (near_node) {
-        if (const auto v = positive(*near_node, "near")) camera.near_plane = *v;
+        if (const auto v = plane(*near_node, "near")) camera.near_plane = *v;
         else valid = false;
     }
     if (far_node) {
-        if (const auto v = positive(*far_node, "far")) camera.far_plane = *v;
+        if (const auto v = plane(*far_node, "far")) camera.far_plane = *v;
         else valid = false;
     }
     if (!valid) return;
@@ -921,7 +1165,17 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                     error(*key, "a vertex input name must not be empty");
                     continue;
                 }
-                if (const auto stream = choice(*value, input, streams)) technique.attributes[input] = std::string(*stream);
+                // A vertex input may also read an attribute given in [scene.mesh.attributes].
+                const auto* s = value->as_string();
+                if (s && std::find(m_inline_attributes.begin(), m_inline_attributes.end(), s->get()) != m_inline_attributes.end())
+                    technique.attributes[input] = s->get();
+                else if (s && !m_inline_attributes.empty()) {
+                    std::vector<std::string> names{"position", "normal", "tangent", "texcoord", "color"};
+                    names.insert(names.end(), m_inline_attributes.begin(), m_inline_attributes.end());
+                    error(*value, "'" + input + "' must name a mesh stream or an attribute of [scene.mesh.attributes] (" +
+                                      join(names) + "); got '" + s->get() + "'" + suggestion(s->get(), names));
+                } else if (const auto stream = choice(*value, input, streams))
+                    technique.attributes[input] = std::string(*stream);
             }
         }
     }
@@ -1373,6 +1627,14 @@ void ManifestReader::read_size(const toml::node& node, ReplayDesc& replay) {
 }
 
 }  // namespace
+
+const char* attribute_type_name(AttributeType type) {
+    static const char* const names[3][4] = {{"float", "vec2", "vec3", "vec4"},
+                                            {"int", "ivec2", "ivec3", "ivec4"},
+                                            {"uint", "uvec2", "uvec3", "uvec4"}};
+    const int c = std::clamp(type.components, 1, 4) - 1;
+    return names[static_cast<int>(type.scalar)][c];
+}
 
 std::vector<fs::path> Workspace::read_roots() const {
     std::vector<fs::path> roots{root};

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,7 +18,29 @@
 namespace tamarin {
 
 
-enum class MeshKind { plane, cube, uv_sphere, torus };
+// fullscreen: one triangle covering clip space (a pass's geometry = "fullscreen");
+// fullscreen_quad: two triangles from (−1, −1) to (1, 1). Both have clip-space positions at z = 0.
+enum class MeshKind { plane, cube, uv_sphere, torus, fullscreen, fullscreen_quad };
+
+// What the vertices of a mesh given in the workspace make (GL's primitive modes).
+enum class Primitive { points, lines, line_strip, line_loop, triangles, triangle_strip, triangle_fan };
+
+// The GLSL type of a vertex attribute given in the workspace: float, vec2…vec4 (uploaded as
+// floats), int, ivec2…4 or uint, uvec2…4 (uploaded as integers: they arrive exactly).
+enum class AttributeScalar { f32, i32, u32 };
+struct AttributeType {
+    AttributeScalar scalar = AttributeScalar::f32;
+    int components = 1;  // 1…4
+};
+const char* attribute_type_name(AttributeType type);  // "vec3", "ivec2", "uint" …
+
+// [scene.mesh.attributes] a_position = { type = "vec3", data = [...] }: one named stream.
+struct InlineAttribute {
+    std::string name;                    // the shader input it feeds
+    AttributeType type;
+    std::vector<double> values;          // components × vertices, in order (exact for 32-bit integers)
+    SourceLocation where;
+};
 
 struct MeshDesc {
     MeshKind kind = MeshKind::uv_sphere;
@@ -34,6 +57,12 @@ struct MeshDesc {
     int rings = 32;             // pole to pole (sphere), around the tube (torus)
     double radius = 1.0;        // sphere radius, torus major radius, half the cube/plane size
     double minor_radius = 0.35; // torus tube radius
+    // Vertices written in the workspace instead of a kind or a file: non-empty attributes, all
+    // of the same vertex count; indices into them (none = the vertices in order).
+    std::vector<InlineAttribute> attributes;
+    std::vector<std::uint32_t> indices;
+    Primitive primitive = Primitive::triangles;
+    bool is_inline() const { return !attributes.empty(); }
 };
 
 struct TransformDesc {
@@ -43,12 +72,22 @@ struct TransformDesc {
     glm::dvec3 spin_degrees_per_second{0.0}; // added to rotate_degrees × time: animation
 };
 
+enum class Projection { perspective, orthographic };
+
 struct CameraDesc {
+    Projection projection = Projection::perspective;
+    // orthographic: the view-space box [left, right, bottom, top] between near and far; unset =
+    // 2 units high, as wide as the frame's aspect needs, centred on the view direction.
+    std::optional<glm::dvec4> ortho;
+    // `ortho = "pixels"`: left = 0, right = the frame's width, bottom = 0, top = its height, so
+    // that with the default view (eye on +Z looking at the origin) x and y are pixel units from
+    // the bottom-left corner and (x + 0.5, y + 0.5) is a pixel's centre (piglit's convention).
+    bool ortho_pixels = false;
     glm::dvec3 eye{0.0, 0.0, 3.0};
     glm::dvec3 target{0.0};
     glm::dvec3 up{0.0, 1.0, 0.0};
     double fov_y_degrees = 45.0;
-    double near_plane = 0.1;
+    double near_plane = 0.1;   // orthographic: any value below far (0 or negative is allowed)
     double far_plane = 100.0;
     // Reversed depth (near → 1, far → 0, float depth buffer) keeps precision at every distance,
     // even with near = 1e-4 and far = 1e6. Opt-in (`depth = "reversed"`): a shader that writes

@@ -206,9 +206,8 @@ int main(int argc, char** argv) {
     const fs::path dir = out / "basic_texture";
     fs::create_directories(dir);
     const double step = workspace->replay.time_step;
-    const double aspect = static_cast<double>(width) / height;
     for (int f = 0; f < frames; ++f) {
-        const FrameMatrices m = compute_frame_matrices(workspace->scene, f * step, aspect);
+        const FrameMatrices m = compute_frame_matrices(workspace->scene, f * step, width, height);
         const glm::mat4 matrix(m.model_view_projection);
         glUniformMatrix4fv(mvp, 1, GL_FALSE, glm::value_ptr(matrix));
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

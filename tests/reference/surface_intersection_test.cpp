@@ -156,7 +156,7 @@ std::vector<MeshDesc> all_meshes() {
 
 TEST(ReferenceCameraRay, CentreRayHitsTheTarget) {
     const CameraDesc camera = default_camera();
-    const dmat4 view = view_matrix(camera), projection = projection_matrix(camera, 1.0);
+    const dmat4 view = view_matrix(camera), projection = projection_matrix(camera, 1.0, 1.0);
     // Odd size: the centre pixel's centre is the image centre.
     const Ray ray = camera_ray(view, projection, 32, 32, 65, 65);
     EXPECT_NEAR(glm::length(ray.direction), 1.0, 1e-15);
@@ -182,7 +182,7 @@ TEST(ReferenceCameraRay, HitsProjectBackToThePixelCentre) {
     const CameraDesc camera = default_camera();
     const int width = 48, height = 36;
     const dmat4 view = view_matrix(camera);
-    const dmat4 projection = projection_matrix(camera, static_cast<double>(width) / height);
+    const dmat4 projection = projection_matrix(camera, width, height);
     const dmat4 model = model_matrix({{0.1, 0.0, -0.2}, {20.0, 35.0, -10.0}, {1.0, 0.8, 1.2}, {}}, 0.0);
     for (const MeshDesc& mesh : all_meshes()) {
         int hits = 0;
@@ -206,7 +206,7 @@ TEST(ReferenceCameraRay, HitsProjectBackToThePixelCentre) {
 
 TEST(ReferenceCameraRay, TopRowLooksUpAndLeftColumnLooksLeft) {
     CameraDesc camera;  // at +Z looking down −Z, +Y up, +X right
-    const dmat4 view = view_matrix(camera), projection = projection_matrix(camera, 1.0);
+    const dmat4 view = view_matrix(camera), projection = projection_matrix(camera, 1.0, 1.0);
     EXPECT_GT(camera_ray(view, projection, 8, 0, 16, 16).direction.y, 0.0);
     EXPECT_LT(camera_ray(view, projection, 8, 15, 16, 16).direction.y, 0.0);
     EXPECT_LT(camera_ray(view, projection, 0, 8, 16, 16).direction.x, 0.0);
@@ -219,14 +219,14 @@ TEST(ReferenceCameraRay, NearAndFarPlanesClipLikeGl) {
     const dmat4 model(1.0);
     // Far plane before the sphere: nothing.
     camera.far_plane = 1.5;
-    EXPECT_FALSE(intersect_surface(sphere, model, camera_ray(view_matrix(camera), projection_matrix(camera, 1.0), 4, 4, 9, 9)));
+    EXPECT_FALSE(intersect_surface(sphere, model, camera_ray(view_matrix(camera), projection_matrix(camera, 1.0, 1.0), 4, 4, 9, 9)));
     // Near plane inside the sphere: the front is clipped away and the back is culled.
     camera.far_plane = 100.0;
     camera.near_plane = 2.5;
-    EXPECT_FALSE(intersect_surface(sphere, model, camera_ray(view_matrix(camera), projection_matrix(camera, 1.0), 4, 4, 9, 9)));
+    EXPECT_FALSE(intersect_surface(sphere, model, camera_ray(view_matrix(camera), projection_matrix(camera, 1.0, 1.0), 4, 4, 9, 9)));
     // With culling off, the inside of the far half shows, back-facing, outward normal +Z·−1.
     const auto inside = intersect_surface(sphere, model,
-        camera_ray(view_matrix(camera), projection_matrix(camera, 1.0), 4, 4, 9, 9), FaceCull::none);
+        camera_ray(view_matrix(camera), projection_matrix(camera, 1.0, 1.0), 4, 4, 9, 9), FaceCull::none);
     ASSERT_TRUE(inside);
     EXPECT_FALSE(inside->front_facing);
     expect_near(inside->position, {0.0, 0.0, -1.0}, 1e-12);
@@ -355,7 +355,7 @@ TEST(ReferenceSurface, AgreesWithTheTessellatedMesh) {
     CameraDesc camera;
     camera.eye = {0.4, 1.6, 3.0};
     const int size = 32;
-    const dmat4 view = view_matrix(camera), projection = projection_matrix(camera, 1.0);
+    const dmat4 view = view_matrix(camera), projection = projection_matrix(camera, 1.0, 1.0);
     const dmat4 model = model_matrix({{0.0, 0.0, 0.0}, {20.0, 30.0, 0.0}, {1.0, 1.0, 1.0}, {}}, 0.0);
     for (const MeshDesc& mesh : {mesh_of(MeshKind::uv_sphere, 1.0, 0.35, 64, 32), mesh_of(MeshKind::torus, 1.0, 0.35, 64, 32),
                                  mesh_of(MeshKind::cube, 0.8), mesh_of(MeshKind::plane, 1.2, 0.35, 4, 0)}) {

@@ -170,7 +170,7 @@ TEST(SceneMatrices, ProjectionMapsNearToMinusOneAndFarToPlusOne) {
     c.near_plane = 0.5;
     c.far_plane = 250.0;
     const double aspect = 16.0 / 9.0;
-    const glm::dmat4 p = projection_matrix(c, aspect);
+    const glm::dmat4 p = projection_matrix(c, aspect, 1.0);
     EXPECT_LT(max_difference(p, glm::perspective(glm::radians(60.0), aspect, 0.5, 250.0)), 1e-12);
 
     const auto ndc_z = [&](double z) {
@@ -188,14 +188,14 @@ TEST(SceneMatrices, ProjectionMapsNearToMinusOneAndFarToPlusOne) {
 
 TEST(SceneMatrices, ProjectionGuardsDegenerateInputs) {
     CameraDesc c;
-    const glm::dmat4 square = projection_matrix(c, 1.0);
-    EXPECT_EQ(projection_matrix(c, 0.0), square);
-    EXPECT_EQ(projection_matrix(c, -2.0), square);
-    EXPECT_EQ(projection_matrix(c, std::nan("")), square);
+    const glm::dmat4 square = projection_matrix(c, 1.0, 1.0);
+    EXPECT_EQ(projection_matrix(c, 0.0, 1.0), square);
+    EXPECT_EQ(projection_matrix(c, -2.0, 1.0), square);
+    EXPECT_EQ(projection_matrix(c, std::nan(""), 1.0), square);
     c.fov_y_degrees = 180.0;
     c.near_plane = 0.0;
     c.far_plane = -1.0;
-    const glm::dmat4 p = projection_matrix(c, 1.5);
+    const glm::dmat4 p = projection_matrix(c, 1.5, 1.0);
     EXPECT_TRUE(all_finite(p));
     EXPECT_NE(p[2][2], 0.0);
 }
@@ -289,11 +289,11 @@ TEST(SceneMatrices, ComputeFrameMatricesIsConsistent) {
     scene.transform.spin_degrees_per_second = {0.0, 30.0, 0.0};
     scene.camera = camera_at({2.0, 1.5, 4.0}, {0.0, 0.2, 0.0}, {0.0, 1.0, 0.0});
     const double time = 3.25, aspect = 4.0 / 3.0;
-    const FrameMatrices f = compute_frame_matrices(scene, time, aspect);
+    const FrameMatrices f = compute_frame_matrices(scene, time, aspect, 1.0);
 
     const glm::dmat4 m = model_matrix(scene.transform, time);
     const glm::dmat4 v = view_matrix(scene.camera);
-    const glm::dmat4 p = projection_matrix(scene.camera, aspect);
+    const glm::dmat4 p = projection_matrix(scene.camera, aspect, 1.0);
     EXPECT_EQ(f.model, m);
     EXPECT_EQ(f.view, v);
     EXPECT_EQ(f.projection, p);
@@ -306,7 +306,7 @@ TEST(SceneMatrices, ComputeFrameMatricesIsConsistent) {
 
     // Rigid model: the normal matrices are the rotations themselves.
     scene.transform.scale = glm::dvec3(1.0);
-    const FrameMatrices rigid = compute_frame_matrices(scene, time, aspect);
+    const FrameMatrices rigid = compute_frame_matrices(scene, time, aspect, 1.0);
     EXPECT_LT(max_difference(rigid.model_normal, glm::dmat3(rigid.model)), 1e-15);
     EXPECT_LT(max_difference(rigid.normal, glm::dmat3(rigid.model_view)), 1e-15);
 }
