@@ -1,5 +1,5 @@
 tamarin_add_test(workspace_test
   SOURCES manifest_test.cpp pass_table_test.cpp path_guard_test.cpp nearest_word_test.cpp manifest_edit_test.cpp
-          texture_sources_test.cpp
+          texture_sources_test.cpp mesh_data_manifest_test.cpp
   LIBS tamarin::workspace
   LABEL unit)
