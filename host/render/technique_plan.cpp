@@ -99,6 +99,7 @@ Expected<std::shared_ptr<const Mesh>> pass_mesh(const PassEntry& e) {
     desc.where = e.geometry->where;
     if (g.model) {
         desc.file = g.model;
+        desc.read_roots = g.read_roots;
         auto model = import_model(desc);
         if (!model) {
             Diagnostic d = model.error();

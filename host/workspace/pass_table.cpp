@@ -331,11 +331,13 @@ void read_clear(NodeReader& r, const toml::node& node, PassEntry& pass) {
                                             : TAM_CLEAR_NONE;
 }
 
+// A shader (inside the workspace), or with `assets` a model file, which may also come from the
+// workspace's asset folders, as [scene.mesh] file does.
 std::optional<Located<fs::path>> shader_file(NodeReader& r, const toml::node& node, const std::string& key,
-                                             const fs::path& root) {
+                                             const fs::path& root, const std::vector<fs::path>& assets = {}) {
     const auto relative = r.string(node, key);
     if (!relative) return std::nullopt;
-    auto resolved = resolve_inside(root, *relative, r.where(node));
+    auto resolved = resolve_asset(root, assets, *relative, r.where(node));
     if (!resolved) {
         const Diagnostic& d = resolved.error();
         r.error(SourceLocation{d.file, d.line, d.column}, d.message);
@@ -349,7 +351,8 @@ std::optional<Located<fs::path>> shader_file(NodeReader& r, const toml::node& no
     return Located<fs::path>{*resolved, r.where(node)};
 }
 
-void read_pass(NodeReader& r, const toml::table& t, const fs::path& root, PassEntry& pass) {
+void read_pass(NodeReader& r, const toml::table& t, const fs::path& root, const std::vector<fs::path>& assets,
+               PassEntry& pass) {
     r.check_keys(t, "in [[technique.pass]]", k_pass_keys);
     pass.where = r.where(t);
     if (const auto* n = t.get("name")) {
@@ -398,8 +401,14 @@ void read_pass(NodeReader& r, const toml::table& t, const fs::path& root, PassEn
             else if (v == "fullscreen") g.kind = TAM_GEOMETRY_FULLSCREEN;
             else if (v == "plane" || v == "cube" || v == "uv_sphere" || v == "torus") g.builtin = v;
             else if (v.find('.') != std::string::npos || v.find('/') != std::string::npos) {
-                if (auto file = shader_file(r, *n, "geometry", root)) g.model = file->value;
-                else return;
+                if (auto file = shader_file(r, *n, "geometry", root, assets)) {
+                    g.model = file->value;
+                    // Read through the same confinement as the scene's model (its .mtl, .bin too).
+                    g.read_roots = {root};
+                    g.read_roots.insert(g.read_roots.end(), assets.begin(), assets.end());
+                } else {
+                    return;
+                }
             } else {
                 const std::vector<std::string> kinds = {"mesh", "fullscreen", "plane", "cube", "uv_sphere", "torus"};
                 const std::string near = nearest_word(v, kinds);
@@ -425,7 +434,8 @@ void read_pass(NodeReader& r, const toml::table& t, const fs::path& root, PassEn
 }  // namespace
 
 void read_pass_entries(const toml::node& node, const std::string& file, const fs::path& root,
-                       std::vector<Diagnostic>& errors, std::vector<PassEntry>& out) {
+                       const std::vector<fs::path>& assets, std::vector<Diagnostic>& errors,
+                       std::vector<PassEntry>& out) {
     NodeReader r(file, errors);
     const auto* array = node.as_array();
     if (!array || !array->is_array_of_tables()) {
@@ -439,7 +449,7 @@ void read_pass_entries(const toml::node& node, const std::string& file, const fs
     }
     for (const auto& element : *array) {
         PassEntry pass;
-        read_pass(r, *element.as_table(), root, pass);
+        read_pass(r, *element.as_table(), root, assets, pass);
         out.push_back(std::move(pass));
     }
 }

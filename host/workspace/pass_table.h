@@ -29,11 +29,12 @@ struct SourceLocation {
 enum class ColorMode { linear, legacy };
 
 // What a pass draws: the scene's mesh, a fullscreen triangle, or a mesh of its own (a built-in
-// kind with default size, or a model file inside the workspace).
+// kind with default size, or a model file inside the workspace or its asset folders).
 struct PassGeometry {
     tam_geometry kind = TAM_GEOMETRY_MESH;
     std::optional<std::string> builtin;              // "plane" | "cube" | "uv_sphere" | "torus"
-    std::optional<std::filesystem::path> model;      // resolved inside the workspace
+    std::optional<std::filesystem::path> model;      // resolved inside the workspace or its asset folders
+    std::vector<std::filesystem::path> read_roots;   // where the model and the files it names may be read
 };
 
 template <class T>

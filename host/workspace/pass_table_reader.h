@@ -13,9 +13,11 @@
 
 namespace tamarin {
 
-// Appends problems to `errors` (each at its node); reads what is well formed.
+// Appends problems to `errors` (each at its node); reads what is well formed. `assets`: the
+// workspace's asset folders, where a pass's model file (geometry = "x.obj") may also be.
 void read_pass_entries(const toml::node& node, const std::string& file, const std::filesystem::path& root,
-                       std::vector<Diagnostic>& errors, std::vector<PassEntry>& out);
+                       const std::vector<std::filesystem::path>& assets, std::vector<Diagnostic>& errors,
+                       std::vector<PassEntry>& out);
 void read_target_entries(const toml::node& node, const std::string& file, std::vector<Diagnostic>& errors,
                          std::vector<TargetEntry>& out);
 

@@ -1045,7 +1045,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
     bool usable = true;
 
     // Passes and targets as data (pass_table.cpp); with passes, the plugin is optional.
-    if (const auto* node = table.get("pass")) read_pass_entries(*node, m_file, m_root, m_errors, technique.passes);
+    if (const auto* node = table.get("pass")) read_pass_entries(*node, m_file, m_root, m_assets, m_errors, technique.passes);
     if (const auto* node = table.get("target")) read_target_entries(*node, m_file, m_errors, technique.targets);
     if (const auto* node = table.get("color"))
         if (const auto mode = choice<ColorMode>(*node, "color", {{"linear", ColorMode::linear}, {"legacy", ColorMode::legacy}}))
