@@ -50,6 +50,8 @@ double surface_residual(const MeshDesc& m, const dvec3& p) {
             const double rho = std::hypot(p.x, p.z);
             return (std::hypot(rho - r, p.y) - m.minor_radius) / m.minor_radius;
         }
+        case MeshKind::fullscreen:
+        case MeshKind::fullscreen_quad: break;  // clip-space covers: no surface to trace
     }
     return 1.0;
 }
@@ -70,6 +72,8 @@ dvec3 analytic_normal(const MeshDesc& m, const dvec3& p) {
             const double k = glm::dot(p, p) + big * big - small * small;
             return glm::normalize(4.0 * k * p - 8.0 * big * big * dvec3(p.x, 0.0, p.z));
         }
+        case MeshKind::fullscreen:
+        case MeshKind::fullscreen_quad: break;
     }
     return {0.0, 1.0, 0.0};
 }
@@ -318,6 +322,8 @@ TEST(ReferenceSurface, TexcoordsMatchTheMeshVertices) {
                     p = r * e + minor * (std::cos(psi) * e + dvec3(0.0, std::sin(psi), 0.0));
                     break;
                 }
+                case MeshKind::fullscreen:
+                case MeshKind::fullscreen_quad: FAIL() << "not an analytic kind";
             }
             const std::string what = "mesh " + std::to_string(static_cast<int>(mesh.kind)) + " vertex " +
                                      std::to_string(k);
