@@ -921,7 +921,7 @@ void ManifestReader::read_transform(const toml::table& table, TransformDesc& tra
 
 void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
     check_keys(table, "in [scene.camera]",
-               {"projection", "ortho", "eye", "target", "up", "fov_y", "near", "far", "depth", "frame"});
+               {"eye", "target", "up", "projection", "fov_y", "ortho", "near", "far", "depth", "frame"});
     if (const auto* node = table.get("frame"))
         if (const auto v = boolean_value(*node, "frame")) camera.frame = *v;
     const auto* projection = table.get("projection");

@@ -325,7 +325,7 @@ TEST(WorkspaceManifest, UnknownKeyAtEveryLevel) {
     expect_error(folder, load(folder, "[scene]\nclear_colour = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
                  "unknown key 'clear_colour' in [scene]; did you mean 'clear_color'?");
     expect_error(folder, load(folder, "[scene.camera]\nfov = 40\n[[technique]]\nplugin = \"basic\"\n"), 2, 1,
-                 "unknown key 'fov' in [scene.camera]; expected one of eye, target, up, fov_y, near, far, depth, frame");
+                 "unknown key 'fov' in [scene.camera]; expected one of eye, target, up, projection, fov_y, ortho, near, far, depth, frame");
     expect_error(folder, load(folder, "[scene.transform]\ntarnslate = [0, 0, 0]\n[[technique]]\nplugin = \"basic\"\n"),
                  2, 1, "unknown key 'tarnslate' in [scene.transform]; did you mean 'translate'?");
     expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nfragmnet = \"a.frag\"\n"), 3, 1,
@@ -365,11 +365,11 @@ TEST(WorkspaceManifest, WrongValueTypes) {
 TEST(WorkspaceManifest, EnumValues) {
     testing::TempFolder folder;
     expect_error(folder, load(folder, "[scene.mesh]\nkind = \"sphere\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
-                 "'kind' must be one of plane, cube, uv_sphere, torus; got 'sphere'; did you mean 'uv_sphere'?");
+                 "'kind' must be one of plane, cube, uv_sphere, torus, fullscreen, fullscreen_quad; got 'sphere'; did you mean 'uv_sphere'?");
     expect_error(folder, load(folder, "[scene.mesh]\nkind = \"blob\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
-                 "'kind' must be one of plane, cube, uv_sphere, torus; got 'blob'");
+                 "'kind' must be one of plane, cube, uv_sphere, torus, fullscreen, fullscreen_quad; got 'blob'");
     expect_error(folder, load(folder, "[scene.mesh]\nkind = 1\n[[technique]]\nplugin = \"basic\"\n"), 2, 8,
-                 "'kind' must be one of plane, cube, uv_sphere, torus; got integer");
+                 "'kind' must be one of plane, cube, uv_sphere, torus, fullscreen, fullscreen_quad; got integer");
     expect_error(folder, load(folder, "[replay]\nformat = \"jpg\"\n[[technique]]\nplugin = \"basic\"\n"), 2, 10,
                  "'format' must be one of png, exr; got 'jpg'");
 }
@@ -675,7 +675,7 @@ aaa = 2
 [[technique]]
 plugin = "basic"
 )"),
-                 2, 1, "unknown key 'zzz' in [scene.mesh]; expected one of kind, segments, rings, radius, minor_radius, file, name, normalize");
+                 2, 1, "unknown key 'zzz' in [scene.mesh]; expected one of kind, segments, rings, radius, minor_radius, file, name, normalize, attributes, indices, primitive");
 }
 
 TEST(WorkspaceManifest, FormattedDiagnosticJumpsToTheNode) {
