@@ -34,8 +34,11 @@ class MeshData : public testing::HeadlessGl {
 protected:
     // Renders `scene` (TOML from [scene.mesh] on) with one pass of p.vert/p.frag into a float
     // frame of k_size × k_size; empty on failure.
+    // `technique` is added to the [[technique]] table; the diagnostics go to m_report, and a
+    // warning fails the test unless `warnings_expected`.
     Image render(const std::string& scene, const std::string& vert = k_flat_vert,
-                 const std::string& frag = k_white_frag) {
+                 const std::string& frag = k_white_frag, const std::string& technique = "",
+                 bool warnings_expected = false) {
         m_folder.write("p.vert", vert);
         m_folder.write("p.frag", frag);
         m_folder.write("workspace.toml",
@@ -43,7 +46,7 @@ protected:
                            (vert.find("u_model_view_projection") != std::string::npos
                                 ? "semantics = { u_model_view_projection = \"model_view_projection\" }\n"
                                 : "") +
-                           "[[technique.pass]]\nvertex = \"p.vert\"\nfragment = \"p.frag\"\ncull = \"none\"\n"
+                           technique + "[[technique.pass]]\nvertex = \"p.vert\"\nfragment = \"p.frag\"\ncull = \"none\"\n"
                                "[replay]\nsize = [64, 64]\nalpha = true\n");
         auto workspace = load_workspace(m_folder.path());
         EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
@@ -52,9 +55,12 @@ protected:
         auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
         EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
         if (!plan) return {};
-        Diagnostics report;
-        auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::float32, report);
-        for (const auto& d : report) EXPECT_NE(d.severity, Severity::warning) << format_diagnostic(d);
+        m_report = Diagnostics{};
+        auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::float32, m_report);
+        for (const auto& d : m_report) {
+            if (warnings_expected) continue;
+            EXPECT_NE(d.severity, Severity::warning) << format_diagnostic(d);
+        }
         if (!renderer) return {};
         auto image = renderer->render_image(0, {});
         EXPECT_TRUE(image.ok());
@@ -80,6 +86,7 @@ protected:
         return out;
     }
     testing::TempFolder m_folder{"tamarin_mesh_data_"};
+    Diagnostics m_report;
 };
 
 constexpr const char* k_pixels = "[scene.camera]\northo = \"pixels\"\n";
@@ -222,6 +229,49 @@ a_position = { type = "vec2", data = [[0, 0.5], [2, 0.5], [2, 1.5], [0, 1.5]] }
 )");
     ASSERT_FALSE(image.empty());
     EXPECT_EQ(lit(image), rectangle(16, 16, 48, 48));
+}
+
+TEST_F(MeshData, ATechniqueMapsAnotherInputNameToAnAttribute) {
+    // A shader written for RenderMonkey reads rm_Vertex; the workspace's a_position feeds it.
+    const char* vert = R"(#version 450 core
+in vec2 rm_Vertex;
+uniform mat4 u_model_view_projection;
+void main() { gl_Position = u_model_view_projection * vec4(rm_Vertex, 0.0, 1.0); }
+)";
+    const std::string points = std::string(k_pixels) + "[scene.mesh]\nprimitive = \"points\"\n[scene.mesh.attributes]\n"
+                               "a_position = { type = \"vec2\", data = [[3.5, 4.5], [60.5, 2.5]] }\n";
+    const Image image = render(points, vert, k_white_frag, "attributes = { rm_Vertex = \"a_position\" }\n");
+    ASSERT_FALSE(image.empty());
+    EXPECT_EQ(lit(image), (std::set<std::pair<int, int>>{{3, 4}, {60, 2}}));
+}
+
+TEST_F(MeshData, AnIntegerInputIsNotFedFromAFloatAttribute) {
+    // Bound, the float's bits would arrive as an integer; so it is left unbound (GL's default
+    // of 0 for an integer input) and the mismatch is a warning naming both types.
+    const char* vert = R"(#version 450 core
+in vec2 a_position;
+in ivec2 a_cell;
+uniform mat4 u_model_view_projection;
+flat out ivec2 v_cell;
+void main() { v_cell = a_cell; gl_Position = u_model_view_projection * vec4(a_position, 0.0, 1.0); }
+)";
+    const char* frag = R"(#version 450 core
+flat in ivec2 v_cell;
+out vec4 colour;
+void main() { colour = vec4(v_cell == ivec2(0) ? 1.0 : 0.5, 0.0, 0.0, 1.0); }
+)";
+    const Image image = render(std::string(k_pixels) + "[scene.mesh]\nprimitive = \"points\"\n[scene.mesh.attributes]\n"
+                               "a_position = { type = \"vec2\", data = [[3.5, 4.5]] }\n"
+                               "a_cell = { type = \"vec2\", data = [[7, 9]] }\n",
+                               vert, frag, "", true);
+    ASSERT_FALSE(image.empty());
+    EXPECT_EQ(at(image, 3, 4), 1.0f);
+    bool warned = false;
+    for (const auto& d : m_report)
+        warned |= d.severity == Severity::warning &&
+                  d.message == "active input 'a_cell' is ivec2 but the mesh's attribute 'a_cell' is vec2; integer and "
+                               "float attributes do not convert, so it is not bound";
+    EXPECT_TRUE(warned);
 }
 
 TEST_F(MeshData, FullscreenKindsCoverTheFrameWithTexcoordsFromCornerToCorner) {
