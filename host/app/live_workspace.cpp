@@ -228,9 +228,11 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes) {
         }
     }
 
-    // A changed model is re-imported with the workspace (the mesh is shared by every technique).
-    if (m_renderer && m_renderer->workspace().scene.mesh.file) {
-        const fs::path model = key(*m_renderer->workspace().scene.mesh.file);
+    // A changed model (or vertices file) is re-read with the workspace (the mesh is shared by
+    // every technique).
+    const MeshDesc* scene_mesh = m_renderer ? &m_renderer->workspace().scene.mesh : nullptr;
+    if (scene_mesh && (scene_mesh->file || scene_mesh->vertices_file)) {
+        const fs::path model = key(scene_mesh->file ? *scene_mesh->file : *scene_mesh->vertices_file);
         if (files.erase(model)) {
             if (file_exists(model)) manifest_changed = true;
             else note(model, "deleted; keeping the last good model until it returns");

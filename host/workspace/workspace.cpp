@@ -121,6 +121,27 @@ std::vector<Entry> in_file_order(const toml::table& table) {
 template <class E>
 using Choices = std::initializer_list<std::pair<std::string_view, E>>;
 
+// TOML text of a manifest or a vertices file, its nesting bounded first (toml++ recurses).
+Expected<toml::table> parse_toml(const std::string& text, const std::string& file) {
+    if (auto nesting = check_manifest_nesting(text, file); !nesting) return nesting.error();
+#if TOML_EXCEPTIONS
+    try {
+        return toml::parse(std::string_view(text), std::string_view(file));
+    } catch (const toml::parse_error& e) {
+        const Pos at = pos_of(e.source());
+        return Diagnostic::error(file, at.line, at.column, "malformed TOML: " + std::string(e.description()));
+    }
+#else
+    toml::parse_result result = toml::parse(std::string_view(text), std::string_view(file));
+    if (!result) {
+        const Pos at = pos_of(result.error().source());
+        return Diagnostic::error(file, at.line, at.column,
+                                 "malformed TOML: " + std::string(result.error().description()));
+    }
+    return std::move(result).table();
+#endif
+}
+
 class ManifestReader {
 public:
     ManifestReader(std::string file, fs::path root) : m_file(std::move(file)), m_root(std::move(root)) {}
@@ -172,6 +193,7 @@ private:
     void read_scene(const toml::table& table, SceneDesc& scene);
     void read_mesh(const toml::table& table, MeshDesc& mesh);
     void read_inline_mesh(const toml::table& mesh_table, const toml::table& attributes, MeshDesc& mesh);
+    void read_vertices_file(const toml::node& node, const fs::path& file, MeshDesc& mesh);
     std::optional<InlineAttribute> read_inline_attribute(const toml::key& key, const toml::node& node);
     void read_transform(const toml::table& table, TransformDesc& transform);
     void read_camera(const toml::table& table, CameraDesc& camera);
@@ -639,7 +661,18 @@ constexpr long long k_max_mesh_vertices = 1ll << 22;
 
 void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
     check_keys(table, "in [scene.mesh]", {"kind", "segments", "rings", "radius", "minor_radius", "file", "name",
-                                          "normalize", "attributes", "indices", "primitive"});
+                                          "normalize", "attributes", "indices", "primitive", "vertices"});
+    if (const auto* node = table.get("vertices")) {
+        // The same vertices in a file of their own: primitive, indices and [attributes].
+        for (const char* other : {"kind", "segments", "rings", "radius", "minor_radius", "file", "name", "normalize",
+                                  "attributes", "indices", "primitive"})
+            if (const auto* n = table.get(other))
+                error(*n, "'" + std::string(other) + "' does not apply with a 'vertices' file (which holds the primitive, "
+                          "indices and attributes); remove one of them");
+        mesh.where = location(pos_of(node->source()));
+        if (const auto file = existing_asset(*node, "vertices")) read_vertices_file(*node, *file, mesh);
+        return;
+    }
     if (const auto* node = table.get("attributes")) {
         // Vertices of the workspace's own replace the built-in kinds and model files.
         for (const char* other : {"kind", "segments", "rings", "radius", "minor_radius", "file", "name", "normalize"})
@@ -799,6 +832,35 @@ std::optional<InlineAttribute> ManifestReader::read_inline_attribute(const toml:
         return std::nullopt;
     }
     return attribute;
+}
+
+// `vertices = "quad.toml"`: a TOML file with `primitive`, `indices` and an [attributes] table,
+// read as [scene.mesh] reads them inline, its errors at its own lines.
+void ManifestReader::read_vertices_file(const toml::node& node, const fs::path& file, MeshDesc& mesh) {
+    std::vector<fs::path> roots{m_root};
+    roots.insert(roots.end(), m_assets.begin(), m_assets.end());
+    auto contents = read_file_contents(file, FileLimits{k_max_manifest_bytes, roots});
+    if (!contents) {
+        error(node, "cannot read the vertices file: " + contents.error().message);
+        return;
+    }
+    auto document = parse_toml(*contents, file.string());
+    if (!document) {
+        m_errors.push_back(document.error());
+        return;
+    }
+    mesh.vertices_file = file;
+    ManifestReader inner(file.string(), m_root);
+    inner.m_assets = m_assets;
+    inner.check_keys(*document, "in a vertices file", {"primitive", "indices", "attributes"});
+    if (const auto* attributes = document->get("attributes")) {
+        if (const auto* t = inner.table_value(*attributes, "attributes")) inner.read_inline_mesh(*document, *t, mesh);
+    } else {
+        inner.error(Pos{1, 1}, "a vertices file needs an [attributes] table, e.g. a_position = { type = \"vec3\", "
+                               "data = [...] }");
+    }
+    m_errors.insert(m_errors.end(), inner.m_errors.begin(), inner.m_errors.end());
+    m_inline_attributes = inner.m_inline_attributes;
 }
 
 // Vertices as data: [scene.mesh.attributes], and in [scene.mesh] the optional `indices` and the
@@ -1665,26 +1727,10 @@ Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
         return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: " + reason);
     }
     const std::string text = std::move(*contents);
-    // toml++ parses nested tables and dotted keys recursively: bound them before it sees them.
-    if (auto nesting = check_manifest_nesting(text, file); !nesting) return nesting.error();
-
-    toml::table document;
-#if TOML_EXCEPTIONS
-    try {
-        document = toml::parse(std::string_view(text), std::string_view(file));
-    } catch (const toml::parse_error& e) {
-        const Pos at = pos_of(e.source());
-        return Diagnostic::error(file, at.line, at.column, "malformed TOML: " + std::string(e.description()));
-    }
-#else
-    toml::parse_result result = toml::parse(std::string_view(text), std::string_view(file));
-    if (!result) {
-        const Pos at = pos_of(result.error().source());
-        return Diagnostic::error(file, at.line, at.column,
-                                 "malformed TOML: " + std::string(result.error().description()));
-    }
-    document = std::move(result).table();
-#endif
+    // toml++ parses nested tables and dotted keys recursively: parse_toml bounds them first.
+    auto parsed = parse_toml(text, file);
+    if (!parsed) return parsed.error();
+    const toml::table document = std::move(*parsed);
 
     Workspace workspace;
     fs::path folder = manifest.parent_path();

@@ -62,6 +62,8 @@ struct MeshDesc {
     std::vector<InlineAttribute> attributes;
     std::vector<std::uint32_t> indices;
     Primitive primitive = Primitive::triangles;
+    // `vertices = "quad.toml"`: the file they were read from (resolved; watched for reloads).
+    std::optional<std::filesystem::path> vertices_file;
     bool is_inline() const { return !attributes.empty(); }
 };
 

@@ -236,6 +236,31 @@ TEST_F(Watch, AModelFileIsImportedAgainWhenItChanges) {
     EXPECT_TRUE(shows("a", k_green));
 }
 
+TEST_F(Watch, AVerticesFileIsReadAgainWhenItChanges) {
+    // The same full-screen triangle written as data; its colour attribute is the picture.
+    const auto triangle = [](const char* rgb) {
+        return std::string("[attributes]\na_position = { type = \"vec3\", data = [[-1, -1, 0], [3, -1, 0], [-1, 3, 0]] }\n"
+                           "a_color = { type = \"vec3\", data = [[") + rgb + "], [" + rgb + "], [" + rgb + "]] }\n";
+    };
+    write("ws/workspace.toml", "[scene.mesh]\nvertices = \"tri.toml\"\n[replay]\nsize = [16, 16]\n"
+                               "[[technique]]\nname = \"a\"\n[[technique.pass]]\nvertex = \"colour.vert\"\n"
+                               "fragment = \"a.frag\"\n");
+    write("ws/colour.vert", "#version 450 core\nin vec3 a_position;\nin vec3 a_color;\nout vec4 v_color;\n"
+                            "void main() { v_color = vec4(a_color, 1.0); gl_Position = vec4(a_position, 1.0); }\n");
+    write("ws/a.frag", "#version 450 core\nin vec4 v_color;\nout vec4 c;\nvoid main() { c = v_color; }\n");
+    write("ws/tri.toml", triangle("1, 0, 0"));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+    write("ws/tri.toml", triangle("0, 0, 1"));
+    EXPECT_TRUE(shows("a", k_blue));
+    // A broken file is an error at its line, and the last good picture stays.
+    write("ws/tri.toml", "[attributes]\na_position = { type = \"vec3\", data = [1, 2] }\n");
+    EXPECT_TRUE(said("tri.toml:2:38: error: 'data' of attribute 'a_position' has 2 numbers"));
+    EXPECT_TRUE(shows("a", k_blue));
+    write("ws/tri.toml", triangle("0, 1, 0"));
+    EXPECT_TRUE(shows("a", k_green));
+}
+
 TEST_F(Watch, AManifestChangeReloadsTheWorkspaceAndABrokenOneKeepsIt) {
     workspace(technique("a", "a.frag"));
     write("ws/a.frag", colour_shader(k_red_rgb));

@@ -11,6 +11,8 @@
 namespace tamarin {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr std::string_view k_technique = "[[technique]]\nplugin = \"basic\"\n";
 
 Expected<Workspace> load(const testing::TempFolder& folder, const std::string& manifest) {
@@ -196,6 +198,56 @@ attributes = { rm_Vertex = "a_positon" }
     expect_error(load_workspace(folder.path()), 5, 28,
                  "'rm_Vertex' must name a mesh stream or an attribute of [scene.mesh.attributes] (position, normal, "
                  "tangent, texcoord, color, a_position); got 'a_positon'; did you mean 'a_position'?");
+}
+
+TEST(MeshDataManifest, AVerticesFileHoldsWhatTheManifestWouldSayInline) {
+    testing::TempFolder folder;
+    const std::string body = "primitive = \"triangle_fan\"\nindices = [3, 2, 1, 0]\n";
+    const std::string attributes = "a_position = { type = \"vec2\", data = [[0, 0], [1, 0], [1, 1], [0, 1]] }\n"
+                                   "a_id = { type = \"uint\", data = [4294967295, 1, 2, 3] }\n";
+    folder.write("geometry/quad.toml", body + "[attributes]\n" + attributes);
+    const auto from_file = load(folder, "[scene.mesh]\nvertices = \"geometry/quad.toml\"\n");
+    ASSERT_TRUE(from_file.ok()) << format_diagnostic(from_file.error());
+    const auto in_line = load(folder, "[scene.mesh]\n" + body + "[scene.mesh.attributes]\n" + attributes);
+    ASSERT_TRUE(in_line.ok()) << format_diagnostic(in_line.error());
+    const MeshDesc& a = from_file->scene.mesh;
+    const MeshDesc& b = in_line->scene.mesh;
+    EXPECT_EQ(a.vertices_file, fs::canonical(folder.path() / "geometry/quad.toml"));
+    EXPECT_EQ(a.primitive, b.primitive);
+    EXPECT_EQ(a.indices, b.indices);
+    ASSERT_EQ(a.attributes.size(), b.attributes.size());
+    for (std::size_t i = 0; i < a.attributes.size(); ++i) {
+        EXPECT_EQ(a.attributes[i].name, b.attributes[i].name);
+        EXPECT_EQ(a.attributes[i].values, b.attributes[i].values);
+    }
+}
+
+TEST(MeshDataManifest, AMistakeInAVerticesFileIsReportedAtItsOwnLine) {
+    testing::TempFolder folder;
+    const fs::path file = folder.write("quad.toml", R"(
+primitive = "points"
+indices = [0, 9]
+[attributes]
+a_position = { type = "vec2", data = [[0, 0], [1, 0]] }
+)");
+    const auto w = load(folder, "[scene.mesh]\nvertices = \"quad.toml\"\n");
+    ASSERT_FALSE(w.ok());
+    EXPECT_EQ(w.error().file, fs::canonical(file).string());
+    EXPECT_EQ(w.error().line, 2);
+    EXPECT_EQ(w.error().column, 15);
+    EXPECT_EQ(w.error().message, "index 9 at element 2 is out of range: the mesh has 2 vertices, numbered 0..1");
+}
+
+TEST(MeshDataManifest, AVerticesFileIsConfinedAndExclusive) {
+    testing::TempFolder folder, outside;
+    outside.write("quad.toml", "[attributes]\na_position = { type = \"vec2\", data = [0, 0, 1, 0, 0, 1] }\n");
+    const auto escape = load(folder, "[scene.mesh]\nvertices = \"" + (outside.path() / "quad.toml").string() + "\"\n");
+    ASSERT_FALSE(escape.ok());
+    EXPECT_EQ(escape.error().line, 2);
+    folder.write("quad.toml", "[attributes]\na_position = { type = \"vec2\", data = [0, 0, 1, 0, 0, 1] }\n");
+    expect_error(load(folder, "[scene.mesh]\nvertices = \"quad.toml\"\nprimitive = \"points\"\n"), 3, 13,
+                 "'primitive' does not apply with a 'vertices' file (which holds the primitive, indices and "
+                 "attributes); remove one of them");
 }
 
 TEST(MeshDataManifest, AnOrthographicCameraTakesABoxOrPixels) {
