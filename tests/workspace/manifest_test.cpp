@@ -675,7 +675,7 @@ aaa = 2
 [[technique]]
 plugin = "basic"
 )"),
-                 2, 1, "unknown key 'zzz' in [scene.mesh]; expected one of kind, segments, rings, radius, minor_radius, file, name, normalize, attributes, indices, primitive");
+                 2, 1, "unknown key 'zzz' in [scene.mesh]; expected one of kind, segments, rings, radius, minor_radius, file, name, normalize, attributes, indices, primitive, vertices");
 }
 
 TEST(WorkspaceManifest, FormattedDiagnosticJumpsToTheNode) {
