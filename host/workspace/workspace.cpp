@@ -1080,10 +1080,12 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
             error(*near_node, "'near' must be less than 'far' (" + format_number(camera.far_plane) +
                                   "), got " + number_text(*near_node));
     }
-    // Standard depth is 1 − 2·near/d in float at distance d, so beyond about near·2^24 every
-    // distance rounds to the far plane and the depth test (less) draws nothing.
+    // Perspective standard depth is 1 − 2·near/d in float at distance d, so beyond about
+    // near·2^24 every distance rounds to the far plane and the depth test (less) draws nothing.
+    // (Orthographic depth is linear: any near below far resolves.)
     const double distance = glm::length(camera.target - camera.eye);
-    if (!camera.reversed_depth && near_node && distance > camera.near_plane * 16777216.0)
+    if (camera.projection == Projection::perspective && !camera.reversed_depth && near_node &&
+        distance > camera.near_plane * 16777216.0)
         error(*near_node, "'near' = " + number_text(*near_node) + " is too small for standard depth at the target's distance (" +
                               format_number(distance) + "): every depth there rounds to the far plane and the frame "
                               "would be blank; raise 'near' to " +

@@ -28,7 +28,7 @@ protected:
         return load_workspace(ws());
     }
     Expected<TechniquePlan> plan(const Workspace& workspace) {
-        return plan_technique(workspace.techniques.at(0), m_plugins, ShaderLibrary::default_library());
+        return plan_technique(workspace.techniques.at(0), workspace, m_plugins, ShaderLibrary::default_library());
     }
     fs::path ws() const { return m_top.path() / "ws"; }
     testing::TempFolder m_top{"tamarin_pass_geometry_"};
