@@ -1,8 +1,11 @@
 #include "gl/shader_source.h"
 
 #include <cctype>
+#include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <unordered_map>
 
 #include "core/file_access.h"
 
@@ -101,6 +104,58 @@ std::optional<IncludeLine> include_line(std::string_view line) {
 
 std::string limit_text(std::size_t bytes) { return std::to_string(bytes >> 10) + " KiB"; }
 
+bool identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool identifier_part(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// How long each object-like or function-like macro's expansion is, bounded without expanding:
+// the driver's preprocessor expands them, and a chain of 41 definitions that each use the last
+// twice asks it for 2^41 bytes (it grew to 6 GB and crashed inside Mesa). Each definition's
+// length is its body's, with every macro defined before it counted at its own expanded length
+// (saturating), in one pass in definition order: no recursion for input to drive. Forward
+// references and arguments count as written, so this bounds the chains, not every expansion.
+class MacroLengths {
+public:
+    // `line` is a #define; false (with `name` and `column` set) when its expansion exceeds `limit`.
+    bool define(std::string_view line, std::size_t limit, std::string& name, std::size_t& column) {
+        Cursor c{line};
+        c.skip_blanks();
+        c.take('#');
+        c.skip_blanks();
+        c.take_word("define");
+        c.skip_blanks();
+        const std::size_t name_start = c.at;
+        while (!c.at_end() && identifier_part(line[c.at])) ++c.at;
+        if (c.at == name_start) return true;  // malformed: the driver says so
+        name.assign(line.substr(name_start, c.at - name_start));
+        column = name_start + 1;
+        if (!c.at_end() && line[c.at] == '(') {  // function-like: the body follows the parameters
+            const std::size_t close = line.find(')', c.at);
+            c.at = close == std::string_view::npos ? line.size() : close + 1;
+        }
+        std::size_t length = 0;
+        for (std::size_t i = c.at; i < line.size();) {
+            if (identifier_start(line[i])) {
+                std::size_t end = i;
+                while (end < line.size() && identifier_part(line[end])) ++end;
+                const auto known = m_lengths.find(std::string(line.substr(i, end - i)));
+                length = saturating_add(length, known != m_lengths.end() ? known->second : end - i);
+                i = end;
+            } else {
+                length = saturating_add(length, 1);
+                ++i;
+            }
+        }
+        m_lengths[name] = length;
+        return length <= limit;
+    }
+
+private:
+    static std::size_t saturating_add(std::size_t a, std::size_t b) {
+        return a > std::numeric_limits<std::size_t>::max() - b ? std::numeric_limits<std::size_t>::max() : a + b;
+    }
+    std::unordered_map<std::string, std::size_t> m_lengths;
+};
+
 // One file being expanded; the stack of these replaces recursion, so include depth is bounded by
 // k_max_include_depth and never by the thread's stack.
 struct Frame {
@@ -149,6 +204,16 @@ public:
                     m_out.version = v->number;
                     m_out.compatibility = m_out.version < 150 || v->profile == "compatibility";
                 }
+            }
+            if (directive(line, "define")) {
+                std::string name;
+                std::size_t column = 1;
+                if (!m_macros.define(line, k_max_shader_text_bytes, name, column))
+                    return Diagnostic::error(frame.display, frame.line_number, static_cast<int>(column),
+                                             "macro '" + name + "' expands to more than " +
+                                                 limit_text(k_max_shader_text_bytes) +
+                                                 " (its definition repeats macros that repeat others); the "
+                                                 "driver's preprocessor would run out of memory expanding it");
             }
             auto include = include_line(line);
             if (!include) {
@@ -211,6 +276,7 @@ private:
     const std::vector<fs::path>& m_include_dirs;
     const std::vector<fs::path>& m_roots;
     bool m_seen_version = false;
+    MacroLengths m_macros;
 };
 
 bool has_version_directive(const std::string& text) {

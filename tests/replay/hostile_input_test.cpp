@@ -93,6 +93,23 @@ TEST_F(HostileInput, LongWhitespaceRunsAndManyBlankLinesRender) {
     EXPECT_EQ(r.exit_code, 0) << r.output.substr(0, 2000);
 }
 
+// 41 definitions, each using the last twice: 2^41 bytes for the driver's preprocessor, which
+// grew to 6 GB and crashed inside Mesa. The first definition past 16 MiB is named at its line.
+TEST_F(HostileInput, AMacroChainThatExpandsBeyondTheLimitIsAnErrorAtItsDefinition) {
+    std::string defines = "#define M0 x\n";
+    for (int i = 1; i <= 40; ++i)
+        defines += "#define M" + std::to_string(i) + " M" + std::to_string(i - 1) + " M" + std::to_string(i - 1) + "\n";
+    fragment(std::string(k_fragment_head) + defines + "float unused_bomb() { float x = 1.0; return M40; }\n" + k_fragment_main);
+    // M_k is 3·2^k − 2 bytes long: M23 is the first over 16 MiB, on line 4 + 1 + 23.
+    expect_error(replay(), "f.frag:28:9: error: macro 'M23' expands to more than 16384 KiB");
+    // A chain that stays small still compiles and renders.
+    defines = "#define M0 x\n";
+    for (int i = 1; i <= 10; ++i)
+        defines += "#define M" + std::to_string(i) + " M" + std::to_string(i - 1) + " + M" + std::to_string(i - 1) + "\n";
+    fragment(std::string(k_fragment_head) + defines + "float sum() { float x = 0.0; return M10; }\n" + k_fragment_main);
+    EXPECT_EQ(replay().exit_code, 0);
+}
+
 TEST_F(HostileInput, DeepIncludeChainStopsAtTheDepthLimit) {
     constexpr int levels = 5000;
     for (int i = 0; i < levels; ++i)
