@@ -49,7 +49,11 @@ ProgramBuild build_program(const std::vector<ShaderStage>& stages) {
         GLint status = GL_FALSE;
         glGetShaderiv(shader.name(), GL_COMPILE_STATUS, &status);
         const std::string fallback = stage.source.files.empty() ? "" : stage.source.files[0];
-        auto diagnostics = parse_info_log(shader_log(shader.name()), stage.source.files, fallback);
+        Diagnostics diagnostics;
+        for (Diagnostic d : parse_info_log(shader_log(shader.name()), stage.source.files, fallback)) {
+            locate_source_line(stage.source, d.file, d.line);
+            diagnostics.add(std::move(d));
+        }
         if (status != GL_TRUE && !diagnostics.has_errors())
             diagnostics.add(Diagnostic::error(fallback, 0, 0,
                                               std::string(stage_name(stage.stage)) +

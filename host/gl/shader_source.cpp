@@ -1,6 +1,7 @@
 #include "gl/shader_source.h"
 
 #include <cctype>
+#include <climits>
 #include <limits>
 #include <optional>
 #include <string>
@@ -16,7 +17,9 @@ namespace fs = std::filesystem;
 
 // GLSL before 3.30 numbers the line after `#line N` as N + 1; from 3.30 on, as N.
 std::string line_directive(int next_line, int source_number, int version) {
-    const int n = version < 330 ? next_line - 1 : next_line;
+    const bool encoded = source_number > 0 && source_number < INT_MAX / k_source_line_stride;
+    const int numbered = encoded ? source_number * k_source_line_stride + next_line : next_line;
+    const int n = version < 330 ? numbered - 1 : numbered;
     return "#line " + std::to_string(n) + " " + std::to_string(source_number) + "\n";
 }
 
@@ -331,6 +334,14 @@ Expected<ShaderSource> load_shader_source(const fs::path& file, const std::strin
     if (!source) return source.error();
     source->dependencies.insert(source->dependencies.begin(), fs::weakly_canonical(file));
     return source;
+}
+
+void locate_source_line(const ShaderSource& source, std::string& file, int& line) {
+    if (line < k_source_line_stride) return;
+    const std::size_t index = static_cast<std::size_t>(line / k_source_line_stride);
+    if (index >= source.files.size()) return;
+    file = source.files[index];
+    line %= k_source_line_stride;
 }
 
 }  // namespace tamarin::gl

@@ -19,6 +19,15 @@ struct ShaderSource {
     bool compatibility = false;                    // needs a compatibility-profile context
 };
 
+// An included file's lines are numbered source × k_source_line_stride + line in `text` (as well
+// as carrying their #line source number): Mesa reports source 0 for an error inside a function
+// body that an #include expanded into, and the line alone then still names the file. Up to
+// 213 included files per stage are numbered so; later ones keep plain numbers.
+constexpr int k_source_line_stride = 10'000'000;
+// The file and line a driver reported (`file` as mapped from its source number), corrected
+// from the line when it encodes an included file's.
+void locate_source_line(const ShaderSource& source, std::string& file, int& line);
+
 // Limits on what one shader may make the host read; each is an error naming the file and line.
 constexpr std::size_t k_max_shader_file_bytes = 4u << 20;   // one file
 constexpr std::size_t k_max_shader_text_bytes = 16u << 20;  // the text with every include expanded

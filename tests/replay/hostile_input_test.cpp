@@ -110,6 +110,18 @@ TEST_F(HostileInput, AMacroChainThatExpandsBeyondTheLimitIsAnErrorAtItsDefinitio
     EXPECT_EQ(replay().exit_code, 0);
 }
 
+// Mesa reports source 0 for an error inside a function body that an #include expanded into;
+// the error must still name the included file, at its own line and column.
+TEST_F(HostileInput, AnErrorInAnIncludeExpandedInAFunctionBodyNamesTheInclude) {
+    write("ws/body.glsl", "    float a = 1.0;\n    float b = nope;\n");
+    fragment(std::string(k_fragment_head) + "void main() {\n#include \"body.glsl\"\n"
+                                           "    frag_color = texture(tex, v_texcoord);\n}\n");
+    const RunResult r = replay();
+    expect_error(r, "body.glsl:2:");  // the column is the driver's
+    expect_error(r, "error: `nope' undeclared");
+    EXPECT_EQ(r.output.find("f.frag:2:"), std::string::npos) << r.output;
+}
+
 TEST_F(HostileInput, DeepIncludeChainStopsAtTheDepthLimit) {
     constexpr int levels = 5000;
     for (int i = 0; i < levels; ++i)
