@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
@@ -308,6 +309,36 @@ struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
+// libpng allocates and clears the length a text chunk claims before it reads a byte of it: a
+// 272-byte file claiming a 2 GB tEXt chunk cost 2 GB and 5 s to refuse (found by fuzz_image),
+// and png_set_chunk_malloc_max does not bound it in Debian's 1.6.39. So every chunk's length
+// is checked here against what the file has left; only the 8-byte chunk headers are read.
+// An empty string when every chunk fits.
+std::string check_chunk_lengths(std::FILE* fp) {
+    if (std::fseek(fp, 0, SEEK_END) != 0) return "cannot read the file";
+    const long size = std::ftell(fp);
+    if (size < 0) return "cannot read the file";
+    const auto file_size = static_cast<std::uint64_t>(size);
+    std::uint64_t offset = 8;  // past the signature
+    while (offset + 8 <= file_size) {
+        unsigned char head[8];
+        if (std::fseek(fp, static_cast<long>(offset), SEEK_SET) != 0 || std::fread(head, 1, 8, fp) != 8)
+            return "cannot read the file";
+        const std::uint64_t length = png_get_uint_32(head);
+        const std::uint64_t left = file_size - offset - 8;  // the chunk's data and its 4-byte CRC
+        std::string type(reinterpret_cast<const char*>(head + 4), 4);
+        for (char& c : type)
+            if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+        if (length + 4 > left)
+            return "truncated file: chunk " + type + " at byte " + std::to_string(offset) + " claims " +
+                   std::to_string(length) + " bytes, and the file has " + std::to_string(left) + " left";
+        if (type == "IEND") break;
+        offset += 12 + length;
+    }
+    std::rewind(fp);
+    return {};
+}
+
 }  // namespace
 
 Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits& limits,
@@ -317,6 +348,7 @@ Expected<Image> decode_png(const std::filesystem::path& file, const ImageLimits&
     };
     std::unique_ptr<std::FILE, FileCloser> fp(std::fopen(file.c_str(), "rb"));
     if (!fp) return Diagnostic::error("cannot open image: cannot read the file");
+    if (const std::string problem = check_chunk_lengths(fp.get()); !problem.empty()) return fail(problem);
     PngHeader header;
     PngError error;
     if (!read_png(fp.get(), header, nullptr, error)) return fail(error.message);

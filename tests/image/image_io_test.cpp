@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include "image/image.h"
@@ -260,6 +261,35 @@ TEST(ImageIo, TruncatedPngIsAnError) {
     EXPECT_EQ(loaded.error().message.rfind("corrupt or unsupported image: ", 0), 0u)
         << loaded.error().message;
     EXPECT_EQ(loaded.error().message.find('\n'), std::string::npos);
+}
+
+long peak_rss_kb() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss;
+}
+
+// Found by fuzz_image: libpng allocated and cleared the 2 GB a tEXt chunk claimed before
+// reading it, so a 300-byte texture cost 2 GB and 5 s before its error.
+TEST(ImageIo, ChunkClaimingMoreBytesThanThePngHasIsRefusedBeforeAllocating) {
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "huge_text.png";
+    ASSERT_TRUE(save_image(generate_checker(8, 2), file).ok());
+    std::string bytes = read_bytes(file);
+    const std::size_t after_ihdr = 8 + 12 + 13;
+    ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+    const std::string claims_2_gb{"\x7a\x00\x00\x48tEXtExif:ImageHistory", 25};
+    bytes.insert(after_ihdr, claims_2_gb);
+    write_bytes(file, bytes);
+
+    const long rss_before = peak_rss_kb();
+    const Expected<Image> loaded = load_image(file);
+    ASSERT_FALSE(loaded.ok());
+    EXPECT_EQ(loaded.error().file, file.string());
+    EXPECT_EQ(loaded.error().message.rfind("corrupt or unsupported image: truncated file: chunk tEXt at byte 33 claims "
+                                           "2046820424 bytes", 0), 0u)
+        << loaded.error().message;
+    EXPECT_LT(peak_rss_kb() - rss_before, 256 * 1024) << "kB of peak memory grown while refusing the file";
 }
 
 TEST(ImageIo, TruncatedExrIsAnError) {
