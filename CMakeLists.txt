@@ -4,6 +4,9 @@ project(tamarin VERSION 0.1.0 LANGUAGES C CXX)
 
 option(TAMARIN_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(TAMARIN_BUILD_TESTS "Build the test suite" ON)
+# The libFuzzer targets of tests/fuzz/targets, in a build of their own configured with clang by
+# tests/fuzz/fuzz.sh (the label fuzz runs it); every module is then built with ASan and UBSan.
+option(TAMARIN_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Plugins land in one folder so the host finds them without installation.
@@ -84,6 +87,17 @@ function(tamarin_add_plugin name)
   tamarin_set_warnings(${name})
 endfunction()
 
+if(TAMARIN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TAMARIN_FUZZ needs clang (libFuzzer); configure with CXX=clang++-14 (tests/fuzz/fuzz.sh does)")
+  endif()
+  # fuzzer-no-link: coverage counters in every module; only the targets link libFuzzer's main.
+  # No recovery: undefined behaviour aborts, so libFuzzer reports it as a crash with its input.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(host)
 add_subdirectory(plugins)
 add_subdirectory(cmake)
@@ -98,6 +112,10 @@ foreach(dir IN LISTS plugin_subdirs)
     add_dependencies(tamarin_runtime ${plugin_targets})
   endif()
 endforeach()
+
+if(TAMARIN_FUZZ)
+  add_subdirectory(tests/fuzz/targets)
+endif()
 
 if(TAMARIN_BUILD_TESTS)
   enable_testing()

@@ -20,12 +20,14 @@
 #                  xdotool (the window tests move the pointer, click and type in the panel)
 #                  xclip (the window tests read what a click on a console line copied)
 #                  libx11-dev (the window tests read the window's pixels with XGetImage)
+#                  clang-14 libclang-rt-14-dev (label fuzz: libFuzzer and ASan/UBSan need clang;
+#                  clang-14 alone lacks the runtime libraries -fsanitize=fuzzer links)
 tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
   libcli11-dev libpng-dev libjpeg-dev libdeflate-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
   libassimp-dev libimgui-dev libpugixml-dev
-  fonts-dejavu-core gnuplot-nox xvfb xdotool xclip libx11-dev
+  fonts-dejavu-core gnuplot-nox xvfb xdotool xclip libx11-dev clang-14 libclang-rt-14-dev
 )
 
 tamarin_install_missing() {

@@ -39,5 +39,9 @@ target_link_options(tamarin_image_oiio PRIVATE -Wl,--exclude-libs,ALL)
 set_target_properties(tamarin_image_oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 tamarin_set_warnings(tamarin_image_oiio)
-add_dependencies(tamarin_image tamarin_image_oiio)
+# Not in the fuzz build: fuzz_image exercises the PNG/JPEG entry and the format sniffing, and
+# an unknown format there ends at "cannot find tamarin_image_oiio.so", never in OpenImageIO.
+if(NOT TAMARIN_FUZZ)
+  add_dependencies(tamarin_image tamarin_image_oiio)
+endif()
 install(TARGETS tamarin_image_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tamarin)

@@ -1,0 +1,3 @@
+#version 460
+#include "../outside.glsl"
+#include "missing.glsl"

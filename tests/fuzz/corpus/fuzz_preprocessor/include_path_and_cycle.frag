@@ -1,0 +1,3 @@
+#version 330
+#include <lib.glsl>
+#include "self.glsl"
