@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "headless_gl.h"
+#include "plan_folder.h"
 #include "temp_folder.h"
 #include "render/workspace_renderer.h"
 
@@ -158,12 +159,7 @@ protected:
         m_folder.write("legacy.vert", k_vert);
         m_folder.write("legacy.frag", k_frag);
         m_folder.write("workspace.toml", manifest(color_line));
-        auto workspace = load_workspace(m_folder.path());
-        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
-        if (!workspace) return {};
-        PluginRegistry plugins({}, nullptr);
-        auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
-        EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
+        auto plan = testing::plan_folder_without_plugins(m_folder.path());
         if (!plan) return {};
         mode = plan->techniques[0].color;
         Diagnostics report;

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "headless_gl.h"
+#include "plan_folder.h"
 #include "temp_folder.h"
 #include "render/workspace_renderer.h"
 
@@ -48,12 +49,7 @@ protected:
                                 : "") +
                            technique + "[[technique.pass]]\nvertex = \"p.vert\"\nfragment = \"p.frag\"\ncull = \"none\"\n"
                                "[replay]\nsize = [64, 64]\nalpha = true\n");
-        auto workspace = load_workspace(m_folder.path());
-        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
-        if (!workspace) return {};
-        PluginRegistry plugins({}, nullptr);
-        auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
-        EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
+        auto plan = testing::plan_folder_without_plugins(m_folder.path());
         if (!plan) return {};
         m_report = Diagnostics{};
         auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::float32, m_report);

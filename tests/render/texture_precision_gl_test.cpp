@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "headless_gl.h"
+#include "plan_folder.h"
 #include "render/workspace_renderer.h"
 #include "temp_folder.h"
 
@@ -113,12 +114,7 @@ protected:
                                          "fragment = \"texel.frag\"\ngeometry = \"fullscreen\"\n[technique.textures]\n"
                                          "tex = " + entry + "\n[replay]\nsize = [" + std::to_string(width) + ", " +
                                          std::to_string(height) + "]\nalpha = true\n");
-        auto workspace = load_workspace(m_folder.path());
-        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
-        if (!workspace) return {};
-        PluginRegistry plugins({}, nullptr);
-        auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
-        EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
+        auto plan = testing::plan_folder_without_plugins(m_folder.path());
         if (!plan) return {};
         Diagnostics report;
         auto renderer = WorkspaceRenderer::create(std::move(*plan), width, height, FramePrecision::float32, report);
