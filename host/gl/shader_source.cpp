@@ -118,13 +118,10 @@ bool identifier_part(char c) { return std::isalnum(static_cast<unsigned char>(c)
 // references and arguments count as written, so this bounds the chains, not every expansion.
 class MacroLengths {
 public:
-    // `line` is a #define; false (with `name` and `column` set) when its expansion exceeds `limit`.
-    bool define(std::string_view line, std::size_t limit, std::string& name, std::size_t& column) {
-        Cursor c{line};
-        c.skip_blanks();
-        c.take('#');
-        c.skip_blanks();
-        c.take_word("define");
+    // `c` is a #define line's cursor just after the keyword; false (with `name` and `column`
+    // set) when its expansion exceeds `limit`.
+    bool define(Cursor c, std::size_t limit, std::string& name, std::size_t& column) {
+        const std::string_view line = c.line;
         c.skip_blanks();
         const std::size_t name_start = c.at;
         while (!c.at_end() && identifier_part(line[c.at])) ++c.at;
@@ -208,10 +205,10 @@ public:
                     m_out.compatibility = m_out.version < 150 || v->profile == "compatibility";
                 }
             }
-            if (directive(line, "define")) {
+            if (const auto define = directive(line, "define")) {
                 std::string name;
                 std::size_t column = 1;
-                if (!m_macros.define(line, k_max_shader_text_bytes, name, column))
+                if (!m_macros.define(*define, k_max_shader_text_bytes, name, column))
                     return Diagnostic::error(frame.display, frame.line_number, static_cast<int>(column),
                                              "macro '" + name + "' expands to more than " +
                                                  limit_text(k_max_shader_text_bytes) +
