@@ -1,6 +1,7 @@
 #include "app/live_workspace.h"
 
 #include "core/file_access.h"  // is_within
+#include "core/watchdog.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -134,6 +135,8 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     live->m_backend->make_current();
     if (live->m_options.before_first_build) live->m_options.before_first_build(*live->m_backend);
     live->reload_workspace(false);
+    // A technique the watchdog left out of this first build is tried again when it is changed.
+    watchdog::end_quarantine();
     return live;
 }
 

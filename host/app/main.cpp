@@ -9,6 +9,7 @@
 
 #include "app/command_line_hints.h"
 #include "app/commands.h"
+#include "core/watchdog.h"
 #include "tamarin/plugin.h"
 
 namespace {
@@ -29,6 +30,37 @@ void add_session_options(CLI::App& command, tamarin::SessionOptions& session, st
     command.add_option("--size", size, "Output size WxH (overrides [replay] size)");
     command.add_option("--plugin-path", session.plugin_dirs,
                        "Folder searched for plugins before the default path");
+}
+
+// The watchdog's budgets (core/watchdog.h), on every command that compiles and draws.
+struct WatchdogFlags {
+    double compile_seconds = 60;
+    double frame_seconds = 20;
+    std::size_t memory_mib = 0;
+    bool disabled = false;
+
+    tamarin::watchdog::Budgets budgets() const {
+        using std::chrono::milliseconds;
+        return {!disabled, milliseconds(static_cast<long long>(compile_seconds * 1000)),
+                milliseconds(static_cast<long long>(frame_seconds * 1000)), memory_mib};
+    }
+};
+
+void add_watchdog_options(CLI::App& command, WatchdogFlags& flags) {
+    command.add_option("--compile-timeout", flags.compile_seconds,
+                       "Seconds a technique may take to build (compile, link, load its textures) before it is "
+                       "stopped and left out (default 60)")
+        ->check(CLI::Range(0.05, 86400.0));
+    command.add_option("--frame-timeout", flags.frame_seconds,
+                       "Seconds one frame may take to draw and read back before its technique is stopped and "
+                       "left out (default 20)")
+        ->check(CLI::Range(0.05, 86400.0));
+    command.add_option("--memory-limit", flags.memory_mib,
+                       "MiB of resident memory a build or frame may reach before its technique is stopped and left "
+                       "out (default 4096, or 3/4 of physical memory when less)")
+        ->check(CLI::Range(std::size_t{64}, std::size_t{1} << 24));
+    command.add_flag("--no-watchdog", flags.disabled,
+                     "Run in one process, without the watchdog's budgets (e.g. under a debugger)");
 }
 
 int tamarin_main(int argc, char** argv);
@@ -66,10 +98,12 @@ int tamarin_main(int argc, char** argv) {
     help_cmd->add_option("command", help_topic, "Command to explain");
     CLI::App* version_cmd = app.add_subcommand("version", "Print the version");
 
+    WatchdogFlags watchdog;
     tamarin::ReplayOptions replay;
     std::string replay_size;
     CLI::App* replay_cmd = app.add_subcommand("replay", "Render a workspace offscreen to images");
     add_session_options(*replay_cmd, replay.session, replay_size);
+    add_watchdog_options(*replay_cmd, watchdog);
     replay_cmd->add_option("--out,-o", replay.out, "Output folder (default out/<workspace>)");
     replay_cmd->add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")
         ->check(CLI::Range(1, 100000));
@@ -96,6 +130,7 @@ int tamarin_main(int argc, char** argv) {
     std::string run_size;
     CLI::App* run_cmd = app.add_subcommand("run", "Show a workspace in a window");
     add_session_options(*run_cmd, run.session, run_size);
+    add_watchdog_options(*run_cmd, watchdog);
     run_cmd->add_option("--screenshots", run.screenshot_dir, "Folder for screenshots (key S)");
     run_cmd->add_option("--fps", run.fps,
                         "Most frames per second an animated shader is drawn at (default: the display's rate)")
@@ -108,6 +143,7 @@ int tamarin_main(int argc, char** argv) {
     CLI::App* watch_cmd = app.add_subcommand(
         "watch", "Render a workspace offscreen, then again on every change to its files");
     add_session_options(*watch_cmd, watch.session, watch_size);
+    add_watchdog_options(*watch_cmd, watchdog);
     watch_cmd->add_option("--out,-o", watch.out, "Output folder (default out/<workspace>)");
     watch_cmd->add_option("--exit-after", watch.exit_after,
                           "Quit after this many change sets (default: at SIGINT or SIGTERM)")
@@ -125,6 +161,7 @@ int tamarin_main(int argc, char** argv) {
     bench_cmd->add_option("--size", bench_size, "Frame size WxH (default 256x256, 128x128 with --quick)");
     bench_cmd->add_option("--frames", bench.frames, "Timed frames per configuration")->check(CLI::Range(1, 10000));
     bench_cmd->add_option("--plugin-path", bench.plugin_dirs, "Folder searched for plugins first");
+    add_watchdog_options(*bench_cmd, watchdog);
 
     tamarin::PluginsOptions plugins;
     CLI::App* plugins_cmd = app.add_subcommand("plugins", "List the plugins on the plugin path");
@@ -197,11 +234,14 @@ int tamarin_main(int argc, char** argv) {
                          bench_size.c_str());
             return tamarin::k_exit_error;
         }
-        return tamarin::bench_command(bench);
+        return tamarin::watchdog::run_supervised(watchdog.budgets(), [&] { return tamarin::bench_command(bench); });
     }
-    if (replay_cmd->parsed()) return tamarin::replay_command(replay);
-    if (run_cmd->parsed()) return tamarin::run_command(run);
-    if (watch_cmd->parsed()) return tamarin::watch_command(watch);
+    if (replay_cmd->parsed())
+        return tamarin::watchdog::run_supervised(watchdog.budgets(), [&] { return tamarin::replay_command(replay); });
+    if (run_cmd->parsed())
+        return tamarin::watchdog::run_supervised(watchdog.budgets(), [&] { return tamarin::run_command(run); });
+    if (watch_cmd->parsed())
+        return tamarin::watchdog::run_supervised(watchdog.budgets(), [&] { return tamarin::watch_command(watch); });
 
     if (import_cmd->parsed()) {
         if (!import_media.empty()) import_options.media = import_media;

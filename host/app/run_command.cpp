@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include "app/commands.h"
@@ -20,6 +21,7 @@
 #include "app/orbit_camera.h"
 #include "app/stop_signal.h"
 #include "core/atomic_file.h"
+#include "core/watchdog.h"
 #include "window/artist_panel.h"
 #include "window/dear_imgui.h"
 #include "window/editor_command.h"
@@ -507,6 +509,8 @@ int run_command(const RunOptions& options) {
             const PixelRect rect = viewport_rect(w, h, panel.width_pixels(ui.framebuffer_scale()));
             clear_window(w, h);
             std::string error = live->error_of(current);
+            // A drawn frame completes when the window presents it: its watchdog stage ends there.
+            std::optional<watchdog::Stage> frame_stage;
             if (live->ready()) {
                 WorkspaceRenderer& renderer = live->renderer();
                 TechniqueRenderer& technique = renderer.technique(current);
@@ -515,6 +519,7 @@ int run_command(const RunOptions& options) {
                 const FrameTarget& target = viewport.target_for(rect);
                 const ViewportKey key{&technique, rect, technique.is_time_dependent() ? now : 0.0, scene_generation};
                 if (!shown_valid || shown != key || screenshot || options.screenshot_and_exit) {
+                    frame_stage.emplace(watchdog::StageKind::frame, technique.name(), frame);
                     viewport.begin_timing();
                     auto status = technique.render({frame++, now, now - last_time}, target);
                     viewport.end_timing();
@@ -543,6 +548,7 @@ int run_command(const RunOptions& options) {
             ui.render();
             window.set_title(title + (error.empty() ? "" : " — " + first_line(error)));
             window.present();
+            frame_stage.reset();
             const auto presented = Clock::now();
             if (awaited_write) {
                 // file_clock and system_clock share their epoch's meaning through to_sys.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "core/watchdog.h"
 #include "model/model_import.h"
 #include "render/semantic_value.h"
 #include "scene/frame_matrices.h"
@@ -88,6 +89,16 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
     for (auto& technique : plan.techniques) {
         const std::string name = technique.entry.name;
         const std::size_t reported = report.items().size();
+        // Left out by the watchdog: this technique stopped or crashed an earlier process.
+        if (const std::string stopped = watchdog::quarantine_reason(name); !stopped.empty()) {
+            const SourceLocation& at = technique.entry.where;
+            report.add(Diagnostic::error(at.file, at.line, at.column,
+                                         "technique '" + name + "' " + stopped +
+                                             "; it is left out and the rest of the workspace goes on"));
+            ok = false;
+            if (failed) failed->push_back({name, report.items().back()});
+            continue;
+        }
         auto t = TechniqueRenderer::create(
             std::move(technique), renderer->m_workspace,
             SharedResources{*renderer->m_mesh, *renderer->m_fullscreen, renderer->m_textures, width, height},
@@ -125,6 +136,8 @@ Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& 
 }
 
 Status WorkspaceRenderer::render_image_into(std::size_t i, const FrameInfo& frame, Image& image) {
+    // The draw completes in the read-back, so the frame's watchdog stage spans both.
+    const watchdog::Stage stage(watchdog::StageKind::frame, m_techniques[i]->name(), frame.index);
     if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
     m_target->read_into(image, m_workspace.replay.alpha);
     // A legacy technique's frame holds display values, what its 8-bit frame would store: a

@@ -177,6 +177,59 @@ TEST_F(HostileInput, TruncatedPluginIsRefusedBeforeDlopen) {
     expect_error(r, "plugins/basic_texture.so: error: cannot load plugin: not a complete ELF shared library");
 }
 
+// The watchdog (core/watchdog.h): a technique whose build or frame runs past its budget, or that
+// takes the process down, fails alone; the other technique is rendered and the run exits 2.
+class Watchdog : public HostileInput {
+protected:
+    void SetUp() override {
+        HostileInput::SetUp();
+        write("ws/workspace.toml", "[scene.mesh]\nkind = \"uv_sphere\"\n[replay]\nsize = [16, 16]\n"
+                                   "[[technique]]\nname = \"heavy\"\nplugin = \"basic_texture\"\nfragment = \"f.frag\"\n"
+                                   "[[technique]]\nplugin = \"basic_texture\"\n");
+    }
+    // Mesa's shader cache would make a second compile of the same text instant.
+    RunResult replay_with(const std::string& flags) {
+        return run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " " + flags,
+                           "MESA_SHADER_CACHE_DISABLE=true timeout 120");
+    }
+    void expect_only_heavy_left_out(const RunResult& r, const std::string& reason) {
+        expect_error(r, "workspace.toml:5:1: error: technique 'heavy' " + reason);
+        expect_error(r, "it is left out and the rest of the workspace goes on");
+        EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << r.output;
+        EXPECT_FALSE(fs::exists(m_dir / "out/heavy/frame_0000.png")) << r.output;
+    }
+    // 2^18 statements from a short file (under the macro-expansion bound): on llvmpipe about
+    // 4 s and 660 MB to compile.
+    static std::string slow_to_compile() {
+        std::string defines = "#define S0 x += 1.0;\n";
+        for (int i = 1; i <= 18; ++i)
+            defines += "#define S" + std::to_string(i) + " S" + std::to_string(i - 1) + " S" + std::to_string(i - 1) + "\n";
+        return std::string(k_fragment_head) + defines +
+               "void main() {\n    float x = 0.0;\n    S18\n    frag_color = texture(tex, v_texcoord) * x;\n}\n";
+    }
+};
+
+TEST_F(Watchdog, AFrameOverItsBudgetFailsOnlyItsTechnique) {
+    // 60,000 dependent sines a pixel (llvmpipe bounds a loop at 65,535 iterations): minutes at 512².
+    fragment(std::string(k_fragment_head) +
+             "void main() {\n    vec4 acc = texture(tex, v_texcoord);\n"
+             "    for (int i = 0; i < 60000; ++i) acc = sin(acc * 1.0001 + 0.1);\n    frag_color = acc;\n}\n");
+    expect_only_heavy_left_out(replay_with("--size 512x512 --frame-timeout 1"),
+                               "took longer to draw frame 0 than the frame budget of 1 s (--frame-timeout)");
+}
+
+TEST_F(Watchdog, ABuildOverItsTimeBudgetFailsOnlyItsTechnique) {
+    fragment(slow_to_compile());
+    expect_only_heavy_left_out(replay_with("--compile-timeout 1.5"),
+                               "took longer to build than the compile budget of 1.5 s (--compile-timeout)");
+}
+
+TEST_F(Watchdog, ABuildOverItsMemoryBudgetFailsOnlyItsTechnique) {
+    fragment(slow_to_compile());
+    expect_only_heavy_left_out(replay_with("--memory-limit 250"),
+                               "used more than the memory budget of 250 MiB (--memory-limit) while it was being built");
+}
+
 class MisbehavingPlugin : public HostileInput {
 protected:
     RunResult replay_with(const std::string& mode) {
@@ -215,6 +268,14 @@ TEST_F(MisbehavingPlugin, ALibraryConstructorThatCrashesOrExitsInsideDlopenFails
         EXPECT_NE(r.output.find("misbehaving.so"), std::string::npos) << r.output;
         EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << mode << ":\n" << r.output;
     }
+}
+
+// A fault on a thread of the plugin's own is out of the in-process guard's reach: the watchdog's
+// supervisor sees the process die inside the technique's frame and runs the rest without it.
+TEST_F(MisbehavingPlugin, ACrashOnAPluginThreadFailsOnlyItsTechnique) {
+    const auto r = replay_with(std::string("thread-crash TAMARIN_SHADER_PATH=") + TAMARIN_TEST_SHADER_DIR);
+    expect_error(r, "error: technique 'misbehaving' crashed the renderer (SIGSEGV, an invalid memory access) in frame 0");
+    EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << r.output;
 }
 
 }  // namespace

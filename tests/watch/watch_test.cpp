@@ -321,6 +321,25 @@ TEST_F(Watch, ATechniqueThatDoesNotBuildLeavesTheOthersDrawn) {
     EXPECT_EQ(centre_colour(image("a")), k_red);
 }
 
+// A save that makes a frame take minutes: the watchdog stops that technique, the session goes
+// on with the others drawn, and the technique's next save is tried again.
+TEST_F(Watch, AFrameOverTheBudgetLeavesOnlyItsTechniqueOutUntilItsNextSave) {
+    workspace(technique("a", "a.frag") + technique("b", "b.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    write("ws/b.frag", colour_shader(k_green_rgb));
+    ASSERT_NO_FATAL_FAILURE(start({"--size", "512x512", "--frame-timeout", "1"}));
+    ASSERT_TRUE(shows("b", k_green));
+    // 60,000 dependent sines a pixel (llvmpipe bounds a loop at 65,535 iterations).
+    write("ws/b.frag", "#version 450 core\nout vec4 c;\nvoid main() {\n    vec4 acc = gl_FragCoord * 0.001;\n"
+                       "    for (int i = 0; i < 60000; ++i) acc = sin(acc * 1.0001 + 0.1);\n    c = acc;\n}\n");
+    EXPECT_TRUE(said("error: technique 'b' took longer to draw frame 0 than the frame budget of 1 s"));
+    EXPECT_TRUE(said("tamarin: not drawn until they build: b"));
+    EXPECT_TRUE(said("tamarin: watching", 2));
+    EXPECT_EQ(centre_colour(image("a")), k_red);
+    write("ws/b.frag", colour_shader(k_blue_rgb));
+    EXPECT_TRUE(shows("b", k_blue));
+}
+
 TEST_F(Watch, AMissingIncludeOrPluginLeavesOnlyItsTechniqueOut) {
     // b's shader includes a file that does not exist yet and c's plugin is nowhere: a is drawn
     // all the same. (A shader file the manifest names must exist: that is a manifest error.)

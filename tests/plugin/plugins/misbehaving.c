@@ -1,7 +1,10 @@
 /* Misbehaves as $TAMARIN_TEST_MISBEHAVE says: in describe(), "segv" (default), "abort" or
  * "exit"; with "reference", describe() is honest (pulse's description) and shade_reference()
  * segfaults; "load-segv", "load-exit" and "load-hang" misbehave in a library constructor,
- * inside dlopen. The host must fail this plugin's technique with a message and go on. */
+ * inside dlopen; with "thread-crash", describe() is honest and update() faults on a thread of its
+ * own, where no in-process guard can catch it (the watchdog's supervisor must). The host must
+ * fail this plugin's technique with a message and go on. */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -35,7 +38,7 @@ static tam_result describe(const tam_host* h, tam_technique_desc* d) {
     (void)h;
     if (mode && strcmp(mode, "abort") == 0) abort();
     if (mode && strcmp(mode, "exit") == 0) exit(0);
-    if (!mode || strcmp(mode, "reference") != 0) crash();
+    if (!mode || (strcmp(mode, "reference") != 0 && strcmp(mode, "thread-crash") != 0)) crash();
     d->description = "test: honest description, crashing reference shading";
     d->passes = k_passes;
     d->pass_count = 1;
@@ -54,6 +57,29 @@ static tam_result shade(const tam_reference_sample* s, const tam_reference_api* 
     return TAM_OK;
 }
 
+static void* crash_on_thread(void* unused) {
+    (void)unused;
+    crash();
+    return 0;
+}
+
+static tam_result create(const tam_host* h, void** out) { (void)h; *out = 0; return TAM_OK; }
+static void destroy(void* s) { (void)s; }
+static tam_result update(void* s, const tam_frame* f, const tam_uniform_sink_api* api, tam_uniform_sink* sink) {
+    pthread_t worker;
+    (void)s; (void)f; (void)api; (void)sink;
+    if (pthread_create(&worker, 0, crash_on_thread, 0) == 0) pthread_join(worker, 0);
+    return TAM_OK;
+}
+
 static const tam_plugin k_plugin = {.struct_size = sizeof(tam_plugin), .abi_version = TAM_PLUGIN_ABI_VERSION,
                                     .name = "misbehaving", .describe = describe, .shade_reference = shade};
-TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t v) { (void)v; return &k_plugin; }
+/* Only this mode has an update(): with one, the technique would be animated in the others. */
+static const tam_plugin k_threaded_plugin = {.struct_size = sizeof(tam_plugin), .abi_version = TAM_PLUGIN_ABI_VERSION,
+                                             .name = "misbehaving", .describe = describe, .create = create,
+                                             .destroy = destroy, .update = update};
+TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t v) {
+    const char* mode = getenv("TAMARIN_TEST_MISBEHAVE");
+    (void)v;
+    return mode && strcmp(mode, "thread-crash") == 0 ? &k_threaded_plugin : &k_plugin;
+}
