@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Set up, build and run the whole test suite (labels unit, gl, golden, fuzz; never bench).
+# Set up, build and run the whole test suite (labels unit, gl, golden, fuzz, soak; never bench).
 # Window tests run under a private Xvfb, started here and stopped by its PID.
 set -euo pipefail
 cd "$(dirname "$0")"

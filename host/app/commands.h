@@ -46,6 +46,7 @@ struct WatchOptions {
     std::filesystem::path out;  // "" = ./out/<workspace name>
     int exit_after = 0;         // stop after this many change sets (0 = at SIGINT/SIGTERM only)
     int settle_ms = -1;         // quiet time that ends a burst of events (-1 = the default)
+    int stats_every = 0;        // print memory, fds and GL objects every N change sets (0 = never)
 };
 
 int watch_command(const WatchOptions& options);

@@ -151,6 +151,9 @@ int tamarin_main(int argc, char** argv) {
     watch_cmd->add_option("--settle", watch.settle_ms,
                           "Milliseconds of quiet that end a burst of file events (default 5)")
         ->check(CLI::Range(0, 10000));
+    watch_cmd->add_option("--stats", watch.stats_every,
+                          "Print resident memory, heap, open files and live GL objects at start and every N change sets")
+        ->check(CLI::Range(1, 1000000));
 
     tamarin::BenchCommandOptions bench;
     std::string bench_size;

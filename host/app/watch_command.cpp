@@ -3,7 +3,9 @@
 // does); then each change set that builds rewrites the images of the techniques it rebuilt, and
 // each failure prints its diagnostics and leaves the images alone.
 // Idle, it blocks in poll() on the watchers and the stop signal; nothing polls on a timer.
+#include <malloc.h>
 #include <poll.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include "app/live_workspace.h"
 #include "app/stop_signal.h"
 #include "core/file_access.h"
+#include "gl/object_census.h"
 
 namespace tamarin {
 
@@ -51,6 +54,23 @@ bool write_frame(LiveWorkspace& live, const fs::path& out, std::size_t i, Image&
     }
     std::printf("%s\n", file.string().c_str());
     return true;
+}
+
+// The figures a long session must keep flat (watch --stats; the soak test reads them).
+void print_stats(int change_sets) {
+    std::size_t size_pages = 0, resident_pages = 0;
+    if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+        if (std::fscanf(statm, "%zu %zu", &size_pages, &resident_pages) != 2) resident_pages = 0;
+        std::fclose(statm);
+    }
+    std::size_t fds = 0;
+    std::error_code ec;
+    for (auto it = fs::directory_iterator("/proc/self/fd", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+        ++fds;
+    const struct mallinfo2 heap = ::mallinfo2();
+    std::fprintf(stderr, "tamarin: stats after %d change sets: resident %zu KiB, heap %zu KiB, fds %zu, GL %s\n",
+                 change_sets, resident_pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) / 1024,
+                 (heap.uordblks + heap.hblkhd) / 1024, fds > 0 ? fds - 1 : 0, gl::count_objects().text().c_str());
 }
 
 }  // namespace
@@ -101,6 +121,7 @@ int watch_command(const WatchOptions& options) {
     };
     if (live->ready()) write_all();
     else std::fprintf(stderr, "tamarin: the workspace does not build yet; waiting for a change\n");
+    if (options.stats_every > 0) print_stats(0);
     std::string folders;
     for (const auto& folder : live->watched_folders())
         folders += (folders.empty() ? "" : ", ") + display_path(folder);
@@ -123,7 +144,9 @@ int watch_command(const WatchOptions& options) {
         if (update.reloaded) write_all();
         else
             for (std::size_t i : update.rebuilt) write_frame(*live, out, i, frame);
-        if (options.exit_after > 0 && ++handled >= options.exit_after) break;
+        ++handled;
+        if (options.stats_every > 0 && handled % options.stats_every == 0) print_stats(handled);
+        if (options.exit_after > 0 && handled >= options.exit_after) break;
     }
     return k_exit_ok;
 }

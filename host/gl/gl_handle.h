@@ -3,11 +3,19 @@
 // glGen*/glDelete* outside host/gl/.
 #pragma once
 
+#include <atomic>
 #include <utility>
 
 #include <epoxy/gl.h>
 
 namespace tamarin::gl {
+
+// The highest GL name a handle has held, so a census (object_census.h) knows how far to look.
+inline std::atomic<GLuint> g_highest_name{0};
+inline void note_name(GLuint name) {
+    GLuint seen = g_highest_name.load(std::memory_order_relaxed);
+    while (name > seen && !g_highest_name.compare_exchange_weak(seen, name, std::memory_order_relaxed)) {}
+}
 
 template <class Traits>
 class Handle {
@@ -37,7 +45,7 @@ public:
     }
 
 private:
-    explicit Handle(GLuint name) : m_name(name) {}
+    explicit Handle(GLuint name) : m_name(name) { note_name(name); }
     GLuint m_name = 0;
 };
 
@@ -129,7 +137,7 @@ public:
     }
 
 private:
-    Texture(GLuint name, GLenum target) : m_name(name), m_target(target) {}
+    Texture(GLuint name, GLenum target) : m_name(name), m_target(target) { note_name(name); }
     GLuint m_name = 0;
     GLenum m_target = GL_TEXTURE_2D;
 };

@@ -20,3 +20,11 @@ target_compile_definitions(watch_test PRIVATE
   TAMARIN_WATCH_PLUGIN_DIR="${watch_plugin_dir}"
   TAMARIN_VARIANT_DIR="${variant_dir}")
 add_dependencies(watch_test tamarin ${watch_plugins})
+
+# The soak: 10,000 save → reload cycles ($TAMARIN_SOAK_CYCLES), label soak.
+tamarin_add_test(watch_soak_test SOURCES watch_soak_test.cpp LIBS tamarin::image tamarin::platform LABEL soak)
+target_compile_definitions(watch_soak_test PRIVATE
+  TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>"
+  TAMARIN_WATCH_PLUGIN_DIR="${watch_plugin_dir}"
+  TAMARIN_VARIANT_DIR="${variant_dir}")
+add_dependencies(watch_soak_test tamarin ${watch_plugins})
