@@ -65,12 +65,14 @@ bool install_supervisor_signals() {
     action.sa_flags = SA_SIGINFO | SA_RESTART | SA_NOCLDSTOP;
     sigemptyset(&action.sa_mask);
     ::sigaction(SIGCHLD, &action, nullptr);
+    ::sigaction(SIGCONT, &action, nullptr);
     for (int s : k_stop_signals) ::sigaction(s, &action, nullptr);
     return true;
 }
 
 void restore_default_signals() {
     ::signal(SIGCHLD, SIG_DFL);
+    ::signal(SIGCONT, SIG_DFL);
     for (int s : k_stop_signals) ::signal(s, SIG_DFL);
 }
 
@@ -161,7 +163,9 @@ ChildEnd supervise(pid_t child, int report_fd, const Budgets& budgets, std::size
             const ssize_t n = ::read(g_signal_pipe[0], records, sizeof records);
             for (ssize_t i = 0; i + 1 < n; i += 2) {
                 const int signal_number = records[i];
-                if (signal_number != SIGCHLD && records[i + 1]) ::kill(child, signal_number);
+                // Continued after Ctrl-Z: the time stopped is not the stage's.
+                if (signal_number == SIGCONT) end.stage.since = Clock::now();
+                else if (signal_number != SIGCHLD && records[i + 1]) ::kill(child, signal_number);
             }
         }
         if (::waitpid(child, &end.status, WNOHANG) == child) reaped = true;
