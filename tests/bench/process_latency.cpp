@@ -206,6 +206,20 @@ void drain(int inotify_fd) {
 }
 
 // [SECTION] The window: found by _NET_WM_PID (GLFW sets it), read with XGetImage.
+
+// The window belongs to `tamarin run`'s worker, a child of the process we started (the watchdog's
+// supervisor, core/watchdog.h), or to that process itself under --no-watchdog.
+bool started_by(pid_t owner, pid_t pid) {
+    if (owner == pid) return true;
+    std::ifstream stat("/proc/" + std::to_string(owner) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const std::size_t name_end = text.rfind(')');  // the name may hold spaces and parentheses
+    if (name_end == std::string::npos) return false;
+    char state = 0;
+    int parent = 0;
+    return std::sscanf(text.c_str() + name_end + 1, " %c %d", &state, &parent) == 2 && parent == pid;
+}
+
 Window find_window(Display* display, Window root, pid_t pid, Atom pid_atom) {
     Window parent = 0, *children = nullptr;
     unsigned count = 0;
@@ -218,7 +232,8 @@ Window find_window(Display* display, Window root, pid_t pid, Atom pid_atom) {
         unsigned char* data = nullptr;
         if (XGetWindowProperty(display, children[i], pid_atom, 0, 1, False, XA_CARDINAL, &type, &format, &items,
                                &after, &data) == Success && data) {
-            if (items == 1 && static_cast<pid_t>(*reinterpret_cast<unsigned long*>(data)) == pid) found = children[i];
+            if (items == 1 && started_by(static_cast<pid_t>(*reinterpret_cast<unsigned long*>(data)), pid))
+                found = children[i];
             XFree(data);
         }
         if (!found) found = find_window(display, children[i], pid, pid_atom);
