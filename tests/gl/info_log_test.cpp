@@ -71,3 +71,11 @@ TEST(InfoLog, ALineOfAQuarterMegabyteIsParsed) {
 
 }  // namespace
 }  // namespace tamarin::gl
+
+// A GL error raised while drawing is reported by name, not as a bare number.
+TEST(GlErrorName, KnownErrorsAreNamedWithTheirCode) {
+    EXPECT_EQ(tamarin::gl::error_name(0x0502), "GL_INVALID_OPERATION (0x0502)");
+    EXPECT_EQ(tamarin::gl::error_name(0x0506), "GL_INVALID_FRAMEBUFFER_OPERATION (0x0506)");
+    EXPECT_EQ(tamarin::gl::error_name(0x0505), "GL_OUT_OF_MEMORY (0x0505)");
+    EXPECT_EQ(tamarin::gl::error_name(0x1234), "an unknown error (0x1234)");
+}
