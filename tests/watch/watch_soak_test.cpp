@@ -29,6 +29,9 @@ namespace {
 // kept copy of the shader text or of the plan would each be more.
 constexpr double k_own_heap_bytes_per_cycle = 256.0;
 constexpr double k_own_resident_bytes_per_cycle = 1024.0;
+// Resident memory also moves by whole pages and by what the allocator's arenas (one per thread,
+// Mesa's included) keep of freed memory: a few MiB either way, whatever the number of cycles.
+constexpr double k_resident_noise_bytes = 4.0 * 1024 * 1024;
 
 int soak_cycles() {
     const char* text = std::getenv("TAMARIN_SOAK_CYCLES");
@@ -229,10 +232,11 @@ TEST_F(WatchSoak, SavesKeepFilesAndGlObjectsFlatAndMemoryWithinMesasOwnGrowth) {
                 cycles, seconds, seconds * 1000.0 / cycles, from, resident, heap, raw.resident, raw.heap, end.fds,
                 end.gl.c_str());
     // The heap is counted to the byte; resident memory moves by pages and by the allocator's
-    // free lists, so it gets a wider margin.
+    // free lists, so it gets a wider margin, and the noise spread over the cycles measured.
     EXPECT_LE(heap, std::max(raw.heap, 0.0) + k_own_heap_bytes_per_cycle)
         << "the heap grew " << heap << " B a cycle; Mesa's own loop grew " << raw.heap << " B a program";
-    EXPECT_LE(resident, std::max(raw.resident, 0.0) + k_own_resident_bytes_per_cycle)
+    EXPECT_LE(resident, std::max(raw.resident, 0.0) + k_own_resident_bytes_per_cycle +
+                            k_resident_noise_bytes / (cycles - from))
         << "resident memory grew " << resident << " B a cycle; Mesa's own loop grew " << raw.resident << " B a program";
 }
 
