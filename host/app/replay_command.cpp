@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string frame_file_name(int frame, ImageFormat format) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.%s", frame, format == ImageFormat::exr ? "exr" : "png");
-    return name;
-}
-
 std::string psnr_text(double psnr) { return std::isinf(psnr) ? "inf" : std::to_string(psnr); }
 
 // Compares one written frame with its golden image; fills the metrics, the outcome and, for a
@@ -115,8 +109,8 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         FrameComparison result;
         result.technique = technique.name();
         result.frame = f;
-        const std::string name = frame_file_name(f, workspace.replay.format);
-        if (options.compare) result.golden = *options.compare / technique.name() / name;
+        const ImageFormat format = workspace.replay.format;
+        if (options.compare) result.golden = frame_file(*options.compare, technique.name(), f, format);
         auto fail = [&](const Diagnostic& d) {
             print_diagnostic(d);
             result.outcome = FrameOutcome::error;
@@ -138,13 +132,13 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         // Written by the writer's pool in the background; a write error surfaces at the next
         // submit or at finish() and ends the run (the disk, not this technique, is at fault).
         if (image) {
-            const fs::path file = out / technique.name() / name;
+            const fs::path file = frame_file(out, technique.name(), f, format);
             if (auto queued = writer.submit(image, file); !queued) {
                 fail(queued.error());
             } else {
                 result.image = file;
                 if (options.update_goldens) {
-                    const fs::path golden = *options.update_goldens / technique.name() / name;
+                    const fs::path golden = frame_file(*options.update_goldens, technique.name(), f, format);
                     if (auto written = writer.submit(image, golden); written) result.golden = golden;
                     else fail(written.error());
                 } else if (options.compare) {
