@@ -2,7 +2,10 @@
 
 #include "core/file_access.h"  // is_within
 
+#include <poll.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <utility>
 
@@ -12,6 +15,7 @@
 namespace tamarin {
 
 namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -162,17 +166,120 @@ std::optional<std::chrono::milliseconds> LiveWorkspace::wake_interval() const {
 }
 
 LiveUpdate LiveWorkspace::process() {
+    LiveUpdate update = process_early();
+    if (auto later = settle()) return *later;
+    return update;
+}
+
+// The settle window exists for bursts (a save-all, a checkout, an editor's several steps), but
+// the lone save is the common case, and waiting out its window before the rebuild would add the
+// whole window to every reload. So the rebuild starts at the first event and the window runs
+// beside it and the caller's draw (tens of milliseconds on llvmpipe, more than the 5 ms window):
+// what the caller publishes still reflects every event up to the end of the quiet, as if it
+// had waited first.
+LiveUpdate LiveWorkspace::process_early() {
+    if (auto later = settle()) return *later;  // the last provisional update was never settled
+    std::vector<fs::path> changes = take_queued();
+    if (changes.empty()) return {};
+    m_burst_start = m_last_event = Clock::now();
+    if (!may_apply_early(changes)) {
+        for (auto& file : wait_quiet()) changes.push_back(std::move(file));
+        return apply(changes);
+    }
+    m_held.clear();
+    m_holding = true;
+    LiveUpdate update = apply(changes);
+    m_holding = false;
+    if (!update.handled) {
+        for (const auto& [d, is_note] : m_held) print(d, is_note);
+        m_held.clear();
+        return update;
+    }
+    m_provisional = true;
+    m_early_changes = std::move(changes);
+    m_early_update = update;
+    m_early_attempted = m_attempted;
+    return update;
+}
+
+std::optional<LiveUpdate> LiveWorkspace::settle() {
+    if (!m_provisional) return std::nullopt;
+    m_provisional = false;
+    const std::vector<fs::path> more = wait_quiet();
+    if (more.empty()) {
+        for (const auto& [d, is_note] : m_held) print(d, is_note);
+        m_held.clear();
+        return std::nullopt;
+    }
+    // The burst went on: its provisional build (and what it said) is superseded. Applying the
+    // whole burst again, with every technique the first round tried, leaves the state that one
+    // round after the quiet would have left (a technique the first round built and the burst
+    // then broke keeps that build: it was the newest good one).
+    m_held.clear();
+    std::vector<fs::path> all = std::move(m_early_changes);
+    all.insert(all.end(), more.begin(), more.end());
+    LiveUpdate update = apply(all, m_early_attempted);
+    update.handled = true;
+    if (!update.reloaded) {
+        std::set<std::size_t> rebuilt(update.rebuilt.begin(), update.rebuilt.end());
+        rebuilt.insert(m_early_update.rebuilt.begin(), m_early_update.rebuilt.end());
+        update.rebuilt.assign(rebuilt.begin(), rebuilt.end());
+    }
+    return update;
+}
+
+std::vector<fs::path> LiveWorkspace::take_queued() {
+    bool events = false;
+    for (auto& watcher : m_watchers) events = watcher.read_queued() || events;
+    if (events) m_last_event = Clock::now();
     std::vector<fs::path> changes;
     for (auto& watcher : m_watchers) {
-        std::vector<fs::path> found = watcher.poll();
+        std::vector<fs::path> found = watcher.take_changes();
         changes.insert(changes.end(), found.begin(), found.end());
         report_all(watcher.take_problems());
     }
-    if (changes.empty()) return {};
-    return apply(changes);
+    return changes;
+}
+
+std::vector<fs::path> LiveWorkspace::wait_quiet() {
+    const auto settle = std::max(m_options.watch.settle, std::chrono::milliseconds(0));
+    const auto limit = std::max(m_options.watch.settle_limit, settle);
+    std::vector<pollfd> fds;
+    for (const auto& watcher : m_watchers) fds.push_back({watcher.fd(), POLLIN, 0});
+    std::vector<fs::path> found;
+    for (;;) {
+        const auto now = Clock::now();
+        const auto end = std::min(m_last_event + settle, m_burst_start + limit);
+        if (now >= end) break;
+        const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(end - now);
+        timespec wait_for{};
+        wait_for.tv_sec = static_cast<time_t>(left.count() / 1000000000);
+        wait_for.tv_nsec = static_cast<long>(left.count() % 1000000000);
+        const int ready = ::ppoll(fds.data(), fds.size(), &wait_for, nullptr);
+        if (ready < 0 && errno == EINTR) continue;
+        if (ready <= 0) break;
+        for (auto& file : take_queued()) found.push_back(std::move(file));
+    }
+    return found;
+}
+
+bool LiveWorkspace::may_apply_early(const std::vector<fs::path>& changes) const {
+    if (!m_renderer || m_workspace_failed) return false;
+    const fs::path manifest = key(m_manifest);
+    const MeshDesc& mesh = m_renderer->workspace().scene.mesh;
+    const std::optional<fs::path> model =
+        mesh.file ? std::optional<fs::path>(key(*mesh.file))
+                  : mesh.vertices_file ? std::optional<fs::path>(key(*mesh.vertices_file)) : std::nullopt;
+    for (const auto& change : changes) {
+        const fs::path file = key(change);
+        if (file == manifest || (model && file == *model)) return false;
+        if (file.extension() == ".so" && is_plugin_folder(file.parent_path())) return false;
+    }
+    return true;
 }
 
 LiveUpdate LiveWorkspace::reload_all() {
+    (void)settle();  // a key press between a provisional update and its settling
     LiveUpdate update;
     update.handled = true;
     const Reload reload = reload_workspace(true);
@@ -187,7 +294,8 @@ std::string LiveWorkspace::error_of(std::size_t i) const {
     return found == m_technique_errors.end() ? std::string() : found->second;
 }
 
-LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes) {
+LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes, const std::set<std::size_t>& also) {
+    m_attempted.clear();
     LiveUpdate update;
     const fs::path manifest = key(m_manifest);
     bool manifest_changed = false;
@@ -281,7 +389,8 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes) {
         }
         const bool plugin = adopted.count(renderer.technique(i).plan().entry.plugin) > 0;
         const bool retry = m_technique_errors.count(i) > 0 && new_file;
-        if (!touched && !plugin && !retry) continue;
+        if (!touched && !plugin && !retry && !also.count(i)) continue;
+        m_attempted.insert(i);
         if (gone.empty()) {
             if (rebuild(i)) update.rebuilt.push_back(i);
             else update.failed = true;
@@ -471,9 +580,18 @@ Diagnostic LiveWorkspace::with_library_paths(Diagnostic d) const {
 void LiveWorkspace::report(Diagnostic d) {
     d = with_library_paths(std::move(d));
     if (d.severity == Severity::error && m_first_error.empty()) m_first_error = format_diagnostic(d);
-    if (m_options.on_diagnostic && !m_capture) m_options.on_diagnostic(d);
     if (m_capture) m_capture->push_back(std::move(d));
-    else print_diagnostic(d);
+    else if (m_holding) m_held.emplace_back(std::move(d), false);
+    else print(d, false);
+}
+
+void LiveWorkspace::print(const Diagnostic& d, bool is_note) {
+    if (is_note) {
+        std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+        return;
+    }
+    if (m_options.on_diagnostic) m_options.on_diagnostic(d);
+    print_diagnostic(d);
 }
 
 void LiveWorkspace::report_all(const Diagnostics& diagnostics) {
@@ -483,7 +601,8 @@ void LiveWorkspace::report_all(const Diagnostics& diagnostics) {
 void LiveWorkspace::note(const fs::path& file, const std::string& message) {
     // Printed whatever --verbose says: these are what the user's last save did.
     Diagnostic d{Severity::note, display_path(file), 0, 0, message};
-    std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+    if (m_holding) m_held.emplace_back(std::move(d), true);
+    else print(d, true);
 }
 
 }  // namespace tamarin

@@ -74,8 +74,22 @@ public:
     // process() at least this often.
     std::optional<std::chrono::milliseconds> wake_interval() const;
 
-    // Reads what the watchers have queued (at once when nothing is) and applies it.
+    // Reads what the watchers have queued (at once when nothing is), lets the burst settle and
+    // applies it: process_early() then settle().
     LiveUpdate process();
+    // The same without waiting first: a change set of shader or texture files (the manifest,
+    // plugins and models still settle first) is applied at once, and the burst's settle window
+    // runs while the caller draws the result. Until settle() the update is provisional(): its
+    // diagnostics are held, and the caller publishes nothing (no image written, no frame
+    // presented). The sum is what process() gives, as soon as the work allows.
+    LiveUpdate process_early();
+    bool provisional() const { return m_provisional; }
+    // Waits until the watchers have been quiet for the settle window since the provisional
+    // update's last event (no wait once the caller's drawing took that long). nullopt: none came,
+    // the provisional update stands and its held diagnostics are printed now. Otherwise the
+    // burst went on: the whole of it is applied again (what the provisional update rebuilt
+    // included) and that update replaces the provisional one; draw it instead.
+    std::optional<LiveUpdate> settle();
     // Key R: every plugin from a fresh shadow copy, the workspace, every texture. On failure the
     // old state stays.
     LiveUpdate reload_all();
@@ -104,7 +118,18 @@ private:
         bool adopted = false;   // a new renderer replaced the old one (or the lack of one)
         bool complete = false;  // and it has every technique
     };
-    LiveUpdate apply(const std::vector<std::filesystem::path>& changes);
+    // `also`: techniques rebuilt whatever the changes (those a superseded provisional update
+    // built). Every technique it tried to build is left in m_attempted.
+    LiveUpdate apply(const std::vector<std::filesystem::path>& changes, const std::set<std::size_t>& also = {});
+    // What the watchers have queued now, without waiting; notes when events came.
+    std::vector<std::filesystem::path> take_queued();
+    // Reads until no event came for the settle window since the last one (never past the limit
+    // counted from the burst's first event), and returns the changes seen.
+    std::vector<std::filesystem::path> wait_quiet();
+    // Whether a change set may be applied before its burst has settled: only shader and texture
+    // files of a built workspace, whose rebuilds are redone from the files when the burst goes on.
+    bool may_apply_early(const std::vector<std::filesystem::path>& changes) const;
+    void print(const Diagnostic& d, bool is_note);
     Reload reload_workspace(bool fresh_plugins);
     // Whether a renderer missing some techniques may replace the current one.
     bool may_adopt_partial(const WorkspaceRenderer& partial) const;
@@ -144,6 +169,15 @@ private:
     std::map<std::size_t, std::string> m_technique_errors;  // techniques stuck on an old build
     std::string m_first_error;                  // the first error report() saw since cleared
     std::vector<Diagnostic>* m_capture = nullptr;  // when set, report() keeps instead of printing
+    // A provisional update's state: its changes, what it built, and its diagnostics held.
+    bool m_provisional = false;
+    bool m_holding = false;
+    std::vector<std::pair<Diagnostic, bool>> m_held;  // (diagnostic, is a note)
+    std::vector<std::filesystem::path> m_early_changes;
+    LiveUpdate m_early_update;
+    std::set<std::size_t> m_early_attempted;
+    std::set<std::size_t> m_attempted;
+    std::chrono::steady_clock::time_point m_burst_start, m_last_event;
     std::size_t m_builds = 0;
 };
 

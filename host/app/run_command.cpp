@@ -541,6 +541,20 @@ int run_command(const RunOptions& options) {
                 }
             }
             ui.render();
+            // A provisional rebuild (process_early below) is shown once its burst has settled,
+            // which the draw above has mostly waited out; a burst that went on is drawn anew.
+            if (live->provisional()) {
+                console_fresh = true;  // what settling says (held, or the whole burst's) is new
+                const auto later = live->settle();
+                const bool said = !console_fresh;
+                if (later && console_fresh) console.clear();
+                console_fresh = false;
+                if (later) {
+                    apply(*later, Clock::now());
+                    continue;
+                }
+                if (said) input_frames = std::max(input_frames, 1);  // a frame whose console shows it
+            }
             window.set_title(title + (error.empty() ? "" : " — " + first_line(error)));
             window.present();
             const auto presented = Clock::now();
@@ -569,7 +583,7 @@ int run_command(const RunOptions& options) {
         if (waker.take()) {
             console_fresh = true;
             const auto started = Clock::now();
-            const LiveUpdate update = live->process();
+            const LiveUpdate update = live->process_early();
             if (update.handled && console_fresh) console.clear();  // a clean change set: no errors left
             console_fresh = false;
             apply(update, started);

@@ -35,13 +35,18 @@ fs::path default_output(const fs::path& workspace) {
 namespace {
 
 // Renders technique `i` as frame 0 into `image` (kept between saves: fresh frame memory costs a
-// page fault per page) and writes it atomically; prints the path, or why not.
-bool write_frame(LiveWorkspace& live, const fs::path& out, std::size_t i, Image& image) {
-    WorkspaceRenderer& renderer = live.renderer();
-    if (auto rendered = renderer.render_image_into(i, FrameInfo{0, 0.0, 0.0}, image); !rendered) {
+// page fault per page); prints why not.
+bool render_frame(LiveWorkspace& live, std::size_t i, Image& image) {
+    if (auto rendered = live.renderer().render_image_into(i, FrameInfo{0, 0.0, 0.0}, image); !rendered) {
         print_diagnostic(rendered.error());
         return false;
     }
+    return true;
+}
+
+// Writes technique `i`'s rendered `image` atomically; prints the path, or why not.
+bool save_frame(LiveWorkspace& live, const fs::path& out, std::size_t i, const Image& image) {
+    WorkspaceRenderer& renderer = live.renderer();
     const fs::path file = frame_file(out, renderer.technique(i).name(), 0, renderer.workspace().replay.format);
     if (auto saved = save_image(image, file,
                                 SaveOptions{renderer.workspace().replay.png_compression, renderer.workspace().replay.exr_half});
@@ -94,10 +99,36 @@ int watch_command(const WatchOptions& options) {
     if (!live) return k_exit_error;
 
     Image frame;  // reused by every write
+    // Renders and writes the techniques an update built. A provisional update (see
+    // LiveWorkspace::process_early) settles after the first render, which hides the settle
+    // window, and before anything is written: a burst that went on is drawn as it ended.
+    const auto write = [&](LiveUpdate update) {
+        for (;;) {
+            std::vector<std::size_t> techniques = update.rebuilt;
+            if (update.reloaded) {
+                techniques.clear();
+                for (std::size_t i = 0; live->ready() && i < live->renderer().technique_count(); ++i)
+                    techniques.push_back(i);
+            }
+            const bool first = !techniques.empty() && render_frame(*live, techniques.front(), frame);
+            if (auto later = live->settle()) {
+                update = *later;
+                continue;
+            }
+            if (first) save_frame(*live, out, techniques.front(), frame);
+            for (std::size_t k = 1; k < techniques.size(); ++k)
+                if (render_frame(*live, techniques[k], frame)) save_frame(*live, out, techniques[k], frame);
+            if (update.reloaded) {
+                const std::string missing = live->missing_list();
+                if (!missing.empty()) std::fprintf(stderr, "tamarin: not drawn until they build: %s\n", missing.c_str());
+            }
+            return;
+        }
+    };
     const auto write_all = [&] {
-        for (std::size_t i = 0; i < live->renderer().technique_count(); ++i) write_frame(*live, out, i, frame);
-        const std::string missing = live->missing_list();
-        if (!missing.empty()) std::fprintf(stderr, "tamarin: not drawn until they build: %s\n", missing.c_str());
+        LiveUpdate all;
+        all.handled = all.reloaded = true;
+        write(all);
     };
     if (live->ready()) write_all();
     else std::fprintf(stderr, "tamarin: the workspace does not build yet; waiting for a change\n");
@@ -118,11 +149,9 @@ int watch_command(const WatchOptions& options) {
             return k_exit_error;
         }
         if (stop_requested()) break;
-        const LiveUpdate update = live->process();
+        const LiveUpdate update = live->process_early();
         if (!update.handled) continue;
-        if (update.reloaded) write_all();
-        else
-            for (std::size_t i : update.rebuilt) write_frame(*live, out, i, frame);
+        write(update);
         if (options.exit_after > 0 && ++handled >= options.exit_after) break;
     }
     return k_exit_ok;

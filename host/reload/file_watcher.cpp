@@ -133,6 +133,20 @@ std::vector<fs::path> FileWatcher::poll() {
     return round(std::chrono::milliseconds(0));
 }
 
+bool FileWatcher::read_queued() {
+    if (m_fd < 0) return false;
+    try_reattach_root();
+    if (!wait_readable(std::chrono::nanoseconds(0))) return false;
+    read_events();
+    return true;
+}
+
+std::vector<fs::path> FileWatcher::take_changes() {
+    if (m_fd < 0) return {};
+    if (m_rescan) rescan();
+    return resolve_dirty();
+}
+
 std::vector<fs::path> FileWatcher::round(std::chrono::milliseconds timeout) {
     try_reattach_root();
     if (wait_readable(m_dirty.empty() ? std::chrono::nanoseconds(timeout)

@@ -53,6 +53,13 @@ public:
     // allowed to settle, at most settle_limit). Call it when fd() is readable.
     std::vector<std::filesystem::path> poll();
 
+    // The two halves of a round without the settle window, for a caller that waits for the
+    // quiet itself (on several watchers, while it does other work). read_queued() reads the
+    // events queued now, without waiting, and says whether there were any; take_changes() then
+    // hashes the files they named and returns the change set as wait() would (possibly empty).
+    bool read_queued();
+    std::vector<std::filesystem::path> take_changes();
+
     // The hash of the bytes last seen in `file` (absolute, or relative to root()); nullopt when
     // it is not a known file.
     std::optional<std::uint64_t> content_hash(const std::filesystem::path& file) const;

@@ -324,6 +324,23 @@ TEST_F(ReloadWatcher, PollWithNothingQueuedReturnsAtOnce) {
     EXPECT_TRUE(watcher->poll().empty());
 }
 
+TEST_F(ReloadWatcher, ReadQueuedAndTakeChangesDoNotWaitForTheSettleWindow) {
+    // A window of an hour: poll() would sit in it; these two return what is queued now.
+    auto created = FileWatcher::create(folder.path(), FileWatcherOptions{std::chrono::hours(1), std::chrono::hours(1)});
+    ASSERT_TRUE(created.ok()) << format_diagnostic(created.error());
+    FileWatcher patient = std::move(created).value();
+    EXPECT_FALSE(patient.read_queued());
+    EXPECT_TRUE(patient.take_changes().empty());
+    write_file(shader, "// at once\n");
+    pollfd watched{patient.fd(), POLLIN, 0};
+    ASSERT_EQ(::poll(&watched, 1, static_cast<int>(arrival.count())), 1);
+    EXPECT_TRUE(patient.read_queued());
+    EXPECT_EQ(patient.take_changes(), std::vector<fs::path>{shader});
+    EXPECT_EQ(patient.content_hash(shader), ContentHash::of("// at once\n"));
+    EXPECT_FALSE(patient.read_queued());
+    EXPECT_TRUE(patient.take_changes().empty());
+}
+
 TEST_F(ReloadWatcher, MovedWatcherKeepsWatching) {
     FileWatcher moved = std::move(*watcher);
     EXPECT_EQ(watcher->fd(), -1);

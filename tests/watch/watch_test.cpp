@@ -92,6 +92,39 @@ TEST_F(Watch, ABurstOfSavesEndsInTheLastContent) {
     EXPECT_EQ(centre_colour(image("a")), k_green);
 }
 
+// A save is built at its first event, before its burst has settled (LiveWorkspace::
+// process_early); what that build says is held until the burst is over, and dropped when the
+// burst went on. With a settle window of 3 s, the second step below lands inside it.
+TEST_F(Watch, ABrokenSaveFixedWithinTheSettleWindowSaysNothing) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start({"--settle", "3000"}));
+    ASSERT_TRUE(shows("a", k_red));
+    write("ws/a.frag", "#version 450 core\nout vec4 c;\nvoid main() {\n    c = nope;\n}\n");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    write("ws/a.frag", colour_shader(k_green_rgb));
+    ASSERT_TRUE(shows("a", k_green));
+    ASSERT_EQ(m_watch->finish(SIGTERM), 0) << output();
+    EXPECT_EQ(output().find("error"), std::string::npos) << output();
+    EXPECT_EQ(written("a"), 2u) << output();  // the first build, then the burst's end alone
+}
+
+TEST_F(Watch, AFileRenamedAsideAndWrittenAgainWithinTheSettleWindowIsNotCalledDeleted) {
+    // vim's writebackup, slowed down: between the two steps the file is gone.
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start({"--settle", "3000"}));
+    ASSERT_TRUE(shows("a", k_red));
+    fs::rename(ws("a.frag"), ws("a.frag~"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    write("ws/a.frag", colour_shader(k_green_rgb));
+    fs::remove(ws("a.frag~"));
+    ASSERT_TRUE(shows("a", k_green));
+    ASSERT_EQ(m_watch->finish(SIGTERM), 0) << output();
+    EXPECT_EQ(output().find("deleted"), std::string::npos) << output();
+    EXPECT_EQ(written("a"), 2u) << output();
+}
+
 TEST_F(Watch, AnIncludeRebuildsExactlyItsDependants) {
     workspace(technique("a", "a.frag") + technique("b", "b.frag"));
     write("ws/a.frag", "#version 450 core\n#include \"common.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
