@@ -6,8 +6,10 @@
 //          XGetImage of a block of the viewport (mid-height, at the window's right edge: the
 //          panel is on the left) that differs from what it showed before the save. The X
 //          server's pixels are what the user sees, so no self-report of the process is trusted;
-//          the block is small (one round trip, ~0.1 ms) so that polling it every 0.2 ms costs
-//          the measured process little.
+//          the block is small (one round trip, ~0.1 ms) and polled every 1 ms: every 0.2 ms,
+//          the poll and the X server's answers took enough of this 2-core machine to slow the
+//          measured process by 4–6 ms (measured); 1 ms adds at most 1 ms (0.5 on average) to
+//          each latency, never removes any.
 // Floors, in this process, on its own copy of the same workspace and shader (so that the watched
 // processes see none of its writes): plan (read + #include), compile and link (`replace_
 // technique`), one frame (draw and read-back into a kept image), and for watch the PNG encode at
@@ -246,19 +248,32 @@ struct Row {
     std::vector<double> latency;
     double floor = 0;
     std::string floor_parts;
+    std::vector<double> paired;  // each save's latency minus the floor run right after it
 };
+
+// Each save against the floor measured right after it: load that comes and goes (a build on
+// the other core) hits both alike, so the median of these differences is steadier than the
+// difference of the two medians.
+std::vector<double> paired_differences(const std::vector<double>& latency, const std::vector<double>& floors) {
+    std::vector<double> paired;
+    for (std::size_t i = 0; i < latency.size() && i < floors.size(); ++i) paired.push_back(latency[i] - floors[i]);
+    return paired;
+}
 
 void print_rows(const std::vector<Row>& rows, int saves, const std::string& device) {
     std::printf("\nSave → result through Tamarin processes, %d saves each (close after write), settle 5 ms, "
                 "MESA_SHADER_CACHE_DISABLE=%s, one 512² basic_texture cube; %s\n\n",
                 saves, std::getenv("MESA_SHADER_CACHE_DISABLE"), device.c_str());
     std::printf("| path | Tamarin p50 ms | p90 ms | floor ms | floor parts (p50 ms) | goal ms (floor + 5) | "
-                "p50 − floor ms | p50 within goal |\n|---|---:|---:|---:|---|---:|---:|---|\n");
+                "p50 − floor ms | paired p50 (p25–p75) ms | paired p50 within goal |\n"
+                "|---|---:|---:|---:|---|---:|---:|---:|---|\n");
     for (const Row& r : rows) {
-        const double p50 = percentile(r.latency, 0.5);
-        std::printf("| %s | %.1f | %.1f | %.1f | %s | %.1f | %.1f | %s |\n", r.path, p50, percentile(r.latency, 0.9),
-                    r.floor, r.floor_parts.c_str(), r.floor + 5.0, p50 - r.floor, p50 <= r.floor + 5.0 ? "yes" : "no");
+        const double p50 = percentile(r.latency, 0.5), paired = percentile(r.paired, 0.5);
+        std::printf("| %s | %.1f | %.1f | %.1f | %s | %.1f | %.1f | %.1f (%.1f–%.1f) | %s |\n", r.path, p50,
+                    percentile(r.latency, 0.9), r.floor, r.floor_parts.c_str(), r.floor + 5.0, p50 - r.floor, paired,
+                    percentile(r.paired, 0.25), percentile(r.paired, 0.75), paired <= 5.0 ? "yes" : "no");
     }
+    std::printf("\n(paired: each save's latency minus the floor run right after it; the goal is paired p50 ≤ 5 ms)\n");
 }
 
 }  // namespace
@@ -291,7 +306,7 @@ int measure_process_latency(const ProcessLatencyOptions& options) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));  // its "watching" setup is done
         drain(inotify_fd);
         Floor floor;
-        Row row{"`watch`: save → PNG on disk", {}, 0, {}};
+        Row row{"`watch`: save → PNG on disk", {}, 0, {}, {}};
         for (int k = 0; k < options.saves; ++k) {
             const std::string shader = tint_shader(nonce, counter++);
             const auto saved = save(ws / "tint.frag", shader);
@@ -311,6 +326,7 @@ int measure_process_latency(const ProcessLatencyOptions& options) {
         for (std::size_t i = 0; i < floor.frame.size(); ++i)
             sums.push_back(floor.compile_link[i] + floor.frame[i] + floor.encode[i]);
         row.floor = percentile(sums, 0.5);
+        row.paired = paired_differences(row.latency, sums);
         char parts[128];
         std::snprintf(parts, sizeof parts, "compile+link %.1f, frame %.1f, encode %.1f", cl, fr, en);
         row.floor_parts = parts;
@@ -353,7 +369,7 @@ int measure_process_latency(const ProcessLatencyOptions& options) {
             }
         }
         Floor floor;
-        Row row{"`run`: save → new frame on screen", {}, 0, {}};
+        Row row{"`run`: save → new frame on screen", {}, 0, {}, {}};
         for (int k = 0; k < options.saves; ++k) {
             const std::string shader = tint_shader(nonce, counter++);
             const auto saved = save(ws / "tint.frag", shader);
@@ -366,7 +382,7 @@ int measure_process_latency(const ProcessLatencyOptions& options) {
                     break;
                 }
                 if (now - saved > std::chrono::seconds(20)) run.fail("the window did not change within 20 s of a save");
-                std::this_thread::sleep_for(std::chrono::microseconds(200));
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
             }
             // Let the frame settle (a second, identical frame may follow), then note what shows.
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -379,6 +395,7 @@ int measure_process_latency(const ProcessLatencyOptions& options) {
         std::vector<double> sums;
         for (std::size_t i = 0; i < floor.frame.size(); ++i) sums.push_back(floor.compile_link[i] + floor.frame[i]);
         row.floor = percentile(sums, 0.5);
+        row.paired = paired_differences(row.latency, sums);
         char parts[128];
         std::snprintf(parts, sizeof parts, "compile+link %.1f, frame %.1f", percentile(floor.compile_link, 0.5),
                       percentile(floor.frame, 0.5));
