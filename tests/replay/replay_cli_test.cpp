@@ -108,6 +108,27 @@ TEST_F(ReplayCli, OnlyWhatNeedsOpenImageIoLoadsIt) {
     EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.exr"));
 }
 
+// Assimp (with Draco, minizip …) is in tamarin_model_assimp.so, loaded by the first model
+// import: a replay of a generated mesh never loads it, one of a model file does.
+TEST_F(ReplayCli, OnlyAModelFileLoadsAssimp) {
+    technique("");
+    const auto generated = replay("", "LD_DEBUG=files");
+    ASSERT_EQ(generated.exit_code, 0) << generated.output;
+    EXPECT_NE(generated.output.find("libpng"), std::string::npos) << "LD_DEBUG gave no log:\n" << generated.output;
+    EXPECT_EQ(generated.output.find("libassimp"), std::string::npos) << generated.output;
+    EXPECT_EQ(generated.output.find("tamarin_model_assimp"), std::string::npos) << generated.output;
+
+    write("ws/tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
+    write("ws/workspace.toml", "[scene.mesh]\nfile = \"tri.obj\"\n[replay]\nsize = [32, 32]\n"
+                               "[[technique]]\nplugin = \"basic_texture\"\n");
+    fs::remove_all(m_dir / "out");
+    const auto model = replay("", "LD_DEBUG=files");
+    ASSERT_EQ(model.exit_code, 0) << model.output;
+    EXPECT_NE(model.output.find("tamarin_model_assimp.so"), std::string::npos) << model.output;
+    EXPECT_NE(model.output.find("libassimp"), std::string::npos) << model.output;
+    EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png"));
+}
+
 TEST_F(ReplayCli, ExrFramesKeepThirtyTwoBitValues) {
     // A shader's values beyond half's range and precision reach the file as written.
     write("ws/big.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(70000.5, 1.00000095367431640625, 0.1, 1.0); }\n");
