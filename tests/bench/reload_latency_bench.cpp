@@ -94,6 +94,7 @@ bool wait_for_rebuild(LiveWorkspace& live, std::size_t i) {
 struct Row {
     std::string workspace, technique, style;
     double p50 = 0, p95 = 0, floor = 0;
+    double paired = 0;  // p50 of each save's latency minus the floor run of the same round
 };
 
 }  // namespace
@@ -182,8 +183,11 @@ int main(int argc, char** argv) {
             const double floor_p50 = percentile(floor, 0.5);
             for (Style style : {Style::close_after_write, Style::rename_over}) {
                 const auto& values = latency[static_cast<int>(style)];
+                // Load that comes and goes (a build beside) hits a round's saves and floor alike.
+                std::vector<double> paired;
+                for (std::size_t k = 0; k < values.size() && k < floor.size(); ++k) paired.push_back(values[k] - floor[k]);
                 rows.push_back({name, technique, style == Style::close_after_write ? "close" : "rename",
-                                percentile(values, 0.5), percentile(values, 0.95), floor_p50});
+                                percentile(values, 0.5), percentile(values, 0.95), floor_p50, percentile(paired, 0.5)});
             }
         }
     }
@@ -193,11 +197,11 @@ int main(int argc, char** argv) {
                     "MESA_SHADER_CACHE_DISABLE=%s; %s\n\n",
                     saves, static_cast<int>(watch.settle.count()), std::getenv("MESA_SHADER_CACHE_DISABLE"),
                     device.c_str());
-        std::printf("| workspace | technique | save | p50 ms | p95 ms | floor ms | overhead ms |\n");
-        std::printf("|---|---|---|---:|---:|---:|---:|\n");
+        std::printf("| workspace | technique | save | p50 ms | p95 ms | floor ms | overhead ms | paired overhead p50 ms |\n");
+        std::printf("|---|---|---|---:|---:|---:|---:|---:|\n");
         for (const Row& r : rows)
-            std::printf("| %s | %s | %s | %.1f | %.1f | %.1f | %.1f |\n", r.workspace.c_str(), r.technique.c_str(),
-                        r.style.c_str(), r.p50, r.p95, r.floor, r.p50 - r.floor);
+            std::printf("| %s | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f |\n", r.workspace.c_str(), r.technique.c_str(),
+                        r.style.c_str(), r.p50, r.p95, r.floor, r.p50 - r.floor, r.paired);
         std::fflush(stdout);
     }
 
