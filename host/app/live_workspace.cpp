@@ -199,6 +199,7 @@ LiveUpdate LiveWorkspace::process_early() {
     m_early_changes = std::move(changes);
     m_early_update = update;
     m_early_attempted = m_attempted;
+    m_early_event_reads = m_event_reads;
     return update;
 }
 
@@ -206,7 +207,9 @@ std::optional<LiveUpdate> LiveWorkspace::settle() {
     if (!m_provisional) return std::nullopt;
     m_provisional = false;
     const std::vector<fs::path> more = wait_quiet();
-    if (more.empty()) {
+    // Any event counts, not only changed bytes: a file the early build read half-written and
+    // that then got its old bytes back is no change to the watcher, but the build saw neither.
+    if (more.empty() && m_event_reads == m_early_event_reads) {
         for (const auto& [d, is_note] : m_held) print(d, is_note);
         m_held.clear();
         return std::nullopt;
@@ -231,7 +234,10 @@ std::optional<LiveUpdate> LiveWorkspace::settle() {
 std::vector<fs::path> LiveWorkspace::take_queued() {
     bool events = false;
     for (auto& watcher : m_watchers) events = watcher.read_queued() || events;
-    if (events) m_last_event = Clock::now();
+    if (events) {
+        m_last_event = Clock::now();
+        ++m_event_reads;
+    }
     std::vector<fs::path> changes;
     for (auto& watcher : m_watchers) {
         std::vector<fs::path> found = watcher.take_changes();

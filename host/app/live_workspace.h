@@ -85,9 +85,9 @@ public:
     LiveUpdate process_early();
     bool provisional() const { return m_provisional; }
     // Waits until the watchers have been quiet for the settle window since the provisional
-    // update's last event (no wait once the caller's drawing took that long). nullopt: none came,
-    // the provisional update stands and its held diagnostics are printed now. Otherwise the
-    // burst went on: the whole of it is applied again (what the provisional update rebuilt
+    // update's last event (no wait once the caller's drawing took that long). nullopt: no event
+    // came, the provisional update stands and its held diagnostics are printed now. Otherwise
+    // the burst went on: the whole of it is applied again (what the provisional update rebuilt
     // included) and that update replaces the provisional one; draw it instead.
     std::optional<LiveUpdate> settle();
     // Key R: every plugin from a fresh shadow copy, the workspace, every texture. On failure the
@@ -178,6 +178,7 @@ private:
     std::set<std::size_t> m_early_attempted;
     std::set<std::size_t> m_attempted;
     std::chrono::steady_clock::time_point m_burst_start, m_last_event;
+    std::uint64_t m_event_reads = 0, m_early_event_reads = 0;  // reads that found events
     std::size_t m_builds = 0;
 };
 
