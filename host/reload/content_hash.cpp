@@ -32,7 +32,9 @@ std::optional<std::uint64_t> ContentHash::of_file(const std::filesystem::path& f
     struct stat info {};
     if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode)) {
         ContentHash hash;
-        static thread_local unsigned char buffer[64 * 1024];
+        // On the stack, not thread_local: a thread_local array is in every thread's static TLS,
+        // which each thread (llvmpipe's, the encoders') allocates and zeroes when it starts.
+        unsigned char buffer[64 * 1024];
         for (;;) {
             const ssize_t n = ::read(fd, buffer, sizeof buffer);
             if (n > 0) {

@@ -91,7 +91,7 @@ Expected<fs::path> make_shadow_copy(const fs::path& library, const fs::path& sha
         fs::remove(target, ignored);
         return Diagnostic::error(where, 0, 0, message);
     };
-    static thread_local char buffer[64 * 1024];
+    char buffer[64 * 1024];  // on the stack: see ContentHash::of_file
     for (;;) {
         const ssize_t n = ::read(source.get(), buffer, sizeof buffer);
         if (n < 0 && errno == EINTR) continue;

@@ -2,8 +2,12 @@
 // there is one, exit code 2, no crash, and no output folder left behind.
 #include "run_tamarin.h"
 
+#include <elf.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <vector>
 
 #include "image/image.h"
@@ -127,6 +131,24 @@ TEST_F(ReplayCli, OnlyAModelFileLoadsAssimp) {
     EXPECT_NE(model.output.find("tamarin_model_assimp.so"), std::string::npos) << model.output;
     EXPECT_NE(model.output.find("libassimp"), std::string::npos) << model.output;
     EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png"));
+}
+
+// Every thread the process starts (llvmpipe's, the encoders') gets its own copy of the
+// executable's thread_local data, allocated and zeroed at its start: two 64 KiB read buffers
+// there were 128 KiB of every thread's memory, 0.9 MiB of a one-frame replay's peak.
+TEST(ReplayExecutable, KeepsItsThreadLocalDataSmall) {
+    std::ifstream in(TAMARIN_EXECUTABLE, std::ios::binary);
+    Elf64_Ehdr header{};
+    ASSERT_TRUE(in.read(reinterpret_cast<char*>(&header), sizeof header));
+    ASSERT_EQ(header.e_ident[EI_CLASS], ELFCLASS64);
+    std::uint64_t tls = 0;
+    for (int i = 0; i < header.e_phnum; ++i) {
+        Elf64_Phdr segment{};
+        in.seekg(static_cast<std::streamoff>(header.e_phoff + static_cast<std::uint64_t>(i) * header.e_phentsize));
+        ASSERT_TRUE(in.read(reinterpret_cast<char*>(&segment), sizeof segment));
+        if (segment.p_type == PT_TLS) tls += segment.p_memsz;
+    }
+    EXPECT_LE(tls, 4096u) << "thread_local bytes in " << TAMARIN_EXECUTABLE;
 }
 
 TEST_F(ReplayCli, ExrFramesKeepThirtyTwoBitValues) {
