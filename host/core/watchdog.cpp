@@ -123,6 +123,24 @@ void apply_report_line(std::string_view line, StageState& stage) {
     stage.since = Clock::now();
 }
 
+// Reads what the worker wrote and applies each whole line; closes `report_fd` (sets it to -1)
+// at the end of the pipe.
+void read_reports(int& report_fd, std::string& buffer, StageState& stage) {
+    char chunk[4096];
+    const ssize_t n = ::read(report_fd, chunk, sizeof chunk);
+    if (n > 0) {
+        buffer.append(chunk, static_cast<std::size_t>(n));
+        std::size_t newline;
+        while ((newline = buffer.find('\n')) != std::string::npos) {
+            apply_report_line(std::string_view(buffer).substr(0, newline), stage);
+            buffer.erase(0, newline + 1);
+        }
+    } else if (n == 0 || errno != EINTR) {
+        ::close(report_fd);
+        report_fd = -1;
+    }
+}
+
 struct ChildEnd {
     int status = 0;
     StageState stage;     // what it was doing when it ended
@@ -143,21 +161,7 @@ ChildEnd supervise(pid_t child, int report_fd, const Budgets& budgets, std::size
             ::waitpid(child, &end.status, 0);
             return end;
         }
-        if (count == 2 && (fds[1].revents & (POLLIN | POLLHUP))) {
-            char chunk[4096];
-            const ssize_t n = ::read(report_fd, chunk, sizeof chunk);
-            if (n > 0) {
-                buffer.append(chunk, static_cast<std::size_t>(n));
-                std::size_t newline;
-                while ((newline = buffer.find('\n')) != std::string::npos) {
-                    apply_report_line(std::string_view(buffer).substr(0, newline), end.stage);
-                    buffer.erase(0, newline + 1);
-                }
-            } else if (n == 0 || errno != EINTR) {
-                ::close(report_fd);
-                report_fd = -1;
-            }
-        }
+        if (count == 2 && (fds[1].revents & (POLLIN | POLLHUP))) read_reports(report_fd, buffer, end.stage);
         if (fds[0].revents & POLLIN) {
             char records[64];
             const ssize_t n = ::read(g_signal_pipe[0], records, sizeof records);
@@ -168,7 +172,13 @@ ChildEnd supervise(pid_t child, int report_fd, const Budgets& budgets, std::size
                 else if (signal_number != SIGCHLD && records[i + 1]) ::kill(child, signal_number);
             }
         }
-        if (::waitpid(child, &end.status, WNOHANG) == child) reaped = true;
+        if (::waitpid(child, &end.status, WNOHANG) == child) {
+            reaped = true;
+            // What it said last may still be in the pipe: a stage it ended before dying is not
+            // the stage it died in.
+            for (pollfd left{report_fd, POLLIN, 0}; report_fd >= 0 && ::poll(&left, 1, 0) > 0;)
+                read_reports(report_fd, buffer, end.stage);
+        }
         if (reaped || !end.stage.active || !end.stopped.empty()) continue;
         const auto age = Clock::now() - end.stage.since;
         const bool compiling = end.stage.kind == StageKind::compile;
