@@ -23,7 +23,7 @@ tamarin_add_module(image
   SOURCES image.cpp image_io.cpp png_codec.cpp jpeg_codec.cpp atomic_write.cpp frame_writer.cpp
           image_compare.cpp image_generators.cpp cube_map.cpp oiio_module.cpp
   PUBLIC_LIBS tamarin::core glm::glm
-  PRIVATE_LIBS PNG::PNG PkgConfig::LIBDEFLATE JPEG::JPEG Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS PNG::PNG PkgConfig::LIBDEFLATE JPEG::JPEG Threads::Threads)
 target_compile_definitions(tamarin_image PRIVATE
   TAMARIN_IMAGE_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}"
   TAMARIN_IMAGE_MODULE_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/tamarin")

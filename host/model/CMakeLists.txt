@@ -2,8 +2,7 @@
 # first import (model_module.h); the executable links the forwarder.
 include(GNUInstallDirs)
 tamarin_add_module(model SOURCES model_module.cpp tangent_frames.cpp
-  PUBLIC_LIBS tamarin::scene tamarin::workspace tamarin::core glm::glm
-  PRIVATE_LIBS ${CMAKE_DL_LIBS})
+  PUBLIC_LIBS tamarin::scene tamarin::workspace tamarin::core glm::glm)
 target_compile_definitions(tamarin_model PRIVATE
   TAMARIN_MODEL_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}"
   TAMARIN_MODEL_MODULE_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/tamarin")
