@@ -34,9 +34,10 @@ void add_session_options(CLI::App& command, tamarin::SessionOptions& session, st
 
 // The watchdog's budgets (core/watchdog.h), on every command that compiles and draws.
 struct WatchdogFlags {
-    double compile_seconds = 60;
-    double frame_seconds = 20;
-    std::size_t memory_mib = 0;
+    // Seconds on the command line; the defaults are the Budgets' own.
+    double compile_seconds = std::chrono::duration<double>(tamarin::watchdog::Budgets{}.compile).count();
+    double frame_seconds = std::chrono::duration<double>(tamarin::watchdog::Budgets{}.frame).count();
+    std::size_t memory_mib = 0;  // 0 = watchdog::default_memory_mib()
     bool disabled = false;
 
     tamarin::watchdog::Budgets budgets() const {
@@ -49,11 +50,13 @@ struct WatchdogFlags {
 void add_watchdog_options(CLI::App& command, WatchdogFlags& flags) {
     command.add_option("--compile-timeout", flags.compile_seconds,
                        "Seconds a technique may take to build (compile, link, load its textures) before it is "
-                       "stopped and left out (default 60)")
+                       "stopped and left out")
+        ->capture_default_str()
         ->check(CLI::Range(0.05, 86400.0));
     command.add_option("--frame-timeout", flags.frame_seconds,
                        "Seconds one frame may take to draw and read back before its technique is stopped and "
-                       "left out (default 20)")
+                       "left out")
+        ->capture_default_str()
         ->check(CLI::Range(0.05, 86400.0));
     command.add_option("--memory-limit", flags.memory_mib,
                        "MiB of resident memory a build or frame may reach before its technique is stopped and left "

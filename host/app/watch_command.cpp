@@ -5,7 +5,6 @@
 // Idle, it blocks in poll() on the watchers and the stop signal; nothing polls on a timer.
 #include <malloc.h>
 #include <poll.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include "app/live_workspace.h"
 #include "app/stop_signal.h"
 #include "core/file_access.h"
+#include "core/process_memory.h"
 #include "gl/object_census.h"
 
 namespace tamarin {
@@ -63,18 +63,13 @@ bool save_frame(LiveWorkspace& live, const fs::path& out, std::size_t i, const I
 
 // The figures a long session must keep flat (watch --stats; the soak test reads them).
 void print_stats(int change_sets) {
-    std::size_t size_pages = 0, resident_pages = 0;
-    if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
-        if (std::fscanf(statm, "%zu %zu", &size_pages, &resident_pages) != 2) resident_pages = 0;
-        std::fclose(statm);
-    }
     std::size_t fds = 0;
     std::error_code ec;
     for (auto it = fs::directory_iterator("/proc/self/fd", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
         ++fds;
     const struct mallinfo2 heap = ::mallinfo2();
     std::fprintf(stderr, "tamarin: stats after %d change sets: resident %zu KiB, heap %zu KiB, fds %zu, GL %s\n",
-                 change_sets, resident_pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) / 1024,
+                 change_sets, resident_kib(),
                  (heap.uordblks + heap.hblkhd) / 1024, fds > 0 ? fds - 1 : 0, gl::count_objects().text().c_str());
 }
 

@@ -13,9 +13,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <utility>
 #include <vector>
+
+#include "core/process_memory.h"
 
 namespace tamarin::watchdog {
 
@@ -74,13 +75,6 @@ void restore_default_signals() {
     ::signal(SIGCHLD, SIG_DFL);
     ::signal(SIGCONT, SIG_DFL);
     for (int s : k_stop_signals) ::signal(s, SIG_DFL);
-}
-
-std::size_t resident_mib(pid_t pid) {
-    std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
-    std::size_t size_pages = 0, resident_pages = 0;
-    if (!(statm >> size_pages >> resident_pages)) return 0;
-    return resident_pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) / (1024 * 1024);
 }
 
 const char* signal_description(int signal_number) {
@@ -189,7 +183,7 @@ ChildEnd supervise(pid_t child, int report_fd, const Budgets& budgets, std::size
                           compiling ? "build" : ("draw frame " + std::to_string(end.stage.frame)).c_str(),
                           compiling ? "compile" : "frame", static_cast<double>(budget.count()) / 1000.0,
                           compiling ? "--compile-timeout" : "--frame-timeout");
-        } else if (const std::size_t resident = resident_mib(child); resident > memory_mib) {
+        } else if (const std::size_t resident = resident_kib(child) / 1024; resident > memory_mib) {
             std::snprintf(reason, sizeof reason,
                           "used more than the memory budget of %zu MiB (--memory-limit) %s and was stopped", memory_mib,
                           end.stage.where().c_str());

@@ -20,6 +20,7 @@
 
 #include <epoxy/gl.h>
 
+#include "core/process_memory.h"
 #include "platform/gl_backend.h"
 
 namespace tamarin::testing {
@@ -46,15 +47,6 @@ std::string fragment_number(int i) {
     char rgb[64];
     std::snprintf(rgb, sizeof rgb, "%d.0 / 1048576.0, 0.5, 0.25", i);
     return colour_shader(rgb, "soak " + salt);
-}
-
-std::size_t resident_kib() {
-    std::size_t size_pages = 0, resident_pages = 0;
-    std::FILE* statm = std::fopen("/proc/self/statm", "r");
-    if (!statm) return 0;
-    if (std::fscanf(statm, "%zu %zu", &size_pages, &resident_pages) != 2) resident_pages = 0;
-    std::fclose(statm);
-    return resident_pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) / 1024;
 }
 
 // Reads a growing log from where it last stopped (reading all of it each time would make a
