@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/session.h"
+#include "live/session.h"
 
 namespace tamarin {
 

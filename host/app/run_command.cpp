@@ -17,8 +17,8 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "app/live_workspace.h"
-#include "app/orbit_camera.h"
+#include "live/live_workspace.h"
+#include "window/orbit_camera.h"
 #include "app/stop_signal.h"
 #include "core/atomic_file.h"
 #include "core/watchdog.h"

@@ -12,7 +12,7 @@
 #include <algorithm>
 
 #include "app/commands.h"
-#include "app/live_workspace.h"
+#include "live/live_workspace.h"
 #include "app/stop_signal.h"
 #include "core/file_access.h"
 #include "core/process_memory.h"

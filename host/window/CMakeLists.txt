@@ -19,10 +19,10 @@ target_include_directories(tamarin_imgui_backends PUBLIC /usr/include/imgui/back
 target_link_libraries(tamarin_imgui_backends PUBLIC PkgConfig::IMGUI PRIVATE PkgConfig::EPOXY glfw)
 set_target_properties(tamarin_imgui_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# What the panel decides without ImGui or GL (widget choice, tweaks): tested as `unit`.
+# What the panel decides without ImGui or GL (widget choice, tweaks, the orbit camera): tested as `unit`.
 tamarin_add_module(window_model
   SOURCES widget_choice.cpp tweak_set.cpp editor_command.cpp playback_clock.cpp manifest_saver.cpp material_fields.cpp
-          light_fields.cpp
+          light_fields.cpp orbit_camera.cpp
   PUBLIC_LIBS tamarin::workspace tamarin::plugin)
 
 tamarin_add_module(window

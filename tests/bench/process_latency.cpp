@@ -36,7 +36,7 @@
 #include <sstream>
 #include <thread>
 
-#include "app/live_workspace.h"
+#include "live/live_workspace.h"
 #include "image/png_codec.h"
 
 // Last: Xlib's macros (Status, None, Bool …) would rename Tamarin's names.

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "app/live_workspace.h"
+#include "live/live_workspace.h"
 #include "process_latency.h"
 
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@ set(window_plugin_dir ${CMAKE_BINARY_DIR}/test_plugins/window)
 tamarin_add_plugin(test_plugin_slow_build SOURCES plugins/slow_build.c OUTPUT_DIR ${window_plugin_dir})
 set_target_properties(test_plugin_slow_build PROPERTIES OUTPUT_NAME slow_build)
 
-tamarin_add_test(orbit_camera_test SOURCES orbit_camera_test.cpp LIBS tamarin::live LABEL unit)
+tamarin_add_test(orbit_camera_test SOURCES orbit_camera_test.cpp LIBS tamarin::window_model tamarin::scene LABEL unit)
 tamarin_add_test(window_model_test SOURCES window_model_test.cpp LIBS tamarin::window_model PkgConfig::EPOXY LABEL unit)
 tamarin_add_test(window_test SOURCES window_test.cpp LIBS tamarin::image LABEL gl)
 target_compile_definitions(window_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "app/orbit_camera.h"
+#include "window/orbit_camera.h"
 #include "scene/frame_matrices.h"
 
 namespace tamarin {

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "app/session.h"
+#include "live/session.h"
 #include "reload/file_watcher.h"
 #include "reload/shadow_dir.h"
 

@@ -1,4 +1,4 @@
-#include "app/session.h"
+#include "live/session.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "app/live_workspace.h"
+#include "live/live_workspace.h"
 
 #include "core/file_access.h"  // is_within
 #include "core/watchdog.h"
