@@ -40,4 +40,24 @@ int bench_command(const BenchCommandOptions& options) {
     return k_exit_ok;
 }
 
+// The command's row (main.cpp): its flags, bound to the options run_bench_command() reads.
+namespace {
+BenchCommandOptions g_bench;
+std::string g_bench_size;
+}  // namespace
+
+void add_bench_options(CLI::App& command) {
+    command.add_option("workspaces", g_bench.workspaces, "Workspaces to measure (default: workspaces/gallery)");
+    command.add_flag("--quick", g_bench.quick, "Fewer knob values, frames and pixels (well under a minute)");
+    command.add_option("--out,-o", g_bench.out, "Report folder (default out/bench)");
+    add_size_option(command, g_bench_size, "Frame size WxH (default 256x256, 128x128 with --quick)");
+    command.add_option("--frames", g_bench.frames, "Timed frames per configuration")->check(CLI::Range(1, 10000));
+    add_plugin_path_option(command, g_bench.plugin_dirs);
+}
+
+int run_bench_command() {
+    if (!parse_size(g_bench_size, g_bench.width, g_bench.height)) return k_exit_error;
+    return bench_command(g_bench);
+}
+
 }  // namespace tamarin

@@ -1,4 +1,6 @@
-// The tamarin subcommands. Each returns the process exit code (see session.h).
+// The tamarin subcommands. Each returns the process exit code (see session.h). Each command's
+// file also holds its row of main.cpp's table: add_*_options (its flags) and run_* (which checks
+// what CLI11 cannot, e.g. --size, and runs it).
 #pragma once
 
 #include <filesystem>
@@ -6,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/command.h"
 #include "live/session.h"
 
 namespace tamarin {
@@ -22,6 +25,8 @@ struct ReplayOptions {
 };
 
 int replay_command(const ReplayOptions& options);
+void add_replay_options(CLI::App& command);
+int run_replay();
 
 struct ImportOptions {
     std::filesystem::path project;                // .rfx or .gdp
@@ -31,6 +36,8 @@ struct ImportOptions {
 };
 
 int import_command(const ImportOptions& options);
+void add_import_options(CLI::App& command);
+int run_import();
 
 struct RunOptions {
     SessionOptions session;
@@ -40,6 +47,8 @@ struct RunOptions {
 };
 
 int run_command(const RunOptions& options);
+void add_run_options(CLI::App& command);
+int run_run();
 
 struct WatchOptions {
     SessionOptions session;
@@ -50,6 +59,8 @@ struct WatchOptions {
 };
 
 int watch_command(const WatchOptions& options);
+void add_watch_options(CLI::App& command);
+int run_watch();
 
 // out/<technique>/frame_NNNN.png (or .exr): where watch writes a technique's frame, as replay does.
 std::filesystem::path frame_file(const std::filesystem::path& out, const std::string& technique,
@@ -66,6 +77,8 @@ struct BenchCommandOptions {
 };
 
 int bench_command(const BenchCommandOptions& options);
+void add_bench_options(CLI::App& command);
+int run_bench_command();
 
 struct PluginsOptions {
     std::vector<std::filesystem::path> plugin_dirs;  // searched before the default path
@@ -75,6 +88,10 @@ struct PluginsOptions {
 
 // Lists the plugins on the path; exit 2 when one fails to load or describe itself.
 int plugins_command(const PluginsOptions& options);
+void add_plugins_options(CLI::App& command);
+int run_plugins();
+void add_describe_options(CLI::App& command);
+int run_describe();
 
 struct NewPluginOptions {
     std::string name;           // [a-z][a-z0-9_]*
@@ -83,5 +100,7 @@ struct NewPluginOptions {
 
 // Writes a complete plugin folder (C source, shaders, CMakeLists.txt, a workspace, a README).
 int new_plugin_command(const NewPluginOptions& options);
+void add_new_plugin_options(CLI::App& command);
+int run_new_plugin();
 
 }  // namespace tamarin

@@ -28,4 +28,22 @@ int import_command(const ImportOptions& options) {
     return k_exit_ok;
 }
 
+// The command's row (main.cpp): its flags, bound to the options run_import() reads.
+namespace {
+ImportOptions g_import;
+std::string g_import_media;
+}  // namespace
+
+void add_import_options(CLI::App& command) {
+    command.add_option("project", g_import.project, "The .rfx or .gdp file")->required();
+    command.add_option("--out", g_import.out, "Workspace folder to create (default ./NAME)");
+    command.add_option("--media", g_import_media, "RenderMonkey's Examples/Media folder, for its models and textures");
+    command.add_flag("--replace", g_import.replace, "Replace the --out folder if it exists");
+}
+
+int run_import() {
+    if (!g_import_media.empty()) g_import.media = g_import_media;
+    return import_command(g_import);
+}
+
 }  // namespace tamarin

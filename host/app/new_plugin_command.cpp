@@ -288,4 +288,16 @@ int new_plugin_command(const NewPluginOptions& options) {
     return k_exit_ok;
 }
 
+// The command's row (main.cpp): its flags, bound to the options run_new_plugin() reads.
+namespace {
+NewPluginOptions g_new_plugin;
+}  // namespace
+
+void add_new_plugin_options(CLI::App& command) {
+    command.add_option("name", g_new_plugin.name, "Plugin name, [a-z][a-z0-9_]*")->required();
+    command.add_option("dir", g_new_plugin.dir, "Folder to create (default ./NAME)");
+}
+
+int run_new_plugin() { return new_plugin_command(g_new_plugin); }
+
 }  // namespace tamarin

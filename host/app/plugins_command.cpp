@@ -166,4 +166,26 @@ int plugins_command(const PluginsOptions& options) {
     return status;
 }
 
+// The rows of `plugins` and `describe` (main.cpp): their flags, bound to the options run_*() read.
+namespace {
+PluginsOptions g_plugins;
+PluginsOptions g_describe;
+}  // namespace
+
+void add_plugins_options(CLI::App& command) {
+    add_plugin_path_option(command, g_plugins.plugin_dirs);
+    command.add_flag("--verbose,-v", g_plugins.verbose,
+                     "Also print each plugin's path, passes, uniforms, textures and reference shading");
+}
+
+int run_plugins() { return plugins_command(g_plugins); }
+
+void add_describe_options(CLI::App& command) {
+    command.add_option("plugin", g_describe.only, "Plugin name")->required();
+    add_plugin_path_option(command, g_describe.plugin_dirs);
+    g_describe.verbose = true;
+}
+
+int run_describe() { return plugins_command(g_describe); }
+
 }  // namespace tamarin

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/commands.h"
 #include "app/compare_report.h"
@@ -250,6 +251,41 @@ int replay_command(const ReplayOptions& options) {
         return k_exit_error;
     if (report.count(FrameOutcome::mismatch) + report.count(FrameOutcome::missing_golden) > 0) return k_exit_mismatch;
     return k_exit_ok;
+}
+
+// The command's row (main.cpp): its flags, bound to the options run_replay() reads.
+namespace {
+ReplayOptions g_replay;
+std::string g_replay_size;
+}  // namespace
+
+void add_replay_options(CLI::App& command) {
+    ReplayOptions& replay = g_replay;
+    add_session_options(command, replay.session, g_replay_size);
+    command.add_option("--out,-o", replay.out, "Output folder (default out/<workspace>)");
+    command.add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")->check(CLI::Range(1, 100000));
+    command.add_option("--png-compression", replay.png_compression,
+                       "PNG compression level 0..9, fastest to smallest as zlib's (overrides [replay] png_compression; default 1, the fastest)")
+        ->check(CLI::Range(0, 9));
+    command.add_option("--compare", replay.compare, "Folder of golden images to compare with");
+    command.add_option("--tolerance", replay.tolerance, "Largest per-channel difference allowed, in [0, 1] (default 1.5/255)")
+        ->check(CLI::Validator(
+            [](const std::string& text) -> std::string {
+                // CLI::Range lets NaN through (every comparison with it is false).
+                const double value = std::strtod(text.c_str(), nullptr);
+                return std::isfinite(value) && value >= 0 && value <= 1 ? "" : "expected a number in [0, 1]";
+            },
+            "in [0, 1]"));
+    command.add_option("--report", replay.reports,
+                       "Write the comparison as JSON (FILE.json) or JUnit XML (FILE.xml); repeatable");
+    auto* update_goldens = command.add_option("--update-goldens", replay.update_goldens,
+                                              "Write the rendered frames into this folder as the goldens");
+    update_goldens->excludes(command.get_option("--compare"));
+}
+
+int run_replay() {
+    if (!parse_size(g_replay_size, g_replay.session.width, g_replay.session.height)) return k_exit_error;
+    return replay_command(g_replay);
 }
 
 }  // namespace tamarin

@@ -604,4 +604,24 @@ int run_command(const RunOptions& options) {
     return k_exit_ok;
 }
 
+// The command's row (main.cpp): its flags, bound to the options run_run() reads.
+namespace {
+RunOptions g_run;
+std::string g_run_size;
+}  // namespace
+
+void add_run_options(CLI::App& command) {
+    add_session_options(command, g_run.session, g_run_size);
+    command.add_option("--screenshots", g_run.screenshot_dir, "Folder for screenshots (key S)");
+    command.add_option("--fps", g_run.fps, "Most frames per second an animated shader is drawn at (default: the display's rate)")
+        ->check(CLI::Range(1.0, 1000.0));
+    command.add_flag("--screenshot-and-exit", g_run.screenshot_and_exit,
+                     "Save the first frame and the window's pixels to the screenshot folder, then quit");
+}
+
+int run_run() {
+    if (!parse_size(g_run_size, g_run.session.width, g_run.session.height)) return k_exit_error;
+    return run_command(g_run);
+}
+
 }  // namespace tamarin

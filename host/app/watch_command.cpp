@@ -175,4 +175,27 @@ int watch_command(const WatchOptions& options) {
     return k_exit_ok;
 }
 
+// The command's row (main.cpp): its flags, bound to the options run_watch() reads.
+namespace {
+WatchOptions g_watch;
+std::string g_watch_size;
+}  // namespace
+
+void add_watch_options(CLI::App& command) {
+    add_session_options(command, g_watch.session, g_watch_size);
+    command.add_option("--out,-o", g_watch.out, "Output folder (default out/<workspace>)");
+    command.add_option("--exit-after", g_watch.exit_after, "Quit after this many change sets (default: at SIGINT or SIGTERM)")
+        ->check(CLI::Range(0, 1000000));
+    command.add_option("--settle", g_watch.settle_ms, "Milliseconds of quiet that end a burst of file events (default 5)")
+        ->check(CLI::Range(0, 10000));
+    command.add_option("--stats", g_watch.stats_every,
+                       "Print resident memory, heap, open files and live GL objects at start and every N change sets")
+        ->check(CLI::Range(1, 1000000));
+}
+
+int run_watch() {
+    if (!parse_size(g_watch_size, g_watch.session.width, g_watch.session.height)) return k_exit_error;
+    return watch_command(g_watch);
+}
+
 }  // namespace tamarin
