@@ -114,39 +114,42 @@ int watch_command(const WatchOptions& options) {
     if (!live) return k_exit_error;
 
     Image frame;  // reused by every write
-    // Renders and writes the techniques an update built. A provisional update (see
-    // LiveWorkspace::process_early) settles after the first render, which hides the settle
-    // window, and before anything is written: a burst that went on is drawn as it ended.
-    const auto write = [&](LiveUpdate update) {
-        for (;;) {
-            std::vector<std::size_t> techniques = update.rebuilt;
-            if (update.reloaded) {
-                techniques.clear();
-                for (std::size_t i = 0; live->ready() && i < live->renderer().technique_count(); ++i)
-                    techniques.push_back(i);
-            }
-            const bool first = !techniques.empty() && render_frame(*live, techniques.front(), frame);
-            if (auto later = live->settle()) {
-                update = *later;
-                continue;
-            }
-            if (first) save_frame(*live, out, techniques.front(), frame);
-            for (std::size_t k = 1; k < techniques.size(); ++k)
-                if (render_frame(*live, techniques[k], frame)) save_frame(*live, out, techniques[k], frame);
-            if (update.reloaded) {
-                const std::string missing = live->missing_list();
-                if (!missing.empty()) std::fprintf(stderr, "tamarin: not drawn until they build: %s\n", missing.c_str());
-            }
-            return;
+    // The techniques an update built: every one after a reload, else those rebuilt.
+    const auto built = [&](const LiveUpdate& update) {
+        std::vector<std::size_t> techniques = update.rebuilt;
+        if (update.reloaded) {
+            techniques.clear();
+            for (std::size_t i = 0; live->ready() && i < live->renderer().technique_count(); ++i)
+                techniques.push_back(i);
+        }
+        return techniques;
+    };
+    // What update() draws while the burst settles: the first technique it built, rendered but
+    // not yet written (a burst that went on is drawn as it ended, and only that is written).
+    bool first_rendered = false;
+    const auto draw = [&](const LiveUpdate& update) {
+        const std::vector<std::size_t> techniques = built(update);
+        first_rendered = !techniques.empty() && render_frame(*live, techniques.front(), frame);
+    };
+    // Writes the techniques the published update built: the first as drawn, the rest now.
+    const auto write = [&](const LiveUpdate& update) {
+        const std::vector<std::size_t> techniques = built(update);
+        if (first_rendered) save_frame(*live, out, techniques.front(), frame);
+        for (std::size_t k = 1; k < techniques.size(); ++k)
+            if (render_frame(*live, techniques[k], frame)) save_frame(*live, out, techniques[k], frame);
+        if (update.reloaded) {
+            const std::string missing = live->missing_list();
+            if (!missing.empty()) std::fprintf(stderr, "tamarin: not drawn until they build: %s\n", missing.c_str());
         }
     };
-    const auto write_all = [&] {
+    if (live->ready()) {
         LiveUpdate all;
         all.handled = all.reloaded = true;
+        draw(all);
         write(all);
-    };
-    if (live->ready()) write_all();
-    else std::fprintf(stderr, "tamarin: the workspace does not build yet; waiting for a change\n");
+    } else {
+        std::fprintf(stderr, "tamarin: the workspace does not build yet; waiting for a change\n");
+    }
     if (options.stats_every > 0) print_stats(0);
     std::string folders;
     for (const auto& folder : live->watched_folders())
@@ -165,7 +168,7 @@ int watch_command(const WatchOptions& options) {
             return k_exit_error;
         }
         if (stop_requested()) break;
-        const LiveUpdate update = live->process_early();
+        const LiveUpdate update = live->update(draw);
         if (!update.handled) continue;
         write(update);
         ++handled;

@@ -168,69 +168,49 @@ std::optional<std::chrono::milliseconds> LiveWorkspace::wake_interval() const {
     return std::nullopt;
 }
 
-LiveUpdate LiveWorkspace::process() {
-    LiveUpdate update = process_early();
-    if (auto later = settle()) return *later;
-    return update;
-}
-
-// The settle window exists for bursts (a save-all, a checkout, an editor's several steps), but
-// the lone save is the common case, and waiting out its window before the rebuild would add the
-// whole window to every reload. So the rebuild starts at the first event and the window runs
-// beside it and the caller's draw (tens of milliseconds on llvmpipe, more than the 5 ms window):
-// what the caller publishes still reflects every event up to the end of the quiet, as if it
-// had waited first.
-LiveUpdate LiveWorkspace::process_early() {
-    if (auto later = settle()) return *later;  // the last provisional update was never settled
+LiveUpdate LiveWorkspace::update(const std::function<void(const LiveUpdate&)>& draw) {
     std::vector<fs::path> changes = take_queued();
     if (changes.empty()) return {};
     m_burst_start = m_last_event = Clock::now();
     if (!may_apply_early(changes)) {
         for (auto& file : wait_quiet()) changes.push_back(std::move(file));
-        return apply(changes);
-    }
-    m_held.clear();
-    m_holding = true;
-    LiveUpdate update = apply(changes);
-    m_holding = false;
-    if (!update.handled) {
-        for (const auto& [d, is_note] : m_held) print(d, is_note);
-        m_held.clear();
+        LiveUpdate update = apply(changes);
+        if (update.handled && draw) draw(update);
         return update;
     }
-    m_provisional = true;
-    m_early_changes = std::move(changes);
-    m_early_update = update;
-    m_early_attempted = m_attempted;
-    m_early_event_reads = m_event_reads;
-    return update;
-}
 
-std::optional<LiveUpdate> LiveWorkspace::settle() {
-    if (!m_provisional) return std::nullopt;
-    m_provisional = false;
+    m_held.clear();
+    m_holding = true;
+    const LiveUpdate early = apply(changes);
+    m_holding = false;
+    if (!early.handled) {
+        release_held();
+        return early;
+    }
+    const std::set<std::size_t> early_attempted = m_attempted;
+    const std::uint64_t early_event_reads = m_event_reads;
+    if (draw) draw(early);
     const std::vector<fs::path> more = wait_quiet();
     // Any event counts, not only changed bytes: a file the early build read half-written and
     // that then got its old bytes back is no change to the watcher, but the build saw neither.
-    if (more.empty() && m_event_reads == m_early_event_reads) {
-        for (const auto& [d, is_note] : m_held) print(d, is_note);
-        m_held.clear();
-        return std::nullopt;
+    if (more.empty() && m_event_reads == early_event_reads) {
+        release_held();
+        return early;
     }
-    // The burst went on: its provisional build (and what it said) is superseded. Applying the
-    // whole burst again, with every technique the first round tried, leaves the state that one
-    // round after the quiet would have left (a technique the first round built and the burst
-    // then broke keeps that build: it was the newest good one).
+    // The burst went on: the early build (and what it said) is superseded. Applying the whole
+    // burst again, with every technique the first round tried, leaves the state that one round
+    // after the quiet would have left (a technique the first round built and the burst then
+    // broke keeps that build: it was the newest good one).
     m_held.clear();
-    std::vector<fs::path> all = std::move(m_early_changes);
-    all.insert(all.end(), more.begin(), more.end());
-    LiveUpdate update = apply(all, m_early_attempted);
+    changes.insert(changes.end(), more.begin(), more.end());
+    LiveUpdate update = apply(changes, early_attempted);
     update.handled = true;
     if (!update.reloaded) {
         std::set<std::size_t> rebuilt(update.rebuilt.begin(), update.rebuilt.end());
-        rebuilt.insert(m_early_update.rebuilt.begin(), m_early_update.rebuilt.end());
+        rebuilt.insert(early.rebuilt.begin(), early.rebuilt.end());
         update.rebuilt.assign(rebuilt.begin(), rebuilt.end());
     }
+    if (draw) draw(update);
     return update;
 }
 
@@ -288,7 +268,6 @@ bool LiveWorkspace::may_apply_early(const std::vector<fs::path>& changes) const 
 }
 
 LiveUpdate LiveWorkspace::reload_all() {
-    (void)settle();  // a key press between a provisional update and its settling
     LiveUpdate update;
     update.handled = true;
     const Reload reload = reload_workspace(true);
@@ -601,6 +580,11 @@ void LiveWorkspace::print(const Diagnostic& d, bool is_note) {
     }
     if (m_options.on_diagnostic) m_options.on_diagnostic(d);
     print_diagnostic(d);
+}
+
+void LiveWorkspace::release_held() {
+    for (const auto& [d, is_note] : m_held) print(d, is_note);
+    m_held.clear();
 }
 
 void LiveWorkspace::report_all(const Diagnostics& diagnostics) {

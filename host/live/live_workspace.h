@@ -62,7 +62,9 @@ public:
 
     bool ready() const { return m_renderer != nullptr; }
     WorkspaceRenderer& renderer() { return *m_renderer; }
+    const WorkspaceRenderer& renderer() const { return *m_renderer; }
     GlBackend& backend() { return *m_backend; }
+    const GlBackend& backend() const { return *m_backend; }
     PluginRegistry& plugins() { return *m_plugins; }
     const ShaderLibrary& library() const { return m_library; }
     const std::filesystem::path& root() const { return m_root; }
@@ -71,25 +73,23 @@ public:
     // Readable when a change may be queued: wait on these (poll, or a thread for the window).
     std::vector<int> fds() const;
     // Set while a watched folder itself is gone: nothing wakes the fds when it returns, so call
-    // process() at least this often.
+    // update() at least this often.
     std::optional<std::chrono::milliseconds> wake_interval() const;
 
-    // Reads what the watchers have queued (at once when nothing is), lets the burst settle and
-    // applies it: process_early() then settle().
-    LiveUpdate process();
-    // The same without waiting first: a change set of shader or texture files (the manifest,
-    // plugins and models still settle first) is applied at once, and the burst's settle window
-    // runs while the caller draws the result. Until settle() the update is provisional(): its
-    // diagnostics are held, and the caller publishes nothing (no image written, no frame
-    // presented). The sum is what process() gives, as soon as the work allows.
-    LiveUpdate process_early();
-    bool provisional() const { return m_provisional; }
-    // Waits until the watchers have been quiet for the settle window since the provisional
-    // update's last event (no wait once the caller's drawing took that long). nullopt: no event
-    // came, the provisional update stands and its held diagnostics are printed now. Otherwise
-    // the burst went on: the whole of it is applied again (what the provisional update rebuilt
-    // included) and that update replaces the provisional one; draw it instead.
-    std::optional<LiveUpdate> settle();
+    // Reads what the watchers have queued (at once when nothing is) and applies it once the
+    // burst has settled; `draw` (may be empty) is called with each update the caller could
+    // show, and the one returned is the one to publish (write, present), which `draw` saw last.
+    //
+    // The settle window exists for bursts (a save-all, a checkout, an editor's several steps),
+    // but the lone save is the common case, and waiting out its window before the rebuild would
+    // add the whole window to every reload. So a change set of shader or texture files of a
+    // built workspace is applied at once, and the settle window runs while `draw` renders the
+    // result (tens of milliseconds on llvmpipe, more than the 5 ms window), its diagnostics
+    // held. A quiet window then prints them; a burst that went on is applied again as a whole
+    // (with every technique the first round tried), drawn again, and replaces it. The manifest,
+    // plugins and models settle first. What the caller publishes reflects every event up to the
+    // end of the quiet, as if it had waited first.
+    LiveUpdate update(const std::function<void(const LiveUpdate&)>& draw = {});
     // Key R: every plugin from a fresh shadow copy, the workspace, every texture. On failure the
     // old state stays.
     LiveUpdate reload_all();
@@ -118,8 +118,8 @@ private:
         bool adopted = false;   // a new renderer replaced the old one (or the lack of one)
         bool complete = false;  // and it has every technique
     };
-    // `also`: techniques rebuilt whatever the changes (those a superseded provisional update
-    // built). Every technique it tried to build is left in m_attempted.
+    // `also`: techniques rebuilt whatever the changes (those a superseded early update built).
+    // Every technique it tried to build is left in m_attempted.
     LiveUpdate apply(const std::vector<std::filesystem::path>& changes, const std::set<std::size_t>& also = {});
     // What the watchers have queued now, without waiting; notes when events came.
     std::vector<std::filesystem::path> take_queued();
@@ -130,6 +130,7 @@ private:
     // files of a built workspace, whose rebuilds are redone from the files when the burst goes on.
     bool may_apply_early(const std::vector<std::filesystem::path>& changes) const;
     void print(const Diagnostic& d, bool is_note);
+    void release_held();
     Reload reload_workspace(bool fresh_plugins);
     // Whether a renderer missing some techniques may replace the current one.
     bool may_adopt_partial(const WorkspaceRenderer& partial) const;
@@ -169,16 +170,14 @@ private:
     std::map<std::size_t, std::string> m_technique_errors;  // techniques stuck on an old build
     std::string m_first_error;                  // the first error report() saw since cleared
     std::vector<Diagnostic>* m_capture = nullptr;  // when set, report() keeps instead of printing
-    // A provisional update's state: its changes, what it built, and its diagnostics held.
-    bool m_provisional = false;
+    // An early update's diagnostics, held until its burst has settled (with whether each is a note).
     bool m_holding = false;
-    std::vector<std::pair<Diagnostic, bool>> m_held;  // (diagnostic, is a note)
-    std::vector<std::filesystem::path> m_early_changes;
-    LiveUpdate m_early_update;
-    std::set<std::size_t> m_early_attempted;
+    std::vector<std::pair<Diagnostic, bool>> m_held;
+    // The settle window: what apply() tried, when the burst began, its last event, and the
+    // reads that found events.
     std::set<std::size_t> m_attempted;
     std::chrono::steady_clock::time_point m_burst_start, m_last_event;
-    std::uint64_t m_event_reads = 0, m_early_event_reads = 0;  // reads that found events
+    std::uint64_t m_event_reads = 0;
     std::size_t m_builds = 0;
 };
 

@@ -25,7 +25,8 @@ tamarin_add_module(window_model
           light_fields.cpp orbit_camera.cpp
   PUBLIC_LIBS tamarin::workspace tamarin::plugin)
 
+# The controller (window_app) joins the models, the views and the live workspace.
 tamarin_add_module(window
-  SOURCES dear_imgui.cpp artist_panel.cpp viewport.cpp
-  PUBLIC_LIBS tamarin::window_model tamarin::render tamarin::platform
-  PRIVATE_LIBS tamarin_imgui_backends PkgConfig::EPOXY glfw)
+  SOURCES dear_imgui.cpp artist_panel.cpp viewport.cpp watch_waker.cpp window_app.cpp
+  PUBLIC_LIBS tamarin::window_model tamarin::live tamarin::render tamarin::platform
+  PRIVATE_LIBS tamarin_imgui_backends PkgConfig::EPOXY glfw Threads::Threads)

@@ -84,7 +84,7 @@ bool wait_for_rebuild(LiveWorkspace& live, std::size_t i) {
     for (int fd : live.fds()) fds.push_back({fd, POLLIN, 0});
     for (int rounds = 0; rounds < 1000; ++rounds) {
         if (::poll(fds.data(), fds.size(), 10000) <= 0) return false;
-        const LiveUpdate update = live.process();
+        const LiveUpdate update = live.update();
         if (update.failed) return false;
         if (update.reloaded || std::count(update.rebuilt.begin(), update.rebuilt.end(), i)) return true;
     }

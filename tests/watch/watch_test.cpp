@@ -92,8 +92,8 @@ TEST_F(Watch, ABurstOfSavesEndsInTheLastContent) {
     EXPECT_EQ(centre_colour(image("a")), k_green);
 }
 
-// A save is built at its first event, before its burst has settled (LiveWorkspace::
-// process_early); what that build says is held until the burst is over, and dropped when the
+// A save is built at its first event, before its burst has settled (LiveWorkspace::update);
+// what that build says is held until the burst is over, and dropped when the
 // burst went on. With a settle window of 3 s, the second step below lands inside it.
 TEST_F(Watch, ABrokenSaveFixedWithinTheSettleWindowSaysNothing) {
     workspace(technique("a", "a.frag"));

@@ -1,0 +1,534 @@
+// [SECTION] Opening
+// [SECTION] Input events
+// [SECTION] Panel events
+// [SECTION] Reload events
+// [SECTION] Frames
+#include "window/window_app.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/atomic_file.h"
+#include "window/editor_command.h"
+#include "window/material_fields.h"
+
+namespace tamarin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Frames per second when neither --fps nor the display says (Xvfb reports no rate).
+constexpr double k_fallback_refresh_rate = 60.0;
+// Frames drawn after the last input: ImGui settles hover and release states over a few.
+constexpr int k_frames_after_input = 3;
+// The console keeps the diagnostics of the newest change set, at most this many.
+constexpr std::size_t k_console_lines = 200;
+
+bool same_camera(const CameraDesc& a, const CameraDesc& b) {
+    return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y_degrees == b.fov_y_degrees &&
+           a.near_plane == b.near_plane && a.far_plane == b.far_plane;
+}
+
+bool save(const Image& image, const fs::path& file) {
+    if (auto saved = save_image(image, file); !saved) {
+        print_diagnostic(saved.error());
+        return false;
+    }
+    std::printf("%s\n", file.string().c_str());
+    return true;
+}
+
+// First line of an error, for the title bar.
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// The newest write among a technique's files and the manifest: when the save happened.
+std::optional<fs::file_time_type> newest_write(const TechniqueRenderer& technique, const fs::path& manifest) {
+    std::optional<fs::file_time_type> newest;
+    std::vector<fs::path> files = technique.plan().dependencies();
+    files.push_back(manifest);
+    for (const auto& file : files) {
+        std::error_code ec;
+        const auto t = fs::last_write_time(file, ec);
+        if (!ec && (!newest || t > *newest)) newest = t;
+    }
+    return newest;
+}
+
+void set_material(TechniqueRenderer& technique, const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
+    MaterialDesc material = technique.material();
+    for (const auto& [field, value] : fields) set_material_field(material, field, value);
+    technique.set_material(material);
+}
+
+}  // namespace
+
+// [SECTION] Opening
+
+WindowApp::WindowApp(WindowAppOptions options) : m_options(std::move(options)) {}
+
+std::unique_ptr<WindowApp> WindowApp::open(WindowAppOptions options) {
+    std::unique_ptr<WindowApp> app(new WindowApp(std::move(options)));
+    WindowApp* self = app.get();
+    LiveOptions live_options;
+    live_options.session = app->m_options.session;
+    live_options.session.window = true;
+    live_options.ignore.push_back(app->m_options.screenshots);
+    live_options.on_diagnostic = [self](const Diagnostic& d) { self->on_diagnostic(d); };
+    app->m_build_start = Clock::now();
+    live_options.before_first_build = [self](GlBackend& backend) { self->before_first_build(backend); };
+    app->m_live = LiveWorkspace::open(std::move(live_options));
+    if (!app->m_live || !app->m_ui) return nullptr;
+    LiveWorkspace& live = *app->m_live;
+    if (app->m_options.screenshot_and_exit && (!live.ready() || !live.missing_techniques().empty())) return nullptr;
+
+    app->m_viewport.emplace();
+    app->m_saver.emplace(live.root() / "workspace.toml");
+    if (live.ready()) app->m_saver->adopt(live.renderer().workspace().manifest_text);
+    else if (auto read = app->m_saver->snapshot(); !read) print_diagnostic(read.error());
+    app->m_stats.gpu_timer_meaningful = app->m_viewport->gpu_timer_meaningful();
+    app->m_stats.build_ms = std::chrono::duration<double, std::milli>(Clock::now() - app->m_build_start).count();
+    app->m_start = Clock::now();
+    app->adopt_renderer();
+
+    GlBackend& window = live.backend();
+    window.set_callbacks({[self](Key key) { self->on_key(key); }, [self] { self->on_refresh(); },
+                          [self] { self->on_input(); }});
+    window.set_pointer_callbacks({[self](double dx, double dy) { self->on_drag(dx, dy); },
+                                  [self](double steps) { self->on_scroll(steps); }});
+    // Frame pacing: present() waits for vsync where the driver does it; where it returns at once
+    // (llvmpipe, Xvfb) this cap is what keeps the loop from drawing frames the display never shows.
+    app->m_fps = app->m_options.fps > 0.0        ? app->m_options.fps
+                 : window.refresh_rate() > 0.0 ? window.refresh_rate()
+                                               : k_fallback_refresh_rate;
+    app->m_frame_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / app->m_fps));
+    app->m_next_frame = Clock::now();
+    app->show_technique();
+    return app;
+}
+
+WindowApp::~WindowApp() {
+    // The UI's and the viewport's GL objects go while the window's context is current, before
+    // the window itself (which the live workspace owns).
+    if (m_live && (m_ui || m_viewport)) m_live->backend().make_current();
+    m_frame_stage.reset();
+    m_viewport.reset();
+    m_ui.reset();
+}
+
+void WindowApp::before_first_build(GlBackend& backend) {
+    auto ui = DearImGui::attach(backend);
+    if (!ui) {
+        print_diagnostic(ui.error());
+        return;
+    }
+    m_ui = std::move(*ui);
+    int w = 0, h = 0;
+    backend.framebuffer_size(w, h);
+    // Two frames: ImGui sizes an auto-resized window on its first frame and shows it on the next.
+    std::string status_line;
+    for (int frame = 0; frame < 2; ++frame) {
+        m_ui->begin_frame();
+        status_line = ArtistPanel::draw_status("building " + m_options.session.workspace.filename().string() + " ...");
+        clear_window(w, h);
+        m_ui->render();
+        backend.present();
+    }
+    if (!m_options.layout_file.empty())
+        [[maybe_unused]] auto written = write_file_atomically(m_options.layout_file, status_line + "\n");
+    m_build_start = Clock::now();  // the build alone, not the window's opening
+}
+
+void WindowApp::on_diagnostic(const Diagnostic& d) {
+    if (m_console_fresh) m_console.clear(), m_console_fresh = false;
+    if (m_console.size() < k_console_lines) m_console.push_back(d);
+    m_console_changed = true;
+}
+
+std::string WindowApp::current_name() const {
+    return m_live->ready() ? m_live->renderer().technique(m_current).name() : std::string();
+}
+
+void WindowApp::show_technique() const {
+    if (!m_live->ready()) return;
+    const std::string missing = m_live->missing_list();
+    std::fprintf(stderr, "tamarin: technique %s (%zu of %zu)%s%s\n", current_name().c_str(), m_current + 1,
+                 m_live->renderer().technique_count(), missing.empty() ? "" : "; not drawn until they build: ",
+                 missing.c_str());
+}
+
+// [SECTION] Input events
+
+void WindowApp::on_key(Key key) {
+    // Typing into a field of the panel is not a command.
+    if (m_ui->wants_keyboard()) return;
+    const std::size_t n = m_live->ready() ? m_live->renderer().technique_count() : 1;
+    if (key == Key::escape) m_quit = true;
+    if (key == Key::right || key == Key::space) m_current = (m_current + 1) % n;
+    if (key == Key::left) m_current = (m_current + n - 1) % n;
+    if (key == Key::right || key == Key::space || key == Key::left) show_technique();
+    if (key == Key::s) m_screenshot = true;
+    if (key == Key::r) m_reload = true;
+    ++m_scene_generation;
+    m_dirty = true;
+}
+
+void WindowApp::on_input() {
+    m_input_frames = k_frames_after_input;
+    m_dirty = true;
+}
+
+void WindowApp::on_drag(double dx, double dy) {
+    if (m_ui->wants_mouse()) return;  // a slider, not the camera
+    m_camera.drag(dx, dy);
+    move_camera();
+}
+
+void WindowApp::on_scroll(double steps) {
+    if (m_ui->wants_mouse()) return;  // scrolling the panel
+    m_camera.zoom(steps);
+    move_camera();
+}
+
+void WindowApp::move_camera() {
+    if (m_live->ready()) m_live->renderer().set_camera(m_camera.desc());
+    ++m_scene_generation;
+    m_dirty = true;
+}
+
+// [SECTION] Panel events
+
+void WindowApp::on_panel(const PanelActions& actions) {
+    if (actions.pick || !actions.changed.empty() || !actions.material_changed.empty() || !actions.light_changed.empty() ||
+        actions.save || actions.overwrite || actions.revert || actions.toggle_pause || actions.step || actions.scrub)
+        ++m_scene_generation;
+    const bool ready = m_live->ready();
+    if (actions.pick && ready) {
+        m_current = *actions.pick;
+        show_technique();
+    }
+    if (!actions.changed.empty() && ready) {
+        TechniqueRenderer& technique = m_live->renderer().technique(m_current);
+        const auto states = technique.uniform_states();
+        for (const auto& [uniform, value] : actions.changed) {
+            std::vector<double> original;
+            for (const auto& state : states)
+                if (state.name == uniform) original = state.value;
+            // The file's value is known only before the first tweak: later states are tweaks.
+            for (const auto& [name, kept] : m_tweaks.originals_of(technique.name()))
+                if (name == uniform) original = kept;
+            m_tweaks.set(technique.name(), uniform, value, original);
+            technique.set_uniform_value(uniform, value);
+        }
+        m_save_status.clear();
+    }
+    if (!actions.material_changed.empty() && ready) {
+        TechniqueRenderer& technique = m_live->renderer().technique(m_current);
+        const auto fields = material_fields(technique.material());
+        for (const auto& [field, value] : actions.material_changed) {
+            std::vector<double> original;
+            for (const auto& [name, now] : fields)
+                if (name == field) original = now;
+            for (const auto& [name, kept] : m_tweaks.originals_of(technique.name(), TweakSet::k_material))
+                if (name == field) original = kept;
+            m_tweaks.set(technique.name(), field, value, original, TweakSet::k_material);
+        }
+        set_material(technique, actions.material_changed);
+        m_save_status.clear();
+    }
+    if (!actions.light_changed.empty() && ready) {
+        WorkspaceRenderer& renderer = m_live->renderer();
+        std::vector<LightDesc> lights = renderer.workspace().scene.lights;
+        for (const auto& change : actions.light_changed) {
+            if (change.light >= lights.size()) continue;
+            LightDesc after = lights[change.light];
+            // A value the manifest would refuse (a zero direction) is not taken.
+            if (!set_light_field(after, change.field, change.value)) continue;
+            m_light_tweaks.set(change.light, change.field, lights[change.light], after);
+            lights[change.light] = after;
+        }
+        renderer.set_lights(std::move(lights));
+        m_save_status.clear();
+    }
+    if (actions.save || actions.overwrite) {
+        const auto edits = m_tweaks.edits();
+        const bool single_light = ready && m_live->renderer().workspace().scene.single_light;
+        const auto light_edits = m_light_tweaks.edits(single_light);
+        auto saved = m_saver->save(edits, actions.overwrite, light_edits);
+        if (!saved) {
+            print_diagnostic(saved.error());
+            m_save_status = format_diagnostic(saved.error());
+        } else if (*saved == ManifestSaver::Outcome::conflict) {
+            m_save_conflict = true;
+            m_save_status.clear();
+        } else {
+            m_save_conflict = false;
+            const std::size_t count = edits.size() + light_edits.size();
+            m_save_status = "saved " + std::to_string(count) + " value" + (count == 1 ? "" : "s") + " into workspace.toml";
+            std::fprintf(stderr, "tamarin: %s\n", m_save_status.c_str());
+            m_tweaks.clear();  // the file holds them now; its reload brings the same values
+            m_light_tweaks.clear();
+        }
+    }
+    if (actions.revert && ready) {
+        WorkspaceRenderer& renderer = m_live->renderer();
+        for (std::size_t i = 0; i < renderer.technique_count(); ++i) {
+            TechniqueRenderer& technique = renderer.technique(i);
+            for (const auto& [uniform, value] : m_tweaks.originals_of(technique.name()))
+                technique.set_uniform_value(uniform, value);
+            set_material(technique, m_tweaks.originals_of(technique.name(), TweakSet::k_material));
+        }
+        std::vector<LightDesc> lights = renderer.workspace().scene.lights;
+        m_light_tweaks.revert(lights);
+        renderer.set_lights(std::move(lights));
+        m_tweaks.clear();
+        m_light_tweaks.clear();
+        // A manifest changed on disk is read again: revert means "as the file says".
+        if (m_save_conflict) m_reload = true;
+        m_save_conflict = false;
+        m_save_status = "reverted to workspace.toml";
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - m_start).count();
+    if (actions.toggle_pause) m_playback.paused() ? m_playback.resume(wall) : m_playback.pause(wall);
+    if (actions.step) m_playback.step(wall);
+    if (actions.scrub) m_playback.scrub(*actions.scrub, wall);
+    if (actions.open_in_editor) {
+        const auto argv = editor_command(*actions.open_in_editor, std::getenv("VISUAL"), std::getenv("EDITOR"));
+        if (auto started = start_editor(argv); !started) {
+            print_diagnostic(started.error());
+            m_save_status = format_diagnostic(started.error());
+        }
+    }
+}
+
+// [SECTION] Reload events
+
+void WindowApp::reapply_tweaks(TechniqueRenderer& technique) {
+    for (const auto& [uniform, value] : m_tweaks.values_of(technique.name())) technique.set_uniform_value(uniform, value);
+    set_material(technique, m_tweaks.values_of(technique.name(), TweakSet::k_material));
+}
+
+// A new renderer starts from the workspace's camera: keep the user's orbit unless the workspace
+// moved its camera.
+void WindowApp::adopt_renderer() {
+    if (!m_live->ready()) return;
+    WorkspaceRenderer& renderer = m_live->renderer();
+    m_current = std::min(m_current, renderer.technique_count() - 1);
+    const CameraDesc fresh = renderer.workspace().scene.camera;
+    if (!same_camera(fresh, m_workspace_camera)) {
+        m_workspace_camera = fresh;
+        m_camera = OrbitCamera(fresh);
+    }
+    renderer.set_camera(m_camera.desc());
+    for (std::size_t i = 0; i < renderer.technique_count(); ++i) reapply_tweaks(renderer.technique(i));
+    std::vector<LightDesc> lights = renderer.workspace().scene.lights;
+    m_light_tweaks.apply(lights);
+    renderer.set_lights(std::move(lights));
+}
+
+void WindowApp::on_update(const LiveUpdate& update, Clock::time_point started) {
+    if (!update.handled) return;
+    ++m_scene_generation;
+    if (update.changed())
+        m_stats.build_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+    if (update.reloaded) {
+        adopt_renderer();
+        m_saver->adopt(m_live->renderer().workspace().manifest_text);  // what this renderer was built from
+        std::fprintf(stderr, "tamarin: reloaded %s\n", m_live->renderer().workspace().name.c_str());
+    }
+    for (std::size_t i : update.rebuilt) {
+        reapply_tweaks(m_live->renderer().technique(i));
+        std::fprintf(stderr, "tamarin: rebuilt %s\n", m_live->renderer().technique(i).name().c_str());
+    }
+    if (update.changed() && m_live->ready())
+        m_awaited_write = newest_write(m_live->renderer().technique(m_current), m_saver->manifest());
+    m_dirty = true;  // the title shows the newest error, or none
+}
+
+// Each step the engine applies is composed at once: the settle window runs out while it draws. A
+// burst that went on replaces the step, which is then never presented; the last one is.
+void WindowApp::on_files_changed() {
+    m_console_fresh = true;
+    const auto started = Clock::now();
+    bool composed = false;
+    const LiveUpdate update = m_live->update([&](const LiveUpdate& step) {
+        // A clean change set leaves no errors in the console; what it says comes after.
+        if (m_console_fresh) m_console.clear();
+        on_update(step, started);
+        compose_frame();
+        composed = true;
+    });
+    m_console_fresh = false;
+    if (!composed) return;
+    present_frame();
+    // What settling said (its held diagnostics) came after the frame: one more frame shows it.
+    if (m_console_changed) m_input_frames = std::max(m_input_frames, 1);
+    (void)update;
+}
+
+void WindowApp::reload_all() {
+    m_console_fresh = true;
+    const auto started = Clock::now();
+    const LiveUpdate update = m_live->reload_all();
+    if (m_console_fresh) m_console.clear();
+    m_console_fresh = false;
+    on_update(update, started);
+}
+
+// [SECTION] Frames
+
+bool WindowApp::frame_due() const {
+    const bool time_dependent =
+        m_live->ready() && m_live->renderer().technique(m_current).is_time_dependent() && !m_playback.paused();
+    // A change (key, drag, rebuild) is drawn at once; time alone waits for the next frame slot.
+    return m_dirty || m_input_frames > 0 || (time_dependent && Clock::now() >= m_next_frame);
+}
+
+double WindowApp::wait_seconds() const {
+    const bool time_dependent =
+        m_live->ready() && m_live->renderer().technique(m_current).is_time_dependent() && !m_playback.paused();
+    if (time_dependent || m_animate) {
+        const double until_next = std::chrono::duration<double>(m_next_frame - Clock::now()).count();
+        return until_next > 0.0 ? until_next : 0.0;
+    }
+    return m_input_frames > 0 ? 0.0 : -1.0;
+}
+
+void WindowApp::tick() {
+    if (m_reload) {
+        m_reload = false;
+        reload_all();
+    }
+    m_animate = false;
+    if (frame_due()) draw_frame();
+}
+
+void WindowApp::draw_frame() {
+    compose_frame();
+    present_frame();
+}
+
+PanelInput WindowApp::panel_input(double now) const {
+    const LiveWorkspace& live = *m_live;
+    PanelInput input;
+    input.workspace = live.root().filename().string();
+    if (live.ready())
+        for (std::size_t i = 0; i < live.renderer().technique_count(); ++i)
+            input.techniques.push_back(live.renderer().technique(i).name());
+    // Each technique left out says its own error; the console's first error says why the
+    // workspace as a whole did not build.
+    std::string first_error;
+    for (const auto& d : m_console)
+        if (d.severity == Severity::error && first_error.empty()) first_error = format_diagnostic(d);
+    for (const auto& name : live.missing_techniques()) {
+        const std::string own = live.missing_error(name);
+        input.missing.emplace_back(name, own.empty() ? first_error : own);
+    }
+    if (!live.ready() && input.missing.empty())
+        input.missing.emplace_back(input.workspace, first_error.empty() ? "the workspace did not build" : first_error);
+    input.current = m_current;
+    input.technique = live.ready() ? &m_live->renderer().technique(m_current) : nullptr;
+    input.error = live.error_of(m_current);
+    input.console = &m_console;
+    input.stats = m_stats;
+    input.paused = m_playback.paused();
+    input.time = now;
+    input.camera = m_camera.desc();
+    if (live.ready()) input.lights = &live.renderer().workspace().scene.lights;
+    input.has_tweaks = m_tweaks.has_changes() || m_light_tweaks.has_changes();
+    input.save_conflict = m_save_conflict;
+    input.save_status = m_save_status;
+    return input;
+}
+
+void WindowApp::write_layout() {
+    if (m_options.layout_file.empty()) return;
+    std::string text;
+    for (const auto& line : m_panel.layout()) text += line + "\n";
+    if (text != m_last_layout && write_file_atomically(m_options.layout_file, text)) m_last_layout = text;
+}
+
+void WindowApp::compose_frame() {
+    m_console_changed = false;
+    m_next_frame = std::max(m_next_frame + m_frame_period, Clock::now());
+    if (m_input_frames > 0) --m_input_frames;
+    reap_editors();
+    GlBackend& window = m_live->backend();
+    m_title = "Tamarin — " + m_live->root().filename().string();
+    int w = 0, h = 0;
+    window.framebuffer_size(w, h);
+    m_ui->begin_frame();
+    const double now = m_playback.time(std::chrono::duration<double>(Clock::now() - m_start).count());
+    on_panel(m_panel.draw(panel_input(now)));
+    write_layout();
+
+    const PixelRect rect = viewport_rect(w, h, m_panel.width_pixels(m_ui->framebuffer_scale()));
+    clear_window(w, h);
+    m_error = m_live->error_of(m_current);
+    m_frame_stage.reset();
+    if (m_live->ready()) {
+        Viewport& viewport = *m_viewport;
+        WorkspaceRenderer& renderer = m_live->renderer();
+        TechniqueRenderer& technique = renderer.technique(m_current);
+        m_animate = technique.is_time_dependent() && !m_playback.paused();
+        const auto cpu_start = Clock::now();
+        const FrameTarget& target = viewport.target_for(rect);
+        const ViewportKey key{&technique, rect, technique.is_time_dependent() ? now : 0.0, m_scene_generation};
+        if (!m_shown_valid || m_shown != key || m_screenshot || m_options.screenshot_and_exit) {
+            // A drawn frame completes when the window presents it: its watchdog stage ends there.
+            m_frame_stage.emplace(watchdog::StageKind::frame, technique.name(), m_frame);
+            viewport.begin_timing();
+            auto status = technique.render({m_frame++, now, now - m_last_time}, target);
+            viewport.end_timing();
+            m_last_time = now;
+            m_shown = key;
+            m_shown_valid = true;
+            if (!status) {
+                print_diagnostic(status.error());
+                if (m_error.empty()) m_error = format_diagnostic(status.error());
+                m_shown_valid = false;  // tried again next frame, not shown as if it were drawn
+            }
+        }
+        m_title += " — " + technique.name();
+        viewport.present();
+        m_stats.cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - cpu_start).count();
+        m_stats.gpu_ms = viewport.gpu_milliseconds();
+        if (m_screenshot || m_options.screenshot_and_exit) {
+            m_screenshot = false;
+            save(target.read(), m_options.screenshots / (technique.name() + "_screenshot.png"));
+            if (m_options.screenshot_and_exit) {
+                save(viewport.read_window(), m_options.screenshots / (technique.name() + "_window.png"));
+                m_quit = true;
+            }
+        }
+    }
+    m_ui->render();
+}
+
+void WindowApp::present_frame() {
+    GlBackend& window = m_live->backend();
+    window.set_title(m_title + (m_error.empty() ? "" : " — " + first_line(m_error)));
+    window.present();
+    m_frame_stage.reset();
+    const auto presented = Clock::now();
+    if (m_awaited_write) {
+        // file_clock and system_clock share their epoch's meaning through to_sys.
+        const auto written = std::chrono::file_clock::to_sys(*m_awaited_write);
+        m_stats.save_to_frame_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::system_clock::now() - written).count();
+        m_awaited_write.reset();
+    }
+    m_recent_frames.push_back(presented);
+    std::erase_if(m_recent_frames, [&](Clock::time_point t) { return presented - t > std::chrono::seconds(1); });
+    m_stats.fps = static_cast<double>(m_recent_frames.size());
+    ++m_window_frames;
+    m_dirty = false;
+}
+
+void WindowApp::print_summary() const {
+    std::fprintf(stderr, "tamarin: %u frames drawn in %.2f s (at most %g per second), %u technique renders\n",
+                 m_window_frames, std::chrono::duration<double>(Clock::now() - m_start).count(), m_fps, m_frame);
+}
+
+}  // namespace tamarin

@@ -1,0 +1,161 @@
+// The window's controller (`tamarin run`): the workspace that follows its files (live/), the
+// artist's panel beside the viewport, the orbit camera and the tweaks, joined here. Its methods
+// are its events, in the manner of sokol_app's callbacks or Magnum's *Event(): a key, a drag, a
+// scroll, what the panel's widgets did, a change set the reload engine applied, and drawing a
+// frame. It draws only when something changed (a key, the mouse, a damaged window, a rebuilt
+// technique) unless the technique reads time, and then at most at the display's rate (or --fps).
+// The wait between frames (and the watcher thread that ends it) is the caller's: run_command.
+//
+// [SECTION] Opening            open(), before the first build
+// [SECTION] Input events       on_key, on_drag, on_scroll
+// [SECTION] Panel events       on_panel: what each PanelActions field does
+// [SECTION] Reload events      on_files_changed, on_update, reload on key R
+// [SECTION] Frames             tick, draw_frame = compose_frame + present_frame
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/watchdog.h"
+#include "live/live_workspace.h"
+#include "window/artist_panel.h"
+#include "window/dear_imgui.h"
+#include "window/light_fields.h"
+#include "window/manifest_saver.h"
+#include "window/orbit_camera.h"
+#include "window/playback_clock.h"
+#include "window/tweak_set.h"
+#include "window/viewport.h"
+
+namespace tamarin {
+
+struct WindowAppOptions {
+    SessionOptions session;
+    std::filesystem::path screenshots;   // key S writes here
+    std::filesystem::path layout_file;   // "" = none; else the panel's layout after each frame
+    bool screenshot_and_exit = false;    // tests: save the first frame (and the window's), quit
+    double fps = 0.0;                    // cap on animated frames per second; 0 = the display's rate
+};
+
+class WindowApp {
+public:
+    using Clock = std::chrono::steady_clock;
+
+    // Opens the window, shows a status line while the workspace first builds, then the panel.
+    // Null after printing why (no window, no UI, or with screenshot_and_exit a workspace that
+    // did not build completely).
+    static std::unique_ptr<WindowApp> open(WindowAppOptions options);
+    ~WindowApp();
+    WindowApp(const WindowApp&) = delete;
+    WindowApp& operator=(const WindowApp&) = delete;
+
+    LiveWorkspace& live() { return *m_live; }
+    GlBackend& window() { return m_live->backend(); }
+    bool quit() const { return m_quit || m_live->backend().should_close(); }
+    // How long the caller's event wait may block: < 0 until an event, 0 not at all.
+    double wait_seconds() const;
+
+    // Input events (the window's callbacks call these).
+    void on_key(Key key);
+    void on_drag(double dx, double dy);
+    void on_scroll(double steps);
+    void on_refresh() { m_dirty = true; }
+    void on_input();
+    // What the artist did in the panel this frame.
+    void on_panel(const PanelActions& actions);
+    // The watchers have something: the engine applies it and each step is drawn (unpresented)
+    // while its burst settles; the last is presented.
+    void on_files_changed();
+    // One step of a change set (or of key R's reload): tweaks, camera and the title follow.
+    void on_update(const LiveUpdate& update, Clock::time_point started);
+
+    // Once per pass of the caller's loop: key R's reload, then a frame when one is due.
+    void tick();
+    void draw_frame();
+    // The verbose summary at the end: frames drawn, technique renders.
+    void print_summary() const;
+
+private:
+    explicit WindowApp(WindowAppOptions options);
+    void before_first_build(GlBackend& backend);
+    void on_diagnostic(const Diagnostic& d);
+    void reload_all();
+
+    // Tweaks outlive rebuilds: a shader save must not undo the artist's values.
+    void reapply_tweaks(TechniqueRenderer& technique);
+    void adopt_renderer();  // a new renderer: the camera, tweaks and lights carried over
+    void move_camera();
+    void show_technique() const;
+    std::string current_name() const;
+    bool frame_due() const;
+
+    // A frame in two halves: composed (the panel, the technique rendered into the viewport's
+    // target, the UI) and then presented (title, swap, stats). A per-frame hook (a recorder)
+    // belongs in present_frame, after the swap.
+    void compose_frame();
+    void present_frame();
+    PanelInput panel_input(double now) const;
+    void write_layout();
+
+    WindowAppOptions m_options;
+    std::unique_ptr<LiveWorkspace> m_live;
+    std::unique_ptr<DearImGui> m_ui;  // dies before the window it draws in (see ~WindowApp)
+    std::optional<Viewport> m_viewport;  // GL objects: made once the context exists
+    std::optional<ManifestSaver> m_saver;
+    ArtistPanel m_panel;
+    TweakSet m_tweaks;
+    LightTweaks m_light_tweaks;  // the scene's: shared by every technique
+
+    // The console keeps the diagnostics of the newest change set.
+    std::vector<Diagnostic> m_console;
+    bool m_console_fresh = false;    // the next diagnostic starts a new change set's list
+    bool m_console_changed = false;  // a diagnostic came after the frame drawn last
+
+    FrameStats m_stats;
+    Clock::time_point m_build_start;
+    bool m_save_conflict = false;
+    std::string m_save_status;
+    std::optional<std::filesystem::file_time_type> m_awaited_write;  // a rebuild waiting to be shown
+
+    Clock::time_point m_start;
+    PlaybackClock m_playback;
+    std::size_t m_current = 0;
+    bool m_dirty = true, m_screenshot = false, m_reload = false, m_quit = false;
+    // Bumped by everything that changes what the viewport shows (camera, values, rebuilds,
+    // picks, time jumps): a frame drawn for the panel alone (the pointer moving over it)
+    // shows the image already in the viewport instead of rendering the technique again.
+    std::uint64_t m_scene_generation = 0;
+    int m_input_frames = 0;
+    CameraDesc m_workspace_camera;
+    OrbitCamera m_camera;
+
+    // Frame pacing: an animated technique is drawn at most `fps` times a second.
+    double m_fps = 0.0;
+    Clock::duration m_frame_period{};
+    Clock::time_point m_next_frame;
+    bool m_animate = false;  // the frame drawn last showed a running, time-dependent technique
+    double m_last_time = 0.0;
+    std::uint32_t m_frame = 0;          // technique renders: the FRAME semantic
+    std::uint32_t m_window_frames = 0;  // the window's, panel-only ones included
+    struct ViewportKey {
+        const TechniqueRenderer* technique = nullptr;
+        PixelRect rect;
+        double time = 0.0;  // of a time-dependent technique; 0 for a still one
+        std::uint64_t generation = 0;
+        bool operator==(const ViewportKey&) const = default;
+    };
+    ViewportKey m_shown;         // what the viewport's image was rendered for
+    bool m_shown_valid = false;  // false: nothing yet, or the last render failed
+    std::vector<Clock::time_point> m_recent_frames;  // for fps: the frames of the last second
+    std::string m_last_layout;
+    // The composed frame waiting for present_frame().
+    std::string m_title, m_error;
+    std::optional<watchdog::Stage> m_frame_stage;  // a drawn frame completes when presented
+};
+
+}  // namespace tamarin
