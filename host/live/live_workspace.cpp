@@ -10,8 +10,6 @@
 #include <cstdio>
 #include <utility>
 
-#include "reload/content_hash.h"
-#include "reload/plugin_shadow_copy.h"
 
 namespace tamarin {
 
@@ -31,12 +29,6 @@ fs::path key(const fs::path& file) {
 bool file_exists(const fs::path& file) {
     std::error_code ec;
     return fs::exists(file, ec);
-}
-
-void replace_all(std::string& text, const std::string& from, const std::string& to) {
-    if (from.empty()) return;
-    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
-        text.replace(at, from.size(), to);
 }
 
 // Every file a technique's textures are read from, as the workspace names them.
@@ -77,18 +69,15 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     live->m_manifest = live->m_root / manifest_name;
     live->m_library = live->m_options.library ? *live->m_options.library : ShaderLibrary::default_library();
 
-    std::vector<fs::path> search_path = session.plugin_dirs;
-    for (auto& dir : PluginRegistry::default_search_path()) search_path.push_back(dir);
     LiveWorkspace* self = live.get();
-    live->m_plugins = std::make_unique<PluginRegistry>(search_path, [self](const Diagnostic& d) {
-        self->report(d);
-    });
+    const PluginLogSink report = [self](const Diagnostic& d) { self->report(d); };
+    live->m_plugins = make_registry(session.plugin_dirs, report);
     auto shadow = ShadowDir::create();
     if (!shadow) {
         print_diagnostic(shadow.error());
         return nullptr;
     }
-    live->m_shadow = std::move(*shadow);
+    live->m_reloader.emplace(*live->m_plugins, std::move(*shadow), report);
     for (const auto& dir : live->m_options.ignore) live->m_ignore.push_back(key(fs::absolute(dir, ec)));
 
     // Watch first, build second: a save made while the first build runs is not missed.
@@ -102,6 +91,7 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
             if (is_within(canonical, root) || is_within(root, canonical)) return;
         roots.push_back(canonical);
     };
+    const std::vector<fs::path>& search_path = live->m_plugins->search_path();
     for (const auto& dir : live->m_library.dirs) add_root(dir, nullptr);
     for (const auto& dir : search_path) add_root(dir, &live->m_plugin_folders);
     // A plugin's own shaders (PluginLibrary::shader_dirs): its folder is watched above, and
@@ -303,26 +293,7 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes, const std:
     update.handled = true;
 
     // Plugins first, so that the techniques planned below see the new library.
-    std::set<std::string> adopted;
-    for (const auto& name : plugin_changes) {
-        const auto loaded = m_plugin_sources.find(name);
-        if (loaded == m_plugin_sources.end()) continue;  // nobody uses it yet: a workspace that needs it loads it
-        const auto current = find_plugin_file(name);
-        if (!current) {
-            note(loaded->second.file, "plugin '" + name + "' is gone; keeping the loaded one until it returns");
-            continue;
-        }
-        auto result = load_plugin(name, false);
-        if (!result) {
-            Diagnostic d = result.error();
-            d.message += "; keeping the loaded version";
-            report(std::move(d));
-            update.failed = true;
-        } else if (*result) {
-            adopted.insert(name);
-            note(*current, "reloaded plugin '" + name + "'");
-        }
-    }
+    const std::set<std::string> adopted = reload_plugins(plugin_changes, update);
 
     // A changed model (or vertices file) is re-read with the workspace (the mesh is shared by
     // every technique).
@@ -402,6 +373,29 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes, const std:
     return update;
 }
 
+std::set<std::string> LiveWorkspace::reload_plugins(const std::set<std::string>& names, LiveUpdate& update) {
+    std::set<std::string> adopted;
+    for (const auto& name : names) {
+        const auto loaded = m_reloader->adopted_file(name);
+        if (!loaded) continue;  // nobody uses it yet: a workspace that needs it loads it
+        if (!m_reloader->find(name)) {
+            note(*loaded, "plugin '" + name + "' is gone; keeping the loaded one until it returns");
+            continue;
+        }
+        const PluginReloader::Result result = m_reloader->reload(name, false);
+        if (result.outcome == PluginReloader::Outcome::kept) {
+            Diagnostic d = *result.error;
+            d.message += "; keeping the loaded version";
+            report(d);
+            update.failed = true;
+        } else if (result.outcome == PluginReloader::Outcome::adopted) {
+            adopted.insert(name);
+            note(result.file, "reloaded plugin '" + name + "'");
+        }
+    }
+    return adopted;
+}
+
 LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
     m_first_error.clear();
     const std::string& only = m_options.session.technique;
@@ -417,15 +411,15 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
         std::map<std::string, std::string> failed_errors;  // each one's own, for the window
         const auto fail = [&](const std::string& name, const Diagnostic& error) {
             failed.push_back(name);
-            failed_errors.try_emplace(name, format_diagnostic(with_library_paths(error)));
+            failed_errors.try_emplace(name, format_diagnostic(error));
         };
         std::erase_if(workspace->techniques, [&](const TechniqueDesc& entry) {
             if (!only.empty() && entry.name != only) return false;
             if (entry.plugin.empty()) return false;  // passes as data: no library to load
-            auto loaded = load_plugin(entry.plugin, fresh_plugins);
-            if (loaded) return false;
-            report(loaded.error());
-            fail(entry.name, loaded.error());
+            const PluginReloader::Result loaded = m_reloader->reload(entry.plugin, fresh_plugins);
+            if (loaded.outcome != PluginReloader::Outcome::kept) return false;
+            report(*loaded.error);
+            fail(entry.name, *loaded.error);
             return true;
         });
         if (workspace->techniques.empty()) return;
@@ -505,41 +499,6 @@ bool LiveWorkspace::rebuild(std::size_t i) {
     return built;
 }
 
-Expected<bool> LiveWorkspace::load_plugin(const std::string& name, bool force) {
-    const auto file = find_plugin_file(name);
-    if (!file) return false;  // the planner reports it, with the search path
-    const std::optional<std::uint64_t> hash = ContentHash::of_file(*file);
-    const auto known = m_plugin_sources.find(name);
-    if (!force && known != m_plugin_sources.end() && known->second.file == *file && hash &&
-        known->second.hash == *hash)
-        return false;
-    // A linker may close the file before it is all there; its next write is another change.
-    if (!is_complete_elf(*file))
-        return Diagnostic::warning(file->string(), 0, 0,
-                                   "plugin '" + name + "' is not a complete library (still being written?)");
-    // dlopen never maps the file a compiler writes: a private copy is loaded instead.
-    auto copy = m_shadow->copy(*file);
-    if (!copy) return copy.error();
-    m_shadow_names[*copy] = *file;
-    auto library = PluginLibrary::open(*copy, name, [this](const Diagnostic& d) { report(d); }, *file);
-    std::error_code ec;
-    fs::remove(*copy, ec);  // the mapping stays: nothing piles up in the shadow folder
-    if (!library) return library.error();
-    if (auto description = (*library)->describe(); !description) return description.error();
-    m_plugins->adopt(name, *library);
-    m_plugin_sources[name] = PluginSource{*file, hash.value_or(0)};
-    return true;
-}
-
-std::optional<fs::path> LiveWorkspace::find_plugin_file(const std::string& name) const {
-    for (const auto& dir : m_plugins->search_path()) {
-        const fs::path file = dir / (name + ".so");
-        std::error_code ec;
-        if (fs::is_regular_file(file, ec)) return file;
-    }
-    return std::nullopt;
-}
-
 std::vector<fs::path> LiveWorkspace::technique_files(std::size_t i) const {
     const TechniquePlan& plan = m_renderer->technique(i).plan();
     std::vector<fs::path> files;
@@ -557,16 +516,7 @@ std::string LiveWorkspace::missing_error(const std::string& name) const {
     return found == m_missing_errors.end() ? std::string() : found->second;
 }
 
-Diagnostic LiveWorkspace::with_library_paths(Diagnostic d) const {
-    for (const auto& [copy, library] : m_shadow_names) {
-        replace_all(d.file, copy.string(), library.string());
-        replace_all(d.message, copy.string(), library.string());
-    }
-    return d;
-}
-
 void LiveWorkspace::report(Diagnostic d) {
-    d = with_library_paths(std::move(d));
     if (d.severity == Severity::error && m_first_error.empty()) m_first_error = format_diagnostic(d);
     if (m_capture) m_capture->push_back(std::move(d));
     else if (m_holding) m_held.emplace_back(std::move(d), false);

@@ -4,7 +4,8 @@
 //   workspace.toml      → the whole workspace is planned and built again;
 //   a shader file       → the techniques whose programs read it (through #include too);
 //   a texture file      → the techniques that bind it, with the texture uploaded again;
-//   a plugin <name>.so  → loaded from a shadow copy once complete, then its techniques.
+//   a plugin <name>.so  → loaded from a shadow copy once complete (plugin_reloader.h), then
+//                         its techniques.
 // Whatever fails keeps the last good state drawing, and says why once; a deleted file keeps it
 // until the file returns. The context is always a compatibility profile (it runs GLSL 4.50 core
 // programs too), so no reload ever needs another context.
@@ -21,9 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "live/plugin_reloader.h"
 #include "live/session.h"
 #include "reload/file_watcher.h"
-#include "reload/shadow_dir.h"
 
 namespace tamarin {
 
@@ -32,7 +33,7 @@ struct LiveOptions {
     FileWatcherOptions watch;
     std::optional<ShaderLibrary> library;       // default: ShaderLibrary::default_library()
     std::vector<std::filesystem::path> ignore;  // folders whose changes mean nothing (the output)
-    // The window's console: every diagnostic as it is printed (shadow paths already mapped).
+    // The window's console: every diagnostic as it is printed.
     std::function<void(const Diagnostic&)> on_diagnostic;
     // Called once the context exists and before the first build, which takes seconds: the
     // window shows a status line instead of staying black.
@@ -109,11 +110,6 @@ public:
 
 private:
     LiveWorkspace() = default;
-    struct PluginSource {
-        std::filesystem::path file;
-        std::uint64_t hash = 0;
-    };
-
     struct Reload {
         bool adopted = false;   // a new renderer replaced the old one (or the lack of one)
         bool complete = false;  // and it has every technique
@@ -135,17 +131,13 @@ private:
     // Whether a renderer missing some techniques may replace the current one.
     bool may_adopt_partial(const WorkspaceRenderer& partial) const;
     bool rebuild(std::size_t i);
-    // Loads <name>.so from a shadow copy unless the same bytes are loaded already. Returns
-    // whether a new library was adopted; an error when the file is bad (the old one stays).
-    Expected<bool> load_plugin(const std::string& name, bool force);
-    std::optional<std::filesystem::path> find_plugin_file(const std::string& name) const;
+    // The plugins among the changes, reloaded first (plugin_reloader.h); those adopted are returned.
+    std::set<std::string> reload_plugins(const std::set<std::string>& names, LiveUpdate& update);
     std::vector<std::filesystem::path> technique_files(std::size_t i) const;
     bool is_plugin_folder(const std::filesystem::path& folder) const;
 
-    // Every message goes through here: shadow-copy paths become the library's own path, and
-    // errors are remembered for the window title.
+    // Every message goes through here: errors are remembered for the window title.
     void report(Diagnostic d);
-    Diagnostic with_library_paths(Diagnostic d) const;
     void report_all(const Diagnostics& diagnostics);
     void note(const std::filesystem::path& file, const std::string& message);
 
@@ -154,9 +146,7 @@ private:
     std::filesystem::path m_manifest;  // m_root / workspace.toml
     ShaderLibrary m_library;
     std::unique_ptr<PluginRegistry> m_plugins;
-    std::optional<ShadowDir> m_shadow;
-    std::map<std::filesystem::path, std::filesystem::path> m_shadow_names;  // copy → library
-    std::map<std::string, PluginSource> m_plugin_sources;                   // what is adopted
+    std::optional<PluginReloader> m_reloader;  // rebuilt plugins, from shadow copies
     std::vector<std::filesystem::path> m_plugin_folders;                    // canonical
     std::vector<std::filesystem::path> m_ignore;                            // canonical
     std::vector<FileWatcher> m_watchers;

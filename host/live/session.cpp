@@ -21,12 +21,11 @@ void print_diagnostics(const Diagnostics& diagnostics) {
     for (const auto& d : diagnostics) print_diagnostic(d);
 }
 
-std::unique_ptr<PluginRegistry> make_registry(const std::vector<std::filesystem::path>& plugin_dirs) {
+std::unique_ptr<PluginRegistry> make_registry(const std::vector<std::filesystem::path>& plugin_dirs, PluginLogSink log) {
     std::vector<std::filesystem::path> path = plugin_dirs;
     for (auto& dir : PluginRegistry::default_search_path()) path.push_back(dir);
-    return std::make_unique<PluginRegistry>(std::move(path), [](const Diagnostic& d) {
-        print_diagnostic(d);
-    });
+    if (!log) log = [](const Diagnostic& d) { print_diagnostic(d); };
+    return std::make_unique<PluginRegistry>(std::move(path), std::move(log));
 }
 
 FramePrecision frame_precision(const ReplayDesc& replay) {

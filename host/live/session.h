@@ -40,8 +40,10 @@ struct Session {
 // filled, so the caller can report each of them.
 std::unique_ptr<Session> open_session(const SessionOptions& options);
 
-// The plugin path: `plugin_dirs` first, then the default path; diagnostics print to stderr.
-std::unique_ptr<PluginRegistry> make_registry(const std::vector<std::filesystem::path>& plugin_dirs);
+// The plugin path: `plugin_dirs` first, then the default path. Plugin diagnostics go to `log`
+// (default: printed to stderr).
+std::unique_ptr<PluginRegistry> make_registry(const std::vector<std::filesystem::path>& plugin_dirs,
+                                              PluginLogSink log = {});
 // The precision of the frame target: float for EXR output, sRGB 8-bit for PNG.
 FramePrecision frame_precision(const ReplayDesc& replay);
 

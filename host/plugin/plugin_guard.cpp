@@ -124,7 +124,7 @@ Status guarded_plugin_call(const std::string& plugin_file, const std::string& pl
                                  "; its technique is left out and the plugin is not called again");
 }
 
-Status probe_plugin_load(const std::string& plugin_file, std::chrono::milliseconds limit) {
+Status probe_plugin_load(const std::string& plugin_file, std::chrono::milliseconds limit, const std::string& named) {
     int report[2];
     if (::pipe(report) != 0) return ok_status();  // cannot probe: load as before
     std::fflush(nullptr);  // the child must not write the parent's buffered output twice
@@ -162,7 +162,7 @@ Status probe_plugin_load(const std::string& plugin_file, std::chrono::millisecon
         what = std::string(signal_text(WTERMSIG(status))) + " while loading (in a library constructor)";
     else
         what = "called exit(" + std::to_string(WEXITSTATUS(status)) + ") while loading (in a library constructor)";
-    return Diagnostic::error(plugin_file, 0, 0, "plugin " + what + "; it is not loaded");
+    return Diagnostic::error(named.empty() ? plugin_file : named, 0, 0, "plugin " + what + "; it is not loaded");
 }
 
 }  // namespace tamarin

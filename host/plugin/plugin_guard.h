@@ -37,6 +37,8 @@ Status guarded_plugin_call(const std::string& plugin_file, const std::string& pl
 // dlopen has returned; a child that dies, exits before reporting or outlives `limit` (killed)
 // is an error naming the file and what happened, and the host never maps the library. A
 // dlopen that merely fails (a missing symbol) is left for the caller's own dlopen to explain.
-Status probe_plugin_load(const std::string& plugin_file, std::chrono::milliseconds limit = k_plugin_call_limit);
+// The error names `named` (the file a shadow copy was made from), or `plugin_file` when empty.
+Status probe_plugin_load(const std::string& plugin_file, std::chrono::milliseconds limit = k_plugin_call_limit,
+                         const std::string& named = {});
 
 }  // namespace tamarin

@@ -19,7 +19,7 @@ Expected<std::unique_ptr<PluginInstance>> PluginInstance::create(
             return called.error();
         }
         if (result != TAM_OK)
-            return Diagnostic::error(instance->m_library->path().string(), 0, 0,
+            return Diagnostic::error(instance->m_library->origin().string(), 0, 0,
                                      "plugin '" + instance->m_library->name() +
                                          "': create failed with result " +
                                          std::to_string(static_cast<int>(result)));
@@ -84,7 +84,7 @@ Status PluginInstance::update(const tam_frame& frame) {
         !called)
         return called;
     if (result != TAM_OK)
-        return Diagnostic::error(m_library->path().string(), 0, 0,
+        return Diagnostic::error(m_library->origin().string(), 0, 0,
                                  "plugin '" + m_library->name() + "': update failed with result " +
                                      std::to_string(static_cast<int>(result)));
     return ok_status();

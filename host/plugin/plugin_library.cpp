@@ -18,7 +18,7 @@ void PluginLibrary::log_trampoline(void* user, tam_log_level level, const char* 
     d.severity = level == TAM_LOG_ERROR     ? Severity::error
                  : level == TAM_LOG_WARNING ? Severity::warning
                                             : Severity::note;
-    d.file = self->m_path.string();
+    d.file = self->m_origin.string();
     d.message = "plugin '" + self->m_name + "': " + (message ? message : "(null)");
     if (self->m_log) self->m_log(d);
 }
@@ -27,25 +27,30 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
                                                              const std::string& expected_name,
                                                              PluginLogSink log,
                                                              const std::filesystem::path& origin) {
-    const std::string where = file.string();
+    const std::string loaded = file.string();
+    const std::string where = origin.empty() ? loaded : origin.string();
     // dlopen maps a truncated library happily and the process dies of SIGBUS when code in the
     // missing pages runs: check that the file is whole first, wherever a plugin is opened.
     if (!is_complete_elf(file))
         return Diagnostic::error(where, 0, 0,
                                  "cannot load plugin: not a complete ELF shared library (truncated, or still "
                                  "being written?)");
-    if (auto probed = probe_plugin_load(where); !probed) return probed.error();
+    if (auto probed = probe_plugin_load(loaded, k_plugin_call_limit, where); !probed) return probed.error();
     dlerror();
-    void* handle = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
+    void* handle = dlopen(loaded.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
         const char* why = dlerror();
-        return Diagnostic::error(where, 0, 0,
-                                 std::string("cannot load plugin: ") + (why ? why : "dlopen failed"));
+        // The loader's own text names the file it was given: the user's, not the copy.
+        std::string reason = why ? why : "dlopen failed";
+        for (std::size_t at = reason.find(loaded); at != std::string::npos && loaded != where;
+             at = reason.find(loaded, at + where.size()))
+            reason.replace(at, loaded.size(), where);
+        return Diagnostic::error(where, 0, 0, "cannot load plugin: " + reason);
     }
     std::shared_ptr<PluginLibrary> library(new PluginLibrary());
     library->m_handle = handle;
-    library->m_path = file;
-    library->m_origin = origin.empty() ? file : origin;
+    library->m_loaded = file;
+    library->m_origin = where;
     library->m_log = std::move(log);
     library->m_name = expected_name.empty() ? file.stem().string() : expected_name;
 
@@ -122,10 +127,10 @@ Expected<TechniqueDescription> PluginLibrary::describe() const {
     if (auto called = call_guarded("describe()", [&] { result = m_table->describe(&m_host, &desc); }); !called)
         return called.error();
     if (result != TAM_OK)
-        return Diagnostic::error(m_path.string(), 0, 0,
+        return Diagnostic::error(m_origin.string(), 0, 0,
                                  "plugin '" + m_name + "': describe failed with result " +
                                      std::to_string(static_cast<int>(result)));
-    return validate_description(desc, m_name, m_path.string());
+    return validate_description(desc, m_name, m_origin.string());
 }
 
 }  // namespace tamarin

@@ -21,7 +21,8 @@ class PluginLibrary {
 public:
     // Opens `file`, finds tam_get_plugin, checks abi_version, struct_size and the table's
     // required fields. `expected_name`, when not empty, must equal the table's name.
-    // `origin` is the file `file` was copied from (a hot-reload shadow copy); "" = `file`.
+    // `origin` is the file `file` was copied from (a hot-reload shadow copy); "" = `file`. Every
+    // message, here and later, names `origin`: the copy is an implementation detail.
     static Expected<std::shared_ptr<PluginLibrary>> open(const std::filesystem::path& file,
                                                          const std::string& expected_name,
                                                          PluginLogSink log,
@@ -31,10 +32,10 @@ public:
     PluginLibrary& operator=(const PluginLibrary&) = delete;
 
     const std::string& name() const { return m_name; }
-    const std::filesystem::path& path() const { return m_path; }
-    // The library file as the user placed it (not its shadow copy): its folder, and shaders/
-    // in it, hold the plugin's own shaders.
+    // The library file as the user placed it (not its shadow copy): what messages name; its
+    // folder, and shaders/ in it, hold the plugin's own shaders. path() is the same file.
     const std::filesystem::path& origin() const { return m_origin; }
+    const std::filesystem::path& path() const { return m_origin; }
     std::vector<std::filesystem::path> shader_dirs() const;
     const tam_plugin& table() const { return *m_table; }
     const tam_host& host() const { return m_host; }
@@ -59,7 +60,7 @@ private:
     const tam_plugin* m_table = nullptr;
     tam_shade_reference_fn m_shade_reference = nullptr;
     std::string m_name;
-    std::filesystem::path m_path;
+    std::filesystem::path m_loaded;  // what dlopen mapped: `origin` or its shadow copy
     std::filesystem::path m_origin;
     PluginLogSink m_log;
     tam_host m_host{};

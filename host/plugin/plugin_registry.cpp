@@ -27,20 +27,25 @@ std::vector<fs::path> PluginRegistry::default_search_path() {
     return path;
 }
 
-Expected<std::shared_ptr<PluginLibrary>> PluginRegistry::load(const std::string& name) {
-    if (auto it = m_loaded.find(name); it != m_loaded.end()) return it->second;
-    std::string searched;
+std::optional<fs::path> PluginRegistry::find(const std::string& name) const {
     for (const auto& dir : m_search_path) {
         const fs::path file = dir / (name + ".so");
         std::error_code ec;
-        if (fs::is_regular_file(file, ec)) {
-            auto library = PluginLibrary::open(file, name, m_log);
-            if (!library) return library.error();
-            m_loaded[name] = *library;
-            return library;
-        }
-        searched += (searched.empty() ? "" : ", ") + dir.string();
+        if (fs::is_regular_file(file, ec)) return file;
     }
+    return std::nullopt;
+}
+
+Expected<std::shared_ptr<PluginLibrary>> PluginRegistry::load(const std::string& name) {
+    if (auto it = m_loaded.find(name); it != m_loaded.end()) return it->second;
+    if (const auto file = find(name)) {
+        auto library = PluginLibrary::open(*file, name, m_log);
+        if (!library) return library.error();
+        m_loaded[name] = *library;
+        return library;
+    }
+    std::string searched;
+    for (const auto& dir : m_search_path) searched += (searched.empty() ? "" : ", ") + dir.string();
     std::string known;
     for (const auto& n : available()) known += (known.empty() ? "" : ", ") + n;
     return Diagnostic::error("plugin '" + name + "' not found (searched " + searched +

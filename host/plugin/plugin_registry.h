@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ public:
     // The build's plugin folder, then $TAMARIN_PLUGIN_PATH.
     static std::vector<std::filesystem::path> default_search_path();
 
+    // The first folder's `<name>.so`: the file load() opens, and hot reload watches.
+    std::optional<std::filesystem::path> find(const std::string& name) const;
     // Loads `<name>.so` from the first folder that has it; loaded libraries are cached.
     Expected<std::shared_ptr<PluginLibrary>> load(const std::string& name);
 
