@@ -1,7 +1,9 @@
+// [SECTION] Opening: the folders watched, the context, the first build
+// [SECTION] update(): a change set and its settle window
+// [SECTION] Applying a change set: plugins, the workspace, the techniques that read a file
+// [SECTION] Building: the whole workspace, one technique
+// [SECTION] Status and reporting
 #include "live/live_workspace.h"
-
-#include "core/file_access.h"  // is_within
-#include "core/watchdog.h"
 
 #include <poll.h>
 
@@ -10,6 +12,8 @@
 #include <cstdio>
 #include <utility>
 
+#include "core/file_access.h"  // is_within
+#include "core/watchdog.h"
 
 namespace tamarin {
 
@@ -18,34 +22,14 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// Paths compared as the same file: symlinks and `..` resolved (the file itself may be gone).
-fs::path key(const fs::path& file) {
-    std::error_code ec;
-    fs::path canonical = fs::weakly_canonical(file, ec);
-    return ec ? file.lexically_normal() : canonical;
-}
-
-
 bool file_exists(const fs::path& file) {
     std::error_code ec;
     return fs::exists(file, ec);
 }
 
-// Every file a technique's textures are read from, as the workspace names them.
-std::vector<fs::path> texture_files(const TechniqueDesc& entry) {
-    std::vector<fs::path> files;
-    for (const auto& t : entry.textures) {
-        if (t.file) files.push_back(*t.file);
-        if (t.cross) files.push_back(*t.cross);
-        if (t.cube_file) files.push_back(*t.cube_file);
-        if (t.equirect) files.push_back(*t.equirect);
-        files.insert(files.end(), t.cube_faces.begin(), t.cube_faces.end());
-    }
-    return files;
-}
-
-
 }  // namespace
+
+// [SECTION] Opening: the folders watched, the context, the first build
 
 std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     std::unique_ptr<LiveWorkspace> live(new LiveWorkspace());
@@ -78,7 +62,7 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
         return nullptr;
     }
     live->m_reloader.emplace(*live->m_plugins, std::move(*shadow), report);
-    for (const auto& dir : live->m_options.ignore) live->m_ignore.push_back(key(fs::absolute(dir, ec)));
+    for (const auto& dir : live->m_options.ignore) live->m_ignore.push_back(file_key(fs::absolute(dir, ec)));
 
     // Watch first, build second: a save made while the first build runs is not missed.
     std::vector<fs::path> roots{live->m_root};
@@ -113,11 +97,10 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     }
 
     // The window opens before the workspace builds: it shows the build's status, and its
-    // errors when the first build fails.
+    // errors when the first build fails. A window opens at --size, else at a size that suits the
+    // monitor (its viewport renders at whatever size the window then has, beside the panel).
     GlContextRequest request;
     request.profile = GlProfile::compatibility;
-    // A window opens at --size, else at a size that suits the monitor (its viewport renders at
-    // whatever size the window then has, beside the panel).
     auto backend = session.window ? create_window_backend(request, session.width, session.height,
                                                           "Tamarin — " + live->m_root.filename().string())
                                   : create_headless_backend(request);
@@ -157,6 +140,8 @@ std::optional<std::chrono::milliseconds> LiveWorkspace::wake_interval() const {
         if (w.root_lost()) return std::chrono::milliseconds(250);
     return std::nullopt;
 }
+
+// [SECTION] update(): a change set and its settle window
 
 LiveUpdate LiveWorkspace::update(const std::function<void(const LiveUpdate&)>& draw) {
     std::vector<fs::path> changes = take_queued();
@@ -243,14 +228,14 @@ std::vector<fs::path> LiveWorkspace::wait_quiet() {
 }
 
 bool LiveWorkspace::may_apply_early(const std::vector<fs::path>& changes) const {
-    if (!m_renderer || m_workspace_failed) return false;
-    const fs::path manifest = key(m_manifest);
+    if (!m_renderer || !m_workspace_error.empty()) return false;
+    const fs::path manifest = file_key(m_manifest);
     const MeshDesc& mesh = m_renderer->workspace().scene.mesh;
     const std::optional<fs::path> model =
-        mesh.file ? std::optional<fs::path>(key(*mesh.file))
-                  : mesh.vertices_file ? std::optional<fs::path>(key(*mesh.vertices_file)) : std::nullopt;
+        mesh.file ? std::optional<fs::path>(file_key(*mesh.file))
+                  : mesh.vertices_file ? std::optional<fs::path>(file_key(*mesh.vertices_file)) : std::nullopt;
     for (const auto& change : changes) {
-        const fs::path file = key(change);
+        const fs::path file = file_key(change);
         if (file == manifest || (model && file == *model)) return false;
         if (file.extension() == ".so" && is_plugin_folder(file.parent_path())) return false;
     }
@@ -266,21 +251,17 @@ LiveUpdate LiveWorkspace::reload_all() {
     return update;
 }
 
-std::string LiveWorkspace::error_of(std::size_t i) const {
-    if (!m_workspace_error.empty()) return m_workspace_error;
-    const auto found = m_technique_errors.find(i);
-    return found == m_technique_errors.end() ? std::string() : found->second;
-}
+// [SECTION] Applying a change set: plugins, the workspace, the techniques that read a file
 
 LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes, const std::set<std::size_t>& also) {
     m_attempted.clear();
     LiveUpdate update;
-    const fs::path manifest = key(m_manifest);
+    const fs::path manifest = file_key(m_manifest);
     bool manifest_changed = false;
     std::set<std::string> plugin_changes;
     std::set<fs::path> files;
     for (const auto& change : changes) {
-        const fs::path file = key(change);
+        const fs::path file = file_key(change);
         if (std::any_of(m_ignore.begin(), m_ignore.end(), [&](const fs::path& f) { return is_within(file, f); }))
             continue;
         if (file == manifest) manifest_changed = true;
@@ -299,7 +280,7 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes, const std:
     // every technique).
     const MeshDesc* scene_mesh = m_renderer ? &m_renderer->workspace().scene.mesh : nullptr;
     if (scene_mesh && (scene_mesh->file || scene_mesh->vertices_file)) {
-        const fs::path model = key(scene_mesh->file ? *scene_mesh->file : *scene_mesh->vertices_file);
+        const fs::path model = file_key(scene_mesh->file ? *scene_mesh->file : *scene_mesh->vertices_file);
         if (files.erase(model)) {
             if (file_exists(model)) manifest_changed = true;
             else note(model, "deleted; keeping the last good model until it returns");
@@ -312,7 +293,7 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes, const std:
     }
     // A workspace that did not build is retried on every change: any file may be the fix (a
     // plugin that appeared, an include that was missing).
-    if (manifest_changed || m_workspace_failed || !m_renderer) {
+    if (manifest_changed || !m_workspace_error.empty() || !m_renderer) {
         if (manifest_changed || !files.empty() || !plugin_changes.empty()) {
             const Reload reload = reload_workspace(false);
             update.reloaded = reload.adopted;
@@ -320,56 +301,7 @@ LiveUpdate LiveWorkspace::apply(const std::vector<fs::path>& changes, const std:
         }
         return update;
     }
-
-    WorkspaceRenderer& renderer = *m_renderer;
-    const std::size_t count = renderer.technique_count();
-    std::vector<std::vector<fs::path>> dependencies(count);
-    std::set<fs::path> known;
-    for (std::size_t i = 0; i < count; ++i) {
-        dependencies[i] = technique_files(i);
-        known.insert(dependencies[i].begin(), dependencies[i].end());
-        // Forget the uploads of changed images so that the rebuilds below read them again; a
-        // technique that is not rebuilt keeps drawing with the texture it holds.
-        for (const auto& texture : texture_files(renderer.technique(i).plan().entry))
-            if (files.count(key(texture))) renderer.invalidate_texture_file(texture);
-    }
-    // A new file nobody reads yet may be what a failed technique was missing.
-    const bool new_file = std::any_of(files.begin(), files.end(),
-                                      [&](const fs::path& f) { return !known.count(f) && file_exists(f); });
-
-    std::set<fs::path> noted;
-    for (std::size_t i = 0; i < count; ++i) {
-        std::vector<fs::path> gone;
-        bool touched = false;
-        for (const auto& file : dependencies[i]) {
-            if (!files.count(file)) continue;
-            touched = true;
-            if (!file_exists(file)) gone.push_back(file);
-        }
-        const bool plugin = adopted.count(renderer.technique(i).plan().entry.plugin) > 0;
-        const bool retry = m_technique_errors.count(i) > 0 && new_file;
-        if (!touched && !plugin && !retry && !also.count(i)) continue;
-        m_attempted.insert(i);
-        if (gone.empty()) {
-            if (rebuild(i)) update.rebuilt.push_back(i);
-            else update.failed = true;
-            continue;
-        }
-        // A file it read is gone. It may no longer need it (the same save dropped the
-        // #include); otherwise it waits, with a note rather than the error, for the file.
-        std::vector<Diagnostic> quiet;
-        m_capture = &quiet;
-        const bool built = rebuild(i);
-        m_capture = nullptr;
-        if (built) {
-            update.rebuilt.push_back(i);
-            continue;
-        }
-        for (const auto& file : gone)
-            if (noted.insert(file).second)
-                note(file, "deleted; keeping the last good state until it returns");
-        m_technique_errors[i] = "waiting for " + display_path(gone.front()) + " to return";
-    }
+    rebuild_readers(files, adopted, also, update);
     return update;
 }
 
@@ -396,23 +328,83 @@ std::set<std::string> LiveWorkspace::reload_plugins(const std::set<std::string>&
     return adopted;
 }
 
+void LiveWorkspace::rebuild_readers(const std::set<fs::path>& files, const std::set<std::string>& adopted,
+                                    const std::set<std::size_t>& also, LiveUpdate& update) {
+    WorkspaceRenderer& renderer = *m_renderer;
+    const std::size_t count = renderer.technique_count();
+    // Forget the uploads of changed images so that the rebuilds below read them again; a
+    // technique that is not rebuilt keeps drawing with the texture it holds.
+    for (std::size_t i = 0; i < count; ++i)
+        for (const auto& texture : m_dependencies.textures_of(i))
+            if (files.count(texture.key)) renderer.invalidate_texture_file(texture.named);
+    // A new file nobody reads yet may be what a failed technique was missing.
+    const bool new_file = std::any_of(files.begin(), files.end(),
+                                      [&](const fs::path& f) { return !m_dependencies.is_read(f) && file_exists(f); });
+
+    std::set<fs::path> noted;
+    for (std::size_t i = 0; i < count; ++i) {
+        std::vector<fs::path> gone;
+        bool touched = false;
+        for (const auto& file : m_dependencies.files_of(i)) {
+            if (!files.count(file)) continue;
+            touched = true;
+            if (!file_exists(file)) gone.push_back(file);
+        }
+        const bool plugin = adopted.count(renderer.technique(i).plan().entry.plugin) > 0;
+        const bool retry = !status_of(i)->error.empty() && new_file;
+        if (!touched && !plugin && !retry && !also.count(i)) continue;
+        m_attempted.insert(i);
+        if (gone.empty()) {
+            if (rebuild(i)) update.rebuilt.push_back(i);
+            else update.failed = true;
+            continue;
+        }
+        // A file it read is gone. It may no longer need it (the same save dropped the
+        // #include); otherwise it waits, with a note rather than the error, for the file.
+        std::vector<Diagnostic> quiet;
+        m_capture = &quiet;
+        const bool built = rebuild(i);
+        m_capture = nullptr;
+        if (built) {
+            update.rebuilt.push_back(i);
+            continue;
+        }
+        for (const auto& file : gone)
+            if (noted.insert(file).second) note(file, "deleted; keeping the last good state until it returns");
+        status_of(i)->error = "waiting for " + display_path(gone.front()) + " to return";
+    }
+}
+
+// [SECTION] Building: the whole workspace, one technique
+
 LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
     m_first_error.clear();
-    const std::string& only = m_options.session.technique;
     Reload result;
-    [&] {
-        auto workspace = load_workspace(m_manifest);
-        if (!workspace) {
-            report(workspace.error());
-            return;
+    const auto adopt = [&](std::unique_ptr<WorkspaceRenderer> renderer, std::vector<TechniqueStatus> missing) {
+        m_renderer = std::move(renderer);
+        m_status.clear();
+        std::vector<const TechniqueRenderer*> drawn;
+        for (std::size_t i = 0; i < m_renderer->technique_count(); ++i) {
+            m_status.push_back({m_renderer->technique(i).name(), i, {}});
+            drawn.push_back(&m_renderer->technique(i));
         }
-        // A technique whose plugin or plan fails is left out like one that fails to build.
-        std::vector<std::string> failed;
-        std::map<std::string, std::string> failed_errors;  // each one's own, for the window
+        m_status.insert(m_status.end(), missing.begin(), missing.end());
+        m_dependencies.index_all(drawn);
+        result.adopted = true;
+        result.complete = missing.empty();
+    };
+
+    if (auto workspace = load_workspace(m_manifest); !workspace) {
+        report(workspace.error());
+    } else {
+        // A technique whose plugin or plan fails is left out like one that fails to build, with
+        // its own first error for the window.
+        std::vector<TechniqueStatus> missing;
         const auto fail = [&](const std::string& name, const Diagnostic& error) {
-            failed.push_back(name);
-            failed_errors.try_emplace(name, format_diagnostic(error));
+            if (std::none_of(missing.begin(), missing.end(), [&](const TechniqueStatus& s) { return s.name == name; }))
+                missing.push_back({name, std::nullopt, format_diagnostic(error)});
         };
+        const std::string& only = m_options.session.technique;
         std::erase_if(workspace->techniques, [&](const TechniqueDesc& entry) {
             if (!only.empty() && entry.name != only) return false;
             if (entry.plugin.empty()) return false;  // passes as data: no library to load
@@ -422,46 +414,36 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
             fail(entry.name, *loaded.error);
             return true;
         });
-        if (workspace->techniques.empty()) return;
-        const ReplayDesc replay = workspace->replay;
-        std::vector<TechniqueFailure> unplanned;
-        auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only, &unplanned);
-        for (const auto& f : unplanned) {
-            report(f.error);
-            fail(f.name, f.error);
+        if (!workspace->techniques.empty()) {
+            const ReplayDesc replay = workspace->replay;
+            std::vector<TechniqueFailure> unplanned;
+            auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only, &unplanned);
+            for (const auto& f : unplanned) {
+                report(f.error);
+                fail(f.name, f.error);
+            }
+            if (!plan) {
+                if (unplanned.empty()) report(plan.error());  // else it is the first of those
+            } else {
+                m_builds += plan->techniques.size();
+                const SessionOptions& session = m_options.session;
+                Diagnostics diagnostics;
+                m_backend->make_current();
+                std::vector<TechniqueFailure> unbuilt;
+                auto renderer = WorkspaceRenderer::create(
+                    std::move(*plan), session.width > 0 ? session.width : replay.width,
+                    session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics,
+                    &unbuilt);
+                for (const auto& f : unbuilt) fail(f.name, f.error);
+                report_all(diagnostics);
+                if (renderer && (missing.empty() || may_adopt_partial(*renderer)))
+                    adopt(std::move(renderer), std::move(missing));
+            }
         }
-        if (!plan) {
-            if (unplanned.empty()) report(plan.error());  // else it is the first of those
-            return;
-        }
-        m_builds += plan->techniques.size();
-        const SessionOptions& session = m_options.session;
-        Diagnostics diagnostics;
-        m_backend->make_current();
-        std::vector<TechniqueFailure> unbuilt;
-        auto renderer = WorkspaceRenderer::create(
-            std::move(*plan), session.width > 0 ? session.width : replay.width,
-            session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics, &unbuilt);
-        for (const auto& f : unbuilt) fail(f.name, f.error);
-        report_all(diagnostics);
-        if (!renderer || (!failed.empty() && !may_adopt_partial(*renderer))) return;
-        m_renderer = std::move(renderer);
-        m_missing = std::move(failed);
-        m_missing_errors = std::move(failed_errors);
-        m_technique_errors.clear();  // indices of the old renderer
-        result.adopted = true;
-        result.complete = m_missing.empty();
-    }();
-    m_workspace_failed = !result.complete;
+    }
     if (result.complete) m_workspace_error.clear();
     else m_workspace_error = m_first_error.empty() ? "the workspace did not build" : m_first_error;
     return result;
-}
-
-std::string LiveWorkspace::missing_list() const {
-    std::string list;
-    for (const auto& name : m_missing) list += (list.empty() ? "" : ", ") + name;
-    return list;
 }
 
 // One broken technique need not blank the others: a renderer without it is shown when there is
@@ -469,7 +451,7 @@ std::string LiveWorkspace::missing_list() const {
 // which holds the last good build of every technique.
 bool LiveWorkspace::may_adopt_partial(const WorkspaceRenderer& partial) const {
     if (!m_renderer) return true;
-    if (m_missing.empty()) return false;
+    if (missing_techniques().empty()) return false;
     for (std::size_t i = 0; i < m_renderer->technique_count(); ++i) {
         bool kept = false;
         for (std::size_t j = 0; j < partial.technique_count(); ++j)
@@ -494,32 +476,58 @@ bool LiveWorkspace::rebuild(std::size_t i) {
         built = m_renderer->replace_technique(i, std::move(*plan), diagnostics);
         report_all(diagnostics);
     }
-    if (built) m_technique_errors.erase(i);
-    else m_technique_errors[i] = m_first_error.empty() ? "the technique did not build" : m_first_error;
+    TechniqueStatus& status = *status_of(i);
+    if (built) {
+        status.error.clear();
+        m_dependencies.index(i, m_renderer->technique(i));
+    } else {
+        status.error = m_first_error.empty() ? "the technique did not build" : m_first_error;
+    }
     return built;
-}
-
-std::vector<fs::path> LiveWorkspace::technique_files(std::size_t i) const {
-    const TechniquePlan& plan = m_renderer->technique(i).plan();
-    std::vector<fs::path> files;
-    for (const auto& file : plan.dependencies()) files.push_back(key(file));
-    for (const auto& file : texture_files(plan.entry)) files.push_back(key(file));
-    return files;
 }
 
 bool LiveWorkspace::is_plugin_folder(const fs::path& folder) const {
     return std::find(m_plugin_folders.begin(), m_plugin_folders.end(), folder) != m_plugin_folders.end();
 }
 
-std::string LiveWorkspace::missing_error(const std::string& name) const {
-    const auto found = m_missing_errors.find(name);
-    return found == m_missing_errors.end() ? std::string() : found->second;
+// [SECTION] Status and reporting
+
+TechniqueStatus* LiveWorkspace::status_of(std::size_t i) {
+    for (auto& status : m_status)
+        if (status.drawn == i) return &status;
+    return nullptr;  // never: every drawn technique has its status
 }
 
-void LiveWorkspace::report(Diagnostic d) {
+std::string LiveWorkspace::error_of(std::size_t i) const {
+    if (!m_workspace_error.empty()) return m_workspace_error;
+    for (const auto& status : m_status)
+        if (status.drawn == i) return status.error;
+    return {};
+}
+
+std::vector<std::string> LiveWorkspace::missing_techniques() const {
+    std::vector<std::string> names;
+    for (const auto& status : m_status)
+        if (status.missing()) names.push_back(status.name);
+    return names;
+}
+
+std::string LiveWorkspace::missing_list() const {
+    std::string list;
+    for (const auto& name : missing_techniques()) list += (list.empty() ? "" : ", ") + name;
+    return list;
+}
+
+std::string LiveWorkspace::missing_error(const std::string& name) const {
+    for (const auto& status : m_status)
+        if (status.missing() && status.name == name) return status.error;
+    return {};
+}
+
+void LiveWorkspace::report(const Diagnostic& d) {
     if (d.severity == Severity::error && m_first_error.empty()) m_first_error = format_diagnostic(d);
-    if (m_capture) m_capture->push_back(std::move(d));
-    else if (m_holding) m_held.emplace_back(std::move(d), false);
+    if (m_capture) m_capture->push_back(d);
+    else if (m_holding) m_held.emplace_back(d, false);
     else print(d, false);
 }
 

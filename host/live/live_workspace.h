@@ -9,21 +9,25 @@
 // Whatever fails keeps the last good state drawing, and says why once; a deleted file keeps it
 // until the file returns. The context is always a compatibility profile (it runs GLSL 4.50 core
 // programs too), so no reload ever needs another context.
+//
+// The host makes one call per wake-up, update(draw), which runs the settle window itself (see
+// update()).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "live/dependency_index.h"
 #include "live/plugin_reloader.h"
 #include "live/session.h"
+#include "live/technique_status.h"
 #include "reload/file_watcher.h"
 
 namespace tamarin {
@@ -65,7 +69,6 @@ public:
     WorkspaceRenderer& renderer() { return *m_renderer; }
     const WorkspaceRenderer& renderer() const { return *m_renderer; }
     GlBackend& backend() { return *m_backend; }
-    const GlBackend& backend() const { return *m_backend; }
     PluginRegistry& plugins() { return *m_plugins; }
     const ShaderLibrary& library() const { return m_library; }
     const std::filesystem::path& root() const { return m_root; }
@@ -99,9 +102,11 @@ public:
     std::string error_of(std::size_t i) const;
     // Technique builds attempted so far (the initial ones included): tests count rebuilds.
     std::size_t builds() const { return m_builds; }
+    // Every technique of the workspace: those drawn (by renderer index), then those left out.
+    const std::vector<TechniqueStatus>& techniques() const { return m_status; }
     // The workspace's techniques left out of the renderer because they did not build, while the
     // others draw; empty when every technique is drawn. Any change retries the whole workspace.
-    const std::vector<std::string>& missing_techniques() const { return m_missing; }
+    std::vector<std::string> missing_techniques() const;
     // Those names joined by ", " for messages; "" when none.
     std::string missing_list() const;
     // Why the missing technique `name` did not build: its own first error (the plugin's, the
@@ -110,6 +115,7 @@ public:
 
 private:
     LiveWorkspace() = default;
+
     struct Reload {
         bool adopted = false;   // a new renderer replaced the old one (or the lack of one)
         bool complete = false;  // and it has every technique
@@ -117,6 +123,11 @@ private:
     // `also`: techniques rebuilt whatever the changes (those a superseded early update built).
     // Every technique it tried to build is left in m_attempted.
     LiveUpdate apply(const std::vector<std::filesystem::path>& changes, const std::set<std::size_t>& also = {});
+    // The plugins among the changes, reloaded first; those adopted are returned.
+    std::set<std::string> reload_plugins(const std::set<std::string>& names, LiveUpdate& update);
+    // The shader and texture files among the changes: the techniques that read them rebuilt.
+    void rebuild_readers(const std::set<std::filesystem::path>& files, const std::set<std::string>& adopted,
+                         const std::set<std::size_t>& also, LiveUpdate& update);
     // What the watchers have queued now, without waiting; notes when events came.
     std::vector<std::filesystem::path> take_queued();
     // Reads until no event came for the settle window since the last one (never past the limit
@@ -125,46 +136,47 @@ private:
     // Whether a change set may be applied before its burst has settled: only shader and texture
     // files of a built workspace, whose rebuilds are redone from the files when the burst goes on.
     bool may_apply_early(const std::vector<std::filesystem::path>& changes) const;
-    void print(const Diagnostic& d, bool is_note);
-    void release_held();
     Reload reload_workspace(bool fresh_plugins);
     // Whether a renderer missing some techniques may replace the current one.
     bool may_adopt_partial(const WorkspaceRenderer& partial) const;
     bool rebuild(std::size_t i);
-    // The plugins among the changes, reloaded first (plugin_reloader.h); those adopted are returned.
-    std::set<std::string> reload_plugins(const std::set<std::string>& names, LiveUpdate& update);
-    std::vector<std::filesystem::path> technique_files(std::size_t i) const;
     bool is_plugin_folder(const std::filesystem::path& folder) const;
+    TechniqueStatus* status_of(std::size_t i);
 
-    // Every message goes through here: errors are remembered for the window title.
-    void report(Diagnostic d);
+    // Every message goes through here: errors are remembered for the window, held while an
+    // early update is drawn, or kept aside (m_capture) while a rebuild may not need a lost file.
+    void report(const Diagnostic& d);
     void report_all(const Diagnostics& diagnostics);
     void note(const std::filesystem::path& file, const std::string& message);
+    void print(const Diagnostic& d, bool is_note);
+    void release_held();
 
     LiveOptions m_options;
     std::filesystem::path m_root;      // the workspace folder, canonical
-    std::filesystem::path m_manifest;  // m_root / workspace.toml
+    std::filesystem::path m_manifest;  // m_root / workspace.toml (or the .toml file given)
     ShaderLibrary m_library;
     std::unique_ptr<PluginRegistry> m_plugins;
-    std::optional<PluginReloader> m_reloader;  // rebuilt plugins, from shadow copies
-    std::vector<std::filesystem::path> m_plugin_folders;                    // canonical
-    std::vector<std::filesystem::path> m_ignore;                            // canonical
+    std::optional<PluginReloader> m_reloader;
+    std::vector<std::filesystem::path> m_plugin_folders;  // canonical
+    std::vector<std::filesystem::path> m_ignore;          // canonical
     std::vector<FileWatcher> m_watchers;
     std::unique_ptr<GlBackend> m_backend;
     std::unique_ptr<WorkspaceRenderer> m_renderer;  // null until the workspace first builds
+    DependencyIndex m_dependencies;                 // of m_renderer's techniques
 
-    std::vector<std::string> m_missing;  // techniques of the workspace m_renderer lacks
-    std::map<std::string, std::string> m_missing_errors;  // missing technique → its first error
-    bool m_workspace_failed = false;  // the newest workspace.toml did not build completely
+    // Failure state: one status per technique, and why the newest workspace.toml did not build
+    // completely ("" when it did).
+    std::vector<TechniqueStatus> m_status;
     std::string m_workspace_error;
-    std::map<std::size_t, std::string> m_technique_errors;  // techniques stuck on an old build
-    std::string m_first_error;                  // the first error report() saw since cleared
-    std::vector<Diagnostic>* m_capture = nullptr;  // when set, report() keeps instead of printing
-    // An early update's diagnostics, held until its burst has settled (with whether each is a note).
+
+    // Reporting: the first error since the last build began, diagnostics held while an early
+    // update is drawn (with whether each is a note), and those kept aside by a rebuild.
+    std::string m_first_error;
     bool m_holding = false;
     std::vector<std::pair<Diagnostic, bool>> m_held;
-    // The settle window: what apply() tried, when the burst began, its last event, and the
-    // reads that found events.
+    std::vector<Diagnostic>* m_capture = nullptr;
+
+    // The settle window: when the burst began, its last event, and reads that found events.
     std::set<std::size_t> m_attempted;
     std::chrono::steady_clock::time_point m_burst_start, m_last_event;
     std::uint64_t m_event_reads = 0;

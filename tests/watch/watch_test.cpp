@@ -146,6 +146,21 @@ TEST_F(Watch, AnIncludeRebuildsExactlyItsDependants) {
     EXPECT_EQ(written("b"), 2u) << output();
 }
 
+// What a technique reads is learnt again from each of its rebuilds (the engine keeps a file →
+// techniques index): an #include that a save added is followed from then on.
+TEST_F(Watch, AnIncludeThatASaveAddsIsFollowedFromThen) {
+    workspace(technique("a", "a.frag"));
+    write("ws/a.frag", colour_shader(k_red_rgb));
+    write("ws/extra.glsl", "vec4 colour() {\n    return vec4(0.0, 1.0, 0.0, 1.0);\n}\n");
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("a", k_red));
+
+    write("ws/a.frag", "#version 450 core\n#include \"extra.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+    ASSERT_TRUE(shows("a", k_green));
+    write("ws/extra.glsl", "vec4 colour() {\n    return vec4(0.0, 0.0, 1.0, 1.0);\n}\n");
+    EXPECT_TRUE(shows("a", k_blue)) << output();
+}
+
 TEST_F(Watch, ABrokenShaderKeepsTheLastImageAndAFixRecovers) {
     workspace(technique("a", "a.frag"));
     write("ws/a.frag", colour_shader(k_red_rgb));
