@@ -20,7 +20,7 @@ int bench_command(const BenchCommandOptions& options) {
 
     GlContextRequest request;
     request.profile = GlProfile::compatibility;  // workspaces may hold the thesis's GLSL 1.10
-    auto backend = create_headless_backend(request);
+    auto backend = platform::create_backend(platform::BackendKind::headless, request);
     if (!backend) {
         print_diagnostic(backend.error());
         return k_exit_error;

@@ -16,6 +16,7 @@
 
 #include "gl/gpu_timer.h"
 #include "render/texture_library.h"
+#include "live/session.h"
 #include "render/workspace_renderer.h"
 
 namespace tamarin {
@@ -259,9 +260,9 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
     const int width = options.width > 0 ? options.width : (options.quick ? 128 : 256);
     const int height = options.height > 0 ? options.height : width;
     const int frames = options.frames > 0 ? options.frames : (options.quick ? 5 : 30);
-    std::vector<fs::path> path = options.plugin_dirs;
-    for (auto& dir : PluginRegistry::default_search_path()) path.push_back(dir);
-    PluginRegistry plugins(path, nullptr);
+    // The plugins' own log lines would interleave with the progress: not printed.
+    const std::unique_ptr<PluginRegistry> registry = make_registry(options.plugin_dirs, [](const Diagnostic&) {});
+    PluginRegistry& plugins = *registry;
     const ShaderLibrary library = ShaderLibrary::default_library();
 
     // A 1×1 black image for the environment-only configurations.
@@ -325,15 +326,22 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 continue;
             }
             {
-                auto plan = plan_workspace(config.workspace, plugins, library, "");
-                if (!plan) return plan.error();
-                Diagnostics diagnostics;
-                auto renderer = WorkspaceRenderer::create(*plan, width, height, config.precision, diagnostics);
-                if (!renderer) {
-                    for (const auto& d : diagnostics)
-                        if (d.severity == Severity::error) return d;
+                BuildOptions build;
+                build.width = width;
+                build.height = height;
+                build.precision = config.precision;
+                std::optional<Diagnostic> first_error;
+                WorkspaceBuild built = build_workspace(
+                    config.workspace, plugins, library, build,
+                    [&](const Diagnostic& d) {
+                        if (d.severity == Severity::error && !first_error) first_error = d;
+                    },
+                    [](const WorkspacePlan&) { return true; });  // the caller's context is current
+                if (!built.renderer) {
+                    if (first_error) return *first_error;
                     return Diagnostic::error("bench: technique '" + technique.name + "' failed to build");
                 }
+                std::unique_ptr<WorkspaceRenderer>& renderer = built.renderer;
                 Workspace seen = config.workspace;
                 if (config.render_camera) {
                     renderer->set_camera(*config.render_camera);
@@ -342,7 +350,7 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 BenchPoint point;
                 point.workspace = workspace->name;
                 point.technique = technique.name;
-                const std::string& family = plan->techniques[0].description.family;
+                const std::string& family = renderer->technique(0).plan().description.family;
                 point.family = family.empty() ? technique.name : family;
                 point.knob = config.knob;
                 point.value = config.value;
@@ -367,7 +375,7 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                     point.gpu_timer = timing.gpu;
                     timed_images.emplace(twin_key, report.points.size());
                 }
-                const TechniquePlan& technique_plan = plan->techniques[0];
+                const TechniquePlan& technique_plan = renderer->technique(0).plan();
                 const bool clamp = config.precision == FramePrecision::srgb8;
                 const std::string key = reference_key(seen, technique.name, clamp);
                 if (technique_plan.plugin && technique_plan.plugin->shade_reference() && !references.count(key) &&

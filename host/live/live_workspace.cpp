@@ -101,9 +101,9 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     // monitor (its viewport renders at whatever size the window then has, beside the panel).
     GlContextRequest request;
     request.profile = GlProfile::compatibility;
-    auto backend = session.window ? create_window_backend(request, session.width, session.height,
-                                                          "Tamarin — " + live->m_root.filename().string())
-                                  : create_headless_backend(request);
+    auto backend = platform::create_backend(session.window ? platform::BackendKind::window : platform::BackendKind::headless,
+                                            request, session.width, session.height,
+                                            "Tamarin — " + live->m_root.filename().string());
     if (!backend) {
         print_diagnostic(backend.error());
         return nullptr;
@@ -415,30 +415,21 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
             return true;
         });
         if (!workspace->techniques.empty()) {
-            const ReplayDesc replay = workspace->replay;
-            std::vector<TechniqueFailure> unplanned;
-            auto plan = plan_workspace(std::move(*workspace), *m_plugins, m_library, only, &unplanned);
-            for (const auto& f : unplanned) {
-                report(f.error);
-                fail(f.name, f.error);
-            }
-            if (!plan) {
-                if (unplanned.empty()) report(plan.error());  // else it is the first of those
-            } else {
-                m_builds += plan->techniques.size();
-                const SessionOptions& session = m_options.session;
-                Diagnostics diagnostics;
-                m_backend->make_current();
-                std::vector<TechniqueFailure> unbuilt;
-                auto renderer = WorkspaceRenderer::create(
-                    std::move(*plan), session.width > 0 ? session.width : replay.width,
-                    session.height > 0 ? session.height : replay.height, frame_precision(replay), diagnostics,
-                    &unbuilt);
-                for (const auto& f : unbuilt) fail(f.name, f.error);
-                report_all(diagnostics);
-                if (renderer && (missing.empty() || may_adopt_partial(*renderer)))
-                    adopt(std::move(renderer), std::move(missing));
-            }
+            BuildOptions build;
+            build.technique = only;
+            build.width = m_options.session.width;
+            build.height = m_options.session.height;
+            build.keep_going = true;
+            WorkspaceBuild built = build_workspace(
+                std::move(*workspace), *m_plugins, m_library, build, [this](const Diagnostic& d) { report(d); },
+                [this](const WorkspacePlan&) {
+                    m_backend->make_current();
+                    return true;
+                });
+            m_builds += built.planned;
+            for (const auto& f : built.failed) fail(f.name, f.error);
+            if (built.renderer && (missing.empty() || may_adopt_partial(*built.renderer)))
+                adopt(std::move(built.renderer), std::move(missing));
         }
     }
     if (result.complete) m_workspace_error.clear();

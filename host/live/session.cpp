@@ -32,6 +32,32 @@ FramePrecision frame_precision(const ReplayDesc& replay) {
     return replay.format == ImageFormat::exr ? FramePrecision::float32 : FramePrecision::srgb8;
 }
 
+WorkspaceBuild build_workspace(Workspace workspace, PluginRegistry& plugins, const ShaderLibrary& library,
+                               const BuildOptions& options, const std::function<void(const Diagnostic&)>& report,
+                               const std::function<bool(const WorkspacePlan&)>& open_context) {
+    WorkspaceBuild build;
+    const ReplayDesc replay = workspace.replay;
+    std::vector<TechniqueFailure>* failed = options.keep_going ? &build.failed : nullptr;
+    auto plan = plan_workspace(std::move(workspace), plugins, library, options.technique, failed);
+    for (const auto& f : build.failed) report(f.error);
+    if (!plan) {
+        if (build.failed.empty()) report(plan.error());  // else it is the first of those
+        return build;
+    }
+    build.planned = plan->techniques.size();
+    if (!open_context(*plan)) {
+        build.no_context = true;
+        return build;
+    }
+    Diagnostics diagnostics;
+    build.renderer = WorkspaceRenderer::create(std::move(*plan), options.width > 0 ? options.width : replay.width,
+                                               options.height > 0 ? options.height : replay.height,
+                                               options.precision.value_or(frame_precision(replay)), diagnostics,
+                                               failed);
+    for (const auto& d : diagnostics) report(d);
+    return build;
+}
+
 std::unique_ptr<Session> open_session(const SessionOptions& options) {
     auto session = std::make_unique<Session>();
     session->plugins = make_registry(options.plugin_dirs);
@@ -41,33 +67,32 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
         return nullptr;
     }
     const ReplayDesc replay = workspace->replay;
-    auto plan = plan_workspace(std::move(*workspace), *session->plugins,
-                               ShaderLibrary::default_library(), options.technique,
-                               options.keep_going ? &session->failed : nullptr);
-    for (const auto& f : session->failed) print_diagnostic(f.error);
-    if (!plan) {
-        if (session->failed.empty()) print_diagnostic(plan.error());  // else it is the first of those
-        return options.keep_going && !session->failed.empty() ? std::move(session) : nullptr;
-    }
-
-    GlContextRequest request;
-    request.profile = plan->needs_compatibility() ? GlProfile::compatibility : GlProfile::core;
-    const int width = options.width > 0 ? options.width : replay.width;
-    const int height = options.height > 0 ? options.height : replay.height;
-    auto backend = options.window
-                       ? create_window_backend(request, width, height, "Tamarin — " + plan->workspace.name)
-                       : create_headless_backend(request);
-    if (!backend) {
-        print_diagnostic(backend.error());
-        return nullptr;
-    }
-    session->backend = std::move(*backend);
-    session->backend->make_current();
-
-    Diagnostics report;
-    session->renderer = WorkspaceRenderer::create(std::move(*plan), width, height, frame_precision(replay),
-                                                  report, options.keep_going ? &session->failed : nullptr);
-    print_diagnostics(report);
+    BuildOptions build_options;
+    build_options.technique = options.technique;
+    build_options.width = options.width;
+    build_options.height = options.height;
+    build_options.keep_going = options.keep_going;
+    WorkspaceBuild built = build_workspace(
+        std::move(*workspace), *session->plugins, ShaderLibrary::default_library(), build_options, print_diagnostic,
+        [&](const WorkspacePlan& plan) {
+            GlContextRequest request;
+            request.profile = plan.needs_compatibility() ? GlProfile::compatibility : GlProfile::core;
+            const int width = options.width > 0 ? options.width : replay.width;
+            const int height = options.height > 0 ? options.height : replay.height;
+            auto backend = platform::create_backend(
+                options.window ? platform::BackendKind::window : platform::BackendKind::headless, request, width,
+                height, "Tamarin — " + plan.workspace.name);
+            if (!backend) {
+                print_diagnostic(backend.error());
+                return false;
+            }
+            session->backend = std::move(*backend);
+            session->backend->make_current();
+            return true;
+        });
+    if (built.no_context) return nullptr;
+    session->renderer = std::move(built.renderer);
+    session->failed = std::move(built.failed);
     if (!session->renderer && !(options.keep_going && !session->failed.empty())) return nullptr;
     return session;
 }

@@ -1,9 +1,13 @@
-// What every command does first: read the workspace, load its plugins, plan its techniques,
-// then open a context of the profile they need (headless or a window) and build the renderer.
+// What every command does first, written once: read the workspace, load its plugins, plan its
+// techniques, then open (or make current) a context of the profile they need and build the
+// renderer. replay and bench through open_session() or build_workspace(), watch and run through
+// the live workspace, which builds with the same build_workspace().
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +31,28 @@ struct SessionOptions {
     // the others go on; the session fails only when none builds.
     bool keep_going = false;
 };
+
+struct BuildOptions {
+    std::string technique;                    // "" = all
+    int width = 0, height = 0;                // 0 = the workspace's [replay] size
+    std::optional<FramePrecision> precision;  // default: frame_precision(workspace.replay)
+    bool keep_going = false;                  // as SessionOptions::keep_going
+};
+
+struct WorkspaceBuild {
+    std::unique_ptr<WorkspaceRenderer> renderer;  // null: nothing built (or, without keep_going, one failed)
+    std::vector<TechniqueFailure> failed;         // with keep_going: the techniques left out, in order
+    std::size_t planned = 0;                      // techniques planned (and so built or tried)
+    bool no_context = false;                      // open_context said no: nothing was built
+};
+
+// Plans `workspace` with `plugins` and builds its renderer. Between the two, `open_context` gets
+// the plan and makes a context of the profile it needs current (opens one, or makes a live one
+// current); false stops the build. Every diagnostic goes to `report` (a plan's failures once,
+// the first of them standing for a plan that failed as a whole).
+WorkspaceBuild build_workspace(Workspace workspace, PluginRegistry& plugins, const ShaderLibrary& library,
+                               const BuildOptions& options, const std::function<void(const Diagnostic&)>& report,
+                               const std::function<bool(const WorkspacePlan&)>& open_context);
 
 struct Session {
     std::unique_ptr<PluginRegistry> plugins;  // outlives the renderer: it owns the libraries

@@ -88,3 +88,15 @@ Expected<std::unique_ptr<GlBackend>> create_window_backend(const GlContextReques
                                                            const std::string& title);
 
 }  // namespace tamarin
+
+namespace tamarin::platform {
+
+enum class BackendKind { headless, window };
+
+// The one place a backend is chosen, from a table of kinds (as GLFW's platform table picks its
+// connect function): replay, watch, run and bench all open their context here. The size and
+// title are the window's; a headless backend renders into framebuffer objects and ignores them.
+Expected<std::unique_ptr<GlBackend>> create_backend(BackendKind kind, const GlContextRequest& request, int width = 0,
+                                                    int height = 0, const std::string& title = {});
+
+}  // namespace tamarin::platform
