@@ -1,6 +1,6 @@
 # The commands of `tamarin`: main.cpp's table, one *_command.cpp per command.
 add_executable(tamarin main.cpp command.cpp command_line_hints.cpp compare_report.cpp replay_command.cpp run_command.cpp
-  watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp import_command.cpp stop_signal.cpp)
+  watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp import_command.cpp)
 target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live tamarin::window tamarin::import CLI11::CLI11 Threads::Threads)
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAMARIN_VERSION="${PROJECT_VERSION}")

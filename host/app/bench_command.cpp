@@ -17,6 +17,7 @@ int bench_command(const BenchCommandOptions& options) {
     bench.width = options.width;
     bench.height = options.height;
     bench.frames = options.frames;
+    bench.stages = options.stages;
 
     GlContextRequest request;
     request.profile = GlProfile::compatibility;  // workspaces may hold the thesis's GLSL 1.10
@@ -55,7 +56,8 @@ void add_bench_options(CLI::App& command) {
     add_plugin_path_option(command, g_bench.plugin_dirs);
 }
 
-int run_bench_command() {
+int run_bench_command(const StageReporter& stages) {
+    g_bench.stages = stages;
     if (!parse_size(g_bench_size, g_bench.width, g_bench.height)) return k_exit_error;
     return bench_command(g_bench);
 }

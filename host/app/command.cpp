@@ -36,4 +36,9 @@ bool parse_size(const std::string& text, int& width, int& height) {
     return false;
 }
 
+bool complete_session(SessionOptions& session, const std::string& size, const StageReporter& stages) {
+    session.stages = stages;
+    return parse_size(size, session.width, session.height);
+}
+
 }  // namespace tamarin

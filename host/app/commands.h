@@ -26,7 +26,7 @@ struct ReplayOptions {
 
 int replay_command(const ReplayOptions& options);
 void add_replay_options(CLI::App& command);
-int run_replay();
+int run_replay(const StageReporter& stages);
 
 struct ImportOptions {
     std::filesystem::path project;                // .rfx or .gdp
@@ -37,7 +37,7 @@ struct ImportOptions {
 
 int import_command(const ImportOptions& options);
 void add_import_options(CLI::App& command);
-int run_import();
+int run_import(const StageReporter& stages);
 
 struct RunOptions {
     SessionOptions session;
@@ -48,7 +48,7 @@ struct RunOptions {
 
 int run_command(const RunOptions& options);
 void add_run_options(CLI::App& command);
-int run_run();
+int run_run(const StageReporter& stages);
 
 struct WatchOptions {
     SessionOptions session;
@@ -60,7 +60,7 @@ struct WatchOptions {
 
 int watch_command(const WatchOptions& options);
 void add_watch_options(CLI::App& command);
-int run_watch();
+int run_watch(const StageReporter& stages);
 
 // out/<technique>/frame_NNNN.png (or .exr): where watch writes a technique's frame, as replay does.
 std::filesystem::path frame_file(const std::filesystem::path& out, const std::string& technique,
@@ -74,11 +74,12 @@ struct BenchCommandOptions {
     std::filesystem::path out;                      // "" = out/bench
     bool quick = false;
     int width = 0, height = 0, frames = 0;
+    StageReporter stages;  // the watchdog's: each configuration's build and frames are its stages
 };
 
 int bench_command(const BenchCommandOptions& options);
 void add_bench_options(CLI::App& command);
-int run_bench_command();
+int run_bench_command(const StageReporter& stages);
 
 struct PluginsOptions {
     std::vector<std::filesystem::path> plugin_dirs;  // searched before the default path
@@ -89,9 +90,9 @@ struct PluginsOptions {
 // Lists the plugins on the path; exit 2 when one fails to load or describe itself.
 int plugins_command(const PluginsOptions& options);
 void add_plugins_options(CLI::App& command);
-int run_plugins();
+int run_plugins(const StageReporter& stages);
 void add_describe_options(CLI::App& command);
-int run_describe();
+int run_describe(const StageReporter& stages);
 
 struct NewPluginOptions {
     std::string name;           // [a-z][a-z0-9_]*
@@ -101,6 +102,6 @@ struct NewPluginOptions {
 // Writes a complete plugin folder (C source, shaders, CMakeLists.txt, a workspace, a README).
 int new_plugin_command(const NewPluginOptions& options);
 void add_new_plugin_options(CLI::App& command);
-int run_new_plugin();
+int run_new_plugin(const StageReporter& stages);
 
 }  // namespace tamarin

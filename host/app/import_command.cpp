@@ -41,7 +41,7 @@ void add_import_options(CLI::App& command) {
     command.add_flag("--replace", g_import.replace, "Replace the --out folder if it exists");
 }
 
-int run_import() {
+int run_import(const StageReporter&) {
     if (!g_import_media.empty()) g_import.media = g_import_media;
     return import_command(g_import);
 }

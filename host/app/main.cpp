@@ -147,7 +147,7 @@ int tamarin_main(int argc, char** argv) {
     for (std::size_t i = 0; i < subcommands.size(); ++i) {
         if (!subcommands[i]->parsed()) continue;
         const Command& command = k_commands[i];
-        if (!command.supervised) return command.run();
+        if (!command.supervised) return command.run(tamarin::StageReporter());
         return tamarin::watchdog::run_supervised(watchdog.budgets(), command.run);
     }
     return tamarin::k_exit_error;  // require_subcommand(1): not reached

@@ -298,6 +298,6 @@ void add_new_plugin_options(CLI::App& command) {
     command.add_option("dir", g_new_plugin.dir, "Folder to create (default ./NAME)");
 }
 
-int run_new_plugin() { return new_plugin_command(g_new_plugin); }
+int run_new_plugin(const StageReporter&) { return new_plugin_command(g_new_plugin); }
 
 }  // namespace tamarin

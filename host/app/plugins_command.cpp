@@ -178,7 +178,7 @@ void add_plugins_options(CLI::App& command) {
                      "Also print each plugin's path, passes, uniforms, textures and reference shading");
 }
 
-int run_plugins() { return plugins_command(g_plugins); }
+int run_plugins(const StageReporter&) { return plugins_command(g_plugins); }
 
 void add_describe_options(CLI::App& command) {
     command.add_option("plugin", g_describe.only, "Plugin name")->required();
@@ -186,6 +186,6 @@ void add_describe_options(CLI::App& command) {
     g_describe.verbose = true;
 }
 
-int run_describe() { return plugins_command(g_describe); }
+int run_describe(const StageReporter&) { return plugins_command(g_describe); }
 
 }  // namespace tamarin

@@ -283,8 +283,8 @@ void add_replay_options(CLI::App& command) {
     update_goldens->excludes(command.get_option("--compare"));
 }
 
-int run_replay() {
-    if (!parse_size(g_replay_size, g_replay.session.width, g_replay.session.height)) return k_exit_error;
+int run_replay(const StageReporter& stages) {
+    if (!complete_session(g_replay.session, g_replay_size, stages)) return k_exit_error;
     return replay_command(g_replay);
 }
 

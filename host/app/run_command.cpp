@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "app/commands.h"
-#include "app/stop_signal.h"
+#include "core/process_signals.h"
 #include "window/watch_waker.h"
 #include "window/window_app.h"
 
@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 int run_command(const RunOptions& options) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
-    const int stop_fd = install_stop_signals();
+    const int stop_fd = signals::install_stop_signals();
     WindowAppOptions window;
     window.session = options.session;
     window.screenshots =
@@ -32,7 +32,7 @@ int run_command(const RunOptions& options) {
     std::vector<int> fds = app->live().fds();
     if (stop_fd >= 0) fds.push_back(stop_fd);
     WatchWaker waker(fds, app->window());
-    while (!app->quit() && !stop_requested()) {
+    while (!app->quit() && !signals::stop_requested()) {
         app->tick();
         if (app->quit()) break;
         app->window().wait_events(app->wait_seconds());
@@ -62,8 +62,8 @@ void add_run_options(CLI::App& command) {
                      "Save the first frame and the window's pixels to the screenshot folder, then quit");
 }
 
-int run_run() {
-    if (!parse_size(g_run_size, g_run.session.width, g_run.session.height)) return k_exit_error;
+int run_run(const StageReporter& stages) {
+    if (!complete_session(g_run.session, g_run_size, stages)) return k_exit_error;
     return run_command(g_run);
 }
 

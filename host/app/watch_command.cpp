@@ -13,7 +13,7 @@
 
 #include "app/commands.h"
 #include "live/live_workspace.h"
-#include "app/stop_signal.h"
+#include "core/process_signals.h"
 #include "core/file_access.h"
 #include "core/process_memory.h"
 #include "gl/object_census.h"
@@ -78,7 +78,7 @@ void print_stats(int change_sets) {
 int watch_command(const WatchOptions& options) {
     // Line-buffered even into a pipe: whoever reads our output sees each image as it is written.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
-    const int stop_fd = install_stop_signals();
+    const int stop_fd = signals::install_stop_signals();
     if (stop_fd < 0) {
         std::fprintf(stderr, "tamarin: error: cannot install the signal handlers: %s\n", std::strerror(errno));
         return k_exit_error;
@@ -160,14 +160,14 @@ int watch_command(const WatchOptions& options) {
     std::vector<pollfd> fds;
     for (int fd : live->fds()) fds.push_back({fd, POLLIN, 0});
     fds.push_back({stop_fd, POLLIN, 0});
-    while (!stop_requested()) {
+    while (!signals::stop_requested()) {
         const auto interval = live->wake_interval();
         const int ready = ::poll(fds.data(), fds.size(), interval ? static_cast<int>(interval->count()) : -1);
         if (ready < 0 && errno != EINTR) {
             std::fprintf(stderr, "tamarin: error: poll: %s\n", std::strerror(errno));
             return k_exit_error;
         }
-        if (stop_requested()) break;
+        if (signals::stop_requested()) break;
         const LiveUpdate update = live->update(draw);
         if (!update.handled) continue;
         write(update);
@@ -196,8 +196,8 @@ void add_watch_options(CLI::App& command) {
         ->check(CLI::Range(1, 1000000));
 }
 
-int run_watch() {
-    if (!parse_size(g_watch_size, g_watch.session.width, g_watch.session.height)) return k_exit_error;
+int run_watch(const StageReporter& stages) {
+    if (!complete_session(g_watch.session, g_watch_size, stages)) return k_exit_error;
     return watch_command(g_watch);
 }
 

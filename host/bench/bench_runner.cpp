@@ -330,6 +330,7 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 build.width = width;
                 build.height = height;
                 build.precision = config.precision;
+                build.stages = options.stages;
                 std::optional<Diagnostic> first_error;
                 WorkspaceBuild built = build_workspace(
                     config.workspace, plugins, library, build,
@@ -413,9 +414,11 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                 auto plan = plan_workspace(single, plugins, library, "");
                 if (!plan) return plan.error();
                 Diagnostics diagnostics;
-                auto renderer = WorkspaceRenderer::create(*plan, width, height, FramePrecision::srgb8, diagnostics);
+                auto renderer =
+                    WorkspaceRenderer::create(*plan, width, height, FramePrecision::srgb8, diagnostics, nullptr, options.stages);
                 if (!renderer || renderer->technique(0).is_time_dependent()) continue;
-                auto fresh = WorkspaceRenderer::create(*plan, width, height, FramePrecision::srgb8, diagnostics);
+                auto fresh =
+                    WorkspaceRenderer::create(*plan, width, height, FramePrecision::srgb8, diagnostics, nullptr, options.stages);
                 if (!fresh) continue;
                 report.needs = measure_needs(*renderer, *fresh, frames * 6);
                 for (auto& n : report.needs) n.what += " (" + technique.name + ")";

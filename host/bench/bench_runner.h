@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bench/reference_renderer.h"
+#include "core/stage_reporter.h"
 #include "reference/error_metrics.h"
 
 namespace tamarin {
@@ -18,6 +19,7 @@ struct BenchOptions {
     bool quick = false;      // fewer knob values, frames and pixels: well under a minute
     int width = 0, height = 0;  // 0 = 256 (128 quick)
     int frames = 0;             // timed frames per configuration; 0 = 30 (5 quick)
+    StageReporter stages;       // the watchdog's: each configuration's build and frames are its stages
 };
 
 struct BenchPoint {

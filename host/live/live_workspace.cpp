@@ -13,7 +13,6 @@
 #include <utility>
 
 #include "core/file_access.h"  // is_within
-#include "core/watchdog.h"
 
 namespace tamarin {
 
@@ -113,7 +112,7 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
     if (live->m_options.before_first_build) live->m_options.before_first_build(*live->m_backend);
     live->reload_workspace(false);
     // A technique the watchdog left out of this first build is tried again when it is changed.
-    watchdog::end_quarantine();
+    live->m_options.session.stages.end_quarantine();
     return live;
 }
 
@@ -420,6 +419,7 @@ LiveWorkspace::Reload LiveWorkspace::reload_workspace(bool fresh_plugins) {
             build.width = m_options.session.width;
             build.height = m_options.session.height;
             build.keep_going = true;
+            build.stages = m_options.session.stages;
             WorkspaceBuild built = build_workspace(
                 std::move(*workspace), *m_plugins, m_library, build, [this](const Diagnostic& d) { report(d); },
                 [this](const WorkspacePlan&) {

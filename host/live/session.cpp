@@ -53,7 +53,7 @@ WorkspaceBuild build_workspace(Workspace workspace, PluginRegistry& plugins, con
     build.renderer = WorkspaceRenderer::create(std::move(*plan), options.width > 0 ? options.width : replay.width,
                                                options.height > 0 ? options.height : replay.height,
                                                options.precision.value_or(frame_precision(replay)), diagnostics,
-                                               failed);
+                                               failed, options.stages);
     for (const auto& d : diagnostics) report(d);
     return build;
 }
@@ -72,6 +72,7 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
     build_options.width = options.width;
     build_options.height = options.height;
     build_options.keep_going = options.keep_going;
+    build_options.stages = options.stages;
     WorkspaceBuild built = build_workspace(
         std::move(*workspace), *session->plugins, ShaderLibrary::default_library(), build_options, print_diagnostic,
         [&](const WorkspacePlan& plan) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stage_reporter.h"
 #include "platform/gl_backend.h"
 #include "render/workspace_renderer.h"
 
@@ -30,6 +31,8 @@ struct SessionOptions {
     // A technique that cannot be planned or built is left out (listed in Session::failed) and
     // the others go on; the session fails only when none builds.
     bool keep_going = false;
+    // What the supervisor is told while a technique builds or draws (none: unsupervised).
+    StageReporter stages;
 };
 
 struct BuildOptions {
@@ -37,6 +40,7 @@ struct BuildOptions {
     int width = 0, height = 0;                // 0 = the workspace's [replay] size
     std::optional<FramePrecision> precision;  // default: frame_precision(workspace.replay)
     bool keep_going = false;                  // as SessionOptions::keep_going
+    StageReporter stages;                     // as SessionOptions::stages
 };
 
 struct WorkspaceBuild {

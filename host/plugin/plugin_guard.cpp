@@ -1,5 +1,7 @@
 #include "plugin/plugin_guard.h"
 
+#include "core/process_signals.h"
+
 #include <pthread.h>
 #include <setjmp.h>
 #include <dlfcn.h>
@@ -21,8 +23,6 @@ namespace tamarin {
 
 namespace {
 
-constexpr std::array k_fault_signals{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM};
-
 sigjmp_buf g_jump;
 volatile sig_atomic_t g_armed = 0;
 pthread_t g_guarded_thread;  // the thread inside the guarded call, valid while g_armed
@@ -42,8 +42,7 @@ void on_fault(int signal_number) {
         return;
     }
     // Not inside a plugin call: the host's own fault, handled as if we had never been here.
-    ::signal(signal_number, SIG_DFL);
-    ::raise(signal_number);
+    signals::raise_default(signal_number);
 }
 
 void on_exit_inside_plugin() {
@@ -56,15 +55,11 @@ void on_exit_inside_plugin() {
     ::_exit(2);
 }
 
-// Handlers and the alternate stack are installed once, for the process's lifetime.
+// The exit() trap is installed once, for the process's lifetime (the signal handlers and their
+// alternate stack are core/process_signals'); it acts only inside a guarded call.
 void install_once() {
     static std::once_flag once;
     std::call_once(once, [] {
-        static std::vector<char> alternate_stack(std::max<std::size_t>(SIGSTKSZ, 64 * 1024));
-        stack_t stack{};
-        stack.ss_sp = alternate_stack.data();
-        stack.ss_size = alternate_stack.size();
-        ::sigaltstack(&stack, nullptr);
         std::atexit(on_exit_inside_plugin);
         std::at_quick_exit(on_exit_inside_plugin);
     });
@@ -96,12 +91,7 @@ Status guarded_plugin_call(const std::string& plugin_file, const std::string& pl
     std::snprintf(g_current_call, sizeof g_current_call, "plugin '%s' (%s) in %s", plugin.c_str(),
                   plugin_file.c_str(), what);
 
-    std::array<struct sigaction, k_fault_signals.size()> previous{};
-    struct sigaction action {};
-    action.sa_handler = on_fault;
-    action.sa_flags = SA_ONSTACK | SA_NODEFER;
-    sigemptyset(&action.sa_mask);
-    for (std::size_t i = 0; i < k_fault_signals.size(); ++i) ::sigaction(k_fault_signals[i], &action, &previous[i]);
+    const signals::FaultHandlers previous = signals::install_fault_handler(on_fault);
 
     const int caught = sigsetjmp(g_jump, 1);
     if (caught == 0) {
@@ -112,7 +102,7 @@ Status guarded_plugin_call(const std::string& plugin_file, const std::string& pl
     }
     g_armed = 0;
     set_timer(std::chrono::milliseconds{0});
-    for (std::size_t i = 0; i < k_fault_signals.size(); ++i) ::sigaction(k_fault_signals[i], &previous[i], nullptr);
+    signals::restore_fault_handlers(previous);
     g_current_call[0] = '\0';
     if (caught == 0) return ok_status();
 
@@ -137,7 +127,7 @@ Status probe_plugin_load(const std::string& plugin_file, std::chrono::millisecon
     if (child == 0) {
         // Default dispositions, so a fault kills the child where it happens; then load, report
         // and leave without running anything of the parent's (atexit, destructors, buffers).
-        for (int signal_number : k_fault_signals) ::signal(signal_number, SIG_DFL);
+        signals::default_fault_handlers();
         ::close(report[0]);
         void* handle = ::dlopen(plugin_file.c_str(), RTLD_NOW | RTLD_LOCAL);
         const char verdict = handle ? 'L' : 'F';

@@ -6,7 +6,7 @@
 //
 // How: sigsetjmp before the call, handlers for SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT and
 // SIGALRM (the time limit, an interval timer) that siglongjmp back, on an alternate signal stack
-// so a stack overflow is caught too. The plugin's own state may be broken afterwards, so a
+// so a stack overflow is caught too (core/process_signals installs them; the jump is here). The plugin's own state may be broken afterwards, so a
 // caller must not call that plugin again (PluginLibrary marks itself failed). A crash inside the
 // dynamic loader (a library constructor during dlopen), where jumping out would leave the
 // loader's lock held, is caught beforehand by probe_plugin_load instead. Calls are from the host's one plugin thread (see plugin.h);

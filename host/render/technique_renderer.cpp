@@ -11,7 +11,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/watchdog.h"
+#include "render/technique_stage.h"
 #include "gl/info_log.h"
 #include "gl/program_builder.h"
 #include "plugin/uniform_type.h"
@@ -404,8 +404,9 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                                                              const Workspace& workspace,
                                                              SharedResources shared,
                                                              Diagnostics& report) {
-    const watchdog::Stage stage(watchdog::StageKind::compile, plan.entry.name);
+    const StageReporter::Scope stage = shared.stages.begin(build_stage(plan.entry.name));
     std::unique_ptr<TechniqueRenderer> renderer(new TechniqueRenderer());
+    renderer->m_stages = shared.stages;
     renderer->m_workspace = &workspace;
     renderer->m_plan = std::move(plan);
     const TechniquePlan& p = renderer->m_plan;
@@ -759,7 +760,7 @@ void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, con
 }
 
 Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& target) {
-    const watchdog::Stage stage(watchdog::StageKind::frame, name(), frame.index);
+    const StageReporter::Scope stage = m_stages.begin(frame_stage(name(), frame.index));
     if (m_instance && m_instance->has_update()) {
         tam_frame f{};
         f.struct_size = sizeof(tam_frame);

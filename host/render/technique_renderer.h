@@ -4,6 +4,8 @@
 // value did not change since the last upload is not uploaded again.
 #pragma once
 
+#include "core/stage_reporter.h"
+
 #include <array>
 #include <memory>
 #include <string>
@@ -30,6 +32,7 @@ struct SharedResources {
     const GpuMesh& fullscreen;  // one triangle covering the target (TAM_GEOMETRY_FULLSCREEN)
     TextureLibrary& textures;
     int frame_width = 0, frame_height = 0;
+    StageReporter stages;  // the watchdog's: a build and each frame are stages
 };
 
 class TechniqueRenderer {
@@ -102,6 +105,7 @@ private:
     std::vector<std::unique_ptr<RenderTarget>> m_targets;
     std::vector<std::unique_ptr<Pass>> m_passes;
     std::unique_ptr<PluginInstance> m_instance;
+    StageReporter m_stages;
     bool m_time_dependent = false;
     std::size_t m_uniform_uploads = 0;
 };

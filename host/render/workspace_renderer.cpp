@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "core/watchdog.h"
+#include "render/technique_stage.h"
 #include "model/model_import.h"
 #include "render/semantic_value.h"
 #include "scene/frame_matrices.h"
@@ -76,7 +76,8 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
 std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan, int width,
                                                              int height, FramePrecision precision,
                                                              Diagnostics& report,
-                                                             std::vector<TechniqueFailure>* failed) {
+                                                             std::vector<TechniqueFailure>* failed,
+                                                             StageReporter stages) {
     std::unique_ptr<WorkspaceRenderer> renderer(new WorkspaceRenderer());
     renderer->m_workspace = std::move(plan.workspace);
     for (const auto& note : plan.notes) report.add(note);
@@ -85,12 +86,13 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
     renderer->m_target = std::make_unique<FrameTarget>(width, height, precision);
     renderer->m_width = width;
     renderer->m_height = height;
+    renderer->m_stages = std::move(stages);
     bool ok = true;
     for (auto& technique : plan.techniques) {
         const std::string name = technique.entry.name;
         const std::size_t reported = report.items().size();
         // Left out by the watchdog: this technique stopped or crashed an earlier process.
-        if (const std::string stopped = watchdog::quarantine_reason(name); !stopped.empty()) {
+        if (const std::string stopped = renderer->m_stages.quarantine_reason(technique_subject(name)); !stopped.empty()) {
             const SourceLocation& at = technique.entry.where;
             report.add(Diagnostic::error(at.file, at.line, at.column,
                                          "technique '" + name + "' " + stopped +
@@ -101,7 +103,8 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
         }
         auto t = TechniqueRenderer::create(
             std::move(technique), renderer->m_workspace,
-            SharedResources{*renderer->m_mesh, *renderer->m_fullscreen, renderer->m_textures, width, height},
+            SharedResources{*renderer->m_mesh, *renderer->m_fullscreen, renderer->m_textures, width, height,
+                            renderer->m_stages},
             report);
         if (t) {
             renderer->m_techniques.push_back(std::move(t));
@@ -122,7 +125,7 @@ std::unique_ptr<WorkspaceRenderer> WorkspaceRenderer::create(WorkspacePlan plan,
 
 bool WorkspaceRenderer::replace_technique(std::size_t i, TechniquePlan plan, Diagnostics& report) {
     auto t = TechniqueRenderer::create(
-        std::move(plan), m_workspace, SharedResources{*m_mesh, *m_fullscreen, m_textures, m_width, m_height},
+        std::move(plan), m_workspace, SharedResources{*m_mesh, *m_fullscreen, m_textures, m_width, m_height, m_stages},
         report);
     if (!t) return false;
     m_techniques[i] = std::move(t);
@@ -137,7 +140,7 @@ Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& 
 
 Status WorkspaceRenderer::render_image_into(std::size_t i, const FrameInfo& frame, Image& image) {
     // The draw completes in the read-back, so the frame's watchdog stage spans both.
-    const watchdog::Stage stage(watchdog::StageKind::frame, m_techniques[i]->name(), frame.index);
+    const StageReporter::Scope stage = m_stages.begin(frame_stage(m_techniques[i]->name(), frame.index));
     if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
     m_target->read_into(image, m_workspace.replay.alpha);
     // A legacy technique's frame holds display values, what its 8-bit frame would store: a

@@ -38,9 +38,12 @@ public:
     // `failed`, a technique that fails is left out instead (its name and first error appended
     // there, all its diagnostics in `report`), and the renderer is null only when none builds:
     // what a live session shows while one is broken, and what replay reports per technique.
+    // `stages`: the watchdog's reporter; each technique's build and frames are its stages, and a
+    // technique it left out is reported in its place.
     static std::unique_ptr<WorkspaceRenderer> create(WorkspacePlan plan, int width, int height,
                                                      FramePrecision precision, Diagnostics& report,
-                                                     std::vector<TechniqueFailure>* failed = nullptr);
+                                                     std::vector<TechniqueFailure>* failed = nullptr,
+                                                     StageReporter stages = {});
 
     std::size_t technique_count() const { return m_techniques.size(); }
     TechniqueRenderer& technique(std::size_t i) { return *m_techniques[i]; }
@@ -77,6 +80,7 @@ private:
     TextureLibrary m_textures;
     std::unique_ptr<FrameTarget> m_target;
     int m_width = 0, m_height = 0;
+    StageReporter m_stages;
     std::vector<std::unique_ptr<TechniqueRenderer>> m_techniques;
 };
 

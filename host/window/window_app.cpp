@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "core/atomic_file.h"
+#include "render/technique_stage.h"
 #include "window/editor_command.h"
 #include "window/material_fields.h"
 
@@ -112,7 +113,7 @@ WindowApp::~WindowApp() {
     // The UI's and the viewport's GL objects go while the window's context is current, before
     // the window itself (which the live workspace owns).
     if (m_live && (m_ui || m_viewport)) m_live->backend().make_current();
-    m_frame_stage.reset();
+    m_frame_stage = {};
     m_viewport.reset();
     m_ui.reset();
 }
@@ -466,7 +467,7 @@ void WindowApp::compose_frame() {
     const PixelRect rect = viewport_rect(w, h, m_panel.width_pixels(m_ui->framebuffer_scale()));
     clear_window(w, h);
     m_error = m_live->error_of(m_current);
-    m_frame_stage.reset();
+    m_frame_stage = {};
     if (m_live->ready()) {
         Viewport& viewport = *m_viewport;
         WorkspaceRenderer& renderer = m_live->renderer();
@@ -477,7 +478,7 @@ void WindowApp::compose_frame() {
         const ViewportKey key{&technique, rect, technique.is_time_dependent() ? now : 0.0, m_scene_generation};
         if (!m_shown_valid || m_shown != key || m_screenshot || m_options.screenshot_and_exit) {
             // A drawn frame completes when the window presents it: its watchdog stage ends there.
-            m_frame_stage.emplace(watchdog::StageKind::frame, technique.name(), m_frame);
+            m_frame_stage = m_options.session.stages.begin(frame_stage(technique.name(), m_frame));
             viewport.begin_timing();
             auto status = technique.render({m_frame++, now, now - m_last_time}, target);
             viewport.end_timing();
@@ -510,7 +511,7 @@ void WindowApp::present_frame() {
     GlBackend& window = m_live->backend();
     window.set_title(m_title + (m_error.empty() ? "" : " — " + first_line(m_error)));
     window.present();
-    m_frame_stage.reset();
+    m_frame_stage = {};
     const auto presented = Clock::now();
     if (m_awaited_write) {
         // file_clock and system_clock share their epoch's meaning through to_sys.

@@ -21,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "core/watchdog.h"
 #include "live/live_workspace.h"
 #include "window/artist_panel.h"
 #include "window/dear_imgui.h"
@@ -155,7 +154,7 @@ private:
     std::string m_last_layout;
     // The composed frame waiting for present_frame().
     std::string m_title, m_error;
-    std::optional<watchdog::Stage> m_frame_stage;  // a drawn frame completes when presented
+    StageReporter::Scope m_frame_stage;  // a drawn frame completes when presented
 };
 
 }  // namespace tamarin

@@ -1,0 +1,87 @@
+#include "core/stage_reporter.h"
+
+#include <algorithm>
+
+#include "core/fd_io.h"
+
+namespace tamarin {
+
+struct StageReporter::Channel {
+    int fd = -1;
+    int depth = 0;
+    bool quarantine_active = true;
+    std::vector<std::pair<std::string, std::string>> quarantine;
+};
+
+namespace {
+
+// A field of a report line: no tab or newline of its own, bounded so the line stays below
+// PIPE_BUF (one write of less than that arrives whole).
+std::string field(const std::string& text) {
+    std::string out = text.substr(0, 512);
+    std::replace(out.begin(), out.end(), '\n', ' ');
+    std::replace(out.begin(), out.end(), '\t', ' ');
+    return out;
+}
+
+}  // namespace
+
+StageReporter::StageReporter(int report_fd, std::vector<std::pair<std::string, std::string>> quarantine)
+    : m_channel(std::make_shared<Channel>()) {
+    m_channel->fd = report_fd;
+    m_channel->quarantine = std::move(quarantine);
+}
+
+StageReporter::Scope StageReporter::begin(const StageLabel& label) const {
+    if (!m_channel || m_channel->fd < 0) return Scope();
+    if (m_channel->depth++ == 0) {
+        const std::string line = std::string("B ") + (label.budget == StageBudget::compile ? 'c' : 'f') + '\t' +
+                                 field(label.subject) + '\t' + field(label.doing) + '\t' + field(label.where) + '\n';
+        // A supervisor that is gone (it never is while we live: PR_SET_PDEATHSIG) would make this
+        // fail, which changes nothing here.
+        (void)write_all(m_channel->fd, line.data(), line.size());
+    }
+    return Scope(m_channel);
+}
+
+StageReporter::Scope& StageReporter::Scope::operator=(Scope&& other) noexcept {
+    if (this != &other) {
+        end();
+        m_channel = std::move(other.m_channel);
+    }
+    return *this;
+}
+
+void StageReporter::Scope::end() {
+    if (m_channel && --m_channel->depth == 0) (void)write_all(m_channel->fd, "E\n", 2);
+    m_channel.reset();
+}
+
+std::string StageReporter::quarantine_reason(std::string_view subject) const {
+    if (!m_channel || !m_channel->quarantine_active) return {};
+    for (const auto& [name, reason] : m_channel->quarantine)
+        if (name == subject) return reason;
+    return {};
+}
+
+void StageReporter::end_quarantine() const {
+    if (m_channel) m_channel->quarantine_active = false;
+}
+
+std::optional<StageLine> parse_stage_line(std::string_view line) {
+    StageLine parsed;
+    if (line == "E") return parsed;
+    if (line.size() < 4 || line[0] != 'B' || line[1] != ' ' || line[3] != '\t') return std::nullopt;
+    parsed.begins = true;
+    parsed.label.budget = line[2] == 'f' ? StageBudget::frame : StageBudget::compile;
+    std::string_view rest = line.substr(4);
+    std::string* fields[] = {&parsed.label.subject, &parsed.label.doing, &parsed.label.where};
+    for (std::string* f : fields) {
+        const std::size_t tab = rest.find('\t');
+        *f = std::string(rest.substr(0, tab));
+        rest = tab == std::string_view::npos ? std::string_view() : rest.substr(tab + 1);
+    }
+    return parsed;
+}
+
+}  // namespace tamarin
