@@ -1,5 +1,7 @@
 #include "image/atomic_write.h"
 
+#include "core/fd_io.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -28,22 +30,16 @@ Status write_bytes(const fs::path& file, std::span<const std::uint8_t> bytes) {
         return Diagnostic::error(file.string(), 0, 0,
                                  std::string("cannot write image: ") + std::strerror(error));
     };
-    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) return fail(errno);
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const int error = n < 0 ? errno : ENOSPC;
-            ::close(fd);
-            std::error_code ec;
-            fs::remove(file, ec);
-            return fail(error);
-        }
-        done += static_cast<std::size_t>(n);
+    UniqueFd fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
+    if (!fd) return fail(errno);
+    if (!write_all(fd.get(), bytes.data(), bytes.size())) {
+        const int error = errno;
+        fd.reset();
+        std::error_code ec;
+        fs::remove(file, ec);
+        return fail(error);
     }
-    if (::close(fd) != 0) {
+    if (!fd.close()) {
         const int error = errno;
         std::error_code ec;
         fs::remove(file, ec);

@@ -1,5 +1,7 @@
 #include "reload/plugin_shadow_copy.h"
 
+#include "core/fd_io.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -18,38 +20,6 @@ namespace fs = std::filesystem;
 
 std::string errno_message(int error) { return std::generic_category().message(error); }
 
-// Closes on every path out.
-class FileDescriptor {
-public:
-    explicit FileDescriptor(int fd) : m_fd(fd) {}
-    ~FileDescriptor() {
-        if (m_fd >= 0) ::close(m_fd);
-    }
-    FileDescriptor(const FileDescriptor&) = delete;
-    FileDescriptor& operator=(const FileDescriptor&) = delete;
-    int get() const { return m_fd; }
-    // Closes now, reporting the error (a failed close may mean a failed write).
-    bool close() {
-        const int fd = m_fd;
-        m_fd = -1;
-        return ::close(fd) == 0;
-    }
-
-private:
-    int m_fd;
-};
-
-bool write_all(int fd, const char* bytes, std::size_t size) {
-    while (size > 0) {
-        const ssize_t n = ::write(fd, bytes, size);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        bytes += n;
-        size -= static_cast<std::size_t>(n);
-    }
-    return true;
-}
-
 }  // namespace
 
 Expected<fs::path> make_shadow_copy(const fs::path& library, const fs::path& shadow_dir) {
@@ -62,7 +32,7 @@ Expected<fs::path> make_shadow_copy(const fs::path& library, const fs::path& sha
 
     // Reading through one descriptor: a linker that replaces the file meanwhile does not mix
     // two builds into the copy.
-    FileDescriptor source(::open(library.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
+    UniqueFd source(::open(library.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
     if (source.get() < 0)
         return Diagnostic::error(where, 0, 0, "cannot read plugin: " + errno_message(errno));
     struct stat info {};
@@ -84,7 +54,7 @@ Expected<fs::path> make_shadow_copy(const fs::path& library, const fs::path& sha
     if (target_fd < 0)
         return Diagnostic::error(where, 0, 0, "cannot create shadow copy in " + shadow_dir.string() +
                                                   ": every name is taken");
-    FileDescriptor copy(target_fd);
+    UniqueFd copy(target_fd);
 
     auto fail = [&](const std::string& message) -> Diagnostic {
         std::error_code ignored;
