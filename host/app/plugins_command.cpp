@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/commands.h"
-#include "render/uniform_plan.h"
+#include "plan/uniform_plan.h"
 
 namespace tamarin {
 

@@ -10,7 +10,7 @@
 
 #include "reference/gl_sampling.h"
 #include "reference/surface_intersection.h"
-#include "render/technique_plan.h"
+#include "plan/technique_plan.h"
 #include "render/texture_library.h"
 #include "scene/frame_matrices.h"
 #include "scene/procedural_environment.h"

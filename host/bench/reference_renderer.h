@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/technique_plan.h"
+#include "plan/technique_plan.h"
 
 namespace tamarin {
 

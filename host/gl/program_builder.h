@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gl/gl_handle.h"
-#include "gl/shader_source.h"
+#include "plan/shader_source.h"
 
 namespace tamarin::gl {
 

@@ -1,7 +1,7 @@
 // Every semantic the host computes, in one table (the shape of sokol's _SG_LOG_ITEMS): its
 // workspace name, the uniform types it feeds, what it changes with, its RenderMonkey names and
 // the double-precision value. The plugin module reads the first five columns (names, type
-// rules, the importer's lookup); render/semantic_value.cpp expands the value column. A new
+// rules, the importer's lookup); plan/semantic_value.cpp expands the value column. A new
 // semantic is one enum value in plugin.h and one line here, in the same order.
 #pragma once
 
@@ -33,7 +33,7 @@ enum SemanticFlag : unsigned {
     k_semantic_per_light = 1u << 2,
 };
 
-// The value column is an expression over `c` (render/semantic_value.cpp's SemanticContext) for
+// The value column is an expression over `c` (plan/semantic_value.cpp's SemanticContext) for
 // element `c.element` (the light for per-light semantics); a matrix, a dvec4 or a double.
 // RenderMonkey names: space-separated, "" where RenderMonkey has none.
 //  enum suffix                      name                            shape     flags                                    RenderMonkey names                    value

@@ -15,7 +15,7 @@
 #include "gl/info_log.h"
 #include "gl/program_builder.h"
 #include "plugin/uniform_type.h"
-#include "render/semantic_value.h"
+#include "plan/semantic_value.h"
 #include "render/uniform_upload.h"
 #include "scene/frame_matrices.h"
 

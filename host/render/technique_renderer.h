@@ -12,7 +12,7 @@
 #include "plugin/plugin_instance.h"
 #include "render/frame_target.h"
 #include "render/gpu_mesh.h"
-#include "render/technique_plan.h"
+#include "plan/technique_plan.h"
 #include "render/texture_library.h"
 #include "scene/frame_matrices.h"
 

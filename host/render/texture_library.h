@@ -15,7 +15,7 @@
 
 #include "image/cube_map.h"
 #include "image/image.h"
-#include "render/texture_source.h"
+#include "plan/texture_source.h"
 #include "tamarin/plugin.h"
 
 namespace tamarin {

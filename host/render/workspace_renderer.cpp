@@ -5,7 +5,7 @@
 
 #include "core/watchdog.h"
 #include "model/model_import.h"
-#include "render/semantic_value.h"
+#include "plan/semantic_value.h"
 #include "scene/frame_matrices.h"
 #include "scene/mesh.h"
 

@@ -6,9 +6,3 @@ tamarin_add_test(render_gl_test SOURCES render_gl_test.cpp technique_agreement_t
                  LIBS tamarin::render tamarin::bench tamarin::platform LABEL gl)
 add_dependencies(render_gl_test test_plugin_pulse test_plugin_two_layers test_plugin_uniform_probe basic_texture multitexture sphere_map
                  sphere_map_fragment sphere_map_phong cube_map cube_map_phong dynamic_cube_map)
-# The plan's pass step: no GL context.
-tamarin_add_test(pass_plan_test SOURCES pass_plan_test.cpp pass_geometry_confinement_test.cpp LIBS tamarin::render LABEL unit)
-add_dependencies(pass_plan_test basic_texture dynamic_cube_map)
-
-# The plan's value resolution, without a GL context.
-tamarin_add_test(uniform_plan_test SOURCES uniform_plan_test.cpp LIBS tamarin::render LABEL unit)

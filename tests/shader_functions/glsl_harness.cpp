@@ -8,7 +8,7 @@
 
 #include "gl/gl_handle.h"
 #include "gl/program_builder.h"
-#include "gl/shader_source.h"
+#include "plan/shader_source.h"
 
 namespace tamarin::testing {
 namespace {

@@ -10,7 +10,7 @@ function(tamarin_add_fuzz_target name)
 endfunction()
 
 tamarin_add_fuzz_target(fuzz_manifest LIBS tamarin::workspace)
-tamarin_add_fuzz_target(fuzz_preprocessor LIBS tamarin::gl)
+tamarin_add_fuzz_target(fuzz_preprocessor LIBS tamarin::plan)
 tamarin_add_fuzz_target(fuzz_info_log LIBS tamarin::gl)
 tamarin_add_fuzz_target(fuzz_image LIBS tamarin::image)
 add_custom_target(tamarin_fuzz_targets)

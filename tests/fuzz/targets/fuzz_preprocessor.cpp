@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "gl/shader_source.h"
+#include "plan/shader_source.h"
 #include "scratch_folder.h"
 
 namespace {

@@ -1,10 +1,10 @@
-#include "render/technique_plan.h"
+#include "plan/technique_plan.h"
 
 #include <cstdlib>
 
 #include "core/data_dirs.h"
 #include "model/model_import.h"
-#include "render/pass_plan.h"
+#include "plan/pass_plan.h"
 
 namespace tamarin {
 

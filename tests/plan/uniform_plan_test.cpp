@@ -3,7 +3,7 @@
 // own, and the periodic reduction only where the sampler's wrap makes it exact.
 #include <gtest/gtest.h>
 
-#include "render/uniform_plan.h"
+#include "plan/uniform_plan.h"
 
 namespace tamarin {
 namespace {

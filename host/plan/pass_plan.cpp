@@ -1,8 +1,8 @@
 // [SECTION] Laying [[technique.pass]] / [[technique.target]] over the description
 // [SECTION] Sampler sources and target checks
-#include "render/pass_plan.h"
+#include "plan/pass_plan.h"
 
-#include "render/technique_plan.h"
+#include "plan/technique_plan.h"
 #include "scene/frame_matrices.h"
 
 namespace tamarin {

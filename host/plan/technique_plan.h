@@ -10,11 +10,11 @@
 #include <memory>
 #include <vector>
 
-#include "gl/shader_source.h"
+#include "plan/shader_source.h"
 #include "plugin/plugin_registry.h"
 #include "scene/mesh.h"
-#include "render/texture_source.h"
-#include "render/uniform_plan.h"
+#include "plan/texture_source.h"
+#include "plan/uniform_plan.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "temp_folder.h"
-#include "render/technique_plan.h"
+#include "plan/technique_plan.h"
 
 namespace tamarin {
 namespace {

@@ -1,4 +1,4 @@
-#include "gl/shader_source.h"
+#include "plan/shader_source.h"
 
 #include <cctype>
 #include <climits>

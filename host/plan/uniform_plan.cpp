@@ -1,4 +1,4 @@
-#include "render/uniform_plan.h"
+#include "plan/uniform_plan.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "render/texture_source.h"
+#include "plan/texture_source.h"
 
 namespace tamarin {
 

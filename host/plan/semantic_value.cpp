@@ -1,4 +1,4 @@
-#include "render/semantic_value.h"
+#include "plan/semantic_value.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "temp_folder.h"
-#include "render/technique_plan.h"
+#include "plan/technique_plan.h"
 
 namespace tamarin {
 namespace {

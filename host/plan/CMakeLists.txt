@@ -1,0 +1,8 @@
+# Everything about a technique decided without GL: the plugin's description with the
+# workspace laid over it, shader text with its #includes resolved, every pass's state, the
+# source of every sampler, the value of every uniform. render/ executes the plan on a context;
+# bench/'s CPU reference reads the same plan.
+tamarin_add_module(plan
+  SOURCES technique_plan.cpp pass_plan.cpp uniform_plan.cpp texture_source.cpp semantic_value.cpp
+          shader_source.cpp
+  PUBLIC_LIBS tamarin::plugin tamarin::workspace tamarin::scene tamarin::model tamarin::image tamarin::core)
