@@ -2,7 +2,6 @@
 // [SECTION] Sampler sources and target checks
 #include "plan/pass_plan.h"
 
-#include "plan/technique_plan.h"
 #include "scene/frame_matrices.h"
 
 namespace tamarin {
@@ -154,6 +153,19 @@ void resolve_image(const TechniqueDesc& entry, const TechniqueDescription& descr
 
 
 }  // namespace
+
+std::vector<const gl::ShaderSource*> PassPlan::sources() const {
+    std::vector<const gl::ShaderSource*> out{&vertex};
+    for (const auto& s : extra_vertex) out.push_back(&s);
+    out.push_back(&fragment);
+    for (const auto& s : extra_fragment) out.push_back(&s);
+    return out;
+}
+
+const SamplerSource* PassPlan::sampler(const std::string& name) const {
+    const auto it = samplers.find(name);
+    return it == samplers.end() ? nullptr : &it->second;
+}
 
 // [SECTION] Laying [[technique.pass]] / [[technique.target]] over the description
 

@@ -4,13 +4,49 @@
 // whole technique. Every mistake points at the manifest entry that made it.
 #pragma once
 
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "core/expected.h"
+#include "plan/shader_source.h"
+#include "plan/texture_source.h"
 #include "plugin/technique_description.h"
+#include "scene/mesh.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {
 
-struct PassPlan;
+// Where one sampler of one pass reads its texels, decided before any GL: a render target of
+// the technique (and which colour attachment), or an image (a workspace binding or the
+// plugin's default) with its decoding, filter and wrap resolved. A sampler with no entry here
+// has no source: the renderer refuses it if the pass's program reads it.
+struct SamplerSource {
+    enum class Kind { image, target };
+    Kind kind = Kind::image;
+    std::string target;           // Kind::target
+    uint32_t attachment = 0;
+    SourceLocation where;         // the manifest entry that chose it; empty = the plugin
+    TextureSource image;          // Kind::image: the pixels and how they are decoded
+    SamplerState state;           // Kind::image: filter, wrap, LOD bias, anisotropy
+};
+
+struct PassPlan {
+    PassDescription pass;
+    gl::ShaderSource vertex;
+    gl::ShaderSource fragment;
+    std::shared_ptr<const Mesh> mesh;  // geometry of its own (a built-in kind, a model); null = pass.geometry
+    std::map<std::string, SamplerSource> samplers;
+    SourceLocation where;              // its [[technique.pass]] entry; empty = the plugin's alone
+    const SamplerSource* sampler(const std::string& name) const;
+    // Further shaders of each stage linked into the same program (the workspace's
+    // `vertex = ["common.vert", "main.vert"]`).
+    std::vector<gl::ShaderSource> extra_vertex;
+    std::vector<gl::ShaderSource> extra_fragment;
+    std::vector<const gl::ShaderSource*> sources() const;  // every one of them, vertex first
+};
 
 // Applies `entry.passes` and `entry.targets` to `description` (a plugin's, or empty for a
 // technique without one). `origins[i]` is the [[technique.pass]] entry behind pass i (empty

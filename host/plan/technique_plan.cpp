@@ -4,7 +4,6 @@
 
 #include "core/data_dirs.h"
 #include "model/model_import.h"
-#include "plan/pass_plan.h"
 
 namespace tamarin {
 
@@ -29,14 +28,6 @@ std::string display_path(const fs::path& file) {
     const fs::path relative = fs::relative(file, fs::current_path(ec), ec);
     if (!ec && !relative.empty() && *relative.begin() != "..") return relative.string();
     return file.string();
-}
-
-std::vector<const gl::ShaderSource*> PassPlan::sources() const {
-    std::vector<const gl::ShaderSource*> out{&vertex};
-    for (const auto& s : extra_vertex) out.push_back(&s);
-    out.push_back(&fragment);
-    for (const auto& s : extra_fragment) out.push_back(&s);
-    return out;
 }
 
 bool TechniquePlan::needs_compatibility() const {
@@ -84,11 +75,6 @@ Expected<fs::path> find_shader(const std::vector<fs::path>& dirs, const std::str
 }
 
 }  // namespace
-
-const SamplerSource* PassPlan::sampler(const std::string& name) const {
-    const auto it = samplers.find(name);
-    return it == samplers.end() ? nullptr : &it->second;
-}
 
 std::string TechniquePlan::source_file() const {
     return plugin ? plugin->path().string() : entry.where.file;
