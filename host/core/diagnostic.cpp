@@ -2,6 +2,15 @@
 
 namespace tamarin {
 
+namespace fs = std::filesystem;
+
+std::string display_path(const fs::path& file) {
+    std::error_code ec;
+    const fs::path relative = fs::relative(file, fs::current_path(ec), ec);
+    if (!ec && !relative.empty() && *relative.begin() != "..") return relative.string();
+    return file.string();
+}
+
 Diagnostic Diagnostic::error(std::string file, int line, int column, std::string message) {
     return Diagnostic{Severity::error, std::move(file), line, column, std::move(message)};
 }

@@ -3,6 +3,7 @@
 // vim's quickfix and VS Code's problem matchers can jump to it.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct Diagnostic {
 // "file:line:col: error: message"; parts that are unknown are left out ("file: error: …").
 std::string format_diagnostic(const Diagnostic& diagnostic);
 const char* severity_name(Severity severity);
+
+// How diagnostics name a file: relative to the working folder when inside it, else absolute.
+std::string display_path(const std::filesystem::path& file);
 
 // An ordered list of diagnostics, e.g. the warnings gathered while binding a program.
 class Diagnostics {

@@ -1,8 +1,7 @@
 #include "plan/technique_plan.h"
 
-#include <cstdlib>
-
 #include "core/data_dirs.h"
+#include "core/paths.h"
 #include "model/model_import.h"
 
 namespace tamarin {
@@ -11,23 +10,8 @@ namespace fs = std::filesystem;
 
 ShaderLibrary ShaderLibrary::default_library() {
     ShaderLibrary library{{builtin_shader_dir()}};
-    if (const char* env = std::getenv("TAMARIN_SHADER_PATH")) {
-        std::string list = env;
-        std::size_t start = 0;
-        while (start <= list.size()) {
-            const std::size_t end = std::min(list.find(':', start), list.size());
-            if (end > start) library.dirs.emplace_back(list.substr(start, end - start));
-            start = end + 1;
-        }
-    }
+    for (auto& dir : path_list_from_env("TAMARIN_SHADER_PATH")) library.dirs.push_back(std::move(dir));
     return library;
-}
-
-std::string display_path(const fs::path& file) {
-    std::error_code ec;
-    const fs::path relative = fs::relative(file, fs::current_path(ec), ec);
-    if (!ec && !relative.empty() && *relative.begin() != "..") return relative.string();
-    return file.string();
 }
 
 bool TechniquePlan::needs_compatibility() const {

@@ -55,7 +55,4 @@ struct TechniquePlan {
 Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspace& workspace,
                                        PluginRegistry& plugins, const ShaderLibrary& library);
 
-// How diagnostics name a file: relative to the working folder when inside it, else absolute.
-std::string display_path(const std::filesystem::path& file);
-
 }  // namespace tamarin

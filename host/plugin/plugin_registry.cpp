@@ -1,10 +1,10 @@
 #include "plugin/plugin_registry.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <set>
 
 #include "core/data_dirs.h"
+#include "core/paths.h"
 
 namespace tamarin {
 
@@ -15,15 +15,7 @@ PluginRegistry::PluginRegistry(std::vector<fs::path> search_path, PluginLogSink 
 
 std::vector<fs::path> PluginRegistry::default_search_path() {
     std::vector<fs::path> path{builtin_plugin_dir()};
-    if (const char* env = std::getenv("TAMARIN_PLUGIN_PATH")) {
-        std::string list = env;
-        std::size_t start = 0;
-        while (start <= list.size()) {
-            const std::size_t end = std::min(list.find(':', start), list.size());
-            if (end > start) path.emplace_back(list.substr(start, end - start));
-            start = end + 1;
-        }
-    }
+    for (auto& dir : path_list_from_env("TAMARIN_PLUGIN_PATH")) path.push_back(std::move(dir));
     return path;
 }
 

@@ -2,7 +2,10 @@
 // state and sampler sources before any GL context exists: these tests create none.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "temp_folder.h"
+#include "core/data_dirs.h"
 #include "plan/technique_plan.h"
 
 namespace tamarin {
@@ -163,6 +166,23 @@ TEST_F(PassPlanTest, SemanticsAreResolvedInThePlan) {
     EXPECT_TRUE(p->find_semantic("u_model_view_projection")->where.file.empty());
     ASSERT_NE(p->find_semantic("u_extra"), nullptr);
     EXPECT_EQ(p->find_semantic("u_extra")->semantic, TAM_SEMANTIC_PROJECTION);
+}
+
+}  // namespace
+}  // namespace tamarin
+
+namespace tamarin {
+namespace {
+
+// $TAMARIN_SHADER_PATH adds folders after the project's shaders/, colon-separated like $PATH.
+TEST(ShaderPath, EnvironmentFoldersFollowTheLibrary) {
+    ::setenv("TAMARIN_SHADER_PATH", "/opt/a::/opt/b:", 1);
+    const ShaderLibrary library = ShaderLibrary::default_library();
+    ::unsetenv("TAMARIN_SHADER_PATH");
+    ASSERT_EQ(library.dirs.size(), 3u);
+    EXPECT_EQ(library.dirs[0], builtin_shader_dir());
+    EXPECT_EQ(library.dirs[1], std::filesystem::path("/opt/a"));
+    EXPECT_EQ(library.dirs[2], std::filesystem::path("/opt/b"));
 }
 
 }  // namespace

@@ -1,0 +1,4 @@
+tamarin_add_test(core_test
+  SOURCES paths_test.cpp
+  LIBS tamarin::core
+  LABEL unit)
