@@ -1,8 +1,16 @@
 #include "core/diagnostic.h"
 
+#include <charconv>
+
 namespace tamarin {
 
 namespace fs = std::filesystem;
+
+std::string number_text(double value) {
+    char text[32];
+    const auto [end, ec] = std::to_chars(text, text + sizeof text, value);
+    return ec == std::errc() ? std::string(text, end) : std::string("?");
+}
 
 std::string display_path(const fs::path& file) {
     std::error_code ec;

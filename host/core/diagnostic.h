@@ -29,6 +29,9 @@ const char* severity_name(Severity severity);
 
 // How diagnostics name a file: relative to the working folder when inside it, else absolute.
 std::string display_path(const std::filesystem::path& file);
+// How messages write a number: the shortest text that reads back as the same double ("0.1",
+// "4294967295", "1e+300", "inf"), so a message never rounds a value into one that fits.
+std::string number_text(double value);
 
 // An ordered list of diagnostics, e.g. the warnings gathered while binding a program.
 class Diagnostics {

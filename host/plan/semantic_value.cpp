@@ -164,11 +164,6 @@ std::string vector_text(const glm::dvec3& v) {
     std::snprintf(text, sizeof text, "(%g, %g, %g)", v.x, v.y, v.z);
     return text;
 }
-std::string number_text(double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", x);
-    return text;
-}
 }  // namespace
 
 void check_light_placement(const SceneDesc& scene, Diagnostics& report) {

@@ -1,18 +1,11 @@
 #include "plan/uniform_plan.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "plugin/uniform_type.h"
 
 namespace tamarin {
 namespace {
-
-std::string number_text(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
-}
 
 Diagnostic at(const SourceLocation& where, std::string message) {
     return Diagnostic::error(where.file, where.line, where.column, std::move(message));
