@@ -12,23 +12,17 @@ Diagnostic at(const SourceLocation& where, std::string message) {
     return Diagnostic::error(where.file, where.line, where.column, std::move(message));
 }
 
-std::vector<std::string> target_names(const TechniqueDescription& d) {
-    std::vector<std::string> names;
-    for (const auto& t : d.render_targets) names.push_back(t.name);
-    return names;
-}
-
-std::string known_targets(const TechniqueDescription& d) {
+std::string known_targets(const DescriptionIndex& index) {
     std::string list;
-    for (const auto& n : target_names(d)) list += (list.empty() ? "" : ", ") + n;
+    for (const auto& n : index.target_names()) list += (list.empty() ? "" : ", ") + n;
     return list.empty() ? "the technique has no render targets; add a [[technique.target]]" : "targets: " + list;
 }
 
 // "did you mean" for a target name, then what there is.
-std::string unknown_target(const std::string& name, const TechniqueDescription& d) {
-    const std::string near = nearest_word(name, target_names(d));
+std::string unknown_target(const std::string& name, const DescriptionIndex& index) {
+    const std::string near = nearest_word(name, index.target_names());
     return "no render target named '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
-           " (" + known_targets(d) + ")";
+           " (" + known_targets(index) + ")";
 }
 
 RenderTargetDescription target_from(const TargetEntry& t) {
@@ -89,9 +83,9 @@ tam_wrap to_tam(TextureWrap w) {
 
 // The image an image-kind sampler reads: the workspace's binding, else the plugin's default,
 // with the plugin's slot supplying what the binding leaves unsaid.
-void resolve_image(const TechniqueDesc& entry, const TechniqueDescription& description, const std::string& sampler,
+void resolve_image(const TechniqueDesc& entry, const DescriptionIndex& index, const std::string& sampler,
                    ColorMode color, const Workspace& workspace, SamplerSource& out) {
-    const TextureDescription* declared = description.find_texture(sampler);
+    const TextureDescription* declared = index.texture(sampler);
     const TextureBinding* bound = find_texture_binding(entry, sampler);
     if (!bound && !(declared && !declared->default_image.empty())) return;  // not planned as an image
     TextureSource& source = out.image;
@@ -255,33 +249,39 @@ Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::strin
     }
     if (description.passes.size() > 64)
         return at(entry.where, "technique '" + entry.name + "' has more than 64 passes");
+    return laid;
+}
 
-    for (std::size_t i = 0; i < description.passes.size(); ++i) {
-        const std::string& target = description.passes[i].target;
-        if (target.empty() || description.find_target(target)) continue;
+Status check_pass_targets(const TechniqueDesc& entry, const DescriptionIndex& index, const LaidPasses& laid) {
+    const auto& passes = index.description().passes;
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        const std::string& target = passes[i].target;
+        if (target.empty() || index.target(target)) continue;
         const PassEntry* e = laid.entries[i];
         const SourceLocation where = e && e->target ? e->target->where : entry.where;
-        return at(where, "pass '" + description.passes[i].name + "' draws into " + unknown_target(target, description));
+        return at(where, "pass '" + passes[i].name + "' draws into " + unknown_target(target, index));
     }
-    return laid;
+    return ok_status();
 }
 
 // [SECTION] Sampler sources and target checks
 
-Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescription& description,
+Status plan_sampler_sources(const TechniqueDesc& entry, const DescriptionIndex& index,
                             const LaidPasses& laid, ColorMode color, const Workspace& workspace,
                             std::vector<PassPlan>& passes) {
+    const auto& textures = index.description().textures;
     for (std::size_t i = 0; i < passes.size(); ++i) {
         PassPlan& pass = passes[i];
         // The plugin's slots first, then the workspace's images, then this pass's own
         // samplers table: the later, nearer to the pass, wins.
-        for (const auto& t : description.textures) {
+        for (std::size_t slot = 0; slot < textures.size(); ++slot) {
+            const TextureDescription& t = textures[slot];
             SamplerSource source;
             if (!t.render_target.empty()) {
-                const auto [name, attachment] = split_target_reference(t.render_target);
+                const TargetReference& reference = index.slot_target(slot);
                 source.kind = SamplerSource::Kind::target;
-                source.target = name;
-                source.attachment = attachment;
+                source.target = reference.target;
+                source.attachment = reference.attachment;
             } else if (t.default_image.empty()) {
                 continue;  // the workspace must bind one
             }
@@ -294,10 +294,10 @@ Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescripti
         if (const PassEntry* e = laid.entries[i])
             for (const auto& [sampler, reference] : e->samplers) {
                 const auto [name, attachment] = split_target_reference(reference.value);
-                const RenderTargetDescription* target = description.find_target(name);
+                const RenderTargetDescription* target = index.target(name);
                 if (!target)
                     return at(reference.where, "sampler '" + sampler + "' of pass '" + pass.pass.name + "' reads " +
-                                                   unknown_target(name, description));
+                                                   unknown_target(name, index));
                 if (attachment >= target->color_attachments)
                     return at(reference.where, "sampler '" + sampler + "' of pass '" + pass.pass.name + "' reads colour attachment " +
                                                    std::to_string(attachment) + " of target '" + name + "', which has " +
@@ -313,7 +313,7 @@ Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescripti
                 source.where = reference.where;
             }
         for (auto& [sampler, source] : pass.samplers)
-            if (source.kind == SamplerSource::Kind::image) resolve_image(entry, description, sampler, color, workspace, source);
+            if (source.kind == SamplerSource::Kind::image) resolve_image(entry, index, sampler, color, workspace, source);
     }
     return ok_status();
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/expected.h"
+#include "plan/description_index.h"
 #include "plan/shader_source.h"
 #include "plan/texture_source.h"
 #include "plugin/technique_description.h"
@@ -60,11 +61,15 @@ struct LaidPasses {
 Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::string& plugin_label,
                                     TechniqueDescription& description);
 
+// Every pass that draws into a target names one the technique has (with the nearest name when
+// not), once the targets are laid and `index` is built over them.
+Status check_pass_targets(const TechniqueDesc& entry, const DescriptionIndex& index, const LaidPasses& laid);
+
 // Decides each pass's sampler sources and checks targets: a pass reading the target it draws
 // into, a target that does not exist (with the nearest name), an attachment it lacks. An image
 // source is resolved in full: file or generator, colour decoding (`color` decides how legacy
 // techniques sample), filter and wrap.
-Status plan_sampler_sources(const TechniqueDesc& entry, const TechniqueDescription& description,
+Status plan_sampler_sources(const TechniqueDesc& entry, const DescriptionIndex& index,
                             const LaidPasses& laid, ColorMode color, const Workspace& workspace,
                             std::vector<PassPlan>& passes);
 

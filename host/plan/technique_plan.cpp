@@ -141,7 +141,11 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
         return Diagnostic::error(entry.where.file, entry.where.line, entry.where.column,
                                  "technique '" + entry.name + "' has no passes: name a plugin or add a [[technique.pass]]");
 
-    auto values = plan_uniform_values(entry, plan.description);
+    // From here on the description is as the technique draws it: indexed by name once.
+    const DescriptionIndex index(plan.description);
+    if (auto s = check_pass_targets(entry, index, *laid); !s) return s.error();
+
+    auto values = plan_uniform_values(entry, index);
     if (!values) return values.error();
     plan.values = std::move(*values);
 
@@ -208,7 +212,7 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
             for (const auto* source : {&pass.vertex, &pass.fragment})
                 if (source->version <= 120 || source->compatibility) plan.color = ColorMode::legacy;
     }
-    if (auto s = plan_sampler_sources(entry, plan.description, *laid, plan.color, workspace, plan.passes); !s)
+    if (auto s = plan_sampler_sources(entry, index, *laid, plan.color, workspace, plan.passes); !s)
         return s.error();
     return plan;
 }

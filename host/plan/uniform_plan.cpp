@@ -36,10 +36,10 @@ std::string uniform_type_text(tam_uniform_type type, unsigned array_length) {
 }
 
 double effective_period(const UniformDescription& declared, const TechniqueDesc& entry,
-                        const TechniqueDescription& description) {
+                        const DescriptionIndex& index) {
     if (declared.period <= 0.0 || declared.period_sampler.empty()) return declared.period;
     tam_wrap wrap = TAM_WRAP_REPEAT;
-    if (const TextureDescription* texture = description.find_texture(declared.period_sampler))
+    if (const TextureDescription* texture = index.texture(declared.period_sampler))
         wrap = texture->wrap;
     for (const auto& binding : entry.textures)
         if (binding.sampler == declared.period_sampler && binding.wrap)
@@ -95,15 +95,15 @@ std::optional<std::string> value_shape_error(const std::string& name, const std:
 }
 
 Expected<std::vector<PlannedValue>> plan_uniform_values(const TechniqueDesc& entry,
-                                                        const TechniqueDescription& description) {
+                                                        const DescriptionIndex& index) {
     std::vector<PlannedValue> out;
-    for (const auto& declared : description.uniforms) {
+    for (const auto& declared : index.description().uniforms) {
         if (declared.semantic != TAM_SEMANTIC_NONE) continue;
         PlannedValue value;
         value.name = declared.name;
         value.declared = declared;
         value.values = declared.default_value;
-        value.period = effective_period(declared, entry, description);
+        value.period = effective_period(declared, entry, index);
         out.push_back(std::move(value));
     }
     const auto find = [&](const std::string& name) -> PlannedValue* {
@@ -150,7 +150,7 @@ Expected<std::vector<PlannedValue>> plan_uniform_values(const TechniqueDesc& ent
                 continue;
             }
         }
-        if (const UniformDescription* declared = description.find_uniform(setting.name);
+        if (const UniformDescription* declared = index.uniform(setting.name);
             declared && declared->semantic != TAM_SEMANTIC_NONE)
             return at(setting.where, "uniform '" + setting.name + "' is fed by the semantic '" +
                                          semantic_name(declared->semantic) + "' (the plugin's); a value cannot "

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/expected.h"
+#include "plan/description_index.h"
 #include "plugin/technique_description.h"
 #include "workspace/workspace.h"
 
@@ -32,13 +33,13 @@ double reduce_periodic(double x, double period);
 // The period that is exact for `declared` in this technique: its own, or where it offsets a
 // sampler, what that sampler's wrap (the workspace's, else the plugin's) makes exact.
 double effective_period(const UniformDescription& declared, const TechniqueDesc& entry,
-                        const TechniqueDescription& description);
+                        const DescriptionIndex& index);
 
 // Resolves every plugin-declared value uniform and every workspace value. Workspace values for
 // declared uniforms are checked here (count, integers, range); the others when the renderer
 // knows their GLSL type (check_value_shape).
 Expected<std::vector<PlannedValue>> plan_uniform_values(const TechniqueDesc& entry,
-                                                        const TechniqueDescription& description);
+                                                        const DescriptionIndex& index);
 
 // Why `values` (written with `shape`, as UniformSetting has it) cannot feed a `type` with
 // `elements` elements (`array_length` 0 = not an array), or nullopt when they can. `where_type`

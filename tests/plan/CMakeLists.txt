@@ -4,4 +4,4 @@ tamarin_add_test(pass_plan_test SOURCES pass_plan_test.cpp pass_geometry_confine
 add_dependencies(pass_plan_test basic_texture dynamic_cube_map)
 
 # The plan's value resolution.
-tamarin_add_test(uniform_plan_test SOURCES uniform_plan_test.cpp LIBS tamarin::plan LABEL unit)
+tamarin_add_test(uniform_plan_test SOURCES uniform_plan_test.cpp description_index_test.cpp LIBS tamarin::plan LABEL unit)

@@ -41,7 +41,7 @@ TEST(UniformPlan, TheWorkspaceValueReplacesThePluginDefaultAndAnElementReplacesI
     description.uniforms.push_back(declared("u_seed", TAM_TYPE_UINT, {7.0}));
     TechniqueDesc entry;
     entry.uniforms = {setting("u_gain", {2.0}, 4), setting("u_weights[1]", {5.0}, 5), setting("u_other", {3.0}, 6)};
-    auto values = plan_uniform_values(entry, description);
+    auto values = plan_uniform_values(entry, DescriptionIndex(description));
     ASSERT_TRUE(values.ok()) << format_diagnostic(values.error());
     EXPECT_EQ(find(*values, "u_gain")->values, std::vector<double>{2.0});
     EXPECT_EQ(find(*values, "u_weights")->values, (std::vector<double>{0.25, 5.0, 0.75}));
@@ -56,7 +56,7 @@ TEST(UniformPlan, ADeclaredArrayOfTheWrongLengthIsAnErrorNamingTheLength) {
     description.uniforms.push_back(declared("Offset", TAM_TYPE_VEC2, std::vector<double>(18, 0.0), 9));
     TechniqueDesc entry;
     entry.uniforms = {setting("Offset", {1, 2, 3, 4}, 7, {2, 2})};
-    auto values = plan_uniform_values(entry, description);
+    auto values = plan_uniform_values(entry, DescriptionIndex(description));
     ASSERT_FALSE(values.ok());
     EXPECT_EQ(format_diagnostic(values.error()),
               "workspace.toml:7:1: error: uniform 'Offset' is a vec2[9] in the plugin; expected 18 numbers "
@@ -99,7 +99,7 @@ TEST(UniformPlan, APeriodicOffsetIsReducedOnlyWhereItsSamplerRepeats) {
             binding.wrap = wrap;
             entry.textures.push_back(binding);
         }
-        auto values = plan_uniform_values(entry, description);
+        auto values = plan_uniform_values(entry, DescriptionIndex(description));
         EXPECT_TRUE(values.ok());
         return values.ok() ? find(*values, "u_offset")->values : std::vector<double>{};
     };
