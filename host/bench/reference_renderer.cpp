@@ -11,19 +11,16 @@
 #include "reference/gl_sampling.h"
 #include "reference/surface_intersection.h"
 #include "plan/technique_plan.h"
-#include "render/texture_library.h"
+#include "plan/texture_pixels.h"
 #include "scene/frame_matrices.h"
 #include "scene/procedural_environment.h"
 
 // The opaque handle of the C ABI is this struct.
 struct tam_reference_context {
-    enum class Mode { shade } mode = Mode::shade;
-    std::size_t call = 0;
     struct Texture {
         std::unique_ptr<tamarin::ReferenceTexture2D> texture;
         tamarin::SampleFilter filter = tamarin::SampleFilter::trilinear;
         tamarin::SampleWrap wrap = tamarin::SampleWrap::repeat;
-        int width = 1, height = 1;
     };
     std::map<std::string, Texture> textures;
     const tamarin::TechniquePlan* plan = nullptr;
@@ -39,7 +36,6 @@ tam_result sample_2d(tam_reference_context* ctx, const char* sampler, const doub
     auto it = ctx->textures.find(sampler ? sampler : "");
     if (it == ctx->textures.end()) return TAM_ERROR_INVALID_ARGUMENT;
     const glm::dvec2 coord(st[0], st[1]);
-    ++ctx->call;
     const glm::dvec4 v = it->second.texture->sample(coord, it->second.filter, it->second.wrap, 0.0);
     for (int k = 0; k < 4; ++k) out[k] = v[k];
     return TAM_OK;
@@ -136,8 +132,6 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
         auto image = load_image_source(source->image);
         if (!image) return image.error();
         tam_reference_context::Texture t;
-        t.width = image->width;
-        t.height = image->height;
         t.filter = SampleFilter::bilinear;  // the pixel's area is integrated by supersampling
         t.texture = std::make_unique<ReferenceTexture2D>(*image, false);
         t.wrap = wrap_of(source->state.wrap);
@@ -180,7 +174,6 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
     // shaded with the texture's base level bilinearly filtered (GL's magnification rule). This
     // is what every filter setting (nearest … anisotropic) approximates, so none is favoured.
     constexpr int k_sub = 4;
-    ctx.mode = tam_reference_context::Mode::shade;
     bool shade_failed = false;
     for (int y = 0; y < height && !shade_failed; ++y) {
         // One guarded call per row, not per sample (a guard costs a few system calls): a plugin
@@ -197,7 +190,6 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
                         const auto hit = hit_at(x + (sx + 0.5) / k_sub, y + (sy + 0.5) / k_sub);
                         if (!hit) continue;
                         fill(*hit);
-                        ctx.call = 0;
                         double rgb[3] = {0, 0, 0};
                         if (shade(&sample, &api, &ctx, rgb) != TAM_OK) {
                             shade_failed = true;

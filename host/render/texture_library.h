@@ -15,6 +15,7 @@
 
 #include "image/cube_map.h"
 #include "image/image.h"
+#include "plan/texture_pixels.h"
 #include "plan/texture_source.h"
 #include "tamarin/plugin.h"
 
@@ -45,11 +46,6 @@ private:
     std::map<std::string, std::shared_ptr<const gl::Texture>> m_textures;
     std::size_t m_uploads = 0;
 };
-
-// The pixels of a source, without GL: what the textures are made of, and what the reference
-// renderer samples.
-Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits = {});
-Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits = {});
 
 // Uploads an image as a 2D texture with a full mip chain (top row of the image at v = 1). A
 // normal map's levels are made here instead of by the driver: each texel of a level is the
