@@ -4,7 +4,9 @@
 #pragma once
 
 #include <epoxy/gl.h>
+#include <glm/glm.hpp>
 
+#include "plugin/technique_description.h"
 #include "tamarin/plugin.h"
 
 namespace tamarin::gl {
@@ -12,5 +14,16 @@ namespace tamarin::gl {
 GLenum gl_factor(tam_blend_factor f);
 GLenum gl_blend_op(tam_blend_op op);
 GLenum gl_compare(tam_compare c, bool reversed);
+
+// Sets every state `pass` names (viewport, clear, depth, culling, winding, polygon mode, line
+// and point size, colour mask, blending), so no pass inherits another's. `scene_clear` is the
+// clear colour where the pass gives none; `legacy_color` stores what the shader wrote instead
+// of encoding to sRGB.
+void apply_pass_state(const PassDescription& pass, const glm::dvec4& scene_clear, bool reversed_depth,
+                      bool legacy_color, int width, int height);
+
+// GL's defaults for what passes change, so whatever draws next (another technique, the
+// window's blit) starts from them.
+void restore_default_state();
 
 }  // namespace tamarin::gl

@@ -521,76 +521,6 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
 
 namespace {
 
-using gl::gl_blend_op;
-using gl::gl_compare;
-using gl::gl_factor;
-
-// Every state a pass names is set for each pass, so no pass inherits another's.
-void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear, bool reversed_depth,
-                      ColorMode color, int width, int height) {
-    // Linear colour encodes to sRGB on write and blends in linear light; legacy stores (and
-    // blends) what the shader wrote, the clear colour included.
-    if (color == ColorMode::legacy) glDisable(GL_FRAMEBUFFER_SRGB);
-    else glEnable(GL_FRAMEBUFFER_SRGB);
-    if (d.viewport) glViewport((*d.viewport)[0], (*d.viewport)[1], (*d.viewport)[2], (*d.viewport)[3]);
-    else glViewport(0, 0, width, height);
-    if (d.clear != TAM_CLEAR_NONE) {
-        const auto c = d.clear_color.value_or(std::array<float, 4>{
-            static_cast<float>(scene_clear.r), static_cast<float>(scene_clear.g),
-            static_cast<float>(scene_clear.b), static_cast<float>(scene_clear.a)});
-        glClearColor(c[0], c[1], c[2], c[3]);
-        const double depth = d.clear_depth.value_or(1.0);  // the far plane
-        glClearDepth(reversed_depth ? 1.0 - depth : depth);
-        glDepthMask(GL_TRUE);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        const GLbitfield bits = d.clear == TAM_CLEAR_COLOR   ? GL_COLOR_BUFFER_BIT
-                                : d.clear == TAM_CLEAR_DEPTH ? GL_DEPTH_BUFFER_BIT
-                                                             : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT;
-        glClear(bits);
-    }
-    if (!d.depth.test) {
-        glDisable(GL_DEPTH_TEST);
-    } else {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(gl_compare(d.depth.func, reversed_depth));
-    }
-    glDepthMask(d.depth.test && d.depth.write ? GL_TRUE : GL_FALSE);
-    if (d.cull == TAM_CULL_NONE) {
-        glDisable(GL_CULL_FACE);
-    } else {
-        glEnable(GL_CULL_FACE);
-        glCullFace(d.cull == TAM_CULL_FRONT ? GL_FRONT : GL_BACK);
-    }
-    glFrontFace(d.front_face == TAM_FRONT_CW ? GL_CW : GL_CCW);
-    glPolygonMode(GL_FRONT_AND_BACK, d.polygon == TAM_POLYGON_LINE    ? GL_LINE
-                                     : d.polygon == TAM_POLYGON_POINT ? GL_POINT
-                                                                      : GL_FILL);
-    glLineWidth(d.line_width);
-    glPointSize(d.point_size);
-    glColorMask(d.color_mask[0], d.color_mask[1], d.color_mask[2], d.color_mask[3]);
-    if (!d.blend.enabled) {
-        glDisable(GL_BLEND);
-    } else {
-        glEnable(GL_BLEND);
-        glBlendFuncSeparate(gl_factor(d.blend.src), gl_factor(d.blend.dst), gl_factor(d.blend.src_alpha),
-                            gl_factor(d.blend.dst_alpha));
-        glBlendEquationSeparate(gl_blend_op(d.blend.op), gl_blend_op(d.blend.op_alpha));
-    }
-}
-
-// GL's defaults for what passes change, so whatever draws next (another technique, the
-// window's blit) starts from them.
-void restore_default_state() {
-    glDisable(GL_BLEND);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glFrontFace(GL_CCW);
-    glLineWidth(1.0f);
-    glPointSize(1.0f);
-    glEnable(GL_FRAMEBUFFER_SRGB);
-}
-
 // GL's projection maps eye depth to z/w in [−1, 1], and a plain context keeps it: window depth
 // is (z/w + 1) / 2, which shaders with their own clip coordinates, gl_FragCoord.z and
 // depth-reading effects rely on. Only `depth = "reversed"` changes it, to [0, 1] depth
@@ -673,8 +603,8 @@ void load_legacy_state(const FrameMatrices& m, const SceneLights& lights, const 
 
 void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, const FrameInfo& frame,
                                   int width, int height) {
-    apply_pass_state(pass.desc, m_workspace->scene.clear_color, m_workspace->scene.camera.reversed_depth,
-                     m_plan.color, width, height);
+    gl::apply_pass_state(pass.desc, m_workspace->scene.clear_color, m_workspace->scene.camera.reversed_depth,
+                         m_plan.color == ColorMode::legacy, width, height);
     const SceneDesc& scene = m_workspace->scene;
     if (pass.legacy_matrices)
         load_legacy_state(matrices, legacy_lights(scene), light_model_ambient(scene),
@@ -774,7 +704,7 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
             for (const auto& color : rt.colors) glGenerateTextureMipmap(color.name());
     }
     glUseProgram(0);
-    restore_default_state();
+    gl::restore_default_state();
     glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // leave GL's default for others
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
         return Diagnostic::error("technique '" + name() + "': OpenGL reported " + gl::error_name(error) +
