@@ -15,6 +15,7 @@
 #include "gl/info_log.h"
 #include "gl/pass_state.h"
 #include "gl/program_builder.h"
+#include "render/render_target.h"
 #include "plugin/uniform_type.h"
 #include "plan/semantic_value.h"
 #include "render/uniform_upload.h"
@@ -48,16 +49,6 @@ struct TechniqueRenderer::SamplerSlot {
     GLint unit = 0;
     std::shared_ptr<const gl::Texture> keep_alive;  // library textures; targets are owned here
     bool cube = false;                               // a samplerCube's
-};
-
-// A plugin's offscreen target: a colour texture (2D, or a cube with six faces) with mipmaps
-// regenerated after each write, and a depth buffer.
-struct TechniqueRenderer::RenderTarget {
-    RenderTargetDescription desc;
-    int width = 0, height = 0;
-    std::vector<gl::Texture> colors;            // one per colour attachment
-    gl::Renderbuffer depth;                     // empty when the target has none
-    std::vector<gl::Framebuffer> framebuffers;  // one per face
 };
 
 struct TechniqueRenderer::Pass {
@@ -217,71 +208,7 @@ std::size_t TechniqueRenderer::uniform_slot_count() const {
 
 namespace {
 
-// In legacy colour an 8-bit target stores the values as written, like the frame.
-GLenum target_format(tam_target_format format, ColorMode color) {
-    switch (format) {
-        case TAM_FORMAT_RGBA8_SRGB: return color == ColorMode::legacy ? GL_RGBA8 : GL_SRGB8_ALPHA8;
-        case TAM_FORMAT_RGBA32F: return GL_RGBA32F;
-        default: return GL_RGBA16F;
-    }
-}
-
-// The GL cube-map face conventions: rendering face f with this view and a 90° projection
-// gives the image that sampling direction f expects, with no flips.
-glm::dmat4 cube_face_view(int face, const glm::dvec3& center) {
-    static const glm::dvec3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    static const glm::dvec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
-    CameraDesc camera;
-    camera.eye = center;
-    camera.target = center + dirs[face];
-    camera.up = ups[face];
-    return view_matrix(camera);
-}
-
-
-using RenderTarget = TechniqueRenderer::RenderTarget;
 using Pass = TechniqueRenderer::Pass;
-
-// A render target as the plan describes it: its colour attachments (2D or cube, mip-mapped or
-// not), its depth, and one framebuffer per face.
-std::unique_ptr<RenderTarget> make_render_target(const RenderTargetDescription& desc, ColorMode mode,
-                                                 int frame_width, int frame_height) {
-    auto target = std::make_unique<RenderTarget>();
-    target->desc = desc;
-    std::tie(target->width, target->height) = desc.size_for(frame_width, frame_height);
-    const bool cube = desc.kind == TAM_TARGET_CUBE;
-    const int levels = desc.mipmapped
-                           ? std::bit_width(static_cast<unsigned>(std::max(target->width, target->height)))
-                           : 1;
-    for (uint32_t a = 0; a < desc.color_attachments; ++a) {
-        gl::Texture color = gl::Texture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
-        glTextureStorage2D(color.name(), levels, target_format(desc.format, mode), target->width, target->height);
-        glTextureParameteri(color.name(), GL_TEXTURE_MIN_FILTER, desc.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-        glTextureParameteri(color.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-            glTextureParameteri(color.name(), wrap, GL_CLAMP_TO_EDGE);
-        target->colors.push_back(std::move(color));
-    }
-    if (desc.depth) {
-        target->depth = gl::Renderbuffer::create();
-        glNamedRenderbufferStorage(target->depth.name(), GL_DEPTH_COMPONENT32F, target->width, target->height);
-    }
-    std::vector<GLenum> draw_buffers;
-    for (uint32_t a = 0; a < desc.color_attachments; ++a) draw_buffers.push_back(GL_COLOR_ATTACHMENT0 + a);
-    for (int face = 0; face < (cube ? 6 : 1); ++face) {
-        gl::Framebuffer fbo = gl::Framebuffer::create();
-        for (uint32_t a = 0; a < desc.color_attachments; ++a) {
-            const GLuint color = target->colors[a].name();
-            if (cube) glNamedFramebufferTextureLayer(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0, face);
-            else glNamedFramebufferTexture(fbo.name(), GL_COLOR_ATTACHMENT0 + a, color, 0);
-        }
-        glNamedFramebufferDrawBuffers(fbo.name(), static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
-        if (desc.depth)
-            glNamedFramebufferRenderbuffer(fbo.name(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth.name());
-        target->framebuffers.push_back(std::move(fbo));
-    }
-    return target;
-}
 
 // Binds one element of an active sampler to the source the plan chose for it, a render
 // target's attachment or an image from the library, on texture unit `unit`. False, with the

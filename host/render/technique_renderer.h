@@ -18,6 +18,8 @@
 
 namespace tamarin {
 
+struct RenderTarget;
+
 struct FrameInfo {
     std::uint32_t index = 0;
     double time = 0.0;
@@ -89,7 +91,6 @@ public:
 
     struct UniformSlot;
     struct SamplerSlot;
-    struct RenderTarget;
     struct Pass;
 
 private:
