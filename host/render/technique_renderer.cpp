@@ -1,6 +1,6 @@
-// [SECTION] Types and GL mapping
-// [SECTION] Binding: a source for every active uniform and sampler
-// [SECTION] Drawing
+// [SECTION] Creating: compile, link, reflect, bind (program_binding.cpp)
+// [SECTION] Drawing: legacy state, passes, targets
+// [SECTION] What the window reads and edits
 #include "render/technique_renderer.h"
 
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include "gl/info_log.h"
 #include "gl/pass_state.h"
 #include "gl/program_builder.h"
+#include "render/program_binding.h"
 #include "render/render_target.h"
 #include "plugin/uniform_type.h"
 #include "plan/semantic_value.h"
@@ -23,180 +24,7 @@
 
 namespace tamarin {
 
-// [SECTION] Types and GL mapping
-
-// Values stay double up to upload_uniform, which converts each scalar once for its own GL call.
-struct TechniqueRenderer::UniformSlot {
-    enum class Source { semantic, value };
-    std::string name;             // the plan's name: "u_color", "Offset", "Offset[2]", "l.position"
-    GLint location = -1;
-    tam_uniform_type type = TAM_TYPE_FLOAT;
-    GLenum gl_type = GL_FLOAT;    // as reflected, for the window's widgets
-    GLsizei elements = 1;         // consecutive array elements from `location`
-    Source source = Source::value;
-    tam_semantic semantic = TAM_SEMANTIC_NONE;
-    std::vector<double> value;    // value uniforms: as the plan resolved it
-    bool plugin_driven = false;   // update() may set it
-    double period = 0.0;          // > 0: update()'s values and TIME reduced modulo it in double
-    std::vector<double> last;
-    bool uploaded = false;
-};
-
-struct TechniqueRenderer::SamplerSlot {
-    std::string name;
-    GLint location = -1;
-    GLuint texture = 0;
-    GLint unit = 0;
-    std::shared_ptr<const gl::Texture> keep_alive;  // library textures; targets are owned here
-    bool cube = false;                               // a samplerCube's
-};
-
-struct TechniqueRenderer::Pass {
-    PassDescription desc;
-    std::string display;  // fragment shader path, for messages
-    std::string vertex_display;  // vertex shader path, for messages about what it declares
-    gl::Program program;
-    gl::ProgramReflection reflection;
-    gl::VertexArray vao;
-    std::vector<UniformSlot> uniforms;
-    std::vector<SamplerSlot> samplers;
-    bool legacy_matrices = false;  // reads gl_ModelViewMatrix & co. (or calls ftransform)
-    bool legacy_lighting = false;  // reads gl_LightSource / gl_FrontMaterial
-    RenderTarget* target = nullptr;  // null = the frame
-    int index = 0;                   // in the technique's pass order: the pass_index semantic
-    const GpuMesh* geometry = nullptr;
-    std::unique_ptr<GpuMesh> own_mesh;  // geometry of its own (a built-in kind, a model)
-};
-
-namespace {
-
-Diagnostic at(const SourceLocation& where, std::string message) {
-    return Diagnostic::error(where.file, where.line, where.column, std::move(message));
-}
-
-// [SECTION] Binding: a source for every active uniform and sampler
-
-// Whether a plugin's declaration fits the reflected type: the same type, or (as plugins built
-// before bool types existed declared them) an int for a bool of as many components.
-bool declared_type_fits(tam_uniform_type declared, tam_uniform_type reflected) {
-    if (declared == reflected) return true;
-    const UniformTypeInfo* d = uniform_type_info(declared);
-    const UniformTypeInfo* r = uniform_type_info(reflected);
-    return d && r && d->scalar == ScalarKind::int32 && r->scalar == ScalarKind::boolean && d->rows == r->rows;
-}
-
-// Gives the active uniform its sources: a semantic, or the plan's value for the whole array (or
-// the uniform), then the plan's values for single elements ("Offset[2]"). Returns false (with an
-// error in `report`) for a wrong binding. A uniform nothing sets gets no slot: it is never
-// uploaded, so it keeps the initializer its declaration gives it.
-bool bind_uniform(const gl::ActiveUniform& active, GLuint program, const TechniquePlan& plan,
-                  std::vector<TechniqueRenderer::UniformSlot>& slots, Diagnostics& report,
-                  const std::string& program_file) {
-    using Slot = TechniqueRenderer::UniformSlot;
-    const auto accepted = uniform_type_of(active.type);
-    const std::string type_name = gl::glsl_type_name(active.type);
-    if (!accepted) {
-        report.add(Diagnostic::warning(program_file, 0, 0,
-                                       "active uniform '" + active.name + "' has type " + type_name +
-                                           ", which the host cannot supply"));
-        return true;
-    }
-    const unsigned array_size = active.array_size > 1 ? static_cast<unsigned>(active.array_size) : 0u;
-    const std::string where_type = "in " + program_file;
-    Slot slot;
-    slot.name = active.name;
-    slot.location = active.location;
-    slot.type = *accepted;
-    slot.gl_type = active.type;
-    slot.elements = std::max<GLint>(active.array_size, 1);
-
-    const UniformDescription* declared = plan.description.find_uniform(active.name);
-    if (const PlannedSemantic* planned = plan.find_semantic(active.name)) {
-        const tam_semantic semantic = planned->semantic;
-        if (!semantic_accepts(semantic, *accepted, array_size)) {
-            const std::string message = "semantic '" + planned->written + "' cannot feed uniform '" + active.name +
-                                        "', a " + uniform_type_text(*accepted, array_size) + " in " + program_file +
-                                        "; it feeds " + semantic_type_rule(semantic);
-            if (!planned->where.file.empty() || !plan.plugin) report.add(at(planned->where, message));
-            else report.add(Diagnostic::error(plan.source_file(), 0, 0,
-                                              "plugin '" + plan.plugin->name() + "': " + message));
-            return false;
-        }
-        slot.source = Slot::Source::semantic;
-        slot.semantic = semantic;
-        if (declared) slot.period = declared->period;
-        slots.push_back(std::move(slot));
-        return true;
-    }
-    if (declared && !declared_type_fits(declared->type, *accepted)) {
-        report.add(Diagnostic::error(plan.source_file(), 0, 0,
-                                     "plugin '" + plan.plugin->name() + "': uniform '" + active.name +
-                                         "' is declared " + uniform_type_text(declared->type, declared->array_length) +
-                                         " but " + program_file + " declares it " +
-                                         uniform_type_text(*accepted, array_size)));
-        return false;
-    }
-    // The compiler may report fewer elements than the declaration has (those up to the last
-    // one used); a declaration or a workspace value for the whole array is then cut to them.
-    if (declared && array_size > declared->array_length) {
-        report.add(Diagnostic::error(plan.source_file(), 0, 0,
-                                     "plugin '" + plan.plugin->name() + "': uniform '" + active.name +
-                                         "' is declared " + uniform_type_text(declared->type, declared->array_length) +
-                                         " but " + program_file + " declares it " +
-                                         uniform_type_text(*accepted, array_size)));
-        return false;
-    }
-    const unsigned components = component_count(*accepted);
-    bool has_source = false;
-    if (const PlannedValue* value = plan.find_value(active.name)) {
-        if (!declared && value->setting) {
-            const std::size_t given = value->values.size();
-            unsigned length = array_size;
-            if (array_size > 0 && given % components == 0 && given / components > array_size)
-                length = static_cast<unsigned>(given / components);
-            if (auto e = value_shape_error(active.name, value->values, value->setting->shape, *accepted, length,
-                                           where_type)) {
-                report.add(at(value->setting->where, *e));
-                return false;
-            }
-        }
-        slot.source = Slot::Source::value;
-        slot.value.assign(value->values.begin(),
-                          value->values.begin() + static_cast<std::ptrdiff_t>(std::size_t{components} *
-                                                                              static_cast<std::size_t>(slot.elements)));
-        slot.period = value->period;
-        slot.plugin_driven = declared && plan.plugin->has_update();
-        slots.push_back(std::move(slot));
-        has_source = true;
-    }
-    // Single elements the workspace sets on their own (after the whole array, so they win).
-    for (unsigned i = 0; array_size > 0 && i < array_size; ++i) {
-        const std::string element = active.name + "[" + std::to_string(i) + "]";
-        const PlannedValue* value = plan.find_value(element);
-        if (!value || !value->setting || declared) continue;  // a declared array's elements are in its value
-        if (auto e = value_shape_error(element, value->values, value->setting->shape, *accepted, 0, where_type)) {
-            report.add(at(value->setting->where, *e));
-            return false;
-        }
-        Slot element_slot;
-        element_slot.name = element;
-        element_slot.location = glGetUniformLocation(program, element.c_str());
-        element_slot.type = *accepted;
-        element_slot.gl_type = active.type;
-        element_slot.value = value->values;
-        slots.push_back(std::move(element_slot));
-        has_source = true;
-    }
-    if (!has_source)
-        report.add(Diagnostic::warning(program_file, 0, 0,
-                                       "active uniform '" + active.name +
-                                           "' has no source: neither the plugin nor the workspace "
-                                           "gives it a value or a semantic; it keeps its initializer "
-                                           "from the shader (zero without one)"));
-    return true;
-}
-
-}  // namespace
+// [SECTION] Creating: compile, link, reflect, bind (program_binding.cpp)
 
 TechniqueRenderer::~TechniqueRenderer() = default;
 
@@ -205,128 +33,6 @@ std::size_t TechniqueRenderer::uniform_slot_count() const {
     for (const auto& pass : m_passes) n += pass->uniforms.size();
     return n;
 }
-
-namespace {
-
-using Pass = TechniqueRenderer::Pass;
-
-// Binds one element of an active sampler to the source the plan chose for it, a render
-// target's attachment or an image from the library, on texture unit `unit`. False, with the
-// reason in `report`, when the plan has none (never left unbound: the unit would show whatever
-// another sampler put there) or the source does not fit what the program declares.
-bool bind_sampler(const gl::ActiveUniform& active, const std::string& sampler_name, GLint location, GLint unit,
-                  const TechniquePlan& plan, const PassPlan& pass_plan, Pass& pass,
-                  const std::vector<std::unique_ptr<RenderTarget>>& targets, TextureLibrary& textures,
-                  Diagnostics& report) {
-    const bool cube_sampler = gl::is_cube_sampler_type(active.type);
-    const SamplerSource* planned = pass_plan.sampler(sampler_name);
-    if (!planned) {
-        report.add(at(pass_plan.where.file.empty() ? plan.entry.where : pass_plan.where,
-                      "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' (" + pass.display +
-                          ") has no texture: no image or render target feeds it; bind one in [technique.textures], "
-                          "or samplers = { " + sampler_name + " = \"target\" } in the pass"));
-        return false;
-    }
-    const SourceLocation where = !planned->where.file.empty() ? planned->where : plan.entry.where;
-    GLuint texture = 0;
-    std::shared_ptr<const gl::Texture> keep_alive;
-    if (planned->kind == SamplerSource::Kind::target) {
-        const RenderTarget* target = nullptr;
-        for (const auto& t : targets)
-            if (t->desc.name == planned->target) target = t.get();
-        if (target == pass.target) {
-            report.add(at(where, "pass '" + pass.desc.name + "' samples render target '" + target->desc.name +
-                                     "' (sampler '" + sampler_name + "' in " + pass.display + ") while drawing into it"));
-            return false;
-        }
-        if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
-            report.add(at(where, "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' is a " +
-                                     gl::glsl_type_name(active.type) + " in " + pass.display + " but render target '" +
-                                     target->desc.name + "' is " + (cube_sampler ? "2D" : "a cube")));
-            return false;
-        }
-        texture = target->colors[planned->attachment].name();
-    } else {
-        const TextureSource& source = planned->image;
-        if (source.is_cube() != cube_sampler) {
-            report.add(at(where, "sampler '" + sampler_name + "' is a " + gl::glsl_type_name(active.type) + " in " +
-                                     pass.display + " but " + source.describe() + " is " +
-                                     (source.is_cube() ? "a cube map" : "a 2D image") +
-                                     (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
-                                                     "{ equirect = \"…\" } or { generate = \"environment\", "
-                                                     "layout = \"cube\" }"
-                                                   : "")));
-            return false;
-        }
-        auto bound = textures.get(source, planned->state);
-        if (!bound) {
-            report.add(at(where, "texture '" + sampler_name + "': " + format_diagnostic(bound.error())));
-            return false;
-        }
-        texture = bound->name();
-        keep_alive = bound->texture;
-    }
-    pass.samplers.push_back({sampler_name, location, texture, unit, keep_alive, cube_sampler});
-    glProgramUniform1i(pass.program.name(), location, unit);
-    return true;
-}
-
-// What the plugin or the manifest declares that no pass's program uses: the plugin and its
-// shaders disagree, the shader changed, or a name is mistyped ("did you mean").
-void report_unused_declarations(const TechniquePlan& p, const std::vector<std::unique_ptr<Pass>>& passes,
-                                Diagnostics& report) {
-    const auto active_anywhere = [&](const std::string& name) {
-        for (const auto& pass : passes) {
-            if (pass->reflection.find_uniform(name)) return true;
-            // An element "Offset[2]" of an active array.
-            if (const std::size_t open = name.rfind('['); open != std::string::npos && name.back() == ']')
-                if (const auto* array = pass->reflection.find_uniform(name.substr(0, open)))
-                    if (std::atoi(name.c_str() + open + 1) < array->array_size) return true;
-        }
-        return false;
-    };
-    // "did you mean": the nearest name the programs do use, so a typo is named as one.
-    const auto nearest_active = [&](const std::string& name) {
-        std::vector<std::string> names;
-        for (const auto& pass : passes)
-            for (const auto& u : pass->reflection.uniforms)
-                if (!u.is_builtin()) names.push_back(u.name);
-        const std::string hint = nearest_word(name, names);
-        return hint.empty() ? std::string() : "; did you mean '" + hint + "'?";
-    };
-    // With the workspace's own shaders in place of the plugin's, unused declarations are
-    // expected (the thesis's GLSL 1.10 reads gl_ state instead), so they are only notes.
-    const bool overridden = p.entry.vertex || p.entry.fragment;
-    const Severity unused = overridden ? Severity::note : Severity::warning;
-    const std::string plugin_file = p.source_file();
-    const std::string plugin_name = p.plugin ? p.plugin->name() : "";
-    for (const auto& u : p.description.uniforms)
-        if (!active_anywhere(u.name))
-            report.add({unused, plugin_file, 0, 0,
-                        "plugin '" + plugin_name + "': declared uniform '" + u.name +
-                            "' is not active in any pass of technique '" + p.entry.name + "'"});
-    for (const auto& t : p.description.textures)
-        if (!active_anywhere(t.sampler))
-            report.add({unused, plugin_file, 0, 0,
-                        "plugin '" + plugin_name + "': declared texture '" + t.sampler +
-                            "' is not sampled by any pass of technique '" + p.entry.name + "'"});
-    for (const auto& u : p.entry.uniforms)
-        if (!active_anywhere(u.name))
-            report.add(Diagnostic::warning(u.where.file, u.where.line, u.where.column,
-                                           "uniform '" + u.name + "' is not active in any pass" +
-                                               nearest_active(u.name)));
-    for (const auto& s : p.entry.semantics)
-        if (!active_anywhere(s.uniform))
-            report.add(Diagnostic::warning(s.where.file, s.where.line, s.where.column,
-                                           "semantic '" + s.semantic + "' is bound to uniform '" + s.uniform +
-                                               "', which is not active in any pass" + nearest_active(s.uniform)));
-    for (const auto& t : p.entry.textures)
-        if (!active_anywhere(t.sampler))
-            report.add(Diagnostic::warning(t.where.file, t.where.line, t.where.column,
-                                           "sampler '" + t.sampler + "' is not active in any pass"));
-}
-
-}  // namespace
 
 std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                                                              const Workspace& workspace,
@@ -360,7 +66,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
             ok = false;
             continue;
         }
-        auto pass = std::make_unique<Pass>();
+        auto pass = std::make_unique<TechniquePass>();
         pass->desc = pass_plan.pass;
         pass->display = pass_plan.fragment.files.empty() ? "" : pass_plan.fragment.files[0];
         pass->vertex_display = pass_plan.vertex.files.empty() ? "" : pass_plan.vertex.files[0];
@@ -401,23 +107,29 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                         const bool by_base = element == 0 && !pass_plan.sampler(indexed);
                         if (!by_base) sampler_name = indexed;
                     }
-                    if (bind_sampler(active, sampler_name, sampler_location, next_unit, p, pass_plan, *pass,
-                                     renderer->m_targets, shared.textures, report))
-                        ++next_unit;
-                    else
+                    auto sampler = bind_sampler(active, sampler_name, sampler_location, next_unit, p, pass_plan,
+                                                *pass, renderer->m_targets, shared.textures);
+                    if (!sampler) {
+                        report.add(sampler.error());
                         ok = false;
+                        continue;
+                    }
+                    glProgramUniform1i(pass->program.name(), sampler->location, sampler->unit);
+                    pass->samplers.push_back(std::move(*sampler));
+                    ++next_unit;
                 }
                 continue;
             }
-            std::vector<UniformSlot> slots;
             // Messages name the file that declares it: the vertex shader's when only it reads it.
             const std::string& declaring = active.in_vertex && !active.in_fragment ? pass->vertex_display
                                                                                    : pass->display;
-            if (!bind_uniform(active, pass->program.name(), p, slots, report, declaring)) {
+            auto slots = bind_uniform(active, pass->program.name(), p, report, declaring);
+            if (!slots) {
+                report.add(slots.error());
                 ok = false;
                 continue;
             }
-            for (auto& slot : slots) {
+            for (auto& slot : *slots) {
                 if (slot.source == UniformSlot::Source::semantic &&
                     (semantic_depends_on_time(slot.semantic) ||
                      (animated_model && semantic_depends_on_model(slot.semantic))))
@@ -444,7 +156,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     return renderer;
 }
 
-// [SECTION] Drawing
+// [SECTION] Drawing: legacy state, passes, targets
 
 namespace {
 
@@ -454,7 +166,7 @@ namespace {
 // (glClipControl) with near → 1 and far → 0: with a float depth buffer that spends its exponent
 // range where perspective compresses depth, so precision stays nearly uniform from 1e-4 to 1e6.
 // The remap is applied in double, before the one conversion.
-std::string pass_names(const std::vector<std::unique_ptr<TechniqueRenderer::Pass>>& passes) {
+std::string pass_names(const std::vector<std::unique_ptr<TechniquePass>>& passes) {
     std::string names;
     for (const auto& pass : passes) names += (names.empty() ? "'" : ", '") + pass->desc.name + "'";
     return names;
@@ -528,7 +240,7 @@ void load_legacy_state(const FrameMatrices& m, const SceneLights& lights, const 
 
 }  // namespace
 
-void TechniqueRenderer::draw_pass(Pass& pass, const FrameMatrices& matrices, const FrameInfo& frame,
+void TechniqueRenderer::draw_pass(TechniquePass& pass, const FrameMatrices& matrices, const FrameInfo& frame,
                                   int width, int height) {
     gl::apply_pass_state(pass.desc, m_workspace->scene.clear_color, m_workspace->scene.camera.reversed_depth,
                          m_plan.color == ColorMode::legacy, width, height);
@@ -595,7 +307,7 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
     glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
 
     for (auto& pass_ptr : m_passes) {
-        Pass& pass = *pass_ptr;
+        TechniquePass& pass = *pass_ptr;
         if (!pass.target) {
             target.bind();
             draw_pass(pass, matrices, frame, target.width(), target.height());
@@ -638,6 +350,8 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
                                  " after drawing its passes (" + pass_names(m_passes) + ")");
     return ok_status();
 }
+
+// [SECTION] What the window reads and edits
 
 // The window's view of the slots: read and written between frames on the render thread.
 std::vector<TechniqueRenderer::UniformState> TechniqueRenderer::uniform_states() const {

@@ -19,6 +19,9 @@
 namespace tamarin {
 
 struct RenderTarget;
+struct SamplerSlot;
+struct TechniquePass;
+struct UniformSlot;
 
 struct FrameInfo {
     std::uint32_t index = 0;
@@ -89,19 +92,15 @@ public:
     };
     std::vector<TextureView> texture_views() const;
 
-    struct UniformSlot;
-    struct SamplerSlot;
-    struct Pass;
-
 private:
     TechniqueRenderer() = default;
-    void draw_pass(Pass& pass, const FrameMatrices& matrices, const FrameInfo& frame, int width,
+    void draw_pass(TechniquePass& pass, const FrameMatrices& matrices, const FrameInfo& frame, int width,
                    int height);
 
     TechniquePlan m_plan;
     const Workspace* m_workspace = nullptr;
     std::vector<std::unique_ptr<RenderTarget>> m_targets;
-    std::vector<std::unique_ptr<Pass>> m_passes;
+    std::vector<std::unique_ptr<TechniquePass>> m_passes;
     std::unique_ptr<PluginInstance> m_instance;
     bool m_time_dependent = false;
     std::size_t m_uniform_uploads = 0;

@@ -1,0 +1,235 @@
+// [SECTION] Uniforms
+// [SECTION] Samplers
+// [SECTION] Declarations no program uses
+#include "render/program_binding.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "plan/semantic_value.h"
+#include "plugin/uniform_type.h"
+
+namespace tamarin {
+
+namespace {
+
+Diagnostic at(const SourceLocation& where, std::string message) {
+    return Diagnostic::error(where.file, where.line, where.column, std::move(message));
+}
+
+// Whether a plugin's declaration fits the reflected type: the same type, or (as plugins built
+// before bool types existed declared them) an int for a bool of as many components.
+bool declared_type_fits(tam_uniform_type declared, tam_uniform_type reflected) {
+    if (declared == reflected) return true;
+    const UniformTypeInfo* d = uniform_type_info(declared);
+    const UniformTypeInfo* r = uniform_type_info(reflected);
+    return d && r && d->scalar == ScalarKind::int32 && r->scalar == ScalarKind::boolean && d->rows == r->rows;
+}
+
+}  // namespace
+
+// [SECTION] Uniforms
+
+Expected<std::vector<UniformSlot>> bind_uniform(const gl::ActiveUniform& active, GLuint program,
+                                                const TechniquePlan& plan, Diagnostics& warnings,
+                                                const std::string& program_file) {
+    using Slot = UniformSlot;
+    std::vector<Slot> slots;
+    const auto accepted = uniform_type_of(active.type);
+    const std::string type_name = gl::glsl_type_name(active.type);
+    if (!accepted) {
+        warnings.add(Diagnostic::warning(program_file, 0, 0,
+                                         "active uniform '" + active.name + "' has type " + type_name +
+                                             ", which the host cannot supply"));
+        return slots;
+    }
+    const unsigned array_size = active.array_size > 1 ? static_cast<unsigned>(active.array_size) : 0u;
+    const std::string where_type = "in " + program_file;
+    Slot slot;
+    slot.name = active.name;
+    slot.location = active.location;
+    slot.type = *accepted;
+    slot.gl_type = active.type;
+    slot.elements = std::max<GLint>(active.array_size, 1);
+
+    const UniformDescription* declared = plan.description.find_uniform(active.name);
+    if (const PlannedSemantic* planned = plan.find_semantic(active.name)) {
+        const tam_semantic semantic = planned->semantic;
+        if (!semantic_accepts(semantic, *accepted, array_size)) {
+            const std::string message = "semantic '" + planned->written + "' cannot feed uniform '" + active.name +
+                                        "', a " + uniform_type_text(*accepted, array_size) + " in " + program_file +
+                                        "; it feeds " + semantic_type_rule(semantic);
+            if (!planned->where.file.empty() || !plan.plugin) return at(planned->where, message);
+            return Diagnostic::error(plan.source_file(), 0, 0, "plugin '" + plan.plugin->name() + "': " + message);
+        }
+        slot.source = Slot::Source::semantic;
+        slot.semantic = semantic;
+        if (declared) slot.period = declared->period;
+        slots.push_back(std::move(slot));
+        return slots;
+    }
+    // Another type, or more elements than the declaration has. (The compiler may report fewer:
+    // those up to the last one used; a declaration or a workspace value for the whole array is
+    // then cut to them.)
+    if (declared && (!declared_type_fits(declared->type, *accepted) || array_size > declared->array_length))
+        return Diagnostic::error(plan.source_file(), 0, 0,
+                                 "plugin '" + plan.plugin->name() + "': uniform '" + active.name + "' is declared " +
+                                     uniform_type_text(declared->type, declared->array_length) + " but " +
+                                     program_file + " declares it " + uniform_type_text(*accepted, array_size));
+    const unsigned components = component_count(*accepted);
+    bool has_source = false;
+    if (const PlannedValue* value = plan.find_value(active.name)) {
+        if (!declared && value->setting) {
+            const std::size_t given = value->values.size();
+            unsigned length = array_size;
+            if (array_size > 0 && given % components == 0 && given / components > array_size)
+                length = static_cast<unsigned>(given / components);
+            if (auto e = value_shape_error(active.name, value->values, value->setting->shape, *accepted, length,
+                                           where_type)) {
+                return at(value->setting->where, *e);
+            }
+        }
+        slot.source = Slot::Source::value;
+        slot.value.assign(value->values.begin(),
+                          value->values.begin() + static_cast<std::ptrdiff_t>(std::size_t{components} *
+                                                                              static_cast<std::size_t>(slot.elements)));
+        slot.period = value->period;
+        slot.plugin_driven = declared && plan.plugin->has_update();
+        slots.push_back(std::move(slot));
+        has_source = true;
+    }
+    // Single elements the workspace sets on their own (after the whole array, so they win).
+    for (unsigned i = 0; array_size > 0 && i < array_size; ++i) {
+        const std::string element = active.name + "[" + std::to_string(i) + "]";
+        const PlannedValue* value = plan.find_value(element);
+        if (!value || !value->setting || declared) continue;  // a declared array's elements are in its value
+        if (auto e = value_shape_error(element, value->values, value->setting->shape, *accepted, 0, where_type)) {
+            return at(value->setting->where, *e);
+        }
+        Slot element_slot;
+        element_slot.name = element;
+        element_slot.location = glGetUniformLocation(program, element.c_str());
+        element_slot.type = *accepted;
+        element_slot.gl_type = active.type;
+        element_slot.value = value->values;
+        slots.push_back(std::move(element_slot));
+        has_source = true;
+    }
+    if (!has_source)
+        warnings.add(Diagnostic::warning(program_file, 0, 0,
+                                         "active uniform '" + active.name +
+                                             "' has no source: neither the plugin nor the workspace "
+                                             "gives it a value or a semantic; it keeps its initializer "
+                                             "from the shader (zero without one)"));
+    return slots;
+}
+
+// [SECTION] Samplers
+
+Expected<SamplerSlot> bind_sampler(const gl::ActiveUniform& active, const std::string& sampler_name,
+                                   GLint location, GLint unit, const TechniquePlan& plan,
+                                   const PassPlan& pass_plan, const TechniquePass& pass,
+                                   const std::vector<std::unique_ptr<RenderTarget>>& targets,
+                                   TextureLibrary& textures) {
+    const bool cube_sampler = gl::is_cube_sampler_type(active.type);
+    const SamplerSource* planned = pass_plan.sampler(sampler_name);
+    if (!planned) {
+        return at(pass_plan.where.file.empty() ? plan.entry.where : pass_plan.where,
+                      "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' (" + pass.display +
+                          ") has no texture: no image or render target feeds it; bind one in [technique.textures], "
+                          "or samplers = { " + sampler_name + " = \"target\" } in the pass");
+    }
+    const SourceLocation where = !planned->where.file.empty() ? planned->where : plan.entry.where;
+    GLuint texture = 0;
+    std::shared_ptr<const gl::Texture> keep_alive;
+    if (planned->kind == SamplerSource::Kind::target) {
+        const RenderTarget* target = nullptr;
+        for (const auto& t : targets)
+            if (t->desc.name == planned->target) target = t.get();
+        if (target == pass.target) {
+            return at(where, "pass '" + pass.desc.name + "' samples render target '" + target->desc.name +
+                                     "' (sampler '" + sampler_name + "' in " + pass.display + ") while drawing into it");
+        }
+        if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
+            return at(where, "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' is a " +
+                                     gl::glsl_type_name(active.type) + " in " + pass.display + " but render target '" +
+                                     target->desc.name + "' is " + (cube_sampler ? "2D" : "a cube"));
+        }
+        texture = target->colors[planned->attachment].name();
+    } else {
+        const TextureSource& source = planned->image;
+        if (source.is_cube() != cube_sampler) {
+            return at(where, "sampler '" + sampler_name + "' is a " + gl::glsl_type_name(active.type) + " in " +
+                                     pass.display + " but " + source.describe() + " is " +
+                                     (source.is_cube() ? "a cube map" : "a 2D image") +
+                                     (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
+                                                     "{ equirect = \"…\" } or { generate = \"environment\", "
+                                                     "layout = \"cube\" }"
+                                                   : ""));
+        }
+        auto bound = textures.get(source, planned->state);
+        if (!bound) {
+            return at(where, "texture '" + sampler_name + "': " + format_diagnostic(bound.error()));
+        }
+        texture = bound->name();
+        keep_alive = bound->texture;
+    }
+    return SamplerSlot{sampler_name, location, texture, unit, keep_alive, cube_sampler};
+}
+
+// [SECTION] Declarations no program uses
+
+void report_unused_declarations(const TechniquePlan& p, const std::vector<std::unique_ptr<TechniquePass>>& passes,
+                                Diagnostics& report) {
+    const auto active_anywhere = [&](const std::string& name) {
+        for (const auto& pass : passes) {
+            if (pass->reflection.find_uniform(name)) return true;
+            // An element "Offset[2]" of an active array.
+            if (const std::size_t open = name.rfind('['); open != std::string::npos && name.back() == ']')
+                if (const auto* array = pass->reflection.find_uniform(name.substr(0, open)))
+                    if (std::atoi(name.c_str() + open + 1) < array->array_size) return true;
+        }
+        return false;
+    };
+    // "did you mean": the nearest name the programs do use, so a typo is named as one.
+    const auto nearest_active = [&](const std::string& name) {
+        std::vector<std::string> names;
+        for (const auto& pass : passes)
+            for (const auto& u : pass->reflection.uniforms)
+                if (!u.is_builtin()) names.push_back(u.name);
+        const std::string hint = nearest_word(name, names);
+        return hint.empty() ? std::string() : "; did you mean '" + hint + "'?";
+    };
+    // With the workspace's own shaders in place of the plugin's, unused declarations are
+    // expected (the thesis's GLSL 1.10 reads gl_ state instead), so they are only notes.
+    const bool overridden = p.entry.vertex || p.entry.fragment;
+    const Severity unused = overridden ? Severity::note : Severity::warning;
+    const std::string plugin_file = p.source_file();
+    const std::string plugin_name = p.plugin ? p.plugin->name() : "";
+    for (const auto& u : p.description.uniforms)
+        if (!active_anywhere(u.name))
+            report.add({unused, plugin_file, 0, 0,
+                        "plugin '" + plugin_name + "': declared uniform '" + u.name +
+                            "' is not active in any pass of technique '" + p.entry.name + "'"});
+    for (const auto& t : p.description.textures)
+        if (!active_anywhere(t.sampler))
+            report.add({unused, plugin_file, 0, 0,
+                        "plugin '" + plugin_name + "': declared texture '" + t.sampler +
+                            "' is not sampled by any pass of technique '" + p.entry.name + "'"});
+    for (const auto& u : p.entry.uniforms)
+        if (!active_anywhere(u.name))
+            report.add(Diagnostic::warning(u.where.file, u.where.line, u.where.column,
+                                           "uniform '" + u.name + "' is not active in any pass" +
+                                               nearest_active(u.name)));
+    for (const auto& s : p.entry.semantics)
+        if (!active_anywhere(s.uniform))
+            report.add(Diagnostic::warning(s.where.file, s.where.line, s.where.column,
+                                           "semantic '" + s.semantic + "' is bound to uniform '" + s.uniform +
+                                               "', which is not active in any pass" + nearest_active(s.uniform)));
+    for (const auto& t : p.entry.textures)
+        if (!active_anywhere(t.sampler))
+            report.add(Diagnostic::warning(t.where.file, t.where.line, t.where.column,
+                                           "sampler '" + t.sampler + "' is not active in any pass"));
+}
+
+}  // namespace tamarin
