@@ -32,10 +32,16 @@ struct Config {
     std::optional<CameraDesc> render_camera;  // set after creation: maps made for another view
 };
 
+bool generates_environment(const TextureBinding& b) { return b.generator == "environment"; }
+
 bool has_environment(const TechniqueDesc& t) {
-    for (const auto& b : t.textures)
-        if (b.generator == "environment") return true;
-    return false;
+    return std::any_of(t.textures.begin(), t.textures.end(), generates_environment);
+}
+
+// The uniform a technique's plugin declares to weigh the environment it adds to the surface
+// (base + env · reflection, the sphere-map seeds' u_reflection), or null.
+const UniformDescription* environment_weight(const TechniqueDescription* declared) {
+    return declared ? declared->find_uniform("u_reflection") : nullptr;
 }
 
 CameraDesc at_elevation(const CameraDesc& camera, double degrees) {
@@ -50,11 +56,11 @@ CameraDesc at_elevation(const CameraDesc& camera, double degrees) {
 // For the environment comparison the surface colour is black and every technique weighs the
 // environment by ½ (cube and equirect: (base + env) / 2; sphere: base + env · reflection), so
 // the three lookups are compared on the environment alone.
-void environment_only(Workspace& w, TechniqueDesc& t, const fs::path& black) {
+void environment_only(Workspace& w, TechniqueDesc& t, const TechniqueDescription* declared, const fs::path& black) {
     // The black image is the bench's own, in a folder of its own: a read root for this run.
     w.asset_roots.push_back(black.parent_path());
     for (auto& b : t.textures) {
-        if (b.generator == "environment" || b.is_cube()) continue;
+        if (generates_environment(b) || b.is_cube()) continue;
         TextureBinding solid;
         solid.sampler = b.sampler;
         solid.file = black;
@@ -63,14 +69,15 @@ void environment_only(Workspace& w, TechniqueDesc& t, const fs::path& black) {
         solid.where = b.where;
         b = std::move(solid);
     }
-    if (t.plugin.rfind("sphere_map", 0) == 0) {
-        std::erase_if(t.uniforms, [](const UniformSetting& u) { return u.name == "u_reflection"; });
-        t.uniforms.push_back({"u_reflection", {0.5}, {}, t.where});
+    if (const UniformDescription* weight = environment_weight(declared)) {
+        std::erase_if(t.uniforms, [&](const UniformSetting& u) { return u.name == weight->name; });
+        t.uniforms.push_back({weight->name, {0.5}, {}, t.where});
     }
 }
 
-std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& technique, bool quick,
-                                   const fs::path& black) {
+// `declared`: the technique's plugin's description (null without one).
+std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& technique,
+                                   const TechniqueDescription* declared, bool quick, const fs::path& black) {
     std::vector<Config> out;
     const auto add = [&](std::string knob, std::string value, const std::function<void(Workspace&, TechniqueDesc&)>& edit,
                          FramePrecision precision = FramePrecision::srgb8) {
@@ -86,21 +93,21 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
         for (int size : quick ? std::vector{64, 256} : std::vector{32, 128, 512, 2048})
             add("env_resolution", std::to_string(size), [size](Workspace&, TechniqueDesc& t) {
                 for (auto& b : t.textures)
-                    if (b.generator == "environment") {
+                    if (generates_environment(b)) {
                         b.generator_size = size;
                         b.face_size = size;
                     }
             });
         for (int degrees : quick ? std::vector{0, 60} : std::vector{0, 30, 60, 85}) {
-            add("view_elevation", std::to_string(degrees), [degrees, &black](Workspace& w, TechniqueDesc& t) {
+            add("view_elevation", std::to_string(degrees), [degrees, declared, &black](Workspace& w, TechniqueDesc& t) {
                 w.scene.camera = at_elevation(w.scene.camera, degrees);
-                environment_only(w, t, black);
+                environment_only(w, t, declared, black);
             });
             // The seed's point: a sphere map is made for one view. Made for the workspace's
             // camera, then seen from another.
             if (degrees != 0) {
                 add("view_elevation_fixed_map", std::to_string(degrees),
-                    [&black](Workspace& w, TechniqueDesc& t) { environment_only(w, t, black); });
+                    [declared, &black](Workspace& w, TechniqueDesc& t) { environment_only(w, t, declared, black); });
                 out.back().render_camera = at_elevation(base.scene.camera, degrees);
             }
         }
@@ -121,7 +128,7 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
     for (auto [name, filter] : filters)
         add("texture_filter", name, [filter = filter](Workspace&, TechniqueDesc& t) {
             for (auto& b : t.textures)
-                if (b.generator != "environment" && !b.is_cube()) b.filter = filter;
+                if (!generates_environment(b) && !b.is_cube()) b.filter = filter;
         });
     add("target_precision", "rgba8_srgb", [](Workspace&, TechniqueDesc&) {});
     if (!quick) add("target_precision", "rgba16f", [](Workspace&, TechniqueDesc&) {}, FramePrecision::float16);
@@ -296,9 +303,16 @@ Expected<BenchReport> run_bench(const BenchOptions& options, const std::string& 
                                      "this workspace draws a model file");
         workspaces.push_back(std::move(*workspace));
         const Workspace& w = workspaces.back();
-        for (std::size_t t = 0; t < w.techniques.size(); ++t)
-            for (auto& config : configurations(w, w.techniques[t], options.quick, black))
+        for (std::size_t t = 0; t < w.techniques.size(); ++t) {
+            // What the plugin declares decides the environment-only knobs; a plugin that does
+            // not load fails later, when its configurations are planned, with its message.
+            std::optional<TechniqueDescription> declared;
+            if (!w.techniques[t].plugin.empty())
+                if (auto plugin = plugins.load(w.techniques[t].plugin))
+                    if (auto description = (*plugin)->describe()) declared = std::move(*description);
+            for (auto& config : configurations(w, w.techniques[t], declared ? &*declared : nullptr, options.quick, black))
                 planned.push_back({workspaces.size() - 1, t, std::move(config)});
+        }
     }
 
     std::size_t done = 0;
