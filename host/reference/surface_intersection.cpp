@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "scene/frame_matrices.h"
+#include "scene/mesh.h"
 
 namespace tamarin {
 namespace {
@@ -57,22 +58,10 @@ double unit_turn(double angle) {
     return u >= 1.0 ? 0.0 : u + 0.0;
 }
 
-// The face table of build_cube (scene/mesh.cpp): outward normal, u axis, v axis.
-struct CubeFaceAxes {
-    dvec3 normal, u_axis, v_axis;
-};
-constexpr CubeFaceAxes cube_faces[] = {
-    {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},   // +X
-    {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   // −X
-    {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},   // +Y
-    {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},   // −Y
-    {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},    // +Z
-    {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},  // −Z
-};
-
+// The row of the mesh's own face table (scene/mesh.h) that the hit's face normal names.
 const CubeFaceAxes& cube_face_of(const dvec3& n) {
     const int axis = n.x != 0.0 ? 0 : (n.y != 0.0 ? 1 : 2);
-    return cube_faces[2 * axis + (n[axis] < 0.0 ? 1 : 0)];
+    return k_cube_face_axes[2 * axis + (n[axis] < 0.0 ? 1 : 0)];
 }
 
 // ---- Sphere --------------------------------------------------------------------------------

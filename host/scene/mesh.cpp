@@ -95,21 +95,10 @@ Mesh build_plane(int segments, double r) {
 // v up (+Y) and u to the right seen from outside; the top matches the plane (v along −Z) and
 // the bottom is the top turned over about X (v along +Z), so u is +X on both.
 Mesh build_cube(double r) {
-    struct Face {
-        glm::dvec3 normal, u_axis, v_axis;
-    };
-    static constexpr Face faces[] = {
-        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},   // +X
-        {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   // −X
-        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},   // +Y
-        {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},   // −Y
-        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},    // +Z
-        {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},  // −Z
-    };
     static constexpr glm::dvec2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // bl br tr tl
     Builder b;
     b.reserve(24, 36);
-    for (const Face& f : faces) {
+    for (const CubeFaceAxes& f : k_cube_face_axes) {
         std::uint32_t ids[4];
         for (int k = 0; k < 4; ++k) {
             const glm::dvec2 uv = corners[k];

@@ -63,6 +63,21 @@ struct Mesh {
 // radius ≤ 0 → 1; minor_radius ≤ 0 → radius / 4. The cube ignores segments and rings.
 Mesh build_mesh(const MeshDesc& desc);
 
+// The cube's faces in GL's cube-map order (+X −X +Y −Y +Z −Z): outward normal, and the axes
+// u and v run along on each. build_mesh tessellates the cube from them, and the reference
+// (reference/surface_intersection.cpp) maps its exact hits through the same rows.
+struct CubeFaceAxes {
+    glm::dvec3 normal, u_axis, v_axis;
+};
+inline constexpr CubeFaceAxes k_cube_face_axes[6] = {
+    {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},   // +X
+    {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   // −X
+    {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},   // +Y
+    {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},   // −Y
+    {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},    // +Z
+    {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},  // −Z
+};
+
 // build_mesh of MeshKind::fullscreen: what a pass's geometry = "fullscreen" draws.
 Mesh fullscreen_triangle();
 
