@@ -27,18 +27,8 @@ void flip_rows(Image& image) {
     for (; top < bottom; top += row, bottom -= row) std::swap_ranges(top, top + row, bottom);
 }
 
-float srgb_to_linear(float encoded) {
-    if (!(encoded > 0.0f)) return 0.0f;  // also maps NaN to 0
-    if (encoded >= 1.0f) return 1.0f;
-    if (encoded <= 0.04045f) return encoded / 12.92f;
-    return std::pow((encoded + 0.055f) / 1.055f, 2.4f);
-}
+float srgb_to_linear(float encoded) { return srgb_decode_as(encoded); }
 
-float linear_to_srgb(float linear) {
-    if (!(linear > 0.0f)) return 0.0f;
-    if (linear >= 1.0f) return 1.0f;
-    if (linear <= 0.0031308f) return linear * 12.92f;
-    return 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
+float linear_to_srgb(float linear) { return srgb_encode_as(linear); }
 
 }  // namespace tamarin

@@ -2,6 +2,8 @@
 // frames atomically, comparing frames with golden images, and generating test images.
 #pragma once
 
+#include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -38,6 +40,22 @@ Image make_image(int width, int height, int channels, PixelType type, ColorEncod
 void flip_rows(Image& image);  // GL reads bottom row first
 
 // The exact piecewise sRGB transfer functions (IEC 61966-2-1), on values in [0, 1].
+// sRGB's transfer function at the caller's precision, written once: float for images (below),
+// double for the reference (reference/gl_sampling.h). NaN and values outside [0, 1] clamp.
+template <std::floating_point T>
+T srgb_decode_as(T encoded) {
+    if (!(encoded > T(0))) return T(0);  // also maps NaN to 0
+    if (encoded >= T(1)) return T(1);
+    if (encoded <= T(0.04045)) return encoded / T(12.92);
+    return std::pow((encoded + T(0.055)) / T(1.055), T(2.4));
+}
+template <std::floating_point T>
+T srgb_encode_as(T linear) {
+    if (!(linear > T(0))) return T(0);
+    if (linear >= T(1)) return T(1);
+    if (linear <= T(0.0031308)) return linear * T(12.92);
+    return T(1.055) * std::pow(linear, T(1) / T(2.4)) - T(0.055);
+}
 float srgb_to_linear(float encoded);
 float linear_to_srgb(float linear);
 

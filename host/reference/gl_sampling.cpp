@@ -82,19 +82,9 @@ dvec4 trilinear(int levels, double lod, const SampleLevel& sample_level) {
 
 }  // namespace
 
-double srgb_decode(double encoded) {
-    if (!(encoded > 0.0)) return 0.0;  // also maps NaN to 0, like the host's float version
-    if (encoded >= 1.0) return 1.0;
-    if (encoded <= 0.04045) return encoded / 12.92;
-    return std::pow((encoded + 0.055) / 1.055, 2.4);
-}
+double srgb_decode(double encoded) { return srgb_decode_as(encoded); }
 
-double srgb_encode(double linear) {
-    if (!(linear > 0.0)) return 0.0;
-    if (linear >= 1.0) return 1.0;
-    if (linear <= 0.0031308) return linear * 12.92;
-    return 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
-}
+double srgb_encode(double linear) { return srgb_encode_as(linear); }
 
 dvec4 linear_texel(const Image& image, int x, int y) {
     if (image.empty() || image.channels < 1) return incomplete;
