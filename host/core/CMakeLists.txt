@@ -1,4 +1,5 @@
 tamarin_add_module(core SOURCES diagnostic.cpp paths.cpp atomic_file.cpp file_access.cpp data_dirs.cpp elf_file.cpp watchdog.cpp host_module.cpp process_memory.cpp
+  PUBLIC_LIBS glm::glm
   PRIVATE_LIBS ${CMAKE_DL_LIBS})
 # The installed folders relative to the installed executable's folder, and the build tree's.
 file(RELATIVE_PATH plugin_rel ${CMAKE_INSTALL_FULL_BINDIR} ${TAMARIN_INSTALL_FULL_PLUGINDIR})

@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/safe_normalize.h"
+
 namespace tamarin {
 namespace {
 
@@ -17,14 +19,6 @@ using glm::dvec3;
 
 constexpr double pi = std::numbers::pi;
 constexpr int max_face_size = 8192;
-
-dvec3 safe_normalize(const dvec3& v) {
-    // Scaling by the largest component first keeps the squared length finite and non-zero.
-    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-    if (!(m > 0.0) || !std::isfinite(m)) return {0.0, 1.0, 0.0};
-    const dvec3 scaled = v / m;
-    return scaled / std::sqrt(glm::dot(scaled, scaled));
-}
 
 std::string size_text(const Image& image) {
     return std::to_string(image.width) + "x" + std::to_string(image.height);

@@ -4,19 +4,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/safe_normalize.h"
+
 namespace tamarin {
 namespace {
 
 using glm::dvec3;
-
-// Unit length for any finite non-zero vector, however large or small (scaling by the largest
-// component first keeps the squared length from overflowing or underflowing); +Y otherwise.
-dvec3 safe_normalize(const dvec3& v) {
-    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-    if (!(m > 0.0) || !std::isfinite(m)) return {0.0, 1.0, 0.0};
-    const dvec3 scaled = v / m;
-    return scaled / std::sqrt(glm::dot(scaled, scaled));
-}
 
 double smoothstep(double edge0, double edge1, double x) {
     const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
