@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/atomic_file.h"
+#include "core/quoted_string.h"
 
 namespace tamarin {
 
@@ -22,27 +23,7 @@ std::string number(double value) {
 // JSON has no infinity: an exact match's PSNR is null.
 std::string json_number(double value) { return std::isfinite(value) ? number(value) : "null"; }
 
-std::string json_string(const std::string& text) {
-    std::string out = "\"";
-    for (const unsigned char c : text) {
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        case '\r': out += "\\r"; break;
-        default:
-            if (c < 0x20) {
-                char escaped[8];
-                std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-                out += escaped;
-            } else {
-                out += static_cast<char>(c);
-            }
-        }
-    }
-    return out + "\"";
-}
+std::string json_string(const std::string& text) { return quoted_string(text); }
 
 std::string json_path(const fs::path& path) { return path.empty() ? "null" : json_string(path.string()); }
 

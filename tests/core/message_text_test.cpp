@@ -1,10 +1,11 @@
-// How messages spell numbers and paths.
+// How messages spell numbers and paths, and how text is quoted into JSON and TOML files.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "core/diagnostic.h"
+#include "core/quoted_string.h"
 
 namespace tamarin {
 namespace {
@@ -40,6 +41,14 @@ TEST(DisplayPath, OutsideTheWorkingFolderAbsolute) {
     const fs::path outside = fs::current_path().root_path() / "nowhere_tamarin_test" / "a.frag";
     if (fs::current_path() == fs::current_path().root_path()) GTEST_SKIP() << "run from /";
     EXPECT_EQ(display_path(outside), outside.string());
+}
+
+TEST(QuotedString, EscapesWhatJsonAndTomlBasicStringsNeed) {
+    EXPECT_EQ(quoted_string("plain"), "\"plain\"");
+    EXPECT_EQ(quoted_string("a\"b\\c"), "\"a\\\"b\\\\c\"");
+    EXPECT_EQ(quoted_string("l1\nl2\tx\ry"), "\"l1\\nl2\\tx\\ry\"");
+    EXPECT_EQ(quoted_string(std::string("\x01", 1)), "\"\\u0001\"");
+    EXPECT_EQ(quoted_string("ü"), "\"ü\"");  // UTF-8 passes through
 }
 
 }  // namespace
