@@ -102,16 +102,20 @@ add_subdirectory(host)
 add_subdirectory(plugins)
 add_subdirectory(cmake)
 
-# What ./run.sh builds: the executable and every built-in plugin, not the test suite.
-add_custom_target(tamarin_runtime)
-add_dependencies(tamarin_runtime tamarin)
+# Every built-in plugin (each folder of plugins/), gathered here so that nothing else lists them:
+# tests that load the seeds depend on tamarin_plugins.
+add_custom_target(tamarin_plugins)
 get_property(plugin_subdirs DIRECTORY plugins PROPERTY SUBDIRECTORIES)
 foreach(dir IN LISTS plugin_subdirs)
   get_property(plugin_targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   if(plugin_targets)
-    add_dependencies(tamarin_runtime ${plugin_targets})
+    add_dependencies(tamarin_plugins ${plugin_targets})
   endif()
 endforeach()
+
+# What ./run.sh builds: the executable and every built-in plugin, not the test suite.
+add_custom_target(tamarin_runtime)
+add_dependencies(tamarin_runtime tamarin tamarin_plugins)
 
 if(TAMARIN_FUZZ)
   add_subdirectory(tests/fuzz/targets)

@@ -7,8 +7,7 @@ target_link_libraries(reload_latency_bench PRIVATE tamarin::live tamarin::image 
 target_compile_definitions(reload_latency_bench PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>" TAMARIN_PLUGIN_DIR="${TAMARIN_PLUGIN_DIR}")
 tamarin_set_warnings(reload_latency_bench)
-add_dependencies(reload_latency_bench tamarin basic_texture multitexture sphere_map sphere_map_fragment
-                 sphere_map_phong cube_map cube_map_phong dynamic_cube_map)
+add_dependencies(reload_latency_bench tamarin tamarin_plugins)
 add_test(NAME reload_latency_bench COMMAND reload_latency_bench)
 set_tests_properties(reload_latency_bench PROPERTIES LABELS bench TIMEOUT 3600)
 

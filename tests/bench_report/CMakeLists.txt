@@ -9,8 +9,7 @@ target_compile_definitions(bench_quick_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET
   TAMARIN_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins"
   TAMARIN_TEST_SHADER_DIR="${PROJECT_SOURCE_DIR}/tests/data/shaders")
 tamarin_set_warnings(bench_quick_test)
-add_dependencies(bench_quick_test tamarin basic_texture multitexture sphere_map sphere_map_fragment
-                 sphere_map_phong cube_map cube_map_phong dynamic_cube_map equirect_map test_plugin_misbehaving)
+add_dependencies(bench_quick_test tamarin tamarin_plugins test_plugin_misbehaving)
 add_test(NAME BenchQuick.Report COMMAND bench_quick_test)
 set_tests_properties(BenchQuick.Report PROPERTIES LABELS gl TIMEOUT 300)
 

@@ -1,7 +1,7 @@
 # The plan (host/plan/): linked without render/ or gl/, so no test here can reach GL.
 # The pass step and the confinement of pass geometry.
 tamarin_add_test(pass_plan_test SOURCES pass_plan_test.cpp pass_geometry_confinement_test.cpp LIBS tamarin::plan LABEL unit)
-add_dependencies(pass_plan_test basic_texture dynamic_cube_map)
+add_dependencies(pass_plan_test tamarin_plugins)
 
 # The plan's value resolution.
 tamarin_add_test(uniform_plan_test SOURCES uniform_plan_test.cpp description_index_test.cpp LIBS tamarin::plan LABEL unit)

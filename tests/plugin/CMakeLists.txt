@@ -20,5 +20,4 @@ target_include_directories(test_plugin_v1_header BEFORE PRIVATE ${CMAKE_CURRENT_
 tamarin_add_test(plugin_test SOURCES plugin_library_test.cpp technique_description_test.cpp technique_family_test.cpp plugin_guard_test.cpp
                  header_cxx_check.cpp
                  LIBS tamarin::plugin LABEL unit)
-add_dependencies(plugin_test ${test_plugins} basic_texture multitexture sphere_map sphere_map_fragment
-                 sphere_map_phong cube_map cube_map_phong)
+add_dependencies(plugin_test ${test_plugins} tamarin_plugins)

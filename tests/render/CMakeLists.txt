@@ -4,5 +4,4 @@ tamarin_add_test(render_gl_test SOURCES render_gl_test.cpp technique_agreement_t
                  uniform_values_gl_test.cpp semantics_gl_test.cpp texture_layout_gl_test.cpp
                  mesh_data_gl_test.cpp texture_precision_gl_test.cpp
                  LIBS tamarin::render tamarin::bench tamarin::platform LABEL gl)
-add_dependencies(render_gl_test test_plugin_pulse test_plugin_two_layers test_plugin_uniform_probe basic_texture multitexture sphere_map
-                 sphere_map_fragment sphere_map_phong cube_map cube_map_phong dynamic_cube_map)
+add_dependencies(render_gl_test test_plugin_pulse test_plugin_two_layers test_plugin_uniform_probe tamarin_plugins)

@@ -8,7 +8,6 @@ foreach(suite replay_golden replay_cli replay_report hostile_input)
   tamarin_add_test(${suite}_test SOURCES ${suite}_test.cpp LIBS tamarin::image LABEL ${label})
   target_compile_definitions(${suite}_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>"
                              TAMARIN_TEST_SHADER_DIR="${PROJECT_SOURCE_DIR}/tests/data/shaders")
-  add_dependencies(${suite}_test tamarin basic_texture multitexture sphere_map sphere_map_fragment
-                   sphere_map_phong cube_map cube_map_phong dynamic_cube_map equirect_map test_plugin_wrong_abi
-                   test_plugin_no_entry test_plugin_misbehaving)
+  add_dependencies(${suite}_test tamarin tamarin_plugins test_plugin_wrong_abi test_plugin_no_entry
+                   test_plugin_misbehaving)
 endforeach()
