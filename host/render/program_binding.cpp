@@ -8,6 +8,7 @@
 
 #include "plan/semantic_value.h"
 #include "plugin/uniform_type.h"
+#include "render/uniform_upload.h"
 
 namespace tamarin {
 
