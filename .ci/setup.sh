@@ -11,6 +11,10 @@
 #   image I/O      libpng-dev libjpeg-dev: PNG and JPEG without OpenImageIO's ~255-library closure
 #                  libdeflate-dev: the DEFLATE of every PNG Tamarin writes (faster than zlib)
 #   models         libassimp-dev (OBJ, 3DS, PLY, glTF … in host/model/)
+#   video          libavcodec-dev libavformat-dev libswscale-dev libavutil-dev (FFmpeg: replay
+#                  --video and the window's recording encode, and the tests decode, .mp4 .webm
+#                  .mkv .gif and animated .png in host/video/'s module only; Debian's libavcodec59
+#                  brings the x264 and libvpx encoders and the FFV1 and APNG codecs)
 #   window         libimgui-dev (Dear ImGui 1.86 and the sources of its GLFW and OpenGL 3
 #                  backends, compiled by host/window/: the artist's panel of `tamarin run`)
 #   importers      libpugixml-dev (RenderMonkey .rfx and Shader Designer .gdp in host/import/)
@@ -26,7 +30,7 @@ tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
   libcli11-dev libpng-dev libjpeg-dev libdeflate-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
-  libassimp-dev libimgui-dev libpugixml-dev
+  libassimp-dev libimgui-dev libpugixml-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   fonts-dejavu-core gnuplot-nox xvfb xdotool xclip libx11-dev clang-14 libclang-rt-14-dev
 )
 

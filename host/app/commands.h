@@ -7,18 +7,20 @@
 #include <vector>
 
 #include "app/session.h"
+#include "video/frame_output.h"
 
 namespace tamarin {
 
 struct ReplayOptions {
     SessionOptions session;
-    std::filesystem::path out;            // "" = ./out/<workspace name>
+    std::filesystem::path out;            // "" = ./out/<workspace name>; "-" = stdout (frame_stream.h)
     std::optional<int> frames;            // overrides [replay] frames
     std::optional<int> png_compression;   // overrides [replay] png_compression
     std::optional<std::filesystem::path> compare;
     double tolerance = 1.5 / 255.0;
     std::vector<std::filesystem::path> reports;           // --report: .json or JUnit .xml
     std::optional<std::filesystem::path> update_goldens;  // write the frames there as goldens
+    FrameOutputOptions output;  // --video, --out - and their settings; --fps, --range
 };
 
 int replay_command(const ReplayOptions& options);

@@ -9,6 +9,7 @@
 
 #include "app/command_line_hints.h"
 #include "app/commands.h"
+#include "app/frame_output_flags.h"
 #include "core/watchdog.h"
 #include "tamarin/plugin.h"
 
@@ -107,7 +108,8 @@ int tamarin_main(int argc, char** argv) {
     CLI::App* replay_cmd = app.add_subcommand("replay", "Render a workspace offscreen to images");
     add_session_options(*replay_cmd, replay.session, replay_size);
     add_watchdog_options(*replay_cmd, watchdog);
-    replay_cmd->add_option("--out,-o", replay.out, "Output folder (default out/<workspace>)");
+    replay_cmd->add_option("--out,-o", replay.out,
+                           "Output folder (default out/<workspace>), or - for one stream of frames on stdout (--stream)");
     replay_cmd->add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")
         ->check(CLI::Range(1, 100000));
     replay_cmd->add_option("--png-compression", replay.png_compression,
@@ -128,6 +130,8 @@ int tamarin_main(int argc, char** argv) {
     auto* update_goldens = replay_cmd->add_option(
         "--update-goldens", replay.update_goldens, "Write the rendered frames into this folder as the goldens");
     update_goldens->excludes(replay_cmd->get_option("--compare"));
+    tamarin::add_frame_output_options(*replay_cmd, replay.output);
+    replay_cmd->get_option("--video")->excludes(update_goldens)->excludes(replay_cmd->get_option("--compare"));
 
     tamarin::RunOptions run;
     std::string run_size;

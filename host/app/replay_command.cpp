@@ -1,6 +1,8 @@
 // tamarin replay: render every frame of every technique offscreen, write the images
 // atomically, and optionally compare them with golden images (reporting as JSON / JUnit XML)
 // or write them as the new goldens. A technique that fails is reported and the others go on.
+// Where the frames go (image files, a video per technique, a stream on stdout) is the
+// FrameSink's business (video/frame_sink.h), chosen once before the first frame.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,7 +12,9 @@
 #include "app/compare_report.h"
 #include "core/atomic_file.h"
 #include "image/contact_sheet.h"
-#include "image/frame_writer.h"
+#include "core/watchdog.h"
+#include "video/frame_sink.h"
+#include "video/frame_stream.h"
 
 namespace tamarin {
 
@@ -92,19 +96,37 @@ std::shared_ptr<Image> recycled_frame(std::vector<std::shared_ptr<Image>>& pool)
     return pool.emplace_back(std::make_shared<Image>());
 }
 
-// One technique's frames: rendered (once when nothing reads time), written, then compared or
-// written as goldens. Appends one entry per frame to `results`; false when any frame failed.
-bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
-                      const fs::path& out, int frames, FrameWriter& writer,
-                      std::vector<std::shared_ptr<Image>>& pool, std::vector<LabeledImage>& first_frames,
+// One error entry per frame of a technique that wrote none (it did not build, or its output
+// could not be opened).
+void fail_every_frame(const std::string& technique, const FrameTimes& times, const std::string& message,
                       std::vector<FrameComparison>& results) {
+    for (int f = times.first; f < times.end; ++f) {
+        FrameComparison result;
+        result.technique = technique;
+        result.frame = f;
+        result.outcome = FrameOutcome::error;
+        result.message = message;
+        results.push_back(std::move(result));
+    }
+}
+
+// One technique's frames: rendered (once when nothing reads time), given to the sink, then
+// compared or written as goldens. Appends one entry per frame to `results`; false when any
+// frame failed.
+bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
+                      const FrameTimes& times, FrameSink& sink, std::vector<std::shared_ptr<Image>>& pool,
+                      std::vector<LabeledImage>& first_frames, std::vector<FrameComparison>& results) {
     TechniqueRenderer& technique = renderer.technique(t);
     const Workspace& workspace = renderer.workspace();
-    const double step = workspace.replay.time_step;
     const bool static_scene = !technique.is_time_dependent();
+    if (auto begun = sink.begin_technique(technique.name()); !begun) {
+        print_diagnostic(begun.error());
+        fail_every_frame(technique.name(), times, format_diagnostic(begun.error()), results);
+        return false;
+    }
     std::shared_ptr<const Image> image;
     bool all_written = true;
-    for (int f = 0; f < frames; ++f) {
+    for (int f = times.first; f < times.end; ++f) {
         const auto start = std::chrono::steady_clock::now();
         FrameComparison result;
         result.technique = technique.name();
@@ -118,36 +140,34 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
             all_written = false;
         };
         if (!image || !static_scene) {
-            FrameInfo info{static_cast<std::uint32_t>(f), f * step, f == 0 ? 0.0 : step};
+            FrameInfo info{static_cast<std::uint32_t>(f), times.time(f), f == 0 ? 0.0 : times.step};
             std::shared_ptr<Image> frame_image = recycled_frame(pool);
             auto rendered = renderer.render_image_into(t, info, *frame_image);
             if (rendered) {
                 image = std::move(frame_image);
-                if (f == 0) first_frames.push_back({technique.name(), *image});
+                if (f == times.first) first_frames.push_back({technique.name(), *image});
             } else {
                 image.reset();
                 fail(rendered.error());
             }
         }
-        // Written by the writer's pool in the background; a write error surfaces at the next
+        // Written on the sink's threads in the background; a write error surfaces at the next
         // submit or at finish() and ends the run (the disk, not this technique, is at fault).
         if (image) {
-            const fs::path file = frame_file(out, technique.name(), f, format);
-            if (auto queued = writer.submit(image, file); !queued) {
-                fail(queued.error());
+            if (auto sinked = sink.submit(image, f); !sinked) {
+                fail(sinked.error());
             } else {
-                result.image = file;
-                if (options.update_goldens) {
-                    const fs::path golden = frame_file(*options.update_goldens, technique.name(), f, format);
-                    if (auto written = writer.submit(image, golden); written) result.golden = golden;
-                    else fail(written.error());
-                } else if (options.compare) {
-                    compare_frame(*image, options.tolerance, result);
-                }
+                result.image = sinked->image;
+                if (sinked->golden) result.golden = *sinked->golden;
+                else if (options.compare) compare_frame(*image, options.tolerance, result);
             }
         }
         result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         results.push_back(std::move(result));
+    }
+    if (auto ended = sink.end_technique(all_written); !ended) {
+        print_diagnostic(ended.error());
+        all_written = false;
     }
     return all_written;
 }
@@ -161,6 +181,27 @@ int replay_command(const ReplayOptions& options) {
             return k_exit_error;
         }
     }
+    // `--out -`: stdout is the stream's from before the plugins load (a plugin's printf goes to
+    // stderr). A worker restarted after a crash cannot start the stream again.
+    int stream_fd = -1;
+    if (is_stdout(options.out)) {
+        if (options.compare || options.update_goldens || options.output.video) {
+            print_diagnostic(Diagnostic::error("--out - streams the frames to stdout; it cannot be combined with "
+                                               "--video, --compare or --update-goldens"));
+            return k_exit_error;
+        }
+        if (const std::string crash = watchdog::restart_reason(); !crash.empty()) {
+            print_diagnostic(Diagnostic::error(crash + " while the frames streamed to stdout; the stream ends after "
+                                               "the last whole frame"));
+            return k_exit_error;
+        }
+        auto taken = take_stdout_for_stream();
+        if (!taken) {
+            print_diagnostic(taken.error());
+            return k_exit_error;
+        }
+        stream_fd = *taken;
+    }
     SessionOptions session_options = options.session;
     session_options.keep_going = true;
     auto session = open_session(session_options);
@@ -169,13 +210,23 @@ int replay_command(const ReplayOptions& options) {
     CompareReport report;
     report.tolerance = options.tolerance;
     report.workspace = default_output(options.session.workspace).filename().string();
-    const int frames = session->renderer ? options.frames.value_or(session->renderer->workspace().replay.frames)
-                                         : options.frames.value_or(1);
+    FrameTimes times;
+    times.end = options.frames.value_or(1);
+    if (session->renderer) {
+        const ReplayDesc& replay = session->renderer->workspace().replay;
+        auto chosen = frame_times(options.output, options.frames, replay.frames, replay.time_step);
+        if (!chosen) {
+            print_diagnostic(chosen.error());
+            return k_exit_error;
+        }
+        times = *chosen;
+    }
 
     std::vector<LabeledImage> first_frames;
     std::vector<std::string> incomplete;
     fs::path out = options.out;
     bool write_failed = false;
+    bool writes_images = !is_stdout(out) && !options.output.video;
     const int png_level = session->renderer ? session->renderer->workspace().replay.png_compression : 1;
     const bool exr_half = session->renderer && session->renderer->workspace().replay.exr_half;
     const SaveOptions save{options.png_compression.value_or(png_level), exr_half};
@@ -183,22 +234,33 @@ int replay_command(const ReplayOptions& options) {
         WorkspaceRenderer& renderer = *session->renderer;
         report.workspace = renderer.workspace().name;
         if (out.empty()) out = fs::path("out") / renderer.workspace().name;
-        // Temporaries a killed earlier run left behind are cleaned before this one writes.
-        remove_stale_temporaries(out);
+        // Encoding is most of a replay's time: it runs beside this (render) thread, and files
+        // appear, and their paths are printed, in frame order.
+        SinkOptions sink_options;
+        sink_options.output = options.output;
+        sink_options.times = times;
+        sink_options.folder = out;
+        const ImageFormat format = renderer.workspace().replay.format;
+        sink_options.frame_file = [format](const fs::path& folder, const std::string& technique, int frame) {
+            return frame_file(folder, technique, frame, format);
+        };
+        sink_options.save = save;
+        sink_options.goldens = options.update_goldens;
+        sink_options.stream_fd = stream_fd;
+        sink_options.print_paths = !options.compare;
+        const FrameShape shape{renderer.target().width(), renderer.target().height(), renderer.workspace().replay.alpha,
+                               static_cast<int>(renderer.technique_count() + session->failed.size())};
+        auto sink = make_frame_sink(std::move(sink_options), shape);
+        if (!sink) {
+            print_diagnostic(sink.error());
+            return k_exit_error;
+        }
+        writes_images = (*sink)->writes_image_files();
+        std::vector<std::shared_ptr<Image>> pool;  // at most the sink's queue and threads, plus two
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            remove_stale_temporaries(out / renderer.technique(t).name());
-        // Encoding is most of a replay's time: it runs on a pool beside this (render) thread, and
-        // files appear, and their paths are printed, in frame order.
-        FrameWriterOptions writer_options;
-        writer_options.save = save;
-        if (!options.compare)
-            writer_options.on_written = [](const fs::path& file) { std::printf("%s\n", file.string().c_str()); };
-        FrameWriter writer(std::move(writer_options));
-        std::vector<std::shared_ptr<Image>> pool;  // at most the writer's queue and threads, plus two
-        for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            if (!replay_technique(renderer, t, options, out, frames, writer, pool, first_frames, report.frames))
+            if (!replay_technique(renderer, t, options, times, **sink, pool, first_frames, report.frames))
                 incomplete.push_back(renderer.technique(t).name());
-        if (auto written = writer.finish(); !written) {
+        if (auto written = (*sink)->finish(); !written) {
             print_diagnostic(written.error());
             write_failed = true;
         }
@@ -206,19 +268,14 @@ int replay_command(const ReplayOptions& options) {
     // A technique that did not build: every frame it was asked for is an error case.
     for (const auto& failure : session->failed) {
         incomplete.push_back(failure.name);
-        for (int f = 0; f < frames; ++f) {
-            FrameComparison result;
-            result.technique = failure.name;
-            result.frame = f;
-            result.outcome = FrameOutcome::error;
-            result.message = "technique '" + failure.name + "' did not build: " + format_diagnostic(failure.error);
-            report.frames.push_back(std::move(result));
-        }
+        fail_every_frame(failure.name, times,
+                         "technique '" + failure.name + "' did not build: " + format_diagnostic(failure.error),
+                         report.frames);
     }
 
     bool sheet_failed = false;
     // Side by side, every technique of the workspace on its first frame.
-    if (first_frames.size() > 1) {
+    if (first_frames.size() > 1 && writes_images) {
         auto sheet = make_contact_sheet(first_frames);
         const fs::path file = out / "contact_sheet.png";
         Status saved = sheet ? save_image(*sheet, file, save) : Status(sheet.error());

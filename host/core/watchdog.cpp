@@ -292,6 +292,11 @@ std::string quarantine_reason(std::string_view technique) {
     return {};
 }
 
+std::string restart_reason() {
+    if (g_quarantine.empty()) return {};
+    return "technique '" + g_quarantine.back().first + "' " + g_quarantine.back().second;
+}
+
 void end_quarantine() { g_quarantine_active = false; }
 
 }  // namespace tamarin::watchdog

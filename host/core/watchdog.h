@@ -50,6 +50,9 @@ public:
 // Why the supervisor left `technique` out of this child ("" when it did not): the child reports
 // it in the technique's place instead of building it again.
 std::string quarantine_reason(std::string_view technique);
+// In a child that replaced one a technique took down: "technique 'X' <why>" (else ""). Output
+// that cannot be taken back (frames streamed to stdout) must not start again.
+std::string restart_reason();
 // A live session calls this once its first build is done: what the user changes next is tried.
 void end_quarantine();
 

@@ -75,6 +75,9 @@ struct SaveOptions {
 Status save_image(const Image& image, const std::filesystem::path& file,
                   const SaveOptions& options = {});
 
+// The bytes save_image writes for a .png, in memory (the frames of a PNG stream on stdout).
+Expected<std::vector<std::uint8_t>> png_file_bytes(const Image& image, const SaveOptions& options = {});
+
 struct ImageComparison {
     double max_error = 0.0;       // largest per-channel absolute difference, in [0, 1] units
     double rmse = 0.0;

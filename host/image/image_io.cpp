@@ -63,6 +63,10 @@ Expected<Image> load_image(const fs::path& file, const ImageLimits& limits, std:
     return d;
 }
 
+Expected<std::vector<std::uint8_t>> png_file_bytes(const Image& image, const SaveOptions& options) {
+    return detail::encode_png(image, options.png_compression);
+}
+
 Status save_image(const Image& image, const fs::path& file, const SaveOptions& options) {
     const std::string name = file.string();
     auto fail = [&](std::string message) {

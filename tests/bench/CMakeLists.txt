@@ -30,6 +30,7 @@ target_compile_definitions(replay_floor_bench PRIVATE TAMARIN_EXECUTABLE="$<TARG
   REPLAY_FLOOR="$<TARGET_FILE:replay_floor>" REPLAY_FLOOR_OIIO="$<TARGET_FILE:replay_floor_oiio>"
   RELOAD_LATENCY_BENCH="$<TARGET_FILE:reload_latency_bench>" TAMARIN_PLUGIN_DIR="${TAMARIN_PLUGIN_DIR}")
 tamarin_set_warnings(replay_floor_bench)
-add_dependencies(replay_floor_bench tamarin replay_floor replay_floor_oiio reload_latency_bench basic_texture)
+add_dependencies(replay_floor_bench tamarin replay_floor replay_floor_oiio reload_latency_bench basic_texture
+                 tamarin_video_ffmpeg)
 add_test(NAME replay_floor_bench COMMAND replay_floor_bench)
 set_tests_properties(replay_floor_bench PROPERTIES LABELS bench TIMEOUT 3600)

@@ -7,8 +7,11 @@
 // system of the child (wait4); each figure is the median over the repetitions, and each ratio the
 // median of the per-repetition ratios (pairs run back to back), with the smallest and largest
 // beside it. Outputs go to /dev/shm when it exists (the encoder is measured, not the disk).
+// Then frames out: the same replay (512², 120 frames) to PNG files, to each kind of video
+// (--video) and to each stdout stream (--out -, into /dev/null), alternately, as frames per
+// second and the ratio to PNG files'.
 //
-//   replay_floor_bench [--reps N] [--no-reload]
+//   replay_floor_bench [--reps N] [--no-reload] [--outputs-only]
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -113,20 +116,72 @@ void write_workspace(const fs::path& dir, int size, int frames) {
            "[replay]\nsize = [" << size << ", " << size << "]\nframes = " << frames << "\n";
 }
 
+// Frames per second of one replay to each output, against PNG files in the same repetitions.
+void frames_out(const fs::path& scratch, int reps) {
+    constexpr int frames = 120;
+    const fs::path ws = scratch / "ws_outputs";
+    write_workspace(ws, 512, frames);
+    const std::string tamarin = TAMARIN_EXECUTABLE, plugins = TAMARIN_PLUGIN_DIR;
+    const fs::path out = scratch / "out_outputs";
+    struct Output {
+        const char* name;
+        std::vector<std::string> args;
+    };
+    const std::vector<Output> outputs = {
+        {"PNG files", {"--out", out.string()}},
+        {"--video .mp4 (H.264, quality 75)", {"--video", (out / "clip.mp4").string()}},
+        {"--video .webm (VP9, quality 75)", {"--video", (out / "clip.webm").string()}},
+        {"--video .mkv --lossless (FFV1)", {"--video", (out / "clip.mkv").string(), "--lossless"}},
+        {"--video .png (APNG)", {"--video", (out / "clip.png").string()}},
+        {"--out - (y4m)", {"--out", "-"}},
+        {"--out - --stream raw", {"--out", "-", "--stream", "raw"}},
+        {"--out - --stream png", {"--out", "-", "--stream", "png"}},
+    };
+    std::vector<std::vector<Sample>> samples(outputs.size());
+    for (int r = 0; r < reps; ++r) {
+        for (std::size_t i = 0; i < outputs.size(); ++i) {
+            fs::remove_all(out);
+            std::vector<std::string> args = {tamarin, "replay", ws.string(), "--plugin-path", plugins};
+            args.insert(args.end(), outputs[i].args.begin(), outputs[i].args.end());
+            samples[i].push_back(run(args));
+        }
+    }
+    fs::remove_all(out);
+    const auto fps = [&](const Sample& s) { return frames / s.wall_s; };
+    std::printf("\nFrames out: one replay of %d frames 512², to each output; %d alternating repetitions, median "
+                "(smallest–largest)\n\n| output | wall s | frames/s | frames/s against PNG files | CPU s |\n"
+                "|---|---:|---:|---|---:|\n",
+                frames, reps);
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        std::printf("| %s | %.3f | %.1f | %s | %.2f |\n", outputs[i].name,
+                    median(each(samples[i], [](const Sample& s) { return s.wall_s; })), median(each(samples[i], fps)),
+                    ratio_text(each(samples[i], fps), each(samples[0], fps)).c_str(),
+                    median(each(samples[i], [](const Sample& s) { return s.cpu_s; })));
+    }
+    std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     int reps = 5;
-    bool reload = true;
+    bool reload = true, outputs_only = false;
     for (int a = 1; a < argc; ++a) {
         if (std::strcmp(argv[a], "--reps") == 0 && a + 1 < argc) reps = std::max(1, std::atoi(argv[++a]));
         if (std::strcmp(argv[a], "--no-reload") == 0) reload = false;
+        if (std::strcmp(argv[a], "--outputs-only") == 0) outputs_only = true;
     }
     const fs::path base = fs::exists("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
     const fs::path scratch = base / ("tamarin-floor-bench-" + std::to_string(::getpid()));
     const std::string tamarin = TAMARIN_EXECUTABLE, floor = REPLAY_FLOOR, floor_oiio = REPLAY_FLOOR_OIIO;
     const std::string plugins = TAMARIN_PLUGIN_DIR;
 
+    if (outputs_only) {
+        frames_out(scratch, reps);
+        std::error_code ec;
+        fs::remove_all(scratch, ec);
+        return 0;
+    }
     std::printf("Tamarin against the floor: %d alternating repetitions; median (smallest–largest)\n\n", reps);
     std::printf("| work | Tamarin wall s | floor wall s | Tamarin/floor wall | Tamarin/floor CPU | "
                 "floor (OIIO, zlib 6) wall s | Tamarin/that floor wall | Tamarin RSS MiB | floor RSS MiB |\n");
@@ -159,6 +214,8 @@ int main(int argc, char** argv) {
             std::fflush(stdout);
         }
     }
+
+    frames_out(scratch, reps);
 
     // Start-up: the executable's whole dependency closure is loaded before main().
     std::vector<Sample> t, f;

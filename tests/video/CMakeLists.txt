@@ -1,0 +1,6 @@
+# Frames out (host/video/): which frames and times, the stream's layouts (unit), and replay's
+# videos and stdout streams end to end, decoded again through the same FFmpeg module (gl).
+tamarin_add_test(frame_output_test SOURCES frame_output_test.cpp LIBS tamarin::video LABEL unit)
+tamarin_add_test(video_replay_test SOURCES video_replay_test.cpp LIBS tamarin::video LABEL gl)
+target_compile_definitions(video_replay_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>")
+add_dependencies(video_replay_test tamarin basic_texture tamarin_video_ffmpeg)
