@@ -5,6 +5,7 @@ tamarin_add_module(live
   PUBLIC_LIBS tamarin::render tamarin::platform tamarin::reload)
 
 add_executable(tamarin main.cpp command_line_hints.cpp compare_report.cpp replay_command.cpp frame_output_flags.cpp run_command.cpp
+  window_recording.cpp
   watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp import_command.cpp)
 target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live tamarin::window tamarin::import tamarin::video
   CLI11::CLI11 Threads::Threads)

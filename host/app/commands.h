@@ -8,6 +8,7 @@
 
 #include "app/session.h"
 #include "video/frame_output.h"
+#include "video/video_recorder.h"
 
 namespace tamarin {
 
@@ -39,6 +40,7 @@ struct RunOptions {
     std::filesystem::path screenshot_dir;  // "" = ./out/<workspace name>
     bool screenshot_and_exit = false;      // tests: save the first frame (and the window's), quit
     double fps = 0.0;                      // cap on animated frames per second; 0 = the display's rate
+    RecordingOptions recording;            // key V: file "" = <screenshots>/recording.mp4
 };
 
 int run_command(const RunOptions& options);

@@ -33,4 +33,15 @@ void add_frame_output_options(CLI::App& replay, FrameOutputOptions& output) {
     if (auto* frames = replay.get_option_no_throw("--frames")) range->excludes(frames);
 }
 
+void add_recording_options(CLI::App& run, RecordingOptions& recording) {
+    run.add_option("--record", recording.file,
+                   "Video the record key (V) writes: .mp4, .webm, .mkv, .gif, .png (default "
+                   "<screenshots folder>/recording.mp4)");
+    run.add_option("--record-fps", recording.rate.numerator, "Frames per second of a recording (default 30)")
+        ->check(CLI::Range(1, 240));
+    run.add_option("--record-seconds", recording.seconds,
+                   "Stop a recording by itself after this many seconds of playback time (default: at V again)")
+        ->check(CLI::Range(0.01, 86400.0));
+}
+
 }  // namespace tamarin

@@ -142,6 +142,7 @@ int tamarin_main(int argc, char** argv) {
     run_cmd->add_option("--fps", run.fps,
                         "Most frames per second an animated shader is drawn at (default: the display's rate)")
         ->check(CLI::Range(1.0, 1000.0));
+    tamarin::add_recording_options(*run_cmd, run.recording);
     run_cmd->add_flag("--screenshot-and-exit", run.screenshot_and_exit,
                       "Save the first frame and the window's pixels to the screenshot folder, then quit");
 

@@ -29,6 +29,7 @@
 #include "window/manifest_saver.h"
 #include "window/material_fields.h"
 #include "window/playback_clock.h"
+#include "app/window_recording.h"
 #include "window/tweak_set.h"
 #include "window/viewport.h"
 
@@ -215,6 +216,11 @@ int run_command(const RunOptions& options) {
     const auto start = Clock::now();
     const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
     PlaybackClock playback;
+    // Key V / the record button: the viewport at a fixed rate from the playback clock.
+    RecordingOptions recording_options = options.recording;
+    if (recording_options.file.empty()) recording_options.file = screenshots / "recording.mp4";
+    WindowRecording recording(std::move(recording_options));
+    bool toggle_recording = false;
 
     std::size_t current = 0;
     bool dirty = true, screenshot = false, reload = false, quit = false;
@@ -284,6 +290,7 @@ int run_command(const RunOptions& options) {
                               if (key == Key::right || key == Key::space || key == Key::left) show_technique();
                               if (key == Key::s) screenshot = true;
                               if (key == Key::r) reload = true;
+                              if (key == Key::v) toggle_recording = true;
                               ++scene_generation;
                               dirty = true;
                           },
@@ -411,6 +418,7 @@ int run_command(const RunOptions& options) {
         }
         if (actions.toggle_pause) playback.paused() ? playback.resume(wall()) : playback.pause(wall());
         if (actions.step) playback.step(wall());
+        if (actions.toggle_recording) toggle_recording = true;
         if (actions.scrub) playback.scrub(*actions.scrub, wall());
         if (actions.open_in_editor) {
             const auto argv = editor_command(*actions.open_in_editor, std::getenv("VISUAL"), std::getenv("EDITOR"));
@@ -461,6 +469,7 @@ int run_command(const RunOptions& options) {
         bool animate = false;
         const bool time_dependent = live->ready() && live->renderer().technique(current).is_time_dependent() &&
                                     !playback.paused();
+        if (recording.active()) dirty = true;  // a recorded frame every loop, not every frame slot
         // A change (key, drag, rebuild) is drawn at once; time alone waits for the next frame slot.
         if (dirty || input_frames > 0 || (time_dependent && Clock::now() >= next_frame)) {
             next_frame = std::max(next_frame + frame_period, Clock::now());
@@ -499,6 +508,8 @@ int run_command(const RunOptions& options) {
             input.has_tweaks = tweaks.has_changes() || light_tweaks.has_changes();
             input.save_conflict = save_conflict;
             input.save_status = save_status;
+            input.recording = recording.active();
+            input.recording_status = recording.status();
             handle(panel.draw(input));
             if (!layout_file.empty()) {
                 std::string text;
@@ -534,6 +545,8 @@ int run_command(const RunOptions& options) {
                 }
                 title += " — " + technique.name();
                 viewport.present();
+                if (std::exchange(toggle_recording, false)) recording.toggle(playback, wall(), rect.width, rect.height);
+                recording.record_frame(technique, playback, wall());
                 stats.cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - cpu_start).count();
                 stats.gpu_ms = viewport.gpu_milliseconds();
                 if (screenshot || options.screenshot_and_exit) {
@@ -598,6 +611,7 @@ int run_command(const RunOptions& options) {
             waker.done();
         }
     }
+    recording.stop(&playback, wall());
     if (verbose())
         std::fprintf(stderr, "tamarin: %u frames drawn in %.2f s (at most %g per second), %u technique renders\n",
                      window_frames, std::chrono::duration<double>(Clock::now() - start).count(), fps, frame);

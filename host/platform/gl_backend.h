@@ -20,7 +20,7 @@ struct GlContextRequest {
 };
 
 // The keys the host reacts to; the backend translates its own codes to these.
-enum class Key { escape, space, left, right, r, s, other };
+enum class Key { escape, space, left, right, r, s, v, other };
 
 struct WindowCallbacks {
     std::function<void(Key)> on_key;              // key pressed

@@ -73,6 +73,7 @@ Key translate_key(int key) {
     case GLFW_KEY_RIGHT: return Key::right;
     case GLFW_KEY_R: return Key::r;
     case GLFW_KEY_S: return Key::s;
+    case GLFW_KEY_V: return Key::v;
     default: return Key::other;
     }
 }

@@ -434,6 +434,13 @@ PanelActions ArtistPanel::draw(const PanelInput& input) {
         ImGui::SameLine();
         if (ImGui::Button("step")) actions.step = true;
         record("button", "step");
+        ImGui::SameLine();
+        if (ImGui::Button(input.recording ? "stop recording" : "record")) actions.toggle_recording = true;
+        record("button", "record");
+        if (!input.recording_status.empty()) {
+            ImGui::TextWrapped("%s", input.recording_status.c_str());
+            record("status", input.recording_status);
+        }
         float time = static_cast<float>(input.time);
         if (ImGui::SliderFloat("time", &time, 0.0f, std::max(60.0f, time), "%.2f s")) actions.scrub = time;
         record("slider", "time");

@@ -45,6 +45,8 @@ struct PanelInput {
     bool has_tweaks = false;
     bool save_conflict = false;            // the manifest changed on disk since it was read
     std::string save_status;               // the last save's or revert's outcome
+    bool recording = false;                // the window's recording runs
+    std::string recording_status;          // its progress, or how the last one ended
 };
 
 struct PanelActions {
@@ -58,7 +60,7 @@ struct PanelActions {
     };
     std::vector<LightChange> light_changed;
     bool save = false, overwrite = false, revert = false;
-    bool toggle_pause = false, step = false;
+    bool toggle_pause = false, step = false, toggle_recording = false;
     std::optional<double> scrub;
     std::optional<Diagnostic> open_in_editor;
 };

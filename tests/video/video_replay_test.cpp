@@ -87,6 +87,8 @@ protected:
         EXPECT_NE(r.output.find(text), std::string::npos) << "expected «" << text << "» for " << extra << " in:\n"
                                                           << r.output;
         EXPECT_FALSE(fs::exists(video)) << extra;
+        // Refused up front: the run never reached a technique's frames.
+        EXPECT_EQ(r.output.find("did not build or write every frame"), std::string::npos) << extra << "\n" << r.output;
     }
 };
 
