@@ -137,7 +137,8 @@ public:
         if (auto queued = m_queue.push(std::move(image), &m_write); !queued) return queued.error();
         return SinkedFrame{};
     }
-    Status end_technique(bool) override { return m_queue.error(); }
+    // Drained at each technique's end: what a crash in the next one cuts off is its own.
+    Status end_technique(bool) override { return m_queue.drain(); }
     Status finish() override { return m_queue.drain(); }
     bool writes_image_files() const override { return false; }
 

@@ -320,6 +320,24 @@ TEST_F(VideoReplay, AnInterruptedVideoLeavesThePreviousFileWhole) {
         EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
 
+// A technique that takes the renderer down mid-stream: the watchdog's fresh worker would stream
+// the frames before it again, so it refuses, and the stream holds each earlier frame once.
+TEST_F(VideoReplay, ACrashWhileStreamingEndsTheStreamInsteadOfStartingItAgain) {
+    write("ws/workspace.toml", manifest("[[technique]]\nplugin = \"basic_texture\"\nname = \"first\"\n"
+                                        "[[technique]]\nplugin = \"misbehaving\"\n"));
+    const std::string command = "TAMARIN_TEST_MISBEHAVE=thread-crash TAMARIN_SHADER_PATH=" TAMARIN_TEST_SHADER_DIR
+                                " timeout 120 " TAMARIN_EXECUTABLE " replay " + quoted(m_dir / "ws") +
+                                " --plugin-path " + quoted(TAMARIN_TEST_PLUGIN_DIR) + " --out - --stream raw > " +
+                                quoted(m_dir / "stdout") + " 2> " + quoted(m_dir / "stderr");
+    const int status = std::system(command.c_str());
+    const std::string err = read_bytes(m_dir / "stderr");
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << err;
+    EXPECT_NE(err.find("technique 'misbehaving' crashed the renderer"), std::string::npos) << err;
+    EXPECT_NE(err.find("while the frames streamed to stdout"), std::string::npos) << err;
+    EXPECT_EQ(read_bytes(m_dir / "stdout").size(), std::size_t{k_width} * k_height * 4 * k_frames)
+        << "the first technique's frames, each once; stderr:\n" << err;
+}
+
 // FFmpeg's libraries are in tamarin_video_ffmpeg.so, loaded only for a video: an image replay
 // and a stream never map them.
 TEST_F(VideoReplay, OnlyAVideoLoadsFfmpeg) {
