@@ -2,9 +2,8 @@
 # Only platform/ includes GLFW or EGL (and window/, through Dear ImGui's GLFW backend); only
 # image/ includes OpenImageIO; only model/ Assimp; only window/ Dear ImGui; only import/ pugixml;
 # only video/ FFmpeg.
-# Order matters: a module's dependencies come before it.
-foreach(module core workspace image video scene model platform gl plugin import reload reference render bench window app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# Order matters: a module's dependencies come before it. A module missing from the tree is a
+# configure error, never silently skipped.
+foreach(module core workspace image video scene model platform plugin plan gl import reload reference render bench window app)
+  add_subdirectory(${module})
 endforeach()

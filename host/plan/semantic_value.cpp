@@ -1,4 +1,4 @@
-#include "render/semantic_value.h"
+#include "plan/semantic_value.h"
 
 #include <algorithm>
 #include <cmath>
@@ -162,11 +162,6 @@ namespace {
 std::string vector_text(const glm::dvec3& v) {
     char text[96];
     std::snprintf(text, sizeof text, "(%g, %g, %g)", v.x, v.y, v.z);
-    return text;
-}
-std::string number_text(double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", x);
     return text;
 }
 }  // namespace
