@@ -13,7 +13,9 @@ void add_frame_output_options(CLI::App& replay, FrameOutputOptions& output) {
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, StreamFormat>{{"y4m", StreamFormat::y4m}, {"raw", StreamFormat::raw},
                                                 {"png", StreamFormat::png}},
-            CLI::ignore_case));
+            CLI::ignore_case)
+            .description(""))
+        ->type_name("y4m|raw|png");
     replay.add_option("--codec", output.codec, "With --video: an FFmpeg encoder by name (default: the container's)")
         ->needs(video);
     replay.add_option("--fps", output.fps,
