@@ -10,18 +10,21 @@
 
 #include "app/command.h"
 #include "live/session.h"
+#include "video/frame_output.h"
+#include "video/video_recorder.h"
 
 namespace tamarin {
 
 struct ReplayOptions {
     SessionOptions session;
-    std::filesystem::path out;            // "" = ./out/<workspace name>
+    std::filesystem::path out;            // "" = ./out/<workspace name>; "-" = stdout (frame_stream.h)
     std::optional<int> frames;            // overrides [replay] frames
     std::optional<int> png_compression;   // overrides [replay] png_compression
     std::optional<std::filesystem::path> compare;
     double tolerance = 1.5 / 255.0;
     std::vector<std::filesystem::path> reports;           // --report: .json or JUnit .xml
     std::optional<std::filesystem::path> update_goldens;  // write the frames there as goldens
+    FrameOutputOptions output;  // --video, --out - and their settings; --fps, --range
 };
 
 int replay_command(const ReplayOptions& options);
@@ -44,6 +47,7 @@ struct RunOptions {
     std::filesystem::path screenshot_dir;  // "" = ./out/<workspace name>
     bool screenshot_and_exit = false;      // tests: save the first frame (and the window's), quit
     double fps = 0.0;                      // cap on animated frames per second; 0 = the display's rate
+    RecordingOptions recording;            // key V: file "" = <screenshots>/recording.mp4
 };
 
 int run_command(const RunOptions& options);

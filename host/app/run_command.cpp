@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "app/commands.h"
+#include "app/frame_output_flags.h"
 #include "core/process_signals.h"
 #include "window/watch_waker.h"
 #include "window/window_app.h"
@@ -26,6 +27,8 @@ int run_command(const RunOptions& options) {
     window.layout_file = layout_env && *layout_env ? fs::path(layout_env) : fs::path();
     window.screenshot_and_exit = options.screenshot_and_exit;
     window.fps = options.fps;
+    window.recording = options.recording;
+    if (window.recording.file.empty()) window.recording.file = window.screenshots / "recording.mp4";
     auto app = WindowApp::open(std::move(window));
     if (!app) return k_exit_error;
 
@@ -43,6 +46,7 @@ int run_command(const RunOptions& options) {
             waker.done();
         }
     }
+    app->stop_recording();
     if (verbose()) app->print_summary();
     return k_exit_ok;
 }
@@ -58,6 +62,7 @@ void add_run_options(CLI::App& command) {
     command.add_option("--screenshots", g_run.screenshot_dir, "Folder for screenshots (key S)");
     command.add_option("--fps", g_run.fps, "Most frames per second an animated shader is drawn at (default: the display's rate)")
         ->check(CLI::Range(1.0, 1000.0));
+    add_recording_options(command, g_run.recording);
     command.add_flag("--screenshot-and-exit", g_run.screenshot_and_exit,
                      "Save the first frame and the window's pixels to the screenshot folder, then quit");
 }

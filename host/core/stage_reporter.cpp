@@ -64,6 +64,12 @@ std::string StageReporter::quarantine_reason(std::string_view subject) const {
     return {};
 }
 
+std::string StageReporter::restart_reason() const {
+    if (!m_channel || m_channel->quarantine.empty()) return {};
+    const auto& [subject, reason] = m_channel->quarantine.back();
+    return subject + " " + reason;
+}
+
 void StageReporter::end_quarantine() const {
     if (m_channel) m_channel->quarantine_active = false;
 }

@@ -56,6 +56,9 @@ public:
     std::string quarantine_reason(std::string_view subject) const;
     // A live session calls this once its first build is done: what the user changes next is tried.
     void end_quarantine() const;
+    // In a worker that replaced one a subject took down: "<subject> <why>" (else ""). Output
+    // that cannot be taken back (frames streamed to stdout) must not start again.
+    std::string restart_reason() const;
 
 private:
     std::shared_ptr<Channel> m_channel;

@@ -67,7 +67,9 @@ void set_material(TechniqueRenderer& technique, const std::vector<std::pair<std:
 
 // [SECTION] Opening
 
-WindowApp::WindowApp(WindowAppOptions options) : m_options(std::move(options)) {}
+WindowApp::WindowApp(WindowAppOptions options) : m_options(std::move(options)) {
+    m_recording.emplace(m_options.recording);
+}
 
 std::unique_ptr<WindowApp> WindowApp::open(WindowAppOptions options) {
     std::unique_ptr<WindowApp> app(new WindowApp(std::move(options)));
@@ -171,6 +173,7 @@ void WindowApp::on_key(Key key) {
     if (key == Key::right || key == Key::space || key == Key::left) show_technique();
     if (key == Key::s) m_screenshot = true;
     if (key == Key::r) m_reload = true;
+    if (key == Key::v) m_toggle_recording = true;
     ++m_scene_generation;
     m_dirty = true;
 }
@@ -293,6 +296,7 @@ void WindowApp::on_panel(const PanelActions& actions) {
     const double wall = std::chrono::duration<double>(Clock::now() - m_start).count();
     if (actions.toggle_pause) m_playback.paused() ? m_playback.resume(wall) : m_playback.pause(wall);
     if (actions.step) m_playback.step(wall);
+    if (actions.toggle_recording) m_toggle_recording = true;
     if (actions.scrub) m_playback.scrub(*actions.scrub, wall);
     if (actions.open_in_editor) {
         const auto argv = editor_command(*actions.open_in_editor, std::getenv("VISUAL"), std::getenv("EDITOR"));
@@ -383,10 +387,12 @@ bool WindowApp::frame_due() const {
     const bool time_dependent =
         m_live->ready() && m_live->renderer().technique(m_current).is_time_dependent() && !m_playback.paused();
     // A change (key, drag, rebuild) is drawn at once; time alone waits for the next frame slot.
-    return m_dirty || m_input_frames > 0 || (time_dependent && Clock::now() >= m_next_frame);
+    // A recording renders a frame every loop, not every frame slot.
+    return m_dirty || m_input_frames > 0 || m_toggle_recording || m_recording->active() || (time_dependent && Clock::now() >= m_next_frame);
 }
 
 double WindowApp::wait_seconds() const {
+    if (m_recording->active() || m_toggle_recording) return 0.0;  // the clock waits for the recording
     const bool time_dependent =
         m_live->ready() && m_live->renderer().technique(m_current).is_time_dependent() && !m_playback.paused();
     if (time_dependent || m_animate) {
@@ -440,6 +446,8 @@ PanelInput WindowApp::panel_input(double now) const {
     input.has_tweaks = m_tweaks.has_changes() || m_light_tweaks.has_changes();
     input.save_conflict = m_save_conflict;
     input.save_status = m_save_status;
+    input.recording = m_recording->active();
+    input.recording_status = m_recording->status();
     return input;
 }
 
@@ -512,6 +520,10 @@ void WindowApp::present_frame() {
     window.set_title(m_title + (m_error.empty() ? "" : " — " + first_line(m_error)));
     window.present();
     m_frame_stage = {};
+    const double wall = std::chrono::duration<double>(Clock::now() - m_start).count();
+    if (std::exchange(m_toggle_recording, false) && m_viewport && m_live->ready())
+        m_recording->toggle(m_playback, wall, m_viewport->rect().width, m_viewport->rect().height);
+    if (m_recording->active() && m_live->ready()) m_recording->record_frame(m_live->renderer().technique(m_current), m_playback, wall);
     const auto presented = Clock::now();
     if (m_awaited_write) {
         // file_clock and system_clock share their epoch's meaning through to_sys.
@@ -525,6 +537,10 @@ void WindowApp::present_frame() {
     m_stats.fps = static_cast<double>(m_recent_frames.size());
     ++m_window_frames;
     m_dirty = false;
+}
+
+void WindowApp::stop_recording() {
+    m_recording->stop(&m_playback, std::chrono::duration<double>(Clock::now() - m_start).count());
 }
 
 void WindowApp::print_summary() const {

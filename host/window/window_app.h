@@ -30,6 +30,7 @@
 #include "window/playback_clock.h"
 #include "window/tweak_set.h"
 #include "window/viewport.h"
+#include "window/window_recording.h"
 
 namespace tamarin {
 
@@ -39,6 +40,7 @@ struct WindowAppOptions {
     std::filesystem::path layout_file;   // "" = none; else the panel's layout after each frame
     bool screenshot_and_exit = false;    // tests: save the first frame (and the window's), quit
     double fps = 0.0;                    // cap on animated frames per second; 0 = the display's rate
+    RecordingOptions recording;          // key V / the record button
 };
 
 class WindowApp {
@@ -78,6 +80,8 @@ public:
     void draw_frame();
     // The verbose summary at the end: frames drawn, technique renders.
     void print_summary() const;
+    // Finishes a recording still running (the window is closing).
+    void stop_recording();
 
 private:
     explicit WindowApp(WindowAppOptions options);
@@ -155,6 +159,8 @@ private:
     // The composed frame waiting for present_frame().
     std::string m_title, m_error;
     StageReporter::Scope m_frame_stage;  // a drawn frame completes when presented
+    std::optional<WindowRecording> m_recording;
+    bool m_toggle_recording = false;  // key V or the button: started or stopped after the next swap
 };
 
 }  // namespace tamarin
