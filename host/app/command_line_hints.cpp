@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "workspace/workspace.h"  // nearest_word
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 

@@ -12,6 +12,7 @@
 
 #include "reload/content_hash.h"
 #include "reload/plugin_shadow_copy.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 
@@ -62,19 +63,14 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
 
     // The folder is watched; the manifest is workspace.toml in it, or the .toml file given.
     std::error_code ec;
-    fs::path folder = session.workspace;
-    fs::path manifest_name = "workspace.toml";
-    if (fs::is_regular_file(folder, ec)) {
-        manifest_name = folder.filename();
-        folder = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
-    }
-    live->m_root = fs::canonical(folder, ec);
+    const ManifestLocation location = resolve_manifest(session.workspace);
+    live->m_root = fs::canonical(location.folder, ec);
     if (ec || !fs::is_directory(live->m_root, ec)) {
         print_diagnostic(Diagnostic::error(session.workspace.string(), 0, 0,
                                            "cannot watch the workspace: it is not a folder"));
         return nullptr;
     }
-    live->m_manifest = live->m_root / manifest_name;
+    live->m_manifest = live->m_root / location.manifest.filename();
     live->m_library = live->m_options.library ? *live->m_options.library : ShaderLibrary::default_library();
 
     std::vector<fs::path> search_path = session.plugin_dirs;

@@ -3,6 +3,7 @@
 // offers), new-plugin (a plugin folder that builds), bench, help, version.
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <regex>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "app/command_line_hints.h"
 #include "app/commands.h"
 #include "core/watchdog.h"
+#include "manifest/manifest_fields.h"
 #include "tamarin/plugin.h"
 
 namespace {
@@ -96,9 +98,9 @@ int tamarin_main(int argc, char** argv) {
     app.set_version_flag("--version", version);
     bool verbose = false;
     app.add_flag("--verbose,-v", verbose, "Also print notes");
-    CLI::App* help_cmd = app.add_subcommand("help", "Show this help, or a command's: tamarin help replay");
+    CLI::App* help_cmd = app.add_subcommand("help", "Show this help, or a command's: tamarin help replay; tamarin help manifest lists workspace.toml's keys");
     std::string help_topic;
-    help_cmd->add_option("command", help_topic, "Command to explain");
+    help_cmd->add_option("command", help_topic, "Command to explain, or manifest");
     CLI::App* version_cmd = app.add_subcommand("version", "Print the version");
 
     WatchdogFlags watchdog;
@@ -207,6 +209,10 @@ int tamarin_main(int argc, char** argv) {
         return tamarin::k_exit_ok;
     }
     if (help_cmd->parsed()) {
+        if (help_topic == "manifest") {  // not a command: workspace.toml's keys, from the reader's rows
+            tamarin::print_manifest_schema(std::cout);
+            return tamarin::k_exit_ok;
+        }
         CLI::App* topic = help_topic.empty() ? &app : nullptr;
         if (!topic) {
             try {

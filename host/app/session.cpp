@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "manifest/load_workspace.h"
+
 namespace tamarin {
 
 namespace {

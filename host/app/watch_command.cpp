@@ -17,6 +17,7 @@
 #include "core/file_access.h"
 #include "core/process_memory.h"
 #include "gl/object_census.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 
@@ -30,8 +31,7 @@ fs::path frame_file(const fs::path& out, const std::string& technique, int frame
 
 fs::path default_output(const fs::path& workspace) {
     std::error_code ec;
-    fs::path folder = fs::weakly_canonical(fs::absolute(workspace, ec), ec);
-    if (folder.extension() == ".toml") folder = folder.parent_path();
+    const fs::path folder = fs::weakly_canonical(fs::absolute(resolve_manifest(workspace).folder, ec), ec);
     return fs::path("out") / folder.filename();
 }
 
@@ -96,9 +96,7 @@ int watch_command(const WatchOptions& options) {
     // every save; one inside it (ws/out) is fine.
     {
         std::error_code ec;
-        fs::path folder = options.session.workspace;
-        if (fs::is_regular_file(folder, ec)) folder = folder.parent_path();
-        const fs::path real_workspace = fs::weakly_canonical(folder.empty() ? "." : folder, ec);
+        const fs::path real_workspace = fs::weakly_canonical(resolve_manifest(options.session.workspace).folder, ec);
         const fs::path real_out = fs::weakly_canonical(out, ec);
         if (!ec && is_within(real_workspace, real_out)) {
             std::fprintf(stderr,

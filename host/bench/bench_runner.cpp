@@ -17,6 +17,7 @@
 #include "gl/gpu_timer.h"
 #include "render/texture_library.h"
 #include "render/workspace_renderer.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

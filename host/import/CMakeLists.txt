@@ -2,5 +2,5 @@
 tamarin_add_module(import SOURCES xml_document.cpp render_monkey_reader.cpp shader_designer_reader.cpp
   asset_paths.cpp gl_states.cpp glsl_declarations.cpp import_project.cpp
   PUBLIC_LIBS tamarin::core
-  PRIVATE_LIBS tamarin::plugin
+  PRIVATE_LIBS tamarin::plugin tamarin::manifest
   pugixml::pugixml)

@@ -1,9 +1,12 @@
 #include "import/gl_states.h"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdio>
 #include <utility>
+
+#include "core/gl_state_names.h"
 
 namespace tamarin::import {
 
@@ -11,27 +14,24 @@ namespace {
 
 using EnumName = std::pair<uint32_t, const char*>;
 
-template <std::size_t N>
-std::optional<std::string> lookup(const EnumName (&table)[N], uint32_t value) {
+template <class Table>
+std::optional<std::string> lookup(const Table& table, uint32_t value) {
     for (const auto& [number, name] : table)
         if (number == value) return std::string(name);
     return std::nullopt;
 }
 
-constexpr EnumName blend_factors[] = {
-    {0, "zero"}, {1, "one"}, {0x0300, "src_color"}, {0x0301, "one_minus_src_color"},
-    {0x0302, "src_alpha"}, {0x0303, "one_minus_src_alpha"}, {0x0304, "dst_alpha"},
-    {0x0305, "one_minus_dst_alpha"}, {0x0306, "dst_color"}, {0x0307, "one_minus_dst_color"},
-    {0x0308, "src_alpha_saturate"}, {0x8001, "constant_color"}, {0x8002, "one_minus_constant_color"},
-    {0x8003, "constant_alpha"}, {0x8004, "one_minus_constant_alpha"},
-};
-constexpr EnumName blend_equations[] = {
-    {0x8006, "add"}, {0x800A, "subtract"}, {0x800B, "reverse_subtract"}, {0x8007, "min"}, {0x8008, "max"},
-};
-constexpr EnumName compare_functions[] = {
-    {0x0200, "never"}, {0x0201, "less"}, {0x0202, "equal"}, {0x0203, "lequal"},
-    {0x0204, "greater"}, {0x0205, "notequal"}, {0x0206, "gequal"}, {0x0207, "always"},
-};
+// Blend factors, equations and comparisons are core/gl_state_names.h's rows (shared with the
+// manifest reader and the renderer), taken GL number -> name here.
+template <class E, std::size_t N>
+constexpr auto names_by_gl(const GlStateName<E> (&rows)[N]) {
+    std::array<EnumName, N - 1> table{};  // row 0, "default", is never written
+    for (std::size_t k = 1; k < N; ++k) table[k - 1] = {rows[k].gl, rows[k].name};
+    return table;
+}
+constexpr auto blend_factors = names_by_gl(k_blend_factor_names);
+constexpr auto blend_equations = names_by_gl(k_blend_op_names);
+constexpr auto compare_functions = names_by_gl(k_compare_names);
 constexpr EnumName polygon_modes[] = {{0x1B00, "point"}, {0x1B01, "line"}, {0x1B02, "fill"}};
 constexpr EnumName cull_faces[] = {{0x0404, "front"}, {0x0405, "back"}, {0x0408, "front_and_back"}};
 constexpr EnumName front_faces[] = {{0x0900, "cw"}, {0x0901, "ccw"}};
@@ -68,8 +68,8 @@ public:
                                             hex(state.state) + ") " + what + "; it is left at GL's default"));
     }
 
-    template <std::size_t N>
-    void name(const StateValue& state, const EnumName (&table)[N], std::optional<std::string>& out) {
+    template <class Table>
+    void name(const StateValue& state, const Table& table, std::optional<std::string>& out) {
         if (auto found = lookup(table, state.value))
             out = *found;
         else

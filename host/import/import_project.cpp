@@ -23,6 +23,7 @@
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
 #include "import/project_readers.h"
+#include "manifest/manifest_writer.h"
 #include "plugin/technique_description.h"
 
 namespace fs = std::filesystem;
@@ -33,36 +34,10 @@ namespace {
 
 // ---- TOML text -------------------------------------------------------------------------------
 
-std::string toml_string(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20) {
-                char escape[8];
-                std::snprintf(escape, sizeof escape, "\\u%04x", c);
-                out += escape;
-            } else {
-                out += c;
-            }
-        }
-    }
-    return out + "\"";
-}
-
-// The shortest text that reads back as the same double.
-std::string number(double value) {
-    if (!std::isfinite(value)) return "0";
-    char text[32];
-    auto [end, error] = std::to_chars(text, text + sizeof text, value);
-    std::string out(text, end);
-    if (out.find_first_of(".e") == std::string::npos && out.find("inf") == std::string::npos) out += ".0";
-    return out;
-}
+// Every string and number goes through the one writer (manifest/manifest_writer.h). A value a
+// project holds as NaN or infinity (a corrupt state) is written as 0, as the importer always
+// has: the manifest it writes must load.
+std::string number(double value) { return toml_number(std::isfinite(value) ? value : 0.0); }
 
 std::string numbers(const std::vector<double>& values) {
     if (values.size() == 1) return number(values[0]);
@@ -77,12 +52,7 @@ std::string numbers(const std::array<double, N>& values, std::size_t count = N) 
 }
 
 // TOML bare keys are [A-Za-z0-9_-]; anything else (RenderMonkey allows spaces) is quoted.
-std::string key(std::string_view name) {
-    bool bare = !name.empty();
-    for (char c : name)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) bare = false;
-    return bare ? std::string(name) : toml_string(name);
-}
+std::string key(std::string_view name) { return toml_key(name); }
 
 std::string slug(std::string_view name) {
     std::string out;

@@ -29,6 +29,7 @@
 
 #include "core/file_access.h"
 #include "model/tangent_frames.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 namespace {

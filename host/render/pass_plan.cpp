@@ -4,6 +4,7 @@
 
 #include "render/technique_plan.h"
 #include "scene/frame_matrices.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 

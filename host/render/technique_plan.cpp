@@ -5,6 +5,7 @@
 #include "core/data_dirs.h"
 #include "model/model_import.h"
 #include "render/pass_plan.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 

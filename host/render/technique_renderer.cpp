@@ -11,6 +11,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/gl_state_names.h"
 #include "core/watchdog.h"
 #include "gl/info_log.h"
 #include "gl/program_builder.h"
@@ -18,6 +19,7 @@
 #include "render/semantic_value.h"
 #include "render/uniform_upload.h"
 #include "scene/frame_matrices.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 
@@ -520,48 +522,29 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
 
 namespace {
 
-GLenum gl_factor(tam_blend_factor f) {
-    switch (f) {
-        case TAM_FACTOR_ZERO: return GL_ZERO;
-        case TAM_FACTOR_SRC_COLOR: return GL_SRC_COLOR;
-        case TAM_FACTOR_ONE_MINUS_SRC_COLOR: return GL_ONE_MINUS_SRC_COLOR;
-        case TAM_FACTOR_DST_COLOR: return GL_DST_COLOR;
-        case TAM_FACTOR_ONE_MINUS_DST_COLOR: return GL_ONE_MINUS_DST_COLOR;
-        case TAM_FACTOR_SRC_ALPHA: return GL_SRC_ALPHA;
-        case TAM_FACTOR_ONE_MINUS_SRC_ALPHA: return GL_ONE_MINUS_SRC_ALPHA;
-        case TAM_FACTOR_DST_ALPHA: return GL_DST_ALPHA;
-        case TAM_FACTOR_ONE_MINUS_DST_ALPHA: return GL_ONE_MINUS_DST_ALPHA;
-        case TAM_FACTOR_CONSTANT_COLOR: return GL_CONSTANT_COLOR;
-        case TAM_FACTOR_ONE_MINUS_CONSTANT_COLOR: return GL_ONE_MINUS_CONSTANT_COLOR;
-        case TAM_FACTOR_CONSTANT_ALPHA: return GL_CONSTANT_ALPHA;
-        case TAM_FACTOR_ONE_MINUS_CONSTANT_ALPHA: return GL_ONE_MINUS_CONSTANT_ALPHA;
-        case TAM_FACTOR_SRC_ALPHA_SATURATE: return GL_SRC_ALPHA_SATURATE;
-        default: return GL_ONE;
-    }
-}
+// core/gl_state_names.h spells GL's numbers without a GL header; each is GL's own constant.
+#define TAMARIN_CHECK_GL_NUMBER(tam, name, gl, gl_name) static_assert((gl) == GL_##gl_name, name);
+TAMARIN_BLEND_FACTORS(TAMARIN_CHECK_GL_NUMBER)
+TAMARIN_BLEND_OPS(TAMARIN_CHECK_GL_NUMBER)
+TAMARIN_COMPARES(TAMARIN_CHECK_GL_NUMBER)
+#undef TAMARIN_CHECK_GL_NUMBER
 
-GLenum gl_blend_op(tam_blend_op op) {
-    switch (op) {
-        case TAM_OP_SUBTRACT: return GL_FUNC_SUBTRACT;
-        case TAM_OP_REVERSE_SUBTRACT: return GL_FUNC_REVERSE_SUBTRACT;
-        case TAM_OP_MIN: return GL_MIN;
-        case TAM_OP_MAX: return GL_MAX;
-        default: return GL_FUNC_ADD;
-    }
-}
+GLenum gl_factor(tam_blend_factor f) { return gl_state_row(k_blend_factor_names, f).gl; }
+
+GLenum gl_blend_op(tam_blend_op op) { return gl_state_row(k_blend_op_names, op).gl; }
 
 // "Nearer" is greater depth when depth is reversed, so the comparison mirrors.
 GLenum gl_compare(tam_compare c, bool reversed) {
-    switch (c) {
-        case TAM_COMPARE_NEVER: return GL_NEVER;
-        case TAM_COMPARE_EQUAL: return GL_EQUAL;
-        case TAM_COMPARE_LEQUAL: return reversed ? GL_GEQUAL : GL_LEQUAL;
-        case TAM_COMPARE_GREATER: return reversed ? GL_LESS : GL_GREATER;
-        case TAM_COMPARE_NOTEQUAL: return GL_NOTEQUAL;
-        case TAM_COMPARE_GEQUAL: return reversed ? GL_LEQUAL : GL_GEQUAL;
-        case TAM_COMPARE_ALWAYS: return GL_ALWAYS;
-        default: return reversed ? GL_GREATER : GL_LESS;
+    if (reversed) {
+        switch (c) {
+            case TAM_COMPARE_LEQUAL: c = TAM_COMPARE_GEQUAL; break;
+            case TAM_COMPARE_GREATER: c = TAM_COMPARE_LESS; break;
+            case TAM_COMPARE_GEQUAL: c = TAM_COMPARE_LEQUAL; break;
+            case TAM_COMPARE_NEVER: case TAM_COMPARE_EQUAL: case TAM_COMPARE_NOTEQUAL: case TAM_COMPARE_ALWAYS: break;
+            default: c = TAM_COMPARE_GREATER; break;  // less, and the default (less)
+        }
     }
+    return gl_state_row(k_compare_names, c).gl;
 }
 
 // Every state a pass names is set for each pass, so no pass inherits another's.

@@ -8,6 +8,7 @@
 #include "render/semantic_value.h"
 #include "scene/frame_matrices.h"
 #include "scene/mesh.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 

@@ -23,7 +23,7 @@ set_target_properties(tamarin_imgui_backends PROPERTIES POSITION_INDEPENDENT_COD
 tamarin_add_module(window_model
   SOURCES widget_choice.cpp tweak_set.cpp editor_command.cpp playback_clock.cpp manifest_saver.cpp material_fields.cpp
           light_fields.cpp
-  PUBLIC_LIBS tamarin::workspace tamarin::plugin)
+  PUBLIC_LIBS tamarin::manifest tamarin::plugin)
 
 tamarin_add_module(window
   SOURCES dear_imgui.cpp artist_panel.cpp viewport.cpp

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "workspace/manifest_edit.h"
+#include "manifest/manifest_edit.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {

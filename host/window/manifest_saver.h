@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/expected.h"
-#include "workspace/manifest_edit.h"
+#include "manifest/manifest_edit.h"
 
 namespace tamarin {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "workspace/manifest_edit.h"
+#include "manifest/manifest_edit.h"
 
 namespace tamarin {
 

@@ -290,25 +290,4 @@ struct Workspace {
     std::string manifest_text;
 };
 
-// Reads `folder/workspace.toml` (or the .toml file itself when given one).
-Expected<Workspace> load_workspace(const std::filesystem::path& folder_or_manifest);
-
-// Resolves `relative` against `root`, rejecting absolute paths, `..` that leave the folder and
-// symlinks that point outside it. The file need not exist yet. Errors are reported at `where`.
-Expected<std::filesystem::path> resolve_inside(const std::filesystem::path& root,
-                                               const std::string& relative,
-                                               const SourceLocation& where);
-
-// resolve_inside for textures and models, which may also come from the workspace's asset
-// folders ([workspace] assets, canonical): the path as written from the workspace folder when it
-// lands inside the workspace or an asset folder and exists, else the first asset folder holding
-// it; nothing outside those folders (after symlinks and `..`) is ever returned. Empty `assets`:
-// resolve_inside exactly.
-Expected<std::filesystem::path> resolve_asset(const std::filesystem::path& root,
-                                              const std::vector<std::filesystem::path>& assets,
-                                              const std::string& relative, const SourceLocation& where);
-
-// Levenshtein-nearest of `candidates` to `word`, or "" when none is close enough to suggest.
-std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates);
-
 }  // namespace tamarin

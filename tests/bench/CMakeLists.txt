@@ -17,7 +17,7 @@ set_tests_properties(reload_latency_bench PROPERTIES LABELS bench TIMEOUT 3600)
 # (replay_floor_oiio).
 foreach(floor replay_floor replay_floor_oiio)
   add_executable(${floor} replay_floor.cpp)
-  target_link_libraries(${floor} PRIVATE tamarin::image tamarin::scene tamarin::workspace
+  target_link_libraries(${floor} PRIVATE tamarin::image tamarin::scene tamarin::manifest
                         PkgConfig::EPOXY PkgConfig::EGL glm::glm)
   target_compile_definitions(${floor} PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   tamarin_set_warnings(${floor})

@@ -26,6 +26,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "image/image.h"
+#include "manifest/load_workspace.h"
 #include "scene/frame_matrices.h"
 #include "scene/mesh.h"
 #include "workspace/workspace.h"

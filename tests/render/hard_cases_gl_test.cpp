@@ -9,6 +9,7 @@
 #include "temp_folder.h"
 #include "render/workspace_renderer.h"
 #include "render/texture_library.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

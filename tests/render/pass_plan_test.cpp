@@ -4,6 +4,7 @@
 
 #include "temp_folder.h"
 #include "render/technique_plan.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

@@ -11,6 +11,7 @@
 #include "headless_gl.h"
 #include "temp_folder.h"
 #include "render/workspace_renderer.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

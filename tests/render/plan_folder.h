@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "render/workspace_renderer.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin::testing {
 

@@ -9,6 +9,7 @@
 #include "reference_scene.h"
 #include "temp_folder.h"
 #include "reference/error_metrics.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

@@ -11,6 +11,7 @@
 
 #include "bench/reference_renderer.h"
 #include "render/workspace_renderer.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin::testing {
 

@@ -8,6 +8,7 @@
 #include "headless_gl.h"
 #include "temp_folder.h"
 #include "render/workspace_renderer.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

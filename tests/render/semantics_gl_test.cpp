@@ -17,6 +17,7 @@
 #include "plugin/technique_description.h"
 #include "render/workspace_renderer.h"
 #include "temp_folder.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

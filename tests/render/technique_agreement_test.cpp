@@ -12,6 +12,7 @@
 
 #include "headless_gl.h"
 #include "render/workspace_renderer.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

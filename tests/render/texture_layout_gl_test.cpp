@@ -13,6 +13,7 @@
 #include "render/texture_library.h"
 #include "render/workspace_renderer.h"
 #include "temp_folder.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

@@ -16,6 +16,7 @@
 #include "window/tweak_set.h"
 #include "window/widget_choice.h"
 #include "workspace/workspace.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

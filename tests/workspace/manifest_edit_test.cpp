@@ -2,7 +2,8 @@
 // user wrote that is not one of those values must come out byte for byte.
 #include <gtest/gtest.h>
 
-#include "workspace/manifest_edit.h"
+#include "manifest/manifest_edit.h"
+#include "manifest/manifest_writer.h"
 
 namespace tamarin {
 namespace {
@@ -178,11 +179,11 @@ TEST(ManifestEdit, AMissingEntryIsAnErrorNamingItAndNothingIsWritten) {
 }
 
 TEST(ManifestEdit, NumbersAreTheShortestTextOfTheirFloat) {
-    EXPECT_EQ(format_toml_number(static_cast<double>(0.35f)), "0.35");
-    EXPECT_EQ(format_toml_number(2.0), "2.0");
-    EXPECT_EQ(format_toml_number(-1e-7), "-1e-07");
-    EXPECT_EQ(format_toml_number(100000.25), "100000.25");
-    EXPECT_EQ(format_toml_number(0.1), "0.1");  // not a float: the shortest double
+    EXPECT_EQ(toml_number(static_cast<double>(0.35f)), "0.35");
+    EXPECT_EQ(toml_number(2.0), "2.0");
+    EXPECT_EQ(toml_number(-1e-7), "-1e-07");
+    EXPECT_EQ(toml_number(100000.25), "100000.25");
+    EXPECT_EQ(toml_number(0.1), "0.1");  // not a float: the shortest double
 }
 
 }  // namespace

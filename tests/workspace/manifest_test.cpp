@@ -5,6 +5,7 @@
 
 #include "temp_folder.h"
 #include "workspace/workspace.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

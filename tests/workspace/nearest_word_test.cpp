@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "workspace/workspace.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 namespace {

@@ -4,6 +4,7 @@
 
 #include "temp_folder.h"
 #include "workspace/workspace.h"
+#include "manifest/path_guard.h"
 
 namespace tamarin {
 namespace {

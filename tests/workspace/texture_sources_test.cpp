@@ -10,8 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "temp_folder.h"
-#include "workspace/cube_face_names.h"
+#include "manifest/cube_face_names.h"
 #include "workspace/workspace.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {

@@ -9,7 +9,7 @@ function(tamarin_add_fuzz_target name)
   tamarin_set_warnings(${name})
 endfunction()
 
-tamarin_add_fuzz_target(fuzz_manifest LIBS tamarin::workspace)
+tamarin_add_fuzz_target(fuzz_manifest LIBS tamarin::manifest)
 tamarin_add_fuzz_target(fuzz_preprocessor LIBS tamarin::gl)
 tamarin_add_fuzz_target(fuzz_info_log LIBS tamarin::gl)
 tamarin_add_fuzz_target(fuzz_image LIBS tamarin::image)

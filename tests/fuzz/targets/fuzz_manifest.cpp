@@ -6,6 +6,7 @@
 
 #include "scratch_folder.h"
 #include "workspace/workspace.h"
+#include "manifest/load_workspace.h"
 
 namespace {
 

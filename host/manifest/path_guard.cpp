@@ -5,7 +5,7 @@
 #include <string>
 #include <system_error>
 
-#include "workspace/workspace.h"
+#include "manifest/path_guard.h"
 
 #include "core/file_access.h"  // is_within
 

@@ -1,6 +1,6 @@
 // Edits are planned against the original text (byte ranges from toml++'s source regions) and
 // applied from the end backwards, so every planned range stays valid while the text changes.
-#include "workspace/manifest_edit.h"
+#include "manifest/manifest_edit.h"
 
 #include <algorithm>
 #include <charconv>
@@ -8,7 +8,8 @@
 #include <set>
 #include <toml++/toml.h>
 
-#include "workspace/manifest_limits.h"
+#include "manifest/manifest_limits.h"
+#include "manifest/manifest_writer.h"
 
 namespace tamarin {
 
@@ -36,21 +37,6 @@ std::size_t end_of_line(std::string_view text, std::size_t offset) {
 
 std::size_t start_of_line(std::string_view text, toml::source_index line) {
     return offset_of(text, toml::source_position{line, 1});
-}
-
-std::string format_value(const std::vector<double>& values) {
-    if (values.size() == 1) return format_toml_number(values[0]);
-    std::string out = "[";
-    for (std::size_t k = 0; k < values.size(); ++k) out += (k ? ", " : "") + format_toml_number(values[k]);
-    return out + "]";
-}
-
-// Bare keys stay bare; anything else is quoted (GLSL names are bare, but be safe).
-std::string format_key(const std::string& key) {
-    const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
-        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-    });
-    return bare ? key : "\"" + key + "\"";
 }
 
 // The lines on which a table is opened by a [header] or [[header]]: where one section ends.
@@ -171,15 +157,6 @@ std::string replaced(std::string_view text, std::vector<Replacement> replacement
     return out;
 }
 
-std::string format_string(const std::string& value) {
-    std::string out = "\"";
-    for (char c : value) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
-
 // A key and its value taken out: the whole line(s) in a standard table (one pair per line, its
 // comment describes it), `key = value` and one comma in an inline table.
 Replacement removal_of(std::string_view text, const toml::table& table, const toml::key& key, const toml::node& value) {
@@ -201,18 +178,6 @@ Replacement removal_of(std::string_view text, const toml::table& table, const to
 }
 
 }  // namespace
-
-std::string format_toml_number(double value) {
-    char buffer[64];
-    const float narrow = static_cast<float>(value);
-    const auto result = static_cast<double>(narrow) == value
-                            ? std::to_chars(buffer, buffer + sizeof buffer, narrow)
-                            : std::to_chars(buffer, buffer + sizeof buffer, value);
-    std::string text(buffer, result.ptr);
-    if (text == "inf" || text == "-inf" || text == "nan" || text == "-nan") return text;
-    if (text.find_first_of(".e") == std::string::npos) text += ".0";
-    return text;
-}
 
 Expected<std::string> apply_uniform_edits(std::string_view text, const std::vector<UniformEdit>& edits,
                                           const std::string& path) {
@@ -248,7 +213,7 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
         const toml::table* uniforms = (*technique)[edit.table].as_table();
         if (const toml::node* value = uniforms ? uniforms->get(edit.uniform) : nullptr) {
             replacements.push_back({offset_of(text, value->source().begin), offset_of(text, value->source().end),
-                                    format_value(edit.values)});
+                                    toml_numbers(edit.values)});
             continue;
         }
         const Section section{technique, edit.table};
@@ -268,13 +233,13 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
         }
         if (uniforms) {
             std::vector<std::pair<std::string, std::string>> pairs;
-            for (const UniformEdit* edit : keys) pairs.emplace_back(format_key(edit->uniform), format_value(edit->values));
+            for (const UniformEdit* edit : keys) pairs.emplace_back(toml_key(edit->uniform), toml_numbers(edit->values));
             replacements.push_back(insertion_into(text, *uniforms, pairs));
             continue;
         }
         const std::size_t at = end_of_line(text, start_of_line(text, section_last_line(text, *technique, headers)));
         std::string lines = "[technique." + table + "]\n";
-        for (const UniformEdit* edit : keys) lines += format_key(edit->uniform) + " = " + format_value(edit->values) + "\n";
+        for (const UniformEdit* edit : keys) lines += toml_key(edit->uniform) + " = " + toml_numbers(edit->values) + "\n";
         if (at > 0 && text[at - 1] != '\n') lines = "\n" + lines;
         replacements.push_back({at, at, lines});
     }
@@ -300,7 +265,7 @@ Expected<std::string> apply_table_edits(std::string_view text, const std::vector
         if (edit.action == TableEdit::Action::numbers && edit.numbers.empty())
             return Diagnostic::error(path, static_cast<int>(table->source().begin.line), 0,
                                      "cannot save '" + edit.key + "' of [" + edit.table + "]: it has no value");
-        const std::string value = edit.action == TableEdit::Action::text ? format_string(edit.text) : format_value(edit.numbers);
+        const std::string value = edit.action == TableEdit::Action::text ? toml_string(edit.text) : toml_numbers(edit.numbers);
         const auto existing = std::find_if(table->begin(), table->end(), [&](const auto& pair) { return pair.first.str() == edit.key; });
         if (edit.action == TableEdit::Action::remove) {
             if (existing != table->end()) {
@@ -315,7 +280,7 @@ Expected<std::string> apply_table_edits(std::string_view text, const std::vector
             continue;
         }
         if (!missing.contains(table)) order.push_back(table);
-        missing[table].emplace_back(format_key(edit.key), value);
+        missing[table].emplace_back(toml_key(edit.key), value);
     }
     for (const toml::table* table : order)
         replacements.push_back(insertion_into(text, *table, missing[table], removed[table] == table->size()));

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "workspace/workspace.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 

@@ -62,9 +62,4 @@ struct TableEdit {
 Expected<std::string> apply_table_edits(std::string_view text, const std::vector<TableEdit>& edits,
                                         const std::string& path);
 
-// How a value is written: the shortest text that reads back as the same float (the precision
-// the GPU gets) or, for a double a float cannot hold, the same double; always with a decimal
-// point or exponent, so it stays a TOML float.
-std::string format_toml_number(double value);
-
 }  // namespace tamarin

@@ -1,4 +1,4 @@
-#include "workspace/manifest_limits.h"
+#include "manifest/manifest_limits.h"
 
 namespace tamarin {
 

@@ -1,4 +1,4 @@
-#include "workspace/cube_face_names.h"
+#include "manifest/cube_face_names.h"
 
 #include <algorithm>
 #include <cctype>

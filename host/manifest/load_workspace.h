@@ -1,0 +1,26 @@
+// How text becomes a Workspace: `load_workspace` reads a workspace folder's workspace.toml (or
+// the .toml file given), and `resolve_manifest` is the one rule for what a command's workspace
+// argument names, used by every command that takes one.
+#pragma once
+
+#include <filesystem>
+
+#include "core/expected.h"
+#include "workspace/workspace.h"
+
+namespace tamarin {
+
+// A command's workspace argument: a folder (its manifest is workspace.toml in it), or a
+// manifest file. A folder, or something that is not there and does not end in .toml, names the
+// folder; anything else names the manifest, and its folder is the one it is in.
+struct ManifestLocation {
+    std::filesystem::path folder;    // as given (not canonical); "." for a bare file name
+    std::filesystem::path manifest;  // folder/workspace.toml, or the file given
+    bool names_folder = true;        // the argument named the folder
+};
+ManifestLocation resolve_manifest(const std::filesystem::path& folder_or_manifest);
+
+// Reads `folder/workspace.toml` (or the .toml file itself when given one).
+Expected<Workspace> load_workspace(const std::filesystem::path& folder_or_manifest);
+
+}  // namespace tamarin

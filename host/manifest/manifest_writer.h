@@ -1,0 +1,29 @@
+// How Tamarin writes workspace.toml text: one escaper for strings and keys and one number
+// format, used by the importer (import/) and by the window's targeted edits (manifest_edit).
+// Whatever they write reads back through the one reader (toml_reader.h) as what was meant.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tamarin {
+
+// A TOML basic string, quoted: `"`, `\` and every control character TOML forbids raw
+// (U+0000..U+001F, U+007F) are escaped; any other byte, UTF-8 included, is kept as it is.
+std::string toml_string(std::string_view text);
+
+// A key: bare when TOML allows it bare ([A-Za-z0-9_-]+), else a quoted string.
+std::string toml_key(std::string_view key);
+
+// A number: the shortest text that reads back as the same float (the precision the GPU gets)
+// when the value is one, else as the same double; always with a decimal point or an exponent,
+// so that it stays a TOML float. A value that is not finite is written as TOML spells it
+// (nan, inf, -inf): the reader then refuses it at its line ("must be a finite number"), where
+// a substitute such as 0 would change the look with nothing said.
+std::string toml_number(double value);
+
+// One number, or an array of them: `0.5` or `[1.0, 0.5, 0.25]`.
+std::string toml_numbers(const std::vector<double>& values);
+
+}  // namespace tamarin
