@@ -44,11 +44,8 @@ void replace_all(std::string& text, const std::string& from, const std::string& 
 std::vector<fs::path> texture_files(const TechniqueDesc& entry) {
     std::vector<fs::path> files;
     for (const auto& t : entry.textures) {
-        if (t.file) files.push_back(*t.file);
-        if (t.cross) files.push_back(*t.cross);
-        if (t.cube_file) files.push_back(*t.cube_file);
-        if (t.equirect) files.push_back(*t.equirect);
-        files.insert(files.end(), t.cube_faces.begin(), t.cube_faces.end());
+        const auto read = files_of(t.origin);
+        files.insert(files.end(), read.begin(), read.end());
     }
     return files;
 }

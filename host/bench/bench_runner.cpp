@@ -35,7 +35,7 @@ struct Config {
 
 bool has_environment(const TechniqueDesc& t) {
     for (const auto& b : t.textures)
-        if (b.generator == "environment") return true;
+        if (is_generated(b.origin, TextureGenerator::environment)) return true;
     return false;
 }
 
@@ -55,10 +55,10 @@ void environment_only(Workspace& w, TechniqueDesc& t, const fs::path& black) {
     // The black image is the bench's own, in a folder of its own: a read root for this run.
     w.asset_roots.push_back(black.parent_path());
     for (auto& b : t.textures) {
-        if (b.generator == "environment" || b.is_cube()) continue;
+        if (is_generated(b.origin, TextureGenerator::environment) || b.is_cube()) continue;
         TextureBinding solid;
         solid.sampler = b.sampler;
-        solid.file = black;
+        solid.origin = texture_origin::File{black};
         solid.filter = b.filter;
         solid.wrap = b.wrap;
         solid.where = b.where;
@@ -87,8 +87,9 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
         for (int size : quick ? std::vector{64, 256} : std::vector{32, 128, 512, 2048})
             add("env_resolution", std::to_string(size), [size](Workspace&, TechniqueDesc& t) {
                 for (auto& b : t.textures)
-                    if (b.generator == "environment") {
-                        b.generator_size = size;
+                    if (auto* g = std::get_if<texture_origin::Generated>(&b.origin);
+                        g && g->generator == TextureGenerator::environment) {
+                        g->size = size;
                         b.face_size = size;
                     }
             });
@@ -122,7 +123,7 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
     for (auto [name, filter] : filters)
         add("texture_filter", name, [filter = filter](Workspace&, TechniqueDesc& t) {
             for (auto& b : t.textures)
-                if (b.generator != "environment" && !b.is_cube()) b.filter = filter;
+                if (!is_generated(b.origin, TextureGenerator::environment) && !b.is_cube()) b.filter = filter;
         });
     add("target_precision", "rgba8_srgb", [](Workspace&, TechniqueDesc&) {});
     if (!quick) add("target_precision", "rgba16f", [](Workspace&, TechniqueDesc&) {}, FramePrecision::float16);

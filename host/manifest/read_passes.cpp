@@ -206,7 +206,10 @@ void read_pass(TomlReader& r, const toml::table& t, const fs::path& root, const 
             const std::string& v = *s;
             if (v == "mesh") g.kind = TAM_GEOMETRY_MESH;
             else if (v == "fullscreen") g.kind = TAM_GEOMETRY_FULLSCREEN;
-            else if (v == "plane" || v == "cube" || v == "uv_sphere" || v == "torus") g.builtin = v;
+            else if (v == "plane") g.builtin = MeshKind::plane;
+            else if (v == "cube") g.builtin = MeshKind::cube;
+            else if (v == "uv_sphere") g.builtin = MeshKind::uv_sphere;
+            else if (v == "torus") g.builtin = MeshKind::torus;
             else if (v.find('.') != std::string::npos || v.find('/') != std::string::npos) {
                 if (auto file = shader_file(r, *n, "geometry", root, assets)) {
                     g.model = file->value;

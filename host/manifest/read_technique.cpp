@@ -221,7 +221,7 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     if (binding.sampler.empty()) error(key, "a texture's sampler name must not be empty");
 
     if (node.is_string()) {
-        binding.file = existing_asset(node, binding.sampler);
+        if (auto file = existing_asset(node, binding.sampler)) binding.origin = texture_origin::File{std::move(*file)};
         return;
     }
     const auto* table = node.as_table();
@@ -273,39 +273,45 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
             binding.face_size = *v;
     }
     if (file) {
-        binding.file = existing_asset(*file, "file");
+        if (auto path = existing_asset(*file, "file")) binding.origin = texture_origin::File{std::move(*path)};
     } else if (cross) {
-        binding.cross = existing_asset(*cross, "cross");
+        if (auto path = existing_asset(*cross, "cross")) binding.origin = texture_origin::Cross{std::move(*path)};
     } else if (equirect) {
-        binding.equirect = existing_asset(*equirect, "equirect");
+        if (auto path = existing_asset(*equirect, "equirect")) binding.origin = texture_origin::Equirect{std::move(*path)};
     } else if (cube) {
         read_cube(*cube, binding);
     } else {
-        const Choices<std::string_view> generators = {
-            {"checker", "checker"}, {"gradient", "gradient"}, {"environment", "environment"}};
-        if (const auto g = choice(*generate, "generate", generators)) binding.generator = std::string(*g);
+        const Choices<TextureGenerator> generators = {{"checker", TextureGenerator::checker},
+                                                      {"gradient", TextureGenerator::gradient},
+                                                      {"environment", TextureGenerator::environment}};
+        texture_origin::Generated image;
+        const auto generator = choice(*generate, "generate", generators);
+        if (generator) image.generator = *generator;
         if (layout) {
-            const Choices<std::string_view> layouts = {{"cube", "cube"}, {"sphere", "sphere"}, {"equirect", "equirect"}};
-            if (binding.generator != "environment" && !binding.generator.empty())
+            const Choices<EnvironmentLayout> layouts = {{"cube", EnvironmentLayout::cube},
+                                                        {"sphere", EnvironmentLayout::sphere},
+                                                        {"equirect", EnvironmentLayout::equirect}};
+            if (generator && *generator != TextureGenerator::environment)
                 error(*layout, "'layout' only applies to generate = \"environment\"");
-            else if (const auto l = choice(*layout, "layout", layouts)) binding.layout = std::string(*l);
+            else if (const auto l = choice(*layout, "layout", layouts)) image.layout = *l;
         }
         bool size_ok = true;
         if (size) {
-            if (const auto v = integer_in(*size, "size", 1, 4096)) binding.generator_size = *v;
+            if (const auto v = integer_in(*size, "size", 1, 4096)) image.size = *v;
             else size_ok = false;
         }
         if (cells) {
-            if (binding.generator != "checker") error(*cells, "'cells' only applies to generate = \"checker\"");
+            if (generator != TextureGenerator::checker) error(*cells, "'cells' only applies to generate = \"checker\"");
             else if (const auto v = integer_in(*cells, "cells", 1, 4096)) {
-                if (size_ok && *v > binding.generator_size)
-                    error(*cells, "'cells' must be in 1.." + std::to_string(binding.generator_size) +
+                if (size_ok && *v > image.size)
+                    error(*cells, "'cells' must be in 1.." + std::to_string(image.size) +
                                       " (the size), got " + std::to_string(*v));
-                else binding.generator_cells = *v;
+                else image.cells = *v;
             }
-        } else if (size_ok && binding.generator_cells > binding.generator_size) {
-            binding.generator_cells = binding.generator_size;  // the default 8 must fit a tiny image
+        } else if (size_ok && image.cells > image.size) {
+            image.cells = image.size;  // the default 8 must fit a tiny image
         }
+        if (generator) binding.origin = image;
     }
     if (const auto* node_filter = field(*table, TextureKey::filter)) {
         const Choices<TextureFilter> filters = {{"nearest", TextureFilter::nearest},
@@ -377,9 +383,10 @@ void ManifestReader::read_cube(const toml::node& cube, TextureBinding& binding) 
                         "folder (\"sky/\") or a pattern (\"sky/*.png\"), got " + std::to_string(faces->size()) + " entries");
             return;
         }
+        texture_origin::Faces six;
         for (const auto& face : *faces)
-            if (auto path = existing_asset(face, "cube")) binding.cube_faces.push_back(*path);
-        if (binding.cube_faces.size() != 6) binding.cube_faces.clear();
+            if (auto path = existing_asset(face, "cube")) six.faces.push_back(*path);
+        if (six.faces.size() == 6) binding.origin = std::move(six);
         return;
     }
     const auto text = string_value(cube, "cube");
@@ -406,7 +413,8 @@ void ManifestReader::read_cube(const toml::node& cube, TextureBinding& binding) 
                 error(cube, "cube folder '" + *text + "' does not exist");
                 return;
             }
-            binding.cube_file = existing_asset(cube, "cube");  // one file: a DDS cube map
+            if (auto path = existing_asset(cube, "cube"))  // one file: a DDS cube map
+                binding.origin = texture_origin::CubeFile{std::move(*path)};
             return;
         }
     }
@@ -429,6 +437,7 @@ void ManifestReader::read_cube(const toml::node& cube, TextureBinding& binding) 
     }
     std::string prefix = folder_text.empty() ? "" : folder_text;
     if (!prefix.empty() && prefix.back() != '/') prefix += '/';
+    texture_origin::Faces six;
     for (const auto& name : *faces) {
         // Each face as if written out: the same confinement (a face symlinked out is refused).
         auto face = resolve_asset(m_root, m_assets, prefix + name, where);
@@ -436,8 +445,9 @@ void ManifestReader::read_cube(const toml::node& cube, TextureBinding& binding) 
             m_errors.push_back(face.error());
             return;
         }
-        binding.cube_faces.push_back(*face);
+        six.faces.push_back(*face);
     }
+    binding.origin = std::move(six);
 }
 
 // [SECTION] [technique.widgets], [technique.uniforms], [technique.semantics]

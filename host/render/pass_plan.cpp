@@ -97,19 +97,10 @@ void resolve_image(const TechniqueDesc& entry, const TechniqueDescription& descr
     const TextureBinding* bound = find_texture_binding(entry, sampler);
     if (!bound && !(declared && !declared->default_image.empty())) return;  // not planned as an image
     TextureSource& source = out.image;
-    const std::string generator =
-        bound ? bound->generator : declared->default_image.substr(std::string("generate:").size());
     if (bound) {
-        if (bound->file) source.file = *bound->file;
-        source.faces = bound->cube_faces;
-        if (bound->cube_file) source.cube_file = *bound->cube_file;
+        source.origin = bound->origin;
         source.flip_y = bound->flip_y;
-        if (bound->cross) source.cross = *bound->cross;
-        if (bound->equirect) source.equirect = *bound->equirect;
-        source.size = bound->generator_size;
-        source.cells = bound->generator_cells;
         if (bound->face_size > 0) source.face_size = bound->face_size;
-        source.layout = bound->layout;
         // Data (normal, height, mask) is linear unless the workspace says otherwise; colour is
         // what the file says, else sRGB.
         if (bound->color) source.encoding = *bound->color == TextureColor::linear ? ColorEncoding::linear : ColorEncoding::srgb;
@@ -128,11 +119,13 @@ void resolve_image(const TechniqueDesc& entry, const TechniqueDescription& descr
         source.encoding = ColorEncoding::linear;
         source.display_referred = true;
     }
-    const bool from_file = !source.file.empty() || !source.faces.empty() || !source.cube_file.empty() || !source.cross.empty() ||
-                           !source.equirect.empty();
-    source.generator = from_file ? "" : generator;
-    if (source.generator == "environment" && source.layout.empty())
-        source.layout = declared && declared->kind == TAM_TEXTURE_CUBE ? "cube" : "sphere";
+    // Nothing bound: the plugin's default image, a generator ("generate:checker").
+    if (std::holds_alternative<std::monostate>(source.origin) && declared && !declared->default_image.empty())
+        if (const auto g = generator_named(declared->default_image.substr(std::string("generate:").size())))
+            source.origin = texture_origin::Generated{*g};
+    if (auto* g = std::get_if<texture_origin::Generated>(&source.origin);
+        g && g->generator == TextureGenerator::environment && g->layout == EnvironmentLayout::by_slot)
+        g->layout = declared && declared->kind == TAM_TEXTURE_CUBE ? EnvironmentLayout::cube : EnvironmentLayout::sphere;
     // A sphere map is the environment seen by this camera: eye space → world is the inverse
     // (transpose) of the view's rotation.
     source.eye_to_world = glm::transpose(glm::dmat3(view_matrix(workspace.scene.camera)));

@@ -116,9 +116,7 @@ Expected<std::shared_ptr<const Mesh>> pass_mesh(const PassEntry& e) {
         }
         return std::make_shared<const Mesh>(std::move(model->mesh));
     }
-    const std::string& kind = *g.builtin;
-    desc.kind = kind == "plane" ? MeshKind::plane : kind == "cube" ? MeshKind::cube
-                : kind == "torus" ? MeshKind::torus : MeshKind::uv_sphere;
+    desc.kind = *g.builtin;
     return std::make_shared<const Mesh>(build_mesh(desc));
 }
 

@@ -161,10 +161,9 @@ gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampl
 }
 
 void TextureLibrary::invalidate_file(const std::filesystem::path& file) {
-    const std::string name = file.string();
     for (auto it = m_textures.begin(); it != m_textures.end();) {
-        // Keys spell every source path out ("file:/a.png|…", "faces:/px.png:/nx.png…").
-        if (it->first.find(name) != std::string::npos) it = m_textures.erase(it);
+        const auto& files = it->second.files;
+        if (std::find(files.begin(), files.end(), file) != files.end()) it = m_textures.erase(it);
         else ++it;
     }
 }
@@ -188,26 +187,30 @@ std::shared_ptr<const T> generated_once(const std::string& key, const std::funct
 Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits) {
     ImageLimits confined = limits;
     confined.roots = source.roots;
-    if (!source.faces.empty()) {
+    using namespace texture_origin;
+    if (const auto* six = std::get_if<Faces>(&source.origin)) {
         std::array<std::filesystem::path, 6> files;
-        std::copy_n(source.faces.begin(), 6, files.begin());
+        std::copy_n(six->faces.begin(), 6, files.begin());
         auto cube = load_cube_faces(files, confined);
         if (cube && source.encoding)
             for (auto& face : cube->faces)
                 if (face.type == PixelType::u8) face.encoding = *source.encoding;
         return cube;
     }
-    if (!source.cube_file.empty()) {
-        auto image = load_image(source.cube_file, confined, source.encoding);
+    if (const auto* dds = std::get_if<CubeFile>(&source.origin)) {
+        auto image = load_image(dds->file, confined, source.encoding);
         if (!image) return image.error();
-        return cube_from_strip(*image, source.cube_file.string());
+        return cube_from_strip(*image, dds->file.string());
     }
-    if (!source.cross.empty() || !source.equirect.empty()) {
-        const auto& file = source.cross.empty() ? source.equirect : source.cross;
-        auto image = load_image(file, confined, source.encoding);
+    if (const auto* cross = std::get_if<Cross>(&source.origin)) {
+        auto image = load_image(cross->file, confined, source.encoding);
         if (!image) return image.error();
-        return source.cross.empty() ? cube_from_equirect(*image, source.face_size, file.string())
-                                    : cube_from_cross(*image, file.string());
+        return cube_from_cross(*image, cross->file.string());
+    }
+    if (const auto* equirect = std::get_if<Equirect>(&source.origin)) {
+        auto image = load_image(equirect->file, confined, source.encoding);
+        if (!image) return image.error();
+        return cube_from_equirect(*image, source.face_size, equirect->file.string());
     }
     return *generated_once<CubeImage>(source.key(), [&] {
         const ProceduralEnvironment environment;
@@ -216,37 +219,41 @@ Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLim
 }
 
 Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits) {
-    if (source.generator == "environment") {
+    const texture_origin::Generated* generator = generated(source.origin);
+    if (generator && generator->generator == TextureGenerator::environment) {
         return *generated_once<Image>(source.key(), [&] {
             const ProceduralEnvironment environment;
             const RadianceFn radiance = [&](const glm::dvec3& d) { return environment.radiance(d); };
-            return source.layout == "equirect" ? generate_equirect(radiance, 2 * source.size)
-                                               : generate_sphere_map(radiance, source.eye_to_world, source.size);
+            return generator->layout == EnvironmentLayout::equirect
+                       ? generate_equirect(radiance, 2 * generator->size)
+                       : generate_sphere_map(radiance, source.eye_to_world, generator->size);
         });
     }
-    if (!source.file.empty()) {
+    if (const auto* image_file = std::get_if<texture_origin::File>(&source.origin)) {
+        const auto& file = image_file->file;
         ImageLimits confined = limits;
         confined.roots = source.roots;
-        auto image = load_image(source.file, confined, source.encoding);
+        auto image = load_image(file, confined, source.encoding);
         if (image && image->cube_strip)
-            return Diagnostic::error(source.file.string(), 0, 0,
-                                     "'" + source.file.filename().string() + "' is a cube map; bind it as { cube = \"" +
-                                         source.file.filename().string() + "\" } to a samplerCube");
+            return Diagnostic::error(file.string(), 0, 0,
+                                     "'" + file.filename().string() + "' is a cube map; bind it as { cube = \"" +
+                                         file.filename().string() + "\" } to a samplerCube");
         return image;
     }
     const auto decoded_as = [&](Image image) {
         if (source.encoding) image.encoding = *source.encoding;
         return image;
     };
-    if (source.generator == "checker") return decoded_as(generate_checker(source.size, source.cells));
-    if (source.generator == "gradient") return decoded_as(generate_gradient(source.size));
-    return Diagnostic::error("unknown image generator '" + source.generator +
-                             "'; expected checker, gradient or environment");
+    if (generator && generator->generator == TextureGenerator::checker)
+        return decoded_as(generate_checker(generator->size, generator->cells));
+    if (generator && generator->generator == TextureGenerator::gradient) return decoded_as(generate_gradient(generator->size));
+    return Diagnostic::error("no image for " + source.describe() + "; expected a file or a generator (checker, "
+                             "gradient or environment)");
 }
 
 Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const SamplerState& sampler) {
     const std::string key = source.key() + "|" + sampler.key();
-    if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second};
+    if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second.texture};
     gl::Texture texture;
     // Float texels as the sRGB values an 8-bit file of them would store (legacy colour).
     const auto to_display = [](Image& image) {
@@ -278,9 +285,10 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
                                      "with color = \"linear\" or unset)");
         texture = upload_texture_2d(*image, sampler, source.normal_map, source.flip_y);
     }
-    auto [it, inserted] = m_textures.emplace(key, std::make_shared<const gl::Texture>(std::move(texture)));
+    auto [it, inserted] =
+        m_textures.emplace(key, Cached{std::make_shared<const gl::Texture>(std::move(texture)), files_of(source.origin)});
     ++m_uploads;
-    return BoundTexture{it->second};
+    return BoundTexture{it->second.texture};
 }
 
 }  // namespace tamarin

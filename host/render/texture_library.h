@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/expected.h"
 #include "gl/gl_handle.h"
@@ -42,7 +43,13 @@ public:
 
 private:
     ImageLimits m_limits;
-    std::map<std::string, std::shared_ptr<const gl::Texture>> m_textures;
+    // Keyed by everything that decides the texels and sampling (TextureSource::key, SamplerState::key);
+    // `files` are the files it was read from, so a changed file drops exactly its textures.
+    struct Cached {
+        std::shared_ptr<const gl::Texture> texture;
+        std::vector<std::filesystem::path> files;
+    };
+    std::map<std::string, Cached> m_textures;
     std::size_t m_uploads = 0;
 };
 

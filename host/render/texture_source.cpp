@@ -8,18 +8,17 @@ std::string SamplerState::key() const {
            std::to_string(lod_bias) + "|" + std::to_string(max_anisotropy());
 }
 
-bool TextureSource::is_cube() const {
-    return !faces.empty() || !cube_file.empty() || !cross.empty() || !equirect.empty() ||
-           (generator == "environment" && layout == "cube");
-}
-
 std::string TextureSource::describe() const {
-    if (!file.empty()) return "'" + file.string() + "'";
-    if (!cross.empty()) return "cross '" + cross.string() + "'";
-    if (!cube_file.empty()) return "cube map '" + cube_file.string() + "'";
-    if (!equirect.empty()) return "equirectangular '" + equirect.string() + "'";
-    if (!faces.empty()) return "cube faces '" + faces[0].string() + "' …";
-    return "generated " + generator + (layout.empty() ? "" : " (" + layout + ")");
+    using namespace texture_origin;
+    if (const auto* o = std::get_if<File>(&origin)) return "'" + o->file.string() + "'";
+    if (const auto* o = std::get_if<Cross>(&origin)) return "cross '" + o->file.string() + "'";
+    if (const auto* o = std::get_if<CubeFile>(&origin)) return "cube map '" + o->file.string() + "'";
+    if (const auto* o = std::get_if<Equirect>(&origin)) return "equirectangular '" + o->file.string() + "'";
+    if (const auto* o = std::get_if<Faces>(&origin); o && !o->faces.empty()) return "cube faces '" + o->faces[0].string() + "' …";
+    const Generated* g = generated(origin);
+    if (!g) return "generated";
+    const std::string layout = layout_name(g->layout);
+    return std::string("generated ") + generator_name(g->generator) + (layout.empty() ? "" : " (" + layout + ")");
 }
 
 std::string TextureSource::key() const {
@@ -32,18 +31,22 @@ std::string TextureSource::key() const {
 }
 
 std::string TextureSource::pixels_key() const {
-    if (!file.empty()) return "file:" + file.string();
-    if (!cross.empty()) return "cross:" + cross.string();
-    if (!cube_file.empty()) return "cube:" + cube_file.string();
-    if (!equirect.empty()) return "equirect:" + equirect.string() + ":" + std::to_string(face_size);
-    if (!faces.empty()) {
+    using namespace texture_origin;
+    if (const auto* o = std::get_if<File>(&origin)) return "file:" + o->file.string();
+    if (const auto* o = std::get_if<Cross>(&origin)) return "cross:" + o->file.string();
+    if (const auto* o = std::get_if<CubeFile>(&origin)) return "cube:" + o->file.string();
+    if (const auto* o = std::get_if<Equirect>(&origin)) return "equirect:" + o->file.string() + ":" + std::to_string(face_size);
+    if (const auto* o = std::get_if<Faces>(&origin)) {
         std::string k = "faces";
-        for (const auto& f : faces) k += ":" + f.string();
+        for (const auto& f : o->faces) k += ":" + f.string();
         return k;
     }
-    std::string k = "generate:" + generator + ":" + layout + ":" + std::to_string(size) + ":" +
-                    std::to_string(cells) + ":" + std::to_string(face_size);
-    if (layout == "sphere")  // the sphere map depends on the camera's orientation
+    const Generated none{};
+    const Generated& g = generated(origin) ? *generated(origin) : none;
+    const std::string layout = layout_name(g.layout);
+    std::string k = std::string("generate:") + (generated(origin) ? generator_name(g.generator) : "") + ":" + layout +
+                    ":" + std::to_string(g.size) + ":" + std::to_string(g.cells) + ":" + std::to_string(face_size);
+    if (g.layout == EnvironmentLayout::sphere)  // the sphere map depends on the camera's orientation
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) k += ":" + std::to_string(eye_to_world[c][r]);
     return k;

@@ -11,22 +11,16 @@
 #include <glm/glm.hpp>
 
 #include "image/image.h"
+#include "workspace/texture_origin.h"
 #include "tamarin/plugin.h"
 
 namespace tamarin {
 
-// Where a texture's pixels come from: one of a file, six face files, a cross, an
-// equirectangular image (resampled to cube faces), or a generator.
+// Where a texture's pixels come from (workspace/texture_origin.h: a file, six face files, a
+// DDS cube map, a cross, an equirectangular image resampled to cube faces, or a generator) and
+// how they are decoded. A generated environment's layout is decided here (never by_slot).
 struct TextureSource {
-    std::filesystem::path file;                // a 2D image
-    std::vector<std::filesystem::path> faces;  // +X −X +Y −Y +Z −Z
-    std::filesystem::path cube_file;           // six faces in one file (a DDS cube map)
-    std::filesystem::path cross;
-    std::filesystem::path equirect;
-    std::string generator;       // "checker" | "gradient" | "environment"
-    std::string layout;          // environment: "cube" | "sphere" | "equirect"
-    int size = 256;
-    int cells = 8;
+    TextureOrigin origin;
     int face_size = 256;
     glm::dmat3 eye_to_world{1.0};  // sphere maps are made for one camera orientation
     // Decoding of integer texels: unset = what the file says (PNG gAMA/sRGB chunks through
@@ -42,7 +36,7 @@ struct TextureSource {
     // each file is opened; empty = anywhere (tests, generated images). Not part of the key.
     std::vector<std::filesystem::path> roots;
 
-    bool is_cube() const;
+    bool is_cube() const { return tamarin::is_cube(origin); }
     std::string describe() const;  // for messages: the file(s) or the generator
     std::string key() const;         // pixels_key() and how they are decoded
     std::string pixels_key() const;  // the pixels alone

@@ -17,6 +17,19 @@ namespace tamarin {
 
 namespace {
 
+// What a bound texture reads, for the panel: its file, or the generator.
+std::string texture_origin_text(const TextureOrigin& origin) {
+    using namespace texture_origin;
+    if (const auto* o = std::get_if<File>(&origin)) return o->file.filename().string();
+    if (const auto* o = std::get_if<Cross>(&origin)) return o->file.filename().string() + " (cross)";
+    if (const auto* o = std::get_if<Equirect>(&origin)) return o->file.filename().string() + " (equirect)";
+    if (const auto* o = std::get_if<CubeFile>(&origin)) return o->file.filename().string() + " (cube map)";
+    if (const auto* o = std::get_if<Faces>(&origin); o && !o->faces.empty())
+        return o->faces.front().filename().string() + " ... (6 faces)";
+    const auto* g = generated(origin);
+    return std::string("generated: ") + (g ? generator_name(g->generator) : "");
+}
+
 constexpr float k_label_width = 130.0f;  // screen units left of a uniform's widget
 
 // [SECTION] helpers
@@ -270,12 +283,7 @@ void ArtistPanel::draw_textures(const PanelInput& input) {
         std::string source = view.render_target ? "render target" : "plugin default";
         for (const auto& binding : entry.textures)
             if (binding.sampler == view.name)
-                source = binding.file ? binding.file->filename().string()
-                         : binding.cross ? binding.cross->filename().string() + " (cross)"
-                         : binding.equirect ? binding.equirect->filename().string() + " (equirect)"
-                         : binding.cube_file ? binding.cube_file->filename().string() + " (cube map)"
-                         : !binding.cube_faces.empty() ? binding.cube_faces.front().filename().string() + " ... (6 faces)"
-                         : "generated: " + binding.generator;
+                source = texture_origin_text(binding.origin);
         const bool cube = view.cube;
         if (!cube) {
             ImGui::Image(texture_id(view.texture), ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));

@@ -24,6 +24,31 @@ std::vector<fs::path> Workspace::read_roots() const {
     return roots;
 }
 
+const char* generator_name(TextureGenerator generator) {
+    switch (generator) {
+        case TextureGenerator::checker: return "checker";
+        case TextureGenerator::gradient: return "gradient";
+        case TextureGenerator::environment: return "environment";
+    }
+    return "checker";
+}
+
+const char* layout_name(EnvironmentLayout layout) {
+    switch (layout) {
+        case EnvironmentLayout::cube: return "cube";
+        case EnvironmentLayout::sphere: return "sphere";
+        case EnvironmentLayout::equirect: return "equirect";
+        case EnvironmentLayout::by_slot: break;
+    }
+    return "";
+}
+
+std::optional<TextureGenerator> generator_named(std::string_view name) {
+    for (const auto g : {TextureGenerator::checker, TextureGenerator::gradient, TextureGenerator::environment})
+        if (name == generator_name(g)) return g;
+    return std::nullopt;
+}
+
 namespace {
 
 template <class E, std::size_t N>

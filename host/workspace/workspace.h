@@ -14,13 +14,10 @@
 
 #include "core/expected.h"
 #include "workspace/pass_table.h"
+#include "workspace/texture_origin.h"
 
 namespace tamarin {
 
-
-// fullscreen: one triangle covering clip space (a pass's geometry = "fullscreen");
-// fullscreen_quad: two triangles from (−1, −1) to (1, 1). Both have clip-space positions at z = 0.
-enum class MeshKind { plane, cube, uv_sphere, torus, fullscreen, fullscreen_quad };
 
 // What the vertices of a mesh given in the workspace make (GL's primitive modes).
 enum class Primitive { points, lines, line_strip, line_loop, triangles, triangle_strip, triangle_fan };
@@ -149,17 +146,10 @@ enum class TextureWrap { repeat, clamp, mirror };
 // image resampled to faces), or a generated image.
 struct TextureBinding {
     std::string sampler;                 // GLSL sampler name
-    std::optional<std::filesystem::path> file;  // resolved, inside the workspace
-    std::vector<std::filesystem::path> cube_faces;  // +X −X +Y −Y +Z −Z, or empty
-    // `cube = "sky.dds"`: one file holding all six faces (a DDS cube map).
-    std::optional<std::filesystem::path> cube_file;
-    std::optional<std::filesystem::path> cross;     // a horizontal (4:3) or vertical (3:4) cross
-    std::optional<std::filesystem::path> equirect;  // 2:1, resampled to cube faces on load
+    // file, cube (six files, a DDS file), cross, equirect or generate: files resolved inside the
+    // workspace or its asset folders.
+    TextureOrigin origin;
     int face_size = 0;                   // equirect and generated cube faces; 0 = 256
-    std::string generator;               // "checker" | "gradient" | "environment"
-    std::string layout;                  // environment: "cube" | "sphere" | "equirect"; "" = by slot
-    int generator_size = 256;            // generated image is size × size
-    int generator_cells = 8;             // checker squares per side
     std::optional<TextureFilter> filter; // unset = the plugin's default
     // `wrap = "clamp"` sets every axis; `wrap = ["clamp", "repeat"]` s then t (a third: r).
     std::optional<TextureWrap> wrap;     // s, and t and r where they are unset
@@ -173,9 +163,7 @@ struct TextureBinding {
     std::optional<TextureColor> color;   // unset: what the file says, else by `data`, else sRGB
     TextureData data = TextureData::color;
     SourceLocation where;
-    bool is_cube() const {
-        return !cube_faces.empty() || cube_file || cross || equirect || (generator == "environment" && layout == "cube");
-    }
+    bool is_cube() const { return tamarin::is_cube(origin); }
 };
 
 struct UniformSetting {

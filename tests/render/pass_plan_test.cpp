@@ -124,9 +124,10 @@ TEST_F(PassPlanTest, ImageSourcesAreResolvedInThePlan) {
     ASSERT_NE(tex, nullptr);
     EXPECT_EQ(tex->kind, SamplerSource::Kind::image);
     EXPECT_EQ(tex->where.line, 3);  // the [[technique]] line's textures entry
-    EXPECT_EQ(tex->image.generator, "checker");
-    EXPECT_EQ(tex->image.size, 64);
-    EXPECT_EQ(tex->image.cells, 4);
+    ASSERT_NE(generated(tex->image.origin), nullptr);
+    EXPECT_EQ(generated(tex->image.origin)->generator, TextureGenerator::checker);
+    EXPECT_EQ(generated(tex->image.origin)->size, 64);
+    EXPECT_EQ(generated(tex->image.origin)->cells, 4);
     EXPECT_FALSE(tex->image.encoding.has_value());  // colour: what the image says, else sRGB
     EXPECT_FALSE(tex->image.display_referred);
     EXPECT_EQ(tex->state.filter, TAM_FILTER_NEAREST);

@@ -167,8 +167,7 @@ TEST_F(RenderGl, CubeSamplerGivenA2DImageIsAnError) {
 TEST(RenderTextureSource, GeneratedCubeMapsOfDifferentFaceSizesAreDifferentTextures) {
     // The cache key must spell out everything that changes the pixels.
     TextureSource a, b;
-    a.generator = b.generator = "environment";
-    a.layout = b.layout = "cube";
+    a.origin = b.origin = texture_origin::Generated{TextureGenerator::environment, EnvironmentLayout::cube};
     a.face_size = 64;
     b.face_size = 256;
     EXPECT_NE(a.key(), b.key());

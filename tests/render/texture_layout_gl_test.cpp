@@ -112,12 +112,14 @@ TEST_F(TextureLayout, ADdsCubeMapHoldsTheSameTexelsAsItsSixFaceFiles) {
     write_dds_cube(m_folder.path() / "env.dds");
     static const char* names[6] = {"posx", "negx", "posy", "negy", "posz", "negz"};
     TextureSource faces, dds;
+    texture_origin::Faces six;
     for (int f = 0; f < 6; ++f) {
         const fs::path file = m_folder.path() / "faces" / (std::string(names[f]) + ".png");
         ASSERT_TRUE(save_image(face_image(f), file).ok());
-        faces.faces.push_back(file);
+        six.faces.push_back(file);
     }
-    dds.cube_file = m_folder.path() / "env.dds";
+    faces.origin = six;
+    dds.origin = texture_origin::CubeFile{m_folder.path() / "env.dds"};
     auto from_faces = load_cube_source(faces);
     auto from_dds = load_cube_source(dds);
     ASSERT_TRUE(from_faces.ok()) << format_diagnostic(from_faces.error());
@@ -167,15 +169,15 @@ void main() {
 TEST_F(TextureLayout, ADdsCubeMapWithoutAFaceNamesTheFace) {
     write_dds_cube(m_folder.path() / "five.dds", 0xfc00 & ~0x8000u);  // no -Z
     TextureSource dds;
-    dds.cube_file = m_folder.path() / "five.dds";
+    dds.origin = texture_origin::CubeFile{m_folder.path() / "five.dds"};
     auto cube = load_cube_source(dds);
     ASSERT_FALSE(cube.ok());
     EXPECT_NE(cube.error().message.find("no -z"), std::string::npos) << format_diagnostic(cube.error());
-    EXPECT_EQ(cube.error().file, dds.cube_file.string());
+    EXPECT_EQ(cube.error().file, (m_folder.path() / "five.dds").string());
     // Bound to a 2D slot, a cube map says how to bind it.
     write_dds_cube(m_folder.path() / "env.dds");
     TextureSource flat;
-    flat.file = m_folder.path() / "env.dds";
+    flat.origin = texture_origin::File{m_folder.path() / "env.dds"};
     auto image = load_image_source(flat);
     ASSERT_FALSE(image.ok());
     EXPECT_NE(image.error().message.find("is a cube map; bind it as { cube = \"env.dds\" }"), std::string::npos)
@@ -260,7 +262,7 @@ TEST_F(TextureLayout, TheAnisotropyDegreeIsTheEntrys) {
     // What the picture cannot show on llvmpipe, the texture holds: the degree asked for.
     TextureLibrary library;
     TextureSource checker;
-    checker.generator = "checker";
+    checker.origin = texture_origin::Generated{TextureGenerator::checker};
     SamplerState four;
     four.filter = TAM_FILTER_ANISOTROPIC;
     four.anisotropy = 4;
@@ -269,6 +271,25 @@ TEST_F(TextureLayout, TheAnisotropyDegreeIsTheEntrys) {
     GLfloat degree = 0.0f;
     glGetTextureParameterfv(texture->name(), GL_TEXTURE_MAX_ANISOTROPY, &degree);
     EXPECT_EQ(degree, 4.0f);
+}
+
+// A saved file drops the textures read from it, and only those: not a texture whose file's
+// path merely contains it (the cache once matched keys by substring), nor a generated one.
+TEST_F(TextureLayout, AChangedFileDropsExactlyTheTexturesReadFromIt) {
+    const fs::path wood = m_folder.path() / "wood.png";
+    const fs::path wood_old = m_folder.path() / "wood.png.old.png";
+    ASSERT_TRUE(save_image(face_image(0), wood).ok());
+    ASSERT_TRUE(save_image(face_image(1), wood_old).ok());
+    TextureSource a, b, checker;
+    a.origin = texture_origin::File{wood};
+    b.origin = texture_origin::File{wood_old};
+    checker.origin = texture_origin::Generated{TextureGenerator::checker};
+    TextureLibrary library;
+    for (const TextureSource* source : {&a, &b, &checker}) ASSERT_TRUE(library.get(*source, SamplerState{}).ok());
+    EXPECT_EQ(library.uploads(), 3u);
+    library.invalidate_file(wood);
+    for (const TextureSource* source : {&a, &b, &checker}) ASSERT_TRUE(library.get(*source, SamplerState{}).ok());
+    EXPECT_EQ(library.uploads(), 4u);  // wood.png again; wood.png.old.png and the checker kept
 }
 
 // ---- The frame's alpha ----

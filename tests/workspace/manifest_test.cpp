@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "temp_folder.h"
+#include "texture_origin_access.h"
 #include "workspace/workspace.h"
 #include "manifest/load_workspace.h"
 
@@ -11,6 +12,8 @@ namespace tamarin {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::faces_of;
+using testing::file_of;
 
 Expected<Workspace> load(const testing::TempFolder& folder, std::string_view manifest) {
     folder.write("workspace.toml", manifest);
@@ -127,20 +130,21 @@ format = "exr"
     // Bindings keep the manifest's order, not the alphabetical order of TOML tables.
     ASSERT_EQ(t.textures.size(), 3u);
     EXPECT_EQ(t.textures[0].sampler, "tex");
-    EXPECT_EQ(t.textures[0].file, folder.path() / "textures" / "wood.png");
+    EXPECT_EQ(file_of(t.textures[0]), folder.path() / "textures" / "wood.png");
     EXPECT_FALSE(t.textures[0].filter.has_value());
     EXPECT_FALSE(t.textures[0].wrap.has_value());
     EXPECT_EQ(t.textures[0].where.line, 32);
     EXPECT_EQ(t.textures[0].where.column, 1);
     EXPECT_EQ(t.textures[1].sampler, "env");
-    EXPECT_EQ(t.textures[1].file, folder.path() / "env.hdr");
+    EXPECT_EQ(file_of(t.textures[1]), folder.path() / "env.hdr");
     EXPECT_EQ(t.textures[1].filter, TextureFilter::bilinear);
     EXPECT_EQ(t.textures[1].wrap, TextureWrap::clamp);
     EXPECT_EQ(t.textures[2].sampler, "chk");
-    EXPECT_FALSE(t.textures[2].file.has_value());
-    EXPECT_EQ(t.textures[2].generator, "checker");
-    EXPECT_EQ(t.textures[2].generator_size, 128);
-    EXPECT_EQ(t.textures[2].generator_cells, 4);
+    EXPECT_FALSE(file_of(t.textures[2]).has_value());
+    ASSERT_NE(generated(t.textures[2].origin), nullptr);
+    EXPECT_EQ(generated(t.textures[2].origin)->generator, TextureGenerator::checker);
+    EXPECT_EQ(generated(t.textures[2].origin)->size, 128);
+    EXPECT_EQ(generated(t.textures[2].origin)->cells, 4);
     EXPECT_EQ(t.textures[2].filter, TextureFilter::nearest);
     EXPECT_EQ(t.textures[2].wrap, TextureWrap::mirror);
 
@@ -586,14 +590,16 @@ TEST(WorkspaceManifest, TextureTableForms) {
     // A small generated image shrinks the default cell count to fit.
     const auto tiny = texture("t = { generate = \"gradient\", size = 4 }");
     ASSERT_TRUE(tiny.ok()) << format_diagnostic(tiny.error());
-    EXPECT_EQ(tiny->techniques[0].textures[0].generator, "gradient");
-    EXPECT_EQ(tiny->techniques[0].textures[0].generator_size, 4);
-    EXPECT_EQ(tiny->techniques[0].textures[0].generator_cells, 4);
+    const auto* tiny_image = generated(tiny->techniques[0].textures[0].origin);
+    ASSERT_NE(tiny_image, nullptr);
+    EXPECT_EQ(tiny_image->generator, TextureGenerator::gradient);
+    EXPECT_EQ(tiny_image->size, 4);
+    EXPECT_EQ(tiny_image->cells, 4);
 
     // The sub-table form works like the inline one.
     const auto sub_table = load(folder, std::string(one_technique) + "[technique.textures.t]\nfile = \"a.png\"\nwrap = \"repeat\"\n");
     ASSERT_TRUE(sub_table.ok()) << format_diagnostic(sub_table.error());
-    EXPECT_EQ(sub_table->techniques[0].textures[0].file, folder.path() / "a.png");
+    EXPECT_EQ(file_of(sub_table->techniques[0].textures[0]), folder.path() / "a.png");
     EXPECT_EQ(sub_table->techniques[0].textures[0].wrap, TextureWrap::repeat);
 }
 
@@ -706,14 +712,15 @@ TEST(WorkspaceManifest, CubeMapBindings) {
     ASSERT_TRUE(result.ok()) << format_diagnostic(result.error());
     const auto& t = result->techniques[0].textures;
     ASSERT_EQ(t.size(), 4u);
-    ASSERT_EQ(t[0].cube_faces.size(), 6u);
-    EXPECT_EQ(t[0].cube_faces[4].filename(), "pz.png");
+    ASSERT_EQ(faces_of(t[0]).size(), 6u);
+    EXPECT_EQ(faces_of(t[0])[4].filename(), "pz.png");
     EXPECT_TRUE(t[0].is_cube());
-    EXPECT_TRUE(t[1].cross.has_value());
+    EXPECT_TRUE(std::holds_alternative<texture_origin::Cross>(t[1].origin));
     EXPECT_EQ(t[2].face_size, 128);
     EXPECT_TRUE(t[2].is_cube());
-    EXPECT_EQ(t[3].generator, "environment");
-    EXPECT_EQ(t[3].layout, "sphere");
+    ASSERT_NE(generated(t[3].origin), nullptr);
+    EXPECT_EQ(generated(t[3].origin)->generator, TextureGenerator::environment);
+    EXPECT_EQ(generated(t[3].origin)->layout, EnvironmentLayout::sphere);
     EXPECT_FALSE(t[3].is_cube());
 }
 

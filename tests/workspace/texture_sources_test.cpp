@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "temp_folder.h"
+#include "texture_origin_access.h"
 #include "manifest/cube_face_names.h"
 #include "workspace/workspace.h"
 #include "manifest/load_workspace.h"
@@ -18,6 +19,8 @@ namespace tamarin {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::faces_of;
+using testing::file_of;
 
 Expected<Workspace> load(const testing::TempFolder& folder, std::string_view manifest) {
     folder.write("workspace.toml", manifest);
@@ -93,13 +96,13 @@ TEST(TextureSources, ACubeFolderOrPatternGivesTheSixFacesInGlOrder) {
     for (const char* face : {"posx", "negx", "posy", "negy", "posz", "negz"}) folder.write(std::string("alt/") + face + ".jpg", "jpg");
     auto by_folder = load(folder, "[[technique]]\nplugin = \"cube_map\"\n[technique.textures]\nenv = { cube = \"sky/\" }\n");
     ASSERT_TRUE(by_folder.ok()) << message_of(by_folder);
-    ASSERT_EQ(texture(*by_folder).cube_faces.size(), 6u);
-    EXPECT_EQ(texture(*by_folder).cube_faces[0], folder.path() / "sky/env_px.png");
-    EXPECT_EQ(texture(*by_folder).cube_faces[5], folder.path() / "sky/env_nz.png");
+    ASSERT_EQ(faces_of(texture(*by_folder)).size(), 6u);
+    EXPECT_EQ(faces_of(texture(*by_folder))[0], folder.path() / "sky/env_px.png");
+    EXPECT_EQ(faces_of(texture(*by_folder))[5], folder.path() / "sky/env_nz.png");
     EXPECT_TRUE(texture(*by_folder).is_cube());
     auto by_pattern = load(folder, "[[technique]]\nplugin = \"cube_map\"\n[technique.textures]\nenv = { cube = \"alt/*.jpg\" }\n");
     ASSERT_TRUE(by_pattern.ok()) << message_of(by_pattern);
-    EXPECT_EQ(texture(*by_pattern).cube_faces[3], folder.path() / "alt/negy.jpg");
+    EXPECT_EQ(faces_of(texture(*by_pattern))[3], folder.path() / "alt/negy.jpg");
 }
 
 TEST(TextureSources, AFolderWithoutAFaceIsAnErrorAtTheCubeKey) {
@@ -118,8 +121,9 @@ TEST(TextureSources, OneFileIsASingleFileCubeMap) {
     auto result = load(folder, "[[technique]]\nplugin = \"cube_map\"\n[technique.textures]\n"
                                "env = { cube = \"textures/uffiziCubeMap.dds\" }\n");
     ASSERT_TRUE(result.ok()) << message_of(result);
-    ASSERT_TRUE(texture(*result).cube_file.has_value());
-    EXPECT_EQ(*texture(*result).cube_file, folder.path() / "textures/uffiziCubeMap.dds");
+    const auto* dds = std::get_if<texture_origin::CubeFile>(&texture(*result).origin);
+    ASSERT_NE(dds, nullptr);
+    EXPECT_EQ(dds->file, folder.path() / "textures/uffiziCubeMap.dds");
     EXPECT_TRUE(texture(*result).is_cube());
 }
 
@@ -195,9 +199,9 @@ TEST(TextureSources, AssetFoldersOutsideTheWorkspaceAreReadRoots) {
     ASSERT_EQ(result->asset_roots.size(), 1u);
     EXPECT_EQ(result->asset_roots[0], p.path() / "shared-media");
     const auto& textures = result->techniques[0].textures;
-    EXPECT_EQ(*textures[0].file, p.path() / "shared-media/wood.png");  // found in the asset folder
-    EXPECT_EQ(*textures[1].file, p.path() / "shared-media/wood.png");  // written as the way there
-    EXPECT_EQ(*textures[2].file, ws / "local.png");                    // the workspace first
+    EXPECT_EQ(*file_of(textures[0]), p.path() / "shared-media/wood.png");  // found in the asset folder
+    EXPECT_EQ(*file_of(textures[1]), p.path() / "shared-media/wood.png");  // written as the way there
+    EXPECT_EQ(*file_of(textures[2]), ws / "local.png");                    // the workspace first
     EXPECT_EQ(*result->scene.mesh.file, p.path() / "shared-media/models/teapot.obj");
     EXPECT_EQ(result->scene.mesh.read_roots, (std::vector<fs::path>{ws, p.path() / "shared-media"}));
 }
@@ -246,7 +250,7 @@ TEST(TextureSources, AnAssetFolderFromHome) {
     if (saved) setenv("HOME", saved_home.c_str(), 1);
     else unsetenv("HOME");
     ASSERT_TRUE(result.ok()) << message_of(result);
-    EXPECT_EQ(*texture(*result).file, home.path() / "RenderMonkey/Examples/Media/Textures/Fieldstone.tga");
+    EXPECT_EQ(*file_of(texture(*result)), home.path() / "RenderMonkey/Examples/Media/Textures/Fieldstone.tga");
 }
 
 }  // namespace
