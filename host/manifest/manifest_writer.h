@@ -11,6 +11,7 @@ namespace tamarin {
 
 // A TOML basic string, quoted: `"`, `\` and every control character TOML forbids raw
 // (U+0000..U+001F, U+007F) are escaped; any other byte, UTF-8 included, is kept as it is.
+// It is core/quoted_string.h's (JSON's basic strings escape the same way).
 std::string toml_string(std::string_view text);
 
 // A key: bare when TOML allows it bare ([A-Za-z0-9_-]+), else a quoted string.

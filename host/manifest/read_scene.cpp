@@ -170,7 +170,7 @@ void ManifestReader::read_material(const toml::table& table, MaterialDesc& mater
         if (const auto v = number_value(*node, "shininess")) {
             // GL's fixed-function limit; larger exponents belong to the hard cases, not manifests.
             if (*v < 0.0 || *v > 128.0)
-                error(*node, "'shininess' must be in [0, 128], got " + format_number(*v));
+                error(*node, "'shininess' must be in [0, 128], got " + number_text(*v));
             else material.shininess = *v;
         }
     }
@@ -537,8 +537,8 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
             const glm::dvec4 b((*box)[0], (*box)[1], (*box)[2], (*box)[3]);
             if (b[0] == b[1] || b[2] == b[3])
                 error(*node, "'ortho' = [left, right, bottom, top] needs left != right and bottom != top, got [" +
-                                 format_number(b[0]) + ", " + format_number(b[1]) + ", " + format_number(b[2]) + ", " +
-                                 format_number(b[3]) + "]");
+                                 number_text(b[0]) + ", " + number_text(b[1]) + ", " + number_text(b[2]) + ", " +
+                                 number_text(b[3]) + "]");
             else camera.ortho = b;
         }
         if (camera.frame && (camera.ortho || camera.ortho_pixels))
@@ -587,10 +587,10 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
 
     if (camera.far_plane <= camera.near_plane) {
         if (far_node)
-            error(*far_node, "'far' must be greater than 'near' (" + format_number(camera.near_plane) +
+            error(*far_node, "'far' must be greater than 'near' (" + number_text(camera.near_plane) +
                                  "), got " + number_text(*far_node));
         else
-            error(*near_node, "'near' must be less than 'far' (" + format_number(camera.far_plane) +
+            error(*near_node, "'near' must be less than 'far' (" + number_text(camera.far_plane) +
                                   "), got " + number_text(*near_node));
     }
     // Perspective standard depth is 1 − 2·near/d in float at distance d, so beyond about
@@ -600,9 +600,9 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
     if (camera.projection == Projection::perspective && !camera.reversed_depth && near_node &&
         distance > camera.near_plane * 16777216.0)
         error(*near_node, "'near' = " + number_text(*near_node) + " is too small for standard depth at the target's distance (" +
-                              format_number(distance) + "): every depth there rounds to the far plane and the frame "
+                              number_text(distance) + "): every depth there rounds to the far plane and the frame "
                               "would be blank; raise 'near' to " +
-                              format_number(std::pow(10.0, std::ceil(std::log10(distance / 16777216.0)))) +
+                              number_text(std::pow(10.0, std::ceil(std::log10(distance / 16777216.0)))) +
                               " or more, or set depth = \"reversed\"");
     // A degenerate view would give the renderer a NaN view matrix and a black frame.
     const glm::dvec3 forward = camera.target - camera.eye;

@@ -44,18 +44,11 @@ const char* type_with_article(const toml::node& node) {
     }
 }
 
-// Shortest text that reads back as the same double: "0.1", not "0.100000".
-std::string format_number(double value) {
-    char buffer[64];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-    if (ec != std::errc{}) return std::to_string(value);
-    return std::string(buffer, end);
-}
 
 // A number node as the user wrote it, for "got …" in messages.
 std::string number_text(const toml::node& node) {
     if (const auto* i = node.as_integer()) return std::to_string(i->get());
-    if (const auto* f = node.as_floating_point()) return format_number(f->get());
+    if (const auto* f = node.as_floating_point()) return number_text(f->get());
     return type_name(node);
 }
 

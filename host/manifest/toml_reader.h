@@ -34,7 +34,6 @@ Pos pos_of(const toml::source_region& region);
 
 const char* type_name(const toml::node& node);          // "string", "table" …
 const char* type_with_article(const toml::node& node);  // "a string", "a table" …
-std::string format_number(double value);                 // the shortest text that reads back the same
 std::string number_text(const toml::node& node);         // a number node as the user wrote it
 std::string join(const std::vector<std::string>& words);
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates);  // "; did you mean 'x'?"
