@@ -3,12 +3,14 @@
 // what is the program's rather than a command's: --verbose, help, version, the watchdog around
 // the commands that compile and draw, and the last line of defence against an escaped exception.
 #include <cstdio>
+#include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "app/command_line_hints.h"
 #include "app/commands.h"
 #include "core/watchdog.h"
+#include "manifest/manifest_fields.h"
 #include "tamarin/plugin.h"
 
 namespace {
@@ -87,6 +89,10 @@ int main(int argc, char** argv) {
 namespace {
 
 int print_help(CLI::App& app, const std::string& topic_name) {
+    if (topic_name == "manifest") {  // not a command: workspace.toml's keys, from the reader's rows
+        tamarin::print_manifest_schema(std::cout);
+        return tamarin::k_exit_ok;
+    }
     CLI::App* topic = topic_name.empty() ? &app : nullptr;
     if (!topic) {
         try {
@@ -113,9 +119,9 @@ int tamarin_main(int argc, char** argv) {
     app.set_version_flag("--version", version);
     bool verbose = false;
     app.add_flag("--verbose,-v", verbose, "Also print notes");
-    CLI::App* help_cmd = app.add_subcommand("help", "Show this help, or a command's: tamarin help replay");
+    CLI::App* help_cmd = app.add_subcommand("help", "Show this help, or a command's: tamarin help replay; tamarin help manifest lists workspace.toml's keys");
     std::string help_topic;
-    help_cmd->add_option("command", help_topic, "Command to explain");
+    help_cmd->add_option("command", help_topic, "Command to explain, or manifest");
     CLI::App* version_cmd = app.add_subcommand("version", "Print the version");
 
     WatchdogFlags watchdog;

@@ -18,6 +18,7 @@
 #include "render/texture_library.h"
 #include "live/session.h"
 #include "render/workspace_renderer.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 namespace {
@@ -33,7 +34,7 @@ struct Config {
     std::optional<CameraDesc> render_camera;  // set after creation: maps made for another view
 };
 
-bool generates_environment(const TextureBinding& b) { return b.generator == "environment"; }
+bool generates_environment(const TextureBinding& b) { return is_generated(b.origin, TextureGenerator::environment); }
 
 bool has_environment(const TechniqueDesc& t) {
     return std::any_of(t.textures.begin(), t.textures.end(), generates_environment);
@@ -64,7 +65,7 @@ void environment_only(Workspace& w, TechniqueDesc& t, const TechniqueDescription
         if (generates_environment(b) || b.is_cube()) continue;
         TextureBinding solid;
         solid.sampler = b.sampler;
-        solid.file = black;
+        solid.origin = texture_origin::File{black};
         solid.filter = b.filter;
         solid.wrap = b.wrap;
         solid.where = b.where;
@@ -94,8 +95,9 @@ std::vector<Config> configurations(const Workspace& base, const TechniqueDesc& t
         for (int size : quick ? std::vector{64, 256} : std::vector{32, 128, 512, 2048})
             add("env_resolution", std::to_string(size), [size](Workspace&, TechniqueDesc& t) {
                 for (auto& b : t.textures)
-                    if (generates_environment(b)) {
-                        b.generator_size = size;
+                    if (auto* g = std::get_if<texture_origin::Generated>(&b.origin);
+                        g && g->generator == TextureGenerator::environment) {
+                        g->size = size;
                         b.face_size = size;
                     }
             });

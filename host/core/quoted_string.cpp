@@ -14,7 +14,7 @@ std::string quoted_string(std::string_view text) {
         case '\t': out += "\\t"; break;
         case '\r': out += "\\r"; break;
         default:
-            if (c < 0x20) {
+            if (c < 0x20 || c == 0x7f) {  // TOML forbids a raw DEL too; JSON takes it escaped
                 char escaped[8];
                 std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
                 out += escaped;

@@ -1,5 +1,5 @@
 // Text written into a JSON or TOML file as a double-quoted string: the two formats escape a
-// basic string the same way (\" \\ \n \t \r, other control characters as \u00XX).
+// basic string the same way (\" \\ \n \t \r, other control characters and DEL as \u00XX).
 #pragma once
 
 #include <string>

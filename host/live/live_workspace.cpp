@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "core/file_access.h"  // is_within
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 
@@ -37,19 +38,14 @@ std::unique_ptr<LiveWorkspace> LiveWorkspace::open(LiveOptions options) {
 
     // The folder is watched; the manifest is workspace.toml in it, or the .toml file given.
     std::error_code ec;
-    fs::path folder = session.workspace;
-    fs::path manifest_name = "workspace.toml";
-    if (fs::is_regular_file(folder, ec)) {
-        manifest_name = folder.filename();
-        folder = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
-    }
-    live->m_root = fs::canonical(folder, ec);
+    const ManifestLocation location = resolve_manifest(session.workspace);
+    live->m_root = fs::canonical(location.folder, ec);
     if (ec || !fs::is_directory(live->m_root, ec)) {
         print_diagnostic(Diagnostic::error(session.workspace.string(), 0, 0,
                                            "cannot watch the workspace: it is not a folder"));
         return nullptr;
     }
-    live->m_manifest = live->m_root / manifest_name;
+    live->m_manifest = live->m_root / location.manifest.filename();
     live->m_library = live->m_options.library ? *live->m_options.library : ShaderLibrary::default_library();
 
     LiveWorkspace* self = live.get();

@@ -3,6 +3,7 @@
 #include "core/data_dirs.h"
 #include "core/paths.h"
 #include "model/model_import.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 
@@ -85,9 +86,7 @@ Expected<std::shared_ptr<const Mesh>> pass_mesh(const PassEntry& e) {
         }
         return std::make_shared<const Mesh>(std::move(model->mesh));
     }
-    const std::string& kind = *g.builtin;
-    desc.kind = kind == "plane" ? MeshKind::plane : kind == "cube" ? MeshKind::cube
-                : kind == "torus" ? MeshKind::torus : MeshKind::uv_sphere;
+    desc.kind = *g.builtin;
     return std::make_shared<const Mesh>(build_mesh(desc));
 }
 

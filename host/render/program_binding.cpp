@@ -9,6 +9,7 @@
 #include "plan/semantic_value.h"
 #include "plugin/uniform_type.h"
 #include "render/uniform_upload.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 

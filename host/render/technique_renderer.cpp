@@ -21,6 +21,7 @@
 #include "plan/semantic_value.h"
 #include "render/uniform_upload.h"
 #include "scene/frame_matrices.h"
+#include "manifest/nearest_word.h"
 
 namespace tamarin {
 

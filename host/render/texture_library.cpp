@@ -157,17 +157,16 @@ gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampl
 }
 
 void TextureLibrary::invalidate_file(const std::filesystem::path& file) {
-    const std::string name = file.string();
     for (auto it = m_textures.begin(); it != m_textures.end();) {
-        // Keys spell every source path out ("file:/a.png|…", "faces:/px.png:/nx.png…").
-        if (it->first.find(name) != std::string::npos) it = m_textures.erase(it);
+        const auto& files = it->second.files;
+        if (std::find(files.begin(), files.end(), file) != files.end()) it = m_textures.erase(it);
         else ++it;
     }
 }
 
 Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const SamplerState& sampler) {
     const std::string key = source.key() + "|" + sampler.key();
-    if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second};
+    if (auto it = m_textures.find(key); it != m_textures.end()) return BoundTexture{it->second.texture};
     gl::Texture texture;
     // Float texels as the sRGB values an 8-bit file of them would store (legacy colour).
     const auto to_display = [](Image& image) {
@@ -199,9 +198,10 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
                                      "with color = \"linear\" or unset)");
         texture = upload_texture_2d(*image, sampler, source.normal_map, source.flip_y);
     }
-    auto [it, inserted] = m_textures.emplace(key, std::make_shared<const gl::Texture>(std::move(texture)));
+    auto [it, inserted] =
+        m_textures.emplace(key, Cached{std::make_shared<const gl::Texture>(std::move(texture)), files_of(source.origin)});
     ++m_uploads;
-    return BoundTexture{it->second};
+    return BoundTexture{it->second.texture};
 }
 
 }  // namespace tamarin
