@@ -39,6 +39,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(assimp 5 REQUIRED)
 find_package(pugixml 1.13 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # Warnings are set per target, never globally, so consumers of our headers are unaffected.
 function(tamarin_set_warnings target)

@@ -14,6 +14,8 @@
 #   window         libimgui-dev (Dear ImGui 1.86 and the sources of its GLFW and OpenGL 3
 #                  backends, compiled by host/window/: the artist's panel of `tamarin run`)
 #   importers      libpugixml-dev (RenderMonkey .rfx and Shader Designer .gdp in host/import/)
+#   reports        nlohmann-json3-dev (header only: `report merge` and --shard-timings read the
+#                  JSON reports replay writes)
 #   at run time    libegl-mesa0 (Mesa's EGL, surfaceless platform) libgl1-mesa-dri (llvmpipe)
 #                  fonts-dejavu-core (contact sheet labels) gnuplot-nox (bench.png, pngcairo)
 #   tests          xvfb (test.sh starts one for the window tests)
@@ -22,12 +24,15 @@
 #                  libx11-dev (the window tests read the window's pixels with XGetImage)
 #                  clang-14 libclang-rt-14-dev (label fuzz: libFuzzer and ASan/UBSan need clang;
 #                  clang-14 alone lacks the runtime libraries -fsanitize=fuzzer links)
+#                  slurm-wlm munge (label slurm: the test starts munged, slurmctld and slurmd on
+#                  this machine and runs docs/slurm/replay-array.sbatch as a real job array)
 tamarin_packages=(
   cmake g++ gcc make pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libepoxy-dev libtomlplusplus-dev
   libcli11-dev libpng-dev libjpeg-dev libdeflate-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgtest-dev
-  libassimp-dev libimgui-dev libpugixml-dev
+  libassimp-dev libimgui-dev libpugixml-dev nlohmann-json3-dev
   fonts-dejavu-core gnuplot-nox xvfb xdotool xclip libx11-dev clang-14 libclang-rt-14-dev
+  slurm-wlm munge
 )
 
 tamarin_install_missing() {

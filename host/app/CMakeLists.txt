@@ -4,9 +4,17 @@ tamarin_add_module(live
   SOURCES session.cpp live_workspace.cpp orbit_camera.cpp stop_signal.cpp
   PUBLIC_LIBS tamarin::render tamarin::platform tamarin::reload)
 
-add_executable(tamarin main.cpp command_line_hints.cpp compare_report.cpp replay_command.cpp run_command.cpp
+# Replay at scale without GL: reports (and reading them back), suites, shards, expectations.
+tamarin_add_module(scale
+  SOURCES compare_report.cpp compare_report_read.cpp shard_plan.cpp expectations.cpp
+  PUBLIC_LIBS tamarin::core tamarin::workspace
+  PRIVATE_LIBS nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+
+add_executable(tamarin main.cpp command_line_hints.cpp replay_command.cpp replay_suite.cpp perceptual_compare.cpp
+  report_merge_command.cpp devices_command.cpp scale_options.cpp run_command.cpp
   watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp import_command.cpp)
-target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live tamarin::window tamarin::import CLI11::CLI11 Threads::Threads)
+target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live tamarin::window tamarin::import tamarin::scale
+  CLI11::CLI11 tomlplusplus::tomlplusplus Threads::Threads)
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAMARIN_VERSION="${PROJECT_VERSION}")
 tamarin_set_warnings(tamarin)

@@ -46,6 +46,12 @@ std::optional<std::string> unknown_word_hint(CLI::App& app, int argc, const char
                        "--help)";
             continue;
         }
+        if (command && !word.empty() && word[0] != '-') {
+            // A command of commands (tamarin report merge): its own command's options count.
+            for (CLI::App* nested : subcommands_of(*command))
+                if (nested->get_name() == word) command = nested;
+            continue;
+        }
         if (command || word.empty() || word[0] == '-') continue;  // values and short options: CLI11's
         const auto found = std::find(subcommand_names.begin(), subcommand_names.end(), word);
         if (found == subcommand_names.end()) {

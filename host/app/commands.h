@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/session.h"
+#include "image/flip.h"
 
 namespace tamarin {
 
@@ -19,9 +20,33 @@ struct ReplayOptions {
     double tolerance = 1.5 / 255.0;
     std::vector<std::filesystem::path> reports;           // --report: .json or JUnit .xml
     std::optional<std::filesystem::path> update_goldens;  // write the frames there as goldens
+    // Replay at scale (replay_suite.h). `workspaces` are the positional folders; one alone and
+    // no suite keeps the single-workspace layout (out/<technique>/…, GOLDEN/<technique>/…);
+    // otherwise each workspace has its own folder under --out and the golden folders.
+    std::vector<std::filesystem::path> workspaces;
+    std::optional<std::filesystem::path> suite;          // TOML: workspaces = [...]
+    std::string shard;                                    // "" | "K/N" | "auto"
+    std::optional<std::filesystem::path> shard_timings;  // an earlier run's JSON report
+    std::optional<std::filesystem::path> expectations;   // TOML: expected failures, known flakes
+    bool rerun_failures = true;        // run an unexpected failure once more: flake or failure
+    bool goldens_per_device = false;   // --update-goldens writes under GOLDEN/<device key>/
+    std::string device;                // "" | "N" (an EGL device index) | "auto"
+    bool progress = true;              // done, left, time left on stderr for suites
+    std::optional<FlipThresholds> flip;  // --metric flip
 };
 
+// replay_suite.cpp: every form of `tamarin replay`.
 int replay_command(const ReplayOptions& options);
+
+// tamarin report merge SHARD.json… [--json ALL.json] [--junit ALL.xml]
+struct ReportMergeOptions {
+    std::vector<std::filesystem::path> shards;
+    std::optional<std::filesystem::path> json, junit;
+};
+int report_merge_command(const ReportMergeOptions& options);
+
+// tamarin devices: the EGL devices, with the renderer each one opens.
+int devices_command();
 
 struct ImportOptions {
     std::filesystem::path project;                // .rfx or .gdp

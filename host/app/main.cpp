@@ -9,6 +9,7 @@
 
 #include "app/command_line_hints.h"
 #include "app/commands.h"
+#include "app/scale_options.h"
 #include "core/watchdog.h"
 #include "tamarin/plugin.h"
 
@@ -23,9 +24,10 @@ bool parse_size(const std::string& text, int& width, int& height) {
     return width > 0 && height > 0 && width <= 8192 && height <= 8192;
 }
 
-void add_session_options(CLI::App& command, tamarin::SessionOptions& session, std::string& size) {
-    command.add_option("workspace", session.workspace, "Workspace folder (with workspace.toml)")
-        ->required();
+void add_session_options(CLI::App& command, tamarin::SessionOptions& session, std::string& size,
+                         bool workspace_positional = true) {
+    if (workspace_positional)
+        command.add_option("workspace", session.workspace, "Workspace folder (with workspace.toml)")->required();
     command.add_option("--technique,-t", session.technique, "Only this technique (by name)");
     command.add_option("--size", size, "Output size WxH (overrides [replay] size)");
     command.add_option("--plugin-path", session.plugin_dirs,
@@ -105,7 +107,8 @@ int tamarin_main(int argc, char** argv) {
     tamarin::ReplayOptions replay;
     std::string replay_size;
     CLI::App* replay_cmd = app.add_subcommand("replay", "Render a workspace offscreen to images");
-    add_session_options(*replay_cmd, replay.session, replay_size);
+    replay_cmd->add_option("workspace", replay.workspaces, "Workspace folders (with workspace.toml), or --suite");
+    add_session_options(*replay_cmd, replay.session, replay_size, false);
     add_watchdog_options(*replay_cmd, watchdog);
     replay_cmd->add_option("--out,-o", replay.out, "Output folder (default out/<workspace>)");
     replay_cmd->add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")
@@ -128,6 +131,8 @@ int tamarin_main(int argc, char** argv) {
     auto* update_goldens = replay_cmd->add_option(
         "--update-goldens", replay.update_goldens, "Write the rendered frames into this folder as the goldens");
     update_goldens->excludes(replay_cmd->get_option("--compare"));
+    tamarin::FlipFlags flip_flags;
+    tamarin::add_scale_options(*replay_cmd, replay, flip_flags);
 
     tamarin::RunOptions run;
     std::string run_size;
@@ -192,6 +197,12 @@ int tamarin_main(int argc, char** argv) {
     import_cmd->add_option("--media", import_media, "RenderMonkey's Examples/Media folder, for its models and textures");
     import_cmd->add_flag("--replace", import_options.replace, "Replace the --out folder if it exists");
 
+    CLI::App* report_cmd = app.add_subcommand("report", "Work with replay reports: tamarin report merge SHARD.json…");
+    report_cmd->require_subcommand(1);
+    tamarin::ReportMergeOptions merge;
+    CLI::App* merge_cmd = tamarin::add_report_merge_command(*report_cmd, merge);
+    CLI::App* devices_cmd = app.add_subcommand("devices", "List the EGL devices (GPUs and Mesa's software device) for --device");
+
     if (auto hint = tamarin::unknown_word_hint(app, argc, argv)) {
         std::fprintf(stderr, "tamarin: error: %s\n", hint->c_str());
         return tamarin::k_exit_error;
@@ -242,6 +253,7 @@ int tamarin_main(int argc, char** argv) {
         }
         return tamarin::watchdog::run_supervised(watchdog.budgets(), [&] { return tamarin::bench_command(bench); });
     }
+    if (replay_cmd->parsed() && !tamarin::finish_scale_options(replay, flip_flags)) return tamarin::k_exit_error;
     if (replay_cmd->parsed())
         return tamarin::watchdog::run_supervised(watchdog.budgets(), [&] { return tamarin::replay_command(replay); });
     if (run_cmd->parsed())
@@ -254,6 +266,8 @@ int tamarin_main(int argc, char** argv) {
         return tamarin::import_command(import_options);
     }
     if (describe_cmd->parsed()) return tamarin::plugins_command(describe);
+    if (merge_cmd->parsed()) return tamarin::report_merge_command(merge);
+    if (devices_cmd->parsed()) return tamarin::devices_command();
     if (new_plugin_cmd->parsed()) return tamarin::new_plugin_command(new_plugin);
     return tamarin::plugins_command(plugins);
 }

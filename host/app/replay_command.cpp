@@ -1,6 +1,8 @@
 // tamarin replay: render every frame of every technique offscreen, write the images
 // atomically, and optionally compare them with golden images (reporting as JSON / JUnit XML)
 // or write them as the new goldens. A technique that fails is reported and the others go on.
+// This file replays one workspace (or the part of it a shard selects); replay_suite.cpp runs
+// the suite around it: shards, reruns, expectations, progress and the reports.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -8,9 +10,12 @@
 
 #include "app/commands.h"
 #include "app/compare_report.h"
+#include "app/perceptual_compare.h"
+#include "app/replay_suite.h"
 #include "core/atomic_file.h"
 #include "image/contact_sheet.h"
 #include "image/frame_writer.h"
+#include "platform/egl_devices.h"
 
 namespace tamarin {
 
@@ -21,9 +26,13 @@ namespace {
 std::string psnr_text(double psnr) { return std::isinf(psnr) ? "inf" : std::to_string(psnr); }
 
 // Compares one written frame with its golden image; fills the metrics, the outcome and, for a
-// mismatch, the difference image written beside the frame.
-void compare_frame(const Image& actual, double tolerance, FrameComparison& result) {
+// mismatch, the difference image written beside the frame. `device_golden`, when it exists, is
+// the golden filed for this device (GOLDEN/<device>/…) and is used before result.golden.
+void compare_frame(const Image& actual, const ReplayOptions& options, const fs::path& device_golden,
+                   FrameComparison& result) {
+    const double tolerance = options.tolerance;
     std::error_code ec;
+    if (!device_golden.empty() && fs::exists(device_golden, ec)) result.golden = device_golden;
     if (!fs::exists(result.golden, ec)) {
         result.outcome = FrameOutcome::missing_golden;
         result.message = "no golden image for technique '" + result.technique + "' frame " +
@@ -52,7 +61,9 @@ void compare_frame(const Image& actual, double tolerance, FrameComparison& resul
     result.psnr = compared->psnr;
     result.failing_pixels = compared->failing_pixels;
     result.pixel_count = compared->pixel_count;
-    const bool ok = compared->failing_pixels == 0;
+    bool ok = compared->failing_pixels == 0;
+    // --metric flip: the perceptual error decides, with the largest difference as a guard.
+    if (options.flip) ok = flip_compare(actual, *golden, compared->max_error, *options.flip, result);
     result.outcome = ok ? FrameOutcome::ok : FrameOutcome::mismatch;
     std::printf("%s: max %.4f rmse %.5f psnr %s dB, %llu of %llu pixels over %.4f: %s\n",
                 result.image.string().c_str(), result.max_error, result.rmse, psnr_text(result.psnr).c_str(),
@@ -63,7 +74,7 @@ void compare_frame(const Image& actual, double tolerance, FrameComparison& resul
     std::snprintf(message, sizeof message, "max error %.4f over tolerance %.4f at pixel (%d, %d); %llu pixels over",
                   result.max_error, tolerance, compared->max_error_x, compared->max_error_y,
                   static_cast<unsigned long long>(result.failing_pixels));
-    result.message = message;
+    if (result.message.empty()) result.message = message;  // the FLIP verdict's reason comes first
     auto diff = difference_image(actual, *golden);
     if (!diff) return;
     fs::path diff_file = result.image;
@@ -92,12 +103,18 @@ std::shared_ptr<Image> recycled_frame(std::vector<std::shared_ptr<Image>>& pool)
     return pool.emplace_back(std::make_shared<Image>());
 }
 
+// Where a frame's golden lies under a golden folder: ROOT/[workspace/]technique/frame_NNNN.png.
+fs::path golden_file(const fs::path& root, const WorkspaceRun& run, const std::string& technique, int frame,
+                     ImageFormat format) {
+    return frame_file(root / run.golden_subfolder, technique, frame, format);
+}
+
 // One technique's frames: rendered (once when nothing reads time), written, then compared or
-// written as goldens. Appends one entry per frame to `results`; false when any frame failed.
+// written as goldens. Appends one entry per selected frame to `results`; false when any failed.
 bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
-                      const fs::path& out, int frames, FrameWriter& writer,
+                      const WorkspaceRun& run, const fs::path& out, int frames, FrameWriter& writer,
                       std::vector<std::shared_ptr<Image>>& pool, std::vector<LabeledImage>& first_frames,
-                      std::vector<FrameComparison>& results) {
+                      std::vector<FrameComparison>& results, const std::string& device) {
     TechniqueRenderer& technique = renderer.technique(t);
     const Workspace& workspace = renderer.workspace();
     const double step = workspace.replay.time_step;
@@ -105,12 +122,21 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
     std::shared_ptr<const Image> image;
     bool all_written = true;
     for (int f = 0; f < frames; ++f) {
+        const long item = run.item ? run.item(technique.name(), f) : -1;
+        if (run.item && item < 0) continue;  // another shard's frame
         const auto start = std::chrono::steady_clock::now();
         FrameComparison result;
+        result.workspace = run.report_name;
+        result.item = item;
+        result.device = device;
         result.technique = technique.name();
         result.frame = f;
         const ImageFormat format = workspace.replay.format;
-        if (options.compare) result.golden = frame_file(*options.compare, technique.name(), f, format);
+        fs::path device_golden;
+        if (options.compare) {
+            result.golden = golden_file(*options.compare, run, technique.name(), f, format);
+            device_golden = golden_file(*options.compare / device, run, technique.name(), f, format);
+        }
         auto fail = [&](const Diagnostic& d) {
             print_diagnostic(d);
             result.outcome = FrameOutcome::error;
@@ -138,50 +164,54 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
             } else {
                 result.image = file;
                 if (options.update_goldens) {
-                    const fs::path golden = frame_file(*options.update_goldens, technique.name(), f, format);
+                    const fs::path root =
+                        options.goldens_per_device ? *options.update_goldens / device : *options.update_goldens;
+                    const fs::path golden = golden_file(root, run, technique.name(), f, format);
                     if (auto written = writer.submit(image, golden); written) result.golden = golden;
                     else fail(written.error());
                 } else if (options.compare) {
-                    compare_frame(*image, options.tolerance, result);
+                    compare_frame(*image, options, device_golden, result);
                 }
             }
         }
         result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         results.push_back(std::move(result));
+        if (run.on_frame) run.on_frame(results.back());
     }
     return all_written;
 }
 
 }  // namespace
 
-int replay_command(const ReplayOptions& options) {
-    for (const auto& file : options.reports) {
-        if (auto name = check_report_name(file); !name) {
-            print_diagnostic(name.error());
-            return k_exit_error;
-        }
-    }
+WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRun& run, CompareReport& report) {
+    WorkspaceResult outcome;
     SessionOptions session_options = options.session;
+    session_options.workspace = run.folder;
+    session_options.techniques = run.techniques;
     session_options.keep_going = true;
     auto session = open_session(session_options);
-    if (!session) return k_exit_error;
-
-    CompareReport report;
-    report.tolerance = options.tolerance;
-    report.workspace = default_output(options.session.workspace).filename().string();
+    if (!session) {
+        outcome.failed = true;
+        return outcome;
+    }
+    // The renderer's strings, read while its context is current: the device key of the report.
+    if (session->backend) {
+        const GlDeviceInfo info = current_gl_device();
+        outcome.device = {info.key, info.vendor, info.renderer, info.version};
+    }
+    const std::string& device = outcome.device.key;
     const int frames = session->renderer ? options.frames.value_or(session->renderer->workspace().replay.frames)
                                          : options.frames.value_or(1);
 
     std::vector<LabeledImage> first_frames;
     std::vector<std::string> incomplete;
-    fs::path out = options.out;
+    fs::path out = run.out;
     bool write_failed = false;
     const int png_level = session->renderer ? session->renderer->workspace().replay.png_compression : 1;
     const bool exr_half = session->renderer && session->renderer->workspace().replay.exr_half;
     const SaveOptions save{options.png_compression.value_or(png_level), exr_half};
     if (session->renderer) {
         WorkspaceRenderer& renderer = *session->renderer;
-        report.workspace = renderer.workspace().name;
         if (out.empty()) out = fs::path("out") / renderer.workspace().name;
         // Temporaries a killed earlier run left behind are cleaned before this one writes.
         remove_stale_temporaries(out);
@@ -191,12 +221,13 @@ int replay_command(const ReplayOptions& options) {
         // files appear, and their paths are printed, in frame order.
         FrameWriterOptions writer_options;
         writer_options.save = save;
-        if (!options.compare)
+        if (!options.compare && run.print_written)
             writer_options.on_written = [](const fs::path& file) { std::printf("%s\n", file.string().c_str()); };
         FrameWriter writer(std::move(writer_options));
         std::vector<std::shared_ptr<Image>> pool;  // at most the writer's queue and threads, plus two
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            if (!replay_technique(renderer, t, options, out, frames, writer, pool, first_frames, report.frames))
+            if (!replay_technique(renderer, t, options, run, out, frames, writer, pool, first_frames, report.frames,
+                                  device))
                 incomplete.push_back(renderer.technique(t).name());
         if (auto written = writer.finish(); !written) {
             print_diagnostic(written.error());
@@ -207,18 +238,25 @@ int replay_command(const ReplayOptions& options) {
     for (const auto& failure : session->failed) {
         incomplete.push_back(failure.name);
         for (int f = 0; f < frames; ++f) {
+            const long item = run.item ? run.item(failure.name, f) : -1;
+            if (run.item && item < 0) continue;
             FrameComparison result;
+            result.workspace = run.report_name;
+            result.item = item;
+            result.device = device;
             result.technique = failure.name;
             result.frame = f;
             result.outcome = FrameOutcome::error;
             result.message = "technique '" + failure.name + "' did not build: " + format_diagnostic(failure.error);
             report.frames.push_back(std::move(result));
+            if (run.on_frame) run.on_frame(report.frames.back());
         }
     }
 
     bool sheet_failed = false;
-    // Side by side, every technique of the workspace on its first frame.
-    if (first_frames.size() > 1) {
+    // Side by side, every technique of the workspace on its first frame (not for a shard, which
+    // has only some of them).
+    if (run.contact_sheet && first_frames.size() > 1) {
         auto sheet = make_contact_sheet(first_frames);
         const fs::path file = out / "contact_sheet.png";
         Status saved = sheet ? save_image(*sheet, file, save) : Status(sheet.error());
@@ -229,14 +267,6 @@ int replay_command(const ReplayOptions& options) {
         }
     }
 
-    if (options.compare) std::printf("%s\n", report.summary().c_str());
-    for (const auto& file : options.reports) {
-        if (auto written = write_report(report, file); written) std::printf("%s\n", file.string().c_str());
-        else {
-            print_diagnostic(written.error());
-            sheet_failed = true;
-        }
-    }
     if (!incomplete.empty()) {
         std::string names;
         for (const auto& n : incomplete) names += (names.empty() ? "" : ", ") + n;
@@ -246,10 +276,8 @@ int replay_command(const ReplayOptions& options) {
                                            " techniques did not build or write every frame: " + names +
                                            "; the other techniques' frames are complete"));
     }
-    if (!incomplete.empty() || sheet_failed || write_failed || report.count(FrameOutcome::error) > 0)
-        return k_exit_error;
-    if (report.count(FrameOutcome::mismatch) + report.count(FrameOutcome::missing_golden) > 0) return k_exit_mismatch;
-    return k_exit_ok;
+    outcome.failed = sheet_failed || write_failed;
+    return outcome;
 }
 
 }  // namespace tamarin

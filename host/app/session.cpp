@@ -1,5 +1,6 @@
 #include "app/session.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace tamarin {
@@ -41,6 +42,10 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
         print_diagnostic(workspace.error());
         return nullptr;
     }
+    if (!options.techniques.empty())
+        std::erase_if(workspace->techniques, [&](const TechniqueDesc& t) {
+            return std::find(options.techniques.begin(), options.techniques.end(), t.name) == options.techniques.end();
+        });
     const ReplayDesc replay = workspace->replay;
     auto plan = plan_workspace(std::move(*workspace), *session->plugins,
                                ShaderLibrary::default_library(), options.technique,
@@ -53,6 +58,7 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
 
     GlContextRequest request;
     request.profile = plan->needs_compatibility() ? GlProfile::compatibility : GlProfile::core;
+    request.device_index = options.device_index;
     const int width = options.width > 0 ? options.width : replay.width;
     const int height = options.height > 0 ? options.height : replay.height;
     auto backend = options.window

@@ -21,6 +21,8 @@ struct SessionOptions {
     std::filesystem::path workspace;
     std::vector<std::filesystem::path> plugin_dirs;  // searched before the default path
     std::string technique;                           // "" = all
+    std::vector<std::string> techniques;             // only these (empty = all); replay's shards
+    int device_index = -1;                           // an EGL device (tamarin devices); -1 = automatic
     int width = 0, height = 0;                       // 0 = the workspace's [replay] size
     bool window = false;
     // A technique that cannot be planned or built is left out (listed in Session::failed) and

@@ -1,6 +1,6 @@
 # The only module that includes GLFW or EGL headers. Both are private: the rest of the host
 # sees nothing but GlBackend, and links libepoxy itself where it makes GL calls.
 tamarin_add_module(platform
-  SOURCES egl_headless_backend.cpp glfw_window_backend.cpp gl_context_check.cpp
+  SOURCES egl_headless_backend.cpp glfw_window_backend.cpp gl_context_check.cpp egl_devices.cpp
   PUBLIC_LIBS tamarin::core
   PRIVATE_LIBS PkgConfig::EGL PkgConfig::EPOXY glfw)

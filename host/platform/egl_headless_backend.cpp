@@ -3,6 +3,7 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -254,6 +255,23 @@ std::vector<DisplayCandidate> find_candidates(HeadlessPlatform platform) {
     return candidates;
 }
 
+// --device N: the Nth EGL device, whatever it is (tamarin devices lists them in this order).
+Expected<DisplayCandidate> egl_device_candidate(int index) {
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (!has_extension(client, "EGL_EXT_platform_device") || !has_extension(client, "EGL_EXT_device_enumeration"))
+        return Diagnostic::error("--device " + std::to_string(index) +
+                                 ": EGL has no EGL_EXT_platform_device with EGL_EXT_device_enumeration");
+    EGLint count = 0;
+    if (eglQueryDevicesEXT(0, nullptr, &count) != EGL_TRUE) count = 0;
+    std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(std::max(count, 0)));
+    if (count > 0) eglQueryDevicesEXT(count, devices.data(), &count);
+    if (index >= count)
+        return Diagnostic::error("--device " + std::to_string(index) + ": EGL lists " + std::to_string(count) +
+                                 " device" + (count == 1 ? "" : "s") + " (see tamarin devices)");
+    return DisplayCandidate{EGL_PLATFORM_DEVICE_EXT, devices[static_cast<std::size_t>(index)],
+                            "EGL device " + std::to_string(index)};
+}
+
 std::string no_candidate_message(HeadlessPlatform platform) {
     switch (platform) {
     case HeadlessPlatform::surfaceless:
@@ -286,7 +304,14 @@ Expected<std::unique_ptr<GlBackend>> create_headless_backend(const GlContextRequ
 
 Expected<std::unique_ptr<GlBackend>> create_headless_backend(const GlContextRequest& request,
                                                              HeadlessPlatform platform) {
-    const std::vector<DisplayCandidate> candidates = find_candidates(platform);
+    std::vector<DisplayCandidate> candidates;
+    if (request.device_index >= 0) {
+        auto device = egl_device_candidate(request.device_index);
+        if (!device) return device.error();
+        candidates.push_back(*device);
+    } else {
+        candidates = find_candidates(platform);
+    }
     if (candidates.empty()) return Diagnostic::error(no_candidate_message(platform));
 
     // Each display is tried in turn; if all fail, the first error from a display that did

@@ -17,6 +17,9 @@ struct GlContextRequest {
     int major = 4;
     int minor = 5;
     bool debug = false;
+    // Headless only: the Nth device eglQueryDevicesEXT lists (tamarin devices), through the EGL
+    // device platform; -1 chooses as HeadlessPlatform::automatic does.
+    int device_index = -1;
 };
 
 // The keys the host reacts to; the backend translates its own codes to these.
