@@ -200,8 +200,7 @@ WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRu
         outcome.device = {info.key, info.vendor, info.renderer, info.version};
     }
     const std::string& device = outcome.device.key;
-    const int frames = session->renderer ? options.frames.value_or(session->renderer->workspace().replay.frames)
-                                         : options.frames.value_or(1);
+    const int frames = run.frames;
 
     std::vector<LabeledImage> first_frames;
     std::vector<std::string> incomplete;

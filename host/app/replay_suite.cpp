@@ -228,6 +228,7 @@ struct SuiteRun {
         run.report_name = flat ? "" : ws.name;
         run.out = flat ? options.out : (options.out.empty() ? fs::path("out") : options.out) / ws.name;
         run.golden_subfolder = flat ? "" : ws.name;
+        run.frames = ws.frames;
         auto lookup = std::make_shared<std::map<std::pair<std::string, int>, long>>();
         std::set<std::string> techniques;
         for (const long i : selected) {
@@ -299,7 +300,7 @@ void rerun_failures(const SuiteRun& run, const Expectations& expectations, Compa
                 second.outcome = FrameOutcome::flake;
                 second.message = "failed, then passed when run again: " + first_message;
             } else {
-                second.message = "failed twice: " + second.message;
+                second.message += " (failed again when run once more)";
             }
             first = std::move(second);
         }

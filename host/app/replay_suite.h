@@ -52,6 +52,7 @@ struct WorkspaceRun {
     std::filesystem::path out;                // "" = out/<workspace name>
     std::filesystem::path golden_subfolder;   // under --compare / --update-goldens: "" or the name
     std::vector<std::string> techniques;      // build only these (empty: all)
+    int frames = 1;                           // --frames, else the workspace's [replay] frames
     // The suite-wide index of (technique, frame), or -1 for a frame this run skips; null: all.
     std::function<long(const std::string& technique, int frame)> item;
     bool contact_sheet = true;  // only when every technique of the workspace is replayed

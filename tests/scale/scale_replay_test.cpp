@@ -157,7 +157,7 @@ TEST_F(Flakes, ARealRegressionFailsTwice) {
     const auto r = replay("--compare " + quoted(m_dir / "golden") + " --report " + quoted(m_dir / "r.json"));
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_EQ(verdicts(m_dir / "r.json"), (std::vector<std::string>{"/flaky/0: flake", "/steady/0: mismatch"}));
-    EXPECT_NE(read_bytes(m_dir / "r.json").find("failed twice"), std::string::npos);
+    EXPECT_NE(read_bytes(m_dir / "r.json").find("(failed again when run once more)"), std::string::npos);
 }
 
 TEST_F(Flakes, ExpectedFailuresPassTheRunAndAnUnexpectedPassIsReported) {
