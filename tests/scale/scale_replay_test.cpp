@@ -62,7 +62,7 @@ TEST_F(ScaleReplay, ShardsMergeIntoTheSingleRunsReportImagesAndExitCode) {
                                   "/4 --report " + report + " --report " + quoted(m_dir / ("shard_" + std::to_string(k) + ".xml")));
         EXPECT_LE(shard.exit_code, 1) << shard.output;
         EXPECT_TRUE(fs::exists(m_dir / ("shard_" + std::to_string(k) + ".xml")));
-        shard_reports += " " + report;
+        shard_reports = " " + report + shard_reports;  // last shard first: a glob's order is not the shards'
     }
     const auto merged = run_tamarin("report merge" + shard_reports + " --json " + quoted(m_dir / "all.json") +
                                     " --junit " + quoted(m_dir / "all.xml"));
