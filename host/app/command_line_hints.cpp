@@ -46,10 +46,13 @@ std::optional<std::string> unknown_word_hint(CLI::App& app, int argc, const char
                        "--help)";
             continue;
         }
-        if (command && !word.empty() && word[0] != '-') {
+        if (command && !word.empty() && word[0] != '-' && !subcommands_of(*command).empty()) {
             // A command of commands (tamarin report merge): its own command's options count.
-            for (CLI::App* nested : subcommands_of(*command))
-                if (nested->get_name() == word) command = nested;
+            std::vector<std::string> nested_names;
+            for (CLI::App* nested : subcommands_of(*command)) nested_names.push_back(nested->get_name());
+            if (std::find(nested_names.begin(), nested_names.end(), word) == nested_names.end())
+                return "unknown command '" + command->get_name() + " " + word + "'" + suggestion(word, nested_names);
+            command = command->get_subcommand(word);
             continue;
         }
         if (command || word.empty() || word[0] == '-') continue;  // values and short options: CLI11's

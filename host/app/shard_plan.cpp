@@ -22,7 +22,7 @@ bool parse_count(const std::string& text, long& value) {
 
 Expected<ShardSpec> make_shard(long index, long count, std::string source) {
     if (count < 1 || count > 100000 || index < 0 || index >= count)
-        return Diagnostic::error("--shard: " + source + " is not a shard: expected 0 <= K < N <= 100000");
+        return Diagnostic::error(source + ": not a shard: expected K/N with 0 <= K < N <= 100000");
     return ShardSpec{static_cast<int>(index), static_cast<int>(count), std::move(source)};
 }
 
