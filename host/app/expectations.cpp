@@ -57,7 +57,8 @@ Expected<Expectations> load_expectations(const std::filesystem::path& path) {
     for (const toml::node& node : *list) {
         const toml::table& table = *node.as_table();
         Expectation e;
-        e.where = file + ":" + std::to_string(node.source().begin.line);
+        e.file = file;
+        e.line = static_cast<int>(node.source().begin.line);
         for (const auto& [key, value] : table) {
             const std::string name(key.str());
             auto text_value = [&](std::string& out) -> Status {

@@ -28,7 +28,8 @@ struct Expectation {
     std::string device;     // "" = any
     ExpectedStatus status = ExpectedStatus::failure;
     std::string reason;
-    std::string where;      // "FILE:LINE", for the report
+    std::string file;       // where the entry is, for the report and for an unexpected pass
+    int line = 0;
 };
 
 struct Expectations {

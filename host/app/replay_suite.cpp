@@ -272,7 +272,8 @@ struct SuiteRun {
 };
 
 // A frame that failed with no expectation saying so is run once more: failing again is a
-// failure, passing is a flake. Returns whether a rerun's workspace could not be opened.
+// failure, passing is a flake. Each workspace with such frames is opened once more, with only
+// the techniques that failed.
 void rerun_failures(const SuiteRun& run, const Expectations& expectations, CompareReport& report) {
     std::map<std::size_t, std::vector<long>> by_workspace;
     std::map<long, std::size_t> position;
@@ -309,13 +310,13 @@ void rerun_failures(const SuiteRun& run, const Expectations& expectations, Compa
 
 // Expected failures and known flakes, from the file.
 void apply_expectations(const std::vector<SuiteWorkspace>& suite, const std::vector<WorkItem>& items,
-                        const Expectations& expectations, const std::string& file, CompareReport& report) {
+                        const Expectations& expectations, CompareReport& report) {
     for (FrameComparison& f : report.frames) {
         if (f.item < 0) continue;
         const Expectation* e =
             expectations.find(suite[items[static_cast<std::size_t>(f.item)].workspace].name, f.technique, f.frame, f.device);
         if (!e) continue;
-        f.expectation = e->reason + " (" + e->where + ")";
+        f.expectation = e->reason + " (" + e->file + ":" + std::to_string(e->line) + ")";
         const bool failed = is_failure(f.outcome);
         if (e->status == ExpectedStatus::flake) {
             if (failed) f.outcome = FrameOutcome::flake;
@@ -323,8 +324,9 @@ void apply_expectations(const std::vector<SuiteWorkspace>& suite, const std::vec
             f.outcome = FrameOutcome::expected_failure;
         } else if (f.outcome == FrameOutcome::ok) {
             f.outcome = FrameOutcome::unexpected_pass;
-            f.message = "expected to fail (" + e->reason + ") but passed: remove its entry at " + e->where + " from " + file;
-            print_diagnostic(Diagnostic::error(e->where, 0, 0, f.message));
+            f.message = "technique '" + f.technique + "' frame " + std::to_string(f.frame) + " was expected to fail (" +
+                        e->reason + ") but passed: remove or narrow this entry";
+            print_diagnostic(Diagnostic::error(e->file, e->line, 1, f.message));
         }
     }
 }
@@ -417,7 +419,7 @@ int replay_command(const ReplayOptions& options) {
         if (report.device.key.empty()) report.device = result.device;
     }
     if (options.rerun_failures && options.compare) rerun_failures(run, expectations, report);
-    if (options.expectations) apply_expectations(*suite, items, expectations, options.expectations->string(), report);
+    if (options.expectations) apply_expectations(*suite, items, expectations, report);
     std::stable_sort(report.frames.begin(), report.frames.end(),
                      [](const FrameComparison& a, const FrameComparison& b) { return a.item < b.item; });
 

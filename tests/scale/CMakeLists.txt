@@ -16,4 +16,4 @@ add_dependencies(scale_replay_test tamarin basic_texture test_plugin_flaky)
 # merged report and images with one process's. Needs root (the daemons run as root).
 add_test(NAME slurm_job_array
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_job_array_test.sh $<TARGET_FILE:tamarin> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm_job_array PROPERTIES LABELS slurm TIMEOUT 600 RUN_SERIAL ON SKIP_RETURN_CODE 77)
+set_tests_properties(slurm_job_array PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)

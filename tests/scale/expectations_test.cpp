@@ -31,7 +31,8 @@ reason = "races"
     const Expectation* e = loaded->find("gallery", "cube_map", 2, "mesa-llvmpipe");
     ASSERT_NE(e, nullptr);
     EXPECT_EQ(e->status, ExpectedStatus::failure);
-    EXPECT_EQ(e->where, file.string() + ":1");
+    EXPECT_EQ(e->file, file.string());
+    EXPECT_EQ(e->line, 1);
     EXPECT_EQ(loaded->find("gallery", "cube_map", 1, "mesa-llvmpipe"), nullptr);
     EXPECT_EQ(loaded->find("gallery", "cube_map", 2, "nvidia-corporation-nvidia-h100"), nullptr);
     ASSERT_NE(loaded->find("effects", "glass", 7, "any"), nullptr);

@@ -172,7 +172,10 @@ TEST_F(Flakes, ExpectedFailuresPassTheRunAndAnUnexpectedPassIsReported) {
                           " --report " + quoted(m_dir / "r.json") + " --report " + quoted(m_dir / "r.xml"));
     EXPECT_EQ(r.exit_code, 1) << r.output;  // the unexpected pass: the list must be updated
     EXPECT_EQ(verdicts(m_dir / "r.json"), (std::vector<std::string>{"/steady/0: expected_failure", "/fixed/0: unexpected_pass"}));
-    EXPECT_NE(r.output.find("expected to fail (was broken) but passed"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find((m_dir / "x.toml").string() + ":5:1: error: technique 'fixed' frame 0 was expected to fail "
+                            "(was broken) but passed"),
+              std::string::npos)
+        << r.output;
     EXPECT_NE(read_bytes(m_dir / "r.xml").find("<skipped message=\"expected failure: cells changed on purpose"),
               std::string::npos);
     write("x.toml", "[[expectation]]\ntechnique = \"steady\"\nstatus = \"failure\"\nreason = \"cells changed\"\n");
@@ -226,6 +229,18 @@ TEST_F(DeviceGoldens, FlipWritesItsHeatMapBesideAFailingFrameAndStatesItsThresho
               std::string::npos) << json;
     EXPECT_NE(json.find("\"percentiles\": {\"50\": "), std::string::npos) << json;
     EXPECT_NE(json.find("\"heatmap\": \"" + (m_dir / "out/t/frame_0000.flip.png").string()), std::string::npos);
+}
+
+TEST_F(DeviceGoldens, DeviceZeroRendersWhatTheAutomaticChoiceRenders) {
+    write("ws/workspace.toml", std::string(k_scene) + technique("t", 4));
+    ASSERT_EQ(replay("--update-goldens " + quoted(m_dir / "golden") + " --report " + quoted(m_dir / "a.json")).exit_code, 0);
+    // Device 0 through the EGL device platform; here Mesa's software device, as the automatic choice is.
+    const auto r = replay("--device 0 --compare " + quoted(m_dir / "golden") + " --report " + quoted(m_dir / "d.json"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    auto automatic = read_report_json(m_dir / "a.json");
+    auto device = read_report_json(m_dir / "d.json");
+    ASSERT_TRUE(automatic && device);
+    EXPECT_EQ(device->device.key, automatic->device.key);
 }
 
 TEST(Devices, ListsMesasSoftwareDeviceWithItsKey) {
