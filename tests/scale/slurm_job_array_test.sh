@@ -85,6 +85,12 @@ SlurmdTimeout=60
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=tamarin Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
+# slurmd 22.05 loads a cgroup plugin even with proctrack/linuxproc and task/none, and its
+# autodetection needs a cgroup file system on /sys/fs/cgroup, which CI's fresh root (a chroot
+# with /sys bound without its submounts) lacks. Naming the plugin skips the detection; nothing
+# here uses cgroups, so its mount point is an empty folder of our own.
+mkdir -p "$work/cgroup"
+printf 'CgroupPlugin=cgroup/v1\nCgroupMountpoint=%s\n' "$work/cgroup" >"$work/cgroup.conf"
 export SLURM_CONF=$conf
 # The munge socket is where munged was told; the Slurm clients find it through AuthInfo.
 for _ in $(seq 100); do [ -S "$socket" ] && break; sleep 0.1; done
