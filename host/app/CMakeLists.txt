@@ -6,9 +6,9 @@ tamarin_add_module(live
 
 # Replay at scale without GL: reports (and reading them back), suites, shards, expectations.
 tamarin_add_module(scale
-  SOURCES compare_report.cpp compare_report_read.cpp shard_plan.cpp expectations.cpp
-  PUBLIC_LIBS tamarin::core tamarin::workspace
-  PRIVATE_LIBS nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  SOURCES compare_report.cpp compare_report_read.cpp shard_plan.cpp expectations.cpp toml_file.cpp
+  PUBLIC_LIBS tamarin::core tamarin::workspace tomlplusplus::tomlplusplus
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)
 
 add_executable(tamarin main.cpp command_line_hints.cpp replay_command.cpp replay_suite.cpp perceptual_compare.cpp
   report_merge_command.cpp devices_command.cpp scale_options.cpp run_command.cpp

@@ -1,16 +1,13 @@
 #include "app/expectations.h"
 
-#include <fstream>
-#include <sstream>
-
-#include <toml++/toml.h>
+#include "app/toml_file.h"
 
 namespace tamarin {
 
 namespace {
 
 Diagnostic error_at(const std::string& file, const toml::source_region& where, const std::string& message) {
-    return Diagnostic::error(file, static_cast<int>(where.begin.line), static_cast<int>(where.begin.column), message);
+    return toml_error(file, where, message);
 }
 
 }  // namespace
@@ -29,23 +26,9 @@ const Expectation* Expectations::find(const std::string& workspace, const std::s
 
 Expected<Expectations> load_expectations(const std::filesystem::path& path) {
     const std::string file = path.string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Diagnostic::error(file, 0, 0, "--expectations: cannot read the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (text.str().size() > (1u << 20)) return Diagnostic::error(file, 0, 0, "--expectations: larger than 1 MiB");
-    toml::table document;
-#if TOML_EXCEPTIONS
-    try {
-        document = toml::parse(text.str(), file);
-    } catch (const toml::parse_error& e) {
-        return error_at(file, e.source(), "malformed TOML: " + std::string(e.description()));
-    }
-#else
-    auto parsed = toml::parse(text.str(), file);
-    if (!parsed) return error_at(file, parsed.error().source(), "malformed TOML: " + std::string(parsed.error().description()));
-    document = std::move(parsed).table();
-#endif
+    auto parsed = read_toml_file(path, "--expectations");
+    if (!parsed) return parsed.error();
+    const toml::table& document = *parsed;
     Expectations result;
     for (const auto& [key, value] : document) {
         if (key.str() != "expectation" || !value.is_array_of_tables())

@@ -11,16 +11,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstdint>
-#include <fstream>
 #include <algorithm>
 #include <map>
 #include <set>
-#include <sstream>
-
-#include <toml++/toml.h>
 
 #include "app/expectations.h"
 #include "app/shard_plan.h"
+#include "app/toml_file.h"
 #include "platform/egl_devices.h"
 #include "workspace/workspace.h"
 
@@ -32,26 +29,9 @@ namespace fs = std::filesystem;
 
 Expected<std::vector<fs::path>> read_suite_file(const fs::path& file) {
     const std::string name = file.string();
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return Diagnostic::error(name, 0, 0, "--suite: cannot read the suite file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    toml::table document;
-#if TOML_EXCEPTIONS
-    try {
-        document = toml::parse(text.str(), name);
-    } catch (const toml::parse_error& e) {
-        return Diagnostic::error(name, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column),
-                                 "malformed TOML: " + std::string(e.description()));
-    }
-#else
-    auto parsed = toml::parse(text.str(), name);
-    if (!parsed)
-        return Diagnostic::error(name, static_cast<int>(parsed.error().source().begin.line),
-                                 static_cast<int>(parsed.error().source().begin.column),
-                                 "malformed TOML: " + std::string(parsed.error().description()));
-    document = std::move(parsed).table();
-#endif
+    auto parsed = read_toml_file(file, "--suite");
+    if (!parsed) return parsed.error();
+    const toml::table& document = *parsed;
     std::vector<fs::path> folders;
     for (const auto& [key, value] : document) {
         const auto at = key.source().begin;

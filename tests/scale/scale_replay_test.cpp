@@ -121,6 +121,21 @@ TEST_F(ScaleReplay, ProgressSaysWhatIsDoneAndLeftOnStderr) {
     EXPECT_EQ(replay("--out " + quoted(m_dir / "out") + " --no-progress").output.find("progress:"), std::string::npos);
 }
 
+TEST_F(ScaleReplay, SuiteFileErrorsNameTheLineAndWhatWasExpected) {
+    suite();
+    write("suite.toml", "workspaces = [\n  \"a\",\n  3\n]\n");
+    auto r = replay("--out " + quoted(m_dir / "out"));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find((m_dir / "suite.toml").string() + ":3:3: error: workspaces: expected a folder name"),
+              std::string::npos)
+        << r.output;
+    write("suite.toml", "workspaces = [\"a\", \"a/../a\"]\n");
+    r = replay("--out " + quoted(m_dir / "out"));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("need distinct folder names"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(m_dir / "out"));
+}
+
 class Flakes : public ScratchFolder {
 protected:
     void SetUp() override {
