@@ -1,6 +1,7 @@
 // tamarin: shader hot-reload plugin host. Subcommands: replay (headless images), run (window),
 // watch (headless images rewritten on every save), plugins and describe (what the plugin path
-// offers), new-plugin (a plugin folder that builds), bench, help, version.
+// offers), new-plugin (a plugin folder that builds), bench, report merge (shards into one
+// report), devices (the EGL devices), help, version.
 #include <cmath>
 #include <cstdio>
 #include <regex>
