@@ -4,6 +4,7 @@
 // mean: an emptied image fails even where the mean FLIP error is small.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "image/flip.h"
@@ -67,6 +68,23 @@ TEST(Flip, GreenAgainstBlueIsTheLargestError) {
     ASSERT_TRUE(smaller);
     EXPECT_LT(smaller->mean(), 0.99);
     EXPECT_GT(smaller->mean(), 0.0);
+}
+
+// Black against white, computed by hand from the paper's colour pipeline and the published CIELAB
+// values of the sRGB primaries (green L 87.735 a −86.183 b 83.179, blue L 32.303 a 79.197
+// b −107.864, D65): HyAB 100 between black and white, to the power 0.7, mapped against the
+// Hunt-adjusted green–blue distance with p_c = 0.4, p_t = 0.95.
+TEST(Flip, BlackAgainstWhiteIsWhatThePapersMappingGives) {
+    auto hunt = [](double l, double a, double b) { return std::array<double, 3>{l, 0.01 * l * a, 0.01 * l * b}; };
+    const auto green = hunt(87.735, -86.183, 83.179), blue = hunt(32.303, 79.197, -107.864);
+    const double cmax = std::pow(std::abs(green[0] - blue[0]) + std::hypot(green[1] - blue[1], green[2] - blue[2]), 0.7);
+    const double distance = std::pow(100.0, 0.7);
+    ASSERT_GT(distance, 0.4 * cmax);
+    const double expected = 0.95 + (distance - 0.4 * cmax) / (cmax - 0.4 * cmax) * 0.05;
+    auto map = flip_error(uniform(32, 0, 0, 0), uniform(32, 255, 255, 255), k_ppd);
+    ASSERT_TRUE(map);
+    EXPECT_NEAR(map->mean(), expected, 1e-3);
+    EXPECT_NEAR(map->mean(), 0.9674, 1e-3);
 }
 
 TEST(Flip, ImagesOfDifferentSizesAreAnError) {
