@@ -1,10 +1,8 @@
-#include "render/technique_plan.h"
-
-#include <cstdlib>
+#include "plan/technique_plan.h"
 
 #include "core/data_dirs.h"
+#include "core/paths.h"
 #include "model/model_import.h"
-#include "render/pass_plan.h"
 
 namespace tamarin {
 
@@ -12,31 +10,8 @@ namespace fs = std::filesystem;
 
 ShaderLibrary ShaderLibrary::default_library() {
     ShaderLibrary library{{builtin_shader_dir()}};
-    if (const char* env = std::getenv("TAMARIN_SHADER_PATH")) {
-        std::string list = env;
-        std::size_t start = 0;
-        while (start <= list.size()) {
-            const std::size_t end = std::min(list.find(':', start), list.size());
-            if (end > start) library.dirs.emplace_back(list.substr(start, end - start));
-            start = end + 1;
-        }
-    }
+    for (auto& dir : path_list_from_env("TAMARIN_SHADER_PATH")) library.dirs.push_back(std::move(dir));
     return library;
-}
-
-std::string display_path(const fs::path& file) {
-    std::error_code ec;
-    const fs::path relative = fs::relative(file, fs::current_path(ec), ec);
-    if (!ec && !relative.empty() && *relative.begin() != "..") return relative.string();
-    return file.string();
-}
-
-std::vector<const gl::ShaderSource*> PassPlan::sources() const {
-    std::vector<const gl::ShaderSource*> out{&vertex};
-    for (const auto& s : extra_vertex) out.push_back(&s);
-    out.push_back(&fragment);
-    for (const auto& s : extra_fragment) out.push_back(&s);
-    return out;
 }
 
 bool TechniquePlan::needs_compatibility() const {
@@ -84,11 +59,6 @@ Expected<fs::path> find_shader(const std::vector<fs::path>& dirs, const std::str
 }
 
 }  // namespace
-
-const SamplerSource* PassPlan::sampler(const std::string& name) const {
-    const auto it = samplers.find(name);
-    return it == samplers.end() ? nullptr : &it->second;
-}
 
 std::string TechniquePlan::source_file() const {
     return plugin ? plugin->path().string() : entry.where.file;
@@ -171,7 +141,11 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
         return Diagnostic::error(entry.where.file, entry.where.line, entry.where.column,
                                  "technique '" + entry.name + "' has no passes: name a plugin or add a [[technique.pass]]");
 
-    auto values = plan_uniform_values(entry, plan.description);
+    // From here on the description is as the technique draws it: indexed by name once.
+    const DescriptionIndex index(plan.description);
+    if (auto s = check_pass_targets(entry, index, *laid); !s) return s.error();
+
+    auto values = plan_uniform_values(entry, index);
     if (!values) return values.error();
     plan.values = std::move(*values);
 
@@ -238,7 +212,7 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
             for (const auto* source : {&pass.vertex, &pass.fragment})
                 if (source->version <= 120 || source->compatibility) plan.color = ColorMode::legacy;
     }
-    if (auto s = plan_sampler_sources(entry, plan.description, *laid, plan.color, workspace, plan.passes); !s)
+    if (auto s = plan_sampler_sources(entry, index, *laid, plan.color, workspace, plan.passes); !s)
         return s.error();
     return plan;
 }
