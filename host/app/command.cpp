@@ -13,8 +13,9 @@ void add_size_option(CLI::App& command, std::string& size, const std::string& he
     command.add_option("--size", size, help);
 }
 
-void add_session_options(CLI::App& command, SessionOptions& session, std::string& size) {
-    command.add_option("workspace", session.workspace, "Workspace folder (with workspace.toml)")->required();
+void add_session_options(CLI::App& command, SessionOptions& session, std::string& size, bool workspace_positional) {
+    if (workspace_positional)
+        command.add_option("workspace", session.workspace, "Workspace folder (with workspace.toml)")->required();
     command.add_option("--technique,-t", session.technique, "Only this technique (by name)");
     add_size_option(command, size, "Output size WxH (overrides [replay] size)");
     add_plugin_path_option(command, session.plugin_dirs);

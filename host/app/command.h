@@ -30,8 +30,10 @@ struct Command {
 void add_plugin_path_option(CLI::App& command, std::vector<std::filesystem::path>& plugin_dirs);
 // --size WxH, kept as text until parse_size() (one rule for every command).
 void add_size_option(CLI::App& command, std::string& size, const std::string& help);
-// WORKSPACE, --technique, --size and --plugin-path: what replay, run and watch share.
-void add_session_options(CLI::App& command, SessionOptions& session, std::string& size);
+// WORKSPACE, --technique, --size and --plugin-path: what replay, run and watch share (replay
+// declares its own positional: several workspaces).
+void add_session_options(CLI::App& command, SessionOptions& session, std::string& size,
+                         bool workspace_positional = true);
 // What replay, run and watch do with the session flags once parsed: --size into the session
 // (false after printing why it is wrong), and the watchdog's reporter.
 bool complete_session(SessionOptions& session, const std::string& size, const StageReporter& stages);

@@ -46,6 +46,15 @@ std::optional<std::string> unknown_word_hint(CLI::App& app, int argc, const char
                        "--help)";
             continue;
         }
+        if (command && !word.empty() && word[0] != '-' && !subcommands_of(*command).empty()) {
+            // A command of commands (tamarin report merge): its own command's options count.
+            std::vector<std::string> nested_names;
+            for (CLI::App* nested : subcommands_of(*command)) nested_names.push_back(nested->get_name());
+            if (std::find(nested_names.begin(), nested_names.end(), word) == nested_names.end())
+                return "unknown command '" + command->get_name() + " " + word + "'" + suggestion(word, nested_names);
+            command = command->get_subcommand(word);
+            continue;
+        }
         if (command || word.empty() || word[0] == '-') continue;  // values and short options: CLI11's
         const auto found = std::find(subcommand_names.begin(), subcommand_names.end(), word);
         if (found == subcommand_names.end()) {

@@ -33,6 +33,10 @@ constexpr Command k_commands[] = {
      tamarin::run_new_plugin, false},
     {"import", "Turn a RenderMonkey .rfx or Shader Designer .gdp project into a workspace", tamarin::add_import_options,
      tamarin::run_import, false},
+    {"report", "Work with replay reports: tamarin report merge SHARD.json…", tamarin::add_report_options,
+     tamarin::run_report, false},
+    {"devices", "List the EGL devices (GPUs and Mesa's software device) for --device", tamarin::add_devices_options,
+     tamarin::run_devices, false},
 };
 
 // The watchdog's budgets (core/watchdog.h), on every supervised command.

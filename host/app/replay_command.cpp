@@ -3,6 +3,8 @@
 // or write them as the new goldens. A technique that fails is reported and the others go on.
 // Where the frames go (image files, a video per technique, a stream on stdout) is the
 // FrameSink's business (video/frame_sink.h), chosen once before the first frame.
+// This file replays one workspace (or the part of it a shard selects); replay_suite.cpp runs
+// the suite around it: shards, reruns, expectations, progress and the reports.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,8 +14,12 @@
 #include "app/commands.h"
 #include "app/compare_report.h"
 #include "app/frame_output_flags.h"
+#include "app/perceptual_compare.h"
+#include "app/replay_suite.h"
+#include "app/scale_options.h"
 #include "core/atomic_file.h"
 #include "image/contact_sheet.h"
+#include "platform/egl_devices.h"
 #include "video/frame_sink.h"
 #include "video/frame_stream.h"
 
@@ -26,9 +32,13 @@ namespace {
 std::string psnr_text(double psnr) { return std::isinf(psnr) ? "inf" : std::to_string(psnr); }
 
 // Compares one written frame with its golden image; fills the metrics, the outcome and, for a
-// mismatch, the difference image written beside the frame.
-void compare_frame(const Image& actual, double tolerance, FrameComparison& result) {
+// mismatch, the difference image written beside the frame. `device_golden`, when it exists, is
+// the golden filed for this device (GOLDEN/<device>/…) and is used before result.golden.
+void compare_frame(const Image& actual, const ReplayOptions& options, const fs::path& device_golden,
+                   FrameComparison& result) {
+    const double tolerance = options.tolerance;
     std::error_code ec;
+    if (!device_golden.empty() && fs::exists(device_golden, ec)) result.golden = device_golden;
     if (!fs::exists(result.golden, ec)) {
         result.outcome = FrameOutcome::missing_golden;
         result.message = "no golden image for technique '" + result.technique + "' frame " +
@@ -57,7 +67,9 @@ void compare_frame(const Image& actual, double tolerance, FrameComparison& resul
     result.psnr = compared->psnr;
     result.failing_pixels = compared->failing_pixels;
     result.pixel_count = compared->pixel_count;
-    const bool ok = compared->failing_pixels == 0;
+    bool ok = compared->failing_pixels == 0;
+    // --metric flip: the perceptual error decides, with the largest difference as a guard.
+    if (options.flip) ok = flip_compare(actual, *golden, compared->max_error, *options.flip, result);
     result.outcome = ok ? FrameOutcome::ok : FrameOutcome::mismatch;
     std::printf("%s: max %.4f rmse %.5f psnr %s dB, %llu of %llu pixels over %.4f: %s\n",
                 result.image.string().c_str(), result.max_error, result.rmse, psnr_text(result.psnr).c_str(),
@@ -68,7 +80,7 @@ void compare_frame(const Image& actual, double tolerance, FrameComparison& resul
     std::snprintf(message, sizeof message, "max error %.4f over tolerance %.4f at pixel (%d, %d); %llu pixels over",
                   result.max_error, tolerance, compared->max_error_x, compared->max_error_y,
                   static_cast<unsigned long long>(result.failing_pixels));
-    result.message = message;
+    if (result.message.empty()) result.message = message;  // the FLIP verdict's reason comes first
     auto diff = difference_image(actual, *golden);
     if (!diff) return;
     fs::path diff_file = result.image;
@@ -97,43 +109,65 @@ std::shared_ptr<Image> recycled_frame(std::vector<std::shared_ptr<Image>>& pool)
     return pool.emplace_back(std::make_shared<Image>());
 }
 
-// One error entry per frame of a technique that wrote none (it did not build, or its output
-// could not be opened).
-void fail_every_frame(const std::string& technique, const FrameTimes& times, const std::string& message,
-                      std::vector<FrameComparison>& results) {
+// Where a frame's golden lies under a golden folder: ROOT/[workspace/]technique/frame_NNNN.png.
+fs::path golden_file(const fs::path& root, const WorkspaceRun& run, const std::string& technique, int frame,
+                     ImageFormat format) {
+    return frame_file(root / run.golden_subfolder, technique, frame, format);
+}
+
+// One error entry per frame this run replays of a technique that wrote none (it did not build,
+// or its output could not be opened).
+void fail_every_frame(const std::string& technique, const WorkspaceRun& run, const FrameTimes& times,
+                      const std::string& device, const std::string& message, std::vector<FrameComparison>& results) {
     for (int f = times.first; f < times.end; ++f) {
+        const long item = run.item ? run.item(technique, f) : -1;
+        if (run.item && item < 0) continue;  // another shard's frame
         FrameComparison result;
+        result.workspace = run.report_name;
+        result.item = item;
+        result.device = device;
         result.technique = technique;
         result.frame = f;
         result.outcome = FrameOutcome::error;
         result.message = message;
         results.push_back(std::move(result));
+        if (run.on_frame) run.on_frame(results.back());
     }
 }
 
 // One technique's frames: rendered (once when nothing reads time), given to the sink, then
-// compared or written as goldens. Appends one entry per frame to `results`; false when any
-// frame failed.
+// compared or written as goldens. Appends one entry per selected frame to `results`; false when
+// any frame failed.
 bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
-                      const FrameTimes& times, FrameSink& sink, std::vector<std::shared_ptr<Image>>& pool,
-                      std::vector<LabeledImage>& first_frames, std::vector<FrameComparison>& results) {
+                      const WorkspaceRun& run, const FrameTimes& times, FrameSink& sink,
+                      std::vector<std::shared_ptr<Image>>& pool, std::vector<LabeledImage>& first_frames,
+                      std::vector<FrameComparison>& results, const std::string& device) {
     TechniqueRenderer& technique = renderer.technique(t);
     const Workspace& workspace = renderer.workspace();
     const bool static_scene = !technique.is_time_dependent();
     if (auto begun = sink.begin_technique(technique.name()); !begun) {
         print_diagnostic(begun.error());
-        fail_every_frame(technique.name(), times, format_diagnostic(begun.error()), results);
+        fail_every_frame(technique.name(), run, times, device, format_diagnostic(begun.error()), results);
         return false;
     }
     std::shared_ptr<const Image> image;
     bool all_written = true;
     for (int f = times.first; f < times.end; ++f) {
+        const long item = run.item ? run.item(technique.name(), f) : -1;
+        if (run.item && item < 0) continue;  // another shard's frame
         const auto start = std::chrono::steady_clock::now();
         FrameComparison result;
+        result.workspace = run.report_name;
+        result.item = item;
+        result.device = device;
         result.technique = technique.name();
         result.frame = f;
         const ImageFormat format = workspace.replay.format;
-        if (options.compare) result.golden = frame_file(*options.compare, technique.name(), f, format);
+        fs::path device_golden;
+        if (options.compare) {
+            result.golden = golden_file(*options.compare, run, technique.name(), f, format);
+            device_golden = golden_file(*options.compare / device, run, technique.name(), f, format);
+        }
         auto fail = [&](const Diagnostic& d) {
             print_diagnostic(d);
             result.outcome = FrameOutcome::error;
@@ -160,11 +194,12 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
             } else {
                 result.image = sinked->image;
                 if (sinked->golden) result.golden = *sinked->golden;
-                else if (options.compare) compare_frame(*image, options.tolerance, result);
+                else if (options.compare) compare_frame(*image, options, device_golden, result);
             }
         }
         result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         results.push_back(std::move(result));
+        if (run.on_frame) run.on_frame(results.back());
     }
     if (auto ended = sink.end_technique(all_written); !ended) {
         print_diagnostic(ended.error());
@@ -175,57 +210,39 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
 
 }  // namespace
 
-int replay_command(const ReplayOptions& options) {
-    for (const auto& file : options.reports) {
-        if (auto name = check_report_name(file); !name) {
-            print_diagnostic(name.error());
-            return k_exit_error;
-        }
-    }
-    // `--out -`: stdout is the stream's from before the plugins load (a plugin's printf goes to
-    // stderr). A worker restarted after a crash cannot start the stream again.
-    int stream_fd = -1;
-    if (is_stdout(options.out)) {
-        if (options.compare || options.update_goldens || options.output.video) {
-            print_diagnostic(Diagnostic::error("--out - streams the frames to stdout; it cannot be combined with "
-                                               "--video, --compare or --update-goldens"));
-            return k_exit_error;
-        }
-        if (const std::string crash = options.session.stages.restart_reason(); !crash.empty()) {
-            print_diagnostic(Diagnostic::error(crash + " while the frames streamed to stdout; the stream ends after "
-                                               "the last whole frame"));
-            return k_exit_error;
-        }
-        auto taken = take_stdout_for_stream();
-        if (!taken) {
-            print_diagnostic(taken.error());
-            return k_exit_error;
-        }
-        stream_fd = *taken;
-    }
+WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRun& run, CompareReport& report) {
+    WorkspaceResult outcome;
     SessionOptions session_options = options.session;
+    session_options.workspace = run.folder;
+    session_options.techniques = run.techniques;
     session_options.keep_going = true;
     auto session = open_session(session_options);
-    if (!session) return k_exit_error;
-
-    CompareReport report;
-    report.tolerance = options.tolerance;
-    report.workspace = default_output(options.session.workspace).filename().string();
+    if (!session) {
+        outcome.failed = true;
+        return outcome;
+    }
+    // The renderer's strings, read while its context is current: the device key of the report.
+    if (session->backend) {
+        const GlDeviceInfo info = current_gl_device();
+        outcome.device = {info.key, info.vendor, info.renderer, info.version};
+    }
+    const std::string& device = outcome.device.key;
     FrameTimes times;
-    times.end = options.frames.value_or(1);
+    times.end = run.frames;
     if (session->renderer) {
         const ReplayDesc& replay = session->renderer->workspace().replay;
-        auto chosen = frame_times(options.output, options.frames, replay.frames, replay.time_step);
+        auto chosen = frame_times(options.output, run.frames, replay.frames, replay.time_step);
         if (!chosen) {
             print_diagnostic(chosen.error());
-            return k_exit_error;
+            outcome.failed = true;
+            return outcome;
         }
         times = *chosen;
     }
 
     std::vector<LabeledImage> first_frames;
     std::vector<std::string> incomplete;
-    fs::path out = options.out;
+    fs::path out = run.out;
     bool write_failed = false;
     bool writes_images = !is_stdout(out) && !options.output.video;
     const int png_level = session->renderer ? session->renderer->workspace().replay.png_compression : 1;
@@ -233,7 +250,6 @@ int replay_command(const ReplayOptions& options) {
     const SaveOptions save{options.png_compression.value_or(png_level), exr_half};
     if (session->renderer) {
         WorkspaceRenderer& renderer = *session->renderer;
-        report.workspace = renderer.workspace().name;
         if (out.empty()) out = fs::path("out") / renderer.workspace().name;
         // Encoding is most of a replay's time: it runs beside this (render) thread, and files
         // appear, and their paths are printed, in frame order.
@@ -246,20 +262,24 @@ int replay_command(const ReplayOptions& options) {
             return frame_file(folder, technique, frame, format);
         };
         sink_options.save = save;
-        sink_options.goldens = options.update_goldens;
-        sink_options.stream_fd = stream_fd;
-        sink_options.print_paths = !options.compare;
+        if (options.update_goldens)
+            sink_options.goldens =
+                (options.goldens_per_device ? *options.update_goldens / device : *options.update_goldens) /
+                run.golden_subfolder;
+        sink_options.stream_fd = run.stream_fd;
+        sink_options.print_paths = !options.compare && run.print_written;
         const FrameShape shape{renderer.target().width(), renderer.target().height(), renderer.workspace().replay.alpha,
                                static_cast<int>(renderer.technique_count() + session->failed.size())};
         auto sink = make_frame_sink(std::move(sink_options), shape);
         if (!sink) {
             print_diagnostic(sink.error());
-            return k_exit_error;
+            outcome.failed = true;
+            return outcome;
         }
         writes_images = (*sink)->writes_image_files();
         std::vector<std::shared_ptr<Image>> pool;  // at most the sink's queue and threads, plus two
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            if (!replay_technique(renderer, t, options, times, **sink, pool, first_frames, report.frames))
+            if (!replay_technique(renderer, t, options, run, times, **sink, pool, first_frames, report.frames, device))
                 incomplete.push_back(renderer.technique(t).name());
         if (auto written = (*sink)->finish(); !written) {
             print_diagnostic(written.error());
@@ -269,14 +289,15 @@ int replay_command(const ReplayOptions& options) {
     // A technique that did not build: every frame it was asked for is an error case.
     for (const auto& failure : session->failed) {
         incomplete.push_back(failure.name);
-        fail_every_frame(failure.name, times,
+        fail_every_frame(failure.name, run, times, device,
                          "technique '" + failure.name + "' did not build: " + format_diagnostic(failure.error),
                          report.frames);
     }
 
     bool sheet_failed = false;
-    // Side by side, every technique of the workspace on its first frame.
-    if (first_frames.size() > 1 && writes_images) {
+    // Side by side, every technique of the workspace on its first frame (not for a shard, which
+    // has only some of them).
+    if (run.contact_sheet && first_frames.size() > 1 && writes_images) {
         auto sheet = make_contact_sheet(first_frames);
         const fs::path file = out / "contact_sheet.png";
         Status saved = sheet ? save_image(*sheet, file, save) : Status(sheet.error());
@@ -287,14 +308,6 @@ int replay_command(const ReplayOptions& options) {
         }
     }
 
-    if (options.compare) std::printf("%s\n", report.summary().c_str());
-    for (const auto& file : options.reports) {
-        if (auto written = write_report(report, file); written) std::printf("%s\n", file.string().c_str());
-        else {
-            print_diagnostic(written.error());
-            sheet_failed = true;
-        }
-    }
     if (!incomplete.empty()) {
         std::string names;
         for (const auto& n : incomplete) names += (names.empty() ? "" : ", ") + n;
@@ -304,21 +317,21 @@ int replay_command(const ReplayOptions& options) {
                                            " techniques did not build or write every frame: " + names +
                                            "; the other techniques' frames are complete"));
     }
-    if (!incomplete.empty() || sheet_failed || write_failed || report.count(FrameOutcome::error) > 0)
-        return k_exit_error;
-    if (report.count(FrameOutcome::mismatch) + report.count(FrameOutcome::missing_golden) > 0) return k_exit_mismatch;
-    return k_exit_ok;
+    outcome.failed = sheet_failed || write_failed;
+    return outcome;
 }
 
 // The command's row (main.cpp): its flags, bound to the options run_replay() reads.
 namespace {
 ReplayOptions g_replay;
 std::string g_replay_size;
+FlipFlags g_flip_flags;
 }  // namespace
 
 void add_replay_options(CLI::App& command) {
     ReplayOptions& replay = g_replay;
-    add_session_options(command, replay.session, g_replay_size);
+    command.add_option("workspace", replay.workspaces, "Workspace folders (with workspace.toml), or --suite");
+    add_session_options(command, replay.session, g_replay_size, false);
     command.add_option("--out,-o", replay.out,
                        "Output folder (default out/<workspace>), or - for one stream of frames on stdout (--stream)");
     command.add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")->check(CLI::Range(1, 100000));
@@ -341,10 +354,12 @@ void add_replay_options(CLI::App& command) {
     update_goldens->excludes(command.get_option("--compare"));
     add_frame_output_options(command, replay.output);
     command.get_option("--video")->excludes(update_goldens)->excludes(command.get_option("--compare"));
+    add_scale_options(command, replay, g_flip_flags);
 }
 
 int run_replay(const StageReporter& stages) {
     if (!complete_session(g_replay.session, g_replay_size, stages)) return k_exit_error;
+    if (!finish_scale_options(g_replay, g_flip_flags)) return k_exit_error;
     return replay_command(g_replay);
 }
 

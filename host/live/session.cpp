@@ -1,5 +1,6 @@
 #include "live/session.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "manifest/load_workspace.h"
@@ -68,6 +69,10 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
         print_diagnostic(workspace.error());
         return nullptr;
     }
+    if (!options.techniques.empty())
+        std::erase_if(workspace->techniques, [&](const TechniqueDesc& t) {
+            return std::find(options.techniques.begin(), options.techniques.end(), t.name) == options.techniques.end();
+        });
     const ReplayDesc replay = workspace->replay;
     BuildOptions build_options;
     build_options.technique = options.technique;
@@ -80,6 +85,7 @@ std::unique_ptr<Session> open_session(const SessionOptions& options) {
         [&](const WorkspacePlan& plan) {
             GlContextRequest request;
             request.profile = plan.needs_compatibility() ? GlProfile::compatibility : GlProfile::core;
+            request.device_index = options.device_index;
             const int width = options.width > 0 ? options.width : replay.width;
             const int height = options.height > 0 ? options.height : replay.height;
             auto backend = platform::create_backend(
