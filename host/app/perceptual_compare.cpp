@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "app/session.h"
+#include "live/session.h"
 
 namespace tamarin {
 
