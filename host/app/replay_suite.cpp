@@ -21,6 +21,8 @@
 #include "app/shard_plan.h"
 #include "app/toml_file.h"
 #include "platform/egl_devices.h"
+#include "manifest/load_workspace.h"
+#include "manifest/nearest_word.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {

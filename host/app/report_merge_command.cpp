@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/compare_report.h"
+#include "app/scale_options.h"
 
 namespace tamarin {
 
