@@ -62,7 +62,7 @@ Expected<std::vector<fs::path>> read_suite_file(const fs::path& file) {
 }
 
 Expected<std::vector<SuiteWorkspace>> list_suite(const std::vector<fs::path>& folders, const std::string& technique,
-                                                 std::optional<int> frames) {
+                                                 std::optional<int> frames, const FrameOutputOptions& output) {
     std::vector<SuiteWorkspace> suite;
     std::map<std::string, fs::path> names;
     std::vector<std::string> every_technique;
@@ -75,7 +75,10 @@ Expected<std::vector<SuiteWorkspace>> list_suite(const std::vector<fs::path>& fo
             return Diagnostic::error(workspace->manifest.string(), 0, 0,
                                      "workspace name '" + workspace->name + "' is also the name of " +
                                          it->second.string() + ": a suite's workspaces need distinct folder names");
-        SuiteWorkspace entry{folder, workspace->name, {}, frames.value_or(workspace->replay.frames)};
+        // The frames replayed: --range (by number or time), else --frames, else [replay] frames.
+        auto times = frame_times(output, frames, workspace->replay.frames, workspace->replay.time_step);
+        if (!times) return times.error();
+        SuiteWorkspace entry{folder, workspace->name, {}, times->first, times->end};
         for (const auto& t : workspace->techniques) {
             every_technique.push_back(t.name);
             if (technique.empty() || t.name == technique) entry.techniques.push_back(t.name);
@@ -98,7 +101,7 @@ std::vector<WorkItem> list_work(const std::vector<SuiteWorkspace>& suite) {
     std::vector<WorkItem> items;
     for (std::size_t w = 0; w < suite.size(); ++w)
         for (std::size_t t = 0; t < suite[w].techniques.size(); ++t)
-            for (int f = 0; f < suite[w].frames; ++f) items.push_back({w, t, f});
+            for (int f = suite[w].first_frame; f < suite[w].frames; ++f) items.push_back({w, t, f});
     return items;
 }
 
@@ -339,7 +342,7 @@ int replay_command(const ReplayOptions& options) {
         print_diagnostic(Diagnostic::error("replay: expected a workspace folder, or --suite FILE"));
         return k_exit_error;
     }
-    auto suite = list_suite(folders, options.session.technique, options.frames);
+    auto suite = list_suite(folders, options.session.technique, options.frames, options.output);
     if (!suite) {
         print_diagnostic(suite.error());
         return k_exit_error;

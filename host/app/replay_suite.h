@@ -22,7 +22,8 @@ struct SuiteWorkspace {
     std::filesystem::path folder;
     std::string name;                     // the folder's name: its frames' "workspace" in reports
     std::vector<std::string> techniques;  // manifest order, after --technique
-    int frames = 1;                       // --frames, else its [replay] frames
+    int first_frame = 0;                  // --range's first frame
+    int frames = 1;                       // the end: --range's, else --frames, else its [replay] frames
 };
 
 struct WorkItem {
@@ -37,7 +38,8 @@ Expected<std::vector<std::filesystem::path>> read_suite_file(const std::filesyst
 // Reads each manifest; `technique` (when not empty) keeps only that technique, and a suite with
 // none of that name anywhere is an error. Two workspaces of one name are an error.
 Expected<std::vector<SuiteWorkspace>> list_suite(const std::vector<std::filesystem::path>& folders,
-                                                 const std::string& technique, std::optional<int> frames);
+                                                 const std::string& technique, std::optional<int> frames,
+                                                 const FrameOutputOptions& output = {});
 
 // Every work item of the suite, in suite order: workspace, then technique, then frame.
 std::vector<WorkItem> list_work(const std::vector<SuiteWorkspace>& suite);
