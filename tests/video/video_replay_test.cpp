@@ -272,6 +272,14 @@ TEST_F(VideoReplay, BadSettingsAreRefusedBeforeAnyFrameIsRendered) {
     fs::create_directories(m_dir / "folder.mkv");
     expect_refused("--video " + quoted(m_dir / "folder.mkv"), "is a folder", m_dir / "nothing");
     expect_refused("--video " + quoted(video) + " --compare " + quoted(m_dir), "excludes", video);
+    // A video is one workspace's frames: a second workspace or a shard is refused, not merged.
+    write("ws2/workspace.toml", manifest());
+    expect_refused(quoted(m_dir / "ws2") + " --video " + quoted(video), "takes one workspace", video);
+    expect_refused("--video " + quoted(video) + " --shard 0/2", "takes one workspace", video);
+    const auto two = replay_to_stdout(quoted(m_dir / "ws2") + " --out -");
+    EXPECT_EQ(two.exit_code, 2);
+    EXPECT_NE(two.err.find("--out - takes one workspace"), std::string::npos) << two.err;
+    EXPECT_TRUE(two.out.empty());
     const auto both = replay_to_stdout("--out - --video " + quoted(video));
     EXPECT_EQ(both.exit_code, 2);
     EXPECT_NE(both.err.find("cannot be combined"), std::string::npos) << both.err;
