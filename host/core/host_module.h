@@ -3,6 +3,8 @@
 // with dlopen on first use instead of before main().
 #pragma once
 
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "core/expected.h"
@@ -25,5 +27,27 @@ struct OpenedModule {
     std::string path;
 };
 Expected<OpenedModule> open_host_module(const HostModule& module, const char* entry_symbol);
+
+// A module's API table, loaded on the first call and kept, error and all, for every later one.
+// `entry_symbol` is a `const Api* ()` function; `matches` compares the struct sizes the table
+// records with this executable's, so a module built from other sources is refused, never used.
+template <class Api>
+Expected<const Api*> host_module_api(const HostModule& module, const char* entry_symbol,
+                                     bool (*matches)(const Api& api)) {
+    static std::once_flag once;
+    static std::optional<Expected<const Api*>> result;
+    std::call_once(once, [&] {
+        auto opened = open_host_module(module, entry_symbol);
+        if (!opened) {
+            result.emplace(opened.error());
+            return;
+        }
+        const auto entry = reinterpret_cast<const Api* (*)()>(opened->entry);
+        const Api* api = entry ? entry() : nullptr;
+        if (api && matches(*api)) result.emplace(api);
+        else result.emplace(Diagnostic::error(opened->path + " was built from other sources than this executable; rebuild both"));
+    });
+    return *result;
+}
 
 }  // namespace tamarin

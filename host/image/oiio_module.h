@@ -34,7 +34,6 @@ struct OiioApi {
 // The module's file name, and the one symbol it exports.
 inline constexpr const char* k_oiio_module_name = "tamarin_image_oiio.so";
 inline constexpr const char* k_oiio_module_entry = "tamarin_image_oiio_api";
-using OiioEntry = const OiioApi* (*)();
 
 // Loads the module once (thread-safe): beside the executable, then in ../lib/tamarin/ of it
 // (installed), then in the build tree. A failure is an error (without a file: the message names

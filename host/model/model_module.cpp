@@ -1,36 +1,23 @@
 // Finding and loading tamarin_model_assimp.so, and import_model(), which forwards to it.
 #include "model/model_module.h"
 
-#include <mutex>
-#include <optional>
-
 #include "core/host_module.h"
 
 namespace tamarin::detail {
-namespace {
 
 // Never closed (open_host_module): meshes imported before may still point into it, and Assimp's
 // statics are not made to be unloaded.
-Expected<const ModelApi*> load_module() {
-    auto opened = open_host_module({k_model_module_name, TAMARIN_MODEL_MODULE_INSTALL_DIR,
-                                    TAMARIN_MODEL_MODULE_BUILD_DIR, "imports model files"},
-                                   k_model_module_entry);
-    if (!opened) return opened.error();
-    const auto entry = reinterpret_cast<ModelEntry>(opened->entry);
-    const ModelApi* api = entry ? entry() : nullptr;
-    if (!api || api->struct_size != sizeof(ModelApi) || api->mesh_desc_size != sizeof(MeshDesc) ||
-        api->imported_model_size != sizeof(ImportedModel) || api->diagnostic_size != sizeof(Diagnostic))
-        return Diagnostic::error(opened->path + " was built from other sources than this executable; rebuild both");
-    return api;
-}
-
-}  // namespace
-
 Expected<const ModelApi*> model_api() {
-    static std::once_flag once;
-    static std::optional<Expected<const ModelApi*>> result;
-    std::call_once(once, [] { result = load_module(); });
-    return *result;
+    return host_module_api<ModelApi>(
+        {k_model_module_name, TAMARIN_MODEL_MODULE_INSTALL_DIR, TAMARIN_MODEL_MODULE_BUILD_DIR,
+         "imports model files"},
+        k_model_module_entry,
+        [](const ModelApi& api) {
+            return api.struct_size == sizeof(ModelApi) &&
+                   api.mesh_desc_size == sizeof(MeshDesc) &&
+                   api.imported_model_size == sizeof(ImportedModel) &&
+                   api.diagnostic_size == sizeof(Diagnostic);
+        });
 }
 
 }  // namespace tamarin::detail

@@ -27,7 +27,6 @@ Expected<ImportedModel> assimp_import_model(const MeshDesc& desc);
 // The module's file name, and the one symbol it exports.
 inline constexpr const char* k_model_module_name = "tamarin_model_assimp.so";
 inline constexpr const char* k_model_module_entry = "tamarin_model_assimp_api";
-using ModelEntry = const ModelApi* (*)();
 
 // Loads the module once (thread-safe): beside the executable, then in ../lib/tamarin/ of it
 // (installed), then in the build tree. A failure is an error (without a file) saying where it

@@ -1,35 +1,22 @@
 // Finding and loading tamarin_video_ffmpeg.so, and the public functions that forward to it.
 #include "video/video_module.h"
 
-#include <mutex>
-#include <optional>
-
 #include "core/host_module.h"
 
 namespace tamarin::detail {
-namespace {
 
 // Never closed (open_host_module): libavcodec's encoders keep thread pools and statics.
-Expected<const VideoApi*> load_module() {
-    auto opened = open_host_module({k_video_module_name, TAMARIN_VIDEO_MODULE_INSTALL_DIR, TAMARIN_VIDEO_MODULE_BUILD_DIR,
-                                    "writes and reads video files through FFmpeg's libraries"},
-                                   k_video_module_entry);
-    if (!opened) return opened.error();
-    const auto entry = reinterpret_cast<VideoEntry>(opened->entry);
-    const VideoApi* api = entry ? entry() : nullptr;
-    if (!api || api->struct_size != sizeof(VideoApi) || api->image_size != sizeof(Image) ||
-        api->settings_size != sizeof(VideoSettings) || api->diagnostic_size != sizeof(Diagnostic))
-        return Diagnostic::error(opened->path + " was built from other sources than this executable; rebuild both");
-    return api;
-}
-
-}  // namespace
-
 Expected<const VideoApi*> video_api() {
-    static std::once_flag once;
-    static std::optional<Expected<const VideoApi*>> result;
-    std::call_once(once, [] { result = load_module(); });
-    return *result;
+    return host_module_api<VideoApi>(
+        {k_video_module_name, TAMARIN_VIDEO_MODULE_INSTALL_DIR, TAMARIN_VIDEO_MODULE_BUILD_DIR,
+         "writes and reads video files through FFmpeg's libraries"},
+        k_video_module_entry,
+        [](const VideoApi& api) {
+            return api.struct_size == sizeof(VideoApi) &&
+                   api.image_size == sizeof(Image) &&
+                   api.settings_size == sizeof(VideoSettings) &&
+                   api.diagnostic_size == sizeof(Diagnostic);
+        });
 }
 
 }  // namespace tamarin::detail

@@ -31,7 +31,6 @@ Expected<DecodedVideo> ffmpeg_decode(const std::filesystem::path& file, int max_
 // The module's file name, and the one symbol it exports.
 inline constexpr const char* k_video_module_name = "tamarin_video_ffmpeg.so";
 inline constexpr const char* k_video_module_entry = "tamarin_video_ffmpeg_api";
-using VideoEntry = const VideoApi* (*)();
 
 // Loads the module once (thread-safe), as oiio_api() does.
 Expected<const VideoApi*> video_api();
