@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/expected.h"
+#include "core/png_compression.h"
 
 namespace tamarin {
 
@@ -82,7 +83,7 @@ Expected<Image> load_image(const std::filesystem::path& file, const ImageLimits&
                            std::optional<ColorEncoding> encoding = std::nullopt);
 
 struct SaveOptions {
-    int png_compression = 1;  // 0..9 ([replay] png_compression, png_codec.h): 1 = fastest that compresses
+    int png_compression = k_png_fast;  // k_png_fast or 0..9 ([replay] png_compression, png_codec.h)
     bool exr_half = false;  // .exr: 16-bit half floats (max 65504, 11-bit mantissa) instead of 32-bit
 };
 

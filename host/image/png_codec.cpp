@@ -3,6 +3,8 @@
 // writes the PNG container itself around one libdeflate stream (libpng is not involved).
 #include "image/png_codec.h"
 
+#include "image/fast_deflate.h"
+
 #include <libdeflate.h>
 #include <png.h>
 
@@ -87,10 +89,22 @@ void filter_row(Filter filter, const std::uint8_t* __restrict row, const std::ui
                 std::size_t bpp, std::uint8_t* __restrict out) {  // restrict: lets the compiler vectorise
     switch (filter) {
         case k_none: std::memcpy(out, row, size); return;
-        case k_sub:
-            for (std::size_t x = 0; x < bpp; ++x) out[x] = row[x];
-            for (std::size_t x = bpp; x < size; ++x) out[x] = static_cast<std::uint8_t>(row[x] - row[x - bpp]);
+        case k_sub: {
+            for (std::size_t x = 0; x < bpp && x < size; ++x) out[x] = row[x];
+            // 16 bytes at a time: the compiler kept this loop scalar (a byte a cycle), and it was
+            // most of the fast encoder's time.
+            using Bytes = std::uint8_t __attribute__((vector_size(16)));
+            std::size_t x = bpp;
+            for (; x + 16 <= size; x += 16) {
+                Bytes here, left;
+                std::memcpy(&here, row + x, 16);
+                std::memcpy(&left, row + x - bpp, 16);
+                const Bytes difference = here - left;
+                std::memcpy(out + x, &difference, 16);
+            }
+            for (; x < size; ++x) out[x] = static_cast<std::uint8_t>(row[x] - row[x - bpp]);
             return;
+        }
         case k_up:
             for (std::size_t x = 0; x < size; ++x) out[x] = static_cast<std::uint8_t>(row[x] - (above ? above[x] : 0));
             return;
@@ -140,35 +154,49 @@ libdeflate_compressor* compressor_for(int level) {
     return compressor.get();
 }
 
-}  // namespace
+// Compressed into per-thread scratch, then copied: the file is a few per cent of the bound,
+// and a fresh bound-sized buffer per frame would be mapped and faulted in every time.
+// Not zero-filled (a vector would be): only the pages written count against RSS.
+thread_local std::unique_ptr<std::uint8_t[]> t_compressed;
+thread_local std::size_t t_compressed_capacity = 0;
+thread_local std::vector<std::uint8_t> t_filtered;  // the libdeflate path's filtered rows
 
-Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compression_level) {
-    if (image.empty() || image.channels < 1 || image.channels > 4 ||
-        image.pixels.size() != image.byte_size())
-        return Diagnostic::error("cannot encode PNG: invalid image");
-    if (compression_level < 0 || compression_level > 9)
-        return Diagnostic::error("cannot encode PNG: compression level " +
-                                 std::to_string(compression_level) + " is not in 0..9");
-    std::vector<std::uint8_t> converted;
-    if (image.type == PixelType::f32) converted = to_srgb8(image);
-    const std::uint8_t* pixels = converted.empty() ? image.pixels.data() : converted.data();
-    const std::size_t bpp = static_cast<std::size_t>(image.channels);
-    const std::size_t stride = static_cast<std::size_t>(image.width) * bpp;
-    const auto height = static_cast<std::size_t>(image.height);
+std::uint8_t* compressed_scratch(std::size_t bound) {
+    if (t_compressed_capacity < bound) {
+        t_compressed.reset(new std::uint8_t[bound]);
+        t_compressed_capacity = bound;
+    }
+    return t_compressed.get();
+}
 
-    // Filtered rows, each behind its filter byte: none at level 0 (stored as is), sub alone at
-    // level 1 (2.2–2.8 ms against 3.4–17 ms for the adaptive choice on two 256² goldens, for
-    // files 4–5 % larger), and the adaptive choice among all five above it (whoever asks for a
-    // higher level wants size). Per thread and kept, as the compressor.
-    thread_local std::vector<std::uint8_t> filtered;
-    filtered.resize((stride + 1) * height);
-    std::vector<std::uint8_t> candidate(compression_level >= 2 ? stride : 0);
+void release_huge_scratch() {  // a rare huge image's scratch is not kept
+    const std::size_t k_kept_scratch = std::size_t{64} << 20;
+    if (t_compressed_capacity > k_kept_scratch) t_compressed.reset(), t_compressed_capacity = 0;
+    if (t_filtered.capacity() > k_kept_scratch) std::vector<std::uint8_t>().swap(t_filtered);
+}
+
+constexpr std::size_t k_max_chunk = 0x7FFFFFFF;  // a PNG chunk's length is 31 bits
+Diagnostic too_large() { return Diagnostic::error("cannot encode PNG: image too large for one IDAT chunk"); }
+
+struct Stream {
+    const std::uint8_t* data;
+    std::size_t size;
+};
+
+// Levels 0..9: the filtered rows, each behind its filter byte, then one libdeflate call. None at
+// level 0 (stored as is), sub alone at level 1 (2.2–2.8 ms against 3.4–17 ms for the adaptive
+// choice on two 256² goldens, for files 4–5 % larger), and the adaptive choice among all five
+// above it (whoever asks for a higher level wants size).
+Expected<Stream> zlib_stream(const std::uint8_t* pixels, std::size_t stride, std::size_t height, std::size_t bpp,
+                             int level) {
+    t_filtered.resize((stride + 1) * height);
+    std::vector<std::uint8_t> candidate(level >= 2 ? stride : 0);
     for (std::size_t y = 0; y < height; ++y) {
         const std::uint8_t* row = pixels + stride * y;
         const std::uint8_t* above = y ? row - stride : nullptr;
-        std::uint8_t* out = filtered.data() + (stride + 1) * y;
-        if (compression_level < 2) {
-            const Filter filter = compression_level == 0 ? k_none : k_sub;
+        std::uint8_t* out = t_filtered.data() + (stride + 1) * y;
+        if (level < 2) {
+            const Filter filter = level == 0 ? k_none : k_sub;
             out[0] = filter;
             filter_row(filter, row, above, stride, bpp, out + 1);
             continue;
@@ -183,24 +211,60 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
             }
         }
     }
-
-    libdeflate_compressor* compressor = compressor_for(libdeflate_level(compression_level));
+    libdeflate_compressor* compressor = compressor_for(libdeflate_level(level));
     if (!compressor) return Diagnostic::error("cannot encode PNG: out of memory");
-    const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filtered.size());
-    if (bound > 0x7FFFFFFFu) return Diagnostic::error("cannot encode PNG: image too large for one IDAT chunk");
+    const std::size_t bound = libdeflate_zlib_compress_bound(compressor, t_filtered.size());
+    if (bound > k_max_chunk) return too_large();
+    std::uint8_t* compressed = compressed_scratch(bound);
+    const std::size_t size = libdeflate_zlib_compress(compressor, t_filtered.data(), t_filtered.size(), compressed, bound);
+    if (size == 0) return Diagnostic::error("cannot encode PNG: compression failed");
+    return Stream{compressed, size};
+}
 
-    // Compressed into per-thread scratch, then copied: the file is a few per cent of the bound,
-    // and a fresh bound-sized buffer per frame would be mapped and faulted in every time.
-    // Not zero-filled (a vector would be): only the pages written count against RSS.
-    thread_local std::unique_ptr<std::uint8_t[]> compressed;
-    thread_local std::size_t compressed_capacity = 0;
-    if (compressed_capacity < bound) {
-        compressed.reset(new std::uint8_t[bound]);
-        compressed_capacity = bound;
-    }
-    const std::size_t compressed_size =
-        libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), compressed.get(), bound);
-    if (compressed_size == 0) return Diagnostic::error("cannot encode PNG: compression failed");
+// k_png_fast: the sub filter on every row, each row filtered into a small buffer just before
+// fast_deflate reads it (no filtered image is written: that pass was a fifth of the time).
+Expected<Stream> fast_zlib_stream(const std::uint8_t* pixels, std::size_t stride, std::size_t height,
+                                  std::size_t bpp) {
+    struct Rows {
+        const std::uint8_t* pixels;
+        std::size_t stride, bpp;
+    } rows{pixels, stride, bpp};
+    RowSource source;
+    source.context = &rows;
+    source.row = [](const void* context, std::size_t y, std::uint8_t* scratch) -> const std::uint8_t* {
+        const auto& r = *static_cast<const Rows*>(context);
+        scratch[0] = k_sub;
+        filter_row(k_sub, r.pixels + r.stride * y, nullptr, r.stride, r.bpp, scratch + 1);
+        return scratch;
+    };
+    source.row_size = stride + 1;
+    source.size = (stride + 1) * height;
+    if (fast_zlib_bound(source.size) > k_max_chunk) return too_large();
+    std::uint8_t* compressed = compressed_scratch(fast_zlib_bound(source.size));
+    return Stream{compressed, fast_zlib_compress(source, compressed)};
+}
+
+}  // namespace
+
+Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compression_level) {
+    if (image.empty() || image.channels < 1 || image.channels > 4 ||
+        image.pixels.size() != image.byte_size())
+        return Diagnostic::error("cannot encode PNG: invalid image");
+    const bool fast = compression_level == k_png_fast;
+    if (!fast && (compression_level < 0 || compression_level > 9))
+        return Diagnostic::error("cannot encode PNG: compression level " +
+                                 std::to_string(compression_level) + " is not fast or 0..9");
+    std::vector<std::uint8_t> converted;
+    if (image.type == PixelType::f32) converted = to_srgb8(image);
+    const std::uint8_t* pixels = converted.empty() ? image.pixels.data() : converted.data();
+    const std::size_t bpp = static_cast<std::size_t>(image.channels);
+    const std::size_t stride = static_cast<std::size_t>(image.width) * bpp;
+    const auto height = static_cast<std::size_t>(image.height);
+
+    auto stream = fast ? fast_zlib_stream(pixels, stride, height, bpp)
+                       : zlib_stream(pixels, stride, height, bpp, compression_level);
+    if (!stream) return stream.error();
+    const auto [compressed, compressed_size] = *stream;
 
     std::vector<std::uint8_t> out;
     out.reserve(160 + compressed_size);
@@ -222,11 +286,9 @@ Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compressi
         put_chunk(out, "sRGB", &perceptual, 1);
         put_chunk(out, "cHRM", {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000});
     }
-    put_chunk(out, "IDAT", compressed.get(), compressed_size);
+    put_chunk(out, "IDAT", compressed, compressed_size);
     put_chunk(out, "IEND", nullptr, 0);
-    const std::size_t k_kept_scratch = std::size_t{64} << 20;  // a rare huge image's scratch is not kept
-    if (compressed_capacity > k_kept_scratch) compressed.reset(), compressed_capacity = 0;
-    if (filtered.capacity() > k_kept_scratch) std::vector<std::uint8_t>().swap(filtered);
+    release_huge_scratch();
     return out;
 }
 

@@ -17,10 +17,11 @@ namespace tamarin::detail {
 // time or text chunks, so the same image and level always give the same bytes. u8 images of 1 to
 // 4 channels are written as they are (grey, grey+alpha, RGB, RGBA, straight alpha); f32 images
 // are encoded to 8-bit sRGB first (alpha clamped, not encoded).
-// `compression_level` 0..9, fastest to smallest as zlib's: 0 stores unfiltered (libdeflate
-// level 0), 1 (replay's default) is the fastest that compresses (sub filter, libdeflate level 2),
-// 2..9 choose each row's filter adaptively and are libdeflate's levels 2..9 (its 10–12, far
-// slower for a few per cent, are not offered).
+// `compression_level` k_png_fast (replay's default) or 0..9, fastest to smallest as zlib's.
+// k_png_fast: the sub filter and fast_deflate.h's run-length + Huffman stream, several times
+// faster than level 1 for files a little larger. 0 stores unfiltered (libdeflate level 0), 1 is
+// the fastest LZ77 (sub filter, libdeflate level 2), 2..9 choose each row's filter adaptively
+// and are libdeflate's levels 2..9 (its 10–12, far slower for a few per cent, are not offered).
 Expected<std::vector<std::uint8_t>> encode_png(const Image& image, int compression_level);
 
 // What a file's first bytes say it is; `unknown` goes to OpenImageIO.

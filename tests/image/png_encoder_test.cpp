@@ -162,7 +162,7 @@ TEST(PngEncoder, CompressionLevelsKeepTheirMeaning) {
     EXPECT_LT(fastest->size(), raw / 2);
     EXPECT_LE(smallest->size(), fastest->size());
     EXPECT_FALSE(detail::encode_png(image, 10).ok());
-    EXPECT_FALSE(detail::encode_png(image, -1).ok());
+    EXPECT_FALSE(detail::encode_png(image, -2).ok());  // -1 is k_png_fast
 }
 
 // The chunk types in file order, and the data of one of them.
