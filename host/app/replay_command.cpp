@@ -245,7 +245,7 @@ WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRu
     fs::path out = run.out;
     bool write_failed = false;
     bool writes_images = !is_stdout(out) && !options.output.video;
-    const int png_level = session->renderer ? session->renderer->workspace().replay.png_compression : 1;
+    const int png_level = session->renderer ? session->renderer->workspace().replay.png_compression : k_png_fast;
     const bool exr_half = session->renderer && session->renderer->workspace().replay.exr_half;
     const SaveOptions save{options.png_compression.value_or(png_level), exr_half};
     if (session->renderer) {
@@ -324,6 +324,18 @@ WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRu
 // The command's row (main.cpp): its flags, bound to the options run_replay() reads.
 namespace {
 ReplayOptions g_replay;
+
+// --png-compression: "fast" becomes k_png_fast; otherwise one digit, a zlib level.
+CLI::Validator png_compression_flag() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            if (text == "fast") text = std::to_string(k_png_fast);
+            else if (text.size() != 1 || text[0] < '0' || text[0] > '9')
+                return "must be fast or a level 0..9, got '" + text + "'";
+            return {};
+        },
+        "fast|0..9");
+}
 std::string g_replay_size;
 FlipFlags g_flip_flags;
 }  // namespace
@@ -336,8 +348,9 @@ void add_replay_options(CLI::App& command) {
                        "Output folder (default out/<workspace>), or - for one stream of frames on stdout (--stream)");
     command.add_option("--frames", replay.frames, "Frame count (overrides [replay] frames)")->check(CLI::Range(1, 100000));
     command.add_option("--png-compression", replay.png_compression,
-                       "PNG compression level 0..9, fastest to smallest as zlib's (overrides [replay] png_compression; default 1, the fastest)")
-        ->check(CLI::Range(0, 9));
+                       "PNG compression: fast (the default), or a level 0..9 as zlib's, 9 the smallest "
+                       "(overrides [replay] png_compression)")
+        ->transform(png_compression_flag());
     command.add_option("--compare", replay.compare, "Folder of golden images to compare with");
     command.add_option("--tolerance", replay.tolerance, "Largest per-channel difference allowed, in [0, 1] (default 1.5/255)")
         ->check(CLI::Validator(

@@ -144,8 +144,14 @@ void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
         const Choices<ImageFormat> formats = {{"png", ImageFormat::png}, {"exr", ImageFormat::exr}};
         if (const auto v = choice(*node, "format", formats)) replay.format = *v;
     }
-    if (const auto* node = field(table, ReplayKey::png_compression))
-        if (const auto v = integer_in(*node, "png_compression", 0, 9)) replay.png_compression = *v;
+    if (const auto* node = field(table, ReplayKey::png_compression)) {
+        if (const auto* text = node->as_string()) {
+            if (text->get() == "fast") replay.png_compression = k_png_fast;
+            else error(*node, "'png_compression' must be \"fast\" or an integer 0..9, got '" + text->get() + "'");
+        } else if (const auto v = integer_in(*node, "png_compression", 0, 9)) {
+            replay.png_compression = *v;
+        }
+    }
 }
 
 namespace {

@@ -37,7 +37,8 @@
     X(frames, "integer 1..100000", "1", "frames rendered per technique")                                              \
     X(time_step, "number > 0", "0.016666...", "seconds between frames")                                               \
     X(format, "\"png\" | \"exr\"", "\"png\"", "image format of the frames")                                           \
-    X(png_compression, "integer 0..9", "1", "zlib level: 1 the fastest that compresses, 9 the smallest")            \
+    X(png_compression, "\"fast\" | integer 0..9", "\"fast\"",                                                         \
+      "\"fast\": run-length + Huffman, several times faster than 1; 0..9 as zlib's, 9 the smallest")                 \
     X(exr_half, "boolean", "false", "format = \"exr\": half floats instead of 32-bit")                                \
     X(alpha, "boolean", "false", "write RGBA with the alpha the technique left in the frame")
 

@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "core/expected.h"
+#include "core/png_compression.h"
 #include "workspace/pass_table.h"
 #include "workspace/texture_origin.h"
 
@@ -254,7 +255,7 @@ struct ReplayDesc {
     int frames = 1;
     double time_step = 1.0 / 60.0;
     ImageFormat format = ImageFormat::png;
-    int png_compression = 1;  // 0..9 as zlib's levels (png_codec.h): 1 is the fastest that compresses, 9 the smallest
+    int png_compression = k_png_fast;  // or 0..9 as zlib's levels (png_codec.h): 9 the smallest
     bool exr_half = false;               // format = "exr": half floats instead of 32-bit
     // `alpha = true`: frames are written RGBA with the alpha the technique left in the frame
     // (PNG and EXR); default RGB, as before.

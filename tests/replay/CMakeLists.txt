@@ -11,3 +11,10 @@ foreach(suite replay_golden replay_cli replay_report hostile_input)
   add_dependencies(${suite}_test tamarin tamarin_plugins test_plugin_wrong_abi test_plugin_no_entry
                    test_plugin_misbehaving)
 endforeach()
+
+# Replay's PNG frames decoded by libpng and OpenImageIO directly, as users' tools read them.
+tamarin_add_test(replay_png_test SOURCES replay_png_test.cpp
+  LIBS tamarin::image OpenImageIO::OpenImageIO PNG::PNG LABEL gl)
+target_compile_definitions(replay_png_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>"
+                           TAMARIN_TEST_SHADER_DIR="${PROJECT_SOURCE_DIR}/tests/data/shaders")
+add_dependencies(replay_png_test tamarin tamarin_plugins)

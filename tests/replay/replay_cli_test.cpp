@@ -84,6 +84,10 @@ TEST_F(ReplayCli, AnimatedFramesAreTheSameBytesEveryTimeAndInOrder) {
     EXPECT_EQ(smallest->pixels, fastest->pixels);
     fs::remove_all(m_dir / "out");
     expect_error(replay("--png-compression 10"), "--png-compression");
+    expect_error(replay("--png-compression fastest"), "must be fast or a level 0..9, got 'fastest'");
+    const auto named = replay("--png-compression fast");
+    ASSERT_EQ(named.exit_code, 0) << named.output;
+    EXPECT_EQ(read_bytes(m_dir / "out/basic_texture/frame_0004.png"), runs[0][4]) << "fast is the default";
 }
 
 // OpenImageIO and its ~255 libraries are loaded only by what needs them: a PNG replay (writing

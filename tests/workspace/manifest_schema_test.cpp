@@ -101,8 +101,9 @@ TEST(ManifestSchema, EveryKeyTheReaderAcceptsIsPrintedUnderItsSectionAndNoOther)
 TEST(ManifestSchema, EachKeyIsPrintedWithItsTypeDefaultAndHelp) {
     std::ostringstream text;
     print_manifest_schema(text);
-    EXPECT_NE(text.str().find("  png_compression  integer 0..9; default 1\n"), std::string::npos) << text.str();
-    EXPECT_NE(text.str().find("zlib level: 1 the fastest that compresses, 9 the smallest"), std::string::npos);
+    EXPECT_NE(text.str().find("  png_compression  \"fast\" | integer 0..9; default \"fast\"\n"), std::string::npos)
+        << text.str();
+    EXPECT_NE(text.str().find("0..9 as zlib's, 9 the smallest"), std::string::npos);
 }
 
 }  // namespace

@@ -379,11 +379,19 @@ TEST(WorkspaceManifest, EnumValues) {
                  "'format' must be one of png, exr; got 'jpg'");
 }
 
-TEST(WorkspaceManifest, PngCompressionIsAZlibLevel) {
+TEST(WorkspaceManifest, PngCompressionIsFastOrAZlibLevel) {
     testing::TempFolder folder;
     const auto fast = load(folder, "[[technique]]\nplugin = \"basic\"\n");
     ASSERT_TRUE(fast.ok()) << format_diagnostic(fast.error());
-    EXPECT_EQ(fast->replay.png_compression, 1);  // the fastest level that compresses
+    EXPECT_EQ(fast->replay.png_compression, k_png_fast);  // the default
+    const auto level1 = load(folder, "[replay]\npng_compression = 1\n[[technique]]\nplugin = \"basic\"\n");
+    ASSERT_TRUE(level1.ok()) << format_diagnostic(level1.error());
+    EXPECT_EQ(level1->replay.png_compression, 1);
+    const auto spelt = load(folder, "[replay]\npng_compression = \"fast\"\n[[technique]]\nplugin = \"basic\"\n");
+    ASSERT_TRUE(spelt.ok()) << format_diagnostic(spelt.error());
+    EXPECT_EQ(spelt->replay.png_compression, k_png_fast);
+    expect_error(folder, load(folder, "[replay]\npng_compression = \"fastest\"\n[[technique]]\nplugin = \"basic\"\n"),
+                 2, 19, "'png_compression' must be \"fast\" or an integer 0..9, got 'fastest'");
     const auto small = load(folder, "[replay]\npng_compression = 9\n[[technique]]\nplugin = \"basic\"\n");
     ASSERT_TRUE(small.ok()) << format_diagnostic(small.error());
     EXPECT_EQ(small->replay.png_compression, 9);
