@@ -33,3 +33,13 @@ add_dependencies(replay_floor_bench tamarin replay_floor replay_floor_oiio reloa
                  tamarin_video_ffmpeg)
 add_test(NAME replay_floor_bench COMMAND replay_floor_bench)
 set_tests_properties(replay_floor_bench PROPERTIES LABELS bench TIMEOUT 3600)
+
+# The PNG encoders (level 1 against the fast one) on the gallery's and the floor bench's frames.
+add_executable(png_encoder_bench png_encoder_bench.cpp)
+target_link_libraries(png_encoder_bench PRIVATE tamarin::image)
+target_compile_definitions(png_encoder_bench PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>" TAMARIN_PLUGIN_DIR="${TAMARIN_PLUGIN_DIR}")
+tamarin_set_warnings(png_encoder_bench)
+add_dependencies(png_encoder_bench tamarin tamarin_plugins)
+add_test(NAME png_encoder_bench COMMAND png_encoder_bench)
+set_tests_properties(png_encoder_bench PROPERTIES LABELS bench TIMEOUT 3600)

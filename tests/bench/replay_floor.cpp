@@ -9,15 +9,21 @@
 // the same bytes as Tamarin, libdeflate inside); `replay_floor_oiio` encodes through OpenImageIO at zlib level 6, as
 // Tamarin did before issue 17 ("today's floor" in that issue's table).
 //
-//   replay_floor WORKSPACE --out DIR [--frames N] [--png-compression N]
+// With --timings FILE, it writes there the seconds spent in each step, summed over the frames:
+// "draw read encode write" (wall time; the draw is timed to glFinish, which the read-back would
+// otherwise wait for).
+//
+//   replay_floor WORKSPACE --out DIR [--frames N] [--png-compression fast|N] [--timings FILE]
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -83,7 +89,18 @@ GLuint compile(GLenum stage, const std::string& source) {
     return shader;
 }
 
-void write_png(const Image& image, const fs::path& file, int level) {
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point& start) {  // and restarts the clock
+    const Clock::time_point now = Clock::now();
+    const double s = std::chrono::duration<double>(now - start).count();
+    start = now;
+    return s;
+}
+
+// Encodes (the time added to `encode`) and writes (to `write`).
+void write_png(const Image& image, const fs::path& file, int level, double& encode, double& write) {
+    Clock::time_point start = Clock::now();
 #ifdef TAMARIN_FLOOR_OIIO
     (void)level;
     const fs::path temp = file.parent_path() / ("." + file.filename().string() + ".tmp.png");
@@ -95,31 +112,39 @@ void write_png(const Image& image, const fs::path& file, int level) {
     if (!out || !out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.pixels.data()) ||
         !out->close())
         die("cannot write " + temp.string());
+    encode += seconds_since(start);  // OpenImageIO encodes and writes in one
 #else
     const fs::path temp = detail::temporary_path(file, ".png");
     auto bytes = detail::encode_png(image, level);
     if (!bytes) die(bytes.error().message);
+    encode += seconds_since(start);
     if (!detail::write_bytes(temp, *bytes)) die("cannot write " + temp.string());
 #endif
     std::error_code ec;
     fs::rename(temp, file, ec);
     if (ec) die("cannot rename " + temp.string());
+    write += seconds_since(start);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    fs::path workspace_dir, out;
-    int frames = -1, level = -1;
+    fs::path workspace_dir, out, timings;
+    int frames = -1;
+    std::optional<int> level;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help") {
-            std::printf("replay_floor WORKSPACE --out DIR [--frames N] [--png-compression N]\n");
+            std::printf("replay_floor WORKSPACE --out DIR [--frames N] [--png-compression fast|N] [--timings FILE]\n");
             return 0;
         }
         if (a == "--out" && i + 1 < argc) out = argv[++i];
+        else if (a == "--timings" && i + 1 < argc) timings = argv[++i];
         else if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
-        else if (a == "--png-compression" && i + 1 < argc) level = std::atoi(argv[++i]);
+        else if (a == "--png-compression" && i + 1 < argc) {
+            const std::string v = argv[++i];
+            level = v == "fast" ? k_png_fast : std::atoi(v.c_str());
+        }
         else workspace_dir = a;
     }
     if (workspace_dir.empty() || out.empty()) die("usage: replay_floor WORKSPACE --out DIR [--frames N]");
@@ -128,7 +153,7 @@ int main(int argc, char** argv) {
     if (workspace->techniques.size() != 1 || workspace->techniques[0].plugin != "basic_texture")
         die("the floor draws exactly one basic_texture technique");
     if (frames < 0) frames = workspace->replay.frames;
-    if (level < 0) level = workspace->replay.png_compression;
+    if (!level) level = workspace->replay.png_compression;
     const int width = workspace->replay.width, height = workspace->replay.height;
 
     make_context();
@@ -207,18 +232,24 @@ int main(int argc, char** argv) {
     const fs::path dir = out / "basic_texture";
     fs::create_directories(dir);
     const double step = workspace->replay.time_step;
+    double draw = 0, read = 0, encode = 0, write = 0;
     for (int f = 0; f < frames; ++f) {
+        Clock::time_point start = Clock::now();
         const FrameMatrices m = compute_frame_matrices(workspace->scene, f * step, width, height);
         const glm::mat4 matrix(m.model_view_projection);
         glUniformMatrix4fv(mvp, 1, GL_FALSE, glm::value_ptr(matrix));
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+        if (!timings.empty()) glFinish();  // else the read-back's wait holds the draw
+        draw += seconds_since(start);
         Image image = make_image(width, height, 3, PixelType::u8, ColorEncoding::srgb);
         glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, image.pixels.data());
         flip_rows(image);
+        read += seconds_since(start);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", f);
-        write_png(image, dir / name, level);
+        write_png(image, dir / name, *level, encode, write);
     }
+    if (!timings.empty()) std::ofstream(timings) << draw << ' ' << read << ' ' << encode << ' ' << write << '\n';
     return 0;
 }

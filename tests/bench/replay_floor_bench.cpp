@@ -1,8 +1,10 @@
 // Tamarin against its floor (label bench; never part of the default run). Runs, alternately in one
 // session so that machine load hits both alike: `tamarin replay` of one animated basic_texture
 // technique, `replay_floor` (the same draws on raw EGL, encoded on one thread with Tamarin's PNG
-// settings) and `replay_floor_oiio` (the same, encoded through OpenImageIO at zlib level 6, as
-// Tamarin did before issue 17). Then `tamarin --help` against the floor's start, peak RSS, and the
+// encoder) and `replay_floor_oiio` (the same, encoded through OpenImageIO at zlib level 6, as
+// Tamarin did before issue 17), once with the fast PNG encoder (the default) and once with
+// level 1 (the default before it), both Tamarin and the floor; each row shows how the floor's
+// time splits between draw, read-back, encode and write. Then `tamarin --help` against the floor's start, peak RSS, and the
 // reload latency benchmark (its `run` row needs DISPLAY). Wall time: exec to exit; CPU: user +
 // system of the child (wait4); each figure is the median over the repetitions, and each ratio the
 // median of the per-repetition ratios (pairs run back to back), with the smallest and largest
@@ -182,36 +184,59 @@ int main(int argc, char** argv) {
         fs::remove_all(scratch, ec);
         return 0;
     }
-    std::printf("Tamarin against the floor: %d alternating repetitions; median (smallest–largest)\n\n", reps);
-    std::printf("| work | Tamarin wall s | floor wall s | Tamarin/floor wall | Tamarin/floor CPU | "
-                "floor (OIIO, zlib 6) wall s | Tamarin/that floor wall | Tamarin RSS MiB | floor RSS MiB |\n");
-    std::printf("|---|---:|---:|---|---|---:|---|---:|---:|\n");
+    std::printf("Tamarin against the floor: %d alternating repetitions; median (smallest–largest). Each row's "
+                "encoder is Tamarin's and the floor's; the shares are the floor's wall time, frame by frame, in the "
+                "draw (to glFinish), the read-back (glReadPixels and the row flip), the encode and the write.\n\n",
+                reps);
+    std::printf("| work | PNG encoder | Tamarin wall s | floor wall s | Tamarin/floor wall | Tamarin/floor CPU | "
+                "floor draw / read-back / encode / write | floor (OIIO, zlib 6) wall s | Tamarin/that floor wall | "
+                "Tamarin RSS MiB | floor RSS MiB |\n");
+    std::printf("|---|---|---:|---:|---|---|---|---:|---|---:|---:|\n");
     for (int size : {512, 1024}) {
         for (int frames : {1, 120}) {
             const fs::path ws = scratch / ("ws_" + std::to_string(size) + "_" + std::to_string(frames));
             write_workspace(ws, size, frames);
-            std::vector<Sample> t, f, o;
-            for (int r = 0; r < reps; ++r) {
-                for (const char* who : {"t", "f", "o"}) {
-                    const fs::path out = scratch / ("out_" + std::string(who));
-                    fs::remove_all(out);
-                    if (who[0] == 't')
-                        t.push_back(run({tamarin, "replay", ws.string(), "--out", out.string(), "--plugin-path", plugins}));
-                    else
-                        (who[0] == 'f' ? f : o).push_back(run({who[0] == 'f' ? floor : floor_oiio, ws.string(), "--out", out.string()}));
-                    fs::remove_all(out);
+            for (const char* level : {"fast", "1"}) {
+                std::vector<Sample> t, f, o;
+                double shares[4] = {};  // summed seconds over the repetitions
+                for (int r = 0; r < reps; ++r) {
+                    for (const char who : {'t', 'f', 'o'}) {
+                        const fs::path out = scratch / ("out_" + std::string(1, who));
+                        fs::remove_all(out);
+                        if (who == 't') {
+                            t.push_back(run({tamarin, "replay", ws.string(), "--out", out.string(), "--plugin-path",
+                                             plugins, "--png-compression", level}));
+                        } else if (who == 'f') {
+                            const fs::path timings = scratch / "timings.txt";
+                            f.push_back(run({floor, ws.string(), "--out", out.string(), "--png-compression", level,
+                                             "--timings", timings.string()}));
+                            std::ifstream in(timings);
+                            for (double& share : shares) {
+                                double v = 0;
+                                in >> v;
+                                share += v;
+                            }
+                        } else {
+                            o.push_back(run({floor_oiio, ws.string(), "--out", out.string()}));
+                        }
+                        fs::remove_all(out);
+                    }
                 }
+                const double total = shares[0] + shares[1] + shares[2] + shares[3];
+                char split[64];
+                std::snprintf(split, sizeof split, "%.0f / %.0f / %.0f / %.0f %%", 100 * shares[0] / total,
+                              100 * shares[1] / total, 100 * shares[2] / total, 100 * shares[3] / total);
+                const auto wall = [](const Sample& s) { return s.wall_s; };
+                const auto cpu = [](const Sample& s) { return s.cpu_s; };
+                const auto rss = [](const Sample& s) { return s.rss_mib; };
+                std::printf("| %d frame%s %d² | %s | %.3f | %.3f | %s | %s | %s | %.3f | %s | %.0f | %.0f |\n", frames,
+                            frames == 1 ? "" : "s", size, level[0] == 'f' ? "fast" : "level 1", median(each(t, wall)),
+                            median(each(f, wall)), ratio_text(each(t, wall), each(f, wall)).c_str(),
+                            ratio_text(each(t, cpu), each(f, cpu)).c_str(), split, median(each(o, wall)),
+                            ratio_text(each(t, wall), each(o, wall)).c_str(), median(each(t, rss)),
+                            median(each(f, rss)));
+                std::fflush(stdout);
             }
-            const auto wall = [](const Sample& s) { return s.wall_s; };
-            const auto cpu = [](const Sample& s) { return s.cpu_s; };
-            const auto rss = [](const Sample& s) { return s.rss_mib; };
-            std::printf("| %d frame%s %d² | %.3f | %.3f | %s | %s | %.3f | %s | %.0f | %.0f |\n", frames,
-                        frames == 1 ? "" : "s", size, median(each(t, wall)), median(each(f, wall)),
-                        ratio_text(each(t, wall), each(f, wall)).c_str(),
-                        ratio_text(each(t, cpu), each(f, cpu)).c_str(), median(each(o, wall)),
-                        ratio_text(each(t, wall), each(o, wall)).c_str(), median(each(t, rss)),
-                        median(each(f, rss)));
-            std::fflush(stdout);
         }
     }
 
