@@ -1,7 +1,7 @@
 # Replay at scale without GL: reports (and reading them back), suites, shards, expectations.
 tamarin_add_module(scale
-  SOURCES compare_report.cpp compare_report_read.cpp shard_plan.cpp expectations.cpp toml_file.cpp
-  PUBLIC_LIBS tamarin::core tamarin::workspace tomlplusplus::tomlplusplus
+  SOURCES compare_report.cpp compare_report_read.cpp shard_plan.cpp
+  PUBLIC_LIBS tamarin::core tamarin::workspace
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 
 # The commands of `tamarin`: main.cpp's table, one *_command.cpp per command.
@@ -9,7 +9,7 @@ add_executable(tamarin main.cpp command.cpp command_line_hints.cpp replay_comman
   perceptual_compare.cpp report_merge_command.cpp devices_command.cpp scale_options.cpp frame_output_flags.cpp
   run_command.cpp watch_command.cpp bench_command.cpp plugins_command.cpp new_plugin_command.cpp import_command.cpp)
 target_link_libraries(tamarin PRIVATE tamarin::bench tamarin::live tamarin::window tamarin::import tamarin::video
-  tamarin::scale CLI11::CLI11 tomlplusplus::tomlplusplus Threads::Threads)
+  tamarin::scale tamarin::manifest CLI11::CLI11 Threads::Threads)
 target_compile_definitions(tamarin PRIVATE TAMARIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAMARIN_VERSION="${PROJECT_VERSION}")
 tamarin_set_warnings(tamarin)

@@ -14,6 +14,7 @@
 #include "app/compare_report.h"
 #include "app/shard_plan.h"
 #include "core/expected.h"
+#include "manifest/suite_file.h"
 
 namespace tamarin {
 
@@ -31,9 +32,6 @@ struct WorkItem {
     std::size_t technique = 0;  // index into SuiteWorkspace::techniques
     int frame = 0;
 };
-
-// A suite file (TOML): `workspaces = ["gallery", "../effects"]`, paths relative to the file.
-Expected<std::vector<std::filesystem::path>> read_suite_file(const std::filesystem::path& file);
 
 // Reads each manifest; `technique` (when not empty) keeps only that technique, and a suite with
 // none of that name anywhere is an error. Two workspaces of one name are an error.

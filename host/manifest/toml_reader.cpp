@@ -1,6 +1,9 @@
 // The one node reader (toml_reader.h): type names, positions, "did you mean" and the typed reads.
 #include "manifest/toml_reader.h"
 
+#include <fstream>
+#include <sstream>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -102,6 +105,16 @@ Expected<toml::table> parse_toml(const std::string& text, const std::string& fil
     }
     return std::move(result).table();
 #endif
+}
+
+Expected<toml::table> read_small_toml_file(const std::filesystem::path& path, const std::string& what) {
+    const std::string file = path.string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return Diagnostic::error(file, 0, 0, what + ": cannot read the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str().size() > (1u << 20)) return Diagnostic::error(file, 0, 0, what + ": larger than 1 MiB");
+    return parse_toml(text.str(), file);
 }
 
 void TomlReader::check_keys(const toml::table& table, const std::string& context, const ManifestSection& section) {

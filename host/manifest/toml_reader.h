@@ -59,6 +59,10 @@ using Choices = std::initializer_list<std::pair<std::string_view, E>>;
 // TOML text of a manifest or a vertices file, its nesting bounded first (toml++ recurses).
 Expected<toml::table> parse_toml(const std::string& text, const std::string& file);
 
+// One of replay's own small TOML files (a suite, an expectations list), read whole and parsed;
+// `what` names the flag in errors ("--suite: cannot read the file").
+Expected<toml::table> read_small_toml_file(const std::filesystem::path& path, const std::string& what);
+
 // How a node's type is named in "got …": the manifest's sections say "got string", the pass
 // table (written later, with its own reader until they merged) "got a string". Both are kept
 // as they are: the tests and users' scripts quote them.

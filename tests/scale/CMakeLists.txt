@@ -4,7 +4,7 @@ tamarin_add_plugin(test_plugin_flaky SOURCES plugins/flaky.c OUTPUT_DIR ${CMAKE_
 set_target_properties(test_plugin_flaky PROPERTIES OUTPUT_NAME flaky)
 
 tamarin_add_test(scale_unit_test SOURCES shard_plan_test.cpp expectations_test.cpp report_json_test.cpp flip_test.cpp
-                 device_key_test.cpp LIBS tamarin::scale tamarin::image tamarin::platform LABEL unit)
+                 device_key_test.cpp LIBS tamarin::scale tamarin::manifest tamarin::image tamarin::platform LABEL unit)
 
 tamarin_add_test(scale_replay_test SOURCES scale_replay_test.cpp LIBS tamarin::scale tamarin::image LABEL gl)
 target_include_directories(scale_replay_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/replay)

@@ -1,7 +1,7 @@
 // The expectations file: what it matches, and its errors at file, line and column.
 #include <gtest/gtest.h>
 
-#include "app/expectations.h"
+#include "manifest/expectations_file.h"
 #include "temp_folder.h"
 
 namespace tamarin {

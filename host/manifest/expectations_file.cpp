@@ -1,13 +1,14 @@
-#include "app/expectations.h"
+#include "manifest/expectations_file.h"
 
-#include "app/toml_file.h"
+#include "manifest/toml_reader.h"
 
 namespace tamarin {
 
 namespace {
 
 Diagnostic error_at(const std::string& file, const toml::source_region& where, const std::string& message) {
-    return toml_error(file, where, message);
+    const Pos at = pos_of(where);
+    return Diagnostic::error(file, at.line, at.column, message);
 }
 
 }  // namespace
@@ -26,7 +27,7 @@ const Expectation* Expectations::find(const std::string& workspace, const std::s
 
 Expected<Expectations> load_expectations(const std::filesystem::path& path) {
     const std::string file = path.string();
-    auto parsed = read_toml_file(path, "--expectations");
+    auto parsed = read_small_toml_file(path, "--expectations");
     if (!parsed) return parsed.error();
     const toml::table& document = *parsed;
     Expectations result;
