@@ -141,7 +141,7 @@ void ManifestReader::read_replay(const toml::table& table, ReplayDesc& replay) {
     if (const auto* node = field(table, ReplayKey::time_step))
         if (const auto v = positive(*node, "time_step")) replay.time_step = *v;
     if (const auto* node = field(table, ReplayKey::format)) {
-        const Choices<ImageFormat> formats = {{"png", ImageFormat::png}, {"exr", ImageFormat::exr}};
+        const auto& formats = k_image_format_names;
         if (const auto v = choice(*node, "format", formats)) replay.format = *v;
     }
     if (const auto* node = field(table, ReplayKey::png_compression))

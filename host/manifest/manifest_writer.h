@@ -1,11 +1,14 @@
-// How Tamarin writes workspace.toml text: one escaper for strings and keys and one number
-// format, used by the importer (import/) and by the window's targeted edits (manifest_edit).
-// Whatever they write reads back through the one reader (toml_reader.h) as what was meant.
+// How Tamarin writes workspace.toml text: one escaper for strings and keys, one number format,
+// and a whole Workspace as text (write_workspace), used by the importer (import/) and by the
+// window's targeted edits (manifest_edit). Whatever they write reads back through the one
+// reader (toml_reader.h) as what was meant.
 #pragma once
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "workspace/workspace.h"
 
 namespace tamarin {
 
@@ -26,5 +29,11 @@ std::string toml_number(double value);
 
 // One number, or an array of them: `0.5` or `[1.0, 0.5, 0.25]`.
 std::string toml_numbers(const std::vector<double>& values);
+
+// The whole manifest of `workspace`: [workspace], [scene], each [[technique]] with its tables,
+// passes and targets, [replay]; only values that differ from the defaults, paths relative to the
+// workspace (or to the asset folder a file lies in). Loading the text in the workspace's folder
+// gives the same Workspace again (tests/manifest: write_workspace_test).
+std::string write_workspace(const Workspace& workspace);
 
 }  // namespace tamarin

@@ -29,9 +29,7 @@ bool is_identifier(const std::string& s) {
 
 std::optional<BlendState> read_blend(TomlReader& r, const toml::node& node) {
     if (node.is_string()) {
-        const auto preset = r.choice<tam_blend>(node, "blend", {{"none", TAM_BLEND_OPAQUE}, {"alpha", TAM_BLEND_ALPHA},
-                                                                {"additive", TAM_BLEND_ADDITIVE},
-                                                                {"multiply", TAM_BLEND_MULTIPLY}});
+        const auto preset = r.choice<tam_blend>(node, "blend", k_blend_preset_names);
         if (!preset) return std::nullopt;
         return blend_state_of(*preset);
     }
@@ -178,12 +176,11 @@ void read_pass(TomlReader& r, const toml::table& t, const fs::path& root, const 
     if (const auto* n = field(t, PassKey::blend)) pass.blend = read_blend(r, *n);
     if (const auto* n = field(t, PassKey::depth)) pass.depth = read_depth(r, *n);
     if (const auto* n = field(t, PassKey::cull))
-        pass.cull = r.choice<tam_cull>(*n, "cull", {{"back", TAM_CULL_BACK}, {"front", TAM_CULL_FRONT}, {"none", TAM_CULL_NONE}});
+        pass.cull = r.choice<tam_cull>(*n, "cull", k_cull_names);
     if (const auto* n = field(t, PassKey::front_face))
-        pass.front_face = r.choice<tam_front_face>(*n, "front_face", {{"ccw", TAM_FRONT_CCW}, {"cw", TAM_FRONT_CW}});
+        pass.front_face = r.choice<tam_front_face>(*n, "front_face", k_front_face_names);
     if (const auto* n = field(t, PassKey::polygon))
-        pass.polygon = r.choice<tam_polygon>(*n, "polygon", {{"fill", TAM_POLYGON_FILL}, {"line", TAM_POLYGON_LINE},
-                                                             {"point", TAM_POLYGON_POINT}});
+        pass.polygon = r.choice<tam_polygon>(*n, "polygon", k_polygon_names);
     if (const auto* n = field(t, PassKey::line_width))
         if (auto v = r.ranged_number(*n, "line_width", 1.0, 64.0)) pass.line_width = static_cast<float>(*v);
     if (const auto* n = field(t, PassKey::point_size))
@@ -298,7 +295,7 @@ void read_target_entries(const toml::node& node, const std::string& file, std::v
             continue;
         }
         if (const auto* n = field(t, TargetKey::kind))
-            if (auto k = r.choice<tam_target_kind>(*n, "kind", {{"2d", TAM_TARGET_2D}, {"cube", TAM_TARGET_CUBE}}))
+            if (auto k = r.choice<tam_target_kind>(*n, "kind", k_target_kind_names))
                 target.kind = *k;
         if (const auto* n = field(t, TargetKey::size)) {
             if (n->is_integer()) {
@@ -317,9 +314,7 @@ void read_target_entries(const toml::node& node, const std::string& file, std::v
                 r.error(*n, "'scale' sizes a 2D target by the frame: give either 'size' or 'scale'");
         }
         if (const auto* n = field(t, TargetKey::format))
-            if (auto f = r.choice<tam_target_format>(*n, "format", {{"rgba8", TAM_FORMAT_RGBA8_SRGB},
-                                                                    {"rgba16f", TAM_FORMAT_RGBA16F},
-                                                                    {"rgba32f", TAM_FORMAT_RGBA32F}}))
+            if (auto f = r.choice<tam_target_format>(*n, "format", k_target_format_names))
                 target.format = *f;
         if (const auto* n = field(t, TargetKey::mipmapped))
             if (auto b = r.boolean_value(*n, "mipmapped")) target.mipmapped = *b;

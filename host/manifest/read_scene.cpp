@@ -95,14 +95,12 @@ void ManifestReader::read_light(const toml::table& table, LightDesc& light, cons
     check_keys(table, "in " + context, k_light_section);
     light.where = location(pos_of(table.source()));
     if (const auto* node = field(table, LightKey::type)) {
-        const Choices<LightKind> kinds = {{"point", LightKind::point},
-                                          {"directional", LightKind::directional},
-                                          {"spot", LightKind::spot}};
+        const auto& kinds = k_light_kind_names;
         if (const auto v = choice(*node, "type", kinds)) light.kind = *v;
     }
     if (light.kind == LightKind::spot) light.spot_cutoff = 30.0;
     if (const auto* node = field(table, LightKey::space)) {
-        const Choices<LightSpace> spaces = {{"world", LightSpace::world}, {"eye", LightSpace::eye}};
+        const auto& spaces = k_light_space_names;
         if (const auto v = choice(*node, "space", spaces)) light.space = *v;
     }
     const auto* position = field(table, LightKey::position);
@@ -237,12 +235,7 @@ void ManifestReader::read_mesh(const toml::table& table, MeshDesc& mesh) {
     if (const auto* node = field(table, MeshKey::normalize))
         if (const auto v = boolean_value(*node, "normalize")) mesh.normalize = *v;
     if (const auto* node = field(table, MeshKey::kind)) {
-        const Choices<MeshKind> kinds = {{"plane", MeshKind::plane},
-                                         {"cube", MeshKind::cube},
-                                         {"uv_sphere", MeshKind::uv_sphere},
-                                         {"torus", MeshKind::torus},
-                                         {"fullscreen", MeshKind::fullscreen},
-                                         {"fullscreen_quad", MeshKind::fullscreen_quad}};
+        const auto& kinds = k_mesh_kind_names;
         if (const auto kind = choice(*node, "kind", kinds)) mesh.kind = *kind;
     }
     if (const auto* node = field(table, MeshKey::segments))
@@ -421,11 +414,7 @@ void ManifestReader::read_inline_mesh(const toml::table& mesh_table, const toml:
         mesh.attributes.push_back(std::move(*attribute));
     }
     if (const auto* node = field(mesh_table, MeshKey::primitive)) {
-        const Choices<Primitive> primitives = {
-            {"points", Primitive::points},         {"lines", Primitive::lines},
-            {"line_strip", Primitive::line_strip}, {"line_loop", Primitive::line_loop},
-            {"triangles", Primitive::triangles},   {"triangle_strip", Primitive::triangle_strip},
-            {"triangle_fan", Primitive::triangle_fan}};
+        const auto& primitives = k_primitive_names;
         if (const auto v = choice(*node, "primitive", primitives)) mesh.primitive = *v;
         else complete = false;
     }
@@ -520,8 +509,7 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
         if (const auto v = boolean_value(*node, "frame")) camera.frame = *v;
     const auto* projection = field(table, CameraKey::projection);
     if (projection) {
-        const Choices<Projection> kinds = {{"perspective", Projection::perspective},
-                                           {"orthographic", Projection::orthographic}};
+        const auto& kinds = k_projection_names;
         if (const auto v = choice(*projection, "projection", kinds)) camera.projection = *v;
     }
     if (const auto* node = field(table, CameraKey::ortho)) {
@@ -548,7 +536,7 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
     if (const auto* node = field(table, CameraKey::fov_y); node && orthographic)
         error(*node, "'fov_y' is for a perspective camera; an orthographic one has 'ortho' = [left, right, bottom, top]");
     if (const auto* node = field(table, CameraKey::depth)) {
-        const Choices<bool> conventions = {{"reversed", true}, {"standard", false}};
+        const auto& conventions = k_depth_convention_names;
         if (const auto v = choice(*node, "depth", conventions)) camera.reversed_depth = *v;
     }
     const auto* eye = field(table, CameraKey::eye);

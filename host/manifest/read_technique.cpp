@@ -70,7 +70,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
     if (const auto* node = field(table, TechniqueKey::pass)) read_pass_entries(*node, m_file, m_root, m_assets, m_errors, technique.passes);
     if (const auto* node = field(table, TechniqueKey::target)) read_target_entries(*node, m_file, m_errors, technique.targets);
     if (const auto* node = field(table, TechniqueKey::color))
-        if (const auto mode = choice<ColorMode>(*node, "color", {{"linear", ColorMode::linear}, {"legacy", ColorMode::legacy}}))
+        if (const auto mode = choice<ColorMode>(*node, "color", k_color_mode_names))
             technique.color = Located<ColorMode>{*mode, location(pos_of(node->source()))};
 
     const auto* plugin = field(table, TechniqueKey::plugin);
@@ -281,16 +281,12 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     } else if (cube) {
         read_cube(*cube, binding);
     } else {
-        const Choices<TextureGenerator> generators = {{"checker", TextureGenerator::checker},
-                                                      {"gradient", TextureGenerator::gradient},
-                                                      {"environment", TextureGenerator::environment}};
+        const auto& generators = k_generator_names;
         texture_origin::Generated image;
         const auto generator = choice(*generate, "generate", generators);
         if (generator) image.generator = *generator;
         if (layout) {
-            const Choices<EnvironmentLayout> layouts = {{"cube", EnvironmentLayout::cube},
-                                                        {"sphere", EnvironmentLayout::sphere},
-                                                        {"equirect", EnvironmentLayout::equirect}};
+            const auto& layouts = k_layout_names;
             if (generator && *generator != TextureGenerator::environment)
                 error(*layout, "'layout' only applies to generate = \"environment\"");
             else if (const auto l = choice(*layout, "layout", layouts)) image.layout = *l;
@@ -314,16 +310,11 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
         if (generator) binding.origin = image;
     }
     if (const auto* node_filter = field(*table, TextureKey::filter)) {
-        const Choices<TextureFilter> filters = {{"nearest", TextureFilter::nearest},
-                                                {"bilinear", TextureFilter::bilinear},
-                                                {"trilinear", TextureFilter::trilinear},
-                                                {"anisotropic", TextureFilter::anisotropic}};
+        const auto& filters = k_filter_names;
         binding.filter = choice(*node_filter, "filter", filters);
     }
     if (const auto* node_wrap = field(*table, TextureKey::wrap)) {
-        const Choices<TextureWrap> wraps = {{"repeat", TextureWrap::repeat},
-                                            {"clamp", TextureWrap::clamp},
-                                            {"mirror", TextureWrap::mirror}};
+        const auto& wraps = k_wrap_names;
         if (const auto* axes = node_wrap->as_array()) {
             // Per axis: [s, t] or [s, t, r].
             if (axes->size() < 2 || axes->size() > 3) {
@@ -361,14 +352,11 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
         }
     }
     if (const auto* node_color = field(*table, TextureKey::color)) {
-        const Choices<TextureColor> colors = {{"srgb", TextureColor::srgb}, {"linear", TextureColor::linear}};
+        const auto& colors = k_texture_color_names;
         binding.color = choice(*node_color, "color", colors);
     }
     if (const auto* node_data = field(*table, TextureKey::data)) {
-        const Choices<TextureData> kinds = {{"color", TextureData::color},
-                                            {"normal", TextureData::normal},
-                                            {"height", TextureData::height},
-                                            {"mask", TextureData::mask}};
+        const auto& kinds = k_texture_data_names;
         if (const auto v = choice(*node_data, "data", kinds)) binding.data = *v;
     }
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,6 +23,7 @@
 #include "core/expected.h"
 #include "core/gl_state_names.h"
 #include "manifest/manifest_fields.h"
+#include "manifest/manifest_names.h"
 #include "workspace/workspace.h"
 
 namespace tamarin {
@@ -114,8 +116,17 @@ public:
     // A colour: one number (grey) or three.
     std::optional<glm::dvec3> colour(const toml::node& node, std::string_view key);
     // A string naming one of `choices`; a near miss gets "did you mean".
+    // `choices` are a table of manifest_names.h or a list written at the call.
     template <class E>
-    std::optional<E> choice(const toml::node& node, std::string_view key, Choices<E> choices);
+    std::optional<E> choice(const toml::node& node, std::string_view key, std::span<const std::pair<std::string_view, E>> choices);
+    template <class E>
+    std::optional<E> choice(const toml::node& node, std::string_view key, Choices<E> choices) {
+        return choice<E>(node, key, std::span<const std::pair<std::string_view, E>>(choices.begin(), choices.size()));
+    }
+    template <class E, std::size_t N>
+    std::optional<E> choice(const toml::node& node, std::string_view key, const NameRow<E> (&rows)[N]) {
+        return choice<E>(node, key, std::span<const NameRow<E>>(rows));
+    }
     // A GL state by its manifest name (core/gl_state_names.h); "default" is not spelt.
     template <class E, std::size_t N>
     std::optional<E> named(const toml::node& node, std::string_view key, const GlStateName<E> (&rows)[N]);
@@ -139,12 +150,13 @@ private:
 };
 
 template <class E>
-std::optional<E> TomlReader::choice(const toml::node& node, std::string_view key, Choices<E> choices) {
+std::optional<E> TomlReader::choice(const toml::node& node, std::string_view key,
+                                    std::span<const std::pair<std::string_view, E>> choices) {
     std::vector<std::string> names;
     for (const auto& option : choices) names.emplace_back(option.first);
     const auto k = pick(node, key, names);
     if (!k) return std::nullopt;
-    return std::data(choices)[*k].second;
+    return choices[*k].second;
 }
 
 template <class E, std::size_t N>

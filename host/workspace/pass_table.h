@@ -21,6 +21,7 @@ struct SourceLocation {
     std::string file;  // the manifest path as given by the user (for diagnostics)
     int line = 0;
     int column = 0;
+    bool operator==(const SourceLocation&) const = default;
 };
 
 // How colour values meet the framebuffer. linear: 8-bit colour textures are decoded from
@@ -40,12 +41,14 @@ struct PassGeometry {
     std::optional<MeshKind> builtin;                 // plane, cube, uv_sphere or torus
     std::optional<std::filesystem::path> model;      // resolved inside the workspace or its asset folders
     std::vector<std::filesystem::path> read_roots;   // where the model and the files it names may be read
+    bool operator==(const PassGeometry&) const = default;
 };
 
 template <class T>
 struct Located {
     T value{};
     SourceLocation where;
+    bool operator==(const Located&) const = default;
 };
 
 struct PassEntry {
@@ -68,6 +71,7 @@ struct PassEntry {
     std::optional<Located<PassGeometry>> geometry;
     // sampler -> render target ("name" or "name.i" for colour attachment i), for this pass.
     std::map<std::string, Located<std::string>> samplers;
+    bool operator==(const PassEntry&) const = default;
 };
 
 struct TargetEntry {
@@ -80,6 +84,7 @@ struct TargetEntry {
     bool mipmapped = true;
     bool depth = true;
     int color_attachments = 1;
+    bool operator==(const TargetEntry&) const = default;
 };
 
 // Names as the manifest spells them: "one_minus_src_alpha", "reverse_subtract", "lequal".

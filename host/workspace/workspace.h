@@ -28,6 +28,7 @@ enum class AttributeScalar { f32, i32, u32 };
 struct AttributeType {
     AttributeScalar scalar = AttributeScalar::f32;
     int components = 1;  // 1…4
+    bool operator==(const AttributeType&) const = default;
 };
 const char* attribute_type_name(AttributeType type);  // "vec3", "ivec2", "uint" …
 
@@ -37,6 +38,7 @@ struct InlineAttribute {
     AttributeType type;
     std::vector<double> values;          // components × vertices, in order (exact for 32-bit integers)
     SourceLocation where;
+    bool operator==(const InlineAttribute&) const = default;
 };
 
 struct MeshDesc {
@@ -62,6 +64,7 @@ struct MeshDesc {
     // `vertices = "quad.toml"`: the file they were read from (resolved; watched for reloads).
     std::optional<std::filesystem::path> vertices_file;
     bool is_inline() const { return !attributes.empty(); }
+    bool operator==(const MeshDesc&) const = default;
 };
 
 struct TransformDesc {
@@ -69,6 +72,7 @@ struct TransformDesc {
     glm::dvec3 rotate_degrees{0.0};       // Euler angles, applied X, then Y, then Z
     glm::dvec3 scale{1.0};
     glm::dvec3 spin_degrees_per_second{0.0}; // added to rotate_degrees × time: animation
+    bool operator==(const TransformDesc&) const = default;
 };
 
 enum class Projection { perspective, orthographic };
@@ -97,6 +101,7 @@ struct CameraDesc {
     // near and far are set around it. For models whose size is not known when writing the
     // manifest (a 100-unit teapot).
     bool frame = false;
+    bool operator==(const CameraDesc&) const = default;
 };
 
 enum class LightKind { point, directional, spot };
@@ -118,6 +123,7 @@ struct LightDesc {
     double spot_exponent = 0.0;
     double spot_cutoff = 180.0;          // degrees; a spot's default is 30 (GL's 180 is "not a spot")
     SourceLocation where;                // the manifest's table, for warnings
+    bool operator==(const LightDesc&) const = default;
 };
 
 struct SceneDesc {
@@ -132,6 +138,7 @@ struct SceneDesc {
     std::optional<glm::dvec3> light_model_ambient;  // gl_LightModel.ambient; GL's 0.2 when unset
     double time_cycle = 120.0;           // seconds: the period of time_cycle (RenderMonkey's Time0_1)
     glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
+    bool operator==(const SceneDesc&) const = default;
 };
 
 enum class TextureFilter { trilinear, bilinear, nearest, anisotropic };
@@ -164,6 +171,7 @@ struct TextureBinding {
     TextureData data = TextureData::color;
     SourceLocation where;
     bool is_cube() const { return tamarin::is_cube(origin); }
+    bool operator==(const TextureBinding&) const = default;
 };
 
 struct UniformSetting {
@@ -175,6 +183,7 @@ struct UniformSetting {
     // flat array, {9, 2} for [[x, y], …] × 9.
     std::vector<std::size_t> shape;
     SourceLocation where;
+    bool operator==(const UniformSetting&) const = default;
 };
 
 // How the window's panel edits one uniform ([technique.widgets] name = { color = true, min = 0,
@@ -184,6 +193,7 @@ struct WidgetSetting {
     std::optional<bool> color, logarithmic, hidden;
     std::optional<double> min, max, step;
     SourceLocation where;
+    bool operator==(const WidgetSetting&) const = default;
 };
 
 // Binds a uniform name the shader uses to a host semantic (RenderMonkey's predefined variables).
@@ -191,6 +201,7 @@ struct SemanticBinding {
     std::string uniform;
     std::string semantic;                // e.g. "model", "camera_position"; checked by the renderer
     SourceLocation where;
+    bool operator==(const SemanticBinding&) const = default;
 };
 
 // ka, kd, ks and n of the Phong equation; gl_FrontMaterial for the thesis's shaders.
@@ -200,6 +211,7 @@ struct MaterialDesc {
     glm::dvec3 specular{1.0};
     double shininess = 32.0;
     bool declared = false;  // [technique.material] given; otherwise gl_FrontMaterial is GL's default
+    bool operator==(const MaterialDesc&) const = default;
 };
 
 // gl_TextureMatrix[unit] for legacy shaders: a matrix as written, or T(offset + scroll·t) ·
@@ -215,6 +227,7 @@ struct TextureMatrixDesc {
     double spin = 0.0;                    // degrees per second
     SourceLocation where;
     bool animated() const { return spin != 0.0 || scroll != glm::dvec3(0.0); }
+    bool operator==(const TextureMatrixDesc&) const = default;
 };
 
 struct TechniqueDesc {
@@ -244,6 +257,7 @@ struct TechniqueDesc {
     std::optional<Located<ColorMode>> color;
     std::vector<PassEntry> passes;       // [[technique.pass]], in file order
     std::vector<TargetEntry> targets;    // [[technique.target]]
+    bool operator==(const TechniqueDesc&) const = default;
 };
 
 enum class ImageFormat { png, exr };
@@ -259,6 +273,7 @@ struct ReplayDesc {
     // `alpha = true`: frames are written RGBA with the alpha the technique left in the frame
     // (PNG and EXR); default RGB, as before.
     bool alpha = false;
+    bool operator==(const ReplayDesc&) const = default;
 };
 
 struct Workspace {
@@ -276,6 +291,7 @@ struct Workspace {
     // The manifest's bytes exactly as parsed: the window's save compares the file with these,
     // not with a read made later, which a save in between would have slipped into.
     std::string manifest_text;
+    bool operator==(const Workspace&) const = default;
 };
 
 }  // namespace tamarin

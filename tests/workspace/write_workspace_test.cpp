@@ -1,0 +1,363 @@
+// write_workspace: a Workspace written as text loads back as the same Workspace. Three
+// manifests between them set every key the reader knows to a value that is not its default
+// (the last test checks that against the schema's rows), and every workspace shipped in
+// workspaces/ round-trips too.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "manifest/load_workspace.h"
+#include "manifest/manifest_fields.h"
+#include "manifest/manifest_writer.h"
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Folder {
+public:
+    Folder() {
+        std::random_device random;
+        m_path = fs::temp_directory_path() / ("tamarin-write-workspace-" + std::to_string(random()));
+        fs::create_directories(m_path / "media");
+    }
+    ~Folder() {
+        std::error_code ec;
+        fs::remove_all(m_path, ec);
+    }
+    const fs::path& path() const { return m_path; }
+    void write(const fs::path& name, const std::string& text) const {
+        fs::create_directories((m_path / name).parent_path());
+        std::ofstream(m_path / name, std::ios::binary) << text;
+    }
+
+private:
+    fs::path m_path;
+};
+
+// Where a value was written is not part of it.
+void forget_locations(Workspace& w) {
+    w.manifest.clear();
+    w.manifest_text.clear();
+    w.scene.mesh.where = {};
+    for (auto& a : w.scene.mesh.attributes) a.where = {};
+    w.scene.light.where = {};
+    for (auto& l : w.scene.lights) l.where = {};
+    for (auto& t : w.techniques) {
+        t.where = {};
+        if (t.color) t.color->where = {};
+        for (auto& x : t.textures) x.where = {};
+        for (auto& x : t.uniforms) x.where = {};
+        for (auto& x : t.widgets) x.where = {};
+        for (auto& x : t.semantics) x.where = {};
+        for (auto& x : t.texture_matrices) x.where = {};
+        for (auto& x : t.targets) x.where = {};
+        for (auto& p : t.passes) {
+            p.where = {};
+            if (p.vertex) p.vertex->where = {};
+            if (p.fragment) p.fragment->where = {};
+            if (p.target) p.target->where = {};
+            if (p.geometry) p.geometry->where = {};
+            for (auto& [name, target] : p.samplers) target.where = {};
+        }
+    }
+}
+
+Workspace loaded(const fs::path& manifest) {
+    auto workspace = load_workspace(manifest);
+    EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
+    return workspace.ok() ? std::move(workspace).value() : Workspace{};
+}
+
+// Loads `name`, writes it beside itself, loads that: the two Workspaces must be equal, and
+// writing the second gives the same text. Returns the text.
+std::string round_trip(const Folder& folder, const std::string& name) {
+    Workspace first = loaded(folder.path() / name);
+    if (first.techniques.empty()) return {};
+    const std::string text = write_workspace(first);
+    folder.write("rewritten.toml", text);
+    Workspace second = loaded(folder.path() / "rewritten.toml");
+    EXPECT_EQ(write_workspace(second), text);
+    forget_locations(first);
+    forget_locations(second);
+    EXPECT_TRUE(first == second) << "written as:\n" << text;
+    return text;
+}
+
+const char* k_shader_files[] = {"common.vert", "main.vert", "main.frag", "media/model.obj", "quad.obj",
+                                "tex.png", "px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png",
+                                "env.dds", "cross.png", "sky.hdr"};
+
+void write_files(const Folder& folder) {
+    for (const char* file : k_shader_files) folder.write(file, "x");
+}
+
+const char* k_everything_a = R"([workspace]
+assets = ["media"]
+
+[scene]
+clear_color = [0.1, 0.2, 0.3, 0.5]
+light_model_ambient = [0.1, 0.1, 0.2]
+time_cycle = 30.0
+
+[scene.mesh]
+file = "model.obj"
+name = "body"
+normalize = true
+
+[scene.transform]
+translate = [1, 2, 3]
+rotate = [10, 20, 30]
+scale = [2, 2, 2]
+spin = [0, 45, 0]
+
+[scene.camera]
+eye = [1, 2, 5]
+target = [0, 1, 0]
+up = [0, 0, 1]
+projection = "orthographic"
+ortho = [-2, 2, -1, 1]
+near = -1.0
+far = 50.0
+depth = "reversed"
+
+[scene.light]
+type = "spot"
+space = "eye"
+position = [1, 2, 3]
+ambient = [0.1, 0.2, 0.3]
+diffuse = 0.5
+specular = [0.9, 0.8, 0.7]
+attenuation = [1, 0.5, 0.25]
+spot_direction = [0, -1, 0]
+spot_exponent = 8
+spot_cutoff = 45
+
+[[technique]]
+name = "data"
+vertex = ["common.vert", "main.vert"]
+fragment = "main.frag"
+assume_version = "330 compatibility"
+color = "legacy"
+
+[technique.textures]
+a = { file = "tex.png", filter = "anisotropic", anisotropy = 8, wrap = ["clamp", "mirror"], lod_bias = 0.5, color = "linear", data = "normal", flip_y = true }
+b = { cube = ["px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"], wrap = ["clamp", "clamp", "repeat"] }
+c = { cube = "env.dds" }
+d = { cross = "cross.png" }
+e = { equirect = "sky.hdr", face_size = 128 }
+f = { generate = "environment", layout = "cube", size = 64 }
+g = { generate = "checker", size = 32, cells = 4, filter = "nearest", wrap = "clamp" }
+
+[technique.uniforms]
+k = 0.25
+v = [1, 2, 3.5]
+m = [[1, 0], [0, 1]]
+light = { position = [1, 2, 3], power = 2 }
+lights = [{ color = [1, 0, 0] }, { color = [0, 1, 0] }]
+"odd name" = 0.1
+
+[technique.semantics]
+u_time = "time"
+
+[technique.widgets]
+k = { min = 0, max = 2, step = 0.01, log = true }
+v = { color = true, hidden = true }
+
+[technique.attributes]
+rm_Vertex = "position"
+
+[technique.material]
+ambient = [0.1, 0.2, 0.3]
+diffuse = 0.5
+specular = [1, 1, 0]
+shininess = 64
+
+[technique.texture_matrices]
+0 = { scale = [2, 2], offset = [0.5, 0], rotate = 30, scroll = [0.1, 0], spin = 10 }
+1 = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0.5, 0.5, 0, 1]]
+
+[[technique.target]]
+name = "half"
+scale = 0.5
+format = "rgba8"
+mipmapped = false
+depth = false
+attachments = 2
+
+[[technique.target]]
+name = "env"
+kind = "cube"
+size = 64
+format = "rgba32f"
+
+[[technique.pass]]
+name = "first"
+target = "half"
+vertex = "main.vert"
+fragment = "main.frag"
+clear = { color = [0.1, 0.2, 0.3, 1.0], depth = 0.5 }
+blend = { src = "src_alpha", dst = "one", op = "max", src_alpha = "one", dst_alpha = "zero", op_alpha = "add" }
+depth = { test = "lequal", write = false }
+cull = "front"
+front_face = "cw"
+polygon = "line"
+line_width = 2
+point_size = 3
+color_mask = [true, false, true, false]
+viewport = [0, 0, 32, 16]
+geometry = "fullscreen"
+
+[[technique.pass]]
+name = "second"
+vertex = "main.vert"
+fragment = "main.frag"
+clear = "none"
+blend = "alpha"
+depth = "off"
+geometry = "quad.obj"
+samplers = { s = "half.1" }
+
+[replay]
+size = [64, 32]
+frames = 3
+time_step = 0.5
+format = "exr"
+png_compression = 6
+exr_half = true
+alpha = true
+)";
+
+const char* k_everything_b = R"([scene]
+[scene.mesh]
+primitive = "triangle_strip"
+indices = [0, 1, 2, 3]
+
+[scene.mesh.attributes]
+a_position = { type = "vec2", data = [[0, 0], [1, 0], [0, 1], [1, 1]] }
+a_id = { type = "uint", data = [0, 1, 2, 4000000000] }
+
+[scene.camera]
+fov_y = 60
+near = 0.5
+frame = true
+
+[[scene.lights]]
+type = "directional"
+direction = [0, 1, 0]
+
+[[scene.lights]]
+type = "point"
+position = [0, 5, 0]
+
+[[technique]]
+plugin = "basic_texture"
+name = "bt"
+vertex = "main.vert"
+fragment = "main.frag"
+assume_version = 120
+color = "linear"
+
+[[technique.pass]]
+index = 0
+clear = { color = true, depth = false }
+blend = { src = "one", dst = "one" }
+depth = { test = false, write = true }
+geometry = "torus"
+target = "frame"
+)";
+
+const char* k_everything_c = R"([scene.mesh]
+kind = "torus"
+segments = 12
+rings = 6
+radius = 2
+minor_radius = 0.5
+
+[scene.camera]
+ortho = "pixels"
+projection = "orthographic"
+
+[[technique]]
+plugin = "basic_texture"
+)";
+
+const char* k_vertices_file = R"(primitive = "lines"
+indices = [0, 1]
+[attributes]
+p = { type = "vec3", data = [0, 0, 0, 1, 1, 1] }
+)";
+
+TEST(WriteWorkspace, EverySectionRoundTripsToTheSameWorkspace) {
+    Folder folder;
+    write_files(folder);
+    folder.write("a.toml", k_everything_a);
+    folder.write("b.toml", k_everything_b);
+    folder.write("c.toml", k_everything_c);
+    round_trip(folder, "a.toml");
+    round_trip(folder, "b.toml");
+    round_trip(folder, "c.toml");
+}
+
+TEST(WriteWorkspace, AVerticesFileStaysAFileAndIsNotInlined) {
+    Folder folder;
+    folder.write("quad.toml", k_vertices_file);
+    folder.write("workspace.toml", "[scene.mesh]\nvertices = \"quad.toml\"\n[[technique]]\nplugin = \"basic_texture\"\n");
+    const std::string text = round_trip(folder, "workspace.toml");
+    EXPECT_NE(text.find("vertices = \"quad.toml\""), std::string::npos) << text;
+    EXPECT_EQ(text.find("[scene.mesh.attributes]"), std::string::npos) << text;
+}
+
+TEST(WriteWorkspace, DefaultsAreLeftOutAndPathsAreRelative) {
+    Folder folder;
+    write_files(folder);
+    folder.write("workspace.toml", "[[technique]]\nplugin = \"basic_texture\"\nfragment = \"main.frag\"\n");
+    const Workspace workspace = loaded(folder.path() / "workspace.toml");
+    EXPECT_EQ(write_workspace(workspace), "[scene]\n\n[[technique]]\nplugin = \"basic_texture\"\nfragment = \"main.frag\"\n");
+}
+
+// Every key of every section of the schema is written by one of the three manifests above: a
+// key the reader learns and the writer does not fails here.
+TEST(WriteWorkspace, TheManifestsAboveWriteEveryKeyOfTheSchema) {
+    Folder folder;
+    write_files(folder);
+    std::string all;
+    for (const auto& [name, text] : {std::pair{"a.toml", k_everything_a}, {"b.toml", k_everything_b},
+                                     {"c.toml", k_everything_c}}) {
+        folder.write(name, text);
+        all += write_workspace(loaded(folder.path() / name));
+    }
+    folder.write("quad.toml", k_vertices_file);
+    folder.write("v.toml", "[scene.mesh]\nvertices = \"quad.toml\"\n[[technique]]\nplugin = \"basic_texture\"\n");
+    all += write_workspace(loaded(folder.path() / "v.toml"));
+    const auto written = [&](const std::string& key) {
+        for (const std::string& form : {key + " = ", "." + key + "]", "[" + key + "]"})
+            if (all.find(form) != std::string::npos) return true;
+        return false;
+    };
+    for (const ManifestSection* section : k_manifest_sections) {
+        if (section == &k_vertices_file_section) continue;  // a vertices file is the user's, never written
+        for (const std::string& key : section->keys()) EXPECT_TRUE(written(key)) << section->title << ": " << key;
+    }
+}
+
+// The workspaces Tamarin ships: written and read back, each is the same workspace.
+TEST(WriteWorkspace, EveryShippedWorkspaceRoundTrips) {
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(TAMARIN_SOURCE_DIR) / "workspaces")) {
+        if (!fs::exists(entry.path() / "workspace.toml")) continue;
+        Folder folder;
+        fs::copy(entry.path(), folder.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+        SCOPED_TRACE(entry.path().string());
+        round_trip(folder, "workspace.toml");
+        ++count;
+    }
+    EXPECT_GE(count, 5);
+}
+
+}  // namespace
+}  // namespace tamarin
