@@ -127,6 +127,16 @@ int run_plugins(const StageReporter& stages);
 void add_describe_options(CLI::App& command);
 int run_describe(const StageReporter& stages);
 
+struct NewWorkspaceOptions {
+    std::filesystem::path dir;  // the folder to create; must not exist
+    int glsl = 450;             // 450 or 110
+};
+
+// Writes a workspace with no plugin that draws at once (new_workspace_command.cpp).
+int new_workspace_command(const NewWorkspaceOptions& options);
+void add_new_workspace_options(CLI::App& command);
+int run_new_workspace(const StageReporter& stages);
+
 struct NewPluginOptions {
     std::string name;           // [a-z][a-z0-9_]*
     std::filesystem::path dir;  // "" = ./<name>; must not exist

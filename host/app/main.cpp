@@ -29,6 +29,8 @@ constexpr Command k_commands[] = {
     {"plugins", "List the plugins on the plugin path", tamarin::add_plugins_options, tamarin::run_plugins, false},
     {"describe", "Print one plugin's path, passes, uniforms and textures", tamarin::add_describe_options,
      tamarin::run_describe, false},
+    {"new", "Write a workspace that draws at once, to start an effect from: tamarin new NAME [--glsl 110]",
+     tamarin::add_new_workspace_options, tamarin::run_new_workspace, false},
     {"new-plugin", "Write a complete plugin folder that builds and replays", tamarin::add_new_plugin_options,
      tamarin::run_new_plugin, false},
     {"import", "Turn a RenderMonkey .rfx or Shader Designer .gdp project into a workspace", tamarin::add_import_options,

@@ -6,8 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
+
+#include "temp_folder.h"
 
 #include "manifest/load_workspace.h"
 #include "manifest/manifest_fields.h"
@@ -18,25 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Folder {
+// The shared temp folder, with the media folder the manifests below name as an asset folder.
+class Folder : public testing::TempFolder {
 public:
-    Folder() {
-        std::random_device random;
-        m_path = fs::temp_directory_path() / ("tamarin-write-workspace-" + std::to_string(random()));
-        fs::create_directories(m_path / "media");
-    }
-    ~Folder() {
-        std::error_code ec;
-        fs::remove_all(m_path, ec);
-    }
-    const fs::path& path() const { return m_path; }
-    void write(const fs::path& name, const std::string& text) const {
-        fs::create_directories((m_path / name).parent_path());
-        std::ofstream(m_path / name, std::ios::binary) << text;
-    }
-
-private:
-    fs::path m_path;
+    Folder() : TempFolder("tamarin-write-workspace-") { fs::create_directories(path() / "media"); }
 };
 
 // Where a value was written is not part of it.
