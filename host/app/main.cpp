@@ -94,9 +94,10 @@ int main(int argc, char** argv) {
 
 namespace {
 
-int print_help(CLI::App& app, const std::string& topic_name) {
+int print_help(CLI::App& app, const std::string& topic_name, bool markdown) {
     if (topic_name == "manifest") {  // not a command: workspace.toml's keys, from the reader's rows
-        tamarin::print_manifest_schema(std::cout);
+        if (markdown) tamarin::print_manifest_markdown(std::cout);
+        else tamarin::print_manifest_schema(std::cout);
         return tamarin::k_exit_ok;
     }
     CLI::App* topic = topic_name.empty() ? &app : nullptr;
@@ -128,6 +129,8 @@ int tamarin_main(int argc, char** argv) {
     CLI::App* help_cmd = app.add_subcommand("help", "Show this help, or a command's: tamarin help replay; tamarin help manifest lists workspace.toml's keys");
     std::string help_topic;
     help_cmd->add_option("command", help_topic, "Command to explain, or manifest");
+    bool help_markdown = false;
+    help_cmd->add_flag("--markdown", help_markdown, "help manifest: as Markdown tables (docs/manifest.md)");
     CLI::App* version_cmd = app.add_subcommand("version", "Print the version");
 
     WatchdogFlags watchdog;
@@ -153,7 +156,7 @@ int tamarin_main(int argc, char** argv) {
         std::printf("%s\n", version.c_str());
         return tamarin::k_exit_ok;
     }
-    if (help_cmd->parsed()) return print_help(app, help_topic);
+    if (help_cmd->parsed()) return print_help(app, help_topic, help_markdown);
 
     tamarin::set_verbose(verbose);
     for (std::size_t i = 0; i < subcommands.size(); ++i) {

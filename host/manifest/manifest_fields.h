@@ -289,5 +289,7 @@ inline constexpr const ManifestSection* k_manifest_sections[] = {
 
 // `tamarin help manifest`: every section's keys with their type, default and help.
 void print_manifest_schema(std::ostream& out);
+// The same as Markdown tables: docs/manifest.md (`tamarin help manifest --markdown`).
+void print_manifest_markdown(std::ostream& out);
 
 }  // namespace tamarin
