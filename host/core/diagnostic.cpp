@@ -31,6 +31,10 @@ Diagnostic Diagnostic::warning(std::string file, int line, int column, std::stri
     return Diagnostic{Severity::warning, std::move(file), line, column, std::move(message)};
 }
 
+Diagnostic Diagnostic::note(std::string file, int line, int column, std::string message) {
+    return Diagnostic{Severity::note, std::move(file), line, column, std::move(message)};
+}
+
 const char* severity_name(Severity severity) {
     switch (severity) {
         case Severity::note: return "note";

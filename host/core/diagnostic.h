@@ -21,6 +21,7 @@ struct Diagnostic {
     static Diagnostic error(std::string file, int line, int column, std::string message);
     static Diagnostic error(std::string message);
     static Diagnostic warning(std::string file, int line, int column, std::string message);
+    static Diagnostic note(std::string file, int line, int column, std::string message);
 };
 
 // "file:line:col: error: message"; parts that are unknown are left out ("file: error: …").

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "plan/conventional_names.h"
 #include "plan/semantic_value.h"
 #include "plugin/uniform_type.h"
 #include "render/uniform_upload.h"
+#include "manifest/manifest_writer.h"
 #include "manifest/nearest_word.h"
 
 namespace tamarin {
@@ -26,6 +28,28 @@ bool declared_type_fits(tam_uniform_type declared, tam_uniform_type reflected) {
     const UniformTypeInfo* d = uniform_type_info(declared);
     const UniformTypeInfo* r = uniform_type_info(reflected);
     return d && r && d->scalar == ScalarKind::int32 && r->scalar == ScalarKind::boolean && d->rows == r->rows;
+}
+
+// A value of `type`'s shape as the manifest writes it, for the "add this line" hint: 1.0,
+// [1.0, 1.0, 1.0], 1, true, or an identity matrix by columns.
+std::string example_value(tam_uniform_type type) {
+    const UniformTypeInfo* info = uniform_type_info(type);
+    if (!info) return "1.0";
+    const char* one = info->scalar == ScalarKind::boolean ? "true" : info->scalar == ScalarKind::float32 ? "1.0" : "1";
+    const char* zero = info->scalar == ScalarKind::float32 ? "0.0" : "0";
+    if (info->is_matrix()) {
+        std::string out = "[";
+        for (unsigned c = 0; c < info->columns; ++c) {
+            out += c ? ", [" : "[";
+            for (unsigned r = 0; r < info->rows; ++r) out += std::string(r ? ", " : "") + (r == c ? one : zero);
+            out += "]";
+        }
+        return out + "]";
+    }
+    if (info->rows == 1) return one;
+    std::string out = "[";
+    for (unsigned r = 0; r < info->rows; ++r) out += std::string(r ? ", " : "") + one;
+    return out + "]";
 }
 
 }  // namespace
@@ -117,12 +141,29 @@ Expected<std::vector<UniformSlot>> bind_uniform(const gl::ActiveUniform& active,
         slots.push_back(std::move(element_slot));
         has_source = true;
     }
-    if (!has_source)
-        warnings.add(Diagnostic::warning(program_file, 0, 0,
-                                         "active uniform '" + active.name +
-                                             "' has no source: neither the plugin nor the workspace "
-                                             "gives it a value or a semantic; it keeps its initializer "
-                                             "from the shader (zero without one)"));
+    if (has_source) return slots;
+    // Nothing says where it comes from: a name other tools feed by convention binds itself.
+    if (const auto conventional = conventional_name(active.name);
+        conventional && !declared && semantic_accepts(conventional->semantic, *accepted, array_size)) {
+        slot.source = Slot::Source::semantic;
+        slot.semantic = conventional->semantic;
+        slots.push_back(std::move(slot));
+        warnings.add(Diagnostic::note(program_file, 0, 0,
+                                      "uniform '" + active.name + "' is bound by name to the semantic '" +
+                                          semantic_name(conventional->semantic) + "' (" +
+                                          std::string(conventional->convention) +
+                                          " name); a [technique.semantics] or [technique.uniforms] line for it "
+                                          "would choose another source"));
+        return slots;
+    }
+    warnings.add(Diagnostic::warning(
+        program_file, 0, 0,
+        "active uniform '" + active.name + "' has no source: neither the plugin nor the workspace gives it a value or "
+            "a semantic, so it keeps its initializer from the shader (zero without one); give it one in workspace.toml: "
+            "under [technique.uniforms], " + toml_key(active.name) + " = " +
+            example_value(*accepted) + (array_size ? " (one per element, nested)" : "") +
+            ", or under [technique.semantics], " + toml_key(active.name) + " = \"" + semantic_name(TAM_SEMANTIC_TIME) +
+            "\" (any semantic: README, \"Semantics\")"));
     return slots;
 }
 
