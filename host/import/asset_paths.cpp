@@ -152,10 +152,24 @@ FoundAsset find_unconfined(const std::string& written, const AssetSearch& search
             }
         }
     }
+    if (!search.media) return found;
+    auto look_in_media = [&](const std::string& relative) {
+        found.tried.push_back(*search.media / relative);
+        if (auto file = find_ignoring_case(*search.media, relative)) found.file = file;
+        return found.file.has_value();
+    };
     auto media_part = render_monkey_media_part(found.normalised);
-    if (search.media && !media_part.empty()) {
-        found.tried.push_back(*search.media / media_part);
-        if (auto file = find_ignoring_case(*search.media, media_part)) found.file = file;
+    if (!media_part.empty() && look_in_media(media_part)) return found;
+    // Any other path ("..\Textures\Earth.jpg", "C:\Work\Models\Teapot.3ds") was written for
+    // a folder layout that is gone: its trailing components are looked up under the media
+    // folder, longest first ("Textures/Earth.jpg", then "Earth.jpg").
+    auto parts = split(found.normalised);
+    for (std::size_t first = 0; first < parts.size(); ++first) {
+        if (parts[first].empty() || parts[first] == "..") continue;
+        std::string suffix;
+        for (std::size_t j = first; j < parts.size(); ++j) suffix += (suffix.empty() ? "" : "/") + parts[j];
+        if (suffix == media_part) continue;
+        if (look_in_media(suffix)) return found;
     }
     return found;
 }

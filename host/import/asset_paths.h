@@ -1,8 +1,8 @@
 // Finding the files a project names. RenderMonkey and Shader Designer ran on Windows: paths use
 // backslashes, letter case does not matter, and RenderMonkey's examples point into its own
 // install ("..\..\..\Program Files\AMD\RenderMonkey 1.81\Examples\Media\Models\Teapot.3ds").
-// Such media paths are looked up in a folder the user names (`tamarin import --media DIR`,
-// RenderMonkey's Examples/Media folder or a copy of it), the rest beside the project.
+// Every path is looked up beside the project, then in a folder the user names (`tamarin import
+// --media DIR`, RenderMonkey's Examples/Media folder or a copy of it) by its trailing components.
 #pragma once
 
 #include <filesystem>
@@ -35,9 +35,10 @@ std::string normalise_windows_path(const std::string& written);
 // goes through a folder named "Media" (any case); empty otherwise.
 std::string render_monkey_media_part(const std::string& normalised);
 
-// Looks for the file the project names: as written beside the project, then (for a path into a
-// Media folder) under search.media; each component matched ignoring case when the exact name is
-// absent, as Windows would have found it.
+// Looks for the file the project names: as written beside the project, then under search.media
+// (for a path into a Media folder, what follows it; then, for any path, its trailing components,
+// longest first); each component matched ignoring case when the exact name is absent, as
+// Windows would have found it.
 FoundAsset find_asset(const std::string& written, const AssetSearch& search);
 
 }  // namespace tamarin::import

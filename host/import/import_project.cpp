@@ -195,11 +195,13 @@ std::optional<std::string> Translator::copy_asset(const std::string& written, co
         if (found.outside)
             warn(line, what + " \"" + written + "\" is " + found.outside->string() +
                            ", outside the folders the import may read (the project's folder and --media)");
-        else if (!render_monkey_media_part(found.normalised).empty() && !m_search.media)
-            warn(line, what + " \"" + written + "\" is in RenderMonkey's media folder; pass --media DIR (its Examples/Media) to use it" +
-                           (where.empty() ? "" : "; looked in " + where));
+        else if (!m_search.media)
+            warn(line, what + " \"" + written + "\" was not found" + (where.empty() ? "" : " (looked in " + where + ")") +
+                           "; pass --media DIR to search a media folder by the path's last components (RenderMonkey's "
+                           "Examples/Media, holding Models/ and Textures/)");
         else
-            warn(line, what + " \"" + written + "\" was not found" + (where.empty() ? "" : " (looked in " + where + ")"));
+            warn(line, what + " \"" + written + "\" was not found" + (where.empty() ? "" : " (looked in " + where + ")") +
+                           "; --media " + m_search.media->string() + " holds none of the path's last components");
         return std::nullopt;
     }
     auto known = m_copied.find(*found.file);

@@ -62,3 +62,27 @@ TEST(AssetPaths, AFileOutsideTheRootsIsNotUsedEvenThroughASymlink) {
     EXPECT_FALSE(find_asset("link.png", search).file.has_value());
     EXPECT_FALSE(find_asset("C:\\etc\\passwd", search).file.has_value());
 }
+
+// Projects reach out of their folder ("..\Textures\Earth.jpg"): once the .rfx is copied away
+// from that layout, --media is searched by the path's trailing components, longest first.
+TEST(AssetPaths, ARelativePathOutsideAMediaFolderIsFoundUnderMediaByItsLastComponents) {
+    TempFolder folder;
+    folder.write("Media/Textures/earth.JPG", "earth");
+    folder.write("Media/hatch0.jpg", "hatch");
+    folder.write("Media/Models/Teapot.3ds", "teapot");
+    AssetSearch search{folder.path() / "project", folder.path() / "Media", {}};
+    auto earth = find_asset("..\\Textures\\Earth.jpg", search);
+    ASSERT_TRUE(earth.file.has_value());
+    EXPECT_EQ(*earth.file, folder.path() / "Media/Textures/earth.JPG");
+    // The longest suffix first: Textures/hatch0.jpg is absent, hatch0.jpg is there.
+    auto hatch = find_asset("..\\textures\\hatch0.jpg", search);
+    ASSERT_TRUE(hatch.file.has_value());
+    EXPECT_EQ(*hatch.file, folder.path() / "Media/hatch0.jpg");
+    EXPECT_EQ(hatch.tried.at(hatch.tried.size() - 2), folder.path() / "Media" / "textures/hatch0.jpg");
+    // An absolute path of another machine too.
+    auto teapot = find_asset("D:\\Work\\Models\\teapot.3ds", search);
+    ASSERT_TRUE(teapot.file.has_value());
+    EXPECT_EQ(*teapot.file, folder.path() / "Media/Models/Teapot.3ds");
+    // Without --media nothing is searched there.
+    EXPECT_FALSE(find_asset("..\\Textures\\Earth.jpg", {folder.path() / "project", {}, {}}).file.has_value());
+}

@@ -278,3 +278,27 @@ TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {
     EXPECT_TRUE(reports(summary->report, 5, "outside the folders the import may read")) << dump(summary->report);
     EXPECT_FALSE(fs::exists(folder.path() / "out/textures/id_rsa.png"));
 }
+
+// 37 of 42 effects in the wild name "..\Textures\…" or "..\Models\…": copied away from
+// RenderMonkey's layout, the project finds them under --media, and says how when it cannot.
+TEST(ImportProject, RelativeMediaPathsAreFoundUnderMediaAndTheWarningSaysWhereAndHow) {
+    TempFolder folder;
+    folder.write("Media/Textures/Earth.jpg", "jpeg");
+    folder.write("project/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="E">
+<Rm2DTextureVariable NAME="earth" FILE_NAME="..\Textures\Earth.jpg" ORIGIN="0"/>
+)" + pass("P", 0, plain_vertex, "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }",
+          "<RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"earth\"/></RmTextureObject>\n") +
+                                               "</RmOpenGLEffect>\n" + rfx_tail);
+    auto without = import_project({folder.path() / "project/effect.rfx", folder.path() / "a", {}, false});
+    ASSERT_TRUE(without.ok()) << format_diagnostic(without.error());
+    EXPECT_TRUE(reports(without->report, 5, "was not found (looked in ")) << dump(without->report);
+    EXPECT_TRUE(reports(without->report, 5, "pass --media DIR")) << dump(without->report);
+    EXPECT_TRUE(reports(without->report, 5, "holding Models/ and Textures/")) << dump(without->report);
+
+    auto with = import_project({folder.path() / "project/effect.rfx", folder.path() / "b", folder.path() / "Media", false});
+    ASSERT_TRUE(with.ok()) << format_diagnostic(with.error());
+    EXPECT_TRUE(with->report.empty()) << dump(with->report);
+    EXPECT_EQ(parse_manifest(folder.path() / "b")["technique"][0]["textures"]["s"]["file"].value_or(std::string()),
+              "textures/Earth.jpg");
+    EXPECT_EQ(read_text(folder.path() / "b/textures/Earth.jpg"), "jpeg");
+}
