@@ -43,6 +43,7 @@ private:
     Diagnostics& notes() { return m_project.notes; }
 
     std::optional<Variable> read_variable(pugi::xml_node node);
+    std::optional<Variable> read_dynamic_variable(pugi::xml_node node);
     void read_values(pugi::xml_node node, Variable& variable, int count);
     Model read_model(pugi::xml_node node);
     Camera read_camera(pugi::xml_node node);
@@ -76,7 +77,55 @@ void Reader::read_values(pugi::xml_node node, Variable& variable, int count) {
     }
 }
 
+// <RmDynamicVariable VARIABLE_TYPE ROWS COLUMNS>: RenderMonkey 1.6's variable of any shape, its
+// numbers one <RmDynamicVariableValue ROW_INDEX COLUMN_INDEX VALUE> each. One row or one column
+// is a vector (or a scalar); more is a matrix, laid out as RmMatrixVariable's 4×4 row by row.
+std::optional<Variable> Reader::read_dynamic_variable(pugi::xml_node node) {
+    Variable variable;
+    variable.name = m_xml.text(node, "NAME");
+    variable.line = m_xml.line_of(node);
+    if (variable.name.empty()) {
+        notes().add(m_xml.warning(node, "<RmDynamicVariable> has no NAME; it is skipped"));
+        return std::nullopt;
+    }
+    variable.semantic = m_xml.text(node, "VARIABLE_SEMANTIC");
+    variable.artist_editable = m_xml.boolean(node, "ARTIST_EDITABLE", false, notes());
+    variable.min = m_xml.optional_number(node, "MIN", notes());
+    variable.max = m_xml.optional_number(node, "MAX", notes());
+    variable.clamp = m_xml.boolean(node, "CLAMP", false, notes());
+    variable.normalize = m_xml.boolean(node, "NORMALIZE", false, notes());
+    long long rows = m_xml.integer(node, "ROWS", 1, notes()), columns = m_xml.integer(node, "COLUMNS", 1, notes());
+    if (rows < 1 || rows > 4 || columns < 1 || columns > 4) {
+        notes().add(m_xml.warning(node, "<RmDynamicVariable> \"" + variable.name + "\" is " + std::to_string(rows) + "×" +
+                                            std::to_string(columns) + "; only 1 to 4 rows and columns are carried over"));
+        return std::nullopt;
+    }
+    std::string type = m_xml.text(node, "VARIABLE_TYPE");
+    bool one_line = rows == 1 || columns == 1;
+    variable.kind = !one_line ? VariableKind::matrix
+                    : rows * columns > 1 ? VariableKind::vector
+                    : type == "INTEGER"  ? VariableKind::integer
+                    : type == "BOOLEAN"  ? VariableKind::boolean
+                                         : VariableKind::scalar;
+    variable.values.assign(one_line ? static_cast<std::size_t>(rows * columns) : 16u, 0.0);
+    for (auto value : node.child("RmDynamicVariableValueContainer").children("RmDynamicVariableValue")) {
+        long long row = m_xml.integer(value, "ROW_INDEX", -1, notes()), column = m_xml.integer(value, "COLUMN_INDEX", -1, notes());
+        if (row < 0 || row >= rows || column < 0 || column >= columns) {
+            notes().add(m_xml.warning(value, "value at row " + std::to_string(row) + ", column " + std::to_string(column) +
+                                                 " is outside \"" + variable.name + "\"'s " + std::to_string(rows) + "×" +
+                                                 std::to_string(columns) + "; it is skipped"));
+            continue;
+        }
+        std::string text = m_xml.text(value, "VALUE");
+        double number = text == "TRUE" ? 1.0 : text == "FALSE" ? 0.0 : m_xml.number(value, "VALUE", 0.0, notes());
+        auto at = one_line ? static_cast<std::size_t>(row * columns + column) : static_cast<std::size_t>(row * 4 + column);
+        variable.values[at] = number;
+    }
+    return variable;
+}
+
 std::optional<Variable> Reader::read_variable(pugi::xml_node node) {
+    if (is(node, "RmDynamicVariable")) return read_dynamic_variable(node);
     auto kind = variable_kind(node);
     if (!kind) return std::nullopt;
     Variable variable;
@@ -248,8 +297,10 @@ Pass Reader::read_pass(pugi::xml_node node) {
             pass.textures.push_back(std::move(texture));
         } else if (auto variable = read_variable(child)) {
             pass.variables.push_back(std::move(*variable));
-        } else if (variable_kind(child) || is(child, "RmLightObject") || is(child, "RmMaterialObject") ||
-                   is(child, "RmLightVariable") || is(child, "RmMaterialVariable") || is(child, "RmDynamicVariable")) {
+        } else if (variable_kind(child) || is(child, "RmDynamicVariable")) {
+            continue;  // a variable without NAME, or of a shape not carried over: already reported
+        } else if (is(child, "RmLightObject") || is(child, "RmMaterialObject") || is(child, "RmLightVariable") ||
+                   is(child, "RmMaterialVariable")) {
             notes().add(m_xml.warning(child, std::string("<") + child.name() + "> in pass \"" + pass.name +
                                                  "\" is not carried over (RenderMonkey's OpenGL effects ignore it)"));
         } else {
@@ -270,7 +321,7 @@ bool Reader::read_into_scope(pugi::xml_node child, Scope& scope) {
     } else if (is(child, "RmStreamMap")) {
         scope.stream_maps.push_back(read_stream_map(child));
     } else {
-        return variable_kind(child).has_value();  // a variable without NAME: already reported
+        return variable_kind(child).has_value() || is(child, "RmDynamicVariable");  // without NAME: already reported
     }
     return true;
 }

@@ -122,6 +122,59 @@ TEST(RenderMonkeyReader, ResolvesNamesFromTheEffectOutwardThroughItsGroupToTheWo
     ASSERT_NE(effect.find_model("Teapot"), nullptr);  // the workspace's model
 }
 
+// RmDynamicVariable (RenderMonkey 1.6 on) is a variable of any shape, each number an
+// RmDynamicVariableValue at its row and column; at workspace and group level it is what
+// light positions and texture-scale matrices are.
+TEST(RenderMonkeyReader, DynamicVariablesAtWorkspaceGroupAndPassLevelAreRead) {
+    auto value = [](int row, int column, const char* number) {
+        return "<RmDynamicVariableValue ROW_INDEX=\"" + std::to_string(row) + "\" COLUMN_INDEX=\"" + std::to_string(column) +
+               "\" VALUE=\"" + number + "\"/>";
+    };
+    auto dynamic = [](const std::string& name, const char* type, int rows, int columns, const std::string& values) {
+        return "<RmDynamicVariable NAME=\"" + name + "\" API=\"\" ARTIST_EDITABLE=\"FALSE\" VARIABLE_SEMANTIC=\"\" VARIABLE_TYPE=\"" +
+               type + "\" ROWS=\"" + std::to_string(rows) + "\" COLUMNS=\"" + std::to_string(columns) +
+               "\" FIXED_SIZE=\"FALSE\" MIN=\"0\" MAX=\"1\" CLAMP=\"FALSE\" NORMALIZE=\"FALSE\">"
+               "<RmDynamicVariableValueContainer>" + values + "</RmDynamicVariableValueContainer></RmDynamicVariable>\n";
+    };
+    TempFolder folder;
+    auto file = folder.write("dynamic.rfx", rfx_head + "<RmEffectWorkspace NAME=\"W\" XML_VERSION=\"RenderMonkey 1.81\">\n" +
+        dynamic("lightPos", "FLOAT", 1, 4, value(0, 0, "1.5") + value(0, 1, "2") + value(0, 2, "-3") + value(0, 3, "1")) +
+        "<RmEffectGroup NAME=\"G\">\n" +
+        dynamic("texScale", "FLOAT", 3, 3, value(0, 0, "2") + value(1, 1, "4") + value(2, 2, "1") + value(0, 2, "0.5")) +
+        dynamic("size", "INTEGER", 1, 1, value(0, 0, "256")) +
+        dynamic("huge", "FLOAT", 9, 9, "") +
+        "<RmOpenGLEffect NAME=\"E\"><RmGLPass NAME=\"P\" PASS_INDEX=\"0\" ENABLED=\"TRUE\">\n" +
+        dynamic("own", "BOOLEAN", 1, 1, value(0, 0, "TRUE") + value(5, 0, "1")) +
+        "</RmGLPass></RmOpenGLEffect></RmEffectGroup></RmEffectWorkspace></RENDER_MONKEY>\n");
+    auto project = read_render_monkey_project(file);
+    ASSERT_TRUE(project.ok()) << format_diagnostic(project.error());
+    ASSERT_EQ(project->effects.size(), 1u);
+    const auto& effect = project->effects[0];
+    const auto& light = variable_named(effect, "lightPos");
+    EXPECT_EQ(light.kind, VariableKind::vector);
+    EXPECT_EQ(light.values, (std::vector<double>{1.5, 2, -3, 1}));
+    const auto& scale = variable_named(effect, "texScale");
+    EXPECT_EQ(scale.kind, VariableKind::matrix);  // laid out as RmMatrixVariable's 4×4, row by row
+    ASSERT_EQ(scale.values.size(), 16u);
+    EXPECT_EQ(scale.values[0], 2.0);
+    EXPECT_EQ(scale.values[2], 0.5);
+    EXPECT_EQ(scale.values[5], 4.0);
+    EXPECT_EQ(scale.values[10], 1.0);
+    EXPECT_EQ(variable_named(effect, "size").kind, VariableKind::integer);
+    EXPECT_EQ(variable_named(effect, "size").values, std::vector<double>{256});
+    EXPECT_EQ(effect.find_variable(nullptr, "huge"), nullptr);
+    const Variable* own = effect.find_variable(&effect.passes.at(0), "own");
+    ASSERT_NE(own, nullptr);
+    EXPECT_EQ(own->kind, VariableKind::boolean);
+    EXPECT_EQ(own->values, std::vector<double>{1});
+    // Said: the 9×9 one (line 9) and the value outside its 1×1 (line 11); nothing else.
+    ASSERT_EQ(project->notes.items().size(), 2u) << format_diagnostic(project->notes.items()[0]);
+    EXPECT_EQ(project->notes.items()[0].line, 9);
+    EXPECT_EQ(project->notes.items()[1].line, 11);
+    EXPECT_NE(project->notes.items()[0].message.find("9×9"), std::string::npos);
+    EXPECT_NE(project->notes.items()[1].message.find("row 5"), std::string::npos);
+}
+
 TEST(RenderMonkeyReader, ReadsEveryShippedSampleWithoutWarnings) {
     SKIP_WITHOUT_RENDER_MONKEY_SAMPLES();
     int effects = 0;
