@@ -50,11 +50,11 @@ struct Variable {
     int line = 0;
 };
 
-// An RmState (pass render state or texture object state): a GL enum and its value, as numbers.
-// RenderMonkey writes floats (anisotropy, LOD bias) as their IEEE-754 bits in VALUE.
+// An RmState (pass render state or texture object state): its number and value, as written
+// (RenderMonkey's own numbering, gl_states.h). Floats (line width, LOD bias) are IEEE-754 bits.
 struct StateValue {
-    std::string name;               // NAME as written, e.g. "GL_CULL_FACE"
-    uint32_t state = 0;             // STATE: the GL enum
+    std::string name;               // NAME as written, e.g. "GL_CullMode"
+    uint32_t state = 0;             // STATE: RenderMonkey's number (or a GL enum)
     uint32_t value = 0;             // VALUE
     int line = 0;
 };

@@ -1,6 +1,8 @@
-// Turning the GL enums a project stores (RenderMonkey's RmState, Shader Designer's processor
-// blocks) into the names a workspace uses. RenderMonkey writes each state as the GL enum it
-// sets and its value; a float (anisotropy, LOD bias) as its IEEE-754 bits.
+// Turning the states a project stores (RenderMonkey's RmState, Shader Designer's processor
+// blocks) into the names a workspace uses. RenderMonkey numbers its states and their values
+// itself (GL_CullMode is state 8, its value 3 is "back"; gl_states.cpp holds the lists); a
+// state given as the GL enum it sets (GL_CULL_FACE, 0x0B44) with a GL enum value is read too.
+// A float (line width, anisotropy, LOD bias) is its IEEE-754 bits.
 #pragma once
 
 #include <array>
@@ -23,7 +25,6 @@ std::optional<std::string> polygon_mode_name(uint32_t value);
 std::optional<std::string> cull_face_name(uint32_t value);   // GL_BACK -> "back", GL_FRONT_AND_BACK -> "front_and_back"
 std::optional<std::string> front_face_name(uint32_t value);  // GL_CCW -> "ccw"
 std::optional<std::string> wrap_name(uint32_t value);        // repeat | clamp | mirror | clamp_to_border
-float float_from_bits(uint32_t bits);
 
 struct PassStates {                 // what a pass's states set; unset = GL's default
     std::optional<bool> cull;
