@@ -83,6 +83,27 @@ std::optional<std::string> check_ply_header(const fs::path& file, std::uintmax_t
     return "its PLY header has no end_header line within 64 KiB";
 }
 
+// [Import] Assimp's 3DS reader turns the scene 90° about X (its root node's transform: file
+// (x, y, z) becomes (x, z, -y)), taking the file as Z-up. RenderMonkey's models (Teapot,
+// ScreenAlignedQuad, SkyDome …) are stored Y-up and RenderMonkey drew them as stored, as the
+// other formats are drawn here: the turn is undone. A 3DS file starts with chunk 0x4D4D (or
+// 0x3DC2, an editor chunk), the tokens Assimp's reader itself recognises it by.
+bool is_3ds_file(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    unsigned char magic[2] = {};
+    in.read(reinterpret_cast<char*>(magic), 2);
+    const unsigned token = magic[0] | (magic[1] << 8u);
+    return in.gcount() == 2 && (token == 0x4D4D || token == 0x3DC2);
+}
+
+void undo_3ds_z_up_turn(aiNode& root) {
+    const aiMatrix4x4 y_up_to_stored(1.f, 0.f, 0.f, 0.f,  //
+                                     0.f, 0.f, -1.f, 0.f,  //
+                                     0.f, 1.f, 0.f, 0.f,   //
+                                     0.f, 0.f, 0.f, 1.f);
+    root.mTransformation = y_up_to_stored * root.mTransformation;
+}
+
 std::string name_of(const aiString& name) { return std::string(name.C_Str()); }
 
 bool finite(const aiVector3D& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -302,6 +323,8 @@ Expected<ImportedModel> assimp_import_model(const MeshDesc& desc) {
     }
     if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode || scene->mNumMeshes == 0)
         return fail("it has no meshes with faces");
+
+    if (is_3ds_file(*desc.file)) undo_3ds_z_up_turn(*scene->mRootNode);
 
     // [Merge]
     Merge merge;

@@ -34,6 +34,8 @@ struct ImportedModel {
 // are dropped with a warning). Missing normals are generated smooth, missing texture
 // coordinates by a spherical projection about the centre, missing tangents from the texture
 // coordinates (tangent_frames.h). Vertex colours (the first set) become Mesh::colors.
+// Positions are as the file stores them: a 3DS file is not turned from Z-up (RenderMonkey's
+// .3ds models are Y-up, and it drew them as stored).
 Expected<ImportedModel> import_model(const MeshDesc& desc);
 
 }  // namespace tamarin

@@ -148,9 +148,8 @@ inline void write_gltf(const std::filesystem::path& file, const Mesh& mesh, Mode
 }
 
 // 3DS: chunks of (u16 id, u32 length including the 6-byte header). No normals in the format;
-// one smoothing group for every face, so the importer's normals are smooth. 3DS is Z-up (the
-// importer turns it to Y-up: file (x, y, z) becomes (x, z, −y)), so Y-up (x, y, z) is stored
-// as (x, −z, y).
+// one smoothing group for every face, so the importer's normals are smooth. Positions are
+// stored as they are: Tamarin draws a 3DS file's vertices as stored, as RenderMonkey did.
 inline void write_3ds(const std::filesystem::path& file, const Mesh& mesh, bool texcoords = true) {
     const auto chunk = [](std::uint16_t id, const std::vector<std::uint8_t>& body) {
         std::vector<std::uint8_t> out;
@@ -167,7 +166,7 @@ inline void write_3ds(const std::filesystem::path& file, const Mesh& mesh, bool 
     append_bytes(vertices, static_cast<std::uint16_t>(mesh.vertices.size()));
     append_bytes(uvs, static_cast<std::uint16_t>(mesh.vertices.size()));
     for (const auto& v : mesh.vertices) {
-        append_bytes(vertices, glm::vec3(v.position.x, -v.position.z, v.position.y));
+        append_bytes(vertices, glm::vec3(v.position));
         append_bytes(uvs, v.texcoord);
     }
     append_bytes(faces, static_cast<std::uint16_t>(mesh.indices.size() / 3));

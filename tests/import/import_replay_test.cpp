@@ -6,6 +6,7 @@
 #include "../replay/run_tamarin.h"
 
 #include "image/image.h"
+#include "model_files.h"
 
 namespace tamarin::testing {
 namespace {
@@ -121,6 +122,97 @@ TEST_F(ImportReplayAll, AShaderDesignerBackgroundImageIsDrawnBehindTheModelTheRi
     EXPECT_GT(pixel(1, 62)[2], 200);   // bottom-left: its blue bottom
     EXPECT_LT(pixel(1, 62)[0], 60);
     EXPECT_GT(pixel(32, 32)[1], 200);  // the model over it, drawn by the project's own shader
+}
+
+// A RenderMonkey project for the pixel tests below: one effect, one pass drawing `model` with
+// the given shaders and RmRenderStateBlock, workspace-level entries first.
+std::string render_monkey_project(const std::string& workspace_entries, const std::string& fragment,
+                                  const std::string& states = "") {
+    return R"(<?xml version="1.0" encoding="UTF-8"?>
+<RENDER_MONKEY>
+<RmEffectWorkspace NAME="W" XML_VERSION="RenderMonkey 1.81">
+)" + workspace_entries + R"(<RmModelData NAME="Quad" FILE_NAME="..\Models\ScreenAlignedQuad.3ds" ORIENTATION="0"/>
+<RmOpenGLEffect NAME="Post">
+<RmGLPass NAME="P" PASS_INDEX="0" ENABLED="TRUE">
+<RmModelReference NAME="Quad"/>
+<RmRenderTarget NAME="frame" RENDER_TO_SCREEN="TRUE" COLOR_CLEAR="TRUE" DEPTH_CLEAR="TRUE" CLEAR_COLOR_VALUE="-16777216" DEPTH_CLEAR_VALUE="1.0"/>
+)" + states + R"(<RmGLShader NAME="V" PIXEL_SHADER="FALSE"><RmShaderCode><![CDATA[attribute vec4 rm_Vertex;
+void main() { gl_Position = vec4(rm_Vertex.xy, 0.0, 1.0); }]]></RmShaderCode></RmGLShader>
+<RmGLShader NAME="F" PIXEL_SHADER="TRUE"><RmShaderCode><![CDATA[)" + fragment + R"(]]></RmShaderCode></RmGLShader>
+</RmGLPass>
+</RmOpenGLEffect>
+</RmEffectWorkspace>
+</RENDER_MONKEY>
+)";
+}
+
+// The square x, y in [-half, half] at z = 0, as RenderMonkey's ScreenAlignedQuad.3ds stores it.
+void write_quad_3ds(const fs::path& file, float half) {
+    Mesh quad;
+    for (auto [x, y] : {std::pair{-half, -half}, {half, -half}, {half, half}, {-half, half}}) {
+        Vertex v;
+        v.position = {x, y, 0.f};
+        quad.vertices.push_back(v);
+    }
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    fs::create_directories(file.parent_path());
+    write_3ds(file, quad);
+}
+
+using ImportReplayPixels = ScratchFolder;
+
+// Three of the issue's causes at once, each enough to spoil the picture: the quad is found only
+// under --media (the project names "..\Models\…" from another layout), it covers the frame
+// only if drawn Y-up as stored, and its colour is a workspace-level RmDynamicVariable.
+TEST_F(ImportReplayPixels, AScreenAlignedQuadFromMediaCoversTheFrameInAWorkspaceDynamicVariablesColour) {
+    write_quad_3ds(m_dir / "Media/Models/ScreenAlignedQuad.3ds", 1.0f);
+    write("proj/post.rfx", render_monkey_project(
+                               R"(<RmDynamicVariable NAME="tint" VARIABLE_SEMANTIC="" VARIABLE_TYPE="FLOAT" ROWS="1" COLUMNS="4"><RmDynamicVariableValueContainer>
+<RmDynamicVariableValue ROW_INDEX="0" COLUMN_INDEX="0" VALUE="0.0"/><RmDynamicVariableValue ROW_INDEX="0" COLUMN_INDEX="1" VALUE="1.0"/>
+<RmDynamicVariableValue ROW_INDEX="0" COLUMN_INDEX="2" VALUE="0.0"/><RmDynamicVariableValue ROW_INDEX="0" COLUMN_INDEX="3" VALUE="1.0"/>
+</RmDynamicVariableValueContainer></RmDynamicVariable>
+)",
+                               "uniform vec4 tint;\nvoid main() { gl_FragColor = tint; }"));
+    const auto imported = run_tamarin("import " + quoted(m_dir / "proj/post.rfx") + " --out " + quoted(m_dir / "ws") +
+                                      " --media " + quoted(m_dir / "Media"));
+    ASSERT_EQ(imported.exit_code, 0) << imported.output;
+    EXPECT_EQ(imported.output.find("warning:"), std::string::npos) << imported.output;
+    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 64x64");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto frame = load_image(m_dir / "out/Post/frame_0000.png");
+    ASSERT_TRUE(frame.ok()) << r.output;
+    int green = 0;
+    for (std::size_t i = 0; i + 2 < frame->pixels.size(); i += frame->bytes_per_pixel())
+        if (frame->pixels[i] < 10 && frame->pixels[i + 1] > 245 && frame->pixels[i + 2] < 10) ++green;
+    EXPECT_EQ(green, 64 * 64) << "the quad does not cover the frame in the variable's green";
+}
+
+// An outline pass as RenderMonkey stores it: GL_PolyFrontMode and GL_PolyBackMode (states 28
+// and 29) = 2, line; GL_LineWidth (26) = 3.0 as IEEE bits. The quad's edges are drawn, its
+// middle is not.
+TEST_F(ImportReplayPixels, RenderMonkeysPolygonModeStateNumbersDrawTheQuadsOutlineOnly) {
+    write_quad_3ds(m_dir / "Models/ScreenAlignedQuad.3ds", 0.5f);
+    write("proj/post.rfx", render_monkey_project("", "void main() { gl_FragColor = vec4(1.0); }",
+                                                 R"(<RmRenderStateBlock NAME="S">
+<RmState NAME="GL_PolyFrontMode" STATE="28" VALUE="2" USAGE="0"/>
+<RmState NAME="GL_PolyBackMode" STATE="29" VALUE="2" USAGE="0"/>
+<RmState NAME="GL_LineWidth" STATE="26" VALUE="1077936128" USAGE="0"/>
+</RmRenderStateBlock>
+)"));
+    const auto imported = run_tamarin("import " + quoted(m_dir / "proj/post.rfx") + " --out " + quoted(m_dir / "ws"));
+    ASSERT_EQ(imported.exit_code, 0) << imported.output;
+    EXPECT_EQ(imported.output.find("warning:"), std::string::npos) << imported.output;
+    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 64x64");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto frame = load_image(m_dir / "out/Post/frame_0000.png");
+    ASSERT_TRUE(frame.ok()) << r.output;
+    auto white = [&](int x, int y) { return frame->pixels[(static_cast<std::size_t>(y) * 64 + x) * frame->bytes_per_pixel()] > 200; };
+    EXPECT_FALSE(white(32, 32)) << "the quad's middle is filled: the polygon mode was not applied";
+    EXPECT_FALSE(white(2, 2));  // outside the quad
+    // The left and right edges (x = ±0.5: pixel columns 16 and 48) are lines 3 pixels wide.
+    int edge = 0;
+    for (int y = 20; y < 44; ++y) edge += (white(15, y) || white(16, y)) + (white(47, y) || white(48, y));
+    EXPECT_EQ(edge, 48);
 }
 
 }  // namespace

@@ -113,6 +113,30 @@ TEST(ModelImportEdits, NormalizeCentresAndScalesToTheUnitSphere) {
     EXPECT_LT(glm::length(bounds.centre), 1e-5);
 }
 
+// RenderMonkey's ScreenAlignedQuad.3ds is the square x, y in [-1, 1] at z = 0, stored Y-up,
+// and RenderMonkey drew it as stored: a fullscreen pass. Turned Z-up it would have no height.
+TEST(ModelImportEdits, A3dsFileIsDrawnAsStoredWithoutTheZUpTurn) {
+    testing::TempFolder dir{"tamarin_model_"};
+    Mesh quad;
+    for (auto [x, y] : {std::pair{-1.f, -1.f}, {1.f, -1.f}, {1.f, 1.f}, {-1.f, 1.f}}) {
+        Vertex v;
+        v.position = {x, y, 0.f};
+        v.texcoord = {(x + 1) / 2, (y + 1) / 2};
+        quad.vertices.push_back(v);
+    }
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    const fs::path file = dir.path() / "ScreenAlignedQuad.3ds";
+    testing::write_3ds(file, quad);
+    auto imported = import_model(model(file));
+    ASSERT_TRUE(imported.ok()) << format_diagnostic(imported.error());
+    ASSERT_EQ(imported->mesh.vertices.size(), 4u);
+    for (const auto& v : imported->mesh.vertices) {
+        EXPECT_EQ(std::abs(v.position.x), 1.f);
+        EXPECT_EQ(std::abs(v.position.y), 1.f);
+        EXPECT_EQ(v.position.z, 0.f);
+    }
+}
+
 TEST(ModelImportEdits, MissingNormalsAndTexcoordsAreGeneratedAndSaid) {
     testing::TempFolder dir{"tamarin_model_"};
     const Mesh source = analytic_sphere();
