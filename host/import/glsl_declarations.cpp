@@ -64,7 +64,42 @@ bool is_qualifier(const std::string& word) {
     return false;
 }
 
+bool is_digits(const std::string& text) {
+    for (char c : text)
+        if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+    return !text.empty();
+}
+
 }  // namespace
+
+int first_int_literal_in_arithmetic(const std::string& source) {
+    auto tokens = tokenize(source);
+    auto text = [&](std::size_t k) -> const std::string& {
+        static const std::string none;
+        return k < tokens.size() ? tokens[k].text : none;
+    };
+    auto is_binary = [](const std::string& t) { return t == "*" || t == "/" || t == "<" || t == ">"; };
+    auto is_comparison_start = [](const std::string& t) { return t == "<" || t == ">" || t == "=" || t == "!"; };
+    auto ends_operand = [](const std::string& t) {
+        return !t.empty() && (is_identifier_char(t.back()) || t == ")" || t == "]");
+    };
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+        // "5" alone: not "5.0" or ".5" (the tokenizer splits at the dot), not "5u" or "1e3".
+        if (!is_digits(tokens[i].text) || text(i + 1) == "." || (i > 0 && text(i - 1) == ".")) continue;
+        bool operand = false;
+        if (i > 0) {
+            const std::string& op = text(i - 1);
+            const std::string& prior = i > 1 ? text(i - 2) : text(tokens.size());
+            operand = is_binary(op) || (op == "=" && is_comparison_start(prior)) ||
+                      ((op == "+" || op == "-") && prior != op && ends_operand(prior));  // not a sign, "++" or "--"
+        }
+        const std::string& next = text(i + 1);
+        operand = operand || is_binary(next) || ((next == "+" || next == "-") && text(i + 2) != next) ||
+                  ((next == "=" || next == "!") && text(i + 2) == "=");
+        if (operand) return tokens[i].line;
+    }
+    return 0;
+}
 
 GlslDeclarations scan_glsl_declarations(const std::string& source, bool vertex_stage) {
     GlslDeclarations out;

@@ -23,6 +23,12 @@ struct GlslDeclarations {
 
 GlslDeclarations scan_glsl_declarations(const std::string& source, bool vertex_stage);
 
+// The line (1-based) of the first integer literal that is an operand of arithmetic or a
+// comparison ("5 * PI", "d > 0", "x / 2"), 0 if none. GLSL 1.10 converts no int to a float, so
+// with a float operand these are errors to a strict compiler; 1.20 converts them. Int-with-int
+// uses ("i < 4") are counted too: this says where 1.20 may be needed, not that it is.
+int first_int_literal_in_arithmetic(const std::string& source);
+
 // Components of a GLSL value type ("vec3" -> 3, "mat4" -> 16, "float" -> 1); 0 for samplers
 // and anything else.
 int glsl_component_count(const std::string& type);

@@ -110,6 +110,11 @@ std::string stand_in_mesh(const std::string& file) {
     return "uv_sphere";  // spheres, teapots, heads, elephants: round and closed
 }
 
+// RenderMonkey's GLSL has no #version, which makes it 1.10, and 1.10 converts no int to a float:
+// "5 * PI" is an error to Mesa. The drivers RenderMonkey ran on (ATI's, NVIDIA's of 2004–2008)
+// accepted it, as 1.20 does; 1.20 keeps 1.10's built-ins, so such code is compiled as 1.20.
+constexpr int render_monkey_glsl_version = 120;
+
 // RmRenderableTexture FORMAT (D3DFORMAT codes RenderMonkey uses for GL too) -> target format.
 std::optional<std::string> target_format(uint32_t code) {
     switch (code) {
@@ -419,6 +424,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
     std::vector<std::string> previous_vertex, previous_fragment;
     std::string previous_vertex_code, previous_fragment_code;
     bool first_screen_pass = true;
+    int needs_version = 0;  // the project line of a shader's first int in arithmetic, if it has no #version
     for (const auto& pass : effect.passes) {
         if (!pass.enabled) {
             warn(pass.line, "pass \"" + pass.name + "\" is disabled in the project and left out");
@@ -442,6 +448,8 @@ Status Translator::translate_render_monkey(const Effect& effect) {
             if (auto written = write_text(relative, shader.code); !written) return written.error();
             (vertex ? draft.vertex : draft.fragment) = {relative};
             (vertex ? vertex_code : fragment_code) = shader.code;
+            if (!needs_version && scan_glsl_declarations(shader.code, vertex).version == 0)
+                if (int line = first_int_literal_in_arithmetic(shader.code)) needs_version = shader.line + line - 1;
         }
         if (draft.vertex.empty() || draft.fragment.empty()) {
             warn(pass.line, "pass \"" + pass.name + "\" has no " + (draft.vertex.empty() ? "vertex" : "fragment") +
@@ -504,6 +512,15 @@ Status Translator::translate_render_monkey(const Effect& effect) {
                                                "\" becomes the scene's camera for every pass");
         }
         technique.passes.push_back(std::move(draft));
+    }
+    if (needs_version && !technique.passes.empty()) {
+        technique.assume_version = render_monkey_glsl_version;
+        Diagnostic note = Diagnostic::warning(m_file, needs_version, 0,
+                                              "an int literal meets arithmetic here in a shader without #version: effect \"" +
+                                                  effect.name + "\" is compiled as GLSL 1.20 (assume_version = 120), which "
+                                                  "converts it to float as RenderMonkey's drivers did and strict 1.10 does not");
+        note.severity = Severity::note;
+        report.add(std::move(note));
     }
     if (technique.passes.empty()) {
         warn(effect.line, "effect \"" + effect.name + "\" has no pass that can be drawn; it is left out");

@@ -109,6 +109,7 @@ std::string workspace_toml(const std::filesystem::path& project, const std::stri
 
     for (const auto& technique : m_techniques) {
         out += "\n[[technique]]\nname = " + toml_string(technique.name) + "\ncolor = \"legacy\"\n";
+        if (technique.assume_version) out += "assume_version = " + std::to_string(technique.assume_version) + "\n";
         for (const auto& target : technique.targets) {
             out += "\n[[technique.target]]\nname = " + toml_string(target.name) + "\n";
             if (target.width && target.height)

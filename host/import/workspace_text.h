@@ -81,6 +81,7 @@ struct TechniqueDraft {
     std::vector<std::pair<std::string, std::string>> attributes;
     std::vector<WidgetDraft> widgets;
     std::optional<FixedMaterial> material;
+    int assume_version = 0;                        // 0: none written (GLSL's own 110)
     int source_line = 0;
 };
 

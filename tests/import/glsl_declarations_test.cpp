@@ -38,3 +38,15 @@ TEST(GlslDeclarations, InOnlyCountsAsAVertexInputInTheVertexStage) {
     EXPECT_EQ(fragment.uniforms.size(), 1u);
     EXPECT_EQ(fragment.version, 0);
 }
+
+// Where GLSL 1.10 would refuse RenderMonkey-era code: an int literal as an operand.
+TEST(GlslDeclarations, IntLiteralsInArithmeticAreFoundAndFloatsSignsAndIndicesAreNot) {
+    EXPECT_EQ(first_int_literal_in_arithmetic("const float PI = 3.14159;\nfloat a = 5 * PI;\n"), 2);
+    EXPECT_EQ(first_int_literal_in_arithmetic("float f(float x) {\n  // 2 * x in a comment\n  return x / 2;\n}\n"), 3);
+    EXPECT_EQ(first_int_literal_in_arithmetic("bool b = d >= 0;"), 1);
+    EXPECT_EQ(first_int_literal_in_arithmetic("float y = x + 1;"), 1);
+    EXPECT_EQ(first_int_literal_in_arithmetic(
+                  "float a = 5.0 * PI + .5 - 1e3;\nvec4 c = vec4(1, 0, 0, 1);\nfloat t = gl_TexCoord[0].s;\n"
+                  "float n = -1.0; int k = -2; i++; float z = (-3.0);\n"),
+              0);
+}

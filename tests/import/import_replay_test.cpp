@@ -215,5 +215,20 @@ TEST_F(ImportReplayPixels, RenderMonkeysPolygonModeStateNumbersDrawTheQuadsOutli
     EXPECT_EQ(edge, 48);
 }
 
+// RenderMonkey's drivers took "2 * 0.5" (an int times a float) in a shader without #version;
+// strict GLSL 1.10, Mesa's, refuses it. The import compiles such an effect as 1.20 and says so.
+TEST_F(ImportReplayPixels, AShaderWithIntTimesFloatBuildsAsRenderMonkeysDriversBuiltIt) {
+    write_quad_3ds(m_dir / "Models/ScreenAlignedQuad.3ds", 1.0f);
+    write("proj/post.rfx", render_monkey_project("", "void main() { gl_FragColor = vec4(0.0, 2 * 0.5, 0.0, 1.0); }"));
+    const auto imported = run_tamarin("import " + quoted(m_dir / "proj/post.rfx") + " --out " + quoted(m_dir / "ws"));
+    ASSERT_EQ(imported.exit_code, 0) << imported.output;
+    EXPECT_NE(imported.output.find("note: an int literal meets arithmetic here"), std::string::npos) << imported.output;
+    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 16x16");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto frame = load_image(m_dir / "out/Post/frame_0000.png");
+    ASSERT_TRUE(frame.ok()) << r.output;
+    EXPECT_GT(frame->pixels[1], 245);  // green: the program built and drew
+}
+
 }  // namespace
 }  // namespace tamarin::testing
