@@ -25,6 +25,7 @@ int import_command(const ImportOptions& options) {
     std::printf(", %zu warning%s (also in import-report.txt); replay it with: tamarin replay %s\n",
                 summary->report.items().size(), summary->report.items().size() == 1 ? "" : "s",
                 import_options.out.string().c_str());
+    std::printf("%s", summary->tally.c_str());  // what arrived, per category
     return k_exit_ok;
 }
 

@@ -22,6 +22,7 @@
 #include "import/asset_paths.h"
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
+#include "import/import_tally.h"
 #include "import/project_readers.h"
 #include "import/workspace_text.h"
 #include "plugin/technique_description.h"
@@ -154,9 +155,13 @@ public:
     Diagnostics report;
     int techniques() const { return static_cast<int>(m_techniques.size()); }
     int skipped = 0;
+    ImportTally tally() const;
 
 private:
     void warn(int line, std::string message) { report.add(Diagnostic::warning(m_file, line, 0, std::move(message))); }
+    void lose_value(const TechniqueDraft& technique, const std::string& uniform) { m_lost_values.insert({technique.name, uniform}); }
+    // Adds what translate_*_states said to the report and counts the states it applied.
+    void count_states(std::size_t states, const Diagnostics& notes, ImportTally::Count& count);
     Status write_text(const std::string& relative, std::string_view text);
     std::optional<std::string> copy_asset(const std::string& written, const std::string& folder, int line,
                                           const std::string& what);
@@ -179,7 +184,34 @@ private:
     std::map<fs::path, std::string> m_copied;      // source file -> workspace-relative copy
     std::set<std::string> m_used_names;
     std::set<std::string> m_reported_models;
+    ImportTally m_tally;  // the counts the drafts do not hold (see tally())
+    std::set<std::pair<std::string, std::string>> m_lost_values;  // technique, uniform
 };
+
+void Translator::count_states(std::size_t states, const Diagnostics& notes, ImportTally::Count& count) {
+    report.append(notes);
+    int dropped = std::min(static_cast<int>(notes.items().size()), static_cast<int>(states));
+    count.carried += static_cast<int>(states) - dropped;
+    count.lost += dropped;
+}
+
+ImportTally Translator::tally() const {
+    ImportTally out = m_tally;
+    out.effects = {techniques(), skipped};
+    for (const auto& technique : m_techniques) {
+        out.passes.carried += static_cast<int>(technique.passes.size());
+        out.values.carried += static_cast<int>(technique.uniforms.size() + technique.semantics.size());
+        for (const auto& texture : technique.textures)
+            ++(texture.inline_table.rfind("{ generate", 0) == 0 ? out.textures.lost : out.textures.carried);
+        for (const auto& pass : technique.passes) out.textures.carried += static_cast<int>(pass.samplers.size());
+        for (const auto& [name, uniform] : m_lost_values) {
+            bool later = false;  // a later pass found a value for it after all
+            for (const auto& [bound, values] : technique.uniforms) later |= bound == uniform;
+            if (name == technique.name && !later) ++out.values.lost;
+        }
+    }
+    return out;
+}
 
 Status Translator::write_text(const std::string& relative, std::string_view text) {
     return write_file_atomically(m_staging / relative, text);
@@ -254,6 +286,7 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
         const Variable* variable = effect.find_variable(pass, uniform.name);
         if (!variable) {
             warn(effect.line, "uniform " + uniform.type + " " + uniform.name + " has no variable in the project; the shader's initializer (or zero) is used");
+            lose_value(technique, uniform.name);
             continue;
         }
         if (!variable->semantic.empty()) {
@@ -267,12 +300,14 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
         if (uniform.array_length != 0) {
             warn(variable->line, "uniform " + uniform.name + " is an array; RenderMonkey's variable \"" + variable->name +
                                      "\" is one value and is not carried over");
+            lose_value(technique, uniform.name);
             continue;
         }
         auto values = shaped_values(*variable, uniform);
         if (!values) {
             warn(variable->line, "variable \"" + variable->name + "\" (" + std::to_string(variable->values.size()) +
                                      " numbers) does not fit the shader's " + uniform.type + "; it is not carried over");
+            lose_value(technique, uniform.name);
             continue;
         }
         technique.uniforms.emplace_back(uniform.name, *values);
@@ -306,7 +341,7 @@ void Translator::bind_sampler(const Effect& effect, const Pass& pass, const Glsl
     std::string states;
     Diagnostics state_notes;
     auto sampler_states = translate_sampler_states(object->states, m_file, state_notes);
-    report.append(state_notes);
+    count_states(object->states.size(), state_notes, m_tally.sampler_states);
     // Anisotropy needs a mipmapped filter; RenderMonkey's MAXANISOTROPY comes with whatever
     // MIN_FILTER the project set.
     std::optional<std::string> filter = sampler_states.filter;
@@ -403,12 +438,17 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
         // The scene already has its mesh; another model becomes this pass's geometry.
         if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
             if (m_scene.model_file != copied) draft.geometry = *copied;
+            ++m_tally.models.carried;
+        } else {
+            ++m_tally.models.lost;
         }
         return;
     }
     if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
         m_scene.model_file = copied;
+        ++m_tally.models.carried;
     } else {
+        ++m_tally.models.lost;
         m_scene.stand_in_kind = stand_in_mesh(model->file);
         m_scene.frame_camera = true;
         warn(model->line, "the built-in " + m_scene.stand_in_kind + " stands in for model \"" + model->name +
@@ -428,6 +468,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
     for (const auto& pass : effect.passes) {
         if (!pass.enabled) {
             warn(pass.line, "pass \"" + pass.name + "\" is disabled in the project and left out");
+            ++m_tally.passes.lost;
             continue;
         }
         PassDraft draft;
@@ -454,6 +495,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         if (draft.vertex.empty() || draft.fragment.empty()) {
             warn(pass.line, "pass \"" + pass.name + "\" has no " + (draft.vertex.empty() ? "vertex" : "fragment") +
                                 " shader and no earlier pass to take one from; it is left out");
+            ++m_tally.passes.lost;
             continue;
         }
         previous_vertex = draft.vertex;
@@ -472,7 +514,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
 
         Diagnostics state_notes;
         draft.states = translate_pass_states(pass.states, m_file, state_notes);
-        report.append(state_notes);
+        count_states(pass.states.size(), state_notes, m_tally.render_states);
 
         if (pass.target && !pass.target->to_screen) {
             const Variable* target = effect.find_variable(&pass, pass.target->name);
@@ -715,6 +757,7 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     };
     if (!done) return fail(done.error());
     summary.techniques = translator.techniques();
+    summary.tally = translator.tally().text();
     summary.skipped_effects = translator.skipped;
     if (summary.techniques == 0)
         return fail(Diagnostic::error(options.project.string(), 0, 0,
@@ -724,7 +767,8 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     for (const auto& item : summary.report) report_text += format_diagnostic(item) + "\n";
     if (auto written = write_file_atomically(staging / "workspace.toml", translator.workspace_toml()); !written)
         return fail(written.error());
-    if (auto written = write_file_atomically(staging / "import-report.txt", report_text.empty() ? "nothing was lost\n" : report_text); !written)
+    report_text = (report_text.empty() ? "nothing was lost\n" : report_text) + "\n# carried over\n" + summary.tally;
+    if (auto written = write_file_atomically(staging / "import-report.txt", report_text); !written)
         return fail(written.error());
 
     fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));

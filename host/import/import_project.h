@@ -24,6 +24,7 @@ struct ImportSummary {
     int techniques = 0;                 // OpenGL effects carried over
     int skipped_effects = 0;            // DirectX effects and effects with nothing to draw
     Diagnostics report;                 // warnings, in project order
+    std::string tally;                  // what was carried over, per category (import_tally.h)
 };
 
 // An error (nothing written) for a file that is not a project, for a project with nothing

@@ -90,7 +90,11 @@ TEST(ImportProject, TheRenderToTextureSampleBecomesTwoPassesWithItsTargetAndARep
     EXPECT_TRUE(reports(summary->report, 847, "uv_sphere stands in")) << dump(summary->report);
     EXPECT_EQ(manifest["scene"]["mesh"]["kind"].value_or(std::string()), "uv_sphere");
     EXPECT_EQ(manifest["scene"]["camera"]["frame"].value_or(false), true);
-    EXPECT_EQ(read_text(folder.path() / "rtt/import-report.txt"), dump(summary->report));
+    // The report file: the warnings, then what arrived per category. The sample's two passes
+    // arrive; of its samplers, the target and the (missing) base texture's checker.
+    EXPECT_EQ(read_text(folder.path() / "rtt/import-report.txt"), dump(summary->report) + "\n# carried over\n" + summary->tally);
+    EXPECT_NE(summary->tally.find("passes: 2 carried over, 0 not\n"), std::string::npos) << summary->tally;
+    EXPECT_NE(summary->tally.find("models: 0 carried over, 1 not\n"), std::string::npos) << summary->tally;
 }
 
 TEST(ImportProject, FilesAreFoundIgnoringCaseCopiedInAndMediaPathsMappedToTheMediaFolder) {
@@ -169,6 +173,7 @@ TEST(ImportProject, RenderStatesClearsAndProgramReuseFollowTheProject) {
     EXPECT_EQ(front["cull"].value_or(std::string()), "none");
     EXPECT_EQ(front["clear"].value_or(std::string()), "none");  // draws over the first pass
     EXPECT_TRUE(reports(summary->report, 13, "GL_FOG")) << dump(summary->report);
+    EXPECT_NE(summary->tally.find("render states: 5 carried over, 1 not\n"), std::string::npos) << summary->tally;
 }
 
 TEST(ImportProject, ShaderDesignerProjectsBringTheirFilesWidgetsMaterialAndFixedState) {
