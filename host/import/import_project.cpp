@@ -23,6 +23,7 @@
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
 #include "import/import_tally.h"
+#include "import/translation_rules.h"
 #include "import/project_readers.h"
 #include "import/workspace_text.h"
 #include "plugin/technique_description.h"
@@ -33,43 +34,6 @@ namespace tamarin::import {
 
 namespace {
 
-std::string slug(std::string_view name) {
-    std::string out;
-    for (char c : name) {
-        if (std::isalnum(static_cast<unsigned char>(c)))
-            out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        else if (!out.empty() && out.back() != '_')
-            out += '_';
-    }
-    while (!out.empty() && out.back() == '_') out.pop_back();
-    return out.empty() ? "effect" : out;
-}
-
-// A pass name is a GLSL-style identifier: "Single Pass" -> "Single_Pass", "0" -> fallback.
-std::string identifier(std::string_view name, const std::string& fallback) {
-    std::string out;
-    for (char c : name) {
-        bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-        if (ok) out += c;
-        else if (!out.empty() && out.back() != '_') out += '_';
-    }
-    while (!out.empty() && out.back() == '_') out.pop_back();
-    if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) return fallback;
-    return out;
-}
-
-// A technique name is [A-Za-z0-9_-]+ (it names the output folder): "NPR Hatch.Hatching" ->
-// "NPR_Hatch-Hatching", the group kept apart by the dash.
-std::string technique_name(std::string_view name) {
-    std::string out;
-    for (char c : name) {
-        if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') out += c;
-        else if (c == '.') out += '-';
-        else if (!out.empty() && out.back() != '_') out += '_';
-    }
-    return out.empty() ? "effect" : out;
-}
-
 // RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name: the
 // host's semantic table knows each one's RenderMonkey names.
 std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
@@ -77,54 +41,10 @@ std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
     return std::nullopt;
 }
 
-// D3DDECLUSAGE, as RmStreamChannel USAGE stores it, to a mesh stream.
-std::optional<std::string> stream_for_usage(int usage, int index) {
-    switch (usage) {
-    case 0: return std::string("position");
-    case 3: return std::string("normal");
-    case 5: return index == 0 ? std::string("texcoord") : "texcoord" + std::to_string(index);
-    case 6: return std::string("tangent");
-    case 10: return std::string("color");
-    default: return std::nullopt;
-    }
-}
-
-// RenderMonkey's conventional attribute names, for 1.5 projects whose channels have none.
-std::optional<std::string> stream_for_conventional_name(const std::string& name) {
-    if (name == "rm_Vertex") return std::string("position");
-    if (name == "rm_Normal") return std::string("normal");
-    if (name == "rm_TexCoord0" || name == "rm_TexCoord") return std::string("texcoord");
-    if (name == "rm_Tangent") return std::string("tangent");
-    if (name == "rm_Color") return std::string("color");
-    return std::nullopt;
-}
-
-// A model that is missing is replaced by the built-in whose shape is closest by its name.
-std::string stand_in_mesh(const std::string& file) {
-    std::string name = fs::path(normalise_windows_path(file)).stem().string();
-    for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (name.find("torus") != std::string::npos || name.find("donut") != std::string::npos) return "torus";
-    if (name.find("cube") != std::string::npos || name.find("box") != std::string::npos) return "cube";
-    if (name.find("plane") != std::string::npos || name.find("quad") != std::string::npos ||
-        name.find("disc") != std::string::npos)
-        return "plane";
-    return "uv_sphere";  // spheres, teapots, heads, elephants: round and closed
-}
-
 // RenderMonkey's GLSL has no #version, which makes it 1.10, and 1.10 converts no int to a float:
 // "5 * PI" is an error to Mesa. The drivers RenderMonkey ran on (ATI's, NVIDIA's of 2004–2008)
 // accepted it, as 1.20 does; 1.20 keeps 1.10's built-ins, so such code is compiled as 1.20.
 constexpr int render_monkey_glsl_version = 120;
-
-// RmRenderableTexture FORMAT (D3DFORMAT codes RenderMonkey uses for GL too) -> target format.
-std::optional<std::string> target_format(uint32_t code) {
-    switch (code) {
-    case 21: case 22: case 20: case 0: return std::string("rgba8");   // A8R8G8B8, X8R8G8B8, R8G8B8, default
-    case 113: return std::string("rgba16f");                          // A16B16G16R16F
-    case 116: return std::string("rgba32f");                          // A32B32G32R32F
-    default: return std::nullopt;
-    }
-}
 
 // The background pass's shaders (GLSL 1.10, like the projects they join): the image stretched
 // over the frame, as Shader Designer showed it.
@@ -173,6 +93,12 @@ private:
                       PassDraft& draft);
     void bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared, TechniqueDraft& technique);
     void use_model(const Effect& effect, const Pass& pass, PassDraft& draft);
+    struct PassCamera {
+        std::string name;  // "" = RenderMonkey's viewer camera
+        const Pass* pass;
+        bool to_target;
+    };
+    void choose_camera(const Effect& effect, const std::vector<PassCamera>& cameras);
     std::string unique_slug(const std::string& name);
 
     const EffectProject& m_project;
@@ -456,6 +382,33 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
     }
 }
 
+// A workspace has one camera; RenderMonkey gives each pass its own (RmCameraReference, else
+// the effect's active camera, else its viewer's). The scene gets the camera the frame's passes
+// see, since that is the picture; a pass drawing into a target through another camera is
+// reported. Only when no pass drawing to the frame names a camera does a target pass's serve.
+void Translator::choose_camera(const Effect& effect, const std::vector<PassCamera>& cameras) {
+    if (m_scene.camera) return;  // an earlier effect chose it
+    const PassCamera* chosen = nullptr;
+    bool screen_passes = false;
+    for (const auto& use : cameras) {
+        screen_passes |= !use.to_target;
+        if (!use.to_target && !use.name.empty() && !chosen) chosen = &use;
+    }
+    if (!screen_passes)
+        for (const auto& use : cameras)
+            if (!use.name.empty() && !chosen) chosen = &use;
+    if (chosen) {
+        if (const Camera* camera = effect.find_camera(chosen->name)) m_scene.camera = *camera;
+        else warn(chosen->pass->line, "camera \"" + chosen->name + "\" is not defined in the project");
+    }
+    const std::string scene = m_scene.camera ? "\"" + chosen->name + "\"" : "the viewer's camera, framing the mesh";
+    for (const auto& use : cameras)
+        if (!use.name.empty() && &use != chosen && (!chosen || use.name != chosen->name))
+            warn(use.pass->line, "pass \"" + use.pass->name + "\" sees through camera \"" + use.name +
+                                     "\" in the project; a workspace has one camera, so it is drawn with " + scene +
+                                     ", the camera of the passes that draw the frame");
+}
+
 Status Translator::translate_render_monkey(const Effect& effect) {
     TechniqueDraft technique;
     technique.name = technique_name(effect.name);
@@ -464,6 +417,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
     std::vector<std::string> previous_vertex, previous_fragment;
     std::string previous_vertex_code, previous_fragment_code;
     bool first_screen_pass = true;
+    std::vector<PassCamera> cameras;
     int needs_version = 0;  // the project line of a shader's first int in arithmetic, if it has no #version
     for (const auto& pass : effect.passes) {
         if (!pass.enabled) {
@@ -545,16 +499,10 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         if (draft.target.empty()) first_screen_pass = false;
 
         use_model(effect, pass, draft);
-        std::string camera_name = pass.camera.empty() ? effect.active_camera : pass.camera;
-        if (!camera_name.empty() && !m_scene.camera) {
-            if (const Camera* camera = effect.find_camera(camera_name)) m_scene.camera = *camera;
-            else warn(pass.line, "camera \"" + camera_name + "\" is not defined in the project");
-            if (draft.target.empty() == false && m_scene.camera)
-                warn(m_scene.camera->line, "camera \"" + camera_name + "\" of pass \"" + pass.name +
-                                               "\" becomes the scene's camera for every pass");
-        }
+        cameras.push_back({pass.camera.empty() ? effect.active_camera : pass.camera, &pass, !draft.target.empty()});
         technique.passes.push_back(std::move(draft));
     }
+    if (!technique.passes.empty()) choose_camera(effect, cameras);
     if (needs_version && !technique.passes.empty()) {
         technique.assume_version = render_monkey_glsl_version;
         Diagnostic note = Diagnostic::warning(m_file, needs_version, 0,

@@ -307,3 +307,35 @@ TEST(ImportProject, RelativeMediaPathsAreFoundUnderMediaAndTheWarningSaysWhereAn
               "textures/Earth.jpg");
     EXPECT_EQ(read_text(folder.path() / "b/textures/Earth.jpg"), "jpeg");
 }
+
+// RenderMonkey gives a pass drawing into a target its own camera; a workspace has one. The
+// frame's passes are the picture, so their camera (here RenderMonkey's viewer, none named) is
+// the scene's, and the target pass's other camera is reported at its line.
+TEST(ImportProject, TheSceneCameraIsTheOneTheFramesPassesSeeNotATargetPasss) {
+    TempFolder folder;
+    const std::string fragment = "uniform sampler2D t; void main() { gl_FragColor = texture2D(t, vec2(0.5)); }";
+    auto project = [&](const std::string& final_camera) {
+        return rfx_head + R"(<RmOpenGLEffect NAME="E">
+<RmCamera NAME="TargetCam" CAMERA_POSITION_X="0" CAMERA_POSITION_Y="100" CAMERA_POSITION_Z="0" LOOK_AT_VECTOR_X="0" LOOK_AT_VECTOR_Y="0" LOOK_AT_VECTOR_Z="0" UP_VECTOR_X="0" UP_VECTOR_Y="0" UP_VECTOR_Z="1" FOV="45" NEAR_CLIP_PLANE="1" FAR_CLIP_PLANE="1000"/>
+<RmCamera NAME="ViewCam" CAMERA_POSITION_X="0" CAMERA_POSITION_Y="0" CAMERA_POSITION_Z="7" LOOK_AT_VECTOR_X="0" LOOK_AT_VECTOR_Y="0" LOOK_AT_VECTOR_Z="0" UP_VECTOR_X="0" UP_VECTOR_Y="1" UP_VECTOR_Z="0" FOV="45" NEAR_CLIP_PLANE="1" FAR_CLIP_PLANE="1000"/>
+<RmRenderableTexture NAME="rt" WIDTH="64" HEIGHT="64" FORMAT="21" USE_VIEWPORT_DIMENSIONS="FALSE" GENERATE_MIPMAPS="FALSE"/>
+)" + pass("Final", 1, plain_vertex, fragment,
+          final_camera + "<RmTextureObject NAME=\"t\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"rt\"/></RmTextureObject>\n") +
+               pass("Target", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }",
+                    "<RmCameraReference NAME=\"TargetCam\" USE_ACTIVE_CAMERA=\"FALSE\"/>\n"
+                    "<RmRenderTarget NAME=\"rt\" RENDER_TO_SCREEN=\"FALSE\" COLOR_CLEAR=\"TRUE\" DEPTH_CLEAR=\"TRUE\" CLEAR_COLOR_VALUE=\"0\" DEPTH_CLEAR_VALUE=\"1\"/>\n") +
+               "</RmOpenGLEffect>\n" + rfx_tail;
+    };
+    folder.write("viewer.rfx", project(""));
+    auto viewer = import_project({folder.path() / "viewer.rfx", folder.path() / "a", {}, false});
+    ASSERT_TRUE(viewer.ok()) << format_diagnostic(viewer.error());
+    auto manifest = parse_manifest(folder.path() / "a");
+    EXPECT_FALSE(manifest["scene"]["camera"]["eye"]) << read_text(folder.path() / "a/workspace.toml");
+    EXPECT_EQ(manifest["scene"]["camera"]["frame"].value_or(false), true);
+    EXPECT_TRUE(reports(viewer->report, 13, "pass \"Target\" sees through camera \"TargetCam\"")) << dump(viewer->report);
+
+    folder.write("named.rfx", project("<RmCameraReference NAME=\"ViewCam\" USE_ACTIVE_CAMERA=\"FALSE\"/>\n"));
+    auto named = import_project({folder.path() / "named.rfx", folder.path() / "b", {}, false});
+    ASSERT_TRUE(named.ok()) << format_diagnostic(named.error());
+    EXPECT_EQ(parse_manifest(folder.path() / "b")["scene"]["camera"]["eye"][2].value_or(0.0), 7.0);
+}

@@ -1,0 +1,27 @@
+// The import's naming and mapping rules, apart from the translator that applies them: names a
+// workspace allows, RenderMonkey's stream usages and target formats, stand-in meshes.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace tamarin::import {
+
+// "NPR Hatch" -> "npr_hatch": a folder or file name.
+std::string slug(std::string_view name);
+// A pass name is a GLSL-style identifier: "Single Pass" -> "Single_Pass", "0" -> fallback.
+std::string identifier(std::string_view name, const std::string& fallback);
+// A technique name is [A-Za-z0-9_-]+: "NPR Hatch.Hatching" -> "NPR_Hatch-Hatching".
+std::string technique_name(std::string_view name);
+// D3DDECLUSAGE, as RmStreamChannel USAGE stores it, to a mesh stream.
+std::optional<std::string> stream_for_usage(int usage, int index);
+// RenderMonkey's conventional attribute names, for 1.5 projects whose channels have none.
+std::optional<std::string> stream_for_conventional_name(const std::string& name);
+// A model that is missing is replaced by the built-in whose shape is closest by its name.
+std::string stand_in_mesh(const std::string& file);
+// RmRenderableTexture FORMAT (D3DFORMAT codes RenderMonkey uses for GL too) -> target format.
+std::optional<std::string> target_format(uint32_t code);
+
+}  // namespace tamarin::import
