@@ -164,8 +164,12 @@ namespace {
 // modes have no key of their own: they are taken when they agree with (or stand in for) the
 // colour factors and the front mode, and reported when they differ.
 void rm_pass_state(const StateValue& state, StateReader& reader, PassStates& out, PassStates& alpha_and_back) {
+    // The value as an entry of one of RenderMonkey's lists, named by the GL table it stands for.
+    auto listed = [&](const auto& table, const auto& list, std::optional<std::string>& into) {
+        reader.name_gl(state, table, rm_entry(list, state.value), into);
+    };
     switch (state.state) {
-    case rm_front_face: reader.name_gl(state, front_faces, rm_entry(rm_front_faces, state.value), out.front_face); break;
+    case rm_front_face: listed(front_faces, rm_front_faces, out.front_face); break;
     case rm_cull_mode: {
         auto face = rm_entry(rm_cull_faces, state.value);
         if (face == 0u) out.cull = false;
@@ -177,31 +181,19 @@ void rm_pass_state(const StateValue& state, StateReader& reader, PassStates& out
     }
     case rm_point_size: out.point_size = state_float(state.value); break;
     case rm_line_width: out.line_width = state_float(state.value); break;
-    case rm_polygon_front: reader.name_gl(state, polygon_modes, rm_entry(rm_polygon_modes, state.value), out.polygon); break;
-    case rm_polygon_back: reader.name_gl(state, polygon_modes, rm_entry(rm_polygon_modes, state.value), alpha_and_back.polygon); break;
+    case rm_polygon_front: listed(polygon_modes, rm_polygon_modes, out.polygon); break;
+    case rm_polygon_back: listed(polygon_modes, rm_polygon_modes, alpha_and_back.polygon); break;
     case rm_alpha_enable: out.alpha_test = state.value != 0; break;
-    case rm_alpha_function:
-        reader.name_gl(state, compare_functions, rm_entry(rm_compare_functions, state.value), out.alpha_function);
-        break;
+    case rm_alpha_function: listed(compare_functions, rm_compare_functions, out.alpha_function); break;
     case rm_alpha_reference: out.alpha_reference = state_float(state.value); break;
     case rm_depth_enable: out.depth_test = state.value != 0; break;
-    case rm_depth_function:
-        reader.name_gl(state, compare_functions, rm_entry(rm_compare_functions, state.value), out.depth_function);
-        break;
+    case rm_depth_function: listed(compare_functions, rm_compare_functions, out.depth_function); break;
     case rm_blend_enable: out.blend = state.value != 0; break;
-    case rm_blend_source: reader.name_gl(state, blend_factors, rm_entry(rm_blend_factors, state.value), out.blend_source); break;
-    case rm_blend_destination:
-        reader.name_gl(state, blend_factors, rm_entry(rm_blend_factors, state.value), out.blend_destination);
-        break;
-    case rm_blend_source_alpha:
-        reader.name_gl(state, blend_factors, rm_entry(rm_blend_factors, state.value), alpha_and_back.blend_source);
-        break;
-    case rm_blend_destination_alpha:
-        reader.name_gl(state, blend_factors, rm_entry(rm_blend_factors, state.value), alpha_and_back.blend_destination);
-        break;
-    case rm_blend_equation:
-        reader.name_gl(state, blend_equations, rm_entry(rm_blend_equations, state.value), out.blend_equation);
-        break;
+    case rm_blend_source: listed(blend_factors, rm_blend_factors, out.blend_source); break;
+    case rm_blend_destination: listed(blend_factors, rm_blend_factors, out.blend_destination); break;
+    case rm_blend_source_alpha: listed(blend_factors, rm_blend_factors, alpha_and_back.blend_source); break;
+    case rm_blend_destination_alpha: listed(blend_factors, rm_blend_factors, alpha_and_back.blend_destination); break;
+    case rm_blend_equation: listed(blend_equations, rm_blend_equations, out.blend_equation); break;
     case rm_write_mask_color:  // one bit per channel, red in bit 0
         out.color_mask = std::array<bool, 4>{(state.value & 1u) != 0, (state.value & 2u) != 0, (state.value & 4u) != 0,
                                              (state.value & 8u) != 0};

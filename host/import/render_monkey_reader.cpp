@@ -44,6 +44,7 @@ private:
 
     std::optional<Variable> read_variable(pugi::xml_node node);
     std::optional<Variable> read_dynamic_variable(pugi::xml_node node);
+    std::optional<Variable> read_variable_header(pugi::xml_node node);
     void read_values(pugi::xml_node node, Variable& variable, int count);
     Model read_model(pugi::xml_node node);
     Camera read_camera(pugi::xml_node node);
@@ -81,18 +82,9 @@ void Reader::read_values(pugi::xml_node node, Variable& variable, int count) {
 // numbers one <RmDynamicVariableValue ROW_INDEX COLUMN_INDEX VALUE> each. One row or one column
 // is a vector (or a scalar); more is a matrix, laid out as RmMatrixVariable's 4×4 row by row.
 std::optional<Variable> Reader::read_dynamic_variable(pugi::xml_node node) {
-    Variable variable;
-    variable.name = m_xml.text(node, "NAME");
-    variable.line = m_xml.line_of(node);
-    if (variable.name.empty()) {
-        notes().add(m_xml.warning(node, "<RmDynamicVariable> has no NAME; it is skipped"));
-        return std::nullopt;
-    }
-    variable.semantic = m_xml.text(node, "VARIABLE_SEMANTIC");
-    variable.artist_editable = m_xml.boolean(node, "ARTIST_EDITABLE", false, notes());
-    variable.min = m_xml.optional_number(node, "MIN", notes());
-    variable.max = m_xml.optional_number(node, "MAX", notes());
-    variable.clamp = m_xml.boolean(node, "CLAMP", false, notes());
+    auto named = read_variable_header(node);
+    if (!named) return std::nullopt;
+    Variable& variable = *named;
     variable.normalize = m_xml.boolean(node, "NORMALIZE", false, notes());
     long long rows = m_xml.integer(node, "ROWS", 1, notes()), columns = m_xml.integer(node, "COLUMNS", 1, notes());
     if (rows < 1 || rows > 4 || columns < 1 || columns > 4) {
@@ -121,15 +113,13 @@ std::optional<Variable> Reader::read_dynamic_variable(pugi::xml_node node) {
         auto at = one_line ? static_cast<std::size_t>(row * columns + column) : static_cast<std::size_t>(row * 4 + column);
         variable.values[at] = number;
     }
-    return variable;
+    return named;
 }
 
-std::optional<Variable> Reader::read_variable(pugi::xml_node node) {
-    if (is(node, "RmDynamicVariable")) return read_dynamic_variable(node);
-    auto kind = variable_kind(node);
-    if (!kind) return std::nullopt;
+// What every variable element has: NAME (without it, the variable is reported and skipped),
+// its line, semantic and the artist's range.
+std::optional<Variable> Reader::read_variable_header(pugi::xml_node node) {
     Variable variable;
-    variable.kind = *kind;
     variable.name = m_xml.text(node, "NAME");
     variable.line = m_xml.line_of(node);
     if (variable.name.empty()) {
@@ -141,6 +131,17 @@ std::optional<Variable> Reader::read_variable(pugi::xml_node node) {
     variable.min = m_xml.optional_number(node, "MIN", notes());
     variable.max = m_xml.optional_number(node, "MAX", notes());
     variable.clamp = m_xml.boolean(node, "CLAMP", false, notes());
+    return variable;
+}
+
+std::optional<Variable> Reader::read_variable(pugi::xml_node node) {
+    if (is(node, "RmDynamicVariable")) return read_dynamic_variable(node);
+    auto kind = variable_kind(node);
+    if (!kind) return std::nullopt;
+    auto named = read_variable_header(node);
+    if (!named) return std::nullopt;
+    Variable& variable = *named;
+    variable.kind = *kind;
     switch (*kind) {
     case VariableKind::boolean:
         variable.values.push_back(m_xml.boolean(node, "VALUE", false, notes()) ? 1.0 : 0.0);
@@ -177,7 +178,7 @@ std::optional<Variable> Reader::read_variable(pugi::xml_node node) {
     case VariableKind::string:
         break;
     }
-    return variable;
+    return named;
 }
 
 Model Reader::read_model(pugi::xml_node node) {

@@ -64,6 +64,14 @@ std::string pass(const std::string& name, int index, const std::string& vertex, 
 
 const std::string plain_vertex = "void main() { gl_Position = ftransform(); gl_TexCoord[0] = gl_MultiTexCoord0; }";
 
+// One effect whose pass samples one 2D texture variable (at line 5) naming `file_name`.
+std::string sampling_project(const std::string& file_name) {
+    return rfx_head + "<RmOpenGLEffect NAME=\"E\">\n<Rm2DTextureVariable NAME=\"t\" FILE_NAME=\"" + file_name + "\" ORIGIN=\"0\"/>\n" +
+           pass("P", 0, plain_vertex, "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }",
+                "<RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"t\"/></RmTextureObject>\n") +
+           "</RmOpenGLEffect>\n" + rfx_tail;
+}
+
 }  // namespace
 
 TEST(ImportProject, TheRenderToTextureSampleBecomesTwoPassesWithItsTargetAndAReportOfTheMissingMedia) {
@@ -273,11 +281,7 @@ TEST(ImportProject, SamplerStatesCarryPerAxisWrapLodBiasAndAnisotropyAndADdsCube
 TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {
     TempFolder folder;
     folder.write("secret/id_rsa.png", "private");
-    folder.write("a/b/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="E">
-<Rm2DTextureVariable NAME="t" FILE_NAME="..\..\secret\id_rsa.png" ORIGIN="0"/>
-)" + pass("P", 0, plain_vertex, "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }",
-          "<RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"t\"/></RmTextureObject>\n") +
-                                       "</RmOpenGLEffect>\n" + rfx_tail);
+    folder.write("a/b/effect.rfx", sampling_project("..\\..\\secret\\id_rsa.png"));
     auto summary = import_project({folder.path() / "a/b/effect.rfx", folder.path() / "out", {}, false});
     ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
     EXPECT_TRUE(reports(summary->report, 5, "outside the folders the import may read")) << dump(summary->report);
@@ -289,11 +293,7 @@ TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {
 TEST(ImportProject, RelativeMediaPathsAreFoundUnderMediaAndTheWarningSaysWhereAndHow) {
     TempFolder folder;
     folder.write("Media/Textures/Earth.jpg", "jpeg");
-    folder.write("project/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="E">
-<Rm2DTextureVariable NAME="earth" FILE_NAME="..\Textures\Earth.jpg" ORIGIN="0"/>
-)" + pass("P", 0, plain_vertex, "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }",
-          "<RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"earth\"/></RmTextureObject>\n") +
-                                               "</RmOpenGLEffect>\n" + rfx_tail);
+    folder.write("project/effect.rfx", sampling_project("..\\Textures\\Earth.jpg"));
     auto without = import_project({folder.path() / "project/effect.rfx", folder.path() / "a", {}, false});
     ASSERT_TRUE(without.ok()) << format_diagnostic(without.error());
     EXPECT_TRUE(reports(without->report, 5, "was not found (looked in ")) << dump(without->report);

@@ -159,7 +159,21 @@ void write_quad_3ds(const fs::path& file, float half) {
     write_3ds(file, quad);
 }
 
-using ImportReplayPixels = ScratchFolder;
+class ImportReplayPixels : public ScratchFolder {
+protected:
+    // Imports proj/post.rfx (with `import_flags`) and replays it at 64×64: its frame, empty if
+    // either failed (said as a test failure). The import's output is kept in m_import.
+    Image import_and_render(const std::string& import_flags = "") {
+        m_import = run_tamarin("import " + quoted(m_dir / "proj/post.rfx") + " --out " + quoted(m_dir / "ws") + import_flags);
+        EXPECT_EQ(m_import.exit_code, 0) << m_import.output;
+        const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 64x64");
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        auto frame = load_image(m_dir / "out/Post/frame_0000.png");
+        EXPECT_TRUE(frame.ok()) << r.output;
+        return frame.ok() ? std::move(frame).value() : Image{};
+    }
+    RunResult m_import;
+};
 
 // Three of the issue's causes at once, each enough to spoil the picture: the quad is found only
 // under --media (the project names "..\Models\…" from another layout), it covers the frame
@@ -173,17 +187,11 @@ TEST_F(ImportReplayPixels, AScreenAlignedQuadFromMediaCoversTheFrameInAWorkspace
 </RmDynamicVariableValueContainer></RmDynamicVariable>
 )",
                                "uniform vec4 tint;\nvoid main() { gl_FragColor = tint; }"));
-    const auto imported = run_tamarin("import " + quoted(m_dir / "proj/post.rfx") + " --out " + quoted(m_dir / "ws") +
-                                      " --media " + quoted(m_dir / "Media"));
-    ASSERT_EQ(imported.exit_code, 0) << imported.output;
-    EXPECT_EQ(imported.output.find("warning:"), std::string::npos) << imported.output;
-    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 64x64");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    auto frame = load_image(m_dir / "out/Post/frame_0000.png");
-    ASSERT_TRUE(frame.ok()) << r.output;
+    const Image frame = import_and_render(" --media " + quoted(m_dir / "Media"));
+    EXPECT_EQ(m_import.output.find("warning:"), std::string::npos) << m_import.output;
     int green = 0;
-    for (std::size_t i = 0; i + 2 < frame->pixels.size(); i += frame->bytes_per_pixel())
-        if (frame->pixels[i] < 10 && frame->pixels[i + 1] > 245 && frame->pixels[i + 2] < 10) ++green;
+    for (std::size_t i = 0; i + 2 < frame.pixels.size(); i += frame.bytes_per_pixel())
+        if (frame.pixels[i] < 10 && frame.pixels[i + 1] > 245 && frame.pixels[i + 2] < 10) ++green;
     EXPECT_EQ(green, 64 * 64) << "the quad does not cover the frame in the variable's green";
 }
 
@@ -199,14 +207,10 @@ TEST_F(ImportReplayPixels, RenderMonkeysPolygonModeStateNumbersDrawTheQuadsOutli
 <RmState NAME="GL_LineWidth" STATE="26" VALUE="1077936128" USAGE="0"/>
 </RmRenderStateBlock>
 )"));
-    const auto imported = run_tamarin("import " + quoted(m_dir / "proj/post.rfx") + " --out " + quoted(m_dir / "ws"));
-    ASSERT_EQ(imported.exit_code, 0) << imported.output;
-    EXPECT_EQ(imported.output.find("warning:"), std::string::npos) << imported.output;
-    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 64x64");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    auto frame = load_image(m_dir / "out/Post/frame_0000.png");
-    ASSERT_TRUE(frame.ok()) << r.output;
-    auto white = [&](int x, int y) { return frame->pixels[(static_cast<std::size_t>(y) * 64 + x) * frame->bytes_per_pixel()] > 200; };
+    const Image frame = import_and_render();
+    ASSERT_FALSE(frame.pixels.empty());
+    EXPECT_EQ(m_import.output.find("warning:"), std::string::npos) << m_import.output;
+    auto white = [&](int x, int y) { return frame.pixels[(static_cast<std::size_t>(y) * 64 + x) * frame.bytes_per_pixel()] > 200; };
     EXPECT_FALSE(white(32, 32)) << "the quad's middle is filled: the polygon mode was not applied";
     EXPECT_FALSE(white(2, 2));  // outside the quad
     // The left and right edges (x = ±0.5: pixel columns 16 and 48) are lines 3 pixels wide.
@@ -220,14 +224,10 @@ TEST_F(ImportReplayPixels, RenderMonkeysPolygonModeStateNumbersDrawTheQuadsOutli
 TEST_F(ImportReplayPixels, AShaderWithIntTimesFloatBuildsAsRenderMonkeysDriversBuiltIt) {
     write_quad_3ds(m_dir / "Models/ScreenAlignedQuad.3ds", 1.0f);
     write("proj/post.rfx", render_monkey_project("", "void main() { gl_FragColor = vec4(0.0, 2 * 0.5, 0.0, 1.0); }"));
-    const auto imported = run_tamarin("import " + quoted(m_dir / "proj/post.rfx") + " --out " + quoted(m_dir / "ws"));
-    ASSERT_EQ(imported.exit_code, 0) << imported.output;
-    EXPECT_NE(imported.output.find("note: an int literal meets arithmetic here"), std::string::npos) << imported.output;
-    const auto r = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") + " --size 16x16");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    auto frame = load_image(m_dir / "out/Post/frame_0000.png");
-    ASSERT_TRUE(frame.ok()) << r.output;
-    EXPECT_GT(frame->pixels[1], 245);  // green: the program built and drew
+    const Image frame = import_and_render();
+    EXPECT_NE(m_import.output.find("note: an int literal meets arithmetic here"), std::string::npos) << m_import.output;
+    ASSERT_FALSE(frame.pixels.empty());
+    EXPECT_GT(frame.pixels[1], 245);  // green: the program built and drew
 }
 
 }  // namespace
