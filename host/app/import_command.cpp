@@ -22,9 +22,10 @@ int import_command(const ImportOptions& options) {
     std::printf("tamarin: wrote %s: %d technique%s", import_options.out.string().c_str(), summary->techniques,
                 summary->techniques == 1 ? "" : "s");
     if (summary->skipped_effects) std::printf(", %d effect%s skipped", summary->skipped_effects, summary->skipped_effects == 1 ? "" : "s");
-    std::printf(", %zu warning%s (also in import-report.txt); replay it with: tamarin replay %s\n",
-                summary->report.items().size(), summary->report.items().size() == 1 ? "" : "s",
-                import_options.out.string().c_str());
+    std::size_t warnings = 0;  // notes (e.g. the GLSL version chosen) are not losses
+    for (const auto& item : summary->report) warnings += item.severity == Severity::warning;
+    std::printf(", %zu warning%s (also in import-report.txt); replay it with: tamarin replay %s\n", warnings,
+                warnings == 1 ? "" : "s", import_options.out.string().c_str());
     std::printf("%s", summary->tally.c_str());  // what arrived, per category
     return k_exit_ok;
 }
