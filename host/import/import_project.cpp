@@ -22,6 +22,8 @@
 #include "import/asset_paths.h"
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
+#include "import/import_tally.h"
+#include "import/translation_rules.h"
 #include "import/project_readers.h"
 #include "import/workspace_text.h"
 #include "plugin/technique_description.h"
@@ -32,43 +34,6 @@ namespace tamarin::import {
 
 namespace {
 
-std::string slug(std::string_view name) {
-    std::string out;
-    for (char c : name) {
-        if (std::isalnum(static_cast<unsigned char>(c)))
-            out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        else if (!out.empty() && out.back() != '_')
-            out += '_';
-    }
-    while (!out.empty() && out.back() == '_') out.pop_back();
-    return out.empty() ? "effect" : out;
-}
-
-// A pass name is a GLSL-style identifier: "Single Pass" -> "Single_Pass", "0" -> fallback.
-std::string identifier(std::string_view name, const std::string& fallback) {
-    std::string out;
-    for (char c : name) {
-        bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-        if (ok) out += c;
-        else if (!out.empty() && out.back() != '_') out += '_';
-    }
-    while (!out.empty() && out.back() == '_') out.pop_back();
-    if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) return fallback;
-    return out;
-}
-
-// A technique name is [A-Za-z0-9_-]+ (it names the output folder): "NPR Hatch.Hatching" ->
-// "NPR_Hatch-Hatching", the group kept apart by the dash.
-std::string technique_name(std::string_view name) {
-    std::string out;
-    for (char c : name) {
-        if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') out += c;
-        else if (c == '.') out += '-';
-        else if (!out.empty() && out.back() != '_') out += '_';
-    }
-    return out.empty() ? "effect" : out;
-}
-
 // RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name: the
 // host's semantic table knows each one's RenderMonkey names.
 std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
@@ -76,49 +41,10 @@ std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
     return std::nullopt;
 }
 
-// D3DDECLUSAGE, as RmStreamChannel USAGE stores it, to a mesh stream.
-std::optional<std::string> stream_for_usage(int usage, int index) {
-    switch (usage) {
-    case 0: return std::string("position");
-    case 3: return std::string("normal");
-    case 5: return index == 0 ? std::string("texcoord") : "texcoord" + std::to_string(index);
-    case 6: return std::string("tangent");
-    case 10: return std::string("color");
-    default: return std::nullopt;
-    }
-}
-
-// RenderMonkey's conventional attribute names, for 1.5 projects whose channels have none.
-std::optional<std::string> stream_for_conventional_name(const std::string& name) {
-    if (name == "rm_Vertex") return std::string("position");
-    if (name == "rm_Normal") return std::string("normal");
-    if (name == "rm_TexCoord0" || name == "rm_TexCoord") return std::string("texcoord");
-    if (name == "rm_Tangent") return std::string("tangent");
-    if (name == "rm_Color") return std::string("color");
-    return std::nullopt;
-}
-
-// A model that is missing is replaced by the built-in whose shape is closest by its name.
-std::string stand_in_mesh(const std::string& file) {
-    std::string name = fs::path(normalise_windows_path(file)).stem().string();
-    for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (name.find("torus") != std::string::npos || name.find("donut") != std::string::npos) return "torus";
-    if (name.find("cube") != std::string::npos || name.find("box") != std::string::npos) return "cube";
-    if (name.find("plane") != std::string::npos || name.find("quad") != std::string::npos ||
-        name.find("disc") != std::string::npos)
-        return "plane";
-    return "uv_sphere";  // spheres, teapots, heads, elephants: round and closed
-}
-
-// RmRenderableTexture FORMAT (D3DFORMAT codes RenderMonkey uses for GL too) -> target format.
-std::optional<std::string> target_format(uint32_t code) {
-    switch (code) {
-    case 21: case 22: case 20: case 0: return std::string("rgba8");   // A8R8G8B8, X8R8G8B8, R8G8B8, default
-    case 113: return std::string("rgba16f");                          // A16B16G16R16F
-    case 116: return std::string("rgba32f");                          // A32B32G32R32F
-    default: return std::nullopt;
-    }
-}
+// RenderMonkey's GLSL has no #version, which makes it 1.10, and 1.10 converts no int to a float:
+// "5 * PI" is an error to Mesa. The drivers RenderMonkey ran on (ATI's, NVIDIA's of 2004–2008)
+// accepted it, as 1.20 does; 1.20 keeps 1.10's built-ins, so such code is compiled as 1.20.
+constexpr int render_monkey_glsl_version = 120;
 
 // The background pass's shaders (GLSL 1.10, like the projects they join): the image stretched
 // over the frame, as Shader Designer showed it.
@@ -149,9 +75,13 @@ public:
     Diagnostics report;
     int techniques() const { return static_cast<int>(m_techniques.size()); }
     int skipped = 0;
+    ImportTally tally() const;
 
 private:
     void warn(int line, std::string message) { report.add(Diagnostic::warning(m_file, line, 0, std::move(message))); }
+    void lose_value(const TechniqueDraft& technique, const std::string& uniform) { m_lost_values.insert({technique.name, uniform}); }
+    // Adds what translate_*_states said to the report and counts the states it applied.
+    void count_states(std::size_t states, const Diagnostics& notes, ImportTally::Count& count);
     Status write_text(const std::string& relative, std::string_view text);
     std::optional<std::string> copy_asset(const std::string& written, const std::string& folder, int line,
                                           const std::string& what);
@@ -163,6 +93,12 @@ private:
                       PassDraft& draft);
     void bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared, TechniqueDraft& technique);
     void use_model(const Effect& effect, const Pass& pass, PassDraft& draft);
+    struct PassCamera {
+        std::string name;  // "" = RenderMonkey's viewer camera
+        const Pass* pass;
+        bool to_target;
+    };
+    void choose_camera(const Effect& effect, const std::vector<PassCamera>& cameras);
     std::string unique_slug(const std::string& name);
 
     const EffectProject& m_project;
@@ -174,7 +110,34 @@ private:
     std::map<fs::path, std::string> m_copied;      // source file -> workspace-relative copy
     std::set<std::string> m_used_names;
     std::set<std::string> m_reported_models;
+    ImportTally m_tally;  // the counts the drafts do not hold (see tally())
+    std::set<std::pair<std::string, std::string>> m_lost_values;  // technique, uniform
 };
+
+void Translator::count_states(std::size_t states, const Diagnostics& notes, ImportTally::Count& count) {
+    report.append(notes);
+    int dropped = std::min(static_cast<int>(notes.items().size()), static_cast<int>(states));
+    count.carried += static_cast<int>(states) - dropped;
+    count.lost += dropped;
+}
+
+ImportTally Translator::tally() const {
+    ImportTally out = m_tally;
+    out.effects = {techniques(), skipped};
+    for (const auto& technique : m_techniques) {
+        out.passes.carried += static_cast<int>(technique.passes.size());
+        out.values.carried += static_cast<int>(technique.uniforms.size() + technique.semantics.size());
+        for (const auto& texture : technique.textures)
+            ++(texture.inline_table.rfind("{ generate", 0) == 0 ? out.textures.lost : out.textures.carried);
+        for (const auto& pass : technique.passes) out.textures.carried += static_cast<int>(pass.samplers.size());
+        for (const auto& [name, uniform] : m_lost_values) {
+            bool later = false;  // a later pass found a value for it after all
+            for (const auto& [bound, values] : technique.uniforms) later |= bound == uniform;
+            if (name == technique.name && !later) ++out.values.lost;
+        }
+    }
+    return out;
+}
 
 Status Translator::write_text(const std::string& relative, std::string_view text) {
     return write_file_atomically(m_staging / relative, text);
@@ -195,11 +158,13 @@ std::optional<std::string> Translator::copy_asset(const std::string& written, co
         if (found.outside)
             warn(line, what + " \"" + written + "\" is " + found.outside->string() +
                            ", outside the folders the import may read (the project's folder and --media)");
-        else if (!render_monkey_media_part(found.normalised).empty() && !m_search.media)
-            warn(line, what + " \"" + written + "\" is in RenderMonkey's media folder; pass --media DIR (its Examples/Media) to use it" +
-                           (where.empty() ? "" : "; looked in " + where));
+        else if (!m_search.media)
+            warn(line, what + " \"" + written + "\" was not found" + (where.empty() ? "" : " (looked in " + where + ")") +
+                           "; pass --media DIR to search a media folder by the path's last components (RenderMonkey's "
+                           "Examples/Media, holding Models/ and Textures/)");
         else
-            warn(line, what + " \"" + written + "\" was not found" + (where.empty() ? "" : " (looked in " + where + ")"));
+            warn(line, what + " \"" + written + "\" was not found" + (where.empty() ? "" : " (looked in " + where + ")") +
+                           "; --media " + m_search.media->string() + " holds none of the path's last components");
         return std::nullopt;
     }
     auto known = m_copied.find(*found.file);
@@ -247,6 +212,7 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
         const Variable* variable = effect.find_variable(pass, uniform.name);
         if (!variable) {
             warn(effect.line, "uniform " + uniform.type + " " + uniform.name + " has no variable in the project; the shader's initializer (or zero) is used");
+            lose_value(technique, uniform.name);
             continue;
         }
         if (!variable->semantic.empty()) {
@@ -260,12 +226,14 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
         if (uniform.array_length != 0) {
             warn(variable->line, "uniform " + uniform.name + " is an array; RenderMonkey's variable \"" + variable->name +
                                      "\" is one value and is not carried over");
+            lose_value(technique, uniform.name);
             continue;
         }
         auto values = shaped_values(*variable, uniform);
         if (!values) {
             warn(variable->line, "variable \"" + variable->name + "\" (" + std::to_string(variable->values.size()) +
                                      " numbers) does not fit the shader's " + uniform.type + "; it is not carried over");
+            lose_value(technique, uniform.name);
             continue;
         }
         technique.uniforms.emplace_back(uniform.name, *values);
@@ -299,7 +267,7 @@ void Translator::bind_sampler(const Effect& effect, const Pass& pass, const Glsl
     std::string states;
     Diagnostics state_notes;
     auto sampler_states = translate_sampler_states(object->states, m_file, state_notes);
-    report.append(state_notes);
+    count_states(object->states.size(), state_notes, m_tally.sampler_states);
     // Anisotropy needs a mipmapped filter; RenderMonkey's MAXANISOTROPY comes with whatever
     // MIN_FILTER the project set.
     std::optional<std::string> filter = sampler_states.filter;
@@ -396,17 +364,49 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
         // The scene already has its mesh; another model becomes this pass's geometry.
         if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
             if (m_scene.model_file != copied) draft.geometry = *copied;
+            ++m_tally.models.carried;
+        } else {
+            ++m_tally.models.lost;
         }
         return;
     }
     if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
         m_scene.model_file = copied;
+        ++m_tally.models.carried;
     } else {
+        ++m_tally.models.lost;
         m_scene.stand_in_kind = stand_in_mesh(model->file);
         m_scene.frame_camera = true;
         warn(model->line, "the built-in " + m_scene.stand_in_kind + " stands in for model \"" + model->name +
                               "\", framed by the camera (its size differs from the original)");
     }
+}
+
+// A workspace has one camera; RenderMonkey gives each pass its own (RmCameraReference, else
+// the effect's active camera, else its viewer's). The scene gets the camera the frame's passes
+// see, since that is the picture; a pass drawing into a target through another camera is
+// reported. Only when no pass drawing to the frame names a camera does a target pass's serve.
+void Translator::choose_camera(const Effect& effect, const std::vector<PassCamera>& cameras) {
+    if (m_scene.camera) return;  // an earlier effect chose it
+    const PassCamera* chosen = nullptr;
+    bool screen_passes = false;
+    for (const auto& use : cameras) {
+        screen_passes |= !use.to_target;
+        if (!use.to_target && !use.name.empty() && !chosen) chosen = &use;
+    }
+    if (!screen_passes)
+        for (const auto& use : cameras)
+            if (!use.name.empty() && !chosen) chosen = &use;
+    if (chosen) {
+        if (const Camera* camera = effect.find_camera(chosen->name)) m_scene.camera = *camera;
+        else warn(chosen->pass->line, "camera \"" + chosen->name + "\" is not defined in the project");
+    }
+    const std::string scene = m_scene.camera ? "\"" + chosen->name + "\"" : "the viewer's camera, framing the mesh";
+    for (const auto& use : cameras)
+        if (!use.name.empty() && &use != chosen && (!chosen || use.name != chosen->name))
+            warn(use.pass->line, "pass \"" + use.pass->name + "\" sees through camera \"" + use.name +
+                                     "\" in the project; a workspace has one camera, so it is drawn with " + scene +
+                                     ", the camera of the passes that draw the frame");
 }
 
 Status Translator::translate_render_monkey(const Effect& effect) {
@@ -417,9 +417,12 @@ Status Translator::translate_render_monkey(const Effect& effect) {
     std::vector<std::string> previous_vertex, previous_fragment;
     std::string previous_vertex_code, previous_fragment_code;
     bool first_screen_pass = true;
+    std::vector<PassCamera> cameras;
+    int needs_version = 0;  // the project line of a shader's first int in arithmetic, if it has no #version
     for (const auto& pass : effect.passes) {
         if (!pass.enabled) {
             warn(pass.line, "pass \"" + pass.name + "\" is disabled in the project and left out");
+            ++m_tally.passes.lost;
             continue;
         }
         PassDraft draft;
@@ -440,10 +443,13 @@ Status Translator::translate_render_monkey(const Effect& effect) {
             if (auto written = write_text(relative, shader.code); !written) return written.error();
             (vertex ? draft.vertex : draft.fragment) = {relative};
             (vertex ? vertex_code : fragment_code) = shader.code;
+            if (!needs_version && scan_glsl_declarations(shader.code, vertex).version == 0)
+                if (int line = first_int_literal_in_arithmetic(shader.code)) needs_version = shader.line + line - 1;
         }
         if (draft.vertex.empty() || draft.fragment.empty()) {
             warn(pass.line, "pass \"" + pass.name + "\" has no " + (draft.vertex.empty() ? "vertex" : "fragment") +
                                 " shader and no earlier pass to take one from; it is left out");
+            ++m_tally.passes.lost;
             continue;
         }
         previous_vertex = draft.vertex;
@@ -462,7 +468,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
 
         Diagnostics state_notes;
         draft.states = translate_pass_states(pass.states, m_file, state_notes);
-        report.append(state_notes);
+        count_states(pass.states.size(), state_notes, m_tally.render_states);
 
         if (pass.target && !pass.target->to_screen) {
             const Variable* target = effect.find_variable(&pass, pass.target->name);
@@ -493,15 +499,18 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         if (draft.target.empty()) first_screen_pass = false;
 
         use_model(effect, pass, draft);
-        std::string camera_name = pass.camera.empty() ? effect.active_camera : pass.camera;
-        if (!camera_name.empty() && !m_scene.camera) {
-            if (const Camera* camera = effect.find_camera(camera_name)) m_scene.camera = *camera;
-            else warn(pass.line, "camera \"" + camera_name + "\" is not defined in the project");
-            if (draft.target.empty() == false && m_scene.camera)
-                warn(m_scene.camera->line, "camera \"" + camera_name + "\" of pass \"" + pass.name +
-                                               "\" becomes the scene's camera for every pass");
-        }
+        cameras.push_back({pass.camera.empty() ? effect.active_camera : pass.camera, &pass, !draft.target.empty()});
         technique.passes.push_back(std::move(draft));
+    }
+    if (!technique.passes.empty()) choose_camera(effect, cameras);
+    if (needs_version && !technique.passes.empty()) {
+        technique.assume_version = render_monkey_glsl_version;
+        Diagnostic note = Diagnostic::warning(m_file, needs_version, 0,
+                                              "an int literal meets arithmetic here in a shader without #version: effect \"" +
+                                                  effect.name + "\" is compiled as GLSL 1.20 (assume_version = 120), which "
+                                                  "converts it to float as RenderMonkey's drivers did and strict 1.10 does not");
+        note.severity = Severity::note;
+        report.add(std::move(note));
     }
     if (technique.passes.empty()) {
         warn(effect.line, "effect \"" + effect.name + "\" has no pass that can be drawn; it is left out");
@@ -696,6 +705,7 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     };
     if (!done) return fail(done.error());
     summary.techniques = translator.techniques();
+    summary.tally = translator.tally().text();
     summary.skipped_effects = translator.skipped;
     if (summary.techniques == 0)
         return fail(Diagnostic::error(options.project.string(), 0, 0,
@@ -705,7 +715,8 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     for (const auto& item : summary.report) report_text += format_diagnostic(item) + "\n";
     if (auto written = write_file_atomically(staging / "workspace.toml", translator.workspace_toml()); !written)
         return fail(written.error());
-    if (auto written = write_file_atomically(staging / "import-report.txt", report_text.empty() ? "nothing was lost\n" : report_text); !written)
+    report_text = (report_text.empty() ? "nothing was lost\n" : report_text) + "\n# carried over\n" + summary.tally;
+    if (auto written = write_file_atomically(staging / "import-report.txt", report_text); !written)
         return fail(written.error());
 
     fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));

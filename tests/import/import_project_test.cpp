@@ -64,6 +64,14 @@ std::string pass(const std::string& name, int index, const std::string& vertex, 
 
 const std::string plain_vertex = "void main() { gl_Position = ftransform(); gl_TexCoord[0] = gl_MultiTexCoord0; }";
 
+// One effect whose pass samples one 2D texture variable (at line 5) naming `file_name`.
+std::string sampling_project(const std::string& file_name) {
+    return rfx_head + "<RmOpenGLEffect NAME=\"E\">\n<Rm2DTextureVariable NAME=\"t\" FILE_NAME=\"" + file_name + "\" ORIGIN=\"0\"/>\n" +
+           pass("P", 0, plain_vertex, "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }",
+                "<RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"t\"/></RmTextureObject>\n") +
+           "</RmOpenGLEffect>\n" + rfx_tail;
+}
+
 }  // namespace
 
 TEST(ImportProject, TheRenderToTextureSampleBecomesTwoPassesWithItsTargetAndAReportOfTheMissingMedia) {
@@ -90,7 +98,11 @@ TEST(ImportProject, TheRenderToTextureSampleBecomesTwoPassesWithItsTargetAndARep
     EXPECT_TRUE(reports(summary->report, 847, "uv_sphere stands in")) << dump(summary->report);
     EXPECT_EQ(manifest["scene"]["mesh"]["kind"].value_or(std::string()), "uv_sphere");
     EXPECT_EQ(manifest["scene"]["camera"]["frame"].value_or(false), true);
-    EXPECT_EQ(read_text(folder.path() / "rtt/import-report.txt"), dump(summary->report));
+    // The report file: the warnings, then what arrived per category. The sample's two passes
+    // arrive; of its samplers, the target and the (missing) base texture's checker.
+    EXPECT_EQ(read_text(folder.path() / "rtt/import-report.txt"), dump(summary->report) + "\n# carried over\n" + summary->tally);
+    EXPECT_NE(summary->tally.find("passes: 2 carried over, 0 not\n"), std::string::npos) << summary->tally;
+    EXPECT_NE(summary->tally.find("models: 0 carried over, 1 not\n"), std::string::npos) << summary->tally;
 }
 
 TEST(ImportProject, FilesAreFoundIgnoringCaseCopiedInAndMediaPathsMappedToTheMediaFolder) {
@@ -169,6 +181,7 @@ TEST(ImportProject, RenderStatesClearsAndProgramReuseFollowTheProject) {
     EXPECT_EQ(front["cull"].value_or(std::string()), "none");
     EXPECT_EQ(front["clear"].value_or(std::string()), "none");  // draws over the first pass
     EXPECT_TRUE(reports(summary->report, 13, "GL_FOG")) << dump(summary->report);
+    EXPECT_NE(summary->tally.find("render states: 5 carried over, 1 not\n"), std::string::npos) << summary->tally;
 }
 
 TEST(ImportProject, ShaderDesignerProjectsBringTheirFilesWidgetsMaterialAndFixedState) {
@@ -268,13 +281,61 @@ TEST(ImportProject, SamplerStatesCarryPerAxisWrapLodBiasAndAnisotropyAndADdsCube
 TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {
     TempFolder folder;
     folder.write("secret/id_rsa.png", "private");
-    folder.write("a/b/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="E">
-<Rm2DTextureVariable NAME="t" FILE_NAME="..\..\secret\id_rsa.png" ORIGIN="0"/>
-)" + pass("P", 0, plain_vertex, "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }",
-          "<RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"t\"/></RmTextureObject>\n") +
-                                       "</RmOpenGLEffect>\n" + rfx_tail);
+    folder.write("a/b/effect.rfx", sampling_project("..\\..\\secret\\id_rsa.png"));
     auto summary = import_project({folder.path() / "a/b/effect.rfx", folder.path() / "out", {}, false});
     ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
     EXPECT_TRUE(reports(summary->report, 5, "outside the folders the import may read")) << dump(summary->report);
     EXPECT_FALSE(fs::exists(folder.path() / "out/textures/id_rsa.png"));
+}
+
+// 37 of 42 effects in the wild name "..\Textures\…" or "..\Models\…": copied away from
+// RenderMonkey's layout, the project finds them under --media, and says how when it cannot.
+TEST(ImportProject, RelativeMediaPathsAreFoundUnderMediaAndTheWarningSaysWhereAndHow) {
+    TempFolder folder;
+    folder.write("Media/Textures/Earth.jpg", "jpeg");
+    folder.write("project/effect.rfx", sampling_project("..\\Textures\\Earth.jpg"));
+    auto without = import_project({folder.path() / "project/effect.rfx", folder.path() / "a", {}, false});
+    ASSERT_TRUE(without.ok()) << format_diagnostic(without.error());
+    EXPECT_TRUE(reports(without->report, 5, "was not found (looked in ")) << dump(without->report);
+    EXPECT_TRUE(reports(without->report, 5, "pass --media DIR")) << dump(without->report);
+    EXPECT_TRUE(reports(without->report, 5, "holding Models/ and Textures/")) << dump(without->report);
+
+    auto with = import_project({folder.path() / "project/effect.rfx", folder.path() / "b", folder.path() / "Media", false});
+    ASSERT_TRUE(with.ok()) << format_diagnostic(with.error());
+    EXPECT_TRUE(with->report.empty()) << dump(with->report);
+    EXPECT_EQ(parse_manifest(folder.path() / "b")["technique"][0]["textures"]["s"]["file"].value_or(std::string()),
+              "textures/Earth.jpg");
+    EXPECT_EQ(read_text(folder.path() / "b/textures/Earth.jpg"), "jpeg");
+}
+
+// RenderMonkey gives a pass drawing into a target its own camera; a workspace has one. The
+// frame's passes are the picture, so their camera (here RenderMonkey's viewer, none named) is
+// the scene's, and the target pass's other camera is reported at its line.
+TEST(ImportProject, TheSceneCameraIsTheOneTheFramesPassesSeeNotATargetPasss) {
+    TempFolder folder;
+    const std::string fragment = "uniform sampler2D t; void main() { gl_FragColor = texture2D(t, vec2(0.5)); }";
+    auto project = [&](const std::string& final_camera) {
+        return rfx_head + R"(<RmOpenGLEffect NAME="E">
+<RmCamera NAME="TargetCam" CAMERA_POSITION_X="0" CAMERA_POSITION_Y="100" CAMERA_POSITION_Z="0" LOOK_AT_VECTOR_X="0" LOOK_AT_VECTOR_Y="0" LOOK_AT_VECTOR_Z="0" UP_VECTOR_X="0" UP_VECTOR_Y="0" UP_VECTOR_Z="1" FOV="45" NEAR_CLIP_PLANE="1" FAR_CLIP_PLANE="1000"/>
+<RmCamera NAME="ViewCam" CAMERA_POSITION_X="0" CAMERA_POSITION_Y="0" CAMERA_POSITION_Z="7" LOOK_AT_VECTOR_X="0" LOOK_AT_VECTOR_Y="0" LOOK_AT_VECTOR_Z="0" UP_VECTOR_X="0" UP_VECTOR_Y="1" UP_VECTOR_Z="0" FOV="45" NEAR_CLIP_PLANE="1" FAR_CLIP_PLANE="1000"/>
+<RmRenderableTexture NAME="rt" WIDTH="64" HEIGHT="64" FORMAT="21" USE_VIEWPORT_DIMENSIONS="FALSE" GENERATE_MIPMAPS="FALSE"/>
+)" + pass("Final", 1, plain_vertex, fragment,
+          final_camera + "<RmTextureObject NAME=\"t\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"rt\"/></RmTextureObject>\n") +
+               pass("Target", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }",
+                    "<RmCameraReference NAME=\"TargetCam\" USE_ACTIVE_CAMERA=\"FALSE\"/>\n"
+                    "<RmRenderTarget NAME=\"rt\" RENDER_TO_SCREEN=\"FALSE\" COLOR_CLEAR=\"TRUE\" DEPTH_CLEAR=\"TRUE\" CLEAR_COLOR_VALUE=\"0\" DEPTH_CLEAR_VALUE=\"1\"/>\n") +
+               "</RmOpenGLEffect>\n" + rfx_tail;
+    };
+    folder.write("viewer.rfx", project(""));
+    auto viewer = import_project({folder.path() / "viewer.rfx", folder.path() / "a", {}, false});
+    ASSERT_TRUE(viewer.ok()) << format_diagnostic(viewer.error());
+    auto manifest = parse_manifest(folder.path() / "a");
+    EXPECT_FALSE(manifest["scene"]["camera"]["eye"]) << read_text(folder.path() / "a/workspace.toml");
+    EXPECT_EQ(manifest["scene"]["camera"]["frame"].value_or(false), true);
+    EXPECT_TRUE(reports(viewer->report, 13, "pass \"Target\" sees through camera \"TargetCam\"")) << dump(viewer->report);
+
+    folder.write("named.rfx", project("<RmCameraReference NAME=\"ViewCam\" USE_ACTIVE_CAMERA=\"FALSE\"/>\n"));
+    auto named = import_project({folder.path() / "named.rfx", folder.path() / "b", {}, false});
+    ASSERT_TRUE(named.ok()) << format_diagnostic(named.error());
+    EXPECT_EQ(parse_manifest(folder.path() / "b")["scene"]["camera"]["eye"][2].value_or(0.0), 7.0);
 }
