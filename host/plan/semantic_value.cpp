@@ -96,6 +96,23 @@ double SemanticContext::time_cycle() const {
     return (t < 0.0 ? t + cycle_period : t) / cycle_period;
 }
 
+glm::dvec4 SemanticContext::date() const {
+    // Days since 2000-01-01 to a civil date (Howard Hinnant's days_from_civil, inverted).
+    const double t = std::max(frame.time, 0.0);
+    const double days = std::floor(t / 86400.0);
+    const long long z = static_cast<long long>(days) + 10957 + 719468;  // 1970-03-01 era shift
+    const long long era = z / 146097;
+    const long long doe = z - era * 146097;
+    const long long yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+    const long long doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    const long long mp = (5 * doy + 2) / 153;
+    const long long day = doy - (153 * mp + 2) / 5 + 1;
+    const long long month = mp < 10 ? mp + 3 : mp - 9;  // 1..12
+    const long long year = yoe + era * 400 + (month <= 2 ? 1 : 0);
+    return glm::dvec4(static_cast<double>(year), static_cast<double>(month - 1), static_cast<double>(day),
+                      t - days * 86400.0);
+}
+
 glm::dvec4 SemanticContext::random(std::uint32_t stream) const {
     glm::dvec4 r;
     for (int k = 0; k < 4; ++k) r[k] = random_fraction(frame.index, stream, static_cast<std::uint32_t>(k));

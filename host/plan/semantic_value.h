@@ -62,6 +62,7 @@ struct SemanticContext {
     const MaterialDesc& material;
     double cycle_period = 120.0;
     unsigned element = 0;  // the light of a per-light semantic
+    glm::dvec4 mouse{0.0};  // Shadertoy's iMouse: the window's pointer, zero elsewhere
 
     static constexpr double two_pi = 6.283185307179586476925286766559;
     double zero() const { return 0.0; }
@@ -75,6 +76,8 @@ struct SemanticContext {
     double light_spot_cos_cutoff() const;
     glm::dvec4 eye_to_world(int axis) const;  // the camera's x (side), y (up), z (backwards) axis in world space
     double time_cycle() const;
+    double frame_rate() const { return frame.time_delta > 0.0 ? 1.0 / frame.time_delta : 60.0; }
+    glm::dvec4 date() const;  // Shadertoy's iDate from 2000-01-01 00:00 at time 0
     glm::dvec4 random(std::uint32_t stream) const;
 };
 

@@ -22,6 +22,7 @@ enum class SemanticShape {
     scalar,  // float
     count,   // int or float
     random,  // float, vec2, vec3 or vec4
+    leading, // float, vec2, vec3 or vec4: the first components of a vec4 (iMouse, u_mouse)
 };
 
 // What a value changes with: time (the frame), the model matrix (a spinning model), and whether
@@ -31,6 +32,7 @@ enum SemanticFlag : unsigned {
     k_semantic_time = 1u << 0,
     k_semantic_model = 1u << 1,
     k_semantic_per_light = 1u << 2,
+    k_semantic_per_channel = 1u << 3,  // an array uniform takes one element per channel (up to 4)
 };
 
 // The value column is an expression over `c` (plan/semantic_value.cpp's SemanticContext) for
@@ -110,7 +112,14 @@ enum SemanticFlag : unsigned {
     X(LIGHT_SPOT_DIRECTION,          "light_spot_direction",         vector,   k_semantic_per_light,                    "",                                   c.light_spot_direction_world()) \
     X(LIGHT_SPOT_EXPONENT,           "light_spot_exponent",          scalar,   k_semantic_per_light,                    "",                                   c.light().spot_exponent)   \
     X(LIGHT_SPOT_CUTOFF,             "light_spot_cutoff",            scalar,   k_semantic_per_light,                    "",                                   c.light_spot_cutoff())     \
-    X(LIGHT_SPOT_COS_CUTOFF,         "light_spot_cos_cutoff",        scalar,   k_semantic_per_light,                    "",                                   c.light_spot_cos_cutoff())
+    X(LIGHT_SPOT_COS_CUTOFF,         "light_spot_cos_cutoff",        scalar,   k_semantic_per_light,                    "",                                   c.light_spot_cos_cutoff())     \
+    X(RESOLUTION_ASPECT,             "resolution_aspect",            vector,   k_semantic_static,                       "",                                   glm::dvec4(c.width, c.height, 1.0, 0.0)) \
+    X(FRAME_RATE,                    "frame_rate",                   scalar,   k_semantic_time,                         "",                                   c.frame_rate())            \
+    X(MOUSE,                         "mouse",                        leading,  k_semantic_time,                         "",                                   c.mouse)                   \
+    X(DATE,                          "date",                         vector,   k_semantic_time,                         "",                                   c.date())                  \
+    X(SAMPLE_RATE,                   "sample_rate",                  scalar,   k_semantic_static,                       "",                                   44100.0)                   \
+    X(CHANNEL_TIME,                  "channel_time",                 scalar,   k_semantic_per_channel,                  "",                                   c.zero())                  \
+    X(CHANNEL_RESOLUTION,            "channel_resolution",           vector,   k_semantic_per_channel,                  "",                                   glm::dvec4(0.0))
 
 struct SemanticInfo {
     tam_semantic semantic;

@@ -226,7 +226,9 @@ std::vector<std::string> semantic_render_monkey_names(tam_semantic semantic) {
 std::string semantic_type_rule(tam_semantic semantic) {
     const SemanticInfo* info = semantic_info(semantic);
     if (!info) return "nothing";
-    const std::string arrays = info->flags & k_semantic_per_light ? " (or an array of up to 8: one per light)" : "";
+    const std::string arrays = info->flags & k_semantic_per_light     ? " (or an array of up to 8: one per light)"
+                               : info->flags & k_semantic_per_channel ? " (or an array of up to 4: one per channel)"
+                                                                      : "";
     switch (info->shape) {
         case SemanticShape::none: return "any type";
         case SemanticShape::matrix: return "a mat4 or a mat3 (its upper-left 3x3)";
@@ -235,6 +237,7 @@ std::string semantic_type_rule(tam_semantic semantic) {
         case SemanticShape::scalar: return "a float" + arrays;
         case SemanticShape::count: return "an int or a float";
         case SemanticShape::random: return "a float, vec2, vec3 or vec4";
+        case SemanticShape::leading: return "a float, vec2, vec3 or vec4 (the first components)";
     }
     return "nothing";
 }
@@ -243,8 +246,8 @@ bool semantic_accepts(tam_semantic semantic, tam_uniform_type type, unsigned arr
     const SemanticInfo* info = semantic_info(semantic);
     if (!info) return false;
     if (info->shape == SemanticShape::none) return true;  // a value uniform: any type and array
-    if (array_length > 0 && !(info->flags & k_semantic_per_light)) return false;
-    if (array_length > k_max_lights) return false;
+    if (array_length > 0 && !(info->flags & (k_semantic_per_light | k_semantic_per_channel))) return false;
+    if (array_length > ((info->flags & k_semantic_per_channel) ? k_max_channels : k_max_lights)) return false;
     switch (info->shape) {
         case SemanticShape::none: return true;
         case SemanticShape::matrix: return type == TAM_TYPE_MAT4 || type == TAM_TYPE_MAT3;
@@ -253,6 +256,7 @@ bool semantic_accepts(tam_semantic semantic, tam_uniform_type type, unsigned arr
         case SemanticShape::scalar: return type == TAM_TYPE_FLOAT;
         case SemanticShape::count: return type == TAM_TYPE_INT || type == TAM_TYPE_FLOAT;
         case SemanticShape::random:
+        case SemanticShape::leading:
             return type == TAM_TYPE_FLOAT || type == TAM_TYPE_VEC2 || type == TAM_TYPE_VEC3 || type == TAM_TYPE_VEC4;
     }
     return false;

@@ -122,6 +122,7 @@ std::vector<std::string> semantic_render_monkey_names(tam_semantic semantic);
 
 // The most lights a scene has: gl_LightSource[0..7], and the length a light_* array may have.
 inline constexpr unsigned k_max_lights = 8;
+inline constexpr unsigned k_max_channels = 4;  // Shadertoy's iChannel0..3
 
 // Whether a uniform of `type` (an array of `array_length`, 0 = not an array) can receive
 // `semantic`: matrices feed mat4 or mat3, only per-light semantics feed arrays (element i =

@@ -206,6 +206,15 @@ typedef enum tam_semantic {
     TAM_SEMANTIC_LIGHT_SPOT_EXPONENT,  /* float */
     TAM_SEMANTIC_LIGHT_SPOT_CUTOFF,    /* float: degrees, 180 = not a spot */
     TAM_SEMANTIC_LIGHT_SPOT_COS_CUTOFF, /* float: cos of the cutoff (−1 = not a spot) */
+    /* Appended (issue 27): Shadertoy's inputs, usable by any technique. */
+    TAM_SEMANTIC_RESOLUTION_ASPECT, /* vec3: resolution, z = pixel aspect (1): Shadertoy's iResolution */
+    TAM_SEMANTIC_FRAME_RATE,        /* float: 1 / time_delta; 60 on frame 0 (iFrameRate) */
+    TAM_SEMANTIC_MOUSE,             /* float … vec4: Shadertoy's iMouse in pixels; 0 without a pointer */
+    TAM_SEMANTIC_DATE,              /* vec4: year, month (0-11), day (1-31), seconds in the day (iDate),
+                                     * counted from 2000-01-01 00:00 at time 0 so replays repeat */
+    TAM_SEMANTIC_SAMPLE_RATE,       /* float: 44100, the audio sample rate (iSampleRate) */
+    TAM_SEMANTIC_CHANNEL_TIME,      /* float[4]: each channel's media time (iChannelTime); 0 */
+    TAM_SEMANTIC_CHANNEL_RESOLUTION, /* vec3[4]: each channel's size (iChannelResolution); 0 unbound */
     TAM_SEMANTIC_COUNT_
 } tam_semantic;
 
@@ -719,6 +728,10 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *               viewport sizes and inverses, RenderMonkey's time forms, pass index, replayable
  *               random values, per-light position (eye), attenuation and spot parameters. The
  *               light_* semantics feed arrays (element i = light i). Existing values unchanged.
+ * 2026-12-25  v1 kept, appended only: tam_semantic, before _COUNT_ (issue 27): Shadertoy's
+ *             inputs: resolution_aspect, frame_rate, mouse, date, sample_rate, and the
+ *             per-channel arrays channel_time and channel_resolution (up to 4 elements).
+ *             Existing values unchanged.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,
