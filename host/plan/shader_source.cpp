@@ -19,7 +19,10 @@ namespace fs = std::filesystem;
 std::string line_directive(int next_line, int source_number, int version) {
     const bool encoded = source_number > 0 && source_number < INT_MAX / k_source_line_stride;
     const int numbered = encoded ? source_number * k_source_line_stride + next_line : next_line;
-    const int n = version < 330 ? numbered - 1 : numbered;
+    // Before GLSL 3.30 `#line L` numbers the next line L + 1; from 3.30, and in GLSL ES 3.00
+    // and later (300, 310, 320: numbers desktop GLSL never had), it numbers it L.
+    const bool sets_next_line = version >= 330 || version == 300 || version == 310 || version == 320;
+    const int n = sets_next_line ? numbered : numbered - 1;
     return "#line " + std::to_string(n) + " " + std::to_string(source_number) + "\n";
 }
 
