@@ -175,6 +175,7 @@
     X(index, "integer 0..63", "the next pass", "overrides the plugin's pass at this position")                       \
     X(vertex, "path", "the plugin's", "vertex shader")                                                                \
     X(fragment, "path", "the plugin's", "fragment shader")                                                            \
+    X(shadertoy, "boolean", "false", "the fragment is Shadertoy source (mainImage), wrapped with its inputs")         \
     X(target, "string", "\"frame\"", "the render target drawn into (\"frame\" = the frame)")                        \
     X(clear, "\"none\" or { color, depth }", "colour and depth", "what is cleared before the pass")                   \
     X(blend, "\"none\" | \"alpha\" | \"additive\" | \"multiply\" or { src, dst, ... }", "\"none\"", "blending")        \

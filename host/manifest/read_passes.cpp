@@ -171,6 +171,8 @@ void read_pass(TomlReader& r, const toml::table& t, const fs::path& root, const 
     if (const auto* n = field(t, PassKey::index)) pass.index = r.ranged_integer(*n, "index", 0, 63);
     if (const auto* n = field(t, PassKey::vertex)) pass.vertex = shader_file(r, *n, "vertex", root);
     if (const auto* n = field(t, PassKey::fragment)) pass.fragment = shader_file(r, *n, "fragment", root);
+    if (const auto* n = field(t, PassKey::shadertoy))
+        if (auto b = r.boolean_value(*n, "shadertoy")) pass.shadertoy = *b;
     if (const auto* n = field(t, PassKey::target)) {
         if (auto s = r.string_value(*n, "target")) pass.target = Located<std::string>{*s == "frame" ? "" : *s, r.where(*n)};
     }

@@ -2,6 +2,8 @@
 // [SECTION] Sampler sources and target checks
 #include "plan/pass_plan.h"
 
+#include "plan/shadertoy_source.h"
+
 #include "scene/frame_matrices.h"
 #include "manifest/nearest_word.h"
 
@@ -55,6 +57,7 @@ void apply(const PassEntry& e, PassDescription& p) {
     if (e.color_mask) p.color_mask = *e.color_mask;
     if (e.viewport) p.viewport = e.viewport;
     if (e.geometry) p.geometry = e.geometry->value.kind;
+    else if (e.shadertoy) p.geometry = TAM_GEOMETRY_FULLSCREEN;  // Shadertoy draws every pass over the target
 }
 
 const TextureBinding* find_texture_binding(const TechniqueDesc& entry, const std::string& sampler) {
@@ -218,7 +221,7 @@ Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::strin
         }
         // A pass of its own, drawn after the plugin's, in file order.
         const std::string name = e.name ? *e.name : "pass" + std::to_string(description.passes.size());
-        if (!e.vertex || !e.fragment)
+        if ((!e.vertex && !e.shadertoy) || !e.fragment)
             return at(e.where, "pass '" + name + "' is new (" +
                                    (plugin_passes ? plugin_label + " has no pass of that name; its passes: " + plugin_pass_names
                                                   : "the technique has no plugin") +
@@ -227,7 +230,8 @@ Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::strin
             if (p.name == name) return at(e.where, "pass name '" + name + "' is used twice in this technique");
         PassDescription p;
         p.name = name;
-        p.vertex_shader = e.vertex->value.string();
+        // A Shadertoy pass without a vertex shader draws the library's GLSL ES one.
+        p.vertex_shader = e.vertex ? e.vertex->value.string() : std::string(k_shadertoy_vertex_shader);
         p.fragment_shader = e.fragment->value.string();
         apply(e, p);
         // Passes listed as data compose one image: the first to draw into a target clears it,
@@ -238,7 +242,7 @@ Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::strin
         description.passes.push_back(std::move(p));
         laid.origins.push_back(e.where);
         laid.entries.push_back(&e);
-        laid.vertex.push_back(e.vertex->value);
+        laid.vertex.push_back(e.vertex ? std::optional<std::filesystem::path>(e.vertex->value) : std::nullopt);
         laid.fragment.push_back(e.fragment->value);
     }
     if (description.passes.size() > 64)

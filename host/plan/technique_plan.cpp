@@ -4,6 +4,10 @@
 #include "core/paths.h"
 #include "model/model_import.h"
 #include "manifest/nearest_word.h"
+#include "plan/shadertoy_source.h"
+#include "workspace/shadertoy_inputs.h"
+
+#include <algorithm>
 
 namespace tamarin {
 
@@ -133,6 +137,14 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
         if (u.semantic != TAM_SEMANTIC_NONE && !plan.find_semantic(u.name))
             plan.semantics.push_back({u.name, u.semantic, semantic_name(u.semantic), {}});
 
+    // A Shadertoy pass's wrapper declares Shadertoy's inputs: each is fed by its semantic
+    // unless the workspace binds that name itself.
+    if (std::any_of(entry.passes.begin(), entry.passes.end(), [](const PassEntry& e) { return e.shadertoy; }))
+        for (const auto& input : k_shadertoy_inputs)
+            if (!plan.find_semantic(input.uniform))
+                if (const auto semantic = semantic_from_name(input.semantic))
+                    plan.semantics.push_back({input.uniform, *semantic, input.semantic, {}});
+
     const std::string plugin_label = plan.plugin ? "plugin '" + plan.plugin->name() + "'" : "the technique";
     auto laid = lay_pass_table(entry, plugin_label, plan.description);
     if (!laid) return laid.error();
@@ -185,8 +197,13 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
         };
         if (auto s = load(laid->vertex[i], pass.vertex_shader, "vertex_shader", pass_plan.vertex); !s)
             return s.error();
-        if (auto s = load(laid->fragment[i], pass.fragment_shader, "fragment_shader", pass_plan.fragment); !s)
+        if (const PassEntry* e = laid->entries[i]; e && e->shadertoy && laid->fragment[i]) {
+            auto source = load_shadertoy_source(*laid->fragment[i], shader_dirs, roots, pass.target.empty());
+            if (!source) return source.error();
+            pass_plan.fragment = std::move(*source);
+        } else if (auto s = load(laid->fragment[i], pass.fragment_shader, "fragment_shader", pass_plan.fragment); !s) {
             return s.error();
+        }
         if (const PassEntry* e = laid->entries[i]) {
             auto mesh = pass_mesh(*e);
             if (!mesh) return mesh.error();

@@ -53,6 +53,9 @@ struct PassEntry {
     std::optional<std::string> name;
     std::optional<int> index;                        // overrides the plugin's pass by position
     std::optional<Located<std::filesystem::path>> vertex, fragment;
+    // `shadertoy = true`: the fragment file is Shadertoy source (mainImage, no main): the plan
+    // wraps it in GLSL ES 3.00 with Shadertoy's uniforms, and the vertex shader is optional.
+    bool shadertoy = false;
     std::optional<Located<std::string>> target;      // "" = the frame
     std::optional<tam_clear> clear;
     std::optional<std::array<float, 4>> clear_color;
