@@ -20,6 +20,7 @@
 #include "manifest/manifest_limits.h"
 #include "manifest/manifest_reader.h"
 #include "manifest/path_guard.h"
+#include "manifest/shader_file_workspace.h"
 
 namespace tamarin {
 
@@ -217,8 +218,9 @@ ManifestLocation resolve_manifest(const fs::path& folder_or_manifest) {
     std::error_code ec;
     const auto status = fs::status(folder_or_manifest, ec);
     ManifestLocation location;
-    location.names_folder =
-        fs::is_directory(status) || (!fs::exists(status) && folder_or_manifest.extension() != ".toml");
+    location.names_shader = !fs::is_directory(status) && is_shader_file_name(folder_or_manifest);
+    location.names_folder = fs::is_directory(status) || (!fs::exists(status) && !location.names_shader &&
+                                                         folder_or_manifest.extension() != ".toml");
     if (location.names_folder) {
         location.folder = folder_or_manifest;
         location.manifest = folder_or_manifest / "workspace.toml";
@@ -232,6 +234,7 @@ ManifestLocation resolve_manifest(const fs::path& folder_or_manifest) {
 Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
     std::error_code ec;
     const ManifestLocation location = resolve_manifest(folder_or_manifest);
+    if (location.names_shader) return shader_file_workspace(location.manifest);
     const bool names_folder = location.names_folder;
     const fs::path& manifest = location.manifest;
     const std::string file = manifest.string();

@@ -10,17 +10,21 @@
 
 namespace tamarin {
 
-// A command's workspace argument: a folder (its manifest is workspace.toml in it), or a
-// manifest file. A folder, or something that is not there and does not end in .toml, names the
-// folder; anything else names the manifest, and its folder is the one it is in.
+// A command's workspace argument: a folder (its manifest is workspace.toml in it), a manifest
+// file, or one fragment shader (.frag, .fs, .fsh, .glsl: manifest/shader_file_workspace.h). A
+// folder, or something that is not there and ends neither in .toml nor as a shader, names the
+// folder; a shader's name names the shader; anything else names the manifest. A file's folder
+// is the one it is in.
 struct ManifestLocation {
     std::filesystem::path folder;    // as given (not canonical); "." for a bare file name
     std::filesystem::path manifest;  // folder/workspace.toml, or the file given
     bool names_folder = true;        // the argument named the folder
+    bool names_shader = false;       // the argument named one shader: the workspace is made from it
 };
 ManifestLocation resolve_manifest(const std::filesystem::path& folder_or_manifest);
 
-// Reads `folder/workspace.toml` (or the .toml file itself when given one).
+// Reads `folder/workspace.toml` (or the .toml file itself when given one), or makes the
+// workspace of the one shader given.
 Expected<Workspace> load_workspace(const std::filesystem::path& folder_or_manifest);
 
 }  // namespace tamarin

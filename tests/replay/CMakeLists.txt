@@ -1,5 +1,5 @@
 # End-to-end: the tamarin executable as a user runs it.
-foreach(suite replay_golden replay_cli replay_report hostile_input)
+foreach(suite replay_golden replay_cli replay_report hostile_input shadertoy)
   if(suite STREQUAL replay_golden)
     set(label golden)
   else()
