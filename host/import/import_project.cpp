@@ -22,8 +22,10 @@
 #include "import/asset_paths.h"
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
+#include "import/shader_file_import.h"
 #include "import/project_readers.h"
 #include "import/workspace_text.h"
+#include "manifest/shader_file_workspace.h"
 #include "plugin/technique_description.h"
 
 namespace fs = std::filesystem;
@@ -658,14 +660,29 @@ Status Translator::translate() {
     return ok_status();
 }
 
+}  // namespace
+
 // The folder is built under a hidden name beside `out` and renamed into place at the end.
 fs::path staging_folder(const fs::path& out) {
     return out.parent_path() / ("." + out.filename().string() + ".import-" + std::to_string(::getpid()));
 }
 
-}  // namespace
+Status publish_staged_folder(const fs::path& staging, const fs::path& out, const std::string& display) {
+    std::error_code error;
+    fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));
+    bool had_previous = fs::exists(out, error);
+    if (had_previous) fs::rename(out, previous, error);
+    if (!error) fs::rename(staging, out, error);
+    if (error) {
+        if (had_previous) fs::rename(previous, out, error);
+        return Diagnostic::error(display, 0, 0, "cannot move the workspace into place: " + error.message());
+    }
+    if (had_previous) fs::remove_all(previous, error);
+    return ok_status();
+}
 
 Expected<ImportSummary> import_project(const ImportOptions& options) {
+    if (is_shader_file_name(options.project)) return import_shader_file(options);
     auto project = read_effect_project(options.project);
     if (!project) return project.error();
     std::error_code error;
@@ -708,15 +725,8 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     if (auto written = write_file_atomically(staging / "import-report.txt", report_text.empty() ? "nothing was lost\n" : report_text); !written)
         return fail(written.error());
 
-    fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));
-    bool had_previous = fs::exists(out, error);
-    if (had_previous) fs::rename(out, previous, error);
-    if (!error) fs::rename(staging, out, error);
-    if (error) {
-        if (had_previous) fs::rename(previous, out, error);
-        return fail(Diagnostic::error(options.out.string(), 0, 0, "cannot move the workspace into place: " + error.message()));
-    }
-    if (had_previous) fs::remove_all(previous, error);
+    if (auto published = publish_staged_folder(staging, out, options.out.string()); !published)
+        return fail(published.error());
     summary.workspace = out;
     return summary;
 }

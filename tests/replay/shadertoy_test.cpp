@@ -133,3 +133,45 @@ TEST_F(ShaderFile, AFileWithNeitherMainNorMainImageIsRefusedAtItsFirstLine) {
 
 }  // namespace
 }  // namespace tamarin::testing
+
+namespace tamarin::testing {
+namespace {
+
+// `tamarin import shader.frag` writes the workspace the file stands for: replaying the folder
+// gives the same bytes as replaying the file, for a Shadertoy shader and a plain one.
+class ImportShaderFile : public ScratchFolder {};
+
+TEST_F(ImportShaderFile, TheWrittenWorkspaceReplaysToTheSameBytesAsTheFile) {
+    write("toy.frag",
+          "void mainImage(out vec4 fragColor, in vec2 fragCoord) {\n"
+          "    fragColor = vec4(fragCoord / iResolution.xy, fract(iTime), 1.0);\n"
+          "}\n");
+    write("plain.frag",
+          "#version 330 core\nuniform vec2 u_resolution;\nuniform float u_time;\nout vec4 c;\n"
+          "void main() { c = vec4(gl_FragCoord.xy / u_resolution, fract(u_time), 1.0); }\n");
+    for (const std::string name : {"toy", "plain"}) {
+        const auto imported = run_tamarin("import " + quoted(m_dir / (name + ".frag")) + " --out " + quoted(m_dir / name));
+        ASSERT_EQ(imported.exit_code, 0) << imported.output;
+        ASSERT_TRUE(fs::exists(m_dir / name / "workspace.toml")) << imported.output;
+        const auto from_file = run_tamarin("replay " + quoted(m_dir / (name + ".frag")) + " --out " +
+                                           quoted(m_dir / "a") + " --size 16x8 --frames 3");
+        ASSERT_EQ(from_file.exit_code, 0) << from_file.output;
+        const auto from_folder = run_tamarin("replay " + quoted(m_dir / name) + " --out " + quoted(m_dir / "b") +
+                                             " --size 16x8 --frames 3");
+        ASSERT_EQ(from_folder.exit_code, 0) << from_folder.output << read_bytes(m_dir / name / "workspace.toml");
+        const fs::path frame = fs::path(name) / "frame_0002.png";
+        ASSERT_TRUE(fs::exists(m_dir / "a" / frame)) << from_file.output;
+        EXPECT_EQ(read_bytes(m_dir / "a" / frame), read_bytes(m_dir / "b" / frame)) << name;
+        // The folder's technique has the file's name, and is drawn from the folder's own files.
+        EXPECT_TRUE(fs::exists(m_dir / name / (name + ".frag")));
+        fs::remove_all(m_dir / "a");
+        fs::remove_all(m_dir / "b");
+    }
+    // An existing folder is not written over without --replace.
+    const auto again = run_tamarin("import " + quoted(m_dir / "toy.frag") + " --out " + quoted(m_dir / "toy"));
+    EXPECT_EQ(again.exit_code, 2) << again.output;
+    EXPECT_NE(again.output.find("--replace"), std::string::npos) << again.output;
+}
+
+}  // namespace
+}  // namespace tamarin::testing
