@@ -1,13 +1,13 @@
 #include "plan/technique_plan.h"
 
+#include <algorithm>
+
 #include "core/data_dirs.h"
 #include "core/paths.h"
 #include "model/model_import.h"
 #include "manifest/nearest_word.h"
 #include "plan/shadertoy_source.h"
 #include "workspace/shadertoy_inputs.h"
-
-#include <algorithm>
 
 namespace tamarin {
 

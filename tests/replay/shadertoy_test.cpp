@@ -32,6 +32,18 @@ protected:
         return image.pixels[(static_cast<std::size_t>(row) * image.width + x) * image.channels + c];
     }
     static int byte(double value) { return static_cast<int>(std::lround(value * 255.0)); }
+    // Replays `file` with `extra` flags and returns frame `index` of its one technique.
+    Image replayed(const std::string& file, const std::string& extra, int index) {
+        const auto r = replay(file, extra);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        return frame(fs::path(file).stem().string(), index);
+    }
+    static void expect_rgb(const Image& image, int x, int y, double r, double g, double b) {
+        ASSERT_FALSE(image.empty());
+        EXPECT_NEAR(at(image, x, y, 0), byte(r), 1) << x << "," << y;
+        EXPECT_NEAR(at(image, x, y, 1), byte(g), 1) << x << "," << y;
+        EXPECT_NEAR(at(image, x, y, 2), byte(b), 1) << x << "," << y;
+    }
 };
 
 // fragCoord / iResolution.xy at pixel centres, and iResolution.z (Shadertoy's pixel aspect, 1).
@@ -42,16 +54,11 @@ TEST_F(ShaderFile, AShadertoyShaderDrawsItsGradientOfFragCoordOverIResolution) {
           "    vec2 uv = fragCoord / iResolution.xy;\n"
           "    fragColor = vec4(uv, iResolution.z * 0.5, 0.0);\n"
           "}\n");
-    const auto r = replay("gradient.frag", "--size 64x32");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const Image image = frame("gradient", 0);
+    const Image image = replayed("gradient.frag", "--size 64x32", 0);
     ASSERT_EQ(image.width, 64);
     ASSERT_EQ(image.height, 32);
-    for (const auto& [x, y] : {std::pair{0, 0}, {63, 0}, {0, 31}, {17, 9}, {40, 25}}) {
-        EXPECT_NEAR(at(image, x, y, 0), byte((x + 0.5) / 64.0), 1) << x << "," << y;
-        EXPECT_NEAR(at(image, x, y, 1), byte((y + 0.5) / 32.0), 1) << x << "," << y;
-        EXPECT_NEAR(at(image, x, y, 2), byte(0.5), 1) << x << "," << y;
-    }
+    for (const auto& [x, y] : {std::pair{0, 0}, {63, 0}, {0, 31}, {17, 9}, {40, 25}})
+        expect_rgb(image, x, y, (x + 0.5) / 64.0, (y + 0.5) / 32.0, 0.5);
 }
 
 // iTime, iFrame and iTimeDelta at frame 3 of a replay at 8 frames per second: frame N is at N / 8 s.
@@ -63,11 +70,8 @@ TEST_F(ShaderFile, ShadertoysTimeInputsFollowTheReplaysFrames) {
     const auto r = replay("clock.frag", "--size 8x8 --frames 4 --fps 8");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     for (int f = 1; f < 4; ++f) {
-        const Image image = frame("clock", f);
-        ASSERT_FALSE(image.empty());
-        EXPECT_NEAR(at(image, 4, 4, 0), byte(f / 8.0), 1) << "frame " << f;
-        EXPECT_NEAR(at(image, 4, 4, 1), byte(f / 10.0), 1) << "frame " << f;
-        EXPECT_NEAR(at(image, 4, 4, 2), byte(0.5), 1) << "frame " << f;
+        SCOPED_TRACE("frame " + std::to_string(f));
+        expect_rgb(frame("clock", f), 4, 4, f / 8.0, f / 10.0, 0.5);
     }
 }
 
@@ -80,13 +84,7 @@ TEST_F(ShaderFile, ShadertoysOtherInputsHaveTheirDefinedValues) {
           "    bool idle = iMouse == vec4(0.0) && iChannelResolution[3] == vec3(0.0) && iChannelTime[1] == 0.0;\n"
           "    fragColor = vec4(iFrameRate / 100.0, iSampleRate / 88200.0, date && idle ? 1.0 : 0.0, 1.0);\n"
           "}\n");
-    const auto r = replay("inputs.frag", "--size 8x8 --frames 2 --fps 50");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const Image image = frame("inputs", 1);
-    ASSERT_FALSE(image.empty());
-    EXPECT_NEAR(at(image, 2, 2, 0), byte(0.5), 1);
-    EXPECT_NEAR(at(image, 2, 2, 1), byte(0.5), 1);
-    EXPECT_EQ(at(image, 2, 2, 2), 255);
+    expect_rgb(replayed("inputs.frag", "--size 8x8 --frames 2 --fps 50", 1), 2, 2, 0.5, 0.5, 1.0);
 }
 
 // A plain fragment shader gets the uniforms it declares by the documented names, both families.
@@ -99,13 +97,7 @@ TEST_F(ShaderFile, APlainMainShaderIsDrawnWithTheUniformsItNames) {
           "void main() {\n"
           "    colour = vec4(gl_FragCoord.xy / u_resolution, iTime, 1.0);\n"
           "}\n");
-    const auto r = replay("plain.frag", "--size 16x16 --frames 3 --fps 4");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const Image image = frame("plain", 2);
-    ASSERT_FALSE(image.empty());
-    EXPECT_NEAR(at(image, 3, 12, 0), byte(3.5 / 16.0), 1);
-    EXPECT_NEAR(at(image, 3, 12, 1), byte(12.5 / 16.0), 1);
-    EXPECT_NEAR(at(image, 3, 12, 2), byte(0.5), 1);
+    expect_rgb(replayed("plain.frag", "--size 16x16 --frames 3 --fps 4", 2), 3, 12, 3.5 / 16.0, 12.5 / 16.0, 0.5);
 }
 
 // The driver's error names the user's file and line, never the wrapper's. `float f = 1;` is
