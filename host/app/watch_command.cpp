@@ -31,7 +31,10 @@ fs::path frame_file(const fs::path& out, const std::string& technique, int frame
 
 fs::path default_output(const fs::path& workspace) {
     std::error_code ec;
-    const fs::path folder = fs::weakly_canonical(fs::absolute(resolve_manifest(workspace).folder, ec), ec);
+    const ManifestLocation location = resolve_manifest(workspace);
+    // One shader is a workspace named after the file, as replay names it.
+    if (location.names_shader) return fs::path("out") / workspace.stem();
+    const fs::path folder = fs::weakly_canonical(fs::absolute(location.folder, ec), ec);
     return fs::path("out") / folder.filename();
 }
 
