@@ -7,7 +7,7 @@ set_target_properties(test_plugin_slow_build PROPERTIES OUTPUT_NAME slow_build)
 
 tamarin_add_test(orbit_camera_test SOURCES orbit_camera_test.cpp LIBS tamarin::window_model tamarin::scene LABEL unit)
 tamarin_add_test(window_model_test SOURCES window_model_test.cpp LIBS tamarin::window_model PkgConfig::EPOXY LABEL unit)
-tamarin_add_test(window_test SOURCES window_test.cpp LIBS tamarin::image LABEL gl)
+tamarin_add_test(window_test SOURCES window_test.cpp window_shader_file_test.cpp LIBS tamarin::image LABEL gl)
 target_compile_definitions(window_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>"
   TAMARIN_WATCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins/watch")
 add_dependencies(window_test tamarin basic_texture test_plugin_solid)
