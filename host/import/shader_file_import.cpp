@@ -4,31 +4,12 @@
 
 #include "core/atomic_file.h"
 #include "core/file_access.h"
-#include "manifest/manifest_writer.h"
+#include "manifest/manifest_writer.h"  // write_workspace
 #include "manifest/shader_file_workspace.h"
 
 namespace tamarin::import {
 
 namespace fs = std::filesystem;
-
-std::string shader_workspace_toml(const Workspace& workspace, const std::string& fragment, const std::string& vertex) {
-    const TechniqueDesc& technique = workspace.techniques.at(0);
-    const PassEntry& pass = technique.passes.at(0);
-    std::string text = "# What `tamarin replay " + fragment + "` draws, as a workspace.\n";
-    text += "[[technique]]\nname = " + toml_string(technique.name) + "\n";
-    text += "color = \"legacy\"  # the byte the shader writes is the byte stored, as in a browser's canvas\n";
-    text += "\n[[technique.pass]]\nname = " + toml_string(pass.name.value_or("image")) + "\n";
-    if (!vertex.empty()) text += "vertex = " + toml_string(vertex) + "\n";
-    text += "fragment = " + toml_string(fragment) + "\n";
-    if (pass.shadertoy) text += "shadertoy = true  # mainImage, wrapped with Shadertoy's inputs\n";
-    else text += "geometry = \"fullscreen\"\n";
-    if (!technique.semantics.empty()) {
-        text += "\n[technique.semantics]\n";
-        for (const auto& binding : technique.semantics)
-            text += toml_key(binding.uniform) + " = " + toml_string(binding.semantic) + "\n";
-    }
-    return text;
-}
 
 Expected<ImportSummary> import_shader_file(const ImportOptions& options) {
     auto workspace = shader_file_workspace(options.project);
@@ -47,9 +28,8 @@ Expected<ImportSummary> import_shader_file(const ImportOptions& options) {
         return diagnostic;
     };
 
-    const PassEntry& pass = workspace->techniques.at(0).passes.at(0);
+    PassEntry& pass = workspace->techniques.at(0).passes.at(0);
     const std::string fragment = options.project.filename().string();
-    std::string vertex;
     const auto copy = [&](const fs::path& from, const std::string& name) -> Status {
         auto bytes = read_file_contents(from, FileLimits{});
         if (!bytes) return bytes.error();
@@ -57,12 +37,14 @@ Expected<ImportSummary> import_shader_file(const ImportOptions& options) {
     };
     if (auto s = copy(pass.fragment->value, fragment); !s) return fail(s.error());
     if (pass.vertex) {
-        // The library's vertex stage, copied so that the workspace stands on its own.
-        vertex = pass.vertex->value.filename().string() == fragment ? "fullscreen_stage.vert"
-                                                                    : pass.vertex->value.filename().string();
+        // The library's vertex stage, copied so that the workspace stands on its own; the
+        // manifest names the copy, in the workspace's folder.
+        const std::string library_name = pass.vertex->value.filename().string();
+        const std::string vertex = library_name == fragment ? "fullscreen_stage.vert" : library_name;
         if (auto s = copy(pass.vertex->value, vertex); !s) return fail(s.error());
+        pass.vertex->value = workspace->root / vertex;
     }
-    if (auto s = write_file_atomically(staging / "workspace.toml", shader_workspace_toml(*workspace, fragment, vertex)); !s)
+    if (auto s = write_file_atomically(staging / "workspace.toml", write_workspace(*workspace)); !s)
         return fail(s.error());
     if (auto s = write_file_atomically(staging / "import-report.txt", "nothing was lost\n"); !s) return fail(s.error());
     if (auto published = publish_staged_folder(staging, out, options.out.string()); !published)

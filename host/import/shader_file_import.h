@@ -1,7 +1,7 @@
 // `tamarin import shader.frag`: the workspace that `tamarin replay shader.frag` makes in memory
 // (manifest/shader_file_workspace.h), written out for people who want to grow it: the shader
-// copied beside a workspace.toml that says the same, built and renamed into place whole as an
-// .rfx import is.
+// copied beside the workspace.toml that write_workspace writes for that same Workspace, built
+// and renamed into place whole as an .rfx import is.
 #pragma once
 
 #include <filesystem>
@@ -14,10 +14,6 @@
 namespace tamarin::import {
 
 Expected<ImportSummary> import_shader_file(const ImportOptions& options);
-
-// The manifest of a single shader's workspace, naming the shader as `fragment` and the vertex
-// shader (for a plain one) as `vertex`, both in the workspace folder.
-std::string shader_workspace_toml(const Workspace& workspace, const std::string& fragment, const std::string& vertex);
 
 // import_project.cpp's: the hidden folder a workspace is built in beside `out`, and its rename
 // into place (an existing `out` moved aside first and restored if the rename fails).
