@@ -325,6 +325,7 @@ void write_pass(std::string& out, const PassEntry& pass, const PathWriter& path)
     if (pass.index) lines.set("index", std::to_string(*pass.index));
     if (pass.vertex) lines.set("vertex", path(pass.vertex->value));
     if (pass.fragment) lines.set("fragment", path(pass.fragment->value));
+    if (pass.shadertoy) lines.set("shadertoy", "true");
     if (pass.target) lines.set("target", name_text(pass.target->value.empty() ? "frame" : pass.target->value));
     if (pass.clear) lines.set("clear", clear_text(pass));
     if (pass.blend) lines.set("blend", blend_text(*pass.blend));

@@ -202,6 +202,7 @@ geometry = "fullscreen"
 name = "second"
 vertex = "main.vert"
 fragment = "main.frag"
+shadertoy = true
 clear = "none"
 blend = "alpha"
 depth = "off"
