@@ -84,6 +84,12 @@ void apply_pass_state(const PassDescription& d, const glm::dvec4& scene_clear, b
     }
 }
 
+bool compatibility_context() {
+    GLint mask = 0;
+    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+    return (mask & GL_CONTEXT_COMPATIBILITY_PROFILE_BIT) != 0;
+}
+
 // GL's defaults for what passes change, so whatever draws next (another technique, the
 // window's blit) starts from them.
 void restore_default_state() {

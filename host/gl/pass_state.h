@@ -22,6 +22,10 @@ GLenum gl_compare(tam_compare c, bool reversed);
 void apply_pass_state(const PassDescription& pass, const glm::dvec4& scene_clear, bool reversed_depth,
                       bool legacy_color, int width, int height);
 
+// Whether the current context is a compatibility-profile one, where fixed-function state
+// (glMatrixMode, glLight, client arrays) exists; a core context refuses those calls.
+bool compatibility_context();
+
 // GL's defaults for what passes change, so whatever draws next (another technique, the
 // window's blit) starts from them.
 void restore_default_state();

@@ -3,10 +3,21 @@
 namespace tamarin::gl {
 namespace {
 
+bool has_array_suffix(const std::string& name) {
+    return name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0;
+}
+
 std::string strip_array_suffix(std::string name) {
-    if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0) name.resize(name.size() - 3);
+    if (has_array_suffix(name)) name.resize(name.size() - 3);
     return name;
 }
+
+// The compatibility profile's state that load_legacy_state() writes: matrices, lights, material.
+constexpr const char* k_legacy_state_prefixes[] = {
+    "gl_ModelView", "gl_Projection", "gl_TextureMatrix", "gl_NormalMatrix", "gl_NormalScale",
+    "gl_LightSource", "gl_LightModel", "gl_FrontMaterial", "gl_BackMaterial", "gl_FrontLightModelProduct",
+    "gl_BackLightModelProduct", "gl_FrontLightProduct", "gl_BackLightProduct",
+};
 
 std::string resource_name(GLuint program, GLenum interface, GLuint index, GLint length) {
     std::string name(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
@@ -33,6 +44,12 @@ bool ProgramReflection::uses_builtin(const std::string& prefix) const {
     return false;
 }
 
+bool ProgramReflection::reads_legacy_state() const {
+    for (const char* prefix : k_legacy_state_prefixes)
+        if (uses_builtin(prefix)) return true;
+    return false;
+}
+
 ProgramReflection reflect_program(GLuint program) {
     ProgramReflection out;
     GLint count = 0;
@@ -54,10 +71,9 @@ ProgramReflection reflect_program(GLuint program) {
         glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 7, props, 7, nullptr,
                                values);
         if (values[4] != -1) continue;  // uniform blocks are bound as blocks, not here
-        out.uniforms.push_back({strip_array_suffix(resource_name(program, GL_UNIFORM,
-                                                                 static_cast<GLuint>(i), values[0])),
-                                static_cast<GLenum>(values[1]), values[2], values[3], values[5] != 0,
-                                values[6] != 0});
+        const std::string name = resource_name(program, GL_UNIFORM, static_cast<GLuint>(i), values[0]);
+        out.uniforms.push_back({strip_array_suffix(name), static_cast<GLenum>(values[1]), values[2], values[3],
+                                has_array_suffix(name), values[5] != 0, values[6] != 0});
     }
     return out;
 }

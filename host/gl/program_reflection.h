@@ -22,6 +22,7 @@ struct ActiveUniform {
     GLenum type = 0;
     GLint array_size = 1;
     GLint location = -1;  // -1 for built-in state (gl_ModelViewMatrix …)
+    bool is_array = false;     // declared as an array (GL names it "a[0]"), even of one active element
     bool in_vertex = false;    // referenced by the vertex stage (messages name that file)
     bool in_fragment = false;
     bool is_builtin() const { return name.rfind("gl_", 0) == 0; }
@@ -32,6 +33,9 @@ struct ProgramReflection {
     std::vector<ActiveUniform> uniforms;  // default uniform block only
     const ActiveUniform* find_uniform(const std::string& name) const;
     bool uses_builtin(const std::string& prefix) const;  // any input or uniform starting so
+    // Reads fixed-function state the host loads (gl_ModelViewMatrix, gl_TextureMatrix,
+    // gl_LightSource …); gl_VertexID, gl_InstanceID, gl_DepthRange are not that state.
+    bool reads_legacy_state() const;
 };
 
 ProgramReflection reflect_program(GLuint program);

@@ -100,8 +100,15 @@ Expected<std::vector<UniformSlot>> bind_uniform(const gl::ActiveUniform& active,
         slots.push_back(std::move(slot));
         has_source = true;
     }
-    // Single elements the workspace sets on their own (after the whole array, so they win).
-    for (unsigned i = 0; array_size > 0 && i < array_size; ++i) {
+    // "a[0]" keys an element only of an array; of a plain uniform it would reach nothing.
+    if (!active.is_array)
+        if (const PlannedValue* value = plan.find_value(active.name + "[0]"); value && value->setting)
+            return at(value->setting->where, "uniform '" + active.name + "' is not an array in " + program_file +
+                                                 " (a " + type_name + "); set it as '" + active.name + "'");
+    // Single elements the workspace sets on their own (after the whole array, so they win); an
+    // array of one active element (declared so, or only element 0 read) has its "a[0]" too.
+    const unsigned elements = active.is_array ? static_cast<unsigned>(std::max<GLint>(active.array_size, 1)) : 0u;
+    for (unsigned i = 0; i < elements; ++i) {
         const std::string element = active.name + "[" + std::to_string(i) + "]";
         const PlannedValue* value = plan.find_value(element);
         if (!value || !value->setting || declared) continue;  // a declared array's elements are in its value
@@ -189,7 +196,7 @@ void report_unused_declarations(const TechniquePlan& p, const std::vector<std::u
             // An element "Offset[2]" of an active array.
             if (const std::size_t open = name.rfind('['); open != std::string::npos && name.back() == ']')
                 if (const auto* array = pass->reflection.find_uniform(name.substr(0, open)))
-                    if (std::atoi(name.c_str() + open + 1) < array->array_size) return true;
+                    if (array->is_array && std::atoi(name.c_str() + open + 1) < array->array_size) return true;
         }
         return false;
     };

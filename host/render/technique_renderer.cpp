@@ -48,6 +48,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     const bool animated_model = workspace.scene.transform.spin_degrees_per_second != glm::dvec3(0.0);
     bool ok = true;
     GLint next_unit = 0;
+    const bool compatibility = gl::compatibility_context();
 
     for (const auto& desc : p.description.render_targets)
         renderer->m_targets.push_back(make_render_target(desc, p.color, shared.frame_width, shared.frame_height));
@@ -83,9 +84,12 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         }
         pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report,
                                                         p.entry.attributes);
-        // ftransform() reads gl_ModelViewProjectionMatrix without listing it; compatibility
-        // shaders get the fixed-function matrices whenever they read any gl_ state.
-        pass->legacy_matrices = pass_plan.vertex.compatibility || pass->reflection.uses_builtin("gl_");
+        // ftransform() reads gl_ModelViewProjectionMatrix without listing it, so a compatibility
+        // vertex shader always gets the fixed-function matrices; another program only when it
+        // reads that state. A core context has none (loading it is GL_INVALID_OPERATION), and
+        // gl_VertexID, gl_InstanceID or gl_DepthRange are not it.
+        pass->legacy_matrices =
+            compatibility && (pass_plan.vertex.compatibility || pass->reflection.reads_legacy_state());
         pass->legacy_lighting = pass->reflection.uses_builtin("gl_LightSource") ||
                                 pass->reflection.uses_builtin("gl_FrontMaterial") ||
                                 pass->reflection.uses_builtin("gl_FrontLightProduct") ||
@@ -103,7 +107,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                 for (GLint element = 0; element < elements; ++element) {
                     std::string sampler_name = active.name;
                     GLint sampler_location = active.location;
-                    if (active.array_size > 1) {
+                    if (active.is_array) {
                         const std::string indexed = active.name + "[" + std::to_string(element) + "]";
                         sampler_location = glGetUniformLocation(pass->program.name(), indexed.c_str());
                         const bool by_base = element == 0 && !pass_plan.sampler(indexed);
