@@ -128,7 +128,8 @@
     X(uniforms, "table: name = value", "-", "[technique.uniforms]: values, arrays, struct members")                  \
     X(semantics, "table: uniform = \"semantic\"", "-", "[technique.semantics]: uniforms fed by the host")            \
     X(material, "table", "GL's default material", "[technique.material]: gl_FrontMaterial")                          \
-    X(attributes, "table: input = stream", "by name", "[technique.attributes]: vertex inputs from mesh streams")    \
+    X(attributes, "table: input = stream or [1-4 numbers]", "by name",                                             \
+      "[technique.attributes]: vertex inputs from mesh streams, or a constant value (glVertexAttrib)")         \
     X(color, "\"linear\" | \"legacy\"", "by the shaders", "how colour meets the framebuffer")                        \
     X(pass, "array of tables", "the plugin's passes", "[[technique.pass]]: passes as data")                          \
     X(target, "array of tables", "-", "[[technique.target]]: render targets as data")                                \

@@ -187,6 +187,11 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                     error(*key, "a vertex input name must not be empty");
                     continue;
                 }
+                // A constant value, as legacy hosts set tangents with glVertexAttrib3f.
+                if (value->is_array()) {
+                    if (const auto constant = numbers(*value, input, 1, 4)) technique.constant_attributes[input] = *constant;
+                    continue;
+                }
                 // A vertex input may also read an attribute given in [scene.mesh.attributes].
                 const auto* s = value->as_string();
                 if (s && std::find(m_inline_attributes.begin(), m_inline_attributes.end(), s->get()) != m_inline_attributes.end())

@@ -1,7 +1,11 @@
 #include "render/gpu_mesh.h"
 
 #include <cstddef>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -172,32 +176,115 @@ GLenum gl_primitive(Primitive p) {
     return GL_TRIANGLES;
 }
 
+// The compatibility profile's vertex inputs, each fed by its own client array; `sizes` lists the
+// component counts its pointer call accepts as bits (glNormalPointer only 3, glFogCoordPointer 1).
+struct LegacyInput {
+    unsigned sizes = 0;  // bit n: n components
+    bool fits(GLint n) const { return n > 0 && n < 8 && (sizes >> n & 1u) != 0; }
+};
+constexpr std::string_view k_multi_tex_coord = "gl_MultiTexCoord";
+
+std::optional<LegacyInput> legacy_input(const std::string& name) {
+    if (name == "gl_Vertex") return LegacyInput{0b11100};
+    if (name == "gl_Normal") return LegacyInput{0b1000};
+    if (name == "gl_Color") return LegacyInput{0b11000};
+    if (name == "gl_SecondaryColor") return LegacyInput{0b1000};
+    if (name == "gl_FogCoord") return LegacyInput{0b10};
+    if (name.rfind(k_multi_tex_coord, 0) == 0 && name.size() == k_multi_tex_coord.size() + 1 &&
+        name.back() >= '0' && name.back() <= '7')
+        return LegacyInput{0b11110};
+    return std::nullopt;
+}
+
+// Points the built-in `name`'s client array (recorded in the bound vertex array) at `buffer`,
+// floats of `components` every `stride` bytes; the caller checked the count fits.
+void bind_legacy_array(const std::string& name, GLuint buffer, GLint components, GLsizei stride) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    if (name == "gl_Vertex") {
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(components, GL_FLOAT, stride, nullptr);
+    } else if (name == "gl_Normal") {
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glNormalPointer(GL_FLOAT, stride, nullptr);
+    } else if (name == "gl_Color") {
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(components, GL_FLOAT, stride, nullptr);
+    } else if (name == "gl_SecondaryColor") {
+        glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
+        glSecondaryColorPointer(components, GL_FLOAT, stride, nullptr);
+    } else if (name == "gl_FogCoord") {
+        glEnableClientState(GL_FOG_COORD_ARRAY);
+        glFogCoordPointer(GL_FLOAT, stride, nullptr);
+    } else {
+        const int unit = name.back() - '0';
+        glClientActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(components, GL_FLOAT, stride, nullptr);
+        glClientActiveTexture(GL_TEXTURE0);
+    }
+}
+
+std::string sizes_text(const LegacyInput& legacy) {
+    std::string text;
+    for (GLint n = 1; n < 8; ++n)
+        if (legacy.fits(n)) text += (text.empty() ? "" : " or ") + std::to_string(n);
+    return text;
+}
+
 }  // namespace
 
 gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflection,
                                            const std::string& program_file,
                                            Diagnostics& report,
-                                           const std::map<std::string, std::string>& streams) const {
+                                           const std::map<std::string, std::string>& streams,
+                                           const std::vector<ConstantInput>& constants) const {
     gl::VertexArray vao = gl::VertexArray::create();
     if (m_indices) glVertexArrayElementBuffer(vao.name(), m_indices.name());
     const bool has_builtin_streams = !m_source.vertices.empty();
     bool bound_legacy_array = false;
+    const auto not_bound = [&](const std::string& why) { report.add(Diagnostic::warning(program_file, 0, 0, why)); };
     for (const auto& input : reflection.inputs) {
-        const auto mapped = input.is_builtin() ? streams.end() : streams.find(input.name);
+        if (std::any_of(constants.begin(), constants.end(), [&](const ConstantInput& c) { return c.name == input.name; }))
+            continue;  // no array: the constant set before each draw
+        // [technique.attributes] maps any input, a built-in (gl_Vertex = "vertex") too.
+        const auto mapped = streams.find(input.name);
         const std::string& source_name = mapped != streams.end() ? mapped->second : input.name;
+        const std::optional<LegacyInput> legacy = input.is_builtin() ? legacy_input(input.name) : std::nullopt;
+        const auto legacy_fits = [&](GLint components) {
+            if (legacy->fits(components)) return true;
+            not_bound("built-in input '" + input.name + "' takes " + sizes_text(*legacy) + " components but '" +
+                      source_name + "' has " + std::to_string(components) + ", so it is not bound");
+            return false;
+        };
+        // `stride`: a built-in colour stream's four floats feed gl_SecondaryColor's three.
+        const auto bind_legacy = [&](GLuint buffer, GLint components, GLint stride_components) {
+            if (!legacy_fits(components)) return;
+            if (!bound_legacy_array) {
+                glBindVertexArray(vao.name());
+                bound_legacy_array = true;
+            }
+            bind_legacy_array(input.name, buffer, components,
+                              static_cast<GLsizei>(stride_components * static_cast<GLint>(sizeof(float))));
+        };
         // A stream the workspace named wins: an inline a_position is that, not the built-in one.
-        if (const MeshAttribute* named = input.is_builtin() ? nullptr : m_source.attribute(source_name)) {
+        // A built-in reads one only when [technique.attributes] maps it (gl_ names are not
+        // attribute names).
+        const MeshAttribute* named =
+            input.is_builtin() && mapped == streams.end() ? nullptr : m_source.attribute(source_name);
+        if (named) {
             if (scalar_of(input.type) != named->type.scalar) {
-                report.add(Diagnostic::warning(program_file, 0, 0,
-                                               "active input '" + input.name + "' is " + gl::glsl_type_name(input.type) +
-                                                   " but the mesh's attribute '" + named->name + "' is " +
-                                                   attribute_type_name(named->type) +
-                                                   "; integer and float attributes do not convert, so it is not bound"));
+                not_bound("active input '" + input.name + "' is " + gl::glsl_type_name(input.type) +
+                          " but the mesh's attribute '" + named->name + "' is " + attribute_type_name(named->type) +
+                          "; integer and float attributes do not convert, so it is not bound");
                 continue;
             }
             const auto index = static_cast<std::size_t>(named - m_source.attributes.data());
-            const auto location = static_cast<GLuint>(input.location);
             const GLint components = named->type.components;
+            if (input.is_builtin()) {
+                if (legacy) bind_legacy(named_stream(index), components, components);
+                continue;
+            }
+            const auto location = static_cast<GLuint>(input.location);
             // One buffer binding per input location: at most GL_MAX_VERTEX_ATTRIBS of each.
             glVertexArrayVertexBuffer(vao.name(), location, named_stream(index), 0,
                                       static_cast<GLsizei>(components * static_cast<GLint>(sizeof(std::uint32_t))));
@@ -214,16 +301,12 @@ gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflecti
             for (int a = 0; a < static_cast<int>(Attribute::none); ++a)
                 if (mapped->second == k_attribute_names[a]) attribute = static_cast<Attribute>(a);
         if (attribute == Attribute::none) {
-            if (!input.is_builtin() || (!has_builtin_streams && attribute_for(input.name) != Attribute::none))
-                report.add(Diagnostic::warning(program_file, 0, 0,
-                                               "active input '" + input.name + "' has no source; the mesh has the streams " +
-                                                   mesh_streams() + " (map one in [technique.attributes], e.g. " +
-                                                   input.name + " = \"" +
-                                                   (has_builtin_streams ? std::string("tangent")
-                                                                        : m_source.attributes.front().name) +
-                                                   "\")" +
-                                                   (has_builtin_streams ? std::string("; the host supplies ") + supplied_inputs()
-                                                                        : std::string())));
+            if (!input.is_builtin() || (!has_builtin_streams && legacy))
+                not_bound("active input '" + input.name + "' has no source; the mesh has the streams " + mesh_streams() +
+                          " (map one in [technique.attributes], e.g. " + input.name + " = \"" +
+                          (has_builtin_streams ? std::string("tangent") : m_source.attributes.front().name) + "\")" +
+                          (has_builtin_streams ? std::string("; the host supplies ") + supplied_inputs()
+                                               : std::string()));
             continue;  // gl_VertexID, gl_InstanceID … need no array
         }
         const GLint components = components_of(attribute);
@@ -238,33 +321,75 @@ gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflecti
             continue;
         }
         // Compatibility profile built-ins: the fixed-function client arrays, recorded in the VAO.
-        if (!bound_legacy_array) {
-            glBindVertexArray(vao.name());
-            bound_legacy_array = true;
-        }
-        glBindBuffer(GL_ARRAY_BUFFER, buffer);
-        if (attribute == Attribute::position) {
-            glEnableClientState(GL_VERTEX_ARRAY);
-            glVertexPointer(components, GL_FLOAT, 0, nullptr);
-        } else if (attribute == Attribute::normal) {
-            glEnableClientState(GL_NORMAL_ARRAY);
-            glNormalPointer(GL_FLOAT, 0, nullptr);
-        } else if (attribute == Attribute::color) {
-            glEnableClientState(GL_COLOR_ARRAY);
-            glColorPointer(components, GL_FLOAT, 0, nullptr);
-        } else if (attribute == Attribute::texcoord) {
-            const int unit = std::stoi(input.name.substr(std::string("gl_MultiTexCoord").size()));
-            glClientActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-            glTexCoordPointer(components, GL_FLOAT, 0, nullptr);
-            glClientActiveTexture(GL_TEXTURE0);
-        }
+        // A colour stream feeds gl_SecondaryColor its rgb (GL takes three components there).
+        if (legacy)
+            bind_legacy(buffer, input.name == "gl_SecondaryColor" && components == 4 ? 3 : components, components);
     }
     if (bound_legacy_array) {
         glBindVertexArray(0);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
     }
     return vao;
+}
+
+std::vector<ConstantInput> constant_inputs(const gl::ProgramReflection& reflection,
+                                           const std::map<std::string, std::vector<double>>& constants,
+                                           const std::string& program_file, Diagnostics& report) {
+    std::vector<ConstantInput> out;
+    for (const auto& input : reflection.inputs) {
+        const auto given = constants.find(input.name);
+        if (given == constants.end()) continue;
+        ConstantInput constant{input.name, input.location, scalar_of(input.type), {0.0, 0.0, 0.0, 1.0}};
+        std::copy_n(given->second.begin(), std::min<std::size_t>(given->second.size(), 4), constant.value.begin());
+        const auto refuse = [&](const std::string& why) {
+            report.add(Diagnostic::warning(program_file, 0, 0, "active input '" + input.name + "' " + why +
+                                                                   ", so its constant is not set"));
+        };
+        if (input.is_builtin() && (input.name == "gl_Vertex" || !legacy_input(input.name))) {
+            refuse("is not a current value GL keeps (gl_Vertex starts a vertex)");
+            continue;
+        }
+        if (constant.scalar != AttributeScalar::f32 &&
+            std::any_of(constant.value.begin(), constant.value.end(), [&](double v) {
+                return v != std::floor(v) || v < (constant.scalar == AttributeScalar::u32 ? 0.0 : -2147483648.0) ||
+                       v > (constant.scalar == AttributeScalar::u32 ? 4294967295.0 : 2147483647.0);
+            })) {
+            refuse(std::string("is ") + gl::glsl_type_name(input.type) + " but its constant is not integers of that range");
+            continue;
+        }
+        out.push_back(constant);
+    }
+    return out;
+}
+
+void set_constant_inputs(const std::vector<ConstantInput>& inputs, bool reset) {
+    for (const auto& input : inputs) {
+        std::array<double, 4> v = input.value;
+        if (reset) v = input.name == "gl_Color" ? std::array<double, 4>{1.0, 1.0, 1.0, 1.0}
+                     : input.name == "gl_Normal" ? std::array<double, 4>{0.0, 0.0, 1.0, 1.0}
+                                                 : std::array<double, 4>{0.0, 0.0, 0.0, 1.0};
+        const auto f = [&](std::size_t i) { return static_cast<GLfloat>(v[i]); };
+        if (input.location >= 0) {
+            const auto location = static_cast<GLuint>(input.location);
+            if (input.scalar == AttributeScalar::i32)
+                glVertexAttribI4i(location, static_cast<GLint>(v[0]), static_cast<GLint>(v[1]), static_cast<GLint>(v[2]),
+                                  static_cast<GLint>(v[3]));
+            else if (input.scalar == AttributeScalar::u32)
+                glVertexAttribI4ui(location, static_cast<GLuint>(v[0]), static_cast<GLuint>(v[1]),
+                                   static_cast<GLuint>(v[2]), static_cast<GLuint>(v[3]));
+            else glVertexAttrib4f(location, f(0), f(1), f(2), f(3));
+        } else if (input.name == "gl_Normal") {
+            glNormal3f(f(0), f(1), f(2));
+        } else if (input.name == "gl_Color") {
+            glColor4f(f(0), f(1), f(2), f(3));
+        } else if (input.name == "gl_SecondaryColor") {
+            glSecondaryColor3f(f(0), f(1), f(2));
+        } else if (input.name == "gl_FogCoord") {
+            glFogCoordf(f(0));
+        } else {  // gl_MultiTexCoordN (constant_inputs() kept only legacy inputs)
+            glMultiTexCoord4f(static_cast<GLenum>(GL_TEXTURE0 + (input.name.back() - '0')), f(0), f(1), f(2), f(3));
+        }
+    }
 }
 
 void GpuMesh::draw(const gl::VertexArray& vao) const {

@@ -19,6 +19,25 @@
 
 namespace tamarin {
 
+// A vertex input fed a constant instead of an array ([technique.attributes] Tangent = [1, 0, 0]):
+// what glVertexAttrib4f gives a shader. A current value is context state, not the vertex
+// array's, so it is set before every draw and GL's initial value put back after it.
+struct ConstantInput {
+    std::string name;            // "Tangent", or a built-in: gl_Normal, gl_Color, gl_MultiTexCoord1 …
+    GLint location = -1;         // -1 for built-ins
+    AttributeScalar scalar = AttributeScalar::f32;
+    std::array<double, 4> value{0.0, 0.0, 0.0, 1.0};
+};
+
+// The program's active inputs that `constants` names; a warning for one that cannot take a
+// constant (gl_Vertex, which starts a vertex; an integer input given a fraction).
+std::vector<ConstantInput> constant_inputs(const gl::ProgramReflection& reflection,
+                                           const std::map<std::string, std::vector<double>>& constants,
+                                           const std::string& program_file, Diagnostics& report);
+// Sets each input's current value, or with `reset` GL's initial one (white for gl_Color,
+// +Z for gl_Normal, (0, 0, 0, 1) for the others).
+void set_constant_inputs(const std::vector<ConstantInput>& inputs, bool reset);
+
 class GpuMesh {
 public:
     explicit GpuMesh(Mesh mesh);
@@ -29,7 +48,8 @@ public:
     gl::VertexArray make_vertex_array(const gl::ProgramReflection& reflection,
                                       const std::string& program_file,
                                       Diagnostics& report,
-                                      const std::map<std::string, std::string>& streams = {}) const;
+                                      const std::map<std::string, std::string>& streams = {},
+                                      const std::vector<ConstantInput>& constants = {}) const;
     void draw(const gl::VertexArray& vao) const;
     GLsizei index_count() const { return m_index_count; }
 

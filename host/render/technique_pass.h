@@ -49,6 +49,7 @@ struct TechniquePass {
     gl::Program program;
     gl::ProgramReflection reflection;
     gl::VertexArray vao;
+    std::vector<ConstantInput> constants;  // inputs fed a constant instead of an array
     std::vector<UniformSlot> uniforms;
     std::vector<SamplerSlot> samplers;
     bool legacy_matrices = false;  // reads gl_ModelViewMatrix & co. (or calls ftransform)

@@ -82,8 +82,9 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         } else {
             pass->geometry = pass->desc.geometry == TAM_GEOMETRY_FULLSCREEN ? &shared.fullscreen : &shared.mesh;
         }
+        pass->constants = constant_inputs(pass->reflection, p.entry.constant_attributes, pass_plan.vertex.files[0], report);
         pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report,
-                                                        p.entry.attributes);
+                                                        p.entry.attributes, pass->constants);
         // ftransform() reads gl_ModelViewProjectionMatrix without listing it, so a compatibility
         // vertex shader always gets the fixed-function matrices; another program only when it
         // reads that state. A core context has none (loading it is GL_INVALID_OPERATION), and
@@ -291,7 +292,9 @@ void TechniqueRenderer::draw_pass(TechniquePass& pass, const FrameMatrices& matr
     for (const auto& sampler : pass.samplers)
         glBindTextureUnit(static_cast<GLuint>(sampler.unit), sampler.texture);
     glUseProgram(pass.program.name());
+    set_constant_inputs(pass.constants, false);
     pass.geometry->draw(pass.vao);
+    set_constant_inputs(pass.constants, true);  // another pass or technique starts from GL's values
 }
 
 Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& target) {

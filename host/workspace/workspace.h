@@ -237,6 +237,9 @@ struct TechniqueDesc {
     // Vertex input name -> mesh stream ("position", "normal", "tangent", "texcoord", "color"),
     // for shaders written for other hosts (RenderMonkey's rm_Vertex, Tangent, TexCoord0 …).
     std::map<std::string, std::string> attributes;
+    // Vertex input name -> the constant value no array feeds (`Tangent = [1, 0, 0]`): what
+    // glVertexAttrib4f gives a shader, 1–4 numbers, the rest GL's (0, 0, 0, 1).
+    std::map<std::string, std::vector<double>> constant_attributes;
     MaterialDesc material;
     std::vector<TextureMatrixDesc> texture_matrices;  // [technique.texture_matrices]
     SourceLocation where;

@@ -8,6 +8,8 @@
 // [SECTION] Fixture: a context of either profile, Tamarin's rendering
 // [SECTION] Core-profile built-ins (bug 1)
 // [SECTION] One-element arrays (bug 2)
+// [SECTION] Legacy attributes from inline data (bug 3)
+// [SECTION] Constant attribute values (gap 8)
 #include <gtest/gtest.h>
 
 #include <epoxy/gl.h>
@@ -212,6 +214,201 @@ void main() { colour = vec4(plain_value); }
     // path:line:col at the key's value in workspace.toml.
     EXPECT_TRUE(reported(Severity::error, "workspace.toml:9:")) << report();
     EXPECT_TRUE(reported(Severity::error, "uniform 'plain_value' is not an array")) << report();
+}
+
+// [SECTION] Legacy attributes from inline data (bug 3)
+
+// Two triangles over clip space, given as the workspace's own vertices: each legacy input is
+// mapped to one of them in [technique.attributes], as Tamarin's own warning recommends.
+constexpr const char* k_legacy_mesh = R"([scene.mesh.attributes]
+vertex = { type = "vec2", data = [[-1, -1], [1, -1], [1, 1], [-1, -1], [1, 1], [-1, 1]] }
+colour = { type = "vec4", data = [0.2, 0.4, 0.6, 1, 0.2, 0.4, 0.6, 1, 0.2, 0.4, 0.6, 1, 0.2, 0.4, 0.6, 1, 0.2, 0.4, 0.6, 1, 0.2, 0.4, 0.6, 1] }
+facing = { type = "vec3", data = [0.2, 0.4, 0.8, 0.2, 0.4, 0.8, 0.2, 0.4, 0.8, 0.2, 0.4, 0.8, 0.2, 0.4, 0.8, 0.2, 0.4, 0.8] }
+uv1 = { type = "vec2", data = [0.6, 0.8, 0.6, 0.8, 0.6, 0.8, 0.6, 0.8, 0.6, 0.8, 0.6, 0.8] }
+second = { type = "vec3", data = [0.75, 0.25, 0.125, 0.75, 0.25, 0.125, 0.75, 0.25, 0.125, 0.75, 0.25, 0.125, 0.75, 0.25, 0.125, 0.75, 0.25, 0.125] }
+fog = { type = "float", data = [0.375, 0.375, 0.375, 0.375, 0.375, 0.375] }
+)";
+constexpr const char* k_legacy_map =
+    "attributes = { gl_Vertex = \"vertex\", gl_Color = \"colour\", gl_Normal = \"facing\", "
+    "gl_MultiTexCoord1 = \"uv1\", gl_SecondaryColor = \"second\", gl_FogCoord = \"fog\" }\n";
+
+// GLSL 1.10 (no #version): two programs, each reading three of the six legacy inputs.
+const char* k_first_legacy_vert = R"(varying vec3 v_colour;
+void main() {
+    v_colour = vec3(gl_Color.g, gl_Normal.z, gl_MultiTexCoord1.y);
+    gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0);
+}
+)";
+const char* k_second_legacy_vert = R"(varying vec3 v_colour;
+void main() {
+    v_colour = vec3(gl_SecondaryColor.r, gl_FogCoord, gl_Color.b);
+    gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0);
+}
+)";
+const char* k_legacy_frag = R"(varying vec3 v_colour;
+void main() { gl_FragColor = vec4(v_colour, 1.0); }
+)";
+
+// The same vertices through the fixed-function client arrays.
+Image plain_legacy_draw(const char* vertex) {
+    testing::PlainGl gl(k_size, k_size, k_clear);
+    gl.use_program(vertex, k_legacy_frag);
+    const auto repeat = [](std::vector<float> one) {
+        std::vector<float> all;
+        for (int i = 0; i < 6; ++i) all.insert(all.end(), one.begin(), one.end());
+        return all;
+    };
+    gl.array_buffer({-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1});
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, nullptr);
+    gl.array_buffer(repeat({0.2f, 0.4f, 0.6f, 1.0f}));
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_FLOAT, 0, nullptr);
+    gl.array_buffer(repeat({0.2f, 0.4f, 0.8f}));
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, nullptr);
+    gl.array_buffer(repeat({0.6f, 0.8f}));
+    glClientActiveTexture(GL_TEXTURE1);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, nullptr);
+    glClientActiveTexture(GL_TEXTURE0);
+    gl.array_buffer(repeat({0.75f, 0.25f, 0.125f}));
+    glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
+    glSecondaryColorPointer(3, GL_FLOAT, 0, nullptr);
+    gl.array_buffer(repeat({0.375f}));
+    glEnableClientState(GL_FOG_COORD_ARRAY);
+    glFogCoordPointer(GL_FLOAT, 0, nullptr);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    Image image = gl.read();
+    for (GLenum array : {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_SECONDARY_COLOR_ARRAY, GL_FOG_COORD_ARRAY})
+        glDisableClientState(array);
+    glClientActiveTexture(GL_TEXTURE1);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glClientActiveTexture(GL_TEXTURE0);
+    return image;
+}
+
+int byte_of(double v) { return static_cast<int>(std::lround(v * 255.0)); }
+
+TEST_F(CompatibilityProfile, EveryLegacyAttributeReadsTheInlineStreamMappedToIt) {
+    const std::string manifest = pass_manifest(k_legacy_mesh, k_legacy_map, "first.vert", "p.frag") +
+                                 "[[technique]]\nname = \"second\"\ncolor = \"legacy\"\n" + k_legacy_map +
+                                 "[[technique.pass]]\nvertex = \"second.vert\"\nfragment = \"p.frag\"\n"
+                                 "cull = \"none\"\ndepth = \"off\"\n";
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {"first.vert", k_first_legacy_vert}, {"second.vert", k_second_legacy_vert}, {"p.frag", k_legacy_frag}};
+
+    const Image first = render(manifest, files, 0);
+    ASSERT_FALSE(first.empty()) << report();
+    EXPECT_FALSE(reported(Severity::warning, "")) << report();
+    EXPECT_EQ(differing_bytes(first, plain_legacy_draw(k_first_legacy_vert)), 0u);
+    EXPECT_EQ(pixel(first, 16, 16), (std::array<int, 3>{byte_of(0.4), byte_of(0.8), byte_of(0.8)}));
+
+    const Image second = render(manifest, files, 1);
+    ASSERT_FALSE(second.empty()) << report();
+    EXPECT_FALSE(reported(Severity::warning, "")) << report();
+    EXPECT_EQ(differing_bytes(second, plain_legacy_draw(k_second_legacy_vert)), 0u);
+    EXPECT_EQ(pixel(second, 16, 16), (std::array<int, 3>{byte_of(0.75), byte_of(0.375), byte_of(0.6)}));
+}
+
+TEST_F(CompatibilityProfile, ALegacyInputGivenTheWrongComponentCountIsWarnedAboutAndNotBound) {
+    // gl_Normal takes three components (glNormalPointer); a vec2 stream cannot feed it.
+    const Image image = render(pass_manifest(k_legacy_mesh, "attributes = { gl_Vertex = \"vertex\", gl_Normal = \"uv1\" }\n",
+                                             "p.vert", "p.frag"),
+                               {{"p.vert", "varying vec3 v_colour;\nvoid main() { v_colour = gl_Normal;"
+                                           " gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0); }\n"},
+                                {"p.frag", k_legacy_frag}});
+    ASSERT_FALSE(image.empty()) << report();
+    EXPECT_TRUE(reported(Severity::warning, "built-in input 'gl_Normal' takes 3 components but 'uv1' has 2"))
+        << report();
+}
+
+// [SECTION] Constant attribute values (gap 8)
+
+constexpr const char* k_two_triangles =
+    "[scene.mesh.attributes]\nvertex = { type = \"vec2\", data = [[-1, -1], [1, -1], [1, 1], [-1, -1], [1, 1], [-1, 1]] }\n";
+
+// A tangent set once for the whole draw, as legacy hosts did with glVertexAttrib3f; the
+// normalize() of an unbound (0, 0, 0) input would be NaN.
+const char* k_constant_vert = R"(#version 330 core
+in vec2 vertex;
+in vec3 Tangent;
+in ivec2 a_ids;
+out vec3 v_colour;
+void main() {
+    vec3 t = normalize(Tangent);
+    v_colour = vec3(t.x, t.y, float(a_ids.y) / 8.0);
+    gl_Position = vec4(vertex, 0.0, 1.0);
+}
+)";
+const char* k_constant_frag = R"(#version 330 core
+in vec3 v_colour;
+out vec4 colour;
+void main() { colour = vec4(v_colour, 1.0); }
+)";
+// The same through the legacy current values.
+const char* k_constant_legacy_vert = R"(varying vec3 v_colour;
+void main() {
+    v_colour = vec3(gl_Normal.y, gl_Color.b, gl_MultiTexCoord2.w);
+    gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0);
+}
+)";
+
+TEST_F(CompatibilityProfile, AConstantAttributeIsWhatGlVertexAttribGivesTheShader) {
+    const std::string manifest =
+        pass_manifest(k_two_triangles, "attributes = { Tangent = [0.6, 0.8, 0], a_ids = [3, 2] }\n", "p.vert", "p.frag") +
+        "[[technique]]\nname = \"legacy\"\ncolor = \"legacy\"\n"
+        "attributes = { gl_Vertex = \"vertex\", gl_Normal = [0, 0.25, 0], gl_Color = [1, 1, 0.75, 1], "
+        "gl_MultiTexCoord2 = [0, 0, 0, 0.375] }\n"
+        "[[technique.pass]]\nvertex = \"legacy.vert\"\nfragment = \"legacy.frag\"\ncull = \"none\"\ndepth = \"off\"\n";
+    const std::vector<std::pair<std::string, std::string>> files = {{"p.vert", k_constant_vert},
+                                                                    {"p.frag", k_constant_frag},
+                                                                    {"legacy.vert", k_constant_legacy_vert},
+                                                                    {"legacy.frag", k_legacy_frag}};
+    const Image generic = render(manifest, files, 0);
+    ASSERT_FALSE(generic.empty()) << report();
+    EXPECT_FALSE(reported(Severity::warning, "")) << report();
+    {
+        testing::PlainGl gl(k_size, k_size, k_clear);
+        gl.use_program(k_constant_vert, k_constant_frag, {{0, "vertex"}, {1, "Tangent"}, {2, "a_ids"}});
+        gl.attribute(0, 2, {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1});
+        glVertexAttrib3f(1, 0.6f, 0.8f, 0.0f);
+        glVertexAttribI4i(2, 3, 2, 0, 1);
+        glDrawArrays(GL_TRIANGLES, 0, 6);
+        EXPECT_EQ(differing_bytes(generic, gl.read()), 0u);
+        glVertexAttrib4f(1, 0, 0, 0, 1);
+        glVertexAttribI4i(2, 0, 0, 0, 1);
+    }
+    EXPECT_EQ(pixel(generic, 16, 16), (std::array<int, 3>{153, 204, 64}));  // 0.6, 0.8, 2/8
+
+    const Image legacy = render(manifest, files, 1);
+    ASSERT_FALSE(legacy.empty()) << report();
+    EXPECT_FALSE(reported(Severity::warning, "")) << report();
+    {
+        testing::PlainGl gl(k_size, k_size, k_clear);
+        gl.use_program(k_constant_legacy_vert, k_legacy_frag);
+        gl.array_buffer({-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1});
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(2, GL_FLOAT, 0, nullptr);
+        glNormal3f(0.0f, 0.25f, 0.0f);
+        glColor4f(1.0f, 1.0f, 0.75f, 1.0f);
+        glMultiTexCoord4f(GL_TEXTURE2, 0.0f, 0.0f, 0.0f, 0.375f);
+        glDrawArrays(GL_TRIANGLES, 0, 6);
+        EXPECT_EQ(differing_bytes(legacy, gl.read()), 0u);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glNormal3f(0, 0, 1);
+        glColor4f(1, 1, 1, 1);
+        glMultiTexCoord4f(GL_TEXTURE2, 0, 0, 0, 1);
+    }
+    EXPECT_EQ(pixel(legacy, 16, 16), (std::array<int, 3>{64, 191, 96}));  // 0.25, 0.75, 0.375
+}
+
+TEST_F(CompatibilityProfile, AConstantThatGlCannotHoldIsWarnedAbout) {
+    const Image image =
+        render(pass_manifest(k_two_triangles, "attributes = { Tangent = [1, 0, 0], a_ids = [0.5, 1] }\n"),
+               {{"p.vert", k_constant_vert}, {"p.frag", k_constant_frag}});
+    ASSERT_FALSE(image.empty()) << report();
+    EXPECT_TRUE(reported(Severity::warning, "active input 'a_ids' is ivec2 but its constant is not integers")) << report();
 }
 
 }  // namespace
