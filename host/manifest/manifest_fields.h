@@ -66,7 +66,8 @@
     X(attributes, "table of attributes", "-", "[scene.mesh.attributes]: vertices written in the workspace")          \
     X(indices, "array of integers", "the vertices in order", "with attributes: vertex numbers (from 0)")             \
     X(primitive, "\"points\" | \"lines\" | \"line_strip\" | \"line_loop\" | \"triangles\" | \"triangle_strip\" | "      \
-                 "\"triangle_fan\"", "\"triangles\"", "with attributes: what the vertices make")                     \
+                 "\"triangle_fan\" | \"quads\" | \"quad_strip\"", "\"triangles\"",                                              \
+                 "with attributes: what the vertices make (quads: compatibility profile)")                            \
     X(vertices, "path", "-", "a TOML file holding primitive, indices and [attributes]")
 
 #define TAMARIN_ATTRIBUTE_KEYS(X)                                                                                     \

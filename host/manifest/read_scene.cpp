@@ -425,7 +425,8 @@ void ManifestReader::read_inline_mesh(const toml::table& mesh_table, const toml:
             {"points", Primitive::points},         {"lines", Primitive::lines},
             {"line_strip", Primitive::line_strip}, {"line_loop", Primitive::line_loop},
             {"triangles", Primitive::triangles},   {"triangle_strip", Primitive::triangle_strip},
-            {"triangle_fan", Primitive::triangle_fan}};
+            {"triangle_fan", Primitive::triangle_fan}, {"quads", Primitive::quads},
+            {"quad_strip", Primitive::quad_strip}};
         if (const auto v = choice(*node, "primitive", primitives)) mesh.primitive = *v;
         else complete = false;
     }
@@ -479,12 +480,18 @@ void ManifestReader::read_inline_mesh(const toml::table& mesh_table, const toml:
         case Primitive::triangles: minimum = 3, multiple = 3, primitive_name = "triangles"; break;
         case Primitive::triangle_strip: minimum = 3, primitive_name = "triangle_strip"; break;
         case Primitive::triangle_fan: minimum = 3, primitive_name = "triangle_fan"; break;
+        case Primitive::quads: minimum = 4, multiple = 4, primitive_name = "quads"; break;
+        case Primitive::quad_strip: minimum = 4, multiple = 2, primitive_name = "quad_strip"; break;
     }
     if (count < minimum || count % multiple != 0) {
         const toml::node* at = indices_node ? indices_node : field(mesh_table, MeshKey::primitive);
         const Pos where = at ? pos_of(at->source()) : Pos{first.where.line, first.where.column};
-        error(where, std::string("primitive '") + primitive_name + "' needs " +
-                         (multiple > 1 ? "a multiple of " + std::to_string(multiple) : "at least " + std::to_string(minimum)) +
+        // quad_strip: pairs of vertices, at least two pairs.
+        const std::string need = multiple > 1 && minimum > multiple
+                                     ? "at least " + std::to_string(minimum) + " and a multiple of " + std::to_string(multiple)
+                                 : multiple > 1 ? "a multiple of " + std::to_string(multiple)
+                                                : "at least " + std::to_string(minimum);
+        error(where, std::string("primitive '") + primitive_name + "' needs " + need +
                          (indices_node ? " indices" : " vertices") + ", got " + std::to_string(count));
     }
 }

@@ -16,9 +16,11 @@ ShaderLibrary ShaderLibrary::default_library() {
 }
 
 bool TechniquePlan::needs_compatibility() const {
-    for (const auto& pass : passes)
+    for (const auto& pass : passes) {
+        if (pass.mesh && tamarin::needs_compatibility(pass.mesh->primitive)) return true;
         for (const auto* source : pass.sources())
             if (source->compatibility) return true;
+    }
     return false;
 }
 

@@ -172,6 +172,8 @@ GLenum gl_primitive(Primitive p) {
         case Primitive::triangles: return GL_TRIANGLES;
         case Primitive::triangle_strip: return GL_TRIANGLE_STRIP;
         case Primitive::triangle_fan: return GL_TRIANGLE_FAN;
+        case Primitive::quads: return GL_QUADS;
+        case Primitive::quad_strip: return GL_QUAD_STRIP;
     }
     return GL_TRIANGLES;
 }

@@ -13,6 +13,7 @@
 namespace tamarin {
 
 bool WorkspacePlan::needs_compatibility() const {
+    if (tamarin::needs_compatibility(mesh.primitive)) return true;
     for (const auto& t : techniques)
         if (t.needs_compatibility()) return true;
     return false;

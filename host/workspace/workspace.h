@@ -19,8 +19,10 @@
 namespace tamarin {
 
 
-// What the vertices of a mesh given in the workspace make (GL's primitive modes).
-enum class Primitive { points, lines, line_strip, line_loop, triangles, triangle_strip, triangle_fan };
+// What the vertices of a mesh given in the workspace make (GL's primitive modes). quads and
+// quad_strip exist only in the compatibility profile, so a mesh of them asks for that context.
+enum class Primitive { points, lines, line_strip, line_loop, triangles, triangle_strip, triangle_fan, quads, quad_strip };
+inline bool needs_compatibility(Primitive p) { return p == Primitive::quads || p == Primitive::quad_strip; }
 
 // The GLSL type of a vertex attribute given in the workspace: float, vec2…vec4 (uploaded as
 // floats), int, ivec2…4 or uint, uvec2…4 (uploaded as integers: they arrive exactly).

@@ -9,6 +9,7 @@
 // [SECTION] Core-profile built-ins (bug 1)
 // [SECTION] One-element arrays (bug 2)
 // [SECTION] Legacy attributes from inline data (bug 3)
+// [SECTION] Quads and quad strips (gap 4)
 // [SECTION] Constant attribute values (gap 8)
 #include <gtest/gtest.h>
 
@@ -320,6 +321,82 @@ TEST_F(CompatibilityProfile, ALegacyInputGivenTheWrongComponentCountIsWarnedAbou
                                 {"p.frag", k_legacy_frag}});
     ASSERT_FALSE(image.empty()) << report();
     EXPECT_TRUE(reported(Severity::warning, "built-in input 'gl_Normal' takes 3 components but 'uv1' has 2"))
+        << report();
+}
+
+// [SECTION] Quads and quad strips (gap 4)
+
+const char* k_position_vert = R"(#version 330 core
+in vec2 vertex;
+void main() { gl_Position = vec4(vertex, 0.0, 1.0); }
+)";
+// Each primitive's number as red: 0 → 0.125, 1 → 0.375, 2 → 0.625 (32, 96, 159 as bytes).
+const char* k_primitive_id_frag = R"(#version 330 core
+out vec4 colour;
+void main() { colour = vec4(0.125 + 0.25 * float(gl_PrimitiveID), 0.0, 0.0, 1.0); }
+)";
+
+Image plain_quads(GLenum mode, const std::vector<float>& vertices) {
+    testing::PlainGl gl(k_size, k_size, k_clear);
+    gl.use_program(k_position_vert, k_primitive_id_frag, {{0, "vertex"}});
+    gl.attribute(0, 2, vertices);
+    glDrawArrays(mode, 0, static_cast<GLsizei>(vertices.size() / 2));
+    return gl.read();
+}
+
+std::string toml_vec2s(const std::vector<float>& v) {
+    std::string text;
+    for (std::size_t i = 0; i < v.size(); i += 2)
+        text += (text.empty() ? "[" : ", [") + std::to_string(v[i]) + ", " + std::to_string(v[i + 1]) + "]";
+    return "[" + text + "]";
+}
+
+TEST_F(CompatibilityProfile, QuadsDrawAsGlQuadsAndPrimitiveIdCountsQuads) {
+    // Two quads: the frame's left half and its right half.
+    const std::vector<float> quads = {-1, -1, 0, -1, 0, 1, -1, 1, 0, -1, 1, -1, 1, 1, 0, 1};
+    const Image tamarin = render(pass_manifest("[scene.mesh]\nprimitive = \"quads\"\n[scene.mesh.attributes]\n"
+                                               "vertex = { type = \"vec2\", data = " + toml_vec2s(quads) + " }\n", ""),
+                                 {{"p.vert", k_position_vert}, {"p.frag", k_primitive_id_frag}});
+    ASSERT_FALSE(tamarin.empty()) << report();
+    EXPECT_EQ(differing_bytes(tamarin, plain_quads(GL_QUADS, quads)), 0u);
+    // Both triangles of each quad are one primitive: the whole half has its quad's number.
+    for (int y : {1, 16, 30}) {
+        EXPECT_EQ(pixel(tamarin, 2, y)[0], 32) << "row " << y;
+        EXPECT_EQ(pixel(tamarin, 13, y)[0], 32) << "row " << y;
+        EXPECT_EQ(pixel(tamarin, 18, y)[0], 96) << "row " << y;
+        EXPECT_EQ(pixel(tamarin, 30, y)[0], 96) << "row " << y;
+    }
+}
+
+TEST_F(CompatibilityProfile, AQuadStripDrawsAsGlQuadStripAndPrimitiveIdCountsItsQuads) {
+    // Pairs of vertices at x = −1, −0.5, 0.5, 1: quads 8, 16 and 8 pixels wide.
+    const std::vector<float> strip = {-1, -1, -1, 1, -0.5f, -1, -0.5f, 1, 0.5f, -1, 0.5f, 1, 1, -1, 1, 1};
+    const Image tamarin = render(pass_manifest("[scene.mesh]\nprimitive = \"quad_strip\"\n[scene.mesh.attributes]\n"
+                                               "vertex = { type = \"vec2\", data = " + toml_vec2s(strip) + " }\n", ""),
+                                 {{"p.vert", k_position_vert}, {"p.frag", k_primitive_id_frag}});
+    ASSERT_FALSE(tamarin.empty()) << report();
+    EXPECT_EQ(differing_bytes(tamarin, plain_quads(GL_QUAD_STRIP, strip)), 0u);
+    for (int y : {1, 16, 30}) {
+        EXPECT_EQ(pixel(tamarin, 4, y)[0], 32) << "row " << y;
+        EXPECT_EQ(pixel(tamarin, 10, y)[0], 96) << "row " << y;
+        EXPECT_EQ(pixel(tamarin, 21, y)[0], 96) << "row " << y;
+        EXPECT_EQ(pixel(tamarin, 28, y)[0], 159) << "row " << y;
+    }
+}
+
+TEST_F(CompatibilityProfile, QuadCountsThatAreNotWholeQuadsAreErrorsAtTheirLine) {
+    const auto manifest = [](const char* primitive, int vertices) {
+        std::vector<float> v;
+        for (int i = 0; i < vertices; ++i) v.insert(v.end(), {static_cast<float>(i), 0.0f});
+        return pass_manifest(std::string("[scene.mesh]\nprimitive = \"") + primitive +
+                                 "\"\n[scene.mesh.attributes]\nvertex = { type = \"vec2\", data = " + toml_vec2s(v) + " }\n",
+                             "");
+    };
+    EXPECT_FALSE(plan(manifest("quads", 6), {{"p.vert", k_position_vert}, {"p.frag", k_primitive_id_frag}}));
+    EXPECT_TRUE(reported(Severity::error, "workspace.toml:4:13: error: primitive 'quads' needs a multiple of 4 vertices, got 6"))
+        << report();
+    EXPECT_FALSE(plan(manifest("quad_strip", 5), {}));
+    EXPECT_TRUE(reported(Severity::error, "primitive 'quad_strip' needs at least 4 and a multiple of 2 vertices, got 5"))
         << report();
 }
 
