@@ -526,10 +526,10 @@ void ManifestReader::read_uniforms(const toml::table& table, std::vector<Uniform
                             type_name(node));
             return false;
         }
-        if (!std::isfinite(value)) {
-            error(node, "'" + name + "' must hold finite numbers, got " + number_text(node));
-            return false;
-        }
+        // inf, -inf and nan are kept: TOML has no other way to spell them than on purpose (an
+        // overflowing literal such as 1e400 does not parse), and conformance tests set them to
+        // see a shader's handling. A finite number that only overflows as the GPU's float is an
+        // accident; the plan refuses it once the uniform's type is known.
         if (values.size() == k_max_numbers) {
             error(node, "'" + name + "' has more than " + std::to_string(k_max_numbers) + " numbers");
             return false;

@@ -1,6 +1,7 @@
 #include "plan/uniform_plan.h"
 
 #include <cmath>
+#include <limits>
 
 #include "plugin/uniform_type.h"
 
@@ -79,6 +80,14 @@ std::optional<std::string> value_shape_error(const std::string& name, const std:
             return what + "; its nested value has " + std::to_string(shape[0]) + " entries at the outer level, expected " +
                    std::to_string(outer) + (array_length > 0 ? " (the array's length)" : " (the columns)");
     }
+    // Written inf/nan reach a float uniform as written; a finite number beyond float's range would
+    // reach it as an infinity nobody wrote.
+    if (info->scalar == ScalarKind::float32)
+        for (double v : values)
+            if (std::isfinite(v) && std::abs(v) > std::numeric_limits<float>::max())
+                return what + "; " + number_text(v) +
+                       " is beyond single precision's 3.4e38 and would arrive as an infinity (write inf or -inf "
+                       "to mean one)";
     if (is_integer_scalar(info->scalar)) {
         const double low = info->scalar == ScalarKind::int32 ? -2147483648.0 : 0.0;
         const double high = info->scalar == ScalarKind::int32    ? 2147483647.0

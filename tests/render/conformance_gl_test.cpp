@@ -10,6 +10,7 @@
 // [SECTION] One-element arrays (bug 2)
 // [SECTION] Legacy attributes from inline data (bug 3)
 // [SECTION] Quads and quad strips (gap 4)
+// [SECTION] Non-finite uniform values (gap 5)
 // [SECTION] Constant attribute values (gap 8)
 #include <gtest/gtest.h>
 
@@ -398,6 +399,49 @@ TEST_F(CompatibilityProfile, QuadCountsThatAreNotWholeQuadsAreErrorsAtTheirLine)
     EXPECT_FALSE(plan(manifest("quad_strip", 5), {}));
     EXPECT_TRUE(reported(Severity::error, "primitive 'quad_strip' needs at least 4 and a multiple of 2 vertices, got 5"))
         << report();
+}
+
+// [SECTION] Non-finite uniform values (gap 5)
+
+const char* k_non_finite_frag = R"(#version 330 core
+uniform float u_inf;
+uniform float u_minus_inf;
+uniform vec2 u_nan;
+out vec4 colour;
+void main() {
+    colour = vec4(isinf(u_inf) && u_inf > 0.0 ? 1.0 : 0.25, isinf(u_minus_inf) && u_minus_inf < 0.0 ? 1.0 : 0.25,
+                  isnan(u_nan.y) && !isnan(u_nan.x) ? 1.0 : 0.25, 1.0);
+}
+)";
+
+TEST_F(CoreProfile, InfinitiesAndNanWrittenInTheManifestReachTheShader) {
+    const Image tamarin = render(pass_manifest(k_clip_quad, "uniforms = { u_inf = inf, u_minus_inf = -inf, u_nan = [0.5, nan] }\n"),
+                                 {{"p.vert", k_array_vert}, {"p.frag", k_non_finite_frag}});
+    ASSERT_FALSE(tamarin.empty()) << report();
+    testing::PlainGl gl(k_size, k_size, k_clear);
+    gl.use_program(k_array_vert, k_non_finite_frag, {{0, "a_position"}});
+    glUniform1f(gl.uniform("u_inf"), std::numeric_limits<float>::infinity());
+    glUniform1f(gl.uniform("u_minus_inf"), -std::numeric_limits<float>::infinity());
+    glUniform2f(gl.uniform("u_nan"), 0.5f, std::numeric_limits<float>::quiet_NaN());
+    gl.attribute(0, 2, {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1});
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    EXPECT_EQ(differing_bytes(tamarin, gl.read()), 0u);
+    EXPECT_EQ(pixel(tamarin, 16, 16), (std::array<int, 3>{255, 255, 255}));
+}
+
+TEST_F(CoreProfile, ANumberThatOverflowsAFloatAndANonFiniteIntegerAreErrors) {
+    const char* frag = R"(#version 330 core
+uniform float u_big;
+uniform int u_count;
+out vec4 colour;
+void main() { colour = vec4(u_big, float(u_count), 0.0, 1.0); }
+)";
+    const std::vector<std::pair<std::string, std::string>> files = {{"p.vert", k_array_vert}, {"p.frag", frag}};
+    EXPECT_TRUE(render(pass_manifest(k_clip_quad, "uniforms = { u_big = 1e39, u_count = 1 }\n"), files).empty());
+    EXPECT_TRUE(reported(Severity::error, "workspace.toml:9:")) << report();
+    EXPECT_TRUE(reported(Severity::error, "1e+39 is beyond single precision")) << report();
+    EXPECT_TRUE(render(pass_manifest(k_clip_quad, "uniforms = { u_big = 1, u_count = inf }\n"), files).empty());
+    EXPECT_TRUE(reported(Severity::error, "uniform 'u_count' is a int")) << report();
 }
 
 // [SECTION] Constant attribute values (gap 8)

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "temp_folder.h"
 #include "texture_origin_access.h"
 #include "workspace/workspace.h"
@@ -622,7 +625,15 @@ TEST(WorkspaceManifest, UniformValues) {
                  "'m': the nested arrays must all have the same depth; expected a number here, got an array");
     expect_error(folder, uniform("m = [[1], 2]"), 4, 11,
                  "'m': the nested arrays must all have the same depth; expected an array here, got integer");
-    expect_error(folder, uniform("m = -inf"), 4, 5, "'m' must hold finite numbers, got -inf");
+    // Written on purpose, TOML's inf and nan are values (conformance tests set them); the
+    // shader's type decides later whether they fit.
+    const auto non_finite = uniform("m = [inf, -inf, nan]");
+    ASSERT_TRUE(non_finite.ok()) << format_diagnostic(non_finite.error());
+    const auto& values = non_finite->techniques[0].uniforms[0].values;
+    ASSERT_EQ(values.size(), 3u);
+    EXPECT_EQ(values[0], std::numeric_limits<double>::infinity());
+    EXPECT_EQ(values[1], -std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(std::isnan(values[2]));
 }
 
 TEST(WorkspaceManifest, UniformArraysAndStructsAreFlattenedWithTheirShape) {
