@@ -90,7 +90,8 @@
     X(eye, "array of 3 numbers", "[0, 0, 3]", "where the camera is")                                                 \
     X(target, "array of 3 numbers", "[0, 0, 0]", "what it looks at")                                                 \
     X(up, "array of 3 numbers", "[0, 1, 0]", "the up direction")                                                      \
-    X(projection, "\"perspective\" | \"orthographic\"", "\"perspective\"", "the projection")                         \
+    X(projection, "\"perspective\" | \"orthographic\" | \"identity\"", "\"perspective\"",                              \
+      "the projection; identity: view and projection are the identity (positions are clip space)")               \
     X(fov_y, "number in (0, 180)", "45", "perspective: vertical field of view in degrees")                           \
     X(ortho, "[left, right, bottom, top] or \"pixels\"", "framed on the mesh", "orthographic: the view-space box")  \
     X(near, "number (> 0 for perspective)", "0.1", "near plane distance")                                            \

@@ -528,8 +528,23 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
     const auto* projection = field(table, CameraKey::projection);
     if (projection) {
         const Choices<Projection> kinds = {{"perspective", Projection::perspective},
-                                           {"orthographic", Projection::orthographic}};
+                                           {"orthographic", Projection::orthographic},
+                                           {"identity", Projection::identity}};
         if (const auto v = choice(*projection, "projection", kinds)) camera.projection = *v;
+    }
+    if (camera.projection == Projection::identity) {
+        // Clip space as given: no eye, box or planes to place, so each of them is a contradiction.
+        for (const CameraKey key : {CameraKey::eye, CameraKey::target, CameraKey::up, CameraKey::fov_y, CameraKey::ortho,
+                                    CameraKey::near, CameraKey::far, CameraKey::frame})
+            if (const auto* node = field(table, key))
+                error(*node, "'" + std::string(key_text(key)) +
+                                 "' does not combine with projection = \"identity\" (the view and the projection are "
+                                 "the identity: positions are clip coordinates); remove it or change 'projection'");
+        if (const auto* node = field(table, CameraKey::depth)) {
+            const Choices<bool> conventions = {{"reversed", true}, {"standard", false}};
+            if (const auto v = choice(*node, "depth", conventions)) camera.reversed_depth = *v;
+        }
+        return;
     }
     if (const auto* node = field(table, CameraKey::ortho)) {
         // `ortho` alone means an orthographic camera; with "perspective" it is a contradiction.

@@ -45,6 +45,7 @@ glm::dmat4 model_matrix(const TransformDesc& transform, double time) {
 }
 
 glm::dmat4 view_matrix(const CameraDesc& camera) {
+    if (camera.projection == Projection::identity) return glm::dmat4(1.0);
     const glm::dvec3 eye = camera.eye;
     glm::dvec3 forward = camera.target - eye;
     const double distance = glm::length(forward);
@@ -87,6 +88,7 @@ glm::dmat4 projection_matrix(const CameraDesc& camera, double width, double heig
     if (!(width > 0.0) || !std::isfinite(width)) width = 1.0;
     if (!(height > 0.0) || !std::isfinite(height)) height = 1.0;
     const double aspect = width / height;
+    if (camera.projection == Projection::identity) return glm::dmat4(1.0);
     if (camera.projection == Projection::orthographic) {
         glm::dvec4 box = camera.ortho_pixels ? glm::dvec4(0.0, width, 0.0, height)
                                              : camera.ortho.value_or(glm::dvec4(-aspect, aspect, -1.0, 1.0));
@@ -158,7 +160,8 @@ FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double
     f.model_view_projection = f.projection * f.model_view;
     f.normal = normal_matrix(f.model_view);
     f.model_normal = normal_matrix(f.model);
-    f.camera_position = scene.camera.eye;
+    // Under the identity view the eye is the origin (clip space has no other).
+    f.camera_position = scene.camera.projection == Projection::identity ? glm::dvec3(0.0) : scene.camera.eye;
     return f;
 }
 

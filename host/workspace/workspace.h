@@ -73,7 +73,9 @@ struct TransformDesc {
     glm::dvec3 spin_degrees_per_second{0.0}; // added to rotate_degrees × time: animation
 };
 
-enum class Projection { perspective, orthographic };
+// identity: the view and the projection are both the identity, so the model's positions
+// (gl_ModelViewProjectionMatrix * gl_Vertex) are clip coordinates as given.
+enum class Projection { perspective, orthographic, identity };
 
 struct CameraDesc {
     Projection projection = Projection::perspective;

@@ -12,6 +12,7 @@
 // [SECTION] Quads and quad strips (gap 4)
 // [SECTION] Non-finite uniform values (gap 5)
 // [SECTION] Constant attribute values (gap 8)
+// [SECTION] The identity projection (gap 10)
 #include <gtest/gtest.h>
 
 #include <epoxy/gl.h>
@@ -530,6 +531,50 @@ TEST_F(CompatibilityProfile, AConstantThatGlCannotHoldIsWarnedAbout) {
                {{"p.vert", k_constant_vert}, {"p.frag", k_constant_frag}});
     ASSERT_FALSE(image.empty()) << report();
     EXPECT_TRUE(reported(Severity::warning, "active input 'a_ids' is ivec2 but its constant is not integers")) << report();
+}
+
+// [SECTION] The identity projection (gap 10)
+
+// ftransform() and gl_ModelViewProjectionMatrix under projection = "identity": the positions
+// are clip coordinates, depth included (z = 0.5 is window depth 0.75).
+const char* k_identity_vert = R"(void main() { gl_Position = ftransform(); }
+)";
+const char* k_depth_frag = R"(void main() { gl_FragColor = vec4(gl_FragCoord.z, gl_FragCoord.z, 1.0, 1.0); }
+)";
+
+TEST_F(CompatibilityProfile, AnIdentityProjectionLeavesClipCoordinatesAsGiven) {
+    const Image tamarin = render(pass_manifest("[scene.camera]\nprojection = \"identity\"\n"
+                                               "[scene.mesh.attributes]\nvertex = { type = \"vec3\", data = "
+                                               "[[-1, -1, 0.5], [0, -1, 0.5], [0, 0, 0.5], [-1, -1, 0.5], [0, 0, 0.5], [-1, 0, 0.5]] }\n",
+                                               "attributes = { gl_Vertex = \"vertex\" }\n"),
+                                 {{"p.vert", k_identity_vert}, {"p.frag", k_depth_frag}});
+    ASSERT_FALSE(tamarin.empty()) << report();
+    testing::PlainGl gl(k_size, k_size, k_clear);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gl.use_program(k_identity_vert, k_depth_frag);
+    gl.array_buffer({-1, -1, 0.5f, 0, -1, 0.5f, 0, 0, 0.5f, -1, -1, 0.5f, 0, 0, 0.5f, -1, 0, 0.5f});
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, nullptr);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    EXPECT_EQ(differing_bytes(tamarin, gl.read()), 0u);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    // The bottom-left quarter of the frame (rows counted from the top), at depth 0.75.
+    EXPECT_EQ(pixel(tamarin, 4, 28), (std::array<int, 3>{191, 191, 255}));
+    EXPECT_EQ(pixel(tamarin, 15, 16), (std::array<int, 3>{191, 191, 255}));
+    EXPECT_EQ(pixel(tamarin, 16, 28), (std::array<int, 3>{0, 0, 0}));
+    EXPECT_EQ(pixel(tamarin, 4, 15), (std::array<int, 3>{0, 0, 0}));
+}
+
+TEST_F(CompatibilityProfile, AnIdentityProjectionRefusesACameraPlacement) {
+    EXPECT_FALSE(plan(pass_manifest("[scene.camera]\nprojection = \"identity\"\neye = [0, 0, 5]\n" +
+                                        std::string(k_fullscreen),
+                                    ""),
+                      {{"p.vert", k_identity_vert}, {"p.frag", k_depth_frag}}));
+    EXPECT_TRUE(reported(Severity::error, "workspace.toml:5:7: error: 'eye' does not combine with projection = \"identity\""))
+        << report();
 }
 
 }  // namespace
