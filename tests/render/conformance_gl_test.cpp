@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 
+#include "headless_gl.h"
 #include "plain_gl.h"
 #include "temp_folder.h"
 #include "manifest/load_workspace.h"
@@ -36,21 +37,8 @@ constexpr float k_clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
 // [SECTION] Fixture: a context of either profile, Tamarin's rendering
 
 template <GlProfile Profile>
-class Conformance : public ::testing::Test {
+class Conformance : public testing::HeadlessGlOf<Profile> {
 protected:
-    static void SetUpTestSuite() {
-        GlContextRequest request;
-        request.profile = Profile;
-        auto backend = create_headless_backend(request);
-        ASSERT_TRUE(backend.ok()) << format_diagnostic(backend.error());
-        backend_slot() = std::move(*backend);
-    }
-    static void TearDownTestSuite() { backend_slot().reset(); }
-    void SetUp() override {
-        ASSERT_NE(backend_slot(), nullptr);
-        backend_slot()->make_current();
-    }
-
     // Writes the files and plans the workspace; nullopt (and m_report says why) when it does not load or plan.
     std::optional<WorkspacePlan> plan(const std::string& manifest,
                                       const std::vector<std::pair<std::string, std::string>>& files) {
@@ -107,12 +95,6 @@ protected:
 
     testing::TempFolder m_folder{"tamarin_conformance_"};
     Diagnostics m_report;
-
-private:
-    static std::unique_ptr<GlBackend>& backend_slot() {
-        static std::unique_ptr<GlBackend> backend;
-        return backend;
-    }
 };
 
 using CoreProfile = Conformance<GlProfile::core>;

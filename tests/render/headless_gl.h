@@ -1,5 +1,6 @@
-// One headless compatibility-profile context per test suite (it runs the thesis's GLSL 1.10
-// and the library's 4.50 alike), current before every test.
+// One headless context per test suite, current before every test: compatibility profile by
+// default (it runs the thesis's GLSL 1.10 and the library's 4.50 alike), or core where a test
+// is about what a core context refuses.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,11 +11,12 @@
 
 namespace tamarin::testing {
 
-class HeadlessGl : public ::testing::Test {
+template <GlProfile Profile>
+class HeadlessGlOf : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         GlContextRequest request;
-        request.profile = GlProfile::compatibility;
+        request.profile = Profile;
         auto backend = create_headless_backend(request);
         ASSERT_TRUE(backend.ok()) << format_diagnostic(backend.error());
         backend_slot() = std::move(*backend);
@@ -31,5 +33,7 @@ private:
         return backend;
     }
 };
+
+using HeadlessGl = HeadlessGlOf<GlProfile::compatibility>;
 
 }  // namespace tamarin::testing

@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "headless_gl.h"
+#include "plain_gl.h"
 #include "plan_folder.h"
 #include "temp_folder.h"
 #include "render/workspace_renderer.h"
@@ -55,100 +56,25 @@ std::string manifest(const std::string& color) {
            "[replay]\nsize = [64, 64]\n";
 }
 
-GLuint compile(GLenum stage, const char* text) {
-    const GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, 1, &text, nullptr);
-    glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    EXPECT_TRUE(ok) << "raw GL: the shader did not compile";
-    return shader;
-}
-
 // The plain-GL rendering of the same draw, read back top row first.
 Image raw_gl_render(const Mesh& mesh, const Image& checker) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glBindVertexArray(0);
-    glUseProgram(0);
-    GLuint framebuffer = 0, color = 0, texture = 0, vao = 0, buffers[2] = {0, 0};
-    glGenFramebuffers(1, &framebuffer);
-    glGenRenderbuffers(1, &color);
-    glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, k_size, k_size);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    glViewport(0, 0, k_size, k_size);
-    glDisable(GL_FRAMEBUFFER_SRGB);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glClearColor(k_clear[0], k_clear[1], k_clear[2], k_clear[3]);
-    glClear(GL_COLOR_BUFFER_BIT);
-
-    // The checker's bytes as stored, bottom row first (GL's t = 0).
-    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(checker.width) * checker.height * 4, 255);
-    for (int y = 0; y < checker.height; ++y)
-        for (int x = 0; x < checker.width; ++x)
-            for (int c = 0; c < std::min(checker.channels, 3); ++c)
-                rgba[(static_cast<std::size_t>(checker.height - 1 - y) * checker.width + x) * 4 + c] =
-                    checker.pixels[(static_cast<std::size_t>(y) * checker.width + x) * checker.channels + c];
-    glActiveTexture(GL_TEXTURE0);
-    glGenTextures(1, &texture);
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, checker.width, checker.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-
-    const GLuint program = glCreateProgram();
-    const GLuint vs = compile(GL_VERTEX_SHADER, k_vert), fs = compile(GL_FRAGMENT_SHADER, k_frag);
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glBindAttribLocation(program, 0, "a_position");
-    glBindAttribLocation(program, 1, "a_texcoord");
-    glLinkProgram(program);
-    glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "tex"), 0);
-
-    std::vector<float> vertices;
-    for (const Vertex& v : mesh.vertices)
-        vertices.insert(vertices.end(), {v.position.x, v.position.y, v.position.z, v.texcoord.x, v.texcoord.y});
-    glGenVertexArrays(1, &vao);
-    glBindVertexArray(vao);
-    glGenBuffers(2, buffers);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                 mesh.indices.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+    testing::PlainGl gl(k_size, k_size, k_clear);
+    gl.texture_2d(GL_TEXTURE0, checker, GL_NEAREST);  // the checker's bytes as stored
+    gl.use_program(k_vert, k_frag, {{0, "a_position"}, {1, "a_texcoord"}});
+    glUniform1i(gl.uniform("tex"), 0);
+    std::vector<float> positions, texcoords;
+    for (const Vertex& v : mesh.vertices) {
+        positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
+        texcoords.insert(texcoords.end(), {v.texcoord.x, v.texcoord.y});
+    }
+    gl.attribute(0, 3, positions);
+    gl.attribute(1, 2, texcoords);
+    gl.element_buffer(mesh.indices);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_BLEND);
-
-    Image image = make_image(k_size, k_size, 3, PixelType::u8, ColorEncoding::srgb);
-    std::vector<std::uint8_t> bottom_up(image.pixels.size());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, k_size, k_size, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-    for (int y = 0; y < k_size; ++y)
-        std::copy_n(&bottom_up[static_cast<std::size_t>(k_size - 1 - y) * k_size * 3], k_size * 3,
-                    &image.pixels[static_cast<std::size_t>(y) * k_size * 3]);
-
-    glUseProgram(0);
-    glBindVertexArray(0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glDeleteProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    glDeleteBuffers(2, buffers);
-    glDeleteVertexArrays(1, &vao);
-    glDeleteTextures(1, &texture);
-    glDeleteRenderbuffers(1, &color);
-    glDeleteFramebuffers(1, &framebuffer);
-    return image;
+    return gl.read();
 }
 
 class LegacyColor : public testing::HeadlessGl {

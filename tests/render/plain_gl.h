@@ -81,6 +81,15 @@ public:
         m_buffers.push_back(buffer);
         return buffer;
     }
+    // Indices for glDrawElements (GL_UNSIGNED_INT), recorded in the vertex array.
+    void element_buffer(const std::vector<std::uint32_t>& indices) {
+        GLuint buffer = 0;
+        glGenBuffers(1, &buffer);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                     indices.data(), GL_STATIC_DRAW);
+        m_buffers.push_back(buffer);
+    }
     // A generic attribute at `location` from floats of `components`.
     void attribute(GLuint location, GLint components, const std::vector<float>& data) {
         array_buffer(data);
