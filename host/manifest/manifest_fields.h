@@ -148,8 +148,15 @@
     X(layout, "\"cube\" | \"sphere\" | \"equirect\"", "by the sampler", "generate = \"environment\": its layout")     \
     X(size, "integer 1..4096", "256", "generated: pixels per side")                                                   \
     X(cells, "integer 1..size", "8", "generate = \"checker\": squares per side")                                      \
-    X(filter, "\"nearest\" | \"bilinear\" | \"trilinear\" | \"anisotropic\"", "the plugin's", "sampling filter")       \
-    X(wrap, "\"repeat\" | \"clamp\" | \"mirror\", or [s, t] / [s, t, r]", "the plugin's", "wrap mode")               \
+    X(filter, "\"nearest\" | \"bilinear\" | \"trilinear\" | \"anisotropic\" | \"nearest_mipmap_nearest\" | "           \
+              "\"nearest_mipmap_linear\" | \"linear_mipmap_nearest\" | \"linear_mipmap_linear\"", "the plugin's",          \
+      "sampling filter (the last four: GL's min filters of those names)")                                        \
+    X(wrap, "\"repeat\" | \"clamp\" | \"mirror\" | \"border\", or [s, t] / [s, t, r]", "the plugin's", "wrap mode")   \
+    X(border_color, "array of 3 or 4 numbers", "[0, 0, 0, 0]", "wrap = \"border\": GL_TEXTURE_BORDER_COLOR")         \
+    X(base_level, "integer 0..15", "0", "the first mip level sampled (GL_TEXTURE_BASE_LEVEL)")                       \
+    X(max_level, "integer base_level..15", "the last level", "the last mip level sampled (GL_TEXTURE_MAX_LEVEL)")   \
+    X(min_lod, "number in -1000..1000", "-1000", "the level of detail's lower clamp (GL_TEXTURE_MIN_LOD)")          \
+    X(max_lod, "number in min_lod..1000", "1000", "the level of detail's upper clamp (GL_TEXTURE_MAX_LOD)")         \
     X(color, "\"srgb\" | \"linear\"", "by the file", "how 8-bit colour is decoded")                                   \
     X(data, "\"color\" | \"normal\" | \"height\" | \"mask\"", "\"color\"", "what the texels mean (normals renormalise per mip)") \
     X(lod_bias, "number in -16..16", "0", "mip level bias")                                                           \

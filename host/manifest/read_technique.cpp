@@ -322,13 +322,18 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
         const Choices<TextureFilter> filters = {{"nearest", TextureFilter::nearest},
                                                 {"bilinear", TextureFilter::bilinear},
                                                 {"trilinear", TextureFilter::trilinear},
-                                                {"anisotropic", TextureFilter::anisotropic}};
+                                                {"anisotropic", TextureFilter::anisotropic},
+                                                {"nearest_mipmap_nearest", TextureFilter::nearest_mipmap_nearest},
+                                                {"nearest_mipmap_linear", TextureFilter::nearest_mipmap_linear},
+                                                {"linear_mipmap_nearest", TextureFilter::linear_mipmap_nearest},
+                                                {"linear_mipmap_linear", TextureFilter::trilinear}};
         binding.filter = choice(*node_filter, "filter", filters);
     }
     if (const auto* node_wrap = field(*table, TextureKey::wrap)) {
         const Choices<TextureWrap> wraps = {{"repeat", TextureWrap::repeat},
                                             {"clamp", TextureWrap::clamp},
-                                            {"mirror", TextureWrap::mirror}};
+                                            {"mirror", TextureWrap::mirror},
+                                            {"border", TextureWrap::border}};
         if (const auto* axes = node_wrap->as_array()) {
             // Per axis: [s, t] or [s, t, r].
             if (axes->size() < 2 || axes->size() > 3) {
@@ -357,6 +362,45 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
                                    "'filter' out)");
             else binding.anisotropy = *v;
         }
+    }
+    // The mip levels sampled and the LOD clamp, GL's parameters of the same names.
+    const auto* node_base = field(*table, TextureKey::base_level);
+    const auto* node_max = field(*table, TextureKey::max_level);
+    if (node_base)
+        if (const auto v = integer_in(*node_base, "base_level", 0, 15)) binding.base_level = *v;
+    if (node_max)
+        if (const auto v = integer_in(*node_max, "max_level", 0, 15)) {
+            if (binding.base_level && *v < *binding.base_level)
+                error(*node_max, "'max_level' must be at least 'base_level' (" + std::to_string(*binding.base_level) +
+                                     "), got " + std::to_string(*v));
+            else binding.max_level = *v;
+        }
+    const auto* node_min_lod = field(*table, TextureKey::min_lod);
+    const auto* node_max_lod = field(*table, TextureKey::max_lod);
+    const auto lod = [&](const toml::node& lod_node, std::string_view lod_key) -> std::optional<double> {
+        const auto v = number_value(lod_node, lod_key);
+        if (v && (*v < -1000.0 || *v > 1000.0)) {
+            error(lod_node, "'" + std::string(lod_key) + "' must be in -1000..1000, got " + number_text(lod_node));
+            return std::nullopt;
+        }
+        return v;
+    };
+    if (node_min_lod) binding.min_lod = lod(*node_min_lod, "min_lod");
+    if (node_max_lod) {
+        binding.max_lod = lod(*node_max_lod, "max_lod");
+        if (binding.min_lod && binding.max_lod && *binding.max_lod < *binding.min_lod) {
+            error(*node_max_lod, "'max_lod' must be at least 'min_lod' (" + number_text(*binding.min_lod) + "), got " +
+                                     number_text(*binding.max_lod));
+            binding.max_lod.reset();
+        }
+    }
+    if (const auto* node_border = field(*table, TextureKey::border_color)) {
+        const bool border_wrap = binding.wrap == TextureWrap::border || binding.wrap_t == TextureWrap::border ||
+                                 binding.wrap_r == TextureWrap::border;
+        if (!border_wrap)
+            error(*node_border, "'border_color' is for wrap = \"border\"; set 'wrap' to it (on some axis) or remove it");
+        else if (const auto c = numbers(*node_border, "border_color", 3, 4))
+            binding.border_color = glm::dvec4((*c)[0], (*c)[1], (*c)[2], c->size() > 3 ? (*c)[3] : 1.0);
     }
     if (const auto* node_flip = field(*table, TextureKey::flip_y)) {
         if (const auto v = boolean_value(*node_flip, "flip_y")) {

@@ -69,6 +69,10 @@ tam_filter to_tam(TextureFilter f) {
         case TextureFilter::bilinear: return TAM_FILTER_BILINEAR;
         case TextureFilter::trilinear: return TAM_FILTER_TRILINEAR;
         case TextureFilter::anisotropic: return TAM_FILTER_ANISOTROPIC;
+        // Mipmapped; SamplerState::mip_filter says which of GL's filters.
+        case TextureFilter::nearest_mipmap_nearest:
+        case TextureFilter::nearest_mipmap_linear:
+        case TextureFilter::linear_mipmap_nearest: return TAM_FILTER_TRILINEAR;
     }
     return TAM_FILTER_TRILINEAR;
 }
@@ -78,6 +82,7 @@ tam_wrap to_tam(TextureWrap w) {
         case TextureWrap::repeat: return TAM_WRAP_REPEAT;
         case TextureWrap::clamp: return TAM_WRAP_CLAMP;
         case TextureWrap::mirror: return TAM_WRAP_MIRROR;
+        case TextureWrap::border: return TAM_WRAP_CLAMP;  // SamplerState::border says so
     }
     return TAM_WRAP_REPEAT;
 }
@@ -130,11 +135,34 @@ void resolve_image(const TechniqueDesc& entry, const DescriptionIndex& index, co
         out.state.lod_bias = declared->lod_bias;
         out.state.anisotropy = declared->anisotropy;
     }
-    if (bound && bound->filter) out.state.filter = to_tam(*bound->filter);
+    if (bound && bound->filter) {
+        using Mip = SamplerState::MipFilter;
+        out.state.filter = to_tam(*bound->filter);
+        out.state.mip_filter = *bound->filter == TextureFilter::nearest_mipmap_nearest  ? Mip::nearest_mipmap_nearest
+                               : *bound->filter == TextureFilter::nearest_mipmap_linear ? Mip::nearest_mipmap_linear
+                               : *bound->filter == TextureFilter::linear_mipmap_nearest ? Mip::linear_mipmap_nearest
+                                                                                         : Mip::by_filter;
+    }
     // One mode for s sets t and r too, as `wrap = "clamp"` reads.
-    if (bound && bound->wrap) out.state.wrap = out.state.wrap_t = out.state.wrap_r = to_tam(*bound->wrap);
-    if (bound && bound->wrap_t) out.state.wrap_t = out.state.wrap_r = to_tam(*bound->wrap_t);
-    if (bound && bound->wrap_r) out.state.wrap_r = to_tam(*bound->wrap_r);
+    auto& border = out.state.border;
+    if (bound && bound->wrap) {
+        out.state.wrap = out.state.wrap_t = out.state.wrap_r = to_tam(*bound->wrap);
+        border.fill(*bound->wrap == TextureWrap::border);
+    }
+    if (bound && bound->wrap_t) {
+        out.state.wrap_t = out.state.wrap_r = to_tam(*bound->wrap_t);
+        border[1] = border[2] = *bound->wrap_t == TextureWrap::border;
+    }
+    if (bound && bound->wrap_r) {
+        out.state.wrap_r = to_tam(*bound->wrap_r);
+        border[2] = *bound->wrap_r == TextureWrap::border;
+    }
+    if (bound && bound->border_color)
+        for (int c = 0; c < 4; ++c) out.state.border_color[static_cast<std::size_t>(c)] = static_cast<float>((*bound->border_color)[c]);
+    if (bound && bound->base_level) out.state.base_level = *bound->base_level;
+    if (bound && bound->max_level) out.state.max_level = *bound->max_level;
+    if (bound && bound->min_lod) out.state.min_lod = static_cast<float>(*bound->min_lod);
+    if (bound && bound->max_lod) out.state.max_lod = static_cast<float>(*bound->max_lod);
     if (bound && bound->lod_bias) out.state.lod_bias = static_cast<float>(*bound->lod_bias);
     if (bound && bound->anisotropy) out.state.anisotropy = *bound->anisotropy;
 }

@@ -5,7 +5,12 @@ namespace tamarin {
 std::string SamplerState::key() const {
     return std::to_string(static_cast<int>(filter)) + "|" + std::to_string(static_cast<int>(wrap)) + "," +
            std::to_string(static_cast<int>(wrap_t)) + "," + std::to_string(static_cast<int>(wrap_r)) + "|" +
-           std::to_string(lod_bias) + "|" + std::to_string(max_anisotropy());
+           std::to_string(lod_bias) + "|" + std::to_string(max_anisotropy()) + "|" +
+           std::to_string(static_cast<int>(mip_filter)) + "|" + std::to_string(border[0]) + std::to_string(border[1]) +
+           std::to_string(border[2]) + "," + std::to_string(border_color[0]) + "," + std::to_string(border_color[1]) +
+           "," + std::to_string(border_color[2]) + "," + std::to_string(border_color[3]) + "|" +
+           std::to_string(base_level) + "," + std::to_string(max_level) + "|" + std::to_string(min_lod) + "," +
+           std::to_string(max_lod);
 }
 
 std::string TextureSource::describe() const {

@@ -3,6 +3,7 @@
 // wrapped (SamplerState). The texture library turns the two into a GL texture.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -51,6 +52,17 @@ struct SamplerState {
     // GL_TEXTURE_MAX_ANISOTROPY: 1 … 16; 0 = 16 for TAM_FILTER_ANISOTROPIC, else 1.
     int anisotropy = 0;
     int max_anisotropy() const { return anisotropy > 0 ? anisotropy : filter == TAM_FILTER_ANISOTROPIC ? 16 : 1; }
+    // The workspace's finer GL sampling, which the plugin ABI does not name: GL's other mipmap
+    // filters (with a mipmapped `filter`), clamping to a border colour per axis, the level range
+    // and the LOD clamp. The defaults are GL's.
+    enum class MipFilter { by_filter, nearest_mipmap_nearest, nearest_mipmap_linear, linear_mipmap_nearest };
+    MipFilter mip_filter = MipFilter::by_filter;
+    std::array<bool, 3> border{false, false, false};  // s, t, r: GL_CLAMP_TO_BORDER
+    std::array<float, 4> border_color{0.0f, 0.0f, 0.0f, 0.0f};
+    int base_level = 0;
+    int max_level = 1000;
+    float min_lod = -1000.0f;
+    float max_lod = 1000.0f;
     std::string key() const;
 };
 

@@ -44,7 +44,7 @@ double effective_period(const UniformDescription& declared, const TechniqueDesc&
         wrap = texture->wrap;
     for (const auto& binding : entry.textures)
         if (binding.sampler == declared.period_sampler && binding.wrap)
-            wrap = *binding.wrap == TextureWrap::clamp    ? TAM_WRAP_CLAMP
+            wrap = *binding.wrap == TextureWrap::clamp || *binding.wrap == TextureWrap::border ? TAM_WRAP_CLAMP
                    : *binding.wrap == TextureWrap::mirror ? TAM_WRAP_MIRROR
                                                           : TAM_WRAP_REPEAT;
     // Mirror repeats after a forward and a backward pass; clamp never repeats.

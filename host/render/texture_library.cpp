@@ -49,18 +49,30 @@ bool anisotropic_filtering_available() {
 namespace {
 
 bool wants_mipmaps(const SamplerState& sampler) {
-    return sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
+    return sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC ||
+           sampler.mip_filter != SamplerState::MipFilter::by_filter;
 }
 
 // Minification and magnification from the binding's filter, 2D and cube alike, with its LOD
 // bias. Anisotropic is trilinear with a 16× limit (or the binding's degree); without the
 // extension it stays trilinear (bench reports which ran).
 void set_filtering(GLuint texture, const SamplerState& sampler) {
-    const GLint min_filter = sampler.filter == TAM_FILTER_NEAREST    ? GL_NEAREST
-                             : sampler.filter == TAM_FILTER_BILINEAR ? GL_LINEAR
-                                                                     : GL_LINEAR_MIPMAP_LINEAR;
+    using Mip = SamplerState::MipFilter;
+    const GLint min_filter = sampler.mip_filter == Mip::nearest_mipmap_nearest  ? GL_NEAREST_MIPMAP_NEAREST
+                             : sampler.mip_filter == Mip::nearest_mipmap_linear ? GL_NEAREST_MIPMAP_LINEAR
+                             : sampler.mip_filter == Mip::linear_mipmap_nearest ? GL_LINEAR_MIPMAP_NEAREST
+                             : sampler.filter == TAM_FILTER_NEAREST             ? GL_NEAREST
+                             : sampler.filter == TAM_FILTER_BILINEAR            ? GL_LINEAR
+                                                                                : GL_LINEAR_MIPMAP_LINEAR;
+    const bool nearest_magnification = sampler.filter == TAM_FILTER_NEAREST || sampler.mip_filter == Mip::nearest_mipmap_nearest ||
+                                       sampler.mip_filter == Mip::nearest_mipmap_linear;
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, min_filter);
-    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, nearest_magnification ? GL_NEAREST : GL_LINEAR);
+    // Set only where the binding differs from GL's defaults.
+    if (sampler.base_level != 0) glTextureParameteri(texture, GL_TEXTURE_BASE_LEVEL, sampler.base_level);
+    if (sampler.max_level != 1000) glTextureParameteri(texture, GL_TEXTURE_MAX_LEVEL, sampler.max_level);
+    if (sampler.min_lod != -1000.0f) glTextureParameterf(texture, GL_TEXTURE_MIN_LOD, sampler.min_lod);
+    if (sampler.max_lod != 1000.0f) glTextureParameterf(texture, GL_TEXTURE_MAX_LOD, sampler.max_lod);
     if (sampler.max_anisotropy() > 1 && anisotropic_filtering_available())
         glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, static_cast<float>(sampler.max_anisotropy()));
     if (sampler.lod_bias != 0.0f) glTextureParameterf(texture, GL_TEXTURE_LOD_BIAS, sampler.lod_bias);
@@ -127,8 +139,10 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler, 
         glGenerateTextureMipmap(texture.name());
     }
     set_filtering(texture.name(), sampler);
-    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, gl_wrap(sampler.wrap));
-    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap_t));
+    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, sampler.border[0] ? GL_CLAMP_TO_BORDER : gl_wrap(sampler.wrap));
+    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, sampler.border[1] ? GL_CLAMP_TO_BORDER : gl_wrap(sampler.wrap_t));
+    if (sampler.border[0] || sampler.border[1])
+        glTextureParameterfv(texture.name(), GL_TEXTURE_BORDER_COLOR, sampler.border_color.data());
     return texture;
 }
 

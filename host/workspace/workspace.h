@@ -138,13 +138,15 @@ struct SceneDesc {
     glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
 };
 
-enum class TextureFilter { trilinear, bilinear, nearest, anisotropic };
+// The last three are GL's other mipmap filters (min filter; nearest_* magnify nearest).
+enum class TextureFilter { trilinear, bilinear, nearest, anisotropic, nearest_mipmap_nearest, nearest_mipmap_linear,
+                           linear_mipmap_nearest };
 // How 8- and 16-bit texels are decoded: sRGB colour (decoded before filtering) or linear values.
 enum class TextureColor { srgb, linear };
 // What a texture holds. Anything but colour is data: linear by default, mipmaps averaged as
 // stored values; normal maps (xyz = 2·rgb − 1) are renormalised at every mip level.
 enum class TextureData { color, normal, height, mask };
-enum class TextureWrap { repeat, clamp, mirror };
+enum class TextureWrap { repeat, clamp, mirror, border };  // border: GL_CLAMP_TO_BORDER
 
 // A sampler bound to an image file, a cube map (six faces, a cross, or an equirectangular
 // image resampled to faces), or a generated image.
@@ -161,6 +163,9 @@ struct TextureBinding {
     std::optional<TextureWrap> wrap_r;
     std::optional<double> lod_bias;      // added to the level of detail (GL_TEXTURE_LOD_BIAS)
     std::optional<int> anisotropy;       // 1 … 16; unset = 16 with filter "anisotropic", else 1
+    std::optional<glm::dvec4> border_color;  // wrap = "border": GL_TEXTURE_BORDER_COLOR (default 0, 0, 0, 0)
+    std::optional<int> base_level, max_level;   // GL_TEXTURE_BASE_LEVEL / _MAX_LEVEL
+    std::optional<double> min_lod, max_lod;     // GL_TEXTURE_MIN_LOD / _MAX_LOD
     // RenderMonkey's ORIGIN = upper-left: the stored first row is at t = 0 (Direct3D's rule),
     // not at the top of the picture (t = 1) as Tamarin uploads it otherwise. 2D only.
     bool flip_y = false;

@@ -11,6 +11,7 @@
 // [SECTION] Legacy attributes from inline data (bug 3)
 // [SECTION] Quads and quad strips (gap 4)
 // [SECTION] Non-finite uniform values (gap 5)
+// [SECTION] Mipmap filters, level range, LOD clamp, border (gap 6)
 // [SECTION] Constant attribute values (gap 8)
 // [SECTION] The identity projection (gap 10)
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include <epoxy/gl.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -425,6 +427,114 @@ void main() { colour = vec4(u_big, float(u_count), 0.0, 1.0); }
     EXPECT_TRUE(reported(Severity::error, "1e+39 is beyond single precision")) << report();
     EXPECT_TRUE(render(pass_manifest(k_clip_quad, "uniforms = { u_big = 1, u_count = inf }\n"), files).empty());
     EXPECT_TRUE(reported(Severity::error, "uniform 'u_count' is a int")) << report();
+}
+
+// [SECTION] Mipmap filters, level range, LOD clamp, border (gap 6)
+
+// A 32-texel checker of 8-texel cells: levels 0–3 still show the cells (level 3's texels are one
+// cell each), level 4's 2×2 texels are each the mean of four cells, so a level-4 sample is one
+// grey everywhere. uv runs from −0.25 to 1.25 over the frame, so the border shows around it.
+const char* k_lod_frag = R"(#version 330 core
+uniform sampler2D t;
+uniform float u_lod;
+in vec2 v_uv;
+out vec4 colour;
+void main() { colour = textureLod(t, v_uv * 1.5 - 0.25, u_lod); }
+)";
+
+class Sampling : public CoreProfile {
+protected:
+    Image tamarin(const std::string& texture_keys, double lod) {
+        return render(pass_manifest(k_clip_quad, "uniforms = { u_lod = " + std::to_string(lod) +
+                                                     " }\ntextures = { t = { generate = \"checker\", size = 32, cells = 4, " +
+                                                     texture_keys + " } }\n"),
+                      {{"p.vert", k_array_vert}, {"p.frag", k_lod_frag}});
+    }
+    // The same checker, mipmapped by the driver, with `parameters` set on it.
+    static Image plain(const std::function<void()>& parameters, double lod) {
+        testing::PlainGl gl(k_size, k_size, k_clear);
+        gl.use_program(k_array_vert, k_lod_frag, {{0, "a_position"}});
+        glUniform1f(gl.uniform("u_lod"), static_cast<float>(lod));
+        glUniform1i(gl.uniform("t"), 0);
+        gl.texture_2d(GL_TEXTURE0, generate_checker(32, 4));
+        glGenerateMipmap(GL_TEXTURE_2D);
+        parameters();
+        gl.attribute(0, 2, {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1});
+        glDrawArrays(GL_TRIANGLES, 0, 6);
+        return gl.read();
+    }
+    static std::function<void()> filters(GLenum min, GLenum mag) {
+        return [=] {
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min));
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(mag));
+        };
+    }
+    static bool uniform_image(const Image& image) {
+        for (std::size_t i = 3; i < image.pixels.size(); ++i)
+            if (image.pixels[i] != image.pixels[i % 3]) return false;
+        return !image.pixels.empty();
+    }
+};
+
+TEST_F(Sampling, GlsOtherMipmapFiltersSampleAsPlainGlDoes) {
+    const Image nearest_nearest = tamarin("filter = \"nearest_mipmap_nearest\"", 3.7);
+    ASSERT_FALSE(nearest_nearest.empty()) << report();
+    EXPECT_EQ(differing_bytes(nearest_nearest, plain(filters(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST), 3.7)), 0u);
+    EXPECT_TRUE(uniform_image(nearest_nearest)) << "level 4 alone";
+
+    const Image nearest_linear = tamarin("filter = \"nearest_mipmap_linear\"", 3.7);
+    ASSERT_FALSE(nearest_linear.empty()) << report();
+    EXPECT_EQ(differing_bytes(nearest_linear, plain(filters(GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST), 3.7)), 0u);
+    EXPECT_FALSE(uniform_image(nearest_linear)) << "levels 3 and 4 blended: the cells show";
+
+    const Image linear_nearest = tamarin("filter = \"linear_mipmap_nearest\"", 2.2);
+    ASSERT_FALSE(linear_nearest.empty()) << report();
+    EXPECT_EQ(differing_bytes(linear_nearest, plain(filters(GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR), 2.2)), 0u);
+}
+
+TEST_F(Sampling, BaseLevelAndLodClampChooseTheLevelsSampled) {
+    const auto trilinear = filters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    const Image base = tamarin("base_level = 4", 0.0);
+    ASSERT_FALSE(base.empty()) << report();
+    EXPECT_EQ(differing_bytes(base, plain([&] { trilinear(); glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 4); }, 0.0)), 0u);
+    EXPECT_TRUE(uniform_image(base)) << "level 4 at lod 0";
+
+    const Image min_lod = tamarin("min_lod = 4", 0.0);
+    ASSERT_FALSE(min_lod.empty()) << report();
+    EXPECT_EQ(differing_bytes(min_lod, plain([&] { trilinear(); glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 4.0f); }, 0.0)), 0u);
+    EXPECT_TRUE(uniform_image(min_lod));
+
+    const Image max_lod = tamarin("max_lod = 0, max_level = 5", 3.7);
+    ASSERT_FALSE(max_lod.empty()) << report();
+    EXPECT_EQ(differing_bytes(max_lod, plain([&] {
+                  trilinear();
+                  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 0.0f);
+                  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 5);
+              }, 3.7)),
+              0u);
+    EXPECT_FALSE(uniform_image(max_lod)) << "level 0 at lod 3.7";
+}
+
+TEST_F(Sampling, BorderWrapShowsTheBorderColourOutsideTheImage) {
+    const Image border = tamarin("filter = \"nearest\", wrap = \"border\", border_color = [1, 0, 0]", 0.0);
+    ASSERT_FALSE(border.empty()) << report();
+    EXPECT_EQ(differing_bytes(border, plain([] {
+                  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+                  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+                  const float red[4] = {1, 0, 0, 1};
+                  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, red);
+              }, 0.0)),
+              0u);
+    EXPECT_EQ(pixel(border, 1, 16), (std::array<int, 3>{255, 0, 0}));   // u < 0
+    EXPECT_EQ(pixel(border, 16, 30), (std::array<int, 3>{255, 0, 0}));  // v < 0
+    EXPECT_NE(pixel(border, 16, 16), (std::array<int, 3>{255, 0, 0}));
+}
+
+TEST_F(Sampling, ABorderColourWithoutBorderWrapAndAnInvertedLevelRangeAreErrors) {
+    EXPECT_TRUE(tamarin("border_color = [1, 0, 0]", 0.0).empty());
+    EXPECT_TRUE(reported(Severity::error, "'border_color' is for wrap = \"border\"")) << report();
+    EXPECT_TRUE(tamarin("base_level = 3, max_level = 2", 0.0).empty());
+    EXPECT_TRUE(reported(Severity::error, "'max_level' must be at least 'base_level' (3), got 2")) << report();
 }
 
 // [SECTION] Constant attribute values (gap 8)
