@@ -93,6 +93,7 @@ struct Merge {
     Mesh mesh;
     std::vector<bool> has_normal, has_texcoord, has_tangent;
     bool any_colors = false;
+    bool any_texcoords1 = false;
     std::size_t dropped_meshes = 0;  // points or lines only
     std::size_t used_meshes = 0;
     std::string error;
@@ -143,6 +144,13 @@ struct Merge {
             mesh.colors.assign(base, glm::vec4(1.0f));
             any_colors = true;
         }
+        // A second set: meshes merged without one carry their first set there too.
+        const bool texcoords1 = m.HasTextureCoords(1);
+        if (texcoords1 && !any_texcoords1) {
+            mesh.texcoords1.reserve(base);
+            for (std::size_t i = 0; i < base; ++i) mesh.texcoords1.push_back(mesh.vertices[i].texcoord);
+            any_texcoords1 = true;
+        }
         mesh.vertices.reserve(base + m.mNumVertices);
         for (unsigned i = 0; i < m.mNumVertices; ++i) {
             if (!finite(m.mVertices[i])) {
@@ -183,6 +191,10 @@ struct Merge {
             has_normal.push_back(normal_ok);
             has_texcoord.push_back(texcoords && std::isfinite(v.texcoord.x) && std::isfinite(v.texcoord.y));
             has_tangent.push_back(tangent_ok);
+            if (any_texcoords1) {
+                const aiVector3D& t = texcoords1 ? m.mTextureCoords[1][i] : aiVector3D(v.texcoord.x, v.texcoord.y, 0.0f);
+                mesh.texcoords1.emplace_back(std::isfinite(t.x) ? t.x : 0.0f, std::isfinite(t.y) ? t.y : 0.0f);
+            }
             if (any_colors) {
                 const aiColor4D c = colors ? m.mColors[0][i] : aiColor4D(1.0f, 1.0f, 1.0f, 1.0f);
                 mesh.colors.emplace_back(c.r, c.g, c.b, c.a);

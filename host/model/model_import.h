@@ -33,7 +33,8 @@ struct ImportedModel {
 // transforms, or the one mesh or node named `desc.select`. Triangles only (points and lines
 // are dropped with a warning). Missing normals are generated smooth, missing texture
 // coordinates by a spherical projection about the centre, missing tangents from the texture
-// coordinates (tangent_frames.h). Vertex colours (the first set) become Mesh::colors.
+// coordinates (tangent_frames.h). Vertex colours (the first set) become Mesh::colors, a second
+// texture-coordinate set Mesh::texcoords1.
 Expected<ImportedModel> import_model(const MeshDesc& desc);
 
 }  // namespace tamarin

@@ -12,16 +12,18 @@
 namespace tamarin {
 namespace {
 
-enum class Attribute { position, normal, tangent, texcoord, color, none };
-constexpr const char* k_attribute_names[] = {"position", "normal", "tangent", "texcoord", "color"};
+enum class Attribute { position, normal, tangent, texcoord, color, texcoord1, none };
+constexpr const char* k_attribute_names[] = {"position", "normal", "tangent", "texcoord", "color", "texcoord1"};
 
 Attribute attribute_for(const std::string& name) {
     if (name == "a_position" || name == "gl_Vertex") return Attribute::position;
     if (name == "a_normal" || name == "gl_Normal") return Attribute::normal;
     if (name == "a_tangent") return Attribute::tangent;
     // One texture-coordinate set: every unit reads the surface's (u, v).
-    if (name == "a_texcoord" || name == "a_texcoord0" || name == "a_texcoord1" ||
-        name.rfind("gl_MultiTexCoord", 0) == 0)
+    // The second set where a model has one (texcoord1 falls back to the first otherwise); the
+    // other units read the first set.
+    if (name == "a_texcoord1" || name == "gl_MultiTexCoord1") return Attribute::texcoord1;
+    if (name == "a_texcoord" || name == "a_texcoord0" || name.rfind("gl_MultiTexCoord", 0) == 0)
         return Attribute::texcoord;
     if (name == "a_color" || name == "gl_Color") return Attribute::color;
     return Attribute::none;
@@ -34,6 +36,7 @@ GLint components_of(Attribute a) {
         case Attribute::normal: return 3;
         case Attribute::tangent: return 4;
         case Attribute::texcoord: return 2;
+        case Attribute::texcoord1: return 2;
         case Attribute::color: return 4;
         case Attribute::none: break;
     }
@@ -51,6 +54,13 @@ std::vector<float> pack(const Mesh& mesh, Attribute a) {
         }
         return out;
     }
+    if (a == Attribute::texcoord1) {
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+            const glm::vec2 t = i < mesh.texcoords1.size() ? mesh.texcoords1[i] : mesh.vertices[i].texcoord;
+            out.insert(out.end(), {t.x, t.y});
+        }
+        return out;
+    }
     for (const Vertex& v : mesh.vertices) {
         const float* first = nullptr;
         switch (a) {
@@ -59,6 +69,7 @@ std::vector<float> pack(const Mesh& mesh, Attribute a) {
             case Attribute::tangent: first = &v.tangent.x; break;
             case Attribute::texcoord: first = &v.texcoord.x; break;
             case Attribute::color:
+            case Attribute::texcoord1:
             case Attribute::none: return out;
         }
         out.insert(out.end(), first, first + components_of(a));
@@ -75,11 +86,12 @@ std::string GpuMesh::mesh_streams() const {
             list += (list.empty() ? "" : ", ") + a.name + " (" + attribute_type_name(a.type) + ")";
         return list.empty() ? std::string("none") : list;
     }
-    return std::string("position, normal, tangent, texcoord") + (m_source.colors.empty() ? "" : ", color");
+    return std::string("position, normal, tangent, texcoord") + (m_source.colors.empty() ? "" : ", color") +
+           (m_source.texcoords1.empty() ? "" : ", texcoord1");
 }
 
 const char* GpuMesh::supplied_inputs() {
-    return "a_position, a_normal, a_tangent, a_texcoord (a_texcoord0, a_texcoord1), a_color, gl_Vertex, "
+    return "a_position, a_normal, a_tangent, a_texcoord (a_texcoord0), a_texcoord1, a_color, gl_Vertex, "
            "gl_Normal, gl_Color, gl_MultiTexCoord0…7";
 }
 
@@ -127,7 +139,7 @@ std::size_t GpuMesh::uploaded_bytes() const {
 
 std::size_t GpuMesh::all_attribute_bytes() const {
     std::size_t bytes = m_source.indices.size() * sizeof(std::uint32_t) + m_source.vertices.size() * sizeof(Vertex) +
-                        m_source.colors.size() * sizeof(glm::vec4);
+                        m_source.colors.size() * sizeof(glm::vec4) + m_source.texcoords1.size() * sizeof(glm::vec2);
     for (const auto& a : m_source.attributes) bytes += a.words.size() * sizeof(std::uint32_t);
     return bytes;
 }

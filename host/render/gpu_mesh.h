@@ -72,7 +72,7 @@ private:
     Mesh m_source;  // kept: a program built later (a hot reload) may read another attribute
     // A cache filled by the const make_vertex_array(): which streams exist is not observable
     // through the drawing interface, only through uploaded_bytes().
-    mutable std::array<gl::Buffer, 5> m_streams;  // position, normal, tangent, texcoord, color
+    mutable std::array<gl::Buffer, 6> m_streams;  // position, normal, tangent, texcoord, color, texcoord1
     mutable std::vector<gl::Buffer> m_named_streams;  // one per m_source.attributes
     gl::Buffer m_indices;
     GLsizei m_index_count = 0;

@@ -32,6 +32,9 @@ struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // built-in and model meshes: triangle list, counter-clockwise front faces
     std::vector<glm::vec4> colors;       // per-vertex RGBA as stored in a model file; empty if none
+    // A model's second texture-coordinate set (glTF TEXCOORD_1, Assimp's channel 1), what
+    // gl_MultiTexCoord1 and a_texcoord1 read; empty if none (they then read `texcoord`).
+    std::vector<glm::vec2> texcoords1;
     // A mesh given in the workspace has only these streams (no `vertices`), drawn as `primitive`:
     // through `indices`, or the vertices in order when there are none.
     std::vector<MeshAttribute> attributes;

@@ -20,6 +20,7 @@ struct ModelStreams {
     bool normals = true;
     bool texcoords = true;
     bool colors = false;  // PLY only: red green blue alpha as uchar
+    bool second_texcoords = false;  // glTF only: TEXCOORD_1 from Mesh::texcoords1
 };
 
 inline std::string g9(double v) {
@@ -117,6 +118,9 @@ inline void write_gltf(const std::filesystem::path& file, const Mesh& mesh, Mode
     const std::size_t uv_offset = buffer.size();
     if (s.texcoords)
         for (const auto& v : mesh.vertices) append_bytes(buffer, glm::vec2(v.texcoord.x, 1.0f - v.texcoord.y));
+    const std::size_t uv1_offset = buffer.size();
+    if (s.second_texcoords)
+        for (const auto& t : mesh.texcoords1) append_bytes(buffer, glm::vec2(t.x, 1.0f - t.y));
     const std::size_t index_offset = buffer.size();
     for (const auto i : mesh.indices) append_bytes(buffer, i);
 
@@ -137,6 +141,8 @@ inline void write_gltf(const std::filesystem::path& file, const Mesh& mesh, Mode
     attributes = "\"POSITION\":" + std::to_string(position);
     if (s.normals) attributes += ",\"NORMAL\":" + std::to_string(add(normal_offset, n * 12, 34962, 5126, n, "VEC3", ""));
     if (s.texcoords) attributes += ",\"TEXCOORD_0\":" + std::to_string(add(uv_offset, n * 8, 34962, 5126, n, "VEC2", ""));
+    if (s.second_texcoords)
+        attributes += ",\"TEXCOORD_1\":" + std::to_string(add(uv1_offset, n * 8, 34962, 5126, n, "VEC2", ""));
     const int indices = add(index_offset, mesh.indices.size() * 4, 34963, 5125, mesh.indices.size(), "SCALAR", "");
     const std::string json =
         "{\"asset\":{\"version\":\"2.0\",\"generator\":\"a Tamarin test\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"

@@ -6,4 +6,4 @@ tamarin_add_test(render_gl_test SOURCES render_gl_test.cpp technique_agreement_t
                  LIBS tamarin::render tamarin::bench tamarin::platform LABEL gl)
 add_dependencies(render_gl_test test_plugin_pulse test_plugin_two_layers test_plugin_uniform_probe tamarin_plugins)
 tamarin_add_test(conformance_gl_test SOURCES conformance_gl_test.cpp
-                 LIBS tamarin::render tamarin::platform LABEL gl)
+                 LIBS tamarin::render tamarin::model tamarin::platform LABEL gl)

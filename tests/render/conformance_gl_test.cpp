@@ -13,6 +13,7 @@
 // [SECTION] Non-finite uniform values (gap 5)
 // [SECTION] Mipmap filters, level range, LOD clamp, border (gap 6)
 // [SECTION] Constant attribute values (gap 8)
+// [SECTION] Two texture-coordinate sets of a model (gap 9)
 // [SECTION] The identity projection (gap 10)
 #include <gtest/gtest.h>
 
@@ -25,7 +26,9 @@
 
 #include "headless_gl.h"
 #include "plain_gl.h"
+#include "model_files.h"
 #include "temp_folder.h"
+#include "model/model_import.h"
 #include "manifest/load_workspace.h"
 #include "platform/gl_backend.h"
 #include "render/workspace_renderer.h"
@@ -623,6 +626,73 @@ TEST_F(CompatibilityProfile, AConstantThatGlCannotHoldIsWarnedAbout) {
                {{"p.vert", k_constant_vert}, {"p.frag", k_constant_frag}});
     ASSERT_FALSE(image.empty()) << report();
     EXPECT_TRUE(reported(Severity::warning, "active input 'a_ids' is ivec2 but its constant is not integers")) << report();
+}
+
+// [SECTION] Two texture-coordinate sets of a model (gap 9)
+
+const char* k_two_sets_vert = R"(varying vec3 v_colour;
+void main() {
+    v_colour = vec3(gl_MultiTexCoord0.x, gl_MultiTexCoord1.x, gl_MultiTexCoord1.y);
+    gl_Position = ftransform();
+}
+)";
+
+TEST_F(CompatibilityProfile, AModelsSecondTextureCoordinateSetFeedsGlMultiTexCoord1) {
+    // A quad over clip space (drawn through the identity projection): set 0 is (u, v), set 1
+    // is (1 − u, 0.25), so unit 1 reads other data than unit 0.
+    Mesh quad;
+    for (const glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+        const glm::vec2 uv = (corner + 1.0f) * 0.5f;
+        quad.vertices.push_back({glm::vec3(corner, 0.0f), glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, 1), uv});
+        quad.texcoords1.emplace_back(1.0f - uv.x, 0.25f);
+    }
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    testing::write_gltf(m_folder.path() / "quad.gltf", quad, {.second_texcoords = true});
+    const Image tamarin = render(pass_manifest("[scene.camera]\nprojection = \"identity\"\n[scene.mesh]\nfile = \"quad.gltf\"\n", ""),
+                                 {{"p.vert", k_two_sets_vert}, {"p.frag", k_legacy_frag}});
+    ASSERT_FALSE(tamarin.empty()) << report();
+
+    MeshDesc desc;
+    desc.file = m_folder.path() / "quad.gltf";
+    auto imported = import_model(desc);
+    ASSERT_TRUE(imported.ok()) << format_diagnostic(imported.error());
+    const Mesh& mesh = imported->mesh;
+    ASSERT_EQ(mesh.texcoords1.size(), mesh.vertices.size()) << "the importer kept the second set";
+    std::vector<float> positions, set0, set1;
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        positions.insert(positions.end(), {mesh.vertices[i].position.x, mesh.vertices[i].position.y, mesh.vertices[i].position.z});
+        set0.insert(set0.end(), {mesh.vertices[i].texcoord.x, mesh.vertices[i].texcoord.y});
+        set1.insert(set1.end(), {mesh.texcoords1[i].x, mesh.texcoords1[i].y});
+    }
+    testing::PlainGl gl(k_size, k_size, k_clear);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gl.use_program(k_two_sets_vert, k_legacy_frag);
+    gl.array_buffer(positions);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, nullptr);
+    for (const auto& [unit, data] : {std::pair<GLenum, const std::vector<float>*>{GL_TEXTURE0, &set0}, {GL_TEXTURE1, &set1}}) {
+        gl.array_buffer(*data);
+        glClientActiveTexture(unit);
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, nullptr);
+    }
+    gl.element_buffer(mesh.indices);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+    EXPECT_EQ(differing_bytes(tamarin, gl.read()), 0u);
+    for (GLenum unit : {GL_TEXTURE1, GL_TEXTURE0}) {
+        glClientActiveTexture(unit);
+        glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    // Unit 1's v is 0.25 everywhere (unit 0's runs 0 … 1 up the frame), and its u is 1 − unit 0's.
+    for (const auto& [x, y] : {std::pair{4, 4}, {16, 16}, {28, 28}}) {
+        const auto p = pixel(tamarin, x, y);
+        EXPECT_EQ(p[2], 64) << x << ", " << y;
+        EXPECT_NEAR(p[0] + p[1], 255, 1) << x << ", " << y;
+    }
 }
 
 // [SECTION] The identity projection (gap 10)
