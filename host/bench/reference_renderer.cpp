@@ -127,8 +127,9 @@ Expected<ReferenceFrame> render_reference(const TechniquePlan& plan, const Works
     // The images the plan resolved for the pass: the same files, decoding and wrap GL samples.
     for (const auto& texture : plan.description.textures) {
         const SamplerSource* source = plan.passes[0].sampler(texture.sampler);
-        if (!source || source->kind != SamplerSource::Kind::image || source->image.is_cube())
-            continue;  // environments are evaluated exactly
+        if (!source || source->kind != SamplerSource::Kind::image || source->image.is_cube() ||
+            source->image.is_volume())
+            continue;  // environments are evaluated exactly; volumes are not modelled
         auto image = load_image_source(source->image);
         if (!image) return image.error();
         tam_reference_context::Texture t;

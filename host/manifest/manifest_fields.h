@@ -144,9 +144,10 @@
     X(cross, "path", "-", "a cube map as one cross image")                                                            \
     X(equirect, "path", "-", "a cube map from an equirectangular image")                                             \
     X(face_size, "integer 1..2048", "256", "equirect and generated cube maps: pixels per face side")                 \
-    X(generate, "\"checker\" | \"gradient\" | \"environment\"", "-", "a generated image")                             \
+    X(generate, "\"checker\" | \"gradient\" | \"environment\" | \"noise\"", "-",                                     \
+      "a generated image (noise: a size³ volume for a sampler3D)")                                               \
     X(layout, "\"cube\" | \"sphere\" | \"equirect\"", "by the sampler", "generate = \"environment\": its layout")     \
-    X(size, "integer 1..4096", "256", "generated: pixels per side")                                                   \
+    X(size, "integer 1..4096 (noise: 1..256)", "256 (noise: 32)", "generated: pixels per side")                      \
     X(cells, "integer 1..size", "8", "generate = \"checker\": squares per side")                                      \
     X(filter, "\"nearest\" | \"bilinear\" | \"trilinear\" | \"anisotropic\" | \"nearest_mipmap_nearest\" | "           \
               "\"nearest_mipmap_linear\" | \"linear_mipmap_nearest\" | \"linear_mipmap_linear\"", "the plugin's",          \

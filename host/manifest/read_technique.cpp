@@ -289,7 +289,8 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     } else {
         const Choices<TextureGenerator> generators = {{"checker", TextureGenerator::checker},
                                                       {"gradient", TextureGenerator::gradient},
-                                                      {"environment", TextureGenerator::environment}};
+                                                      {"environment", TextureGenerator::environment},
+                                                      {"noise", TextureGenerator::noise}};
         texture_origin::Generated image;
         const auto generator = choice(*generate, "generate", generators);
         if (generator) image.generator = *generator;
@@ -302,8 +303,11 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
             else if (const auto l = choice(*layout, "layout", layouts)) image.layout = *l;
         }
         bool size_ok = true;
+        if (generator == TextureGenerator::noise) image.size = 32;  // size³ texels: 32 unless said
         if (size) {
-            if (const auto v = integer_in(*size, "size", 1, 4096)) image.size = *v;
+            // A volume is size³ texels: 256 is 64 MiB of RGBA8 already.
+            const int largest = generator == TextureGenerator::noise ? 256 : 4096;
+            if (const auto v = integer_in(*size, "size", 1, largest)) image.size = *v;
             else size_ok = false;
         }
         if (cells) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -59,6 +60,39 @@ Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLim
         const ProceduralEnvironment environment;
         return generate_cube([&](const glm::dvec3& d) { return environment.radiance(d); }, source.face_size);
     });
+}
+
+namespace {
+
+std::uint32_t wang_hash(std::uint32_t v) {
+    v = (v ^ 61u) ^ (v >> 16);
+    v *= 9u;
+    v ^= v >> 4;
+    v *= 0x27d4eb2du;
+    v ^= v >> 15;
+    return v;
+}
+
+}  // namespace
+
+Image generate_noise_volume(int size) {
+    Image volume = make_image(size, size * size, 4, PixelType::u8, ColorEncoding::linear);
+    const auto n = static_cast<std::uint32_t>(size);
+    for (std::uint32_t z = 0; z < n; ++z)
+        for (std::uint32_t y = 0; y < n; ++y)
+            for (std::uint32_t x = 0; x < n; ++x)
+                for (std::uint32_t c = 0; c < 4; ++c) {
+                    const std::uint32_t index = ((z * n + y) * n + x) * 4 + c;
+                    volume.pixels[index] = static_cast<std::uint8_t>(wang_hash(index) >> 24);
+                }
+    return volume;
+}
+
+Expected<Image> load_volume_source(const TextureSource& source) {
+    const texture_origin::Generated* generator = generated(source.origin);
+    if (!generator || generator->generator != TextureGenerator::noise)
+        return Diagnostic::error("no volume for " + source.describe() + "; expected generate = \"noise\"");
+    return *generated_once<Image>(source.key(), [&] { return generate_noise_volume(generator->size); });
 }
 
 Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits) {

@@ -38,6 +38,7 @@ struct TextureSource {
     std::vector<std::filesystem::path> roots;
 
     bool is_cube() const { return tamarin::is_cube(origin); }
+    bool is_volume() const { return tamarin::is_volume(origin); }
     std::string describe() const;  // for messages: the file(s) or the generator
     std::string key() const;         // pixels_key() and how they are decoded
     std::string pixels_key() const;  // the pixels alone

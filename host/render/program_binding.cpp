@@ -167,6 +167,12 @@ Expected<SamplerSlot> bind_sampler(const gl::ActiveUniform& active, const std::s
         texture = target->colors[planned->attachment].name();
     } else {
         const TextureSource& source = planned->image;
+        if (source.is_volume() != (active.type == GL_SAMPLER_3D)) {
+            return at(where, "sampler '" + sampler_name + "' is a " + gl::glsl_type_name(active.type) + " in " +
+                                 pass.display + " but " + source.describe() + " is " +
+                                 (source.is_volume() ? "a 3D volume; bind it to a sampler3D"
+                                                     : "not a volume; a sampler3D takes { generate = \"noise\" }"));
+        }
         if (source.is_cube() != cube_sampler) {
             return at(where, "sampler '" + sampler_name + "' is a " + gl::glsl_type_name(active.type) + " in " +
                                      pass.display + " but " + source.describe() + " is " +

@@ -170,6 +170,29 @@ gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampl
     return texture;
 }
 
+gl::Texture upload_texture_3d(const Image& slices, int depth, const SamplerState& sampler) {
+    const Image image = to_rgba(slices);
+    const int width = image.width, height = image.height / std::max(depth, 1);
+    const bool mipmaps = wants_mipmaps(sampler);
+    const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(std::max({width, height, depth}))) : 1;
+    const bool is_u8 = image.type == PixelType::u8;
+    const GLenum internal = is_u8 ? (image.encoding == ColorEncoding::srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : GL_RGBA32F;
+    gl::Texture texture = gl::Texture::create(GL_TEXTURE_3D);
+    glTextureStorage3D(texture.name(), levels, internal, width, height, depth);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(texture.name(), 0, 0, 0, 0, width, height, depth, GL_RGBA, is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
+                        image.pixels.data());
+    if (mipmaps) glGenerateTextureMipmap(texture.name());
+    set_filtering(texture.name(), sampler);
+    const GLenum axes[3] = {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R};
+    const tam_wrap wraps[3] = {sampler.wrap, sampler.wrap_t, sampler.wrap_r};
+    for (std::size_t a = 0; a < 3; ++a)
+        glTextureParameteri(texture.name(), axes[a], sampler.border[a] ? GL_CLAMP_TO_BORDER : gl_wrap(wraps[a]));
+    if (sampler.border[0] || sampler.border[1] || sampler.border[2])
+        glTextureParameterfv(texture.name(), GL_TEXTURE_BORDER_COLOR, sampler.border_color.data());
+    return texture;
+}
+
 void TextureLibrary::invalidate_file(const std::filesystem::path& file) {
     for (auto it = m_textures.begin(); it != m_textures.end();) {
         const auto& files = it->second.files;
@@ -193,7 +216,11 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
                 v = linear_to_srgb(std::clamp(v, 0.0f, 1.0f));
             }
     };
-    if (source.is_cube()) {
+    if (source.is_volume()) {
+        auto volume = load_volume_source(source);
+        if (!volume) return volume.error();
+        texture = upload_texture_3d(*volume, volume->width, sampler);  // size³: the depth is the width
+    } else if (source.is_cube()) {
         auto cube = load_cube_source(source, m_limits);
         if (!cube) return cube.error();
         if (source.display_referred) {

@@ -67,6 +67,10 @@ Image next_normal_map_level(const Image& level);
 // Whether TAM_FILTER_ANISOTROPIC really filters anisotropically on the current context.
 bool anisotropic_filtering_available();
 
+// Uploads a volume (`depth` slices of width × height stacked in one image, GL's order: no
+// flip) as a 3D texture with a full mip chain and the sampler's wraps on s, t and r.
+gl::Texture upload_texture_3d(const Image& slices, int depth, const SamplerState& sampler);
+
 // Uploads six faces (top row first, as the GL cube-map table expects) with a full mip chain,
 // clamped, for seamless filtering.
 gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampler);

@@ -13,7 +13,8 @@
 
 namespace tamarin {
 
-enum class TextureGenerator { checker, gradient, environment };
+// noise: a 3D volume (sampler3D), RenderMonkey's NoiseVolume's use; the others are 2D or cube.
+enum class TextureGenerator { checker, gradient, environment, noise };
 // environment's layout; by_slot: a samplerCube gets a cube, any other sampler a sphere map.
 enum class EnvironmentLayout { by_slot, cube, sphere, equirect };
 
@@ -61,6 +62,12 @@ inline bool is_cube(const TextureOrigin& origin) {
         return generated->generator == TextureGenerator::environment && generated->layout == EnvironmentLayout::cube;
     return std::holds_alternative<Faces>(origin) || std::holds_alternative<CubeFile>(origin) ||
            std::holds_alternative<Cross>(origin) || std::holds_alternative<Equirect>(origin);
+}
+
+// A 3D texture: today only generated noise (size³ texels).
+inline bool is_volume(const TextureOrigin& origin) {
+    const auto* generated = std::get_if<texture_origin::Generated>(&origin);
+    return generated && generated->generator == TextureGenerator::noise;
 }
 
 // Every file the texture is read from (none for a generator): what is watched for reloads.

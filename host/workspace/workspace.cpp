@@ -29,6 +29,7 @@ const char* generator_name(TextureGenerator generator) {
         case TextureGenerator::checker: return "checker";
         case TextureGenerator::gradient: return "gradient";
         case TextureGenerator::environment: return "environment";
+        case TextureGenerator::noise: return "noise";
     }
     return "checker";
 }
@@ -44,7 +45,8 @@ const char* layout_name(EnvironmentLayout layout) {
 }
 
 std::optional<TextureGenerator> generator_named(std::string_view name) {
-    for (const auto g : {TextureGenerator::checker, TextureGenerator::gradient, TextureGenerator::environment})
+    for (const auto g : {TextureGenerator::checker, TextureGenerator::gradient, TextureGenerator::environment,
+                         TextureGenerator::noise})
         if (name == generator_name(g)) return g;
     return std::nullopt;
 }

@@ -173,6 +173,7 @@ struct TextureBinding {
     TextureData data = TextureData::color;
     SourceLocation where;
     bool is_cube() const { return tamarin::is_cube(origin); }
+    bool is_volume() const { return tamarin::is_volume(origin); }
 };
 
 struct UniformSetting {

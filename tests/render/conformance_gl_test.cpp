@@ -29,6 +29,7 @@
 #include "model_files.h"
 #include "temp_folder.h"
 #include "model/model_import.h"
+#include "plan/texture_pixels.h"
 #include "manifest/load_workspace.h"
 #include "platform/gl_backend.h"
 #include "render/workspace_renderer.h"
@@ -538,6 +539,92 @@ TEST_F(Sampling, ABorderColourWithoutBorderWrapAndAnInvertedLevelRangeAreErrors)
     EXPECT_TRUE(reported(Severity::error, "'border_color' is for wrap = \"border\"")) << report();
     EXPECT_TRUE(tamarin("base_level = 3, max_level = 2", 0.0).empty());
     EXPECT_TRUE(reported(Severity::error, "'max_level' must be at least 'base_level' (3), got 2")) << report();
+}
+
+// [SECTION] 3D textures (gap 7)
+
+const char* k_volume_frag = R"(#version 330 core
+uniform sampler3D volume;
+uniform float u_r;
+in vec2 v_uv;
+out vec4 colour;
+void main() { colour = texture(volume, vec3(v_uv, u_r)); }
+)";
+
+class Volume : public CoreProfile {
+protected:
+    Image tamarin(const std::string& texture_keys, double r, const char* frag = k_volume_frag) {
+        return render(pass_manifest(k_clip_quad, "uniforms = { u_r = " + std::to_string(r) +
+                                                     " }\ntextures = { volume = { generate = \"noise\", " + texture_keys +
+                                                     " } }\n"),
+                      {{"p.vert", k_array_vert}, {"p.frag", frag}});
+    }
+    // The same volume through glTexImage3D, with `parameters` set on it.
+    static Image plain(const Image& volume, const std::function<void()>& parameters, double r) {
+        testing::PlainGl gl(k_size, k_size, k_clear);
+        gl.use_program(k_array_vert, k_volume_frag, {{0, "a_position"}});
+        glUniform1f(gl.uniform("u_r"), static_cast<float>(r));
+        glUniform1i(gl.uniform("volume"), 0);
+        GLuint texture = 0;
+        glGenTextures(1, &texture);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_3D, texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, volume.width, volume.width, volume.width, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     volume.pixels.data());
+        glGenerateMipmap(GL_TEXTURE_3D);
+        parameters();
+        gl.attribute(0, 2, {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1});
+        glDrawArrays(GL_TRIANGLES, 0, 6);
+        Image image = gl.read();
+        glBindTexture(GL_TEXTURE_3D, 0);
+        glDeleteTextures(1, &texture);
+        return image;
+    }
+};
+
+TEST_F(Volume, ANoiseVolumeSamplesAsAPlainGl3DTexture) {
+    const Image volume = generate_noise_volume(8);
+    const Image nearest = tamarin("size = 8, filter = \"nearest\"", 0.4);
+    ASSERT_FALSE(nearest.empty()) << report();
+    EXPECT_EQ(differing_bytes(nearest, plain(volume, [] {
+                  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+                  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+              }, 0.4)),
+              0u);
+    // r = 0.4 is slice 3; each 4 × 4 block of pixels is one texel, x and y counted from the bottom.
+    for (const auto& [x, y] : {std::pair{1, 1}, {13, 6}, {30, 29}}) {
+        const std::size_t texel = (static_cast<std::size_t>(3 * 8 + y / 4) * 8 + static_cast<std::size_t>(x / 4)) * 4;
+        const auto p = pixel(nearest, x, k_size - 1 - y);
+        EXPECT_EQ(p, (std::array<int, 3>{volume.pixels[texel], volume.pixels[texel + 1], volume.pixels[texel + 2]}))
+            << x << ", " << y;
+    }
+
+    const Image filtered = tamarin("size = 8, wrap = [\"repeat\", \"repeat\", \"clamp\"]", 1.3);
+    ASSERT_FALSE(filtered.empty()) << report();
+    EXPECT_EQ(differing_bytes(filtered, plain(volume, [] {
+                  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+                  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+                  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+              }, 1.3)),
+              0u);
+}
+
+TEST_F(Volume, AVolumeAndA2DSamplerDoNotMix) {
+    const char* flat = R"(#version 330 core
+uniform sampler2D volume;
+in vec2 v_uv;
+out vec4 colour;
+void main() { colour = texture(volume, v_uv); }
+)";
+    EXPECT_TRUE(tamarin("size = 8", 0.0, flat).empty());
+    EXPECT_TRUE(reported(Severity::error, "is a 3D volume; bind it to a sampler3D")) << report();
+    EXPECT_TRUE(render(pass_manifest(k_clip_quad, "uniforms = { u_r = 0 }\ntextures = { volume = { generate = \"checker\" } }\n"),
+                       {{"p.vert", k_array_vert}, {"p.frag", k_volume_frag}})
+                    .empty());
+    EXPECT_TRUE(reported(Severity::error, "is not a volume; a sampler3D takes { generate = \"noise\" }")) << report();
+    EXPECT_TRUE(tamarin("size = 257", 0.0).empty());
+    EXPECT_TRUE(reported(Severity::error, "'size' must be in 1..256, got 257")) << report();
 }
 
 // [SECTION] Constant attribute values (gap 8)
