@@ -314,6 +314,8 @@ gl::VertexArray GpuMesh::make_vertex_array(const gl::ProgramReflection& reflecti
         if (mapped != streams.end() && has_builtin_streams)
             for (int a = 0; a < static_cast<int>(Attribute::none); ++a)
                 if (mapped->second == k_attribute_names[a]) attribute = static_cast<Attribute>(a);
+        // Without a second set texcoord1 is the first: its buffer, not an equal copy of it.
+        if (attribute == Attribute::texcoord1 && m_source.texcoords1.empty()) attribute = Attribute::texcoord;
         if (attribute == Attribute::none) {
             if (!input.is_builtin() || (!has_builtin_streams && legacy))
                 not_bound("active input '" + input.name + "' has no source; the mesh has the streams " + mesh_streams() +
