@@ -575,17 +575,18 @@ TEST(WorkspaceManifest, TextureTableForms) {
     expect_error(folder, texture("t = { filter = \"nearest\" }"), 4, 1, "texture 't' needs a 'file', 'cube', 'cross', 'equirect' or 'generate' key");
     expect_error(folder, texture("t = { file = \"a.png\", size = 64 }"), 4, 30,
                  "'size' only applies to generated textures");
-    expect_error(folder, texture("t = { generate = \"noise\" }"), 4, 18,
-                 "'generate' must be one of checker, gradient, environment; got 'noise'");
+    expect_error(folder, texture("t = { generate = \"perlin\" }"), 4, 18,
+                 "'generate' must be one of checker, gradient, environment, noise; got 'perlin'");
     expect_error(folder, texture("t = { generate = \"checker\", size = 4096, cells = 4097 }"), 4, 50,
                  "'cells' must be in 1..4096, got 4097");
     expect_error(folder, texture("t = { generate = \"checker\", size = 16, cells = 32 }"), 4, 48,
                  "'cells' must be in 1..16 (the size), got 32");
     expect_error(folder, texture("t = { generate = \"gradient\", size = 5000 }"), 4, 37, "'size' must be in 1..4096, got 5000");
     expect_error(folder, texture("t = { file = \"a.png\", filter = \"linear\" }"), 4, 32,
-                 "'filter' must be one of nearest, bilinear, trilinear, anisotropic; got 'linear'; did you mean 'bilinear'?");
+                 "'filter' must be one of nearest, bilinear, trilinear, anisotropic, nearest_mipmap_nearest, "
+                 "nearest_mipmap_linear, linear_mipmap_nearest, linear_mipmap_linear; got 'linear'; did you mean 'bilinear'?");
     expect_error(folder, texture("t = { file = \"a.png\", wrap = \"clamp_to_edge\" }"), 4, 30,
-                 "'wrap' must be one of repeat, clamp, mirror; got 'clamp_to_edge'");
+                 "'wrap' must be one of repeat, clamp, mirror, border; got 'clamp_to_edge'");
     expect_error(folder, texture("t = 3"), 4, 5,
                  "texture 't' must be a file path or a table such as { file = \"x.png\" } or "
                  "{ generate = \"checker\" }, got integer");
@@ -817,7 +818,7 @@ TEST(WorkspaceManifest, VertexInputsMappedToStreams) {
     EXPECT_EQ(result->techniques[0].attributes,
               (std::map<std::string, std::string>{{"rm_Vertex", "position"}, {"TexCoord0", "texcoord"}}));
     expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\n[technique.attributes]\nTangent = \"tangnet\"\n"),
-                 4, 11, "'Tangent' must be one of position, normal, tangent, texcoord, texcoord0, color; got 'tangnet'; "
+                 4, 11, "'Tangent' must be one of position, normal, tangent, texcoord, texcoord0, color, texcoord1; got 'tangnet'; "
                         "did you mean 'tangent'?");
 }
 

@@ -115,7 +115,7 @@ a_position = { type = "vec2", data = [0, 0, 1, 0, 0, 1] }
 )"),
                  2, 13,
                  "'primitive' must be one of points, lines, line_strip, line_loop, triangles, triangle_strip, "
-                 "triangle_fan; got 'triangle_fans'; did you mean 'triangle_fan'?");
+                 "triangle_fan, quads, quad_strip; got 'triangle_fans'; did you mean 'triangle_fan'?");
 }
 
 TEST(MeshDataManifest, AVertexCountThePrimitiveCannotUseIsAnError) {
@@ -276,7 +276,7 @@ TEST(MeshDataManifest, OrthographicMistakesAreErrorsAtTheirKey) {
     expect_error(load(folder, "[scene.camera]\nprojection = \"orthographic\"\nfov_y = 60\n"), 3, 9,
                  "'fov_y' is for a perspective camera; an orthographic one has 'ortho' = [left, right, bottom, top]");
     expect_error(load(folder, "[scene.camera]\nprojection = \"orthografic\"\n"), 2, 14,
-                 "'projection' must be one of perspective, orthographic; got 'orthografic'; did you mean 'orthographic'?");
+                 "'projection' must be one of perspective, orthographic, identity; got 'orthografic'; did you mean 'orthographic'?");
     // A perspective camera still needs near > 0.
     expect_error(load(folder, "[scene.camera]\nnear = -1\n"), 2, 8, "'near' must be > 0, got -1");
 }

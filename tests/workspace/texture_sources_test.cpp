@@ -173,7 +173,7 @@ TEST(TextureSources, SamplerStateErrorsPointAtTheKey) {
     EXPECT_EQ(error_of("tex = { file = \"wood.png\", wrap = [\"clamp\"] }"),
               manifest + "35: error: 'wrap' must be one mode or an array of 2 or 3 ([s, t] or [s, t, r]), got 1");
     EXPECT_EQ(error_of("tex = { file = \"wood.png\", wrap = [\"clamp\", \"repaet\"] }"),
-              manifest + "45: error: 'wrap' must be one of repeat, clamp, mirror; got 'repaet'; did you mean 'repeat'?");
+              manifest + "45: error: 'wrap' must be one of repeat, clamp, mirror, border; got 'repaet'; did you mean 'repeat'?");
     EXPECT_EQ(error_of("tex = { file = \"wood.png\", lod_bias = 20 }"),
               manifest + "39: error: 'lod_bias' must be in -16..16, got 20");
     EXPECT_EQ(error_of("tex = { cube = [\"wood.png\", \"wood.png\", \"wood.png\", \"wood.png\", \"wood.png\", "
