@@ -198,7 +198,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
                 if (s && std::find(m_inline_attributes.begin(), m_inline_attributes.end(), s->get()) != m_inline_attributes.end())
                     technique.attributes[input] = s->get();
                 else if (s && !m_inline_attributes.empty()) {
-                    std::vector<std::string> names{"position", "normal", "tangent", "texcoord", "color", "texcoord1"};
+                    std::vector<std::string> names{"position", "normal", "tangent", "texcoord", "color"};
                     names.insert(names.end(), m_inline_attributes.begin(), m_inline_attributes.end());
                     error(*value, "'" + input + "' must name a mesh stream or an attribute of [scene.mesh.attributes] (" +
                                       join(names) + "); got '" + s->get() + "'" + suggestion(s->get(), names));
