@@ -67,7 +67,8 @@
     X(attributes, "table of attributes", "-", "[scene.mesh.attributes]: vertices written in the workspace")          \
     X(indices, "array of integers", "the vertices in order", "with attributes: vertex numbers (from 0)")             \
     X(primitive, "\"points\" | \"lines\" | \"line_strip\" | \"line_loop\" | \"triangles\" | \"triangle_strip\" | "      \
-                 "\"triangle_fan\"", "\"triangles\"", "with attributes: what the vertices make")                     \
+                 "\"triangle_fan\" | \"quads\" | \"quad_strip\"", "\"triangles\"",                                              \
+                 "with attributes: what the vertices make (quads: compatibility profile)")                            \
     X(vertices, "path", "-", "a TOML file holding primitive, indices and [attributes]")
 
 #define TAMARIN_ATTRIBUTE_KEYS(X)                                                                                     \
@@ -90,7 +91,8 @@
     X(eye, "array of 3 numbers", "[0, 0, 3]", "where the camera is")                                                 \
     X(target, "array of 3 numbers", "[0, 0, 0]", "what it looks at")                                                 \
     X(up, "array of 3 numbers", "[0, 1, 0]", "the up direction")                                                      \
-    X(projection, "\"perspective\" | \"orthographic\"", "\"perspective\"", "the projection")                         \
+    X(projection, "\"perspective\" | \"orthographic\" | \"identity\"", "\"perspective\"",                              \
+      "the projection; identity: view and projection are the identity (positions are clip space)")               \
     X(fov_y, "number in (0, 180)", "45", "perspective: vertical field of view in degrees")                           \
     X(ortho, "[left, right, bottom, top] or \"pixels\"", "framed on the mesh", "orthographic: the view-space box")  \
     X(near, "number (> 0 for perspective)", "0.1", "near plane distance")                                            \
@@ -129,7 +131,8 @@
     X(uniforms, "table: name = value", "-", "[technique.uniforms]: values, arrays, struct members")                  \
     X(semantics, "table: uniform = \"semantic\"", "-", "[technique.semantics]: uniforms fed by the host")            \
     X(material, "table", "GL's default material", "[technique.material]: gl_FrontMaterial")                          \
-    X(attributes, "table: input = stream", "by name", "[technique.attributes]: vertex inputs from mesh streams")    \
+    X(attributes, "table: input = stream or [1-4 numbers]", "by name",                                             \
+      "[technique.attributes]: vertex inputs from mesh streams, or a constant value (glVertexAttrib)")         \
     X(color, "\"linear\" | \"legacy\"", "by the shaders", "how colour meets the framebuffer")                        \
     X(pass, "array of tables", "the plugin's passes", "[[technique.pass]]: passes as data")                          \
     X(target, "array of tables", "-", "[[technique.target]]: render targets as data")                                \
@@ -142,12 +145,20 @@
     X(cross, "path", "-", "a cube map as one cross image")                                                            \
     X(equirect, "path", "-", "a cube map from an equirectangular image")                                             \
     X(face_size, "integer 1..2048", "256", "equirect and generated cube maps: pixels per face side")                 \
-    X(generate, "\"checker\" | \"gradient\" | \"environment\"", "-", "a generated image")                             \
+    X(generate, "\"checker\" | \"gradient\" | \"environment\" | \"noise\"", "-",                                     \
+      "a generated image (noise: a size³ volume for a sampler3D)")                                               \
     X(layout, "\"cube\" | \"sphere\" | \"equirect\"", "by the sampler", "generate = \"environment\": its layout")     \
-    X(size, "integer 1..4096", "256", "generated: pixels per side")                                                   \
+    X(size, "integer 1..4096 (noise: 1..256)", "256 (noise: 32)", "generated: pixels per side")                      \
     X(cells, "integer 1..size", "8", "generate = \"checker\": squares per side")                                      \
-    X(filter, "\"nearest\" | \"bilinear\" | \"trilinear\" | \"anisotropic\"", "the plugin's", "sampling filter")       \
-    X(wrap, "\"repeat\" | \"clamp\" | \"mirror\", or [s, t] / [s, t, r]", "the plugin's", "wrap mode")               \
+    X(filter, "\"nearest\" | \"bilinear\" | \"trilinear\" | \"anisotropic\" | \"nearest_mipmap_nearest\" | "           \
+              "\"nearest_mipmap_linear\" | \"linear_mipmap_nearest\" | \"linear_mipmap_linear\"", "the plugin's",          \
+      "sampling filter (the last four: GL's min filters of those names)")                                        \
+    X(wrap, "\"repeat\" | \"clamp\" | \"mirror\" | \"border\", or [s, t] / [s, t, r]", "the plugin's", "wrap mode")   \
+    X(border_color, "array of 3 or 4 numbers", "[0, 0, 0, 0]", "wrap = \"border\": GL_TEXTURE_BORDER_COLOR")         \
+    X(base_level, "integer 0..15", "0", "the first mip level sampled (GL_TEXTURE_BASE_LEVEL)")                       \
+    X(max_level, "integer base_level..15", "the last level", "the last mip level sampled (GL_TEXTURE_MAX_LEVEL)")   \
+    X(min_lod, "number in -1000..1000", "-1000", "the level of detail's lower clamp (GL_TEXTURE_MIN_LOD)")          \
+    X(max_lod, "number in min_lod..1000", "1000", "the level of detail's upper clamp (GL_TEXTURE_MAX_LOD)")         \
     X(color, "\"srgb\" | \"linear\"", "by the file", "how 8-bit colour is decoded")                                   \
     X(data, "\"color\" | \"normal\" | \"height\" | \"mask\"", "\"color\"", "what the texels mean (normals renormalise per mip)") \
     X(lod_bias, "number in -16..16", "0", "mip level bias")                                                           \

@@ -23,9 +23,11 @@ inline constexpr NameRow<Primitive> k_primitive_names[] = {
     {"points", Primitive::points},         {"lines", Primitive::lines},
     {"line_strip", Primitive::line_strip}, {"line_loop", Primitive::line_loop},
     {"triangles", Primitive::triangles},   {"triangle_strip", Primitive::triangle_strip},
-    {"triangle_fan", Primitive::triangle_fan}};
+    {"triangle_fan", Primitive::triangle_fan}, {"quads", Primitive::quads},
+    {"quad_strip", Primitive::quad_strip}};
 inline constexpr NameRow<Projection> k_projection_names[] = {{"perspective", Projection::perspective},
-                                                             {"orthographic", Projection::orthographic}};
+                                                             {"orthographic", Projection::orthographic},
+                                                             {"identity", Projection::identity}};
 inline constexpr NameRow<bool> k_depth_convention_names[] = {{"reversed", true}, {"standard", false}};
 inline constexpr NameRow<LightKind> k_light_kind_names[] = {
     {"point", LightKind::point}, {"directional", LightKind::directional}, {"spot", LightKind::spot}};
@@ -33,15 +35,22 @@ inline constexpr NameRow<LightSpace> k_light_space_names[] = {{"world", LightSpa
 inline constexpr NameRow<ColorMode> k_color_mode_names[] = {{"linear", ColorMode::linear}, {"legacy", ColorMode::legacy}};
 inline constexpr NameRow<TextureGenerator> k_generator_names[] = {{"checker", TextureGenerator::checker},
                                                                   {"gradient", TextureGenerator::gradient},
-                                                                  {"environment", TextureGenerator::environment}};
+                                                                  {"environment", TextureGenerator::environment},
+                                                                  {"noise", TextureGenerator::noise}};
 inline constexpr NameRow<EnvironmentLayout> k_layout_names[] = {
     {"cube", EnvironmentLayout::cube}, {"sphere", EnvironmentLayout::sphere}, {"equirect", EnvironmentLayout::equirect}};
 inline constexpr NameRow<TextureFilter> k_filter_names[] = {{"nearest", TextureFilter::nearest},
                                                             {"bilinear", TextureFilter::bilinear},
                                                             {"trilinear", TextureFilter::trilinear},
-                                                            {"anisotropic", TextureFilter::anisotropic}};
+                                                            {"anisotropic", TextureFilter::anisotropic},
+                                                            {"nearest_mipmap_nearest", TextureFilter::nearest_mipmap_nearest},
+                                                            {"nearest_mipmap_linear", TextureFilter::nearest_mipmap_linear},
+                                                            {"linear_mipmap_nearest", TextureFilter::linear_mipmap_nearest},
+                                                            // GL's name for trilinear; after it, so the writer spells "trilinear"
+                                                            {"linear_mipmap_linear", TextureFilter::trilinear}};
 inline constexpr NameRow<TextureWrap> k_wrap_names[] = {
-    {"repeat", TextureWrap::repeat}, {"clamp", TextureWrap::clamp}, {"mirror", TextureWrap::mirror}};
+    {"repeat", TextureWrap::repeat}, {"clamp", TextureWrap::clamp}, {"mirror", TextureWrap::mirror},
+    {"border", TextureWrap::border}};
 inline constexpr NameRow<TextureColor> k_texture_color_names[] = {{"srgb", TextureColor::srgb},
                                                                   {"linear", TextureColor::linear}};
 inline constexpr NameRow<TextureData> k_texture_data_names[] = {{"color", TextureData::color},

@@ -468,12 +468,18 @@ void ManifestReader::read_inline_mesh(const toml::table& mesh_table, const toml:
         case Primitive::triangles: minimum = 3, multiple = 3, primitive_name = "triangles"; break;
         case Primitive::triangle_strip: minimum = 3, primitive_name = "triangle_strip"; break;
         case Primitive::triangle_fan: minimum = 3, primitive_name = "triangle_fan"; break;
+        case Primitive::quads: minimum = 4, multiple = 4, primitive_name = "quads"; break;
+        case Primitive::quad_strip: minimum = 4, multiple = 2, primitive_name = "quad_strip"; break;
     }
     if (count < minimum || count % multiple != 0) {
         const toml::node* at = indices_node ? indices_node : field(mesh_table, MeshKey::primitive);
         const Pos where = at ? pos_of(at->source()) : Pos{first.where.line, first.where.column};
-        error(where, std::string("primitive '") + primitive_name + "' needs " +
-                         (multiple > 1 ? "a multiple of " + std::to_string(multiple) : "at least " + std::to_string(minimum)) +
+        // quad_strip: pairs of vertices, at least two pairs.
+        const std::string need = multiple > 1 && minimum > multiple
+                                     ? "at least " + std::to_string(minimum) + " and a multiple of " + std::to_string(multiple)
+                                 : multiple > 1 ? "a multiple of " + std::to_string(multiple)
+                                                : "at least " + std::to_string(minimum);
+        error(where, std::string("primitive '") + primitive_name + "' needs " + need +
                          (indices_node ? " indices" : " vertices") + ", got " + std::to_string(count));
     }
 }
@@ -511,6 +517,20 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
     if (projection) {
         const auto& kinds = k_projection_names;
         if (const auto v = choice(*projection, "projection", kinds)) camera.projection = *v;
+    }
+    if (camera.projection == Projection::identity) {
+        // Clip space as given: no eye, box or planes to place, so each of them is a contradiction.
+        for (const CameraKey key : {CameraKey::eye, CameraKey::target, CameraKey::up, CameraKey::fov_y, CameraKey::ortho,
+                                    CameraKey::near, CameraKey::far, CameraKey::frame})
+            if (const auto* node = field(table, key))
+                error(*node, "'" + std::string(key_text(key)) +
+                                 "' does not combine with projection = \"identity\" (the view and the projection are "
+                                 "the identity: positions are clip coordinates); remove it or change 'projection'");
+        if (const auto* node = field(table, CameraKey::depth)) {
+            const Choices<bool> conventions = {{"reversed", true}, {"standard", false}};
+            if (const auto v = choice(*node, "depth", conventions)) camera.reversed_depth = *v;
+        }
+        return;
     }
     if (const auto* node = field(table, CameraKey::ortho)) {
         // `ortho` alone means an orthographic camera; with "perspective" it is a contradiction.

@@ -180,11 +180,17 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
         if (const auto* t = table_value(*node, "attributes")) {
             const Choices<std::string_view> streams = {{"position", "position"}, {"normal", "normal"},
                                                        {"tangent", "tangent"},   {"texcoord", "texcoord"},
-                                                       {"texcoord0", "texcoord"}, {"color", "color"}};
+                                                       {"texcoord0", "texcoord"}, {"color", "color"},
+                                                       {"texcoord1", "texcoord1"}};
             for (const auto& [key, value] : in_file_order(*t)) {
                 const std::string input(key->str());
                 if (input.empty()) {
                     error(*key, "a vertex input name must not be empty");
+                    continue;
+                }
+                // A constant value, as legacy hosts set tangents with glVertexAttrib3f.
+                if (value->is_array()) {
+                    if (const auto constant = numbers(*value, input, 1, 4)) technique.constant_attributes[input] = *constant;
                     continue;
                 }
                 // A vertex input may also read an attribute given in [scene.mesh.attributes].
@@ -292,8 +298,11 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
             else if (const auto l = choice(*layout, "layout", layouts)) image.layout = *l;
         }
         bool size_ok = true;
+        if (generator == TextureGenerator::noise) image.size = 32;  // size³ texels: 32 unless said
         if (size) {
-            if (const auto v = integer_in(*size, "size", 1, 4096)) image.size = *v;
+            // A volume is size³ texels: 256 is 64 MiB of RGBA8 already.
+            const int largest = generator == TextureGenerator::noise ? 256 : 4096;
+            if (const auto v = integer_in(*size, "size", 1, largest)) image.size = *v;
             else size_ok = false;
         }
         if (cells) {
@@ -343,6 +352,45 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
                                    "'filter' out)");
             else binding.anisotropy = *v;
         }
+    }
+    // The mip levels sampled and the LOD clamp, GL's parameters of the same names.
+    const auto* node_base = field(*table, TextureKey::base_level);
+    const auto* node_max = field(*table, TextureKey::max_level);
+    if (node_base)
+        if (const auto v = integer_in(*node_base, "base_level", 0, 15)) binding.base_level = *v;
+    if (node_max)
+        if (const auto v = integer_in(*node_max, "max_level", 0, 15)) {
+            if (binding.base_level && *v < *binding.base_level)
+                error(*node_max, "'max_level' must be at least 'base_level' (" + std::to_string(*binding.base_level) +
+                                     "), got " + std::to_string(*v));
+            else binding.max_level = *v;
+        }
+    const auto* node_min_lod = field(*table, TextureKey::min_lod);
+    const auto* node_max_lod = field(*table, TextureKey::max_lod);
+    const auto lod = [&](const toml::node& lod_node, std::string_view lod_key) -> std::optional<double> {
+        const auto v = number_value(lod_node, lod_key);
+        if (v && (*v < -1000.0 || *v > 1000.0)) {
+            error(lod_node, "'" + std::string(lod_key) + "' must be in -1000..1000, got " + number_text(lod_node));
+            return std::nullopt;
+        }
+        return v;
+    };
+    if (node_min_lod) binding.min_lod = lod(*node_min_lod, "min_lod");
+    if (node_max_lod) {
+        binding.max_lod = lod(*node_max_lod, "max_lod");
+        if (binding.min_lod && binding.max_lod && *binding.max_lod < *binding.min_lod) {
+            error(*node_max_lod, "'max_lod' must be at least 'min_lod' (" + number_text(*binding.min_lod) + "), got " +
+                                     number_text(*binding.max_lod));
+            binding.max_lod.reset();
+        }
+    }
+    if (const auto* node_border = field(*table, TextureKey::border_color)) {
+        const bool border_wrap = binding.wrap == TextureWrap::border || binding.wrap_t == TextureWrap::border ||
+                                 binding.wrap_r == TextureWrap::border;
+        if (!border_wrap)
+            error(*node_border, "'border_color' is for wrap = \"border\"; set 'wrap' to it (on some axis) or remove it");
+        else if (const auto c = numbers(*node_border, "border_color", 3, 4))
+            binding.border_color = glm::dvec4((*c)[0], (*c)[1], (*c)[2], c->size() > 3 ? (*c)[3] : 1.0);
     }
     if (const auto* node_flip = field(*table, TextureKey::flip_y)) {
         if (const auto v = boolean_value(*node_flip, "flip_y")) {
@@ -509,10 +557,10 @@ void ManifestReader::read_uniforms(const toml::table& table, std::vector<Uniform
                             type_name(node));
             return false;
         }
-        if (!std::isfinite(value)) {
-            error(node, "'" + name + "' must hold finite numbers, got " + number_text(node));
-            return false;
-        }
+        // inf, -inf and nan are kept: TOML has no other way to spell them than on purpose (an
+        // overflowing literal such as 1e400 does not parse), and conformance tests set them to
+        // see a shader's handling. A finite number that only overflows as the GPU's float is an
+        // accident; the plan refuses it once the uniform's type is known.
         if (values.size() == k_max_numbers) {
             error(node, "'" + name + "' has more than " + std::to_string(k_max_numbers) + " numbers");
             return false;

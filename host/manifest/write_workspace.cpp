@@ -229,7 +229,8 @@ std::string texture_text(const TextureBinding& b, const PathWriter& path) {
                 const Generated g;
                 add("generate", name_text(name_of(k_generator_names, o.generator)));
                 if (o.layout != g.layout) add("layout", name_text(name_of(k_layout_names, o.layout)));
-                if (o.size != g.size) add("size", std::to_string(o.size));
+                // A noise volume's size is 32 unless given (read_texture's rule).
+                if (o.size != (o.generator == TextureGenerator::noise ? 32 : g.size)) add("size", std::to_string(o.size));
                 if (o.cells != g.cells) add("cells", std::to_string(o.cells));
             }
         },
@@ -239,6 +240,11 @@ std::string texture_text(const TextureBinding& b, const PathWriter& path) {
     if (b.wrap || b.wrap_t || b.wrap_r) add("wrap", wrap_text(b));
     if (b.lod_bias) add("lod_bias", toml_number(*b.lod_bias));
     if (b.anisotropy) add("anisotropy", std::to_string(*b.anisotropy));
+    if (b.border_color) add("border_color", vec4_text(*b.border_color));
+    if (b.base_level) add("base_level", std::to_string(*b.base_level));
+    if (b.max_level) add("max_level", std::to_string(*b.max_level));
+    if (b.min_lod) add("min_lod", toml_number(*b.min_lod));
+    if (b.max_lod) add("max_lod", toml_number(*b.max_lod));
     if (b.flip_y) add("flip_y", boolean(true));
     if (b.color) add("color", name_text(name_of(k_texture_color_names, *b.color)));
     if (b.data != d.data) add("data", name_text(name_of(k_texture_data_names, b.data)));
@@ -400,6 +406,7 @@ void write_technique(std::string& out, const TechniqueDesc& t, const PathWriter&
     for (const auto& s : t.semantics) semantics.set(s.uniform, name_text(s.semantic));
     for (const auto& w : t.widgets) widgets.set(w.uniform, widget_text(w));
     for (const auto& [input, stream] : t.attributes) attributes.set(input, name_text(stream));
+    for (const auto& [input, value] : t.constant_attributes) attributes.set(input, toml_numbers(value));
     if (t.material.declared) {
         material.set("ambient", vec3_text(t.material.ambient));
         material.set("diffuse", vec3_text(t.material.diffuse));

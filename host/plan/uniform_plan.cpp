@@ -1,6 +1,7 @@
 #include "plan/uniform_plan.h"
 
 #include <cmath>
+#include <limits>
 
 #include "plugin/uniform_type.h"
 
@@ -43,7 +44,7 @@ double effective_period(const UniformDescription& declared, const TechniqueDesc&
         wrap = texture->wrap;
     for (const auto& binding : entry.textures)
         if (binding.sampler == declared.period_sampler && binding.wrap)
-            wrap = *binding.wrap == TextureWrap::clamp    ? TAM_WRAP_CLAMP
+            wrap = *binding.wrap == TextureWrap::clamp || *binding.wrap == TextureWrap::border ? TAM_WRAP_CLAMP
                    : *binding.wrap == TextureWrap::mirror ? TAM_WRAP_MIRROR
                                                           : TAM_WRAP_REPEAT;
     // Mirror repeats after a forward and a backward pass; clamp never repeats.
@@ -79,6 +80,14 @@ std::optional<std::string> value_shape_error(const std::string& name, const std:
             return what + "; its nested value has " + std::to_string(shape[0]) + " entries at the outer level, expected " +
                    std::to_string(outer) + (array_length > 0 ? " (the array's length)" : " (the columns)");
     }
+    // Written inf/nan reach a float uniform as written; a finite number beyond float's range would
+    // reach it as an infinity nobody wrote.
+    if (info->scalar == ScalarKind::float32)
+        for (double v : values)
+            if (std::isfinite(v) && std::abs(v) > std::numeric_limits<float>::max())
+                return what + "; " + number_text(v) +
+                       " is beyond single precision's 3.4e38 and would arrive as an infinity (write inf or -inf "
+                       "to mean one)";
     if (is_integer_scalar(info->scalar)) {
         const double low = info->scalar == ScalarKind::int32 ? -2147483648.0 : 0.0;
         const double high = info->scalar == ScalarKind::int32    ? 2147483647.0

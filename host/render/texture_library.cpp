@@ -49,18 +49,30 @@ bool anisotropic_filtering_available() {
 namespace {
 
 bool wants_mipmaps(const SamplerState& sampler) {
-    return sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC;
+    return sampler.filter == TAM_FILTER_TRILINEAR || sampler.filter == TAM_FILTER_ANISOTROPIC ||
+           sampler.mip_filter != SamplerState::MipFilter::by_filter;
 }
 
 // Minification and magnification from the binding's filter, 2D and cube alike, with its LOD
 // bias. Anisotropic is trilinear with a 16× limit (or the binding's degree); without the
 // extension it stays trilinear (bench reports which ran).
 void set_filtering(GLuint texture, const SamplerState& sampler) {
-    const GLint min_filter = sampler.filter == TAM_FILTER_NEAREST    ? GL_NEAREST
-                             : sampler.filter == TAM_FILTER_BILINEAR ? GL_LINEAR
-                                                                     : GL_LINEAR_MIPMAP_LINEAR;
+    using Mip = SamplerState::MipFilter;
+    const GLint min_filter = sampler.mip_filter == Mip::nearest_mipmap_nearest  ? GL_NEAREST_MIPMAP_NEAREST
+                             : sampler.mip_filter == Mip::nearest_mipmap_linear ? GL_NEAREST_MIPMAP_LINEAR
+                             : sampler.mip_filter == Mip::linear_mipmap_nearest ? GL_LINEAR_MIPMAP_NEAREST
+                             : sampler.filter == TAM_FILTER_NEAREST             ? GL_NEAREST
+                             : sampler.filter == TAM_FILTER_BILINEAR            ? GL_LINEAR
+                                                                                : GL_LINEAR_MIPMAP_LINEAR;
+    const bool nearest_magnification = sampler.filter == TAM_FILTER_NEAREST || sampler.mip_filter == Mip::nearest_mipmap_nearest ||
+                                       sampler.mip_filter == Mip::nearest_mipmap_linear;
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, min_filter);
-    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, sampler.filter == TAM_FILTER_NEAREST ? GL_NEAREST : GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, nearest_magnification ? GL_NEAREST : GL_LINEAR);
+    // Set only where the binding differs from GL's defaults.
+    if (sampler.base_level != 0) glTextureParameteri(texture, GL_TEXTURE_BASE_LEVEL, sampler.base_level);
+    if (sampler.max_level != 1000) glTextureParameteri(texture, GL_TEXTURE_MAX_LEVEL, sampler.max_level);
+    if (sampler.min_lod != -1000.0f) glTextureParameterf(texture, GL_TEXTURE_MIN_LOD, sampler.min_lod);
+    if (sampler.max_lod != 1000.0f) glTextureParameterf(texture, GL_TEXTURE_MAX_LOD, sampler.max_lod);
     if (sampler.max_anisotropy() > 1 && anisotropic_filtering_available())
         glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, static_cast<float>(sampler.max_anisotropy()));
     if (sampler.lod_bias != 0.0f) glTextureParameterf(texture, GL_TEXTURE_LOD_BIAS, sampler.lod_bias);
@@ -127,8 +139,10 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler, 
         glGenerateTextureMipmap(texture.name());
     }
     set_filtering(texture.name(), sampler);
-    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, gl_wrap(sampler.wrap));
-    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap_t));
+    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, sampler.border[0] ? GL_CLAMP_TO_BORDER : gl_wrap(sampler.wrap));
+    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, sampler.border[1] ? GL_CLAMP_TO_BORDER : gl_wrap(sampler.wrap_t));
+    if (sampler.border[0] || sampler.border[1])
+        glTextureParameterfv(texture.name(), GL_TEXTURE_BORDER_COLOR, sampler.border_color.data());
     return texture;
 }
 
@@ -156,6 +170,29 @@ gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampl
     return texture;
 }
 
+gl::Texture upload_texture_3d(const Image& slices, int depth, const SamplerState& sampler) {
+    const Image image = to_rgba(slices);
+    const int width = image.width, height = image.height / std::max(depth, 1);
+    const bool mipmaps = wants_mipmaps(sampler);
+    const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(std::max({width, height, depth}))) : 1;
+    const bool is_u8 = image.type == PixelType::u8;
+    const GLenum internal = is_u8 ? (image.encoding == ColorEncoding::srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : GL_RGBA32F;
+    gl::Texture texture = gl::Texture::create(GL_TEXTURE_3D);
+    glTextureStorage3D(texture.name(), levels, internal, width, height, depth);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(texture.name(), 0, 0, 0, 0, width, height, depth, GL_RGBA, is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
+                        image.pixels.data());
+    if (mipmaps) glGenerateTextureMipmap(texture.name());
+    set_filtering(texture.name(), sampler);
+    const GLenum axes[3] = {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R};
+    const tam_wrap wraps[3] = {sampler.wrap, sampler.wrap_t, sampler.wrap_r};
+    for (std::size_t a = 0; a < 3; ++a)
+        glTextureParameteri(texture.name(), axes[a], sampler.border[a] ? GL_CLAMP_TO_BORDER : gl_wrap(wraps[a]));
+    if (sampler.border[0] || sampler.border[1] || sampler.border[2])
+        glTextureParameterfv(texture.name(), GL_TEXTURE_BORDER_COLOR, sampler.border_color.data());
+    return texture;
+}
+
 void TextureLibrary::invalidate_file(const std::filesystem::path& file) {
     for (auto it = m_textures.begin(); it != m_textures.end();) {
         const auto& files = it->second.files;
@@ -179,7 +216,11 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
                 v = linear_to_srgb(std::clamp(v, 0.0f, 1.0f));
             }
     };
-    if (source.is_cube()) {
+    if (source.is_volume()) {
+        auto volume = load_volume_source(source);
+        if (!volume) return volume.error();
+        texture = upload_texture_3d(*volume, volume->width, sampler);  // size³: the depth is the width
+    } else if (source.is_cube()) {
         auto cube = load_cube_source(source, m_limits);
         if (!cube) return cube.error();
         if (source.display_referred) {

@@ -20,8 +20,10 @@
 namespace tamarin {
 
 
-// What the vertices of a mesh given in the workspace make (GL's primitive modes).
-enum class Primitive { points, lines, line_strip, line_loop, triangles, triangle_strip, triangle_fan };
+// What the vertices of a mesh given in the workspace make (GL's primitive modes). quads and
+// quad_strip exist only in the compatibility profile, so a mesh of them asks for that context.
+enum class Primitive { points, lines, line_strip, line_loop, triangles, triangle_strip, triangle_fan, quads, quad_strip };
+inline bool needs_compatibility(Primitive p) { return p == Primitive::quads || p == Primitive::quad_strip; }
 
 // The GLSL type of a vertex attribute given in the workspace: float, vec2…vec4 (uploaded as
 // floats), int, ivec2…4 or uint, uvec2…4 (uploaded as integers: they arrive exactly).
@@ -76,7 +78,9 @@ struct TransformDesc {
     bool operator==(const TransformDesc&) const = default;
 };
 
-enum class Projection { perspective, orthographic };
+// identity: the view and the projection are both the identity, so the model's positions
+// (gl_ModelViewProjectionMatrix * gl_Vertex) are clip coordinates as given.
+enum class Projection { perspective, orthographic, identity };
 
 struct CameraDesc {
     Projection projection = Projection::perspective;
@@ -142,13 +146,15 @@ struct SceneDesc {
     bool operator==(const SceneDesc&) const = default;
 };
 
-enum class TextureFilter { trilinear, bilinear, nearest, anisotropic };
+// The last three are GL's other mipmap filters (min filter; nearest_* magnify nearest).
+enum class TextureFilter { trilinear, bilinear, nearest, anisotropic, nearest_mipmap_nearest, nearest_mipmap_linear,
+                           linear_mipmap_nearest };
 // How 8- and 16-bit texels are decoded: sRGB colour (decoded before filtering) or linear values.
 enum class TextureColor { srgb, linear };
 // What a texture holds. Anything but colour is data: linear by default, mipmaps averaged as
 // stored values; normal maps (xyz = 2·rgb − 1) are renormalised at every mip level.
 enum class TextureData { color, normal, height, mask };
-enum class TextureWrap { repeat, clamp, mirror };
+enum class TextureWrap { repeat, clamp, mirror, border };  // border: GL_CLAMP_TO_BORDER
 
 // A sampler bound to an image file, a cube map (six faces, a cross, or an equirectangular
 // image resampled to faces), or a generated image.
@@ -165,6 +171,9 @@ struct TextureBinding {
     std::optional<TextureWrap> wrap_r;
     std::optional<double> lod_bias;      // added to the level of detail (GL_TEXTURE_LOD_BIAS)
     std::optional<int> anisotropy;       // 1 … 16; unset = 16 with filter "anisotropic", else 1
+    std::optional<glm::dvec4> border_color;  // wrap = "border": GL_TEXTURE_BORDER_COLOR (default 0, 0, 0, 0)
+    std::optional<int> base_level, max_level;   // GL_TEXTURE_BASE_LEVEL / _MAX_LEVEL
+    std::optional<double> min_lod, max_lod;     // GL_TEXTURE_MIN_LOD / _MAX_LOD
     // RenderMonkey's ORIGIN = upper-left: the stored first row is at t = 0 (Direct3D's rule),
     // not at the top of the picture (t = 1) as Tamarin uploads it otherwise. 2D only.
     bool flip_y = false;
@@ -172,6 +181,7 @@ struct TextureBinding {
     TextureData data = TextureData::color;
     SourceLocation where;
     bool is_cube() const { return tamarin::is_cube(origin); }
+    bool is_volume() const { return tamarin::is_volume(origin); }
     bool operator==(const TextureBinding&) const = default;
 };
 
@@ -251,6 +261,9 @@ struct TechniqueDesc {
     // Vertex input name -> mesh stream ("position", "normal", "tangent", "texcoord", "color"),
     // for shaders written for other hosts (RenderMonkey's rm_Vertex, Tangent, TexCoord0 …).
     std::map<std::string, std::string> attributes;
+    // Vertex input name -> the constant value no array feeds (`Tangent = [1, 0, 0]`): what
+    // glVertexAttrib4f gives a shader, 1–4 numbers, the rest GL's (0, 0, 0, 1).
+    std::map<std::string, std::vector<double>> constant_attributes;
     MaterialDesc material;
     std::vector<TextureMatrixDesc> texture_matrices;  // [technique.texture_matrices]
     SourceLocation where;

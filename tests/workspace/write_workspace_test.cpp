@@ -138,6 +138,7 @@ d = { cross = "cross.png" }
 e = { equirect = "sky.hdr", face_size = 128 }
 f = { generate = "environment", layout = "cube", size = 64 }
 g = { generate = "checker", size = 32, cells = 4, filter = "nearest", wrap = "clamp" }
+h = { generate = "noise", size = 16, filter = "nearest_mipmap_linear", wrap = ["border", "repeat", "clamp"], border_color = [1, 0, 0, 1], base_level = 1, max_level = 3, min_lod = 0.5, max_lod = 2.5 }
 
 [technique.uniforms]
 k = 0.25
@@ -156,6 +157,7 @@ v = { color = true, hidden = true }
 
 [technique.attributes]
 rm_Vertex = "position"
+Tangent = [1, 0, 0]
 
 [technique.material]
 ambient = [0.1, 0.2, 0.3]
