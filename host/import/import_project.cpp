@@ -20,6 +20,7 @@
 #include "core/atomic_file.h"
 #include "core/file_access.h"
 #include "import/asset_paths.h"
+#include "import/import_destination.h"
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
 #include "import/project_readers.h"
@@ -669,14 +670,16 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     auto project = read_effect_project(options.project);
     if (!project) return project.error();
     std::error_code error;
-    fs::path out = fs::absolute(options.out, error);
-    if (fs::exists(out, error) && !options.replace && !fs::is_empty(out, error))
-        return Diagnostic::error(options.out.string(), 0, 0,
-                                 "the folder exists and is not empty; choose another --out or pass --replace");
+    fs::path out = fs::absolute(options.out, error).lexically_normal();
+    if (!out.has_filename()) out = out.parent_path();  // "dir/" names dir
+    clean_up_after_killed_imports(out);
+    if (auto allowed = check_import_destination(out, options.out, options.project, options.replace); !allowed)
+        return allowed.error();
     fs::path staging = staging_folder(out);
-    fs::remove_all(staging, error);
-    fs::create_directories(staging, error);
-    if (error) return Diagnostic::error(staging.string(), 0, 0, "cannot create the workspace folder: " + error.message());
+    if (!fs::create_directory(staging, error) || error)
+        return Diagnostic::error(options.out.string(), 0, 0,
+                                 "cannot create the workspace folder in " + out.parent_path().string() + ": " +
+                                     (error ? error.message() : "a folder of that name exists"));
 
     AssetSearch search;
     search.project_folder = fs::weakly_canonical(fs::absolute(options.project).parent_path(), error);
@@ -707,6 +710,7 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
         return fail(written.error());
     if (auto written = write_file_atomically(staging / "import-report.txt", report_text.empty() ? "nothing was lost\n" : report_text); !written)
         return fail(written.error());
+    if (auto marked = mark_imported_workspace(staging); !marked) return fail(marked.error());
 
     fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));
     bool had_previous = fs::exists(out, error);

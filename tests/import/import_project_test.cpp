@@ -3,6 +3,10 @@
 // (The replay round trip of imported workspaces is in import_replay_test.)
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -223,15 +227,89 @@ TEST(ImportProject, FailuresLeaveNothingBehindAndAnExistingFolderIsKeptUnlessRep
     auto good = folder.write("good.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
                                              pass("P", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
                                              "</RmOpenGLEffect>\n" + rfx_tail);
-    folder.write("out/notes.txt", "mine");
+    ASSERT_TRUE(import_project({good, folder.path() / "out", {}, false}).ok());
     auto refused = import_project({good, folder.path() / "out", {}, false});
     ASSERT_FALSE(refused.ok());
     EXPECT_NE(refused.error().message.find("--replace"), std::string::npos);
-    EXPECT_EQ(read_text(folder.path() / "out/notes.txt"), "mine");
     auto replaced = import_project({good, folder.path() / "out", {}, true});
     ASSERT_TRUE(replaced.ok()) << format_diagnostic(replaced.error());
-    EXPECT_FALSE(fs::exists(folder.path() / "out/notes.txt"));
     EXPECT_TRUE(fs::exists(folder.path() / "out/workspace.toml"));
+    EXPECT_TRUE(fs::exists(folder.path() / "out/.tamarin-import"));
+}
+
+// --replace deletes only what an import wrote: each refusal names what would have gone, and
+// everything is still there afterwards (all inside a throwaway folder).
+TEST(ImportProject, ReplaceRefusesEverythingTheImportDidNotWriteAndNamesIt) {
+    TempFolder folder;
+    auto good = folder.write("project/good.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
+                                                     pass("P", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
+                                                     "</RmOpenGLEffect>\n" + rfx_tail);
+    folder.write("project/notes.txt", "my notes");
+    auto refusal = [&](const fs::path& out, bool replace) {
+        auto summary = import_project({good, out, {}, replace});
+        return summary.ok() ? std::string("(imported)") : summary.error().message;
+    };
+    // A user's file at --out.
+    auto file = folder.write("file.txt", "mine");
+    for (bool replace : {false, true}) {
+        EXPECT_NE(refusal(file, replace).find("is a file"), std::string::npos) << refusal(file, replace);
+        EXPECT_EQ(read_text(file), "mine");
+    }
+    // The project's own folder and the folder above it.
+    for (const auto& out : {folder.path() / "project", folder.path()}) {
+        EXPECT_NE(refusal(out, true).find("holds the project"), std::string::npos) << refusal(out, true);
+        EXPECT_EQ(read_text(folder.path() / "project/notes.txt"), "my notes");
+        EXPECT_TRUE(fs::exists(good));
+    }
+    // The home folder.
+    folder.write("home/.profile", "x");
+    const char* old_home = std::getenv("HOME");
+    std::string saved_home = old_home ? old_home : "";
+    ::setenv("HOME", (folder.path() / "home").c_str(), 1);
+    std::string home_refusal = refusal(folder.path() / "home", true);
+    old_home ? ::setenv("HOME", saved_home.c_str(), 1) : ::unsetenv("HOME");
+    EXPECT_NE(home_refusal.find("home folder"), std::string::npos) << home_refusal;
+    EXPECT_TRUE(fs::exists(folder.path() / "home/.profile"));
+    // A folder that is not a workspace the import wrote.
+    folder.write("photos/a.jpg", "jpeg");
+    std::string photos = refusal(folder.path() / "photos", true);
+    EXPECT_NE(photos.find("is not a workspace `tamarin import` wrote"), std::string::npos) << photos;
+    EXPECT_NE(photos.find("a.jpg"), std::string::npos) << photos;
+    EXPECT_TRUE(fs::exists(folder.path() / "photos/a.jpg"));
+    // A link at --out, even to an empty folder.
+    fs::create_directory(folder.path() / "empty");
+    fs::create_directory_symlink(folder.path() / "empty", folder.path() / "link");
+    EXPECT_NE(refusal(folder.path() / "link", true).find("symbolic link"), std::string::npos);
+    EXPECT_TRUE(fs::is_symlink(folder.path() / "link"));
+    // An imported workspace with the user's own work in it.
+    ASSERT_EQ(refusal(folder.path() / "ws", false), "(imported)");
+    folder.write("ws/mine.txt", "added");
+    std::string added = refusal(folder.path() / "ws", true);
+    EXPECT_NE(added.find("mine.txt (not written by the import)"), std::string::npos) << added;
+    fs::remove(folder.path() / "ws/mine.txt");
+    std::ofstream(folder.path() / "ws/workspace.toml", std::ios::app) << "# my edit\n";
+    std::string edited = refusal(folder.path() / "ws", true);
+    EXPECT_NE(edited.find("workspace.toml (changed since the import)"), std::string::npos) << edited;
+    EXPECT_NE(read_text(folder.path() / "ws/workspace.toml").find("# my edit"), std::string::npos);
+}
+
+// A killed import's staging folder is removed by the next import into the same place; one of
+// a running import is left alone.
+TEST(ImportProject, AKilledImportsStagingFolderIsRemovedByTheNextImport) {
+    TempFolder folder;
+    auto good = folder.write("good.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
+                                             pass("P", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
+                                             "</RmOpenGLEffect>\n" + rfx_tail);
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    const fs::path dead = folder.path() / (".out.import-" + std::to_string(child));
+    const fs::path live = folder.path() / (".out.import-" + std::to_string(::getppid()));
+    folder.write(dead.filename().string() + "/workspace.toml", "half");
+    folder.write(live.filename().string() + "/workspace.toml", "running");
+    ASSERT_TRUE(import_project({good, folder.path() / "out", {}, false}).ok());
+    EXPECT_FALSE(fs::exists(dead));
+    EXPECT_TRUE(fs::exists(live));
 }
 
 TEST(ImportProject, SamplerStatesCarryPerAxisWrapLodBiasAndAnisotropyAndADdsCubeMapIsBoundAsACube) {

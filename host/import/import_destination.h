@@ -1,0 +1,31 @@
+// Where `tamarin import` may put its workspace, and what `--replace` may delete: only a folder
+// that an earlier import wrote and marked (`.tamarin-import` lists every file it wrote, with
+// its size and hash), while every file in it is one of those, unchanged. Never a file, a link,
+// the project's own folder or one above it, the home folder or `/`: those are errors that name
+// what would have been deleted.
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include "core/expected.h"
+
+namespace tamarin::import {
+
+inline constexpr std::string_view k_import_mark = ".tamarin-import";
+
+// Writes the mark into the finished workspace `folder`: every regular file under it.
+Status mark_imported_workspace(const std::filesystem::path& folder);
+
+// Whether the import may write its workspace at `out` (absolute): nothing there, an empty
+// folder, or with `replace` a marked workspace holding only what the import wrote. `shown` is
+// the path as the user gave it, for the message; `project` the project file being imported.
+Status check_import_destination(const std::filesystem::path& out, const std::filesystem::path& shown,
+                                const std::filesystem::path& project, bool replace);
+
+// What a killed import left beside `out`: its staging folders (".NAME.import-PID") and the
+// workspace it was replacing (".NAME.replaced-PID", put back when `out` is gone), where that
+// process no longer runs. Those of running imports are left alone.
+void clean_up_after_killed_imports(const std::filesystem::path& out);
+
+}  // namespace tamarin::import
