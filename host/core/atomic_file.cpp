@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <sys/stat.h>
 
 namespace tamarin {
 
@@ -18,7 +20,10 @@ fs::path temporary_path(const fs::path& target, const std::string& extension) {
                                    std::to_string(counter++) + extension);
 }
 
-Status write_file_atomically(const fs::path& file, std::string_view contents) {
+namespace {
+
+// The write itself; `mode`, when given, is set on the temporary before it takes the name.
+Status write_atomically(const fs::path& file, std::string_view contents, std::optional<fs::perms> mode) {
     auto fail = [&](const std::string& what) {
         return Diagnostic::error(file.string(), 0, 0, "cannot write the file: " + what);
     };
@@ -31,6 +36,12 @@ Status write_file_atomically(const fs::path& file, std::string_view contents) {
     const fs::path temp = temporary_path(file);
     std::FILE* out = std::fopen(temp.c_str(), "wb");
     if (!out) return fail(std::strerror(errno));
+    if (mode && ::fchmod(::fileno(out), static_cast<mode_t>(*mode)) != 0) {
+        const int error = errno;
+        std::fclose(out);
+        fs::remove(temp, ec);
+        return fail(std::strerror(error));
+    }
     const bool written = std::fwrite(contents.data(), 1, contents.size(), out) == contents.size();
     const int write_errno = errno;
     const bool closed = std::fclose(out) == 0;
@@ -46,6 +57,28 @@ Status write_file_atomically(const fs::path& file, std::string_view contents) {
         return fail("cannot replace it: " + reason);
     }
     return ok_status();
+}
+
+}  // namespace
+
+Status write_file_atomically(const fs::path& file, std::string_view contents) {
+    return write_atomically(file, contents, std::nullopt);
+}
+
+Status rewrite_file_atomically(const fs::path& file, std::string_view contents) {
+    std::error_code ec;
+    const fs::path real = fs::canonical(file, ec);
+    if (ec) return Diagnostic::error(file.string(), 0, 0, "cannot write the file: " + ec.message());
+    const fs::perms mode = fs::status(real, ec).permissions();
+    if (ec) return Diagnostic::error(file.string(), 0, 0, "cannot write the file: " + ec.message());
+    auto written = write_atomically(real, contents, mode & fs::perms::mask);
+    if (!written && real != file) {
+        Diagnostic error = written.error();
+        error.file = file.string();
+        error.message += " (it links to " + real.string() + ")";
+        return error;
+    }
+    return written;
 }
 
 namespace {

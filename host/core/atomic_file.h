@@ -19,6 +19,11 @@ std::filesystem::path temporary_path(const std::filesystem::path& target, const 
 // removed, and the error names the file and the system's reason.
 Status write_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
+// For a file the user owns and Tamarin edits (the window's save of workspace.toml): the new
+// contents replace the file a symlink points to (the link stays a link), with the old file's
+// permissions. The file must exist.
+Status rewrite_file_atomically(const std::filesystem::path& file, std::string_view contents);
+
 // Removes the hidden temporaries (".NAME.tmp-PID-N…", as the writers here name them) in
 // `folder` whose writing process no longer runs: what a killed run left behind. Those of live
 // processes are left alone. Returns how many were removed.

@@ -248,7 +248,13 @@ Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
         if (reason.rfind("cannot read: ", 0) == 0) reason = reason.substr(13);
         return Diagnostic::error(file, 0, 0, "cannot open workspace manifest: " + reason);
     }
-    const std::string text = std::move(*contents);
+    return load_workspace_text(std::move(*contents), folder_or_manifest);
+}
+
+Expected<Workspace> load_workspace_text(std::string text, const fs::path& folder_or_manifest) {
+    std::error_code ec;
+    const ManifestLocation location = resolve_manifest(folder_or_manifest);
+    const std::string file = location.manifest.string();
     // toml++ parses nested tables and dotted keys recursively: parse_toml bounds them first.
     auto parsed = parse_toml(text, file);
     if (!parsed) return parsed.error();
@@ -257,13 +263,13 @@ Expected<Workspace> load_workspace(const fs::path& folder_or_manifest) {
     Workspace workspace;
     workspace.root = fs::canonical(location.folder, ec);
     if (ec) return Diagnostic::error(file, 0, 0, "cannot open workspace folder: " + ec.message());
-    workspace.manifest = workspace.root / manifest.filename();
+    workspace.manifest = workspace.root / location.manifest.filename();
     workspace.name = workspace.root.filename().string();
 
     ManifestReader reader(file, workspace.root);
     reader.read(document, workspace);
     if (auto problem = reader.first_error()) return std::move(*problem);
-    workspace.manifest_text = text;
+    workspace.manifest_text = std::move(text);
     return workspace;
 }
 

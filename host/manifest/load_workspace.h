@@ -23,4 +23,8 @@ ManifestLocation resolve_manifest(const std::filesystem::path& folder_or_manifes
 // Reads `folder/workspace.toml` (or the .toml file itself when given one).
 Expected<Workspace> load_workspace(const std::filesystem::path& folder_or_manifest);
 
+// load_workspace of `text` as if it were that manifest's contents: what a writer checks its
+// text with (the same reader, the same limits) before it replaces the file.
+Expected<Workspace> load_workspace_text(std::string text, const std::filesystem::path& folder_or_manifest);
+
 }  // namespace tamarin

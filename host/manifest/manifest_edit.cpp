@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <map>
 #include <set>
 #include <toml++/toml.h>
@@ -15,9 +16,12 @@ namespace tamarin {
 
 namespace {
 
+constexpr std::string_view k_byte_order_mark = "\xEF\xBB\xBF";
+
 // Byte offset of toml++'s (1-based line, 1-based column in code points) within `text`.
+// toml++ counts line 1's columns after a byte-order mark, so the offsets do too.
 std::size_t offset_of(std::string_view text, const toml::source_position& at) {
-    std::size_t offset = 0;
+    std::size_t offset = text.starts_with(k_byte_order_mark) ? k_byte_order_mark.size() : 0;
     for (toml::source_index line = 1; line < at.line && offset < text.size(); ++line) {
         const std::size_t newline = text.find('\n', offset);
         offset = newline == std::string_view::npos ? text.size() : newline + 1;
@@ -112,11 +116,33 @@ Replacement insertion_into(std::string_view text, const toml::table& table,
             prefix = start == std::string_view::npos ? std::string() : std::string(before.substr(start));
         }
     }
+    if (prefix.find('{') != std::string::npos) {
+        // Keys dotted inside an inline table (`u = { l.x = 1.0 }`): `, l.y = …` after its last
+        // value, with the dotted part of the prefix.
+        const std::size_t cut = prefix.find_last_of("{,");
+        std::string dotted = prefix.substr(cut + 1);
+        dotted.erase(0, std::min(dotted.size(), dotted.find_first_not_of(" \t")));
+        std::size_t end = 0;
+        for (const auto& [key, child] : table) end = std::max(end, offset_of(text, child.source().end));
+        std::string added;
+        for (const auto& [key, value] : pairs) added += ", " + dotted + key + " = " + value;
+        return {end, end, added};
+    }
     const std::size_t at = end_of_line(text, start_of_line(text, last));
     std::string lines;
     for (const auto& [key, value] : pairs) lines += prefix + key + " = " + value + "\n";
     if (at > 0 && text[at - 1] != '\n') lines = "\n" + lines;
     return {at, at, lines};
+}
+
+// The last line any value of `node` reaches (multi-line strings and arrays included).
+toml::source_index last_value_line(const toml::node& node) {
+    toml::source_index last = node.source().end.line;
+    if (const toml::table* table = node.as_table())
+        for (const auto& [key, child] : *table) last = std::max(last, last_value_line(child));
+    else if (const toml::array* array = node.as_array())
+        for (const auto& child : *array) last = std::max(last, last_value_line(child));
+    return last;
 }
 
 // The last line of the technique's section: before the next header that is not its own.
@@ -137,8 +163,10 @@ toml::source_index section_last_line(std::string_view text, const toml::table& t
         if (c == '\n') ++lines;
     if (!text.empty() && text.back() == '\n') --lines;
     toml::source_index last = next > 0 ? next - 1 : lines;
-    // Blank and comment lines that precede the next section belong to it (they describe it).
-    while (last > begin) {
+    // Blank and comment lines that precede the next section belong to it (they describe it),
+    // but a line of a value (a multi-line string's "# …" line) is never one of them.
+    const toml::source_index floor = std::max(begin, last_value_line(technique));
+    while (last > floor) {
         const std::size_t from = start_of_line(text, last);
         const std::string_view line = text.substr(from, end_of_line(text, from) - from);
         const std::size_t first = line.find_first_not_of(" \t\r\n");
@@ -148,13 +176,85 @@ toml::source_index section_last_line(std::string_view text, const toml::table& t
     return last;
 }
 
-// Applied from the end backwards, so every planned range stays valid while the text changes.
+// The file's own line ending: CRLF when its first line ends so, else LF.
+bool uses_crlf(std::string_view text) {
+    const std::size_t newline = text.find('\n');
+    return newline != std::string_view::npos && newline > 0 && text[newline - 1] == '\r';
+}
+
+// Applied from the end backwards, so every planned range stays valid while the text changes;
+// the lines added end as the file's lines do.
 std::string replaced(std::string_view text, std::vector<Replacement> replacements) {
     std::stable_sort(replacements.begin(), replacements.end(),
                      [](const Replacement& a, const Replacement& b) { return a.begin > b.begin; });
+    const bool crlf = uses_crlf(text);
     std::string out(text);
-    for (const Replacement& r : replacements) out.replace(r.begin, r.end - r.begin, r.text);
+    for (Replacement& r : replacements) {
+        if (crlf)
+            for (std::size_t at = r.text.find('\n'); at != std::string::npos; at = r.text.find('\n', at + 2))
+                r.text.insert(at, 1, '\r');
+        out.replace(r.begin, r.end - r.begin, r.text);
+    }
     return out;
+}
+
+// Where a uniform's value lives inside its section table: a struct's member "l.position" or
+// "lights[2].color" in the table of members the manifest gives it (`[technique.uniforms.l]`,
+// `l = { position = … }`), else the key itself. Returns the table and the key within it.
+template <typename Table>
+std::pair<Table*, std::string> member_slot(Table* table, const std::string& name) {
+    std::string_view rest = name;
+    while (!table->contains(rest)) {
+        const std::size_t cut = rest.find_first_of(".[");
+        if (cut == std::string_view::npos || cut == 0) break;
+        auto* child = table->get(rest.substr(0, cut));
+        std::string_view after = rest.substr(cut);
+        if (after[0] == '[') {
+            const std::size_t close = after.find(']');
+            std::size_t index = 0;
+            const auto digits = after.substr(1, close == std::string_view::npos ? 0 : close - 1);
+            auto* array = child ? child->as_array() : nullptr;
+            if (!array || digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string_view::npos ||
+                (digits.size() > 1 && digits[0] == '0'))
+                break;
+            std::from_chars(digits.data(), digits.data() + digits.size(), index);
+            child = index < array->size() ? array->get(index) : nullptr;
+            after = after.substr(close + 1);
+        }
+        auto* next = child ? child->as_table() : nullptr;
+        if (!next || after.size() < 2 || after[0] != '.') break;
+        table = next;
+        rest = after.substr(1);
+    }
+    return {table, std::string(rest)};
+}
+
+// The value node `numbers` or `text` reads back as: what toml++ parses from the writer's text.
+toml::node_view<toml::node> parsed_value(toml::table& holder, const std::string& value_text) {
+    holder = toml::parse("v = " + value_text);
+    return holder["v"];
+}
+
+// The read-back check: the edited text must parse, through the same parser, to the original
+// document with exactly the edited keys changed. `expect` makes those changes in `expected`.
+Status check_reads_back(std::string_view edited, const std::string& path, toml::table expected) {
+    auto reread = parse_document(edited, path);
+    if (!reread) return Diagnostic::error(path, reread.error().line, reread.error().column,
+                                          "the save was not written: the edited text would not read back (" +
+                                              reread.error().message + ")");
+    if (!(*reread == expected))
+        return Diagnostic::error(path, 0, 0,
+                                 "the save was not written: the edited text would not read back as the values shown "
+                                 "(the manifest's layout is one the targeted edit cannot keep); edit the value in the file");
+    return ok_status();
+}
+
+Status check_finite(const std::vector<double>& values, const std::string& path, const std::string& what) {
+    for (double value : values)
+        if (!std::isfinite(value))
+            return Diagnostic::error(path, 0, 0, "cannot save " + what + ": its value is not a finite number (" +
+                                                     toml_number(value) + "); nothing was written");
+    return ok_status();
 }
 
 // A key and its value taken out: the whole line(s) in a standard table (one pair per line, its
@@ -184,6 +284,7 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
     auto parsed = parse_document(text, path);
     if (!parsed) return parsed.error();
     const toml::table& document = *parsed;
+    toml::table expected = document;  // what the edited text must read back as
     std::set<toml::source_index> headers;
     collect_header_lines(document, headers);
     const toml::array* techniques = document["technique"].as_array();
@@ -193,8 +294,11 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
     using Section = std::pair<const toml::table*, std::string>;  // a technique, one of its tables
     std::map<Section, std::vector<const UniformEdit*>> missing;
     std::vector<Section> order;
+    std::map<const toml::table*, std::vector<std::pair<std::string, std::string>>> missing_members;
+    std::vector<const toml::table*> member_order;
     for (const UniformEdit& edit : edits) {
         const toml::table* technique = nullptr;
+        std::size_t technique_index = 0;
         for (std::size_t i = 0; techniques && i < techniques->size(); ++i) {
             const toml::table* t = techniques->get(i)->as_table();
             if (!t) continue;
@@ -202,6 +306,7 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
             const auto plugin = (*t)["plugin"].value<std::string>();
             if (name ? *name == edit.technique : plugin && *plugin == edit.technique) {
                 technique = t;
+                technique_index = i;
                 break;
             }
         }
@@ -210,16 +315,37 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
                                                      edit.technique + "' in the manifest");
         if (edit.values.empty())
             return Diagnostic::error(path, 0, 0, "cannot save uniform '" + edit.uniform + "': it has no value");
+        if (auto finite = check_finite(edit.values, path, "uniform '" + edit.uniform + "'"); !finite) return finite.error();
+        const std::string value = toml_numbers(edit.values);
+        toml::table holder;
+        {
+            toml::table& expected_technique = *expected["technique"].as_array()->get(technique_index)->as_table();
+            if (!expected_technique.contains(edit.table)) expected_technique.insert(edit.table, toml::table{});
+            if (toml::table* section = expected_technique[edit.table].as_table()) {
+                auto [slot, key] = member_slot(section, edit.uniform);
+                slot->insert_or_assign(key, *parsed_value(holder, value).node());
+            }
+        }
         const toml::table* uniforms = (*technique)[edit.table].as_table();
-        if (const toml::node* value = uniforms ? uniforms->get(edit.uniform) : nullptr) {
-            replacements.push_back({offset_of(text, value->source().begin), offset_of(text, value->source().end),
-                                    toml_numbers(edit.values)});
+        if (uniforms) {
+            const auto [slot, key] = member_slot(uniforms, edit.uniform);
+            if (const toml::node* existing = slot->get(key)) {
+                replacements.push_back({offset_of(text, existing->source().begin), offset_of(text, existing->source().end), value});
+            } else if (slot != uniforms) {
+                if (!missing_members.contains(slot)) member_order.push_back(slot);
+                missing_members[slot].emplace_back(toml_key(key), value);
+            } else {
+                const Section section{technique, edit.table};
+                if (!missing.contains(section)) order.push_back(section);
+                missing[section].push_back(&edit);
+            }
             continue;
         }
         const Section section{technique, edit.table};
         if (!missing.contains(section)) order.push_back(section);
         missing[section].push_back(&edit);
     }
+    for (const toml::table* slot : member_order) replacements.push_back(insertion_into(text, *slot, missing_members[slot]));
 
     for (const Section& section : order) {
         const auto& [technique, table] = section;
@@ -244,7 +370,9 @@ Expected<std::string> apply_uniform_edits(std::string_view text, const std::vect
         replacements.push_back({at, at, lines});
     }
 
-    return replaced(text, std::move(replacements));
+    std::string out = replaced(text, std::move(replacements));
+    if (auto reads_back = check_reads_back(out, path, std::move(expected)); !reads_back) return reads_back.error();
+    return out;
 }
 
 Expected<std::string> apply_table_edits(std::string_view text, const std::vector<TableEdit>& edits,
@@ -252,6 +380,7 @@ Expected<std::string> apply_table_edits(std::string_view text, const std::vector
     auto parsed = parse_document(text, path);
     if (!parsed) return parsed.error();
     const toml::table& document = *parsed;
+    toml::table expected = document;  // what the edited text must read back as
     std::vector<Replacement> replacements;
     std::map<const toml::table*, std::vector<std::pair<std::string, std::string>>> missing;  // table → new pairs
     std::vector<const toml::table*> order;
@@ -265,7 +394,14 @@ Expected<std::string> apply_table_edits(std::string_view text, const std::vector
         if (edit.action == TableEdit::Action::numbers && edit.numbers.empty())
             return Diagnostic::error(path, static_cast<int>(table->source().begin.line), 0,
                                      "cannot save '" + edit.key + "' of [" + edit.table + "]: it has no value");
+        if (auto finite = check_finite(edit.numbers, path, "'" + edit.key + "' of [" + edit.table + "]"); !finite)
+            return finite.error();
         const std::string value = edit.action == TableEdit::Action::text ? toml_string(edit.text) : toml_numbers(edit.numbers);
+        if (toml::table* expected_table = toml::at_path(expected, edit.table).as_table()) {
+            toml::table holder;
+            if (edit.action == TableEdit::Action::remove) expected_table->erase(edit.key);
+            else expected_table->insert_or_assign(edit.key, *parsed_value(holder, value).node());
+        }
         const auto existing = std::find_if(table->begin(), table->end(), [&](const auto& pair) { return pair.first.str() == edit.key; });
         if (edit.action == TableEdit::Action::remove) {
             if (existing != table->end()) {
@@ -284,7 +420,9 @@ Expected<std::string> apply_table_edits(std::string_view text, const std::vector
     }
     for (const toml::table* table : order)
         replacements.push_back(insertion_into(text, *table, missing[table], removed[table] == table->size()));
-    return replaced(text, std::move(replacements));
+    std::string out = replaced(text, std::move(replacements));
+    if (auto reads_back = check_reads_back(out, path, std::move(expected)); !reads_back) return reads_back.error();
+    return out;
 }
 
 }  // namespace tamarin

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/file_access.h"
+#include "manifest/load_workspace.h"
 
 namespace tamarin {
 
@@ -28,7 +29,14 @@ Expected<ManifestSaver::Outcome> ManifestSaver::save(const std::vector<UniformEd
         edited = apply_table_edits(*edited, table_edits, m_manifest.string());
         if (!edited) return edited.error();
     }
-    if (auto written = write_file_atomically(m_manifest, *edited); !written) return written.error();
+    // The same reader and limits as every load: a save that would not load is not written.
+    if (auto reads = load_workspace_text(*edited, m_manifest); !reads) {
+        Diagnostic refused = reads.error();
+        refused.message = "the save was not written: the edited manifest would not load: " + refused.message;
+        return refused;
+    }
+    // In place: a symlinked manifest stays linked, its mode stays.
+    if (auto written = rewrite_file_atomically(m_manifest, *edited); !written) return written.error();
     m_read = std::move(*edited);
     return Outcome::saved;
 }

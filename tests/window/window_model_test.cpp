@@ -274,5 +274,37 @@ TEST(ManifestSaver, GuardsWithTheBytesTheLoaderParsed) {
               "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 5.0  # saved meanwhile\n");
 }
 
+
+// The save replaces the manifest in place: a symlinked workspace.toml keeps its link (the file
+// it points to gets the new value) and the file keeps its mode.
+TEST(ManifestSaver, KeepsTheLinkAndTheModeOfTheManifest) {
+    testing::TempFolder folder;
+    folder.write("shared/real.toml", "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 1.0\n");
+    std::filesystem::create_symlink(folder.path() / "shared/real.toml", folder.path() / "workspace.toml");
+    std::filesystem::permissions(folder.path() / "shared/real.toml",
+                                 std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    ManifestSaver saver(folder.path() / "workspace.toml");
+    ASSERT_TRUE(saver.snapshot().ok());
+    auto saved = saver.save({{"glow", "k", {2.0}}}, false);
+    ASSERT_TRUE(saved.ok()) << format_diagnostic(saved.error());
+    EXPECT_TRUE(std::filesystem::is_symlink(folder.path() / "workspace.toml"));
+    EXPECT_EQ(read(folder.path() / "shared/real.toml"), "[[technique]]\nplugin = \"glow\"\n[technique.uniforms]\nk = 2.0\n");
+    EXPECT_EQ(std::filesystem::status(folder.path() / "shared/real.toml").permissions() & std::filesystem::perms::mask,
+              std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+}
+
+// A save the workspace reader would refuse is not written: the file keeps what it had.
+TEST(ManifestSaver, ASaveThatWouldNotLoadIsNotWritten) {
+    testing::TempFolder folder;
+    const std::string text = "[scene.light]\ntype = \"point\"\n[[technique]]\nplugin = \"glow\"\n";
+    folder.write("workspace.toml", text);
+    ManifestSaver saver(folder.path() / "workspace.toml");
+    ASSERT_TRUE(saver.snapshot().ok());
+    auto refused = saver.save({}, false, {TableEdit::set_text("scene.light", "type", "laser")});
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("would not load"), std::string::npos) << refused.error().message;
+    EXPECT_EQ(read(folder.path() / "workspace.toml"), text);
+}
+
 }  // namespace
 }  // namespace tamarin

@@ -2,6 +2,8 @@
 // user wrote that is not one of those values must come out byte for byte.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "manifest/manifest_edit.h"
 #include "manifest/manifest_writer.h"
 
@@ -184,6 +186,54 @@ TEST(ManifestEdit, NumbersAreTheShortestTextOfTheirFloat) {
     EXPECT_EQ(toml_number(-1e-7), "-1e-07");
     EXPECT_EQ(toml_number(100000.25), "100000.25");
     EXPECT_EQ(toml_number(0.1), "0.1");  // not a float: the shortest double
+}
+
+
+// The hostile saves of issue 26: each must come out reading back as the values shown, or be
+// refused with the text unchanged; never a file that means something else.
+TEST(ManifestEdit, AByteOrderMarkDoesNotShiftAValueOnLineOne) {
+    EXPECT_EQ(edited("\xEF\xBB\xBFtechnique = [{ plugin = \"glow\", uniforms = { k = 1.0 } }]\n", {{"glow", "k", {2.0}}}),
+              "\xEF\xBB\xBFtechnique = [{ plugin = \"glow\", uniforms = { k = 2.0 } }]\n");
+}
+
+TEST(ManifestEdit, ANewTableIsNeverInsertedInsideAMultiLineString) {
+    EXPECT_EQ(edited("[[technique]]\nplugin = \"glow\"\nnotes = \"\"\"\n# Heading\n# more\"\"\"\n\n[replay]\nframes = 1\n",
+                     {{"glow", "k", {2.0}}}),
+              "[[technique]]\nplugin = \"glow\"\nnotes = \"\"\"\n# Heading\n# more\"\"\"\n[technique.uniforms]\nk = 2.0\n\n"
+              "[replay]\nframes = 1\n");
+}
+
+TEST(ManifestEdit, AStructMemberIsSavedInTheTableThatSetsIt) {
+    EXPECT_EQ(edited("[[technique]]\nplugin = \"glow\"\n[technique.uniforms.light]\nposition = [1.0, 2.0, 3.0]\n",
+                     {{"glow", "light.position", {4.0, 5.0, 6.0}}, {"glow", "light.color", {0.5}}}),
+              "[[technique]]\nplugin = \"glow\"\n[technique.uniforms.light]\nposition = [4.0, 5.0, 6.0]\ncolor = 0.5\n");
+    EXPECT_EQ(edited("[[technique]]\nplugin = \"glow\"\nuniforms = { lights = [{ color = 0.0 }, { color = 0.0 }] }\n",
+                     {{"glow", "lights[1].color", {0.25}}}),
+              "[[technique]]\nplugin = \"glow\"\nuniforms = { lights = [{ color = 0.0 }, { color = 0.25 }] }\n");
+}
+
+TEST(ManifestEdit, AMemberAddedToADottedKeyInsideAnInlineTableStaysInsideIt) {
+    EXPECT_EQ(edited("[[technique]]\nplugin = \"glow\"\nuniforms = { l.position = [1.0, 2.0, 3.0] }\n",
+                     {{"glow", "l.color", {0.5}}}),
+              "[[technique]]\nplugin = \"glow\"\nuniforms = { l.position = [1.0, 2.0, 3.0], l.color = 0.5 }\n");
+}
+
+TEST(ManifestEdit, ANumberThatIsNotFiniteIsRefusedAndNothingIsWritten) {
+    for (double bad : {std::nan(""), 1.0 / 0.0}) {
+        auto out = apply_uniform_edits("[[technique]]\nplugin = \"glow\"\n", {{"glow", "k", {bad}}}, "ws/workspace.toml");
+        ASSERT_FALSE(out.ok());
+        EXPECT_NE(out.error().message.find("not a finite number"), std::string::npos) << out.error().message;
+        auto table = apply_table_edits("[scene.light]\ntype = \"point\"\n", {TableEdit::set("scene.light", "diffuse", {bad})},
+                                       "ws/workspace.toml");
+        ASSERT_FALSE(table.ok());
+    }
+}
+
+TEST(ManifestEdit, LinesAddedToACrlfFileEndInCrlf) {
+    EXPECT_EQ(edited("[[technique]]\r\nplugin = \"glow\"\r\n", {{"glow", "k", {2.0}}}),
+              "[[technique]]\r\nplugin = \"glow\"\r\n[technique.uniforms]\r\nk = 2.0\r\n");
+    EXPECT_EQ(table_edited("[scene.light]\r\ntype = \"point\"\r\n", {TableEdit::set("scene.light", "diffuse", {0.5})}),
+              "[scene.light]\r\ntype = \"point\"\r\ndiffuse = 0.5\r\n");
 }
 
 }  // namespace
