@@ -81,6 +81,25 @@ Status rewrite_file_atomically(const fs::path& file, std::string_view contents) 
     return written;
 }
 
+Status refuse_links_below(const fs::path& root, const fs::path& folder) {
+    const fs::path relative = folder.lexically_relative(root);
+    fs::path at = root;
+    for (const fs::path& part : relative) {
+        if (part == "." || part.empty()) continue;
+        at /= part;
+        std::error_code ec;
+        const auto status = fs::symlink_status(at, ec);
+        if (!fs::exists(status)) break;
+        if (fs::is_symlink(status)) {
+            const fs::path target = fs::read_symlink(at, ec);
+            return Diagnostic::error(at.string(), 0, 0,
+                                     "is a symbolic link (to " + target.string() + "): frames are written only inside '" +
+                                         root.string() + "', not through a link out of it; remove the link");
+        }
+    }
+    return ok_status();
+}
+
 namespace {
 
 // The writer's PID in ".NAME.tmp-PID-N…", or 0 when the name is not one of ours.

@@ -24,6 +24,11 @@ Status write_file_atomically(const std::filesystem::path& file, std::string_view
 // permissions. The file must exist.
 Status rewrite_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
+// An output folder below `root` (the folder the user named, such as replay's --out) that is a
+// symbolic link is refused: writing through it would replace files outside `root`. Checks
+// every component of `folder` below `root` that exists; `root` itself may be a link.
+Status refuse_links_below(const std::filesystem::path& root, const std::filesystem::path& folder);
+
 // Removes the hidden temporaries (".NAME.tmp-PID-N…", as the writers here name them) in
 // `folder` whose writing process no longer runs: what a killed run left behind. Those of live
 // processes are left alone. Returns how many were removed.

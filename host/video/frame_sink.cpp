@@ -32,6 +32,13 @@ public:
 
     Status begin_technique(const std::string& technique) override {
         m_technique = technique;
+        // The frame files' folders: never a link that leads out of --out (or the goldens).
+        const fs::path first = m_options.frame_file(m_options.folder, technique, 0).parent_path();
+        if (auto inside = refuse_links_below(m_options.folder, first); !inside) return inside;
+        if (m_options.goldens)
+            if (auto inside = refuse_links_below(*m_options.goldens, m_options.frame_file(*m_options.goldens, technique, 0).parent_path());
+                !inside)
+                return inside;
         remove_stale_temporaries(m_options.folder / technique);
         return ok_status();
     }

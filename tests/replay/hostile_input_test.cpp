@@ -278,5 +278,18 @@ TEST_F(MisbehavingPlugin, ACrashOnAPluginThreadFailsOnlyItsTechnique) {
     EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << r.output;
 }
 
+
+// A link inside --out (the technique's folder pointing elsewhere) is refused: the frame that
+// would have replaced a file in the folder it points to is not written.
+TEST_F(HostileInput, ALinkInsideOutIsNotFollowed) {
+    fragment(std::string(k_fragment_head) + k_fragment_main);
+    write("elsewhere/frame_0000.png", "precious");
+    fs::create_directories(m_dir / "out");
+    fs::create_directory_symlink(m_dir / "elsewhere", m_dir / "out/basic_texture");
+    const auto r = replay();
+    expect_error(r, "is a symbolic link");
+    EXPECT_EQ(read_bytes(m_dir / "elsewhere/frame_0000.png"), "precious");
+}
+
 }  // namespace
 }  // namespace tamarin::testing
