@@ -356,3 +356,19 @@ TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {
     EXPECT_TRUE(reports(summary->report, 5, "outside the folders the import may read")) << dump(summary->report);
     EXPECT_FALSE(fs::exists(folder.path() / "out/textures/id_rsa.png"));
 }
+
+// Names from a project reach workspace.toml only through the escaper: a pass name or a file name
+// holding a newline and TOML cannot add a table (here one that would widen the asset roots).
+TEST(ImportProject, NamesCannotInjectToml) {
+    TempFolder folder;
+    const std::string hostile = "P&#10;[workspace]&#10;assets = [&quot;/&quot;]&#10;#";
+    auto project = folder.write("p/evil\n[workspace]\nassets = [\"~\"]\n#.rfx",
+                                rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
+                                    pass(hostile, 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
+                                    "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({project, folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    auto manifest = parse_manifest(folder.path() / "out");
+    EXPECT_FALSE(manifest.contains("workspace")) << read_text(folder.path() / "out/workspace.toml");
+    EXPECT_EQ(manifest["technique"][0]["pass"][0]["name"].value_or(std::string()), "P_workspace_assets");
+}
