@@ -25,6 +25,7 @@
 #include "import/glsl_declarations.h"
 #include "import/project_readers.h"
 #include "import/workspace_text.h"
+#include "manifest/load_workspace.h"
 #include "plugin/technique_description.h"
 
 namespace fs = std::filesystem;
@@ -68,6 +69,27 @@ std::string technique_name(std::string_view name) {
         else if (!out.empty() && out.back() != '_') out += '_';
     }
     return out.empty() ? "effect" : out;
+}
+
+// `stem` + `extension` made unique among `used` by a number before the extension ("a.vert",
+// "a_2.vert", …) and recorded there; `next` keeps each stem's count, so 20,000 names alike
+// cost one look-up each, not one per earlier name.
+std::string unique_among(std::set<std::string>& used, std::map<std::string, int>& next, const std::string& stem,
+                         const std::string& extension = "") {
+    std::string candidate = stem + extension;
+    if (used.insert(candidate).second) return candidate;
+    for (int& n = next.try_emplace(stem + extension, 2).first->second;; ++n) {
+        candidate = stem + "_" + std::to_string(n) + extension;
+        if (used.insert(candidate).second) return candidate;
+    }
+}
+
+// A file name the workspace gives a copy: printable ASCII, whatever the project's code page
+// (the manifest must be UTF-8, and a newline in a path would split a diagnostic's line).
+std::string plain(std::string name) {
+    for (char& c : name)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '_';
+    return name;
 }
 
 // RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name: the
@@ -173,7 +195,10 @@ private:
     std::vector<TechniqueDraft> m_techniques;
     SceneDraft m_scene;
     std::map<fs::path, std::string> m_copied;      // source file -> workspace-relative copy
-    std::set<std::string> m_used_names;
+    std::set<std::string> m_used_names;            // folders and files of the workspace
+    std::map<std::string, int> m_next_number;
+    std::set<std::string> m_technique_names;       // two effects never share one
+    std::map<std::string, int> m_next_technique_number;
     std::set<std::string> m_reported_models;
 };
 
@@ -181,11 +206,7 @@ Status Translator::write_text(const std::string& relative, std::string_view text
     return write_file_atomically(m_staging / relative, text);
 }
 
-std::string Translator::unique_slug(const std::string& name) {
-    std::string base = slug(name), candidate = base;
-    for (int n = 2; !m_used_names.insert(candidate).second; ++n) candidate = base + "_" + std::to_string(n);
-    return candidate;
-}
+std::string Translator::unique_slug(const std::string& name) { return unique_among(m_used_names, m_next_number, slug(name)); }
 
 std::optional<std::string> Translator::copy_asset(const std::string& written, const std::string& folder, int line,
                                                   const std::string& what) {
@@ -205,10 +226,8 @@ std::optional<std::string> Translator::copy_asset(const std::string& written, co
     }
     auto known = m_copied.find(*found.file);
     if (known != m_copied.end()) return known->second;
-    std::string relative = folder + "/" + found.file->filename().string();
-    for (int n = 2; m_used_names.count(relative); ++n)
-        relative = folder + "/" + found.file->stem().string() + "_" + std::to_string(n) + found.file->extension().string();
-    m_used_names.insert(relative);
+    const std::string relative = unique_among(m_used_names, m_next_number, folder + "/" + plain(found.file->stem().string()),
+                                              plain(found.file->extension().string()));
     std::error_code error;
     fs::create_directories((m_staging / relative).parent_path(), error);
     fs::copy_file(*found.file, m_staging / relative, fs::copy_options::overwrite_existing, error);
@@ -412,12 +431,14 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
 
 Status Translator::translate_render_monkey(const Effect& effect) {
     TechniqueDraft technique;
-    technique.name = technique_name(effect.name);
+    technique.name = unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name));
     technique.source_line = effect.line;
     std::string folder = unique_slug(effect.name);
     std::vector<std::string> previous_vertex, previous_fragment;
     std::string previous_vertex_code, previous_fragment_code;
     bool first_screen_pass = true;
+    std::set<std::string> pass_names, pass_files;
+    std::map<std::string, int> next_pass_number, next_file_number;
     for (const auto& pass : effect.passes) {
         if (!pass.enabled) {
             warn(pass.line, "pass \"" + pass.name + "\" is disabled in the project and left out");
@@ -425,15 +446,14 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         }
         PassDraft draft;
         draft.name = identifier(pass.name, "pass_" + std::to_string(pass.index));
-        for (int n = 2; std::any_of(technique.passes.begin(), technique.passes.end(),
-                                    [&](const PassDraft& other) { return other.name == draft.name; });
-             ++n)
-            draft.name = identifier(pass.name, "pass") + "_" + std::to_string(n);
+        if (!pass_names.insert(draft.name).second)
+            draft.name = unique_among(pass_names, next_pass_number, identifier(pass.name, "pass"));
         if (draft.name != pass.name) draft.project_name = pass.name;
         std::string vertex_code = previous_vertex_code, fragment_code = previous_fragment_code;
         draft.vertex = previous_vertex;
         draft.fragment = previous_fragment;
-        std::string pass_slug = slug(pass.name);
+        // Two passes whose names slug alike ("A B", "a_b") get files of their own.
+        std::string pass_slug = unique_among(pass_files, next_file_number, slug(pass.name));
         for (const auto& shader : pass.shaders) {
             bool vertex = shader.stage == ShaderStage::vertex;
             std::string relative = folder + "/" + pass_slug + (vertex ? ".vert" : ".frag");
@@ -515,7 +535,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
 
 Status Translator::translate_shader_designer(const Effect& effect) {
     TechniqueDraft technique;
-    technique.name = technique_name(effect.name);
+    technique.name = unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name));
     technique.source_line = effect.line;
     std::string folder = unique_slug(effect.name);
     const Pass& pass = effect.passes.at(0);
@@ -528,7 +548,9 @@ Status Translator::translate_shader_designer(const Effect& effect) {
             warn(shader.line, "shader " + shader.name + ": " + text.error().message);
             continue;
         }
-        std::string relative = folder + "/" + shader.file.filename().string();
+        // Two s.vert from different folders get a name each.
+        const std::string relative = unique_among(m_used_names, m_next_number, folder + "/" + plain(shader.file.stem().string()),
+                                                  shader.file.extension().string());
         if (auto written = write_text(relative, *text); !written) return written.error();
         bool vertex = shader.stage == ShaderStage::vertex;
         (vertex ? draft.vertex : draft.fragment).push_back(relative);
@@ -710,6 +732,15 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
         return fail(written.error());
     if (auto written = write_file_atomically(staging / "import-report.txt", report_text.empty() ? "nothing was lost\n" : report_text); !written)
         return fail(written.error());
+    // Success only for a workspace that loads: the same reader and limits as replay's, its
+    // errors named at the workspace's final path, not the staging folder.
+    if (auto loads = load_workspace(staging); !loads) {
+        Diagnostic problem = loads.error();
+        const fs::path within = fs::path(problem.file).lexically_relative(staging);
+        if (!within.empty() && *within.begin() != "..") problem.file = (options.out / within).string();
+        problem.message = "the imported workspace would not load, so nothing was written: " + problem.message;
+        return fail(problem);
+    }
     if (auto marked = mark_imported_workspace(staging); !marked) return fail(marked.error());
 
     fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));

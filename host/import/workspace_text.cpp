@@ -45,7 +45,7 @@ std::string pass_toml(const PassDraft& pass) {
     };
     // The project's name in a comment, through the escaper too: a newline in it would end the
     // comment and write the rest as TOML.
-    std::string out = pass.project_name.empty() ? "" : "# " + toml_string(pass.project_name) + " in the project\n";
+    std::string out = pass.project_name.empty() ? "" : "# " + toml_string(valid_utf8(pass.project_name)) + " in the project\n";
     out += "[[technique.pass]]\nname = " + toml_string(pass.name) + "\nvertex = " + files(pass.vertex) +
            "\nfragment = " + files(pass.fragment) + "\n";
     if (!pass.target.empty()) out += "target = " + toml_string(pass.target) + "\n";
@@ -89,7 +89,7 @@ std::string pass_toml(const PassDraft& pass) {
 
 std::string workspace_toml(const std::filesystem::path& project, const std::string& version, const SceneDraft& m_scene,
                            const std::vector<TechniqueDraft>& m_techniques) {
-    std::string out = "# Imported from " + toml_string(project.filename().string()) + " (" + toml_string(version) +
+    std::string out = "# Imported from " + toml_string(valid_utf8(project.filename().string())) + " (" + toml_string(valid_utf8(version)) +
                       ") by `tamarin import`.\n# What could not be carried over is listed in import-report.txt.\n\n";
     out += "[scene]\n";
     if (m_scene.clear_color) out += "clear_color = " + numbers(*m_scene.clear_color) + "\n";

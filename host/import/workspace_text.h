@@ -37,8 +37,23 @@ std::string numbers(const std::array<double, N>& values, std::size_t count = N) 
     return numbers(std::vector<double>(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(count)));
 }
 
+// `text` with every byte that is not part of a well-formed UTF-8 sequence replaced by '?': a
+// project's names may be in any code page, and TOML (comments included) must be UTF-8.
+inline std::string valid_utf8(std::string_view text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size();) {
+        const auto byte = static_cast<unsigned char>(text[i]);
+        const std::size_t length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xE ? 3 : (byte >> 3) == 0x1E ? 4 : 0;
+        bool ok = length != 0 && i + length <= text.size() && !(length == 2 && byte < 0xC2);
+        for (std::size_t k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+        if (ok) out.append(text.substr(i, length)), i += length;
+        else out += '?', ++i;
+    }
+    return out;
+}
+
 // TOML bare keys are [A-Za-z0-9_-]; anything else (RenderMonkey allows spaces) is quoted.
-inline std::string key(std::string_view name) { return toml_key(name); }
+inline std::string key(std::string_view name) { return toml_key(valid_utf8(name)); }
 
 struct PassDraft {
     std::string name;

@@ -372,3 +372,38 @@ TEST(ImportProject, NamesCannotInjectToml) {
     EXPECT_FALSE(manifest.contains("workspace")) << read_text(folder.path() / "out/workspace.toml");
     EXPECT_EQ(manifest["technique"][0]["pass"][0]["name"].value_or(std::string()), "P_workspace_assets");
 }
+
+// Import succeeds only with a workspace that replays: names that collide once made safe get a
+// name each (techniques, passes, shader files), a name in another code page is written as valid
+// UTF-8, and what the reader refuses (a zero field of view) fails the import at the workspace's
+// path, with nothing left behind.
+TEST(ImportProject, TheWorkspaceWrittenLoadsThroughTheWorkspaceReader) {
+    TempFolder folder;
+    const std::string red = "void main() { gl_FragColor = vec4(1.0, 0.0, 0.0, 1.0); }";
+    const std::string blue = "void main() { gl_FragColor = vec4(0.0, 0.0, 1.0, 1.0); }";
+    auto project = folder.write("p.rfx", rfx_head + "<RmOpenGLEffect NAME=\"A B\">\n" + pass("A B", 0, plain_vertex, red) +
+                                             pass("a_b", 1, plain_vertex, blue) + "</RmOpenGLEffect>\n" +
+                                             "<RmOpenGLEffect NAME=\"A_B\">\n" + pass("P\xE9", 0, plain_vertex, red) +
+                                             "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({project, folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    auto manifest = parse_manifest(folder.path() / "out");
+    EXPECT_EQ(manifest["technique"][0]["name"].value_or(std::string()), "A_B");
+    EXPECT_EQ(manifest["technique"][1]["name"].value_or(std::string()), "A_B_2");
+    const std::string first = manifest["technique"][0]["pass"][0]["fragment"].value_or(std::string());
+    const std::string second = manifest["technique"][0]["pass"][1]["fragment"].value_or(std::string());
+    EXPECT_NE(first, second);
+    EXPECT_NE(read_text(folder.path() / "out" / first).find("1.0, 0.0, 0.0"), std::string::npos);
+    EXPECT_NE(read_text(folder.path() / "out" / second).find("0.0, 0.0, 1.0"), std::string::npos);
+
+    auto zero_fov = folder.write("z.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\" ACTIVE_CAMERA=\"C\">\n"
+                                                     "<RmCamera NAME=\"C\" FOV=\"0\"/>\n" +
+                                              pass("P", 0, plain_vertex, red) + "</RmOpenGLEffect>\n" + rfx_tail);
+    auto refused = import_project({zero_fov, folder.path() / "z", {}, false});
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("fov_y"), std::string::npos) << format_diagnostic(refused.error());
+    EXPECT_EQ(refused.error().file, (folder.path() / "z/workspace.toml").string());
+    EXPECT_FALSE(fs::exists(folder.path() / "z"));
+    for (const auto& entry : fs::directory_iterator(folder.path()))
+        EXPECT_EQ(entry.path().filename().string().find(".z.import"), std::string::npos) << entry.path();
+}
