@@ -24,8 +24,10 @@
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
 #include "import/project_readers.h"
+#include "image/image.h"
 #include "import/workspace_text.h"
 #include "manifest/load_workspace.h"
+#include "model/model_import.h"
 #include "plugin/technique_description.h"
 
 namespace fs = std::filesystem;
@@ -90,6 +92,23 @@ std::string plain(std::string name) {
     for (char& c : name)
         if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '_';
     return name;
+}
+
+// Why a file the project names is not copied in, or "" when it may be: only the types a
+// texture or a model can be, within replay's size limits (a FIFO or a device is refused too).
+std::string copyable(const fs::path& file, bool model) {
+    static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".tga", ".bmp", ".dds", ".hdr", ".exr",
+                                              ".tif", ".tiff", ".gif", ".psd", ".ppm", ".pgm", ".pnm", ".pic"};
+    static const std::set<std::string> models{".3ds", ".obj", ".x", ".fbx", ".off", ".ply", ".gltf", ".glb", ".dae",
+                                              ".stl", ".lwo", ".ms3d", ".md2", ".md3", ".ase", ".ac", ".nff", ".raw"};
+    std::string extension = file.extension().string();
+    for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!(model ? models : images).contains(extension))
+        return "'" + file.extension().string() + "' is not " + (model ? "a model" : "an image") + " type Tamarin reads";
+    const std::uint64_t limit = model ? k_max_model_file_bytes : ImageLimits{}.max_file_bytes;
+    auto readable = check_readable_file(file, FileLimits{limit, {}});
+    if (!readable) return readable.error().message;
+    return "";
 }
 
 // RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name: the
@@ -226,6 +245,10 @@ std::optional<std::string> Translator::copy_asset(const std::string& written, co
     }
     auto known = m_copied.find(*found.file);
     if (known != m_copied.end()) return known->second;
+    if (auto refused = copyable(*found.file, folder == "models"); !refused.empty()) {
+        warn(line, what + " \"" + written + "\" (" + found.file->string() + ") is not copied: " + refused);
+        return std::nullopt;
+    }
     const std::string relative = unique_among(m_used_names, m_next_number, folder + "/" + plain(found.file->stem().string()),
                                               plain(found.file->extension().string()));
     std::error_code error;
@@ -706,8 +729,10 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     AssetSearch search;
     search.project_folder = fs::weakly_canonical(fs::absolute(options.project).parent_path(), error);
     search.media = options.media;
-    // RenderMonkey's projects reach one folder up for their media ("..\textures\base.tga").
-    search.roots = {search.project_folder.parent_path()};
+    // Only the project's own folder and --media: a project in a downloads folder must not copy
+    // the files beside it (~/.ssh/id_rsa) into the workspace. Media one folder up ("..\\textures")
+    // is reached by passing that folder as --media.
+    search.roots = {search.project_folder};
     if (options.media) search.roots.push_back(*options.media);
 
     Translator translator(*project, search, staging);

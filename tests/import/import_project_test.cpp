@@ -407,3 +407,35 @@ TEST(ImportProject, TheWorkspaceWrittenLoadsThroughTheWorkspaceReader) {
     for (const auto& entry : fs::directory_iterator(folder.path()))
         EXPECT_EQ(entry.path().filename().string().find(".z.import"), std::string::npos) << entry.path();
 }
+
+// The importer copies only files inside the project's folder (or --media), of the types a
+// texture or model can be, within replay's size limits: not the user's key beside a downloaded
+// project, not a text file named as a texture, not a 600 MiB "model".
+TEST(ImportProject, OnlyImagesAndModelsFromTheProjectsFolderWithinTheLimitsAreCopied) {
+    TempFolder folder;
+    folder.write("home/.ssh/id_rsa", "PRIVATE KEY");
+    folder.write("home/Downloads/notes.txt", "not an image");
+    folder.write("home/Downloads/big.obj");
+    fs::resize_file(folder.path() / "home/Downloads/big.obj", 600ull << 20);  // sparse: no disk used
+    const std::string sampling = "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }";
+    auto texture_pass = [&](const std::string& name) {
+        return pass(name, 0, plain_vertex, sampling,
+                    "<RmModelReference NAME=\"M\"/><RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"" +
+                        name + "\"/></RmTextureObject>\n");
+    };
+    auto project = folder.write("home/Downloads/p.rfx", rfx_head +
+                                    "<RmOpenGLEffect NAME=\"Key\">\n<Rm2DTextureVariable NAME=\"key\" FILE_NAME=\"..\\.ssh\\id_rsa\" ORIGIN=\"0\"/>\n"
+                                    "<RmModelData NAME=\"M\" FILE_NAME=\"big.obj\"/>\n" + texture_pass("key") + "</RmOpenGLEffect>\n"
+                                    "<RmOpenGLEffect NAME=\"Text\">\n<Rm2DTextureVariable NAME=\"text\" FILE_NAME=\"notes.txt\" ORIGIN=\"0\"/>\n" +
+                                    texture_pass("text") + "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({project, folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_TRUE(reports(summary->report, 5, "outside the folders the import may read")) << dump(summary->report);
+    EXPECT_TRUE(reports(summary->report, 14, "'.txt' is not an image type")) << dump(summary->report);
+    EXPECT_TRUE(reports(summary->report, 6, "over the limit of 512 MiB")) << dump(summary->report);
+    for (const auto& entry : fs::recursive_directory_iterator(folder.path() / "out")) {
+        EXPECT_NE(entry.path().filename(), "id_rsa");
+        EXPECT_NE(entry.path().filename(), "notes.txt");
+        EXPECT_NE(entry.path().filename(), "big.obj");
+    }
+}
