@@ -80,9 +80,18 @@ Expected<Image> oiio_load_image(const fs::path& file, const ImageLimits& limits,
     // and golden images are compared as stored, so keep straight alpha straight.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(name, &config);
+    // Only the reader the file's extension names (never OIIO's fall-back through every plugin)
+    // and never FFmpeg's: a movie container can name other files (an ffconcat list opens
+    // them), so a texture could show a file from outside the workspace.
+    auto in = OIIO::ImageInput::create(name, false, &config);
     if (!in) return fail("corrupt or unsupported image: " + oiio_error<OIIO::ImageInput>(nullptr));
-    // open() may have tried other readers first (wrong extension) and left their complaints.
+    if (std::string_view(in->format_name()).find("FFmpeg") != std::string_view::npos ||
+        std::string_view(in->format_name()) == "ffmpeg")
+        return fail("'" + file.extension().string() + "' is a movie format; a texture is a still image (PNG, JPEG, EXR, "
+                    "HDR, TIFF, TGA …), and movie containers can name other files");
+    OIIO::ImageSpec opened;
+    if (!in->open(name, opened, config))
+        return fail("corrupt or unsupported image: " + oiio_error<OIIO::ImageInput>(in.get()));
     OIIO::geterror();
 
     const OIIO::ImageSpec& spec = in->spec();

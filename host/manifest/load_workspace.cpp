@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -78,6 +79,21 @@ void ManifestReader::read(const toml::table& document, Workspace& workspace) {
     }
 }
 
+// Why an asset folder (canonical) would open too much to a shared workspace: the root folder
+// (also reached as /proc/self/root), the home folder or one above it, or the system's virtual
+// folders. None when it is a folder of its own.
+static std::optional<std::string> too_wide_asset_root(const fs::path& folder) {
+    if (folder == folder.root_path()) return "the root folder";
+    for (const char* system : {"/proc", "/sys", "/dev", "/etc"})
+        if (is_within(folder, system)) return std::string("inside ") + system;
+    if (const char* home = std::getenv("HOME"); home && *home) {
+        std::error_code ec;
+        const fs::path real_home = fs::weakly_canonical(home, ec);
+        if (!ec && is_within(real_home, folder)) return folder == real_home ? "the home folder" : "a folder holding the home folder";
+    }
+    return std::nullopt;
+}
+
 // `assets = ["../shared-media", "~/RenderMonkey/Examples/Media"]`: each relative to the
 // workspace folder, absolute, or from the home folder; each must be an existing folder.
 void ManifestReader::read_workspace_table(const toml::table& table, Workspace& workspace) {
@@ -120,6 +136,11 @@ void ManifestReader::read_workspace_table(const toml::table& table, Workspace& w
         }
         if (!fs::is_directory(canonical, ec)) {
             error(element, "asset folder '" + *text + "' is a file, not a folder");
+            continue;
+        }
+        if (auto why = too_wide_asset_root(canonical)) {
+            error(element, "asset folder '" + *text + "' is " + *why + " (" + canonical.string() +
+                               "): a workspace may read images and models from a folder of media, not the whole machine");
             continue;
         }
         m_assets.push_back(canonical);

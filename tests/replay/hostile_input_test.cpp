@@ -2,6 +2,8 @@
 // normal render), never a crash, a hang or a read outside the workspace's roots.
 #include "run_tamarin.h"
 
+#include "image/image.h"
+
 #include <sys/stat.h>
 
 namespace tamarin::testing {
@@ -289,6 +291,19 @@ TEST_F(HostileInput, ALinkInsideOutIsNotFollowed) {
     const auto r = replay();
     expect_error(r, "is a symbolic link");
     EXPECT_EQ(read_bytes(m_dir / "elsewhere/frame_0000.png"), "precious");
+}
+
+
+// A texture that OpenImageIO would hand to FFmpeg (an .mp4 that is an ffconcat list naming a
+// file outside the workspace) is refused as a movie: FFmpeg never opens the files it names.
+TEST_F(HostileInput, AMovieContainerAsATextureIsRefused) {
+    ASSERT_TRUE(save_image(generate_checker(16, 2), m_dir / "outside/secret.png").ok());
+    // FFmpeg's "safe" mode refuses absolute paths and '..', not a link inside the workspace.
+    fs::create_directory_symlink(m_dir / "outside", m_dir / "ws/media");
+    write("ws/clip.mp4", "ffconcat version 1.0\nfile 'media/secret.png'\n");
+    write("ws/workspace.toml", std::string(k_manifest) + "[technique.textures]\ntex = \"clip.mp4\"\n");
+    fragment(std::string(k_fragment_head) + k_fragment_main);
+    expect_error(replay(), "is a movie format");
 }
 
 }  // namespace

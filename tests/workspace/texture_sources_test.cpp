@@ -253,5 +253,27 @@ TEST(TextureSources, AnAssetFolderFromHome) {
     EXPECT_EQ(*file_of(texture(*result)), home.path() / "RenderMonkey/Examples/Media/Textures/Fieldstone.tga");
 }
 
+
+// An asset folder that opens the whole machine is refused at its line: `/`, `/proc/self/root`
+// (the root again), the home folder and a folder above it; a folder inside home is fine (above).
+TEST(TextureSources, AnAssetFolderMayNotBeTheRootOrTheHomeFolder) {
+    testing::TempFolder home, ws;
+    const char* saved = std::getenv("HOME");
+    const std::string saved_home = saved ? saved : "";
+    setenv("HOME", (home.path() / "me").c_str(), 1);
+    fs::create_directories(home.path() / "me");
+    std::vector<std::pair<std::string, std::string>> refused;
+    for (const std::string& root : std::vector<std::string>{"/", "/proc/self/root", "~", (home.path() / "me").string(), home.path().string(), "/etc"}) {
+        auto result = load(ws, "[workspace]\nassets = [\"" + root + "\"]\n[[technique]]\nplugin = \"basic\"\n");
+        refused.emplace_back(root, result.ok() ? std::string("(accepted)") : format_diagnostic(result.error()));
+    }
+    if (saved) setenv("HOME", saved_home.c_str(), 1);
+    else unsetenv("HOME");
+    for (const auto& [root, message] : refused) {
+        EXPECT_NE(message.find(":2:"), std::string::npos) << root << ": " << message;
+        EXPECT_NE(message.find("not the whole machine"), std::string::npos) << root << ": " << message;
+    }
+}
+
 }  // namespace
 }  // namespace tamarin
