@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -42,16 +44,21 @@ struct StageState {
     Clock::time_point since;
 };
 
+// The worker's last line, once its command has returned: an exit without it (a plugin's exit()
+// or _exit(), from any thread) ended the work early.
+constexpr std::string_view k_done_line = "D";
+
 // Reads what the worker wrote and applies each whole line; closes `report_fd` (sets it to -1)
 // at the end of the pipe.
-void read_reports(int& report_fd, std::string& buffer, StageState& stage) {
+void read_reports(int& report_fd, std::string& buffer, StageState& stage, bool& done) {
     char chunk[4096];
     const ssize_t n = ::read(report_fd, chunk, sizeof chunk);
     if (n > 0) {
         buffer.append(chunk, static_cast<std::size_t>(n));
         std::size_t newline;
         while ((newline = buffer.find('\n')) != std::string::npos) {
-            if (const auto line = parse_stage_line(std::string_view(buffer).substr(0, newline))) {
+            if (std::string_view(buffer).substr(0, newline) == k_done_line) done = true;
+            else if (const auto line = parse_stage_line(std::string_view(buffer).substr(0, newline))) {
                 stage.active = line->begins;
                 if (line->begins) {
                     stage.label = line->label;
@@ -68,6 +75,8 @@ void read_reports(int& report_fd, std::string& buffer, StageState& stage) {
 
 struct ChildEnd {
     int status = 0;
+    bool done = false;    // the worker said its command returned
+    int stop_signal = 0;  // a stop (SIGTERM, SIGINT, SIGHUP …) that reached the supervisor
     StageState stage;     // what it was doing when it ended
     std::string stopped;  // why we killed it; "" when we did not
 };
@@ -86,17 +95,23 @@ ChildEnd supervise(pid_t child, int signal_fd, int report_fd, const Budgets& bud
             ::waitpid(child, &end.status, 0);
             return end;
         }
-        if (count == 2 && (fds[1].revents & (POLLIN | POLLHUP))) read_reports(report_fd, buffer, end.stage);
+        if (count == 2 && (fds[1].revents & (POLLIN | POLLHUP))) read_reports(report_fd, buffer, end.stage, end.done);
         if (fds[0].revents & POLLIN) {
             char records[64];
             const ssize_t n = ::read(signal_fd, records, sizeof records);
             for (ssize_t i = 0; i + 1 < n; i += 2) {
                 const int signal_number = records[i];
                 // Continued after Ctrl-Z: the time stopped is not the stage's.
-                if (signal_number == SIGCONT) end.stage.since = Clock::now();
+                if (signal_number == SIGCONT) {
+                    end.stage.since = Clock::now();
+                    continue;
+                }
+                // Latched: a stop that arrives while the worker is dying or being replaced is
+                // not lost with it; the supervisor then ends instead of starting another.
+                if (signal_number != SIGCHLD) end.stop_signal = signal_number;
                 // A terminal's Ctrl-C reaches the whole foreground group, the child included;
                 // only a signal sent to this process alone (kill PID) is passed on to the child.
-                else if (signal_number != SIGCHLD && records[i + 1]) ::kill(child, signal_number);
+                if (signal_number != SIGCHLD && records[i + 1]) ::kill(child, signal_number);
             }
         }
         if (::waitpid(child, &end.status, WNOHANG) == child) {
@@ -104,7 +119,7 @@ ChildEnd supervise(pid_t child, int signal_fd, int report_fd, const Budgets& bud
             // What it said last may still be in the pipe: a stage it ended before dying is not
             // the stage it died in.
             for (pollfd left{report_fd, POLLIN, 0}; report_fd >= 0 && ::poll(&left, 1, 0) > 0;)
-                read_reports(report_fd, buffer, end.stage);
+                read_reports(report_fd, buffer, end.stage, end.done);
         }
         if (reaped || !end.stage.active || !end.stopped.empty()) continue;
         const auto age = Clock::now() - end.stage.since;
@@ -130,6 +145,38 @@ ChildEnd supervise(pid_t child, int signal_fd, int report_fd, const Budgets& bud
     return end;
 }
 
+// Every process left below the supervisor in its own process group once the worker has ended
+// (a plugin's fork, now the supervisor's as its subreaper) is killed: nothing renders on after
+// the run. What the host starts in a group of its own on purpose (the window's editor) stays.
+void end_leftover_processes() {
+    const std::string children_file = "/proc/self/task/" + std::to_string(::getpid()) + "/children";
+    for (int round = 0; round < 8; ++round) {
+        std::FILE* list = std::fopen(children_file.c_str(), "r");
+        if (!list) return;
+        std::vector<pid_t> pids;
+        for (long pid = 0; std::fscanf(list, "%ld", &pid) == 1;) pids.push_back(static_cast<pid_t>(pid));
+        std::fclose(list);
+        if (pids.empty()) return;
+        const pid_t group = ::getpgrp();
+        std::erase_if(pids, [&](pid_t pid) { return ::getpgid(pid) != group; });
+        if (pids.empty()) return;
+        for (pid_t pid : pids) ::kill(pid, SIGKILL);
+        for (pid_t pid : pids) ::waitpid(pid, nullptr, 0);
+    }
+}
+
+// A hard bound beside the polling, in the worker: its data (heap, anonymous maps) may not grow
+// past the memory budget and half as much again, so memory is bounded when no stage runs too
+// (an idle watch, a plugin's describe()) and an allocation past it fails in the worker.
+void limit_worker_memory(std::size_t memory_mib) {
+    const rlim_t bytes = static_cast<rlim_t>(memory_mib + memory_mib / 2 + 256) << 20;
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_DATA, &limit) != 0) return;
+    if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < bytes) return;
+    limit.rlim_cur = bytes;
+    ::setrlimit(RLIMIT_DATA, &limit);
+}
+
 }  // namespace
 
 std::size_t default_memory_mib() {
@@ -147,6 +194,8 @@ int run_supervised(const Budgets& budgets, const std::function<int(const StageRe
     if (signal_fd < 0) return command(StageReporter());
     const std::size_t memory_mib = budgets.memory_mib > 0 ? budgets.memory_mib : default_memory_mib();
     const pid_t supervisor = ::getpid();
+    // Whatever the worker forks stays below the supervisor, which ends it with the worker.
+    ::prctl(PR_SET_CHILD_SUBREAPER, 1);
     constexpr int k_most_restarts = 64;
     std::vector<std::pair<std::string, std::string>> quarantine;  // subject, reason
     for (int restarts = 0;; ++restarts) {
@@ -170,29 +219,46 @@ int run_supervised(const Budgets& budgets, const std::function<int(const StageRe
             signals::restore_supervisor_signals();
             signals::close_supervisor_pipe();
             ::close(report_pipe[0]);
-            return command(StageReporter(report_pipe[1], quarantine));
+            limit_worker_memory(memory_mib);
+            const StageReporter reporter(report_pipe[1], quarantine);
+            const int code = command(reporter);
+            (void)!::write(report_pipe[1], "D\n", 2);
+            return code;
         }
         ::close(report_pipe[1]);
         ChildEnd end = supervise(child, signal_fd, report_pipe[0], budgets, memory_mib);
-        if (WIFEXITED(end.status)) return WEXITSTATUS(end.status);
-        const int signal_number = WIFSIGNALED(end.status) ? WTERMSIG(end.status) : SIGKILL;
+        end_leftover_processes();
+        const int signal_number = WIFSIGNALED(end.status) ? WTERMSIG(end.status) : WIFEXITED(end.status) ? 0 : SIGKILL;
         const auto& stops = signals::k_supervisor_stop_signals;
         const bool stop_signal = std::find(stops.begin(), stops.end(), signal_number) != stops.end();
-        if (end.stopped.empty() && (stop_signal || signal_number == SIGPIPE)) {
-            // Stopped from outside (Ctrl-C, kill): end the same way, as the shell expects.
+        if (end.stopped.empty() && (end.stop_signal || stop_signal || signal_number == SIGPIPE)) {
+            // Stopped from outside (Ctrl-C, kill): end the same way, as the shell expects, also
+            // when the worker ended by itself meanwhile or was being replaced.
+            const int stop = end.stop_signal ? end.stop_signal : signal_number;
             signals::restore_supervisor_signals();
-            ::raise(signal_number);
-            return 128 + signal_number;
+            ::raise(stop);
+            return 128 + stop;
         }
+        if (WIFEXITED(end.status) && end.done) return WEXITSTATUS(end.status);
+        // The worker ended before its work was done: an exit(), _exit() or exit from a thread
+        // (a plugin's), never the exit status it chose.
+        char ended[160];
+        if (WIFEXITED(end.status))
+            std::snprintf(ended, sizeof ended, "ended the renderer (it exited with status %d before its work was done)",
+                          WEXITSTATUS(end.status));
+        else
+            std::snprintf(ended, sizeof ended, "crashed the renderer (%s)", signal_description(signal_number));
         if (end.stopped.empty() && !end.stage.active) {
-            std::fprintf(stderr, "tamarin: error: the renderer crashed (%s) outside any supervised stage\n",
-                         signal_description(signal_number));
+            if (WIFEXITED(end.status))
+                std::fprintf(stderr, "tamarin: error: the renderer exited with status %d before its work was done, "
+                                     "outside any supervised stage; the run is incomplete\n", WEXITSTATUS(end.status));
+            else
+                std::fprintf(stderr, "tamarin: error: the renderer crashed (%s) outside any supervised stage\n",
+                             signal_description(signal_number));
             return 2;
         }
         const StageLabel& label = end.stage.label;
-        std::string reason = end.stopped.empty() ? std::string("crashed the renderer (") +
-                                                       signal_description(signal_number) + ") " + label.where
-                                                 : end.stopped;
+        std::string reason = end.stopped.empty() ? std::string(ended) + " " + label.where : end.stopped;
         if (restarts + 1 >= k_most_restarts) {
             std::fprintf(stderr, "tamarin: error: %s %s; the renderer was restarted %d times, giving up\n",
                          label.subject.c_str(), reason.c_str(), k_most_restarts);

@@ -41,7 +41,7 @@ WorkspaceBuild build_workspace(Workspace workspace, PluginRegistry& plugins, con
     WorkspaceBuild build;
     const ReplayDesc replay = workspace.replay;
     std::vector<TechniqueFailure>* failed = options.keep_going ? &build.failed : nullptr;
-    auto plan = plan_workspace(std::move(workspace), plugins, library, options.technique, failed);
+    auto plan = plan_workspace(std::move(workspace), plugins, library, options.technique, failed, options.stages);
     for (const auto& f : build.failed) report(f.error);
     if (!plan) {
         if (build.failed.empty()) report(plan.error());  // else it is the first of those

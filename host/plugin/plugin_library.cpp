@@ -1,5 +1,7 @@
 #include "plugin/plugin_library.h"
 
+#include <cstring>
+
 #include "plugin/plugin_guard.h"
 
 #include "core/elf_file.h"
@@ -58,7 +60,21 @@ Expected<std::shared_ptr<PluginLibrary>> PluginLibrary::open(const std::filesyst
     if (!entry)
         return Diagnostic::error(where, 0, 0,
                                  "not a Tamarin plugin: it does not export '" TAM_ENTRY_POINT_NAME "'");
-    const tam_plugin* table = entry(TAM_PLUGIN_ABI_VERSION);
+    // The entry point and the table it returns are the plugin's: called and read under the
+    // guard, so a bad pointer (or a name that points nowhere) fails this plugin, not the host.
+    const tam_plugin* table = nullptr;
+    auto touch = [&] {
+        table = entry(TAM_PLUGIN_ABI_VERSION);
+        if (!table) return;
+        volatile std::uint32_t fields = table->abi_version + table->struct_size;
+        (void)fields;
+        if (table->name) {
+            volatile std::size_t length = ::strnlen(table->name, 256);
+            (void)length;
+        }
+    };
+    if (auto called = guarded_plugin_call(where, library->m_name, TAM_ENTRY_POINT_NAME "()", touch); !called)
+        return called.error();
     if (!table)
         return Diagnostic::error(where, 0, 0,
                                  "plugin refused host ABI version " +

@@ -20,11 +20,18 @@ bool WorkspacePlan::needs_compatibility() const {
 
 Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plugins,
                                        const ShaderLibrary& library, const std::string& only,
-                                       std::vector<TechniqueFailure>* failed) {
+                                       std::vector<TechniqueFailure>* failed, StageReporter stages) {
     WorkspacePlan plan;
     // The mesh first, before any GL (a bad model fails the plan with the file named), and the
     // camera framed on it: the techniques' image sources are planned for the camera frames use.
     if (workspace.scene.mesh.file) {
+        const std::string file = workspace.scene.mesh.file->string();
+        if (const std::string stopped = stages.quarantine_reason(model_subject(file)); !stopped.empty()) {
+            const SourceLocation& at = workspace.scene.mesh.where;
+            return Diagnostic::error(at.file.empty() ? file : at.file, at.line, at.column,
+                                     "model '" + file + "' " + stopped);
+        }
+        const StageReporter::Scope importing = stages.begin(model_stage(file));
         auto model = import_model(workspace.scene.mesh);
         if (!model) {
             Diagnostic d = model.error();
@@ -46,7 +53,15 @@ Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plug
     std::optional<Diagnostic> first_error;
     for (const auto& entry : workspace.techniques) {
         if (!only.empty() && entry.name != only) continue;
-        auto technique = plan_technique(entry, workspace, plugins, library);
+        Expected<TechniquePlan> technique = Diagnostic::error("");
+        if (const std::string stopped = stages.quarantine_reason(technique_subject(entry.name)); !stopped.empty()) {
+            technique = Diagnostic::error(entry.where.file, entry.where.line, entry.where.column,
+                                          "technique '" + entry.name + "' " + stopped +
+                                              "; it is left out and the rest of the workspace goes on");
+        } else {
+            const StageReporter::Scope planning = stages.begin(plan_stage(entry.name));
+            technique = plan_technique(entry, workspace, plugins, library);
+        }
         if (!technique) {
             if (!failed) return technique.error();
             if (!first_error) first_error = technique.error();

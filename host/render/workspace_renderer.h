@@ -27,10 +27,12 @@ struct TechniqueFailure {
 
 // Plans every technique, or only the one named `only` (error when there is none by that name).
 // With `failed`, a technique that cannot be planned is left out instead, its failure appended
-// there; the result is an error only when no technique is left.
+// there; the result is an error only when no technique is left. `stages`: the model's import
+// and each technique's plugin load and describe() run as watchdog stages, and what an earlier
+// worker left out is reported in its place.
 Expected<WorkspacePlan> plan_workspace(Workspace workspace, PluginRegistry& plugins,
                                        const ShaderLibrary& library, const std::string& only,
-                                       std::vector<TechniqueFailure>* failed = nullptr);
+                                       std::vector<TechniqueFailure>* failed = nullptr, StageReporter stages = {});
 
 class WorkspaceRenderer {
 public:

@@ -4,6 +4,7 @@
 
 #include "image/image.h"
 
+#include <signal.h>
 #include <sys/stat.h>
 
 namespace tamarin::testing {
@@ -280,6 +281,52 @@ TEST_F(MisbehavingPlugin, ACrashOnAPluginThreadFailsOnlyItsTechnique) {
     EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << r.output;
 }
 
+// A worker that ends before its work is done is a failure with a message, never exit 0: here
+// describe() calls _exit(0), which no exit() trap sees.
+TEST_F(MisbehavingPlugin, UnderscoreExitInDescribeIsAFailureNeverASilentZero) {
+    const auto r = replay_with("_exit");
+    expect_error(r, "technique 'misbehaving' ended the renderer (it exited with status 0 before its work was done) "
+                    "while its plugin was loaded and described");
+    EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << r.output;
+}
+
+// describe() runs as a watchdog stage: one that hangs past the in-process guard (its timer
+// signal blocked) is stopped at the compile budget, and the rest is rendered.
+TEST_F(MisbehavingPlugin, ADescribeThatHangsIsStoppedAtTheCompileBudget) {
+    write("ws/workspace.toml", "[scene.mesh]\nkind = \"uv_sphere\"\n[replay]\nsize = [16, 16]\n"
+                               "[[technique]]\nplugin = \"misbehaving\"\n[[technique]]\nplugin = \"basic_texture\"\n");
+    const auto stopped = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "out") +
+                                         " --compile-timeout 1 --plugin-path " + quoted(TAMARIN_TEST_PLUGIN_DIR),
+                                     "TAMARIN_TEST_MISBEHAVE=hang timeout 60");
+    expect_error(stopped, "technique 'misbehaving' took longer to load its plugin and describe its passes than the "
+                          "compile budget of 1 s (--compile-timeout)");
+    EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << stopped.output;
+}
+
+// tam_get_plugin returning a pointer to nothing fails that plugin (named), in replay and in
+// `tamarin plugins`; the good technique's frames are written.
+TEST_F(MisbehavingPlugin, AnEntryPointReturningABadPointerFailsOnlyThatPlugin) {
+    const auto r = replay_with("bad-table");
+    expect_error(r, "plugin 'misbehaving' crashed (SIGSEGV, an invalid memory access) in tam_get_plugin()");
+    EXPECT_TRUE(fs::exists(m_dir / "out/basic_texture/frame_0000.png")) << r.output;
+    const auto listed = run_tamarin("plugins --plugin-path " + quoted(TAMARIN_TEST_PLUGIN_DIR),
+                                    "TAMARIN_TEST_MISBEHAVE=bad-table timeout 60");
+    EXPECT_NE(listed.exit_code, -1) << listed.output;  // not killed by a signal
+    EXPECT_NE(listed.output.find("in tam_get_plugin()"), std::string::npos) << listed.output;
+}
+
+// A process a plugin forks does not outlive the run.
+TEST_F(MisbehavingPlugin, AProcessAPluginForksEndsWithTheRun) {
+    const fs::path pid_file = m_dir / "child.pid";
+    const auto r = replay_with("fork TAMARIN_TEST_PID_FILE=" + quoted(pid_file) +
+                               " TAMARIN_SHADER_PATH=" + TAMARIN_TEST_SHADER_DIR);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(pid_file);
+    long pid = 0;
+    ASSERT_TRUE(in >> pid) << r.output;
+    EXPECT_NE(::kill(static_cast<pid_t>(pid), 0), 0) << "the plugin's child " << pid << " still runs";
+    if (::kill(static_cast<pid_t>(pid), 0) == 0) ::kill(static_cast<pid_t>(pid), SIGKILL);
+}
 
 // A link inside --out (the technique's folder pointing elsewhere) is refused: the frame that
 // would have replaced a file in the folder it points to is not written.

@@ -2,9 +2,15 @@
  * "exit"; with "reference", describe() is honest (pulse's description) and shade_reference()
  * segfaults; "load-segv", "load-exit" and "load-hang" misbehave in a library constructor,
  * inside dlopen; with "thread-crash", describe() is honest and update() faults on a thread of its
- * own, where no in-process guard can catch it (the watchdog's supervisor must). The host must
- * fail this plugin's technique with a message and go on. */
+ * own, where no in-process guard can catch it (the watchdog's supervisor must). "_exit" calls
+ * _exit(0) in describe(), past every exit() trap; "hang" hangs in describe() with the guard's
+ * timer signal blocked; "bad-table" makes tam_get_plugin return a
+ * pointer to nothing; "fork" is honest but leaves a child (its PID in $TAMARIN_TEST_PID_FILE)
+ * that would run on for 30 s. The host must fail this plugin's technique with a message and
+ * go on, and leave nothing running. */
 #include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -38,7 +44,29 @@ static tam_result describe(const tam_host* h, tam_technique_desc* d) {
     (void)h;
     if (mode && strcmp(mode, "abort") == 0) abort();
     if (mode && strcmp(mode, "exit") == 0) exit(0);
-    if (!mode || (strcmp(mode, "reference") != 0 && strcmp(mode, "thread-crash") != 0)) crash();
+    if (mode && strcmp(mode, "_exit") == 0) _exit(0);
+    if (mode && strcmp(mode, "hang") == 0) {
+        /* Out of the in-process guard's reach: its timer's signal is blocked. */
+        sigset_t alarm;
+        sigemptyset(&alarm);
+        sigaddset(&alarm, SIGALRM);
+        pthread_sigmask(SIG_BLOCK, &alarm, 0);
+        for (;;) pause();
+    }
+    if (mode && strcmp(mode, "fork") == 0) {
+        const pid_t child = fork();
+        if (child == 0) {
+            sleep(30);
+            _exit(0);
+        }
+        FILE* out = getenv("TAMARIN_TEST_PID_FILE") ? fopen(getenv("TAMARIN_TEST_PID_FILE"), "w") : 0;
+        if (out) {
+            fprintf(out, "%d\n", (int)child);
+            fclose(out);
+        }
+    } else if (!mode || (strcmp(mode, "reference") != 0 && strcmp(mode, "thread-crash") != 0)) {
+        crash();
+    }
     d->description = "test: honest description, crashing reference shading";
     d->passes = k_passes;
     d->pass_count = 1;
@@ -81,5 +109,6 @@ static const tam_plugin k_threaded_plugin = {.struct_size = sizeof(tam_plugin), 
 TAM_EXPORT const tam_plugin* tam_get_plugin(uint32_t v) {
     const char* mode = getenv("TAMARIN_TEST_MISBEHAVE");
     (void)v;
+    if (mode && strcmp(mode, "bad-table") == 0) return (const tam_plugin*)(uintptr_t)16;
     return mode && strcmp(mode, "thread-crash") == 0 ? &k_threaded_plugin : &k_plugin;
 }
