@@ -166,10 +166,11 @@ void end_leftover_processes() {
 }
 
 // A hard bound beside the polling, in the worker: its data (heap, anonymous maps) may not grow
-// past the memory budget and half as much again, so memory is bounded when no stage runs too
-// (an idle watch, a plugin's describe()) and an allocation past it fails in the worker.
+// past twice the memory budget and 512 MiB, so memory is bounded when no stage runs too
+// (an idle watch, a plugin's describe()) and an allocation past it fails in the worker. Twice
+// the budget and 512 MiB: room enough that a stage's overrun is still the polling's to report.
 void limit_worker_memory(std::size_t memory_mib) {
-    const rlim_t bytes = static_cast<rlim_t>(memory_mib + memory_mib / 2 + 256) << 20;
+    const rlim_t bytes = static_cast<rlim_t>(memory_mib * 2 + 512) << 20;
     rlimit limit{};
     if (::getrlimit(RLIMIT_DATA, &limit) != 0) return;
     if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < bytes) return;
