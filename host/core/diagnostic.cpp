@@ -40,10 +40,33 @@ const char* severity_name(Severity severity) {
     return "error";
 }
 
+namespace {
+
+// A file name as one line: its control characters escaped, so a newline in a name cannot split
+// a `path:line:col` line (an editor or CI log reads one diagnostic a line).
+std::string one_line_path(const std::string& file) {
+    std::string out;
+    for (const char c : file) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '\n') out += "\\n";
+        else if (c == '\r') out += "\\r";
+        else if (c == '\t') out += "\\t";
+        else if (byte < 0x20 || byte == 0x7F) {
+            constexpr char digits[] = "0123456789abcdef";
+            out += "\\x";
+            out += digits[byte >> 4];
+            out += digits[byte & 15];
+        } else out += c;
+    }
+    return out;
+}
+
+}  // namespace
+
 std::string format_diagnostic(const Diagnostic& d) {
     std::string out;
     if (!d.file.empty()) {
-        out += d.file;
+        out += one_line_path(d.file);
         if (d.line > 0) {
             out += ':' + std::to_string(d.line);
             if (d.column > 0) out += ':' + std::to_string(d.column);
