@@ -2,7 +2,9 @@
 // (its own CMake project, or plain cc + pkg-config) and replays as written. The folder is
 // made beside DIR under a temporary name and renamed into place, so it appears whole or not
 // at all, and nothing that exists is overwritten.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <string>
@@ -212,13 +214,19 @@ bool valid_name(const std::string& name) {
     return true;
 }
 
-Status write_file(const fs::path& file, const std::string& text) {
+// Writes `file` (in the hidden staging folder); a failure names `shown`, the path the user will
+// have, and the system's reason (permission denied, no space left).
+Status write_file(const fs::path& file, const std::string& text, const fs::path& shown) {
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
+    if (ec) return Diagnostic::error(shown.string(), 0, 0, "new-plugin: cannot write the file: " + ec.message());
+    errno = 0;
     std::ofstream out(file, std::ios::binary);
     out << text;
     out.close();
-    if (ec || !out) return Diagnostic::error(file.string(), 0, 0, "cannot write the file");
+    if (!out)
+        return Diagnostic::error(shown.string(), 0, 0, std::string("new-plugin: cannot write the file: ") +
+                                                           (errno ? std::strerror(errno) : "write failed"));
     return ok_status();
 }
 
@@ -248,8 +256,12 @@ int new_plugin_command(const NewPluginOptions& options) {
     }
 
     const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-    if (!fs::is_directory(parent, ec)) {
-        std::fprintf(stderr, "%s: error: new-plugin: the parent folder does not exist\n", parent.c_str());
+    if (const auto status = fs::status(parent, ec); !fs::is_directory(status)) {
+        const std::string why = fs::exists(status) ? "it is not a folder"
+                                : ec && ec != std::errc::no_such_file_or_directory ? ec.message()
+                                                                                   : "it does not exist";
+        std::fprintf(stderr, "%s: error: new-plugin: cannot create the folder in '%s': %s\n", dir.c_str(),
+                     parent.c_str(), why.c_str());
         return k_exit_error;
     }
     const fs::path staging = parent / ("." + dir.filename().string() + ".new-" +
@@ -263,7 +275,7 @@ int new_plugin_command(const NewPluginOptions& options) {
         {"README.md", k_readme},
     };
     for (const auto& [relative, text] : files) {
-        if (auto s = write_file(staging / relative, expand(text, name)); !s) {
+        if (auto s = write_file(staging / relative, expand(text, name), dir / relative); !s) {
             print_diagnostic(s.error());
             fs::remove_all(staging, ec);
             return k_exit_error;

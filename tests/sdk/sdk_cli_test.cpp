@@ -5,6 +5,8 @@
 
 #include "run_tamarin.h"
 
+#include <fstream>
+
 namespace tamarin::testing {
 namespace {
 
@@ -68,6 +70,14 @@ TEST_F(SdkCli, NewPluginRefusesBadNamesTakenNamesAndExistingFolders) {
     EXPECT_NE(r.output.find("the folder exists; nothing was written"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::is_empty(m_dir / "c"));
     EXPECT_FALSE(fs::exists(m_dir / "a") || fs::exists(m_dir / "b"));
+    // A parent that is a file is said to be one, not "does not exist".
+    std::ofstream(m_dir / "file") << "x";
+    r = run_tamarin("new-plugin rim " + quoted(m_dir / "file/rim"));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("cannot create the folder in '" + (m_dir / "file").string() + "': it is not a folder"),
+              std::string::npos) << r.output;
+    r = run_tamarin("new-plugin rim " + quoted(m_dir / "none/rim"));
+    EXPECT_NE(r.output.find("': it does not exist"), std::string::npos) << r.output;
 }
 
 TEST_F(SdkCli, NewPluginWritesEveryFileOfTheFolder) {
