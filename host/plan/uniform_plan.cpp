@@ -17,7 +17,8 @@ std::optional<std::pair<std::string, unsigned>> split_element(const std::string&
     const std::size_t open = name.rfind('[');
     if (open == std::string::npos || open == 0) return std::nullopt;
     const std::string digits = name.substr(open + 1, name.size() - open - 2);
-    if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos)
+    if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos ||
+        (digits.size() > 1 && digits[0] == '0'))
         return std::nullopt;
     return std::pair{name.substr(0, open), static_cast<unsigned>(std::stoul(digits))};
 }
@@ -150,6 +151,11 @@ Expected<std::vector<PlannedValue>> plan_uniform_values(const TechniqueDesc& ent
                 continue;
             }
         }
+        // "w[ 1]", "w[01]", "w[-1]", "w[4294967296]": meant as an element, yet no element GL or
+        // the plugin would match; refused, never silently dropped.
+        if (!setting.name.empty() && setting.name.back() == ']' && !split_element(setting.name))
+            return at(setting.where, "uniform '" + setting.name + "': an element is written NAME[N], N a decimal "
+                                     "index without spaces, sign or leading zeros, below 1000000");
         if (const UniformDescription* declared = index.uniform(setting.name);
             declared && declared->semantic != TAM_SEMANTIC_NONE)
             return at(setting.where, "uniform '" + setting.name + "' is fed by the semantic '" +

@@ -63,6 +63,24 @@ TEST(UniformPlan, ADeclaredArrayOfTheWrongLengthIsAnErrorNamingTheLength) {
               "(9 elements of 2, nested [[…], …] or flat), got 4");
 }
 
+// An element key that is not NAME[N] with a plain decimal N is refused at its line, never
+// neither applied nor refused.
+TEST(UniformPlan, AMalformedElementKeyIsRefusedAtItsLine) {
+    TechniqueDescription description;
+    description.uniforms.push_back(declared("w", TAM_TYPE_FLOAT, {0.25, 0.5, 0.75}, 3));
+    for (const std::string key : {"w[ 1]", "w[01]", "w[-1]", "w[4294967296]", "w[]"}) {
+        TechniqueDesc entry;
+        entry.uniforms = {setting(key, {1.0}, 4)};
+        auto values = plan_uniform_values(entry, DescriptionIndex(description));
+        ASSERT_FALSE(values.ok()) << key;
+        EXPECT_EQ(format_diagnostic(values.error()).rfind("workspace.toml:4:1: error: uniform '" + key + "'", 0), 0u)
+            << format_diagnostic(values.error());
+    }
+    TechniqueDesc good;
+    good.uniforms = {setting("w[0]", {1.0}, 4), setting("w[2]", {2.0}, 5)};
+    EXPECT_TRUE(plan_uniform_values(good, DescriptionIndex(description)).ok());
+}
+
 TEST(UniformPlan, NestedValuesMustNestByElements) {
     // 18 numbers, but as 6 rows of 3: not 9 elements of vec2.
     EXPECT_EQ(value_shape_error("Offset", std::vector<double>(18, 0.0), {6, 3}, TAM_TYPE_VEC2, 9, "in a.frag"),
