@@ -232,15 +232,17 @@ int run_supervised(const Budgets& budgets, const std::function<int(const StageRe
         const int signal_number = WIFSIGNALED(end.status) ? WTERMSIG(end.status) : WIFEXITED(end.status) ? 0 : SIGKILL;
         const auto& stops = signals::k_supervisor_stop_signals;
         const bool stop_signal = std::find(stops.begin(), stops.end(), signal_number) != stops.end();
-        if (end.stopped.empty() && (end.stop_signal || stop_signal || signal_number == SIGPIPE)) {
+        const bool finished = WIFEXITED(end.status) && end.done;
+        if (end.stopped.empty() && ((end.stop_signal && !finished) || stop_signal || signal_number == SIGPIPE)) {
             // Stopped from outside (Ctrl-C, kill): end the same way, as the shell expects, also
-            // when the worker ended by itself meanwhile or was being replaced.
+            // when the worker died meanwhile or was being replaced. A worker that stopped
+            // cleanly on the signal (watch on SIGTERM) ends with its own code.
             const int stop = end.stop_signal ? end.stop_signal : signal_number;
             signals::restore_supervisor_signals();
             ::raise(stop);
             return 128 + stop;
         }
-        if (WIFEXITED(end.status) && end.done) return WEXITSTATUS(end.status);
+        if (finished) return WEXITSTATUS(end.status);
         // The worker ended before its work was done: an exit(), _exit() or exit from a thread
         // (a plugin's), never the exit status it chose.
         char ended[160];
