@@ -9,6 +9,10 @@ namespace tamarin {
 namespace {
 // A manifest is small: the reader's own cap (workspace.cpp) is far below this.
 const FileLimits k_manifest_limits{16u << 20, {}};
+
+bool same_failure(const Diagnostic& edited, const Expected<Workspace>& before) {
+    return !before && before.error().message == edited.message;  // its line may move with a key added above it
+}
 }  // namespace
 
 Status ManifestSaver::snapshot() {
@@ -29,8 +33,11 @@ Expected<ManifestSaver::Outcome> ManifestSaver::save(const std::vector<UniformEd
         edited = apply_table_edits(*edited, table_edits, m_manifest.string());
         if (!edited) return edited.error();
     }
-    // The same reader and limits as every load: a save that would not load is not written.
-    if (auto reads = load_workspace_text(*edited, m_manifest); !reads) {
+    // The same reader and limits as every load: a save that would not load is not written,
+    // unless the file on disk fails the same way already (an edit made elsewhere that this
+    // session overwrites into: the parse check above keeps everything but the saved keys).
+    if (auto reads = load_workspace_text(*edited, m_manifest);
+        !reads && !same_failure(reads.error(), load_workspace_text(*now, m_manifest))) {
         Diagnostic refused = reads.error();
         refused.message = "the save was not written: the edited manifest would not load: " + refused.message;
         return refused;
