@@ -20,14 +20,18 @@
 #include "core/atomic_file.h"
 #include "core/file_access.h"
 #include "import/asset_paths.h"
+#include "import/import_destination.h"
 #include "import/gl_states.h"
 #include "import/glsl_declarations.h"
 #include "import/import_tally.h"
 #include "import/translation_rules.h"
 #include "import/shader_file_import.h"
 #include "import/project_readers.h"
+#include "image/image.h"
 #include "import/workspace_text.h"
+#include "manifest/load_workspace.h"
 #include "manifest/shader_file_workspace.h"
+#include "model/model_import.h"
 #include "plugin/technique_description.h"
 
 namespace fs = std::filesystem;
@@ -35,6 +39,44 @@ namespace fs = std::filesystem;
 namespace tamarin::import {
 
 namespace {
+
+// `stem` + `extension` made unique among `used` by a number before the extension ("a.vert",
+// "a_2.vert", …) and recorded there; `next` keeps each stem's count, so 20,000 names alike
+// cost one look-up each, not one per earlier name.
+std::string unique_among(std::set<std::string>& used, std::map<std::string, int>& next, const std::string& stem,
+                         const std::string& extension = "") {
+    std::string candidate = stem + extension;
+    if (used.insert(candidate).second) return candidate;
+    for (int& n = next.try_emplace(stem + extension, 2).first->second;; ++n) {
+        candidate = stem + "_" + std::to_string(n) + extension;
+        if (used.insert(candidate).second) return candidate;
+    }
+}
+
+// A file name the workspace gives a copy: printable ASCII, whatever the project's code page
+// (the manifest must be UTF-8, and a newline in a path would split a diagnostic's line).
+std::string plain(std::string name) {
+    for (char& c : name)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '_';
+    return name;
+}
+
+// Why a file the project names is not copied in, or "" when it may be: only the types a
+// texture or a model can be, within replay's size limits (a FIFO or a device is refused too).
+std::string copyable(const fs::path& file, bool model) {
+    static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".tga", ".bmp", ".dds", ".hdr", ".exr",
+                                              ".tif", ".tiff", ".gif", ".psd", ".ppm", ".pgm", ".pnm", ".pic"};
+    static const std::set<std::string> models{".3ds", ".obj", ".x", ".fbx", ".off", ".ply", ".gltf", ".glb", ".dae",
+                                              ".stl", ".lwo", ".ms3d", ".md2", ".md3", ".ase", ".ac", ".nff", ".raw"};
+    std::string extension = file.extension().string();
+    for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!(model ? models : images).contains(extension))
+        return "'" + file.extension().string() + "' is not " + (model ? "a model" : "an image") + " type Tamarin reads";
+    const std::uint64_t limit = model ? k_max_model_file_bytes : ImageLimits{}.max_file_bytes;
+    auto readable = check_readable_file(file, FileLimits{limit, {}});
+    if (!readable) return readable.error().message;
+    return "";
+}
 
 // RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name: the
 // host's semantic table knows each one's RenderMonkey names.
@@ -110,7 +152,10 @@ private:
     std::vector<TechniqueDraft> m_techniques;
     SceneDraft m_scene;
     std::map<fs::path, std::string> m_copied;      // source file -> workspace-relative copy
-    std::set<std::string> m_used_names;
+    std::set<std::string> m_used_names;            // folders and files of the workspace
+    std::map<std::string, int> m_next_number;
+    std::set<std::string> m_technique_names;       // two effects never share one
+    std::map<std::string, int> m_next_technique_number;
     std::set<std::string> m_reported_models;
     ImportTally m_tally;  // the counts the drafts do not hold (see tally())
     std::set<std::pair<std::string, std::string>> m_lost_values;  // technique, uniform
@@ -145,11 +190,7 @@ Status Translator::write_text(const std::string& relative, std::string_view text
     return write_file_atomically(m_staging / relative, text);
 }
 
-std::string Translator::unique_slug(const std::string& name) {
-    std::string base = slug(name), candidate = base;
-    for (int n = 2; !m_used_names.insert(candidate).second; ++n) candidate = base + "_" + std::to_string(n);
-    return candidate;
-}
+std::string Translator::unique_slug(const std::string& name) { return unique_among(m_used_names, m_next_number, slug(name)); }
 
 std::optional<std::string> Translator::copy_asset(const std::string& written, const std::string& folder, int line,
                                                   const std::string& what) {
@@ -171,10 +212,12 @@ std::optional<std::string> Translator::copy_asset(const std::string& written, co
     }
     auto known = m_copied.find(*found.file);
     if (known != m_copied.end()) return known->second;
-    std::string relative = folder + "/" + found.file->filename().string();
-    for (int n = 2; m_used_names.count(relative); ++n)
-        relative = folder + "/" + found.file->stem().string() + "_" + std::to_string(n) + found.file->extension().string();
-    m_used_names.insert(relative);
+    if (auto refused = copyable(*found.file, folder == "models"); !refused.empty()) {
+        warn(line, what + " \"" + written + "\" (" + found.file->string() + ") is not copied: " + refused);
+        return std::nullopt;
+    }
+    const std::string relative = unique_among(m_used_names, m_next_number, folder + "/" + plain(found.file->stem().string()),
+                                              plain(found.file->extension().string()));
     std::error_code error;
     fs::create_directories((m_staging / relative).parent_path(), error);
     fs::copy_file(*found.file, m_staging / relative, fs::copy_options::overwrite_existing, error);
@@ -413,7 +456,7 @@ void Translator::choose_camera(const Effect& effect, const std::vector<PassCamer
 
 Status Translator::translate_render_monkey(const Effect& effect) {
     TechniqueDraft technique;
-    technique.name = technique_name(effect.name);
+    technique.name = unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name));
     technique.source_line = effect.line;
     std::string folder = unique_slug(effect.name);
     std::vector<std::string> previous_vertex, previous_fragment;
@@ -421,6 +464,8 @@ Status Translator::translate_render_monkey(const Effect& effect) {
     bool first_screen_pass = true;
     std::vector<PassCamera> cameras;
     int needs_version = 0;  // the project line of a shader's first int in arithmetic, if it has no #version
+    std::set<std::string> pass_names, pass_files;
+    std::map<std::string, int> next_pass_number, next_file_number;
     for (const auto& pass : effect.passes) {
         if (!pass.enabled) {
             warn(pass.line, "pass \"" + pass.name + "\" is disabled in the project and left out");
@@ -429,15 +474,14 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         }
         PassDraft draft;
         draft.name = identifier(pass.name, "pass_" + std::to_string(pass.index));
-        for (int n = 2; std::any_of(technique.passes.begin(), technique.passes.end(),
-                                    [&](const PassDraft& other) { return other.name == draft.name; });
-             ++n)
-            draft.name = identifier(pass.name, "pass") + "_" + std::to_string(n);
+        if (!pass_names.insert(draft.name).second)
+            draft.name = unique_among(pass_names, next_pass_number, identifier(pass.name, "pass"));
         if (draft.name != pass.name) draft.project_name = pass.name;
         std::string vertex_code = previous_vertex_code, fragment_code = previous_fragment_code;
         draft.vertex = previous_vertex;
         draft.fragment = previous_fragment;
-        std::string pass_slug = slug(pass.name);
+        // Two passes whose names slug alike ("A B", "a_b") get files of their own.
+        std::string pass_slug = unique_among(pass_files, next_file_number, slug(pass.name));
         for (const auto& shader : pass.shaders) {
             bool vertex = shader.stage == ShaderStage::vertex;
             std::string relative = folder + "/" + pass_slug + (vertex ? ".vert" : ".frag");
@@ -525,7 +569,7 @@ Status Translator::translate_render_monkey(const Effect& effect) {
 
 Status Translator::translate_shader_designer(const Effect& effect) {
     TechniqueDraft technique;
-    technique.name = technique_name(effect.name);
+    technique.name = unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name));
     technique.source_line = effect.line;
     std::string folder = unique_slug(effect.name);
     const Pass& pass = effect.passes.at(0);
@@ -538,7 +582,9 @@ Status Translator::translate_shader_designer(const Effect& effect) {
             warn(shader.line, "shader " + shader.name + ": " + text.error().message);
             continue;
         }
-        std::string relative = folder + "/" + shader.file.filename().string();
+        // Two s.vert from different folders get a name each.
+        const std::string relative = unique_among(m_used_names, m_next_number, folder + "/" + plain(shader.file.stem().string()),
+                                                  shader.file.extension().string());
         if (auto written = write_text(relative, *text); !written) return written.error();
         bool vertex = shader.stage == ShaderStage::vertex;
         (vertex ? draft.vertex : draft.fragment).push_back(relative);
@@ -695,20 +741,24 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     auto project = read_effect_project(options.project);
     if (!project) return project.error();
     std::error_code error;
-    fs::path out = fs::absolute(options.out, error);
-    if (fs::exists(out, error) && !options.replace && !fs::is_empty(out, error))
-        return Diagnostic::error(options.out.string(), 0, 0,
-                                 "the folder exists and is not empty; choose another --out or pass --replace");
+    fs::path out = fs::absolute(options.out, error).lexically_normal();
+    if (!out.has_filename()) out = out.parent_path();  // "dir/" names dir
+    clean_up_after_killed_imports(out);
+    if (auto allowed = check_import_destination(out, options.out, options.project, options.replace); !allowed)
+        return allowed.error();
     fs::path staging = staging_folder(out);
-    fs::remove_all(staging, error);
-    fs::create_directories(staging, error);
-    if (error) return Diagnostic::error(staging.string(), 0, 0, "cannot create the workspace folder: " + error.message());
+    if (!fs::create_directory(staging, error) || error)
+        return Diagnostic::error(options.out.string(), 0, 0,
+                                 "cannot create the workspace folder in " + out.parent_path().string() + ": " +
+                                     (error ? error.message() : "a folder of that name exists"));
 
     AssetSearch search;
     search.project_folder = fs::weakly_canonical(fs::absolute(options.project).parent_path(), error);
     search.media = options.media;
-    // RenderMonkey's projects reach one folder up for their media ("..\textures\base.tga").
-    search.roots = {search.project_folder.parent_path()};
+    // Only the project's own folder and --media: a project in a downloads folder must not copy
+    // the files beside it (~/.ssh/id_rsa) into the workspace. Media one folder up ("..\\textures")
+    // is reached by passing that folder as --media.
+    search.roots = {search.project_folder};
     if (options.media) search.roots.push_back(*options.media);
 
     Translator translator(*project, search, staging);
@@ -735,6 +785,16 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
     report_text = (report_text.empty() ? "nothing was lost\n" : report_text) + "\n# carried over\n" + summary.tally;
     if (auto written = write_file_atomically(staging / "import-report.txt", report_text); !written)
         return fail(written.error());
+    // Success only for a workspace that loads: the same reader and limits as replay's, its
+    // errors named at the workspace's final path, not the staging folder.
+    if (auto loads = load_workspace(staging); !loads) {
+        Diagnostic problem = loads.error();
+        const fs::path within = fs::path(problem.file).lexically_relative(staging);
+        if (!within.empty() && *within.begin() != "..") problem.file = (options.out / within).string();
+        problem.message = "the imported workspace would not load, so nothing was written: " + problem.message;
+        return fail(problem);
+    }
+    if (auto marked = mark_imported_workspace(staging); !marked) return fail(marked.error());
 
     if (auto published = publish_staged_folder(staging, out, options.out.string()); !published)
         return fail(published.error());

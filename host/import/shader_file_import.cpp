@@ -4,6 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/file_access.h"
+#include "import/import_destination.h"
 #include "manifest/manifest_writer.h"  // write_workspace
 #include "manifest/shader_file_workspace.h"
 
@@ -15,14 +16,17 @@ Expected<ImportSummary> import_shader_file(const ImportOptions& options) {
     auto workspace = shader_file_workspace(options.project);
     if (!workspace) return workspace.error();
     std::error_code error;
-    const fs::path out = fs::absolute(options.out, error);
-    if (fs::exists(out, error) && !options.replace && !fs::is_empty(out, error))
-        return Diagnostic::error(options.out.string(), 0, 0,
-                                 "the folder exists and is not empty; choose another --out or pass --replace");
+    // Where it may go and what --replace may delete: the project import's one rule.
+    fs::path out = fs::absolute(options.out, error).lexically_normal();
+    if (!out.has_filename()) out = out.parent_path();
+    clean_up_after_killed_imports(out);
+    if (auto allowed = check_import_destination(out, options.out, options.project, options.replace); !allowed)
+        return allowed.error();
     const fs::path staging = staging_folder(out);
-    fs::remove_all(staging, error);
-    fs::create_directories(staging, error);
-    if (error) return Diagnostic::error(staging.string(), 0, 0, "cannot create the workspace folder: " + error.message());
+    if (!fs::create_directory(staging, error) || error)
+        return Diagnostic::error(options.out.string(), 0, 0,
+                                 "cannot create the workspace folder in " + out.parent_path().string() + ": " +
+                                     (error ? error.message() : "a folder of that name exists"));
     const auto fail = [&](Diagnostic diagnostic) -> Expected<ImportSummary> {
         fs::remove_all(staging, error);
         return diagnostic;
@@ -47,6 +51,7 @@ Expected<ImportSummary> import_shader_file(const ImportOptions& options) {
     if (auto s = write_file_atomically(staging / "workspace.toml", write_workspace(*workspace)); !s)
         return fail(s.error());
     if (auto s = write_file_atomically(staging / "import-report.txt", "nothing was lost\n"); !s) return fail(s.error());
+    if (auto marked = mark_imported_workspace(staging); !marked) return fail(marked.error());
     if (auto published = publish_staged_folder(staging, out, options.out.string()); !published)
         return fail(published.error());
     ImportSummary summary;

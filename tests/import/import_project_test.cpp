@@ -3,6 +3,10 @@
 // (The replay round trip of imported workspaces is in import_replay_test.)
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -236,15 +240,89 @@ TEST(ImportProject, FailuresLeaveNothingBehindAndAnExistingFolderIsKeptUnlessRep
     auto good = folder.write("good.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
                                              pass("P", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
                                              "</RmOpenGLEffect>\n" + rfx_tail);
-    folder.write("out/notes.txt", "mine");
+    ASSERT_TRUE(import_project({good, folder.path() / "out", {}, false}).ok());
     auto refused = import_project({good, folder.path() / "out", {}, false});
     ASSERT_FALSE(refused.ok());
     EXPECT_NE(refused.error().message.find("--replace"), std::string::npos);
-    EXPECT_EQ(read_text(folder.path() / "out/notes.txt"), "mine");
     auto replaced = import_project({good, folder.path() / "out", {}, true});
     ASSERT_TRUE(replaced.ok()) << format_diagnostic(replaced.error());
-    EXPECT_FALSE(fs::exists(folder.path() / "out/notes.txt"));
     EXPECT_TRUE(fs::exists(folder.path() / "out/workspace.toml"));
+    EXPECT_TRUE(fs::exists(folder.path() / "out/.tamarin-import"));
+}
+
+// --replace deletes only what an import wrote: each refusal names what would have gone, and
+// everything is still there afterwards (all inside a throwaway folder).
+TEST(ImportProject, ReplaceRefusesEverythingTheImportDidNotWriteAndNamesIt) {
+    TempFolder folder;
+    auto good = folder.write("project/good.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
+                                                     pass("P", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
+                                                     "</RmOpenGLEffect>\n" + rfx_tail);
+    folder.write("project/notes.txt", "my notes");
+    auto refusal = [&](const fs::path& out, bool replace) {
+        auto summary = import_project({good, out, {}, replace});
+        return summary.ok() ? std::string("(imported)") : summary.error().message;
+    };
+    // A user's file at --out.
+    auto file = folder.write("file.txt", "mine");
+    for (bool replace : {false, true}) {
+        EXPECT_NE(refusal(file, replace).find("is a file"), std::string::npos) << refusal(file, replace);
+        EXPECT_EQ(read_text(file), "mine");
+    }
+    // The project's own folder and the folder above it.
+    for (const auto& out : {folder.path() / "project", folder.path()}) {
+        EXPECT_NE(refusal(out, true).find("holds the project"), std::string::npos) << refusal(out, true);
+        EXPECT_EQ(read_text(folder.path() / "project/notes.txt"), "my notes");
+        EXPECT_TRUE(fs::exists(good));
+    }
+    // The home folder.
+    folder.write("home/.profile", "x");
+    const char* old_home = std::getenv("HOME");
+    std::string saved_home = old_home ? old_home : "";
+    ::setenv("HOME", (folder.path() / "home").c_str(), 1);
+    std::string home_refusal = refusal(folder.path() / "home", true);
+    old_home ? ::setenv("HOME", saved_home.c_str(), 1) : ::unsetenv("HOME");
+    EXPECT_NE(home_refusal.find("home folder"), std::string::npos) << home_refusal;
+    EXPECT_TRUE(fs::exists(folder.path() / "home/.profile"));
+    // A folder that is not a workspace the import wrote.
+    folder.write("photos/a.jpg", "jpeg");
+    std::string photos = refusal(folder.path() / "photos", true);
+    EXPECT_NE(photos.find("is not a workspace `tamarin import` wrote"), std::string::npos) << photos;
+    EXPECT_NE(photos.find("a.jpg"), std::string::npos) << photos;
+    EXPECT_TRUE(fs::exists(folder.path() / "photos/a.jpg"));
+    // A link at --out, even to an empty folder.
+    fs::create_directory(folder.path() / "empty");
+    fs::create_directory_symlink(folder.path() / "empty", folder.path() / "link");
+    EXPECT_NE(refusal(folder.path() / "link", true).find("symbolic link"), std::string::npos);
+    EXPECT_TRUE(fs::is_symlink(folder.path() / "link"));
+    // An imported workspace with the user's own work in it.
+    ASSERT_EQ(refusal(folder.path() / "ws", false), "(imported)");
+    folder.write("ws/mine.txt", "added");
+    std::string added = refusal(folder.path() / "ws", true);
+    EXPECT_NE(added.find("mine.txt (not written by the import)"), std::string::npos) << added;
+    fs::remove(folder.path() / "ws/mine.txt");
+    std::ofstream(folder.path() / "ws/workspace.toml", std::ios::app) << "# my edit\n";
+    std::string edited = refusal(folder.path() / "ws", true);
+    EXPECT_NE(edited.find("workspace.toml (changed since the import)"), std::string::npos) << edited;
+    EXPECT_NE(read_text(folder.path() / "ws/workspace.toml").find("# my edit"), std::string::npos);
+}
+
+// A killed import's staging folder is removed by the next import into the same place; one of
+// a running import is left alone.
+TEST(ImportProject, AKilledImportsStagingFolderIsRemovedByTheNextImport) {
+    TempFolder folder;
+    auto good = folder.write("good.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
+                                             pass("P", 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
+                                             "</RmOpenGLEffect>\n" + rfx_tail);
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    const fs::path dead = folder.path() / (".out.import-" + std::to_string(child));
+    const fs::path live = folder.path() / (".out.import-" + std::to_string(::getppid()));
+    folder.write(dead.filename().string() + "/workspace.toml", "half");
+    folder.write(live.filename().string() + "/workspace.toml", "running");
+    ASSERT_TRUE(import_project({good, folder.path() / "out", {}, false}).ok());
+    EXPECT_FALSE(fs::exists(dead));
+    EXPECT_TRUE(fs::exists(live));
 }
 
 TEST(ImportProject, SamplerStatesCarryPerAxisWrapLodBiasAndAnisotropyAndADdsCubeMapIsBoundAsACube) {
@@ -338,4 +416,87 @@ TEST(ImportProject, TheSceneCameraIsTheOneTheFramesPassesSeeNotATargetPasss) {
     auto named = import_project({folder.path() / "named.rfx", folder.path() / "b", {}, false});
     ASSERT_TRUE(named.ok()) << format_diagnostic(named.error());
     EXPECT_EQ(parse_manifest(folder.path() / "b")["scene"]["camera"]["eye"][2].value_or(0.0), 7.0);
+}
+
+// Names from a project reach workspace.toml only through the escaper: a pass name or a file name
+// holding a newline and TOML cannot add a table (here one that would widen the asset roots).
+TEST(ImportProject, NamesCannotInjectToml) {
+    TempFolder folder;
+    const std::string hostile = "P&#10;[workspace]&#10;assets = [&quot;/&quot;]&#10;#";
+    auto project = folder.write("p/evil\n[workspace]\nassets = [\"~\"]\n#.rfx",
+                                rfx_head + "<RmOpenGLEffect NAME=\"E\">\n" +
+                                    pass(hostile, 0, plain_vertex, "void main() { gl_FragColor = vec4(1.0); }") +
+                                    "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({project, folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    auto manifest = parse_manifest(folder.path() / "out");
+    EXPECT_FALSE(manifest.contains("workspace")) << read_text(folder.path() / "out/workspace.toml");
+    EXPECT_EQ(manifest["technique"][0]["pass"][0]["name"].value_or(std::string()), "P_workspace_assets");
+}
+
+// Import succeeds only with a workspace that replays: names that collide once made safe get a
+// name each (techniques, passes, shader files), a name in another code page is written as valid
+// UTF-8, and what the reader refuses (a zero field of view) fails the import at the workspace's
+// path, with nothing left behind.
+TEST(ImportProject, TheWorkspaceWrittenLoadsThroughTheWorkspaceReader) {
+    TempFolder folder;
+    const std::string red = "void main() { gl_FragColor = vec4(1.0, 0.0, 0.0, 1.0); }";
+    const std::string blue = "void main() { gl_FragColor = vec4(0.0, 0.0, 1.0, 1.0); }";
+    auto project = folder.write("p.rfx", rfx_head + "<RmOpenGLEffect NAME=\"A B\">\n" + pass("A B", 0, plain_vertex, red) +
+                                             pass("a_b", 1, plain_vertex, blue) + "</RmOpenGLEffect>\n" +
+                                             "<RmOpenGLEffect NAME=\"A_B\">\n" + pass("P\xE9", 0, plain_vertex, red) +
+                                             "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({project, folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    auto manifest = parse_manifest(folder.path() / "out");
+    EXPECT_EQ(manifest["technique"][0]["name"].value_or(std::string()), "A_B");
+    EXPECT_EQ(manifest["technique"][1]["name"].value_or(std::string()), "A_B_2");
+    const std::string first = manifest["technique"][0]["pass"][0]["fragment"].value_or(std::string());
+    const std::string second = manifest["technique"][0]["pass"][1]["fragment"].value_or(std::string());
+    EXPECT_NE(first, second);
+    EXPECT_NE(read_text(folder.path() / "out" / first).find("1.0, 0.0, 0.0"), std::string::npos);
+    EXPECT_NE(read_text(folder.path() / "out" / second).find("0.0, 0.0, 1.0"), std::string::npos);
+
+    auto zero_fov = folder.write("z.rfx", rfx_head + "<RmOpenGLEffect NAME=\"E\" ACTIVE_CAMERA=\"C\">\n"
+                                                     "<RmCamera NAME=\"C\" FOV=\"0\"/>\n" +
+                                              pass("P", 0, plain_vertex, red) + "</RmOpenGLEffect>\n" + rfx_tail);
+    auto refused = import_project({zero_fov, folder.path() / "z", {}, false});
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("fov_y"), std::string::npos) << format_diagnostic(refused.error());
+    EXPECT_EQ(refused.error().file, (folder.path() / "z/workspace.toml").string());
+    EXPECT_FALSE(fs::exists(folder.path() / "z"));
+    for (const auto& entry : fs::directory_iterator(folder.path()))
+        EXPECT_EQ(entry.path().filename().string().find(".z.import"), std::string::npos) << entry.path();
+}
+
+// The importer copies only files inside the project's folder (or --media), of the types a
+// texture or model can be, within replay's size limits: not the user's key beside a downloaded
+// project, not a text file named as a texture, not a 600 MiB "model".
+TEST(ImportProject, OnlyImagesAndModelsFromTheProjectsFolderWithinTheLimitsAreCopied) {
+    TempFolder folder;
+    folder.write("home/.ssh/id_rsa", "PRIVATE KEY");
+    folder.write("home/Downloads/notes.txt", "not an image");
+    folder.write("home/Downloads/big.obj");
+    fs::resize_file(folder.path() / "home/Downloads/big.obj", 600ull << 20);  // sparse: no disk used
+    const std::string sampling = "uniform sampler2D s; void main() { gl_FragColor = texture2D(s, vec2(0.5)); }";
+    auto texture_pass = [&](const std::string& name) {
+        return pass(name, 0, plain_vertex, sampling,
+                    "<RmModelReference NAME=\"M\"/><RmTextureObject NAME=\"s\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"" +
+                        name + "\"/></RmTextureObject>\n");
+    };
+    auto project = folder.write("home/Downloads/p.rfx", rfx_head +
+                                    "<RmOpenGLEffect NAME=\"Key\">\n<Rm2DTextureVariable NAME=\"key\" FILE_NAME=\"..\\.ssh\\id_rsa\" ORIGIN=\"0\"/>\n"
+                                    "<RmModelData NAME=\"M\" FILE_NAME=\"big.obj\"/>\n" + texture_pass("key") + "</RmOpenGLEffect>\n"
+                                    "<RmOpenGLEffect NAME=\"Text\">\n<Rm2DTextureVariable NAME=\"text\" FILE_NAME=\"notes.txt\" ORIGIN=\"0\"/>\n" +
+                                    texture_pass("text") + "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({project, folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_TRUE(reports(summary->report, 5, "outside the folders the import may read")) << dump(summary->report);
+    EXPECT_TRUE(reports(summary->report, 14, "'.txt' is not an image type")) << dump(summary->report);
+    EXPECT_TRUE(reports(summary->report, 6, "over the limit of 512 MiB")) << dump(summary->report);
+    for (const auto& entry : fs::recursive_directory_iterator(folder.path() / "out")) {
+        EXPECT_NE(entry.path().filename(), "id_rsa");
+        EXPECT_NE(entry.path().filename(), "notes.txt");
+        EXPECT_NE(entry.path().filename(), "big.obj");
+    }
 }
