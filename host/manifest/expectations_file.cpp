@@ -43,7 +43,8 @@ Expected<Expectations> load_expectations(const std::filesystem::path& path) {
         Expectation e;
         e.file = file;
         e.line = static_cast<int>(node.source().begin.line);
-        for (const auto& [key, value] : table) {
+        for (const auto& [key, entry] : table) {
+            const toml::node& value = entry;  // a lambda may not capture a structured binding (clang 14)
             const std::string name(key.str());
             auto text_value = [&](std::string& out) -> Status {
                 if (const auto* s = value.as_string()) {

@@ -207,7 +207,9 @@ TEST_F(ImportReplayPixels, RenderMonkeysPolygonModeStateNumbersDrawTheQuadsOutli
 <RmState NAME="GL_LineWidth" STATE="26" VALUE="1077936128" USAGE="0"/>
 </RmRenderStateBlock>
 )"));
-    const Image frame = import_and_render();
+    // The media one folder up is read only when named (--media): the import reads no folder
+    // beside the project's of its own accord.
+    const Image frame = import_and_render(" --media " + quoted(m_dir));
     ASSERT_FALSE(frame.pixels.empty());
     EXPECT_EQ(m_import.output.find("warning:"), std::string::npos) << m_import.output;
     auto white = [&](int x, int y) { return frame.pixels[(static_cast<std::size_t>(y) * 64 + x) * frame.bytes_per_pixel()] > 200; };
@@ -224,7 +226,7 @@ TEST_F(ImportReplayPixels, RenderMonkeysPolygonModeStateNumbersDrawTheQuadsOutli
 TEST_F(ImportReplayPixels, AShaderWithIntTimesFloatBuildsAsRenderMonkeysDriversBuiltIt) {
     write_quad_3ds(m_dir / "Models/ScreenAlignedQuad.3ds", 1.0f);
     write("proj/post.rfx", render_monkey_project("", "void main() { gl_FragColor = vec4(0.0, 2 * 0.5, 0.0, 1.0); }"));
-    const Image frame = import_and_render();
+    const Image frame = import_and_render(" --media " + quoted(m_dir));
     EXPECT_NE(m_import.output.find("note: an int literal meets arithmetic here"), std::string::npos) << m_import.output;
     ASSERT_FALSE(frame.pixels.empty());
     EXPECT_GT(frame.pixels[1], 245);  // green: the program built and drew
