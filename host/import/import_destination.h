@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include "core/expected.h"
@@ -27,5 +28,12 @@ Status check_import_destination(const std::filesystem::path& out, const std::fil
 // workspace it was replacing (".NAME.replaced-PID", put back when `out` is gone), where that
 // process no longer runs. Those of running imports are left alone.
 void clean_up_after_killed_imports(const std::filesystem::path& out);
+
+// The hidden folder a workspace is built in beside `out` (".NAME.import-PID"), and its rename
+// into place (an existing `out` moved aside to ".NAME.replaced-PID" first and restored if the
+// rename fails): the names clean_up_after_killed_imports looks for.
+std::filesystem::path staging_folder(const std::filesystem::path& out);
+Status publish_staged_folder(const std::filesystem::path& staging, const std::filesystem::path& out,
+                             const std::string& display);
 
 }  // namespace tamarin::import

@@ -717,25 +717,6 @@ Status Translator::translate() {
 
 }  // namespace
 
-// The folder is built under a hidden name beside `out` and renamed into place at the end.
-fs::path staging_folder(const fs::path& out) {
-    return out.parent_path() / ("." + out.filename().string() + ".import-" + std::to_string(::getpid()));
-}
-
-Status publish_staged_folder(const fs::path& staging, const fs::path& out, const std::string& display) {
-    std::error_code error;
-    fs::path previous = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(::getpid()));
-    bool had_previous = fs::exists(out, error);
-    if (had_previous) fs::rename(out, previous, error);
-    if (!error) fs::rename(staging, out, error);
-    if (error) {
-        if (had_previous) fs::rename(previous, out, error);
-        return Diagnostic::error(display, 0, 0, "cannot move the workspace into place: " + error.message());
-    }
-    if (had_previous) fs::remove_all(previous, error);
-    return ok_status();
-}
-
 Expected<ImportSummary> import_project(const ImportOptions& options) {
     if (is_shader_file_name(options.project)) return import_shader_file(options);
     auto project = read_effect_project(options.project);

@@ -15,10 +15,4 @@ namespace tamarin::import {
 
 Expected<ImportSummary> import_shader_file(const ImportOptions& options);
 
-// import_project.cpp's: the hidden folder a workspace is built in beside `out`, and its rename
-// into place (an existing `out` moved aside first and restored if the rename fails).
-std::filesystem::path staging_folder(const std::filesystem::path& out);
-Status publish_staged_folder(const std::filesystem::path& staging, const std::filesystem::path& out,
-                             const std::string& display);
-
 }  // namespace tamarin::import
