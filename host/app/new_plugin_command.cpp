@@ -2,15 +2,12 @@
 // (its own CMake project, or plain cc + pkg-config) and replays as written. The folder is
 // made beside DIR under a temporary name and renamed into place, so it appears whole or not
 // at all, and nothing that exists is overwritten.
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "app/commands.h"
+#include "core/atomic_file.h"
 #include "core/data_dirs.h"
 
 namespace tamarin {
@@ -214,22 +211,6 @@ bool valid_name(const std::string& name) {
     return true;
 }
 
-// Writes `file` (in the hidden staging folder); a failure names `shown`, the path the user will
-// have, and the system's reason (permission denied, no space left).
-Status write_file(const fs::path& file, const std::string& text, const fs::path& shown) {
-    std::error_code ec;
-    fs::create_directories(file.parent_path(), ec);
-    if (ec) return Diagnostic::error(shown.string(), 0, 0, "new-plugin: cannot write the file: " + ec.message());
-    errno = 0;
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out)
-        return Diagnostic::error(shown.string(), 0, 0, std::string("new-plugin: cannot write the file: ") +
-                                                           (errno ? std::strerror(errno) : "write failed"));
-    return ok_status();
-}
-
 }  // namespace
 
 int new_plugin_command(const NewPluginOptions& options) {
@@ -264,28 +245,16 @@ int new_plugin_command(const NewPluginOptions& options) {
                      parent.c_str(), why.c_str());
         return k_exit_error;
     }
-    const fs::path staging = parent / ("." + dir.filename().string() + ".new-" +
-                                       std::to_string(std::random_device{}() % 1000000));
-    const std::vector<std::pair<fs::path, const char*>> files = {
-        {name + ".c", k_source},
-        {fs::path("shaders") / name / (name + ".vert"), k_vertex},
-        {fs::path("shaders") / name / (name + ".frag"), k_fragment},
-        {"CMakeLists.txt", k_cmake},
-        {fs::path("workspace") / "workspace.toml", k_workspace},
-        {"README.md", k_readme},
+    const std::vector<std::pair<fs::path, std::string>> files = {
+        {name + ".c", expand(k_source, name)},
+        {fs::path("shaders") / name / (name + ".vert"), expand(k_vertex, name)},
+        {fs::path("shaders") / name / (name + ".frag"), expand(k_fragment, name)},
+        {"CMakeLists.txt", expand(k_cmake, name)},
+        {fs::path("workspace") / "workspace.toml", expand(k_workspace, name)},
+        {"README.md", expand(k_readme, name)},
     };
-    for (const auto& [relative, text] : files) {
-        if (auto s = write_file(staging / relative, expand(text, name), dir / relative); !s) {
-            print_diagnostic(s.error());
-            fs::remove_all(staging, ec);
-            return k_exit_error;
-        }
-    }
-    fs::rename(staging, dir, ec);
-    if (ec) {
-        std::fprintf(stderr, "%s: error: new-plugin: cannot create the folder: %s\n", dir.c_str(),
-                     ec.message().c_str());
-        fs::remove_all(staging, ec);
+    if (auto written = write_new_folder(dir, files, "new-plugin"); !written) {
+        print_diagnostic(written.error());
         return k_exit_error;
     }
     // Where find_package(Tamarin) is, when this tamarin is an installed one.

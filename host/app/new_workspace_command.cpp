@@ -1,17 +1,12 @@
 // tamarin new NAME [--glsl 450|110]: a workspace that needs no plugin and draws a lit sphere at
 // once: workspace.toml (written by write_workspace from a Workspace built here, with comments
-// before its sections), a vertex and a fragment shader, and a README. The folder is made beside
-// NAME under a hidden name and renamed into place only if NAME does not exist (RENAME_NOREPLACE),
-// so it appears whole or not at all and nothing that exists is touched.
-#include <fcntl.h>
-#include <stdio.h>
-
-#include <cerrno>
+// before its sections), a vertex and a fragment shader, and a README, written whole or not at
+// all by write_new_folder (core/atomic_file.h), so nothing that exists is touched.
 #include <cstdio>
-#include <cstring>
 #include <map>
-#include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/atomic_file.h"
@@ -201,26 +196,17 @@ int new_workspace_command(const NewWorkspaceOptions& options) {
         std::fprintf(stderr, "%s: error: new: the parent folder does not exist\n", parent.c_str());
         return k_exit_error;
     }
-    const fs::path staging =
-        fs::absolute(parent / ("." + name + ".new-" + std::to_string(std::random_device{}() % 1000000)), ec);
-    const Workspace workspace = starting_workspace(staging, options.glsl);
-    const std::pair<const char*, std::string> files[] = {
+    // The manifest's paths are written relative to the root, so the folder it is written in
+    // stands for the one it becomes.
+    const Workspace workspace = starting_workspace(fs::absolute(dir, ec), options.glsl);
+    const std::vector<std::pair<fs::path, std::string>> files = {
         {"workspace.toml", with_comments(write_workspace(workspace), name, options.glsl)},
         {"effect.vert", options.glsl == 450 ? k_vertex_450 : k_vertex_110},
         {"effect.frag", options.glsl == 450 ? k_fragment_450 : k_fragment_110},
         {"README.md", readme(name, options.glsl)},
     };
-    for (const auto& [file, text] : files) {
-        if (auto written = write_file_atomically(staging / file, text); !written) {
-            print_diagnostic(written.error());
-            fs::remove_all(staging, ec);
-            return k_exit_error;
-        }
-    }
-    // RENAME_NOREPLACE: a folder made at NAME since the check above is never replaced.
-    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, dir.c_str(), RENAME_NOREPLACE) != 0) {
-        std::fprintf(stderr, "%s: error: new: cannot create the folder: %s\n", dir.c_str(), std::strerror(errno));
-        fs::remove_all(staging, ec);
+    if (auto written = write_new_folder(dir, files, "new"); !written) {
+        print_diagnostic(written.error());
         return k_exit_error;
     }
     std::printf("wrote %s/: workspace.toml, effect.vert, effect.frag, README.md\n"

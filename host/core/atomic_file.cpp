@@ -1,6 +1,8 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <optional>
+#include <random>
 #include <sys/stat.h>
 
 namespace tamarin {
@@ -132,6 +135,27 @@ int remove_stale_temporaries(const fs::path& folder) {
         if (fs::remove(it->path(), remove_ec)) ++removed;
     }
     return removed;
+}
+
+Status write_new_folder(const std::filesystem::path& folder,
+                        const std::vector<std::pair<std::filesystem::path, std::string>>& files, const std::string& what) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path parent = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
+    const fs::path staging =
+        parent / ("." + folder.filename().string() + ".new-" + std::to_string(std::random_device{}() % 1000000));
+    for (const auto& [relative, text] : files) {
+        if (auto written = write_file_atomically(staging / relative, text); !written) {
+            fs::remove_all(staging, ec);
+            return Diagnostic::error((folder / relative).string(), 0, 0, what + ": " + written.error().message);
+        }
+    }
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, folder.c_str(), RENAME_NOREPLACE) != 0) {
+        const std::string why = std::strerror(errno);
+        fs::remove_all(staging, ec);
+        return Diagnostic::error(folder.string(), 0, 0, what + ": cannot create the folder: " + why);
+    }
+    return ok_status();
 }
 
 }  // namespace tamarin

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/expected.h"
 
@@ -28,6 +30,14 @@ Status rewrite_file_atomically(const std::filesystem::path& file, std::string_vi
 // symbolic link is refused: writing through it would replace files outside `root`. Checks
 // every component of `folder` below `root` that exists; `root` itself may be a link.
 Status refuse_links_below(const std::filesystem::path& root, const std::filesystem::path& folder);
+
+// A new folder written whole or not at all (tamarin new, new-plugin): `files` (path inside the
+// folder, contents) are written into a hidden folder beside `folder`, which is then renamed to
+// `folder` only if nothing is there (RENAME_NOREPLACE: a folder made at that path meanwhile is
+// never replaced). On failure nothing is left behind, and the error names the file at the path
+// the user will have, after `what` ("new-plugin: cannot write the file: …").
+Status write_new_folder(const std::filesystem::path& folder,
+                        const std::vector<std::pair<std::filesystem::path, std::string>>& files, const std::string& what);
 
 // Removes the hidden temporaries (".NAME.tmp-PID-N…", as the writers here name them) in
 // `folder` whose writing process no longer runs: what a killed run left behind. Those of live
