@@ -34,23 +34,19 @@ int channel(const fs::path& frame, int c) {
     return image->pixels[static_cast<std::size_t>((4 * image->width + 8) * image->channels + c)];
 }
 
+// The toy on a fullscreen quad, 16×8, two frames 0.25 s apart; `technique_keys` are more keys of
+// the technique (before its pass).
+std::string manifest(const std::string& technique_keys) {
+    return "[scene.mesh]\nkind = \"fullscreen_quad\"\n[[technique]]\nname = \"toy\"\ncolor = \"legacy\"\n" +
+           technique_keys +
+           "[[technique.pass]]\nvertex = \"quad.vert\"\nfragment = \"toy.frag\"\n"
+           "[replay]\nsize = [16, 8]\nframes = 2\ntime_step = 0.25\n";
+}
+
 TEST_F(ConventionalNames, GlslViewerNamesBindThemselvesAndTheUnfedOneIsToldItsLine) {
     write("quad.vert", k_vertex);
     write("toy.frag", k_fragment);
-    const std::string manifest = R"([scene.mesh]
-kind = "fullscreen_quad"
-[[technique]]
-name = "toy"
-color = "legacy"
-[[technique.pass]]
-vertex = "quad.vert"
-fragment = "toy.frag"
-[replay]
-size = [16, 8]
-frames = 2
-time_step = 0.25
-)";
-    write("workspace.toml", manifest);
+    write("workspace.toml", manifest(""));
     RunResult r = run_tamarin("replay " + quoted(m_dir) + " --out " + quoted(m_dir / "out"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // u_gain has no source, and the warning says what to write.
@@ -65,20 +61,7 @@ time_step = 0.25
     EXPECT_EQ(channel(m_dir / "out/toy/frame_0001.png", 2), 0);
 
     // An explicit line wins: u_time given a value is that value at every frame.
-    write("workspace.toml", R"([scene.mesh]
-kind = "fullscreen_quad"
-[[technique]]
-name = "toy"
-color = "legacy"
-uniforms = { u_time = 0.5, u_gain = 1.0 }
-[[technique.pass]]
-vertex = "quad.vert"
-fragment = "toy.frag"
-[replay]
-size = [16, 8]
-frames = 2
-time_step = 0.25
-)");
+    write("workspace.toml", manifest("uniforms = { u_time = 0.5, u_gain = 1.0 }\n"));
     r = run_tamarin("replay " + quoted(m_dir) + " --out " + quoted(m_dir / "out2"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(r.output.find("has no source"), std::string::npos) << r.output;
