@@ -39,6 +39,7 @@ struct ReplayOptions {
     std::string device;                // "" | "N" (an EGL device index) | "auto"
     bool progress = true;              // done, left, time left on stderr for suites
     std::optional<FlipThresholds> flip;  // --metric flip
+    int read_ring = 2;  // frames in flight between draw and read-back; 0 reads each as it is drawn
 };
 
 // replay_suite.cpp: every form of `tamarin replay`.

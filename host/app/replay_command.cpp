@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 
 #include "app/commands.h"
 #include "app/compare_report.h"
@@ -135,9 +136,20 @@ void fail_every_frame(const std::string& technique, const WorkspaceRun& run, con
     }
 }
 
+// A frame on its way through replay_technique: drawn (its read queued in the renderer's ring,
+// or failed), then finished in order once the ring gives its pixels back.
+struct FrameInFlight {
+    FrameComparison result;
+    fs::path device_golden;  // GOLDEN/<device>/…, tried before result.golden
+    std::chrono::steady_clock::time_point start;
+    enum class State { queued, failed, reused } state = State::queued;
+    Diagnostic error;  // of a failed draw
+};
+
 // One technique's frames: rendered (once when nothing reads time), given to the sink, then
-// compared or written as goldens. Appends one entry per selected frame to `results`; false when
-// any frame failed.
+// compared or written as goldens. Frame N+1 draws while frame N's read-back completes (the
+// renderer's ring, FrameReadRing); frames finish in order. Appends one entry per selected frame
+// to `results`; false when any frame failed.
 bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
                       const WorkspaceRun& run, const FrameTimes& times, FrameSink& sink,
                       std::vector<std::shared_ptr<Image>>& pool, std::vector<LabeledImage>& first_frames,
@@ -150,56 +162,91 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         fail_every_frame(technique.name(), run, times, device, format_diagnostic(begun.error()), results);
         return false;
     }
-    std::shared_ptr<const Image> image;
+    std::shared_ptr<const Image> image;  // the last frame finished, reused while the scene is static
     bool all_written = true;
-    for (int f = times.first; f < times.end; ++f) {
-        const long item = run.item ? run.item(technique.name(), f) : -1;
-        if (run.item && item < 0) continue;  // another shard's frame
-        const auto start = std::chrono::steady_clock::now();
-        FrameComparison result;
-        result.workspace = run.report_name;
-        result.item = item;
-        result.device = device;
-        result.technique = technique.name();
-        result.frame = f;
-        const ImageFormat format = workspace.replay.format;
-        fs::path device_golden;
-        if (options.compare) {
-            result.golden = golden_file(*options.compare, run, technique.name(), f, format);
-            device_golden = golden_file(*options.compare / device, run, technique.name(), f, format);
-        }
+    std::deque<FrameInFlight> in_flight;
+
+    auto finish = [&](FrameInFlight& frame) {
+        FrameComparison& result = frame.result;
         auto fail = [&](const Diagnostic& d) {
             print_diagnostic(d);
             result.outcome = FrameOutcome::error;
             result.message = format_diagnostic(d);
             all_written = false;
         };
-        if (!image || !static_scene) {
-            FrameInfo info{static_cast<std::uint32_t>(f), times.time(f), f == 0 ? 0.0 : times.step};
+        if (frame.state == FrameInFlight::State::queued) {
             std::shared_ptr<Image> frame_image = recycled_frame(pool);
-            auto rendered = renderer.render_image_into(t, info, *frame_image);
-            if (rendered) {
+            if (auto taken = renderer.take_frame(*frame_image); taken) {
                 image = std::move(frame_image);
-                if (f == times.first) first_frames.push_back({technique.name(), *image});
+                if (result.frame == times.first) first_frames.push_back({technique.name(), *image});
             } else {
                 image.reset();
-                fail(rendered.error());
+                fail(taken.error());
             }
+        } else if (frame.state == FrameInFlight::State::failed) {
+            image.reset();
+            fail(frame.error);
         }
         // Written on the sink's threads in the background; a write error surfaces at the next
         // submit or at finish() and ends the run (the disk, not this technique, is at fault).
         if (image) {
-            if (auto sinked = sink.submit(image, f); !sinked) {
+            if (auto sinked = sink.submit(image, result.frame); !sinked) {
                 fail(sinked.error());
             } else {
                 result.image = sinked->image;
                 if (sinked->golden) result.golden = *sinked->golden;
-                else if (options.compare) compare_frame(*image, options, device_golden, result);
+                else if (options.compare) compare_frame(*image, options, frame.device_golden, result);
             }
         }
-        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - frame.start).count();
         results.push_back(std::move(result));
         if (run.on_frame) run.on_frame(results.back());
+    };
+
+    for (int f = times.first; f < times.end; ++f) {
+        const long item = run.item ? run.item(technique.name(), f) : -1;
+        if (run.item && item < 0) continue;  // another shard's frame
+        FrameInFlight frame;
+        frame.start = std::chrono::steady_clock::now();
+        FrameComparison& result = frame.result;
+        result.workspace = run.report_name;
+        result.item = item;
+        result.device = device;
+        result.technique = technique.name();
+        result.frame = f;
+        if (options.compare) {
+            const ImageFormat format = workspace.replay.format;
+            result.golden = golden_file(*options.compare, run, technique.name(), f, format);
+            frame.device_golden = golden_file(*options.compare / device, run, technique.name(), f, format);
+        }
+        // A static scene draws once and every later frame reuses that image (which is finished first).
+        const bool draw = !static_scene || (!image && in_flight.empty());
+        if (!draw) {
+            frame.state = FrameInFlight::State::reused;
+        } else {
+            if (renderer.read_queue_full()) {
+                finish(in_flight.front());
+                in_flight.pop_front();
+            }
+            FrameInfo info{static_cast<std::uint32_t>(f), times.time(f), f == 0 ? 0.0 : times.step};
+            if (auto queued = renderer.queue_frame(t, info); !queued) {
+                frame.state = FrameInFlight::State::failed;
+                frame.error = queued.error();
+            }
+        }
+        const bool waits_for_pixels = frame.state == FrameInFlight::State::queued && !static_scene;
+        in_flight.push_back(std::move(frame));
+        // A frame that reads no new pixels waits for nothing: finish it, and what is before it.
+        if (!waits_for_pixels) {
+            while (!in_flight.empty()) {
+                finish(in_flight.front());
+                in_flight.pop_front();
+            }
+        }
+    }
+    while (!in_flight.empty()) {
+        finish(in_flight.front());
+        in_flight.pop_front();
     }
     if (auto ended = sink.end_technique(all_written); !ended) {
         print_diagnostic(ended.error());
@@ -250,6 +297,7 @@ WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRu
     const SaveOptions save{options.png_compression.value_or(png_level), exr_half};
     if (session->renderer) {
         WorkspaceRenderer& renderer = *session->renderer;
+        renderer.set_read_ring_depth(options.read_ring);
         if (out.empty()) out = fs::path("out") / renderer.workspace().name;
         // Encoding is most of a replay's time: it runs beside this (render) thread, and files
         // appear, and their paths are printed, in frame order.
@@ -351,6 +399,10 @@ void add_replay_options(CLI::App& command) {
                        "PNG compression: fast (the default), or a level 0..9 as zlib's, 9 the smallest "
                        "(overrides [replay] png_compression)")
         ->transform(png_compression_flag());
+    command.add_option("--read-ring", replay.read_ring,
+                       "Frames in flight between draw and read-back (default 2): frame N+1 draws while "
+                       "frame N is read; 0 reads each frame before the next draws")
+        ->check(CLI::Range(0, 8));
     command.add_option("--compare", replay.compare, "Folder of golden images to compare with");
     command.add_option("--tolerance", replay.tolerance, "Largest per-channel difference allowed, in [0, 1] (default 1.5/255)")
         ->check(CLI::Validator(

@@ -1,5 +1,7 @@
 #include "render/frame_target.h"
 
+#include <cstring>
+
 namespace tamarin {
 
 FrameTarget::FrameTarget(int width, int height, FramePrecision precision)
@@ -32,7 +34,7 @@ Image FrameTarget::read(bool alpha) const {
     return image;
 }
 
-void FrameTarget::read_into(Image& image, bool alpha) const {
+void FrameTarget::shape(Image& image, bool alpha) const {
     const bool u8 = m_precision == FramePrecision::srgb8;
     image.width = m_width;
     image.height = m_height;
@@ -40,15 +42,44 @@ void FrameTarget::read_into(Image& image, bool alpha) const {
     image.type = u8 ? PixelType::u8 : PixelType::f32;
     image.encoding = u8 ? ColorEncoding::srgb : ColorEncoding::linear;
     image.cube_strip = false;
-    image.pixels.resize(image.byte_size());  // no zeroing when the size is the same: GL writes every byte
+    image.pixels.resize(image.byte_size());  // no zeroing when the size is the same: every byte is written
+}
+
+std::size_t FrameTarget::frame_bytes(bool alpha) const {
+    Image layout;
+    layout.width = m_width;
+    layout.height = m_height;
+    layout.channels = alpha ? 4 : 3;
+    layout.type = m_precision == FramePrecision::srgb8 ? PixelType::u8 : PixelType::f32;
+    return layout.byte_size();
+}
+
+void FrameTarget::read_pixels(void* destination, bool alpha) const {
+    const bool u8 = m_precision == FramePrecision::srgb8;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_framebuffer.name());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     if (m_pack_invert) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
-    glReadPixels(0, 0, m_width, m_height, alpha ? GL_RGBA : GL_RGB, u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
-                 image.pixels.data());
+    glReadPixels(0, 0, m_width, m_height, alpha ? GL_RGBA : GL_RGB, u8 ? GL_UNSIGNED_BYTE : GL_FLOAT, destination);
     if (m_pack_invert) glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);  // other read-backs expect GL's order
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
+void FrameTarget::read_into(Image& image, bool alpha) const {
+    shape(image, alpha);
+    read_pixels(image.pixels.data(), alpha);
     if (!m_pack_invert) flip_rows(image);
+}
+
+void FrameTarget::read_into_buffer(unsigned pack_buffer, bool alpha) const {
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_buffer);
+    read_pixels(nullptr, alpha);  // an offset into the bound buffer
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+void FrameTarget::image_from_bytes(const void* bytes, Image& image, bool alpha) const {
+    shape(image, alpha);
+    std::memcpy(image.pixels.data(), bytes, image.pixels.size());
+    if (!m_pack_invert) flip_rows(image);  // GL_MESA_pack_invert orders a buffer's rows too
 }
 
 void FrameTarget::blit_to_default(int window_width, int window_height) const {

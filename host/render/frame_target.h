@@ -20,6 +20,12 @@ public:
     // The same into `image`, whose pixel memory is reused when it has the size already: a
     // replay recycles its frames, since fresh pages cost a page fault each.
     void read_into(Image& image, bool alpha = false) const;
+    // A read into `pack_buffer` at offset 0 (frame_bytes(alpha) long): GL may return before the
+    // copy is done, so the next frame can draw meanwhile (FrameReadRing). image_from_bytes()
+    // turns its bytes into the Image that read_into() would have given.
+    void read_into_buffer(unsigned pack_buffer, bool alpha) const;
+    void image_from_bytes(const void* bytes, Image& image, bool alpha) const;
+    std::size_t frame_bytes(bool alpha) const;
     void blit_to_default(int window_width, int window_height) const;
     // Into a rectangle of the default framebuffer (pixels, origin at the bottom left).
     void blit_to_default(int x, int y, int width, int height) const;
@@ -29,6 +35,8 @@ public:
     FramePrecision precision() const { return m_precision; }
 
 private:
+    void shape(Image& image, bool alpha) const;        // size and type of a read, memory kept
+    void read_pixels(void* destination, bool alpha) const;  // into memory, or a bound pack buffer's offset
     int m_width, m_height;
     FramePrecision m_precision;
     bool m_pack_invert = false;  // GL_MESA_pack_invert: GL writes the rows top first, no flip pass

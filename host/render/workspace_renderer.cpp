@@ -155,20 +155,51 @@ Expected<Image> WorkspaceRenderer::render_image(std::size_t i, const FrameInfo& 
     return image;
 }
 
+namespace {
+// A legacy technique's frame holds display values, what its 8-bit frame would store: a float
+// (EXR) frame of it is decoded to linear light like every other EXR (alpha is not colour and
+// stays as written).
+void decode_legacy_float_frame(const TechniqueRenderer& technique, Image& image) {
+    if (technique.plan().color != ColorMode::legacy || image.type != PixelType::f32) return;
+    auto* p = reinterpret_cast<float*>(image.pixels.data());
+    const std::size_t channels = static_cast<std::size_t>(image.channels);
+    for (std::size_t k = 0; k < image.pixels.size() / sizeof(float); ++k)
+        if (channels != 4 || k % 4 != 3) p[k] = srgb_to_linear(p[k]);
+}
+}  // namespace
+
 Status WorkspaceRenderer::render_image_into(std::size_t i, const FrameInfo& frame, Image& image) {
     // The draw completes in the read-back, so the frame's watchdog stage spans both.
     const StageReporter::Scope stage = m_stages.begin(frame_stage(m_techniques[i]->name(), frame.index));
     if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
     m_target->read_into(image, m_workspace.replay.alpha);
-    // A legacy technique's frame holds display values, what its 8-bit frame would store: a
-    // float (EXR) frame of it is decoded to linear light like every other EXR (alpha is not
-    // colour and stays as written).
-    if (m_techniques[i]->plan().color == ColorMode::legacy && image.type == PixelType::f32) {
-        auto* p = reinterpret_cast<float*>(image.pixels.data());
-        const std::size_t channels = static_cast<std::size_t>(image.channels);
-        for (std::size_t k = 0; k < image.pixels.size() / sizeof(float); ++k)
-            if (channels != 4 || k % 4 != 3) p[k] = srgb_to_linear(p[k]);
-    }
+    decode_legacy_float_frame(*m_techniques[i], image);
+    return ok_status();
+}
+
+void WorkspaceRenderer::set_read_ring_depth(int depth) {
+    m_read_ring_depth = static_cast<std::size_t>(std::max(depth, 0));
+    m_read_ring = FrameReadRing(depth);
+    m_reads.clear();
+}
+
+Status WorkspaceRenderer::queue_frame(std::size_t i, const FrameInfo& frame) {
+    // The draw may still run when this returns; take_frame() waits for it inside the same stage name.
+    const StageReporter::Scope stage = m_stages.begin(frame_stage(m_techniques[i]->name(), frame.index));
+    if (auto status = m_techniques[i]->render(frame, *m_target); !status) return status.error();
+    QueuedRead& read = m_reads.emplace_back(QueuedRead{i, frame.index, {}});
+    if (m_read_ring_depth == 0) m_target->read_into(read.read, m_workspace.replay.alpha);
+    else m_read_ring.queue(*m_target, m_workspace.replay.alpha);
+    return ok_status();
+}
+
+Status WorkspaceRenderer::take_frame(Image& image) {
+    QueuedRead read = std::move(m_reads.front());
+    m_reads.pop_front();
+    const StageReporter::Scope stage = m_stages.begin(frame_stage(m_techniques[read.technique]->name(), read.frame));
+    if (m_read_ring_depth == 0) std::swap(image, read.read);  // the caller's memory is reused next time
+    else if (auto taken = m_read_ring.take(*m_target, image); !taken) return taken.error();
+    decode_legacy_float_frame(*m_techniques[read.technique], image);
     return ok_status();
 }
 

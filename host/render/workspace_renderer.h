@@ -2,10 +2,13 @@
 // by every technique. Planning (no GL) comes first so the caller can pick the context profile.
 #pragma once
 
+#include <algorithm>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "render/frame_read_ring.h"
 #include "render/technique_renderer.h"
 #include "scene/mesh.h"
 
@@ -60,6 +63,16 @@ public:
     // The same into `image`, reusing its memory (FrameTarget::read_into).
     Status render_image_into(std::size_t i, const FrameInfo& frame, Image& image);
 
+    // Pipelined read-back (replay): queue_frame() draws technique `i`'s frame and queues its
+    // read in a ring of `depth` pixel-pack buffers; take_frame() gives the oldest queued frame,
+    // byte for byte what render_image_into() gives. Depth 0 reads each frame as it is drawn
+    // (render_image_into's path, one frame held). Queue only while !read_queue_full().
+    void set_read_ring_depth(int depth);
+    Status queue_frame(std::size_t i, const FrameInfo& frame);
+    Status take_frame(Image& image);
+    bool read_queue_full() const { return m_reads.size() >= std::max<std::size_t>(m_read_ring_depth, 1); }
+    std::size_t frames_queued() const { return m_reads.size(); }
+
     // Hot reload: builds technique `i` anew from `plan`; on failure the old one stays in use
     // (a bad shader never blanks the view) and `report` says why. Returns whether it changed.
     bool replace_technique(std::size_t i, TechniquePlan plan, Diagnostics& report);
@@ -84,6 +97,14 @@ private:
     int m_width = 0, m_height = 0;
     StageReporter m_stages;
     std::vector<std::unique_ptr<TechniqueRenderer>> m_techniques;
+    struct QueuedRead {
+        std::size_t technique;
+        std::uint32_t frame;
+        Image read;  // depth 0: the frame, read as it was drawn
+    };
+    std::size_t m_read_ring_depth = 2;
+    FrameReadRing m_read_ring{2};
+    std::deque<QueuedRead> m_reads;  // what m_read_ring holds, oldest first
 };
 
 }  // namespace tamarin

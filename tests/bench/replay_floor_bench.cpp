@@ -13,7 +13,7 @@
 // (--video) and to each stdout stream (--out -, into /dev/null), alternately, as frames per
 // second and the ratio to PNG files'.
 //
-//   replay_floor_bench [--reps N] [--no-reload] [--outputs-only]
+//   replay_floor_bench [--reps N] [--no-reload] [--outputs-only] [--read-ring-only]
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -163,23 +163,57 @@ void frames_out(const fs::path& scratch, int reps) {
     std::fflush(stdout);
 }
 
+// Read-back overlapped with drawing (a ring of pixel-pack buffers, the default --read-ring 2)
+// against each frame read before the next draws (--read-ring 0), alternately.
+void read_ring_rows(const fs::path& scratch, int reps) {
+    const std::string tamarin = TAMARIN_EXECUTABLE, plugins = TAMARIN_PLUGIN_DIR;
+    std::printf("\nRead-back: frame N read while N+1 draws (ring of 2 and 4 pixel-pack buffers) against reading each "
+                "frame before the next draws (--read-ring 0); 120 frames, PNG files; %d alternating repetitions, "
+                "median (smallest–largest)\n\n| size | --read-ring | wall s | against 0, wall | CPU s | against 0, CPU |\n"
+                "|---|---:|---:|---|---:|---|\n",
+                reps);
+    for (int size : {512, 1024}) {
+        const fs::path ws = scratch / ("ws_ring_" + std::to_string(size)), out = scratch / "out_ring";
+        write_workspace(ws, size, 120);
+        const char* depths[] = {"0", "2", "4"};
+        std::vector<Sample> samples[3];
+        for (int r = 0; r < reps; ++r) {
+            for (int d = 0; d < 3; ++d) {
+                fs::remove_all(out);
+                samples[d].push_back(run({tamarin, "replay", ws.string(), "--plugin-path", plugins, "--out",
+                                          out.string(), "--read-ring", depths[d]}));
+            }
+        }
+        fs::remove_all(out);
+        const auto wall = [](const Sample& x) { return x.wall_s; };
+        const auto cpu = [](const Sample& x) { return x.cpu_s; };
+        for (int d = 0; d < 3; ++d)
+            std::printf("| %d² | %s | %.3f | %s | %.2f | %s |\n", size, depths[d], median(each(samples[d], wall)),
+                        ratio_text(each(samples[d], wall), each(samples[0], wall)).c_str(), median(each(samples[d], cpu)),
+                        ratio_text(each(samples[d], cpu), each(samples[0], cpu)).c_str());
+    }
+    std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     int reps = 5;
-    bool reload = true, outputs_only = false;
+    bool reload = true, outputs_only = false, read_ring_only = false;
     for (int a = 1; a < argc; ++a) {
         if (std::strcmp(argv[a], "--reps") == 0 && a + 1 < argc) reps = std::max(1, std::atoi(argv[++a]));
         if (std::strcmp(argv[a], "--no-reload") == 0) reload = false;
         if (std::strcmp(argv[a], "--outputs-only") == 0) outputs_only = true;
+        if (std::strcmp(argv[a], "--read-ring-only") == 0) read_ring_only = true;
     }
     const fs::path base = fs::exists("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
     const fs::path scratch = base / ("tamarin-floor-bench-" + std::to_string(::getpid()));
     const std::string tamarin = TAMARIN_EXECUTABLE, floor = REPLAY_FLOOR, floor_oiio = REPLAY_FLOOR_OIIO;
     const std::string plugins = TAMARIN_PLUGIN_DIR;
 
-    if (outputs_only) {
-        frames_out(scratch, reps);
+    if (outputs_only || read_ring_only) {
+        if (read_ring_only) read_ring_rows(scratch, reps);
+        else frames_out(scratch, reps);
         std::error_code ec;
         fs::remove_all(scratch, ec);
         return 0;
@@ -240,6 +274,7 @@ int main(int argc, char** argv) {
         }
     }
 
+    read_ring_rows(scratch, reps);
     frames_out(scratch, reps);
 
     // Start-up: the executable's whole dependency closure is loaded before main().

@@ -93,5 +93,43 @@ TEST_F(ReplayPng, EveryFastFrameDecodesToTheStoredFramesPixels) {
     }
 }
 
+// Replay reads frame N back while frame N+1 draws (a ring of pixel-pack buffers, --read-ring):
+// the files are byte for byte those of reading each frame before the next draws (0), for
+// rings of every depth, and with --compare every frame matches goldens written the old way,
+// in order (the frames differ, so a frame written under the wrong number would mismatch).
+TEST_F(ReplayPng, PipelinedReadsWriteTheSynchronousReadsFiles) {
+    constexpr int k_frames = 10;
+    write("ws/workspace.toml", "[scene.mesh]\nkind = \"uv_sphere\"\n[scene.transform]\nspin = [0, 50, 0]\n"
+                               "[replay]\nsize = [61, 40]\nframes = 10\n"
+                               "[[technique]]\nplugin = \"basic_texture\"\n"
+                               "[technique.textures]\ntex = { generate = \"checker\", size = 64, cells = 8 }\n");
+    const auto sync = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "sync") +
+                                  " --read-ring 0");
+    ASSERT_EQ(sync.exit_code, 0) << sync.output;
+    auto frame = [&](const std::string& run, int f) {
+        char name[40];
+        std::snprintf(name, sizeof name, "basic_texture/frame_%04d.png", f);
+        return read_bytes(m_dir / run / name);
+    };
+    for (int f = 1; f < k_frames; ++f) ASSERT_NE(frame("sync", f), frame("sync", f - 1)) << "the frames must differ";
+    for (const char* depth : {"1", "2", "3", "8"}) {
+        const std::string run = std::string("ring") + depth;
+        const auto ring = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / run) +
+                                      " --read-ring " + depth);
+        ASSERT_EQ(ring.exit_code, 0) << ring.output;
+        for (int f = 0; f < k_frames; ++f) EXPECT_EQ(frame(run, f), frame("sync", f)) << "depth " << depth << " frame " << f;
+    }
+    const auto goldens = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "g") +
+                                     " --read-ring 0 --update-goldens " + quoted(m_dir / "goldens"));
+    ASSERT_EQ(goldens.exit_code, 0) << goldens.output;
+    const auto compared = run_tamarin("replay " + quoted(m_dir / "ws") + " --out " + quoted(m_dir / "c") +
+                                      " --compare " + quoted(m_dir / "goldens") + " --tolerance 0");
+    EXPECT_EQ(compared.exit_code, 0) << compared.output;
+    std::size_t matched = 0;
+    for (std::size_t at = compared.output.find(": ok"); at != std::string::npos; at = compared.output.find(": ok", at + 1))
+        ++matched;
+    EXPECT_EQ(matched, static_cast<std::size_t>(k_frames)) << compared.output;
+}
+
 }  // namespace
 }  // namespace tamarin::testing
