@@ -5,6 +5,7 @@
 #include <cstdio>  // jpeglib.h needs size_t and FILE declared first
 
 #include <jpeglib.h>
+#include <jerror.h>  // the warning codes (JWRN_…)
 
 #include <memory>
 #include <string>
@@ -18,6 +19,7 @@ struct JpegError {
     jpeg_error_mgr manager;  // first, so libjpeg's pointer to it is a pointer to this
     std::jmp_buf jump;
     char message[JMSG_LENGTH_MAX] = {};
+    bool missing_data = false;  // a warning that the file ends, or a segment is cut, before its data
 };
 
 [[noreturn]] void on_jpeg_error(j_common_ptr info) {
@@ -26,7 +28,18 @@ struct JpegError {
     std::longjmp(error->jump, 1);
 }
 
-void no_jpeg_message(j_common_ptr) {}  // warnings (e.g. "premature end of data") stay quiet
+// libjpeg carries on past missing data, filling the rest of the image with grey, and only warns:
+// a truncated file would render as if it were whole. Its first warning is kept, and one that
+// means data is missing makes the decode fail like a truncated PNG's; others (such as
+// "extraneous bytes before marker", common in cameras' files and harmless) stay quiet.
+void keep_jpeg_warning(j_common_ptr info) {
+    auto* error = reinterpret_cast<JpegError*>(info->err);
+    const int code = info->err->msg_code;
+    if (code == JWRN_JPEG_EOF || code == JWRN_HIT_MARKER || code == JWRN_MUST_RESYNC) {
+        (*info->err->format_message)(info, error->message);
+        error->missing_data = true;
+    }
+}
 
 struct JpegHeader {
     JDIMENSION width = 0, height = 0;
@@ -38,7 +51,7 @@ bool read_jpeg(std::FILE* fp, JpegHeader& header, unsigned char* pixels, JpegErr
     jpeg_decompress_struct info;
     info.err = jpeg_std_error(&error.manager);
     error.manager.error_exit = on_jpeg_error;
-    error.manager.output_message = no_jpeg_message;
+    error.manager.output_message = keep_jpeg_warning;
     if (setjmp(error.jump)) {
         jpeg_destroy_decompress(&info);
         return false;
@@ -62,7 +75,7 @@ bool read_jpeg(std::FILE* fp, JpegHeader& header, unsigned char* pixels, JpegErr
         jpeg_finish_decompress(&info);
     }
     jpeg_destroy_decompress(&info);
-    return true;
+    return !error.missing_data;
 }
 
 struct FileCloser {

@@ -249,6 +249,24 @@ TEST(ImageIo, CorruptFileIsAnError) {
         << loaded.error().message;
 }
 
+// libjpeg decodes a cut-short file to the end, grey where the data is missing, and only warns:
+// the texture would render as if whole. It is an error, as a truncated PNG is.
+TEST(ImageIo, TruncatedJpegIsAnError) {
+    testing::TempFolder dir;
+    const fs::path file = dir.path() / "cut.jpg";
+    const Image noise = noise_image(128, 3, 5);
+    write_with_oiio(file, 128, 128, 3, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, noise.pixels.data());
+    ASSERT_TRUE(load_image(file).ok()) << "the whole file loads";
+    const std::string bytes = read_bytes(file);
+    ASSERT_GT(bytes.size(), 4000u);
+    write_bytes(file, bytes.substr(0, bytes.size() / 2));
+    const Expected<Image> loaded = load_image(file);
+    ASSERT_FALSE(loaded.ok()) << "a JPEG cut in half loaded without a word";
+    EXPECT_EQ(loaded.error().file, file.string());
+    EXPECT_EQ(loaded.error().message.rfind("corrupt or unsupported image: ", 0), 0u) << loaded.error().message;
+    EXPECT_NE(loaded.error().message.find("end of JPEG"), std::string::npos) << loaded.error().message;
+}
+
 TEST(ImageIo, TruncatedPngIsAnError) {
     testing::TempFolder dir;
     const fs::path file = dir.path() / "cut.png";
