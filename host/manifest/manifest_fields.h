@@ -123,7 +123,7 @@
 
 #define TAMARIN_TECHNIQUE_KEYS(X)                                                                                     \
     X(plugin, "string [a-z0-9_]+", "- (required without passes)", "the technique plugin, found on the plugin path")  \
-    X(name, "string [A-Za-z0-9_-]+", "the plugin's name", "unique among the workspace's techniques")                 \
+    X(name, "string [A-Za-z0-9_-]+, at most 128", "the plugin's name", "unique among the workspace's techniques")                 \
     X(vertex, "path or array of 1 to 16 paths", "the plugin's", "vertex shader file(s), linked into one program")   \
     X(fragment, "path or array of 1 to 16 paths", "the plugin's", "fragment shader file(s)")                         \
     X(assume_version, "integer or \"330 compatibility\"", "110 (GLSL's rule)", "#version assumed for files without one") \

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "manifest/manifest_limits.h"
 #include "manifest/manifest_reader.h"
 
 #include "manifest/cube_face_names.h"
@@ -83,7 +84,11 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
             usable = false;
         }
     } else if (const auto value = string_value(*plugin, "plugin")) {
-        if (matches(*value, plugin_char)) technique.plugin = *value;
+        if (value->size() > k_max_technique_name) {
+            error(*plugin, "'plugin' is " + std::to_string(value->size()) + " characters long; at most " +
+                               std::to_string(k_max_technique_name) + " (it names the plugin's library file)");
+            usable = false;
+        } else if (matches(*value, plugin_char)) technique.plugin = *value;
         else {
             error(*plugin, "'plugin' must be made of lowercase letters, digits and '_' ([a-z0-9_]+), got '" +
                                *value + "'");
@@ -95,7 +100,11 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
     name_node = field(table, TechniqueKey::name);
     if (name_node) {
         if (const auto value = string_value(*name_node, "name")) {
-            if (matches(*value, name_char)) technique.name = *value;
+            if (value->size() > k_max_technique_name) {
+                error(*name_node, "'name' is " + std::to_string(value->size()) + " characters long; at most " +
+                                      std::to_string(k_max_technique_name) + " (it names the technique's output folder)");
+                usable = false;
+            } else if (matches(*value, name_char)) technique.name = *value;
             else {
                 error(*name_node, "'name' must be made of letters, digits, '_' and '-' ([A-Za-z0-9_-]+), got '" +
                                       *value + "'");

@@ -505,6 +505,21 @@ TEST(WorkspaceManifest, PluginAndNameSpelling) {
                  "'name' must be made of letters, digits, '_' and '-' ([A-Za-z0-9_-]+), got 'my tech'");
 }
 
+// A name becomes a file name (the output folder, the plugin's library), which the file system
+// limits: one too long is the manifest's error at its line, not "File name too long" at the
+// first frame with the whole name printed.
+TEST(WorkspaceManifest, OverlongNamesAreRefusedAtTheirLine) {
+    testing::TempFolder folder;
+    const std::string name(129, 'a');
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"basic\"\nname = \"" + name + "\"\n"), 3, 8,
+                 "'name' is 129 characters long; at most 128 (it names the technique's output folder)");
+    expect_error(folder, load(folder, "[[technique]]\nplugin = \"" + name + "\"\n"), 2, 10,
+                 "'plugin' is 129 characters long; at most 128 (it names the plugin's library file)");
+    auto fits = load(folder, "[[technique]]\nplugin = \"basic\"\nname = \"" + name.substr(1) + "\"\n");
+    ASSERT_TRUE(fits.ok()) << format_diagnostic(fits.error());
+    EXPECT_EQ(fits->techniques[0].name, name.substr(1));
+}
+
 TEST(WorkspaceManifest, DuplicateTechniqueNames) {
     testing::TempFolder folder;
     expect_error(folder, load(folder, R"(
