@@ -98,7 +98,7 @@
     X(near, "number (> 0 for perspective)", "0.1", "near plane distance")                                            \
     X(far, "number > near", "100", "far plane distance")                                                              \
     X(depth, "\"standard\" | \"reversed\"", "\"standard\"", "depth convention (reversed: float depth, 1 at near)")    \
-    X(frame, "boolean", "false", "aim at the mesh's bounding sphere and fit it in view")
+    X(frame, "boolean", "false", "aim at the mesh's bounding sphere and fit it in view; a given near/far is kept (widened to hold the mesh)")
 
 #define TAMARIN_LIGHT_KEYS(X)                                                                                         \
     X(type, "\"point\" | \"directional\" | \"spot\"", "\"point\"", "the kind of light")                               \

@@ -564,6 +564,7 @@ void ManifestReader::read_camera(const toml::table& table, CameraDesc& camera) {
     const auto* up = field(table, CameraKey::up);
     const auto* near_node = field(table, CameraKey::near);
     const auto* far_node = field(table, CameraKey::far);
+    camera.near_far_given = near_node || far_node;
     bool valid = true;  // only compare values that were read successfully
     const auto read_vec = [&](const toml::node* node, std::string_view key, glm::dvec3& out) {
         if (!node) return;

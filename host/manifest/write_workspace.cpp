@@ -188,8 +188,8 @@ void write_scene(std::string& out, const SceneDesc& scene, const PathWriter& pat
     camera.set_if(c.fov_y_degrees != d.camera.fov_y_degrees, "fov_y", toml_number(c.fov_y_degrees));
     if (c.ortho_pixels) camera.set("ortho", name_text("pixels"));
     else if (c.ortho) camera.set("ortho", vec4_text(*c.ortho));
-    camera.set_if(c.near_plane != d.camera.near_plane, "near", toml_number(c.near_plane));
-    camera.set_if(c.far_plane != d.camera.far_plane, "far", toml_number(c.far_plane));
+    camera.set_if(c.near_plane != d.camera.near_plane || c.near_far_given, "near", toml_number(c.near_plane));
+    camera.set_if(c.far_plane != d.camera.far_plane || c.near_far_given, "far", toml_number(c.far_plane));
     camera.set_if(c.reversed_depth, "depth", name_text(name_of(k_depth_convention_names, true)));
     camera.set_if(c.frame, "frame", boolean(true));
     table(out, "scene.camera", camera);

@@ -165,6 +165,15 @@ FrameMatrices compute_frame_matrices(const SceneDesc& scene, double time, double
     return f;
 }
 
+namespace {
+// The framed camera's depth range: around the mesh, or, where the manifest gave near or far,
+// that range widened just enough to hold the mesh.
+void keep_given_range(const CameraDesc& camera, double near_plane, double far_plane, CameraDesc& framed) {
+    framed.near_plane = camera.near_far_given ? std::min(camera.near_plane, near_plane) : near_plane;
+    framed.far_plane = camera.near_far_given ? std::max(camera.far_plane, far_plane) : far_plane;
+}
+}  // namespace
+
 CameraDesc framed_camera(const CameraDesc& camera, const TransformDesc& transform, const glm::dvec3& centre,
                          double radius, double aspect) {
     const glm::dmat4 model = model_matrix(transform, 0.0);
@@ -182,8 +191,7 @@ CameraDesc framed_camera(const CameraDesc& camera, const TransformDesc& transfor
         framed.ortho_pixels = false;
         framed.target = world_centre;
         framed.eye = world_centre + direction * (2.0 * r);
-        framed.near_plane = 0.5 * r;
-        framed.far_plane = 3.5 * r;
+        keep_given_range(camera, 0.5 * r, 3.5 * r, framed);
         return framed;
     }
     const double half_y = glm::radians(camera.fov_y_degrees > 0.0 && camera.fov_y_degrees < 180.0
@@ -194,8 +202,7 @@ CameraDesc framed_camera(const CameraDesc& camera, const TransformDesc& transfor
     CameraDesc framed = camera;
     framed.target = world_centre;
     framed.eye = world_centre + direction * distance;
-    framed.near_plane = std::max(distance - 1.5 * r, distance * 1e-3);
-    framed.far_plane = distance + 1.5 * r;
+    keep_given_range(camera, std::max(distance - 1.5 * r, distance * 1e-3), distance + 1.5 * r, framed);
     return framed;
 }
 

@@ -104,8 +104,10 @@ struct CameraDesc {
     // `frame = true`: keep the direction from target to eye, aim at the mesh's bounding sphere
     // (after the scene transform at time 0) and move the eye so that the sphere fills the view;
     // near and far are set around it. For models whose size is not known when writing the
-    // manifest (a 100-unit teapot).
+    // manifest (a 100-unit teapot). A near or far the manifest gives is kept, widened only as far
+    // as the mesh needs (a project's sky sphere beyond the model stays in view).
     bool frame = false;
+    bool near_far_given = false;  // `near` or `far` written in the manifest
     bool operator==(const CameraDesc&) const = default;
 };
 

@@ -311,5 +311,32 @@ TEST(SceneMatrices, ComputeFrameMatricesIsConsistent) {
     EXPECT_LT(max_difference(rigid.normal, glm::dmat3(rigid.model_view)), 1e-15);
 }
 
+// Framing aims at the mesh; the depth range is set around it unless the manifest gave one (a
+// RenderMonkey project's sky sphere far beyond its model): then that range is kept, widened
+// only where the mesh would fall outside it.
+TEST(SceneMatrices, FramingKeepsAGivenDepthRangeAndWidensItOnlyForTheMesh) {
+    CameraDesc camera;
+    camera.eye = {0.0, 0.0, 10.0};
+    camera.fov_y_degrees = 45.0;
+    const TransformDesc transform;
+    const CameraDesc around = framed_camera(camera, transform, glm::dvec3(0.0), 1.0, 1.0);
+    EXPECT_GT(around.near_plane, 0.5) << "without a given range, near hugs the mesh";
+    EXPECT_LT(around.far_plane, 10.0);
+
+    camera.near_far_given = true;
+    camera.near_plane = 0.1;
+    camera.far_plane = 5000.0;
+    const CameraDesc kept = framed_camera(camera, transform, glm::dvec3(0.0), 1.0, 1.0);
+    EXPECT_EQ(kept.near_plane, 0.1);
+    EXPECT_EQ(kept.far_plane, 5000.0);
+    EXPECT_EQ(kept.eye, around.eye) << "the eye is framed the same way";
+
+    camera.near_plane = 2.0;  // would cut the front of the mesh, framed about 2.6 away
+    camera.far_plane = 3.0;   // and its back
+    const CameraDesc widened = framed_camera(camera, transform, glm::dvec3(0.0), 1.0, 1.0);
+    EXPECT_EQ(widened.near_plane, around.near_plane);
+    EXPECT_EQ(widened.far_plane, around.far_plane);
+}
+
 }  // namespace
 }  // namespace tamarin
