@@ -78,20 +78,82 @@ ProgramReflection reflect_program(GLuint program) {
     return out;
 }
 
-bool is_sampler_type(GLenum type) {
-    switch (type) {
-        case GL_SAMPLER_1D: case GL_SAMPLER_2D: case GL_SAMPLER_3D: case GL_SAMPLER_CUBE:
-        case GL_SAMPLER_2D_SHADOW: case GL_SAMPLER_2D_ARRAY: case GL_SAMPLER_CUBE_MAP_ARRAY:
-        case GL_SAMPLER_2D_RECT: case GL_INT_SAMPLER_2D: case GL_UNSIGNED_INT_SAMPLER_2D:
-        case GL_SAMPLER_CUBE_SHADOW: case GL_SAMPLER_2D_MULTISAMPLE:
-            return true;
-        default: return false;
-    }
+namespace {
+
+// Every sampler type GL 4.6 names, with the texture target it reads and whether its texels are
+// integers (isampler*, usampler*).
+struct SamplerType {
+    GLenum type;
+    const char* name;
+    GLenum target;
+    bool integer;
+};
+constexpr SamplerType k_sampler_types[] = {
+    {GL_SAMPLER_1D, "sampler1D", GL_TEXTURE_1D, false},
+    {GL_SAMPLER_2D, "sampler2D", GL_TEXTURE_2D, false},
+    {GL_SAMPLER_3D, "sampler3D", GL_TEXTURE_3D, false},
+    {GL_SAMPLER_CUBE, "samplerCube", GL_TEXTURE_CUBE_MAP, false},
+    {GL_SAMPLER_1D_SHADOW, "sampler1DShadow", GL_TEXTURE_1D, false},
+    {GL_SAMPLER_2D_SHADOW, "sampler2DShadow", GL_TEXTURE_2D, false},
+    {GL_SAMPLER_CUBE_SHADOW, "samplerCubeShadow", GL_TEXTURE_CUBE_MAP, false},
+    {GL_SAMPLER_1D_ARRAY, "sampler1DArray", GL_TEXTURE_1D_ARRAY, false},
+    {GL_SAMPLER_2D_ARRAY, "sampler2DArray", GL_TEXTURE_2D_ARRAY, false},
+    {GL_SAMPLER_1D_ARRAY_SHADOW, "sampler1DArrayShadow", GL_TEXTURE_1D_ARRAY, false},
+    {GL_SAMPLER_2D_ARRAY_SHADOW, "sampler2DArrayShadow", GL_TEXTURE_2D_ARRAY, false},
+    {GL_SAMPLER_CUBE_MAP_ARRAY, "samplerCubeArray", GL_TEXTURE_CUBE_MAP_ARRAY, false},
+    {GL_SAMPLER_CUBE_MAP_ARRAY_SHADOW, "samplerCubeArrayShadow", GL_TEXTURE_CUBE_MAP_ARRAY, false},
+    {GL_SAMPLER_2D_RECT, "sampler2DRect", GL_TEXTURE_RECTANGLE, false},
+    {GL_SAMPLER_2D_RECT_SHADOW, "sampler2DRectShadow", GL_TEXTURE_RECTANGLE, false},
+    {GL_SAMPLER_BUFFER, "samplerBuffer", GL_TEXTURE_BUFFER, false},
+    {GL_SAMPLER_2D_MULTISAMPLE, "sampler2DMS", GL_TEXTURE_2D_MULTISAMPLE, false},
+    {GL_SAMPLER_2D_MULTISAMPLE_ARRAY, "sampler2DMSArray", GL_TEXTURE_2D_MULTISAMPLE_ARRAY, false},
+    {GL_INT_SAMPLER_1D, "isampler1D", GL_TEXTURE_1D, true},
+    {GL_INT_SAMPLER_2D, "isampler2D", GL_TEXTURE_2D, true},
+    {GL_INT_SAMPLER_3D, "isampler3D", GL_TEXTURE_3D, true},
+    {GL_INT_SAMPLER_CUBE, "isamplerCube", GL_TEXTURE_CUBE_MAP, true},
+    {GL_INT_SAMPLER_1D_ARRAY, "isampler1DArray", GL_TEXTURE_1D_ARRAY, true},
+    {GL_INT_SAMPLER_2D_ARRAY, "isampler2DArray", GL_TEXTURE_2D_ARRAY, true},
+    {GL_INT_SAMPLER_CUBE_MAP_ARRAY, "isamplerCubeArray", GL_TEXTURE_CUBE_MAP_ARRAY, true},
+    {GL_INT_SAMPLER_2D_RECT, "isampler2DRect", GL_TEXTURE_RECTANGLE, true},
+    {GL_INT_SAMPLER_BUFFER, "isamplerBuffer", GL_TEXTURE_BUFFER, true},
+    {GL_INT_SAMPLER_2D_MULTISAMPLE, "isampler2DMS", GL_TEXTURE_2D_MULTISAMPLE, true},
+    {GL_INT_SAMPLER_2D_MULTISAMPLE_ARRAY, "isampler2DMSArray", GL_TEXTURE_2D_MULTISAMPLE_ARRAY, true},
+    {GL_UNSIGNED_INT_SAMPLER_1D, "usampler1D", GL_TEXTURE_1D, true},
+    {GL_UNSIGNED_INT_SAMPLER_2D, "usampler2D", GL_TEXTURE_2D, true},
+    {GL_UNSIGNED_INT_SAMPLER_3D, "usampler3D", GL_TEXTURE_3D, true},
+    {GL_UNSIGNED_INT_SAMPLER_CUBE, "usamplerCube", GL_TEXTURE_CUBE_MAP, true},
+    {GL_UNSIGNED_INT_SAMPLER_1D_ARRAY, "usampler1DArray", GL_TEXTURE_1D_ARRAY, true},
+    {GL_UNSIGNED_INT_SAMPLER_2D_ARRAY, "usampler2DArray", GL_TEXTURE_2D_ARRAY, true},
+    {GL_UNSIGNED_INT_SAMPLER_CUBE_MAP_ARRAY, "usamplerCubeArray", GL_TEXTURE_CUBE_MAP_ARRAY, true},
+    {GL_UNSIGNED_INT_SAMPLER_2D_RECT, "usampler2DRect", GL_TEXTURE_RECTANGLE, true},
+    {GL_UNSIGNED_INT_SAMPLER_BUFFER, "usamplerBuffer", GL_TEXTURE_BUFFER, true},
+    {GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE, "usampler2DMS", GL_TEXTURE_2D_MULTISAMPLE, true},
+    {GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE_ARRAY, "usampler2DMSArray", GL_TEXTURE_2D_MULTISAMPLE_ARRAY, true},
+};
+
+const SamplerType* sampler_type(GLenum type) {
+    for (const auto& s : k_sampler_types)
+        if (s.type == type) return &s;
+    return nullptr;
 }
 
+}  // namespace
+
+bool is_sampler_type(GLenum type) { return sampler_type(type) != nullptr; }
+
 bool is_cube_sampler_type(GLenum type) {
-    return type == GL_SAMPLER_CUBE || type == GL_SAMPLER_CUBE_SHADOW ||
-           type == GL_SAMPLER_CUBE_MAP_ARRAY;
+    const SamplerType* s = sampler_type(type);
+    return s && (s->target == GL_TEXTURE_CUBE_MAP || s->target == GL_TEXTURE_CUBE_MAP_ARRAY);
+}
+
+GLenum sampler_target(GLenum type) {
+    const SamplerType* s = sampler_type(type);
+    return s ? s->target : 0;
+}
+
+bool is_integer_sampler_type(GLenum type) {
+    const SamplerType* s = sampler_type(type);
+    return s && s->integer;
 }
 
 const char* glsl_type_name(GLenum type) {
@@ -128,10 +190,10 @@ const char* glsl_type_name(GLenum type) {
         case GL_DOUBLE_MAT2: return "dmat2";
         case GL_DOUBLE_MAT3: return "dmat3";
         case GL_DOUBLE_MAT4: return "dmat4";
-        case GL_SAMPLER_2D: return "sampler2D";
-        case GL_SAMPLER_CUBE: return "samplerCube";
-        case GL_SAMPLER_3D: return "sampler3D";
-        default: return "unknown";
+        default: {
+            const SamplerType* sampler = sampler_type(type);
+            return sampler ? sampler->name : "unknown";
+        }
     }
 }
 

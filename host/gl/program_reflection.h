@@ -42,6 +42,10 @@ ProgramReflection reflect_program(GLuint program);
 
 bool is_sampler_type(GLenum type);
 bool is_cube_sampler_type(GLenum type);
+// The texture target a sampler type reads (GL_TEXTURE_2D for sampler2D, sampler2DShadow and
+// isampler2D …); 0 for a type that is not a sampler.
+GLenum sampler_target(GLenum type);
+bool is_integer_sampler_type(GLenum type);  // isampler*, usampler*
 // "vec3", "mat4", "sampler2D" …; "unknown" otherwise.
 const char* glsl_type_name(GLenum type);
 

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <optional>
+#include <string>
 
 #include "plan/conventional_names.h"
 #include "plan/semantic_value.h"
@@ -176,6 +178,36 @@ Expected<std::vector<UniformSlot>> bind_uniform(const gl::ActiveUniform& active,
 
 // [SECTION] Samplers
 
+namespace {
+
+// Why a sampler of `type` cannot read a texture of `target` (the rest of the message, with what
+// the sampler takes), or nullopt when it can. Tamarin's textures and targets are 2D, cube or 3D,
+// of normalised or float texels: GL would sample anything else as an incomplete texture (zero)
+// or, for an integer sampler, as undefined values, without a word.
+std::optional<std::string> sampler_mismatch(GLenum type, GLenum target) {
+    const GLenum wanted = gl::sampler_target(type);
+    if (gl::is_integer_sampler_type(type))
+        return std::string("; an integer sampler reads integer texels, and Tamarin's textures and targets are "
+                           "normalised or float: declare it sampler") +
+               (wanted == GL_TEXTURE_3D ? "3D" : wanted == GL_TEXTURE_CUBE_MAP ? "Cube" : "2D");
+    if (wanted == target) return std::nullopt;
+    switch (wanted) {
+        case GL_TEXTURE_2D:
+            return std::string("; a ") + gl::glsl_type_name(type) +
+                   " takes a 2D image ({ file = \"…\" }, { levels = [\"…\"] } or { generate = \"checker\" }) or a 2D target";
+        case GL_TEXTURE_3D:
+            return std::string("; a sampler3D takes a volume: { volume = \"x.dds\" }, { slices = [\"…\"] } or "
+                               "{ generate = \"noise\" }");
+        case GL_TEXTURE_CUBE_MAP:
+            return std::string("; bind { cube = [six faces] }, { cube = \"x.dds\" }, { cross = \"…\" }, "
+                               "{ equirect = \"…\" }, { generate = \"environment\", layout = \"cube\" } or a cube target");
+        default:
+            return std::string("; Tamarin makes 2D, cube and 3D textures only (sampler2D, samplerCube, sampler3D)");
+    }
+}
+
+}  // namespace
+
 Expected<SamplerSlot> bind_sampler(const gl::ActiveUniform& active, const std::string& sampler_name,
                                    GLint location, GLint unit, const TechniquePlan& plan,
                                    const PassPlan& pass_plan, const TechniquePass& pass,
@@ -200,28 +232,23 @@ Expected<SamplerSlot> bind_sampler(const gl::ActiveUniform& active, const std::s
             return at(where, "pass '" + pass.desc.name + "' samples render target '" + target->desc.name +
                                      "' (sampler '" + sampler_name + "' in " + pass.display + ") while drawing into it");
         }
-        if ((target->desc.kind == TAM_TARGET_CUBE) != cube_sampler) {
+        const GLenum target_target = target->desc.kind == TAM_TARGET_CUBE ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+        if (const auto mismatch = sampler_mismatch(active.type, target_target)) {
             return at(where, "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' is a " +
-                                     gl::glsl_type_name(active.type) + " in " + pass.display + " but render target '" +
-                                     target->desc.name + "' is " + (cube_sampler ? "2D" : "a cube"));
+                                 gl::glsl_type_name(active.type) + " in " + pass.display + " but render target '" +
+                                 target->desc.name + "' is " + (target_target == GL_TEXTURE_CUBE_MAP ? "a cube" : "2D") +
+                                 *mismatch);
         }
         texture = target->colors[planned->attachment].name();
     } else {
         const TextureSource& source = planned->image;
-        if (source.is_volume() != (active.type == GL_SAMPLER_3D)) {
+        const GLenum source_target = source.is_volume() ? GL_TEXTURE_3D : source.is_cube() ? GL_TEXTURE_CUBE_MAP
+                                                                                           : GL_TEXTURE_2D;
+        if (const auto mismatch = sampler_mismatch(active.type, source_target)) {
             return at(where, "sampler '" + sampler_name + "' is a " + gl::glsl_type_name(active.type) + " in " +
                                  pass.display + " but " + source.describe() + " is " +
-                                 (source.is_volume() ? "a 3D volume; bind it to a sampler3D"
-                                                     : "not a volume; a sampler3D takes { generate = \"noise\" }"));
-        }
-        if (source.is_cube() != cube_sampler) {
-            return at(where, "sampler '" + sampler_name + "' is a " + gl::glsl_type_name(active.type) + " in " +
-                                     pass.display + " but " + source.describe() + " is " +
-                                     (source.is_cube() ? "a cube map" : "a 2D image") +
-                                     (cube_sampler ? "; bind { cube = [six faces] }, { cross = \"…\" }, "
-                                                     "{ equirect = \"…\" } or { generate = \"environment\", "
-                                                     "layout = \"cube\" }"
-                                                   : ""));
+                                 (source.is_volume() ? "a 3D volume" : source.is_cube() ? "a cube map" : "a 2D image") +
+                                 *mismatch);
         }
         auto bound = textures.get(source, planned->state);
         if (!bound) {

@@ -245,6 +245,12 @@ void load_legacy_state(const FrameMatrices& m, const SceneLights& lights, const 
     glLoadMatrixd(glm::value_ptr(m.model_view));
 }
 
+// Whether a value is the one uploaded last, bit for bit: a NaN given on purpose equals itself
+// here (as `==` would not, re-uploading it every frame), and -0 differs from 0, as GL sees it.
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
 }  // namespace
 
 void TechniqueRenderer::draw_pass(TechniquePass& pass, const FrameMatrices& matrices, const FrameInfo& frame,
@@ -283,7 +289,7 @@ void TechniqueRenderer::draw_pass(TechniquePass& pass, const FrameMatrices& matr
                 }
             }
         }
-        if (slot.uploaded && value == slot.last) continue;
+        if (slot.uploaded && same_bits(value, slot.last)) continue;
         upload_uniform(pass.program.name(), slot.location, slot.type, slot.elements, value.data());
         slot.last = value;
         slot.uploaded = true;

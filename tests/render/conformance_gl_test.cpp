@@ -1,11 +1,11 @@
 // Issue 25: programs a GL driver takes, drawn as GL draws them. Each case is a workspace written
-// as a user would (shaders and workspace.toml in a folder), rendered by Tamarin, and drawn again
-// by a plain GL program in the same context (plain_gl.h); the bytes must be identical, and the
+// as a user would (shaders and workspace.toml in a folder), rendered by Tamarin
+// (conformance_fixture.h), and drawn again by a plain GL program in the same context
+// (plain_gl.h); the bytes must be identical, and the
 // values the case is about are checked too, so two identical wrong pictures do not pass. Every
 // frame is legacy colour (the stored byte is what the shader wrote) and every value is
 // constant over a primitive or exact at pixel centres, so no tolerance is needed.
 //
-// [SECTION] Fixture: a context of either profile, Tamarin's rendering
 // [SECTION] Core-profile built-ins (bug 1)
 // [SECTION] One-element arrays (bug 2)
 // [SECTION] Legacy attributes from inline data (bug 3)
@@ -24,10 +24,9 @@
 #include <memory>
 #include <optional>
 
-#include "headless_gl.h"
+#include "conformance_fixture.h"
 #include "plain_gl.h"
 #include "model_files.h"
-#include "temp_folder.h"
 #include "model/model_import.h"
 #include "plan/texture_pixels.h"
 #include "manifest/load_workspace.h"
@@ -37,84 +36,7 @@
 namespace tamarin {
 namespace {
 
-constexpr int k_size = 32;
-constexpr float k_clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-
-// [SECTION] Fixture: a context of either profile, Tamarin's rendering
-
-template <GlProfile Profile>
-class Conformance : public testing::HeadlessGlOf<Profile> {
-protected:
-    // Writes the files and plans the workspace; nullopt (and m_report says why) when it does not load or plan.
-    std::optional<WorkspacePlan> plan(const std::string& manifest,
-                                      const std::vector<std::pair<std::string, std::string>>& files) {
-        for (const auto& [name, text] : files) m_folder.write(name, text);
-        m_folder.write("workspace.toml", manifest);
-        m_report = Diagnostics{};
-        auto workspace = load_workspace(m_folder.path());
-        if (!workspace) {
-            m_report.add(workspace.error());
-            return std::nullopt;
-        }
-        PluginRegistry plugins({}, nullptr);
-        auto planned = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
-        if (!planned) {
-            m_report.add(planned.error());
-            return std::nullopt;
-        }
-        return std::move(*planned);
-    }
-    // Technique `technique`'s frame, RGB bytes top row first; empty (and m_report says why) on failure.
-    Image render(const std::string& manifest, const std::vector<std::pair<std::string, std::string>>& files,
-                 std::size_t technique = 0) {
-        auto planned = plan(manifest, files);
-        if (!planned) return {};
-        auto renderer = WorkspaceRenderer::create(std::move(*planned), k_size, k_size, FramePrecision::srgb8, m_report);
-        if (!renderer) return {};
-        auto image = renderer->render_image(technique, {0, 0.0, 0.0});
-        if (!image) {
-            m_report.add(image.error());
-            return {};
-        }
-        return *image;
-    }
-    std::string report() const {
-        std::string text;
-        for (const auto& d : m_report) text += format_diagnostic(d) + "\n";
-        return text;
-    }
-    bool reported(Severity severity, const std::string& part) const {
-        for (const auto& d : m_report)
-            if (d.severity == severity && format_diagnostic(d).find(part) != std::string::npos) return true;
-        return false;
-    }
-    static std::array<int, 3> pixel(const Image& image, int x, int y) {
-        const std::size_t p = (static_cast<std::size_t>(y) * image.width + x) * image.channels;
-        return {image.pixels[p], image.pixels[p + 1], image.pixels[p + 2]};
-    }
-    static std::size_t differing_bytes(const Image& a, const Image& b) {
-        if (a.pixels.size() != b.pixels.size()) return std::max(a.pixels.size(), b.pixels.size());
-        std::size_t n = 0;
-        for (std::size_t i = 0; i < a.pixels.size(); ++i) n += a.pixels[i] != b.pixels[i];
-        return n;
-    }
-
-    testing::TempFolder m_folder{"tamarin_conformance_"};
-    Diagnostics m_report;
-};
-
-using CoreProfile = Conformance<GlProfile::core>;
-using CompatibilityProfile = Conformance<GlProfile::compatibility>;
-
-// One pass over the frame, legacy colour, no depth or culling (what PlainGl sets).
-std::string pass_manifest(const std::string& mesh, const std::string& technique_keys,
-                          const char* vertex = "p.vert", const char* fragment = "p.frag") {
-    return "[scene]\nclear_color = [0, 0, 0, 1]\n" + mesh + "\n[[technique]]\nname = \"t\"\ncolor = \"legacy\"\n" +
-           technique_keys + "[[technique.pass]]\nvertex = \"" + vertex + "\"\nfragment = \"" + fragment +
-           "\"\ncull = \"none\"\ndepth = \"off\"\n[replay]\nsize = [32, 32]\n";
-}
-
-constexpr const char* k_fullscreen = "[scene.mesh]\nkind = \"fullscreen\"\n";
+using namespace testing;
 
 // [SECTION] Core-profile built-ins (bug 1)
 
@@ -151,11 +73,6 @@ TEST_F(CoreProfile, VertexIdInstanceIdAndDepthRangeDrawAsAPlainCoreContext) {
 
 // [SECTION] One-element arrays (bug 2)
 
-const char* k_array_vert = R"(#version 330 core
-in vec2 a_position;
-out vec2 v_uv;
-void main() { v_uv = a_position * 0.5 + 0.5; gl_Position = vec4(a_position, 0.0, 1.0); }
-)";
 // a: declared with one element; b: four, of which only b[0] is read (active size 1); t: a
 // one-element sampler array. Left half: a and b; right half: the texture.
 const char* k_array_frag = R"(#version 330 core
@@ -168,7 +85,6 @@ void main() {
     colour = v_uv.x < 0.5 ? vec4(a[0], b[0].y, 0.0, 1.0) : texture(t[0], v_uv);
 }
 )";
-constexpr const char* k_clip_quad = "[scene.mesh]\nkind = \"fullscreen_quad\"\n";
 
 TEST_F(CoreProfile, ElementZeroKeysReachArraysOfOneActiveElement) {
     const Image tamarin = render(
@@ -418,6 +334,18 @@ TEST_F(CoreProfile, InfinitiesAndNanWrittenInTheManifestReachTheShader) {
     EXPECT_EQ(pixel(tamarin, 16, 16), (std::array<int, 3>{255, 255, 255}));
 }
 
+TEST_F(CoreProfile, ANonFiniteConstantIsUploadedOnceLikeAnyOtherConstant) {
+    auto renderer = build(pass_manifest(k_clip_quad, "uniforms = { u_inf = inf, u_minus_inf = -inf, u_nan = [0.5, nan] }\n"),
+                          {{"p.vert", k_array_vert}, {"p.frag", k_non_finite_frag}});
+    ASSERT_NE(renderer, nullptr) << report();
+    ASSERT_TRUE(renderer->render_image(0, {0, 0.0, 0.0}).ok());
+    const std::size_t first = renderer->technique(0).uniform_uploads();
+    EXPECT_EQ(first, 3u);
+    ASSERT_TRUE(renderer->render_image(0, {1, 1.0, 1.0}).ok());
+    ASSERT_TRUE(renderer->render_image(0, {2, 2.0, 1.0}).ok());
+    EXPECT_EQ(renderer->technique(0).uniform_uploads(), first) << "a NaN never equals itself: compared by value, it is re-sent every frame";
+}
+
 TEST_F(CoreProfile, ANumberThatOverflowsAFloatAndANonFiniteIntegerAreErrors) {
     const char* frag = R"(#version 330 core
 uniform float u_big;
@@ -618,11 +546,12 @@ out vec4 colour;
 void main() { colour = texture(volume, v_uv); }
 )";
     EXPECT_TRUE(tamarin("size = 8", 0.0, flat).empty());
-    EXPECT_TRUE(reported(Severity::error, "is a 3D volume; bind it to a sampler3D")) << report();
+    EXPECT_TRUE(reported(Severity::error, "but generated noise is a 3D volume; a sampler2D takes a 2D image")) << report();
     EXPECT_TRUE(render(pass_manifest(k_clip_quad, "uniforms = { u_r = 0 }\ntextures = { volume = { generate = \"checker\" } }\n"),
                        {{"p.vert", k_array_vert}, {"p.frag", k_volume_frag}})
                     .empty());
-    EXPECT_TRUE(reported(Severity::error, "is not a volume; a sampler3D takes { generate = \"noise\" }")) << report();
+    EXPECT_TRUE(reported(Severity::error, "but generated checker is a 2D image; a sampler3D takes a volume: { volume = \"x.dds\" }, "
+                                                  "{ slices = [\"…\"] } or { generate = \"noise\" }")) << report();
     EXPECT_TRUE(tamarin("size = 257", 0.0).empty());
     EXPECT_TRUE(reported(Severity::error, "'size' must be in 1..256, got 257")) << report();
 }
