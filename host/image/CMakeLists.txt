@@ -21,7 +21,7 @@ include(GNUInstallDirs)
 # the frame writer. What needs OpenImageIO is the MODULE below, loaded on first use.
 tamarin_add_module(image
   SOURCES image.cpp image_io.cpp png_codec.cpp fast_deflate.cpp jpeg_codec.cpp atomic_write.cpp frame_writer.cpp
-          image_compare.cpp image_generators.cpp cube_map.cpp oiio_module.cpp flip.cpp
+          image_compare.cpp image_generators.cpp cube_map.cpp oiio_module.cpp flip.cpp dds_file.cpp
   PUBLIC_LIBS tamarin::core glm::glm
   PRIVATE_LIBS PNG::PNG PkgConfig::LIBDEFLATE JPEG::JPEG Threads::Threads)
 target_compile_definitions(tamarin_image PRIVATE

@@ -19,12 +19,16 @@ Image make_image(int width, int height, int channels, PixelType type, ColorEncod
     return image;
 }
 
-void flip_rows(Image& image) {
+void flip_rows(Image& image) { flip_rows_of_slices(image, image.height); }
+
+void flip_rows_of_slices(Image& image, int rows) {
     const std::size_t row = image.bytes_per_pixel() * static_cast<std::size_t>(image.width);
-    if (row == 0 || image.height < 2 || image.pixels.size() < row * image.height) return;
-    std::uint8_t* top = image.pixels.data();
-    std::uint8_t* bottom = top + row * (image.height - 1);
-    for (; top < bottom; top += row, bottom -= row) std::swap_ranges(top, top + row, bottom);
+    if (row == 0 || rows < 2 || image.pixels.size() < row * image.height) return;
+    for (int first = 0; first + rows <= image.height; first += rows) {
+        std::uint8_t* top = image.pixels.data() + row * static_cast<std::size_t>(first);
+        std::uint8_t* bottom = top + row * static_cast<std::size_t>(rows - 1);
+        for (; top < bottom; top += row, bottom -= row) std::swap_ranges(top, top + row, bottom);
+    }
 }
 
 float srgb_to_linear(float encoded) { return srgb_decode_as(encoded); }

@@ -39,6 +39,8 @@ struct Image {
 // Zero-filled; f32 images are marked linear whatever `encoding` says.
 Image make_image(int width, int height, int channels, PixelType type, ColorEncoding encoding);
 void flip_rows(Image& image);  // GL reads bottom row first
+// flip_rows for each slice of `rows` rows of a volume whose slices are stacked top to bottom.
+void flip_rows_of_slices(Image& image, int rows);
 
 // The exact piecewise sRGB transfer functions (IEC 61966-2-1), on values in [0, 1].
 // sRGB's transfer function at the caller's precision, written once: float for images (below),

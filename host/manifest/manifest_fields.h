@@ -144,6 +144,11 @@
     X(cube, "6 paths, a DDS file, a folder or a pattern", "-", "a cube map (+X, -X, +Y, -Y, +Z, -Z)")                  \
     X(cross, "path", "-", "a cube map as one cross image")                                                            \
     X(equirect, "path", "-", "a cube map from an equirectangular image")                                             \
+    X(levels, "array of paths, or a pattern \"a_*.png\"", "-",                                                     \
+      "a 2D texture's own mip levels, level 0 first, one image each (* = the level: 0, 1, …)")                      \
+    X(volume, "path (DDS)", "-", "a 3D texture from a DDS volume, with the levels it stores")                      \
+    X(slices, "array of paths, or a pattern \"s_*.png\"", "-",                                                     \
+      "a 3D texture's slices, r = 0 first, one image each (* = the slice's number, from the lowest)")               \
     X(face_size, "integer 1..2048", "256", "equirect and generated cube maps: pixels per face side")                 \
     X(generate, "\"checker\" | \"gradient\" | \"environment\" | \"noise\"", "-",                                     \
       "a generated image (noise: a size³ volume for a sampler3D)")                                               \

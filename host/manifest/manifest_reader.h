@@ -71,6 +71,10 @@ private:
     void read_textures(const toml::table& table, std::vector<TextureBinding>& textures);
     void read_texture(const toml::key& key, const toml::node& node, TextureBinding& binding);
     void read_cube(const toml::node& cube, TextureBinding& binding);
+    // read_numbered_files.cpp: `levels` and `slices`, an array or a pattern ('*' = the number,
+    // running from `first`, or from the lowest when negative), at most `most` files.
+    std::optional<std::vector<std::filesystem::path>> read_numbered_files(const toml::node& node, std::string_view key,
+                                                                          int first, std::size_t most);
     void read_uniforms(const toml::table& table, std::vector<UniformSetting>& uniforms);
     void read_semantics(const toml::table& table, std::vector<SemanticBinding>& semantics);
     void read_widgets(const toml::table& table, std::vector<WidgetSetting>& widgets);

@@ -1,4 +1,4 @@
-// [[technique]]: its plugin or passes, shaders, textures (files, cube maps, generated images),
+// [[technique]]: its plugin or passes, shaders, textures (files, levels, cube maps, volumes, generated images),
 // uniforms, semantics, widgets and texture matrices.
 //   [SECTION] [[technique]]
 //   [SECTION] [technique.textures] and cube maps
@@ -242,20 +242,25 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     const auto* cross = field(*table, TextureKey::cross);
     const auto* equirect = field(*table, TextureKey::equirect);
     const auto* generate = field(*table, TextureKey::generate);
+    const auto* levels = field(*table, TextureKey::levels);
+    const auto* volume = field(*table, TextureKey::volume);
+    const auto* slices = field(*table, TextureKey::slices);
     const auto* size = field(*table, TextureKey::size);
     const auto* cells = field(*table, TextureKey::cells);
     const auto* layout = field(*table, TextureKey::layout);
     const auto* face_size = field(*table, TextureKey::face_size);
     int sources = 0;
-    for (const auto* n : {file, cube, cross, equirect, generate}) {
+    for (const auto* n : {file, levels, cube, cross, equirect, volume, slices, generate}) {
         if (!n) continue;
         if (++sources == 2) {  // point at the second source: the one to delete, most likely
-            error(*n, texture + " has more than one of 'file', 'cube', 'cross', 'equirect' and 'generate'; keep one");
+            error(*n, texture + " has more than one of 'file', 'levels', 'cube', 'cross', 'equirect', 'volume', "
+                                "'slices' and 'generate'; keep one");
             return;
         }
     }
     if (sources == 0) {
-        error(key, texture + " needs a 'file', 'cube', 'cross', 'equirect' or 'generate' key");
+        error(key, texture + " needs a 'file', 'levels', 'cube', 'cross', 'equirect', 'volume', 'slices' or "
+                             "'generate' key");
         return;
     }
     // Silently ignoring these would leave the user wondering why the image did not change.
@@ -286,6 +291,13 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
         if (auto path = existing_asset(*equirect, "equirect")) binding.origin = texture_origin::Equirect{std::move(*path)};
     } else if (cube) {
         read_cube(*cube, binding);
+    } else if (levels) {
+        // 16 levels reach 32768², past any image's limit.
+        if (auto files = read_numbered_files(*levels, "levels", 0, 16)) binding.origin = texture_origin::Levels{std::move(*files)};
+    } else if (volume) {
+        if (auto path = existing_asset(*volume, "volume")) binding.origin = texture_origin::VolumeFile{std::move(*path)};
+    } else if (slices) {
+        if (auto files = read_numbered_files(*slices, "slices", -1, 2048)) binding.origin = texture_origin::Slices{std::move(*files)};
     } else {
         const auto& generators = k_generator_names;
         texture_origin::Generated image;
@@ -394,8 +406,9 @@ void ManifestReader::read_texture(const toml::key& key, const toml::node& node, 
     }
     if (const auto* node_flip = field(*table, TextureKey::flip_y)) {
         if (const auto v = boolean_value(*node_flip, "flip_y")) {
-            if (*v && !file && !generate)
-                error(*node_flip, "'flip_y' applies to 2D textures ('file' or 'generate'), not to cube maps");
+            if (*v && !file && !levels && !generate)
+                error(*node_flip, "'flip_y' applies to 2D textures ('file', 'levels' or 'generate'), not to cube maps "
+                                  "or volumes");
             else binding.flip_y = *v;
         }
     }

@@ -225,6 +225,9 @@ std::string texture_text(const TextureBinding& b, const PathWriter& path) {
             else if constexpr (std::is_same_v<T, CubeFile>) add("cube", path(o.file));
             else if constexpr (std::is_same_v<T, Cross>) add("cross", path(o.file));
             else if constexpr (std::is_same_v<T, Equirect>) add("equirect", path(o.file));
+            else if constexpr (std::is_same_v<T, Levels>) add("levels", path.list(o.levels));
+            else if constexpr (std::is_same_v<T, VolumeFile>) add("volume", path(o.file));
+            else if constexpr (std::is_same_v<T, Slices>) add("slices", path.list(o.slices));
             else if constexpr (std::is_same_v<T, Generated>) {
                 const Generated g;
                 add("generate", name_text(name_of(k_generator_names, o.generator)));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <functional>
 #include <map>
 #include <memory>
@@ -88,11 +89,127 @@ Image generate_noise_volume(int size) {
     return volume;
 }
 
-Expected<Image> load_volume_source(const TextureSource& source) {
+namespace {
+
+std::string dimensions(const Image& image) { return std::to_string(image.width) + "x" + std::to_string(image.height); }
+
+// Level or slice `index` of a texture made of one file each, loaded and checked against the
+// first: its pixel type and encoding, and the size `expected` says it must have (empty: fine).
+Expected<Image> load_part(const std::filesystem::path& file, const ImageLimits& limits, const TextureSource& source,
+                          const Image* first, const std::string& part,
+                          const std::function<std::string(const Image&)>& expected) {
+    auto image = load_image(file, limits, source.encoding);
+    if (!image) return image.error();
+    const std::string name = "'" + file.filename().string() + "'";
+    if (image->cube_strip) return Diagnostic::error(file.string(), 0, 0, part + " " + name + " is a cube map");
+    if (const std::string why = expected(*image); !why.empty())
+        return Diagnostic::error(file.string(), 0, 0, part + " " + name + " is " + dimensions(*image) + " with " +
+                                                          std::to_string(image->channels) + " channels; " + why);
+    if (first && (image->type != first->type || image->encoding != first->encoding)) {
+        const auto kind = [](const Image& i) {
+            return std::string(i.type == PixelType::f32 ? "float" : "8-bit") +
+                   (i.type == PixelType::u8 ? (i.encoding == ColorEncoding::srgb ? " sRGB" : " linear") : "");
+        };
+        return Diagnostic::error(file.string(), 0, 0, part + " " + name + " is " + kind(*image) + " but the first is " +
+                                                          kind(*first) + "; save them alike, or set 'color'");
+    }
+    return image;
+}
+
+}  // namespace
+
+Expected<StoredTexture> load_levels_source(const TextureSource& source, const ImageLimits& limits) {
+    ImageLimits confined = limits;
+    confined.roots = source.roots;
+    if (const auto* own = std::get_if<texture_origin::Levels>(&source.origin)) {
+        StoredTexture stored;
+        for (std::size_t level = 0; level < own->levels.size(); ++level) {
+            const Image* first = level ? &stored.levels[0] : nullptr;
+            auto image = load_part(own->levels[level], confined, source, first, "mip level " + std::to_string(level),
+                                   [&](const Image& i) -> std::string {
+                                       if (!first) return {};
+                                       const int w = std::max(1, first->width >> level), h = std::max(1, first->height >> level);
+                                       if (i.width == w && i.height == h) return {};
+                                       if (w == 1 && h == 1 && (first->width >> level) == 0 && (first->height >> level) == 0)
+                                           return "level 0 is " + dimensions(*first) + ", whose chain ends at level " +
+                                                  std::to_string(level - 1) + " (1x1)";
+                                       return "level 0 is " + dimensions(*first) + ", so level " + std::to_string(level) +
+                                              " must be " + std::to_string(w) + "x" + std::to_string(h);
+                                   });
+            if (!image) return image.error();
+            stored.levels.push_back(std::move(*image));
+        }
+        return stored;
+    }
+    if (const auto* image_file = std::get_if<texture_origin::File>(&source.origin)) {
+        auto stored = load_stored_texture(image_file->file, confined, source.encoding);
+        if (stored && stored->volume)
+            return Diagnostic::error(image_file->file.string(), 0, 0,
+                                     "'" + image_file->file.filename().string() + "' is a 3D volume; bind it as { volume = \"" +
+                                         image_file->file.filename().string() + "\" } to a sampler3D");
+        if (stored && stored->levels[0].cube_strip)
+            return load_image_source(source, limits).error();  // a cube map, and how to bind it
+        return stored;
+    }
+    auto image = load_image_source(source, limits);
+    if (!image) return image.error();
+    StoredTexture stored;
+    stored.levels.push_back(std::move(*image));
+    return stored;
+}
+
+Expected<StoredTexture> load_volume_source(const TextureSource& source, const ImageLimits& limits) {
+    ImageLimits confined = limits;
+    confined.roots = source.roots;
+    if (const auto* file = std::get_if<texture_origin::VolumeFile>(&source.origin)) {
+        auto stored = load_stored_texture(file->file, confined, source.encoding);
+        if (stored && !stored->volume)
+            return Diagnostic::error(file->file.string(), 0, 0,
+                                     "'" + file->file.filename().string() + "' is not a DDS volume (uncompressed, with "
+                                     "DDSCAPS2_VOLUME); a 2D image is { file = … } for a sampler2D, a stack of them "
+                                     "{ slices = [...] }");
+        return stored;
+    }
+    if (const auto* slices = std::get_if<texture_origin::Slices>(&source.origin)) {
+        std::vector<Image> loaded;
+        std::uint64_t texels = 0;
+        for (std::size_t slice = 0; slice < slices->slices.size(); ++slice) {
+            const Image* first = slice ? &loaded[0] : nullptr;
+            auto image = load_part(slices->slices[slice], confined, source, first, "slice " + std::to_string(slice),
+                                   [&](const Image& i) -> std::string {
+                                       if (!first || (i.width == first->width && i.height == first->height &&
+                                                      i.channels == first->channels))
+                                           return {};
+                                       return "every slice must be as the first, " + dimensions(*first) + " with " +
+                                              std::to_string(first->channels);
+                                   });
+            if (!image) return image.error();
+            texels += static_cast<std::uint64_t>(image->width) * static_cast<std::uint64_t>(image->height);
+            if (texels > limits.max_pixels)
+                return Diagnostic::error(slices->slices[slice].string(), 0, 0,
+                                         "the slices up to " + std::to_string(slice) + " are more than the limit of " +
+                                             std::to_string(limits.max_pixels) + " texels");
+            loaded.push_back(std::move(*image));
+        }
+        StoredTexture stored;
+        stored.volume = true;
+        stored.depth = static_cast<int>(loaded.size());
+        Image volume = make_image(loaded[0].width, loaded[0].height * stored.depth, loaded[0].channels, loaded[0].type,
+                                  loaded[0].encoding);
+        for (std::size_t z = 0; z < loaded.size(); ++z)
+            std::copy(loaded[z].pixels.begin(), loaded[z].pixels.end(), volume.pixels.begin() + static_cast<std::ptrdiff_t>(z * loaded[0].byte_size()));
+        stored.levels.push_back(std::move(volume));
+        return stored;
+    }
     const texture_origin::Generated* generator = generated(source.origin);
     if (!generator || generator->generator != TextureGenerator::noise)
-        return Diagnostic::error("no volume for " + source.describe() + "; expected generate = \"noise\"");
-    return *generated_once<Image>(source.key(), [&] { return generate_noise_volume(generator->size); });
+        return Diagnostic::error("no volume for " + source.describe() + "; expected { volume = \"x.dds\" }, "
+                                 "{ slices = [...] } or { generate = \"noise\" }");
+    StoredTexture stored;
+    stored.volume = true;
+    stored.depth = generator->size;
+    stored.levels.push_back(*generated_once<Image>(source.key(), [&] { return generate_noise_volume(generator->size); }));
+    return stored;
 }
 
 Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits) {

@@ -20,6 +20,11 @@ std::string TextureSource::describe() const {
     if (const auto* o = std::get_if<CubeFile>(&origin)) return "cube map '" + o->file.string() + "'";
     if (const auto* o = std::get_if<Equirect>(&origin)) return "equirectangular '" + o->file.string() + "'";
     if (const auto* o = std::get_if<Faces>(&origin); o && !o->faces.empty()) return "cube faces '" + o->faces[0].string() + "' …";
+    if (const auto* o = std::get_if<Levels>(&origin); o && !o->levels.empty())
+        return "mip levels '" + o->levels[0].string() + "' …";
+    if (const auto* o = std::get_if<VolumeFile>(&origin)) return "volume '" + o->file.string() + "'";
+    if (const auto* o = std::get_if<Slices>(&origin); o && !o->slices.empty())
+        return "volume slices '" + o->slices[0].string() + "' …";
     const Generated* g = generated(origin);
     if (!g) return "generated";
     const std::string layout = layout_name(g->layout);
@@ -41,11 +46,14 @@ std::string TextureSource::pixels_key() const {
     if (const auto* o = std::get_if<Cross>(&origin)) return "cross:" + o->file.string();
     if (const auto* o = std::get_if<CubeFile>(&origin)) return "cube:" + o->file.string();
     if (const auto* o = std::get_if<Equirect>(&origin)) return "equirect:" + o->file.string() + ":" + std::to_string(face_size);
-    if (const auto* o = std::get_if<Faces>(&origin)) {
-        std::string k = "faces";
-        for (const auto& f : o->faces) k += ":" + f.string();
+    if (const auto* o = std::get_if<VolumeFile>(&origin)) return "volume:" + o->file.string();
+    const auto list = [](std::string k, const std::vector<std::filesystem::path>& files) {
+        for (const auto& f : files) k += ":" + f.string();
         return k;
-    }
+    };
+    if (const auto* o = std::get_if<Faces>(&origin)) return list("faces", o->faces);
+    if (const auto* o = std::get_if<Levels>(&origin)) return list("levels", o->levels);
+    if (const auto* o = std::get_if<Slices>(&origin)) return list("slices", o->slices);
     const Generated none{};
     const Generated& g = generated(origin) ? *generated(origin) : none;
     const std::string layout = layout_name(g.layout);

@@ -39,6 +39,18 @@ GLint gl_wrap(tam_wrap wrap) {
     }
 }
 
+// Wrap on s and t (and r for a volume), each axis clamped to the border colour where asked.
+void set_wraps(GLuint texture, const SamplerState& sampler, int axes) {
+    const GLenum names[3] = {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R};
+    const tam_wrap wraps[3] = {sampler.wrap, sampler.wrap_t, sampler.wrap_r};
+    bool border = false;
+    for (std::size_t a = 0; a < static_cast<std::size_t>(axes); ++a) {
+        glTextureParameteri(texture, names[a], sampler.border[a] ? GL_CLAMP_TO_BORDER : gl_wrap(wraps[a]));
+        border = border || sampler.border[a];
+    }
+    if (border) glTextureParameterfv(texture, GL_TEXTURE_BORDER_COLOR, sampler.border_color.data());
+}
+
 }  // namespace
 
 bool anisotropic_filtering_available() {
@@ -139,10 +151,29 @@ gl::Texture upload_texture_2d(const Image& source, const SamplerState& sampler, 
         glGenerateTextureMipmap(texture.name());
     }
     set_filtering(texture.name(), sampler);
-    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_S, sampler.border[0] ? GL_CLAMP_TO_BORDER : gl_wrap(sampler.wrap));
-    glTextureParameteri(texture.name(), GL_TEXTURE_WRAP_T, sampler.border[1] ? GL_CLAMP_TO_BORDER : gl_wrap(sampler.wrap_t));
-    if (sampler.border[0] || sampler.border[1])
-        glTextureParameterfv(texture.name(), GL_TEXTURE_BORDER_COLOR, sampler.border_color.data());
+    set_wraps(texture.name(), sampler, 2);
+    return texture;
+}
+
+gl::Texture upload_stored_2d(const StoredTexture& stored, const SamplerState& sampler, bool normal_map, bool flip_y) {
+    if (stored.levels.size() == 1 || !wants_mipmaps(sampler))
+        return upload_texture_2d(stored.levels[0], sampler, normal_map, flip_y);
+    const Image& first = stored.levels[0];
+    const bool is_u8 = first.type == PixelType::u8;
+    const GLenum internal = is_u8 ? (first.encoding == ColorEncoding::srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : GL_RGBA32F;
+    gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D);
+    // As many levels as stored: an immutable texture is complete with them, and sampling past
+    // the last stays on it, as the file's author saw it.
+    glTextureStorage2D(texture.name(), static_cast<GLsizei>(stored.levels.size()), internal, first.width, first.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (std::size_t level = 0; level < stored.levels.size(); ++level) {
+        Image image = to_rgba(stored.levels[level]);
+        if (!flip_y) flip_rows(image);
+        glTextureSubImage2D(texture.name(), static_cast<GLint>(level), 0, 0, image.width, image.height, GL_RGBA,
+                            is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT, image.pixels.data());
+    }
+    set_filtering(texture.name(), sampler);
+    set_wraps(texture.name(), sampler, 2);
     return texture;
 }
 
@@ -170,26 +201,30 @@ gl::Texture upload_texture_cube(const CubeImage& cube, const SamplerState& sampl
     return texture;
 }
 
-gl::Texture upload_texture_3d(const Image& slices, int depth, const SamplerState& sampler) {
-    const Image image = to_rgba(slices);
-    const int width = image.width, height = image.height / std::max(depth, 1);
+gl::Texture upload_texture_3d(const StoredTexture& volume, const SamplerState& sampler, bool flip_slices) {
+    const Image& first = volume.levels[0];
+    const int width = first.width, height = volume.level_rows(0), depth = volume.depth;
     const bool mipmaps = wants_mipmaps(sampler);
-    const int levels = mipmaps ? std::bit_width(static_cast<unsigned>(std::max({width, height, depth}))) : 1;
-    const bool is_u8 = image.type == PixelType::u8;
-    const GLenum internal = is_u8 ? (image.encoding == ColorEncoding::srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : GL_RGBA32F;
+    const bool stored_levels = mipmaps && volume.levels.size() > 1;
+    const int levels = !mipmaps ? 1
+                       : stored_levels ? static_cast<int>(volume.levels.size())
+                                       : std::bit_width(static_cast<unsigned>(std::max({width, height, depth})));
+    const bool is_u8 = first.type == PixelType::u8;
+    const GLenum internal = is_u8 ? (first.encoding == ColorEncoding::srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : GL_RGBA32F;
     gl::Texture texture = gl::Texture::create(GL_TEXTURE_3D);
     glTextureStorage3D(texture.name(), levels, internal, width, height, depth);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage3D(texture.name(), 0, 0, 0, 0, width, height, depth, GL_RGBA, is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
-                        image.pixels.data());
-    if (mipmaps) glGenerateTextureMipmap(texture.name());
+    for (int level = 0; level < (stored_levels ? levels : 1); ++level) {
+        Image image = to_rgba(volume.levels[static_cast<std::size_t>(level)]);
+        const int rows = volume.level_rows(static_cast<std::size_t>(level)), slices = volume.level_depth(static_cast<std::size_t>(level));
+        // Each slice's picture as a 2D file's: its top row at t = 1.
+        if (flip_slices) flip_rows_of_slices(image, rows);
+        glTextureSubImage3D(texture.name(), level, 0, 0, 0, image.width, rows, slices, GL_RGBA,
+                            is_u8 ? GL_UNSIGNED_BYTE : GL_FLOAT, image.pixels.data());
+    }
+    if (mipmaps && !stored_levels) glGenerateTextureMipmap(texture.name());
     set_filtering(texture.name(), sampler);
-    const GLenum axes[3] = {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R};
-    const tam_wrap wraps[3] = {sampler.wrap, sampler.wrap_t, sampler.wrap_r};
-    for (std::size_t a = 0; a < 3; ++a)
-        glTextureParameteri(texture.name(), axes[a], sampler.border[a] ? GL_CLAMP_TO_BORDER : gl_wrap(wraps[a]));
-    if (sampler.border[0] || sampler.border[1] || sampler.border[2])
-        glTextureParameterfv(texture.name(), GL_TEXTURE_BORDER_COLOR, sampler.border_color.data());
+    set_wraps(texture.name(), sampler, 3);
     return texture;
 }
 
@@ -217,9 +252,12 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
             }
     };
     if (source.is_volume()) {
-        auto volume = load_volume_source(source);
+        auto volume = load_volume_source(source, m_limits);
         if (!volume) return volume.error();
-        texture = upload_texture_3d(*volume, volume->width, sampler);  // size³: the depth is the width
+        if (source.display_referred)
+            for (auto& level : volume->levels) to_display(level);
+        // Generated noise is made in GL's row order; files are pictures, top row first.
+        texture = upload_texture_3d(*volume, sampler, !is_generated(source.origin, TextureGenerator::noise));
     } else if (source.is_cube()) {
         auto cube = load_cube_source(source, m_limits);
         if (!cube) return cube.error();
@@ -231,13 +269,15 @@ Expected<BoundTexture> TextureLibrary::get(const TextureSource& source, const Sa
             texture = upload_texture_cube(*cube, sampler);
         }
     } else {
-        auto image = load_image_source(source, m_limits);
-        if (!image) return image.error();
-        if (source.display_referred) to_display(*image);
-        if (source.normal_map && !(image->type == PixelType::u8 && image->encoding == ColorEncoding::linear))
+        auto stored = load_levels_source(source, m_limits);
+        if (!stored) return stored.error();
+        if (source.display_referred)
+            for (auto& level : stored->levels) to_display(level);
+        const Image& image = stored->levels[0];
+        if (source.normal_map && !(image.type == PixelType::u8 && image.encoding == ColorEncoding::linear))
             return Diagnostic::error(source.describe() + ": a normal map must be 8-bit linear data (data = \"normal\" "
                                      "with color = \"linear\" or unset)");
-        texture = upload_texture_2d(*image, sampler, source.normal_map, source.flip_y);
+        texture = upload_stored_2d(*stored, sampler, source.normal_map, source.flip_y);
     }
     auto [it, inserted] =
         m_textures.emplace(key, Cached{std::make_shared<const gl::Texture>(std::move(texture)), files_of(source.origin)});

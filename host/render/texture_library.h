@@ -1,5 +1,6 @@
 // Textures for sampler bindings: image files through the image module or generated images,
-// uploaded once per distinct source (8-bit colour as sRGB, float as linear, mipmaps generated)
+// uploaded once per distinct source (8-bit colour as sRGB, float as linear, mipmaps as the file
+// stores them or generated)
 // and shared between techniques.
 #pragma once
 
@@ -16,6 +17,7 @@
 
 #include "image/cube_map.h"
 #include "image/image.h"
+#include "image/stored_texture.h"
 #include "plan/texture_pixels.h"
 #include "plan/texture_source.h"
 #include "tamarin/plugin.h"
@@ -67,9 +69,17 @@ Image next_normal_map_level(const Image& level);
 // Whether TAM_FILTER_ANISOTROPIC really filters anisotropically on the current context.
 bool anisotropic_filtering_available();
 
-// Uploads a volume (`depth` slices of width × height stacked in one image, GL's order: no
-// flip) as a 3D texture with a full mip chain and the sampler's wraps on s, t and r.
-gl::Texture upload_texture_3d(const Image& slices, int depth, const SamplerState& sampler);
+// A 2D texture of a file's own levels (stored_texture.h): with a mipmapped filter every stored
+// level is uploaded as it is (none generated; the texture has as many levels as stored), else
+// level 0 alone. One stored level is upload_texture_2d's.
+gl::Texture upload_stored_2d(const StoredTexture& stored, const SamplerState& sampler, bool normal_map = false,
+                             bool flip_y = false);
+
+// Uploads a volume (each level's slices stacked in one image, slice 0 first) as a 3D texture
+// with the sampler's wraps on s, t and r: a mipmapped filter gets the stored levels, or a full
+// chain generated from level 0 when one is stored. flip_slices: each slice's top row goes to
+// t = 1, as a 2D picture's does (files); else rows go in as stored (GL's order: noise).
+gl::Texture upload_texture_3d(const StoredTexture& volume, const SamplerState& sampler, bool flip_slices);
 
 // Uploads six faces (top row first, as the GL cube-map table expects) with a full mip chain,
 // clamped, for seamless filtering.

@@ -1,5 +1,6 @@
-// Where a texture's pixels come from, as one typed value: a 2D file, six face files, a DDS cube
-// map, a cross, an equirectangular image, or a generator. The workspace's binding
+// Where a texture's pixels come from, as one typed value: a 2D file, a 2D texture's levels one
+// file each, six face files, a DDS cube map, a cross, an equirectangular image, a volume file, a
+// volume's slices one file each, or a generator. The workspace's binding
 // (TextureBinding) and the plan's source (render/texture_source.h) both hold one, so the kinds,
 // `is_cube` and the files a texture reads are written once, here.
 #pragma once
@@ -43,6 +44,18 @@ struct Equirect {  // 2:1, resampled to cube faces on load
     std::filesystem::path file;
     bool operator==(const Equirect&) const = default;
 };
+struct Levels {    // a 2D texture's own mip levels, level 0 first, one image file each
+    std::vector<std::filesystem::path> levels;
+    bool operator==(const Levels&) const = default;
+};
+struct VolumeFile {  // a 3D texture in one file (a DDS volume), with the levels it stores
+    std::filesystem::path file;
+    bool operator==(const VolumeFile&) const = default;
+};
+struct Slices {    // a 3D texture's slices, r = 0 first, one image file each
+    std::vector<std::filesystem::path> slices;
+    bool operator==(const Slices&) const = default;
+};
 struct Generated {
     TextureGenerator generator = TextureGenerator::checker;
     EnvironmentLayout layout = EnvironmentLayout::by_slot;
@@ -54,7 +67,8 @@ struct Generated {
 
 // monostate: nothing said (the plugin's default image, or nothing).
 using TextureOrigin = std::variant<std::monostate, texture_origin::File, texture_origin::Faces, texture_origin::CubeFile,
-                                   texture_origin::Cross, texture_origin::Equirect, texture_origin::Generated>;
+                                   texture_origin::Cross, texture_origin::Equirect, texture_origin::Generated,
+                                   texture_origin::Levels, texture_origin::VolumeFile, texture_origin::Slices>;
 
 inline bool is_cube(const TextureOrigin& origin) {
     using namespace texture_origin;
@@ -64,8 +78,10 @@ inline bool is_cube(const TextureOrigin& origin) {
            std::holds_alternative<Cross>(origin) || std::holds_alternative<Equirect>(origin);
 }
 
-// A 3D texture: today only generated noise (size³ texels).
+// A 3D texture: a volume file, slices, or generated noise (size³ texels).
 inline bool is_volume(const TextureOrigin& origin) {
+    if (std::holds_alternative<texture_origin::VolumeFile>(origin) || std::holds_alternative<texture_origin::Slices>(origin))
+        return true;
     const auto* generated = std::get_if<texture_origin::Generated>(&origin);
     return generated && generated->generator == TextureGenerator::noise;
 }
@@ -77,6 +93,8 @@ inline std::vector<std::filesystem::path> files_of(const TextureOrigin& origin) 
         [](const auto& o) -> std::vector<std::filesystem::path> {
             using T = std::decay_t<decltype(o)>;
             if constexpr (std::is_same_v<T, Faces>) return o.faces;
+            else if constexpr (std::is_same_v<T, Levels>) return o.levels;
+            else if constexpr (std::is_same_v<T, Slices>) return o.slices;
             else if constexpr (std::is_same_v<T, std::monostate> || std::is_same_v<T, Generated>) return {};
             else return {o.file};
         },

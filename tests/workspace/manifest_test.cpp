@@ -579,8 +579,9 @@ TEST(WorkspaceManifest, TextureTableForms) {
         return load(folder, std::string(one_technique) + "[technique.textures]\n" + std::string(binding) + "\n");
     };
     expect_error(folder, texture("t = { file = \"a.png\", generate = \"checker\" }"), 4, 34,
-                 "texture 't' has more than one of 'file', 'cube', 'cross', 'equirect' and 'generate'; keep one");
-    expect_error(folder, texture("t = { filter = \"nearest\" }"), 4, 1, "texture 't' needs a 'file', 'cube', 'cross', 'equirect' or 'generate' key");
+                 "texture 't' has more than one of 'file', 'levels', 'cube', 'cross', 'equirect', 'volume', "
+                 "'slices' and 'generate'; keep one");
+    expect_error(folder, texture("t = { filter = \"nearest\" }"), 4, 1, "texture 't' needs a 'file', 'levels', 'cube', 'cross', 'equirect', 'volume', 'slices' or 'generate' key");
     expect_error(folder, texture("t = { file = \"a.png\", size = 64 }"), 4, 30,
                  "'size' only applies to generated textures");
     expect_error(folder, texture("t = { generate = \"perlin\" }"), 4, 18,

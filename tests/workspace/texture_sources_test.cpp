@@ -12,6 +12,7 @@
 #include "temp_folder.h"
 #include "texture_origin_access.h"
 #include "manifest/cube_face_names.h"
+#include "manifest/numbered_files.h"
 #include "workspace/workspace.h"
 #include "manifest/load_workspace.h"
 
@@ -178,7 +179,60 @@ TEST(TextureSources, SamplerStateErrorsPointAtTheKey) {
               manifest + "39: error: 'lod_bias' must be in -16..16, got 20");
     EXPECT_EQ(error_of("tex = { cube = [\"wood.png\", \"wood.png\", \"wood.png\", \"wood.png\", \"wood.png\", "
                        "\"wood.png\"], flip_y = true }"),
-              manifest + "99: error: 'flip_y' applies to 2D textures ('file' or 'generate'), not to cube maps");
+              manifest + "99: error: 'flip_y' applies to 2D textures ('file', 'levels' or 'generate'), not to cube maps or volumes");
+}
+
+// ---- Numbered files: a texture's levels and a volume's slices ----
+
+TEST(NumberedFiles, APatternOrdersByTheNumberAndAGapOrATwiceGivenNumberIsNamed) {
+    const auto match = [](std::vector<std::string> files, int first) {
+        return match_numbered_files(files, "s_*.png", first, 16, "'slices' pattern 's_*.png'");
+    };
+    const auto ordered = match({"s_10.png", "s_9.png", "s_8.png", "other.png", "s_x.png", "s_9.jpg"}, -1);
+    ASSERT_TRUE(ordered.ok()) << ordered.error().message;
+    EXPECT_EQ(*ordered, (std::vector<std::string>{"s_8.png", "s_9.png", "s_10.png"}));  // by number, not by name
+    EXPECT_EQ(match({"s_1.png", "s_2.png"}, 0).error().message,
+              "'slices' pattern 's_*.png' has no number 0 (s_0.png), but has 's_1.png'");
+    EXPECT_EQ(match({"s_0.png", "s_2.png"}, -1).error().message,
+              "'slices' pattern 's_*.png' has no number 1 (s_1.png), but has 's_2.png'");
+    EXPECT_EQ(match({"s_7.png", "s_07.png"}, -1).error().message,
+              "'slices' pattern 's_*.png': 's_07.png' and 's_7.png' are both number 7");
+    EXPECT_EQ(match({"a.png"}, 0).error().message, "'slices' pattern 's_*.png' matches no file");
+}
+
+TEST(TextureSources, LevelsAndSlicesAreListsOrPatternsInTheirNumbersOrder) {
+    testing::TempFolder folder;
+    for (const char* name : {"mip/wood_0.png", "mip/wood_1.png", "mip/wood_2.png", "ct/z_01.png", "ct/z_02.png", "a.dds"})
+        folder.write(name, "x");
+    const std::string head = "[[technique]]\nplugin = \"basic\"\n[technique.textures]\n";
+    auto levels = load(folder, head + "t = { levels = \"mip/wood_*.png\" }\n");
+    ASSERT_TRUE(levels.ok()) << message_of(levels);
+    const auto* own = std::get_if<texture_origin::Levels>(&texture(*levels).origin);
+    ASSERT_NE(own, nullptr);
+    ASSERT_EQ(own->levels.size(), 3u);
+    EXPECT_EQ(own->levels[2].filename(), "wood_2.png");
+
+    auto slices = load(folder, head + "t = { slices = [\"ct/z_02.png\", \"ct/z_01.png\"] }\n");
+    ASSERT_TRUE(slices.ok()) << message_of(slices);
+    const auto* stack = std::get_if<texture_origin::Slices>(&texture(*slices).origin);
+    ASSERT_NE(stack, nullptr);
+    EXPECT_EQ(stack->slices[0].filename(), "z_02.png") << "a list is the order as written";
+    EXPECT_TRUE(texture(*slices).is_volume());
+
+    auto volume = load(folder, head + "t = { volume = \"a.dds\" }\n");
+    ASSERT_TRUE(volume.ok()) << message_of(volume);
+    EXPECT_TRUE(texture(*volume).is_volume());
+
+    const std::string manifest = (folder.path() / "workspace.toml").string() + ":4:";
+    EXPECT_EQ(message_of(load(folder, head + "t = { levels = \"mip/wood.png\" }\n")),
+              manifest + "16: error: 'levels' must be an array of image paths or a pattern with one '*' in the file "
+                         "name (\"wood_*.png\"), got 'mip/wood.png'");
+    EXPECT_EQ(message_of(load(folder, head + "t = { levels = \"ct/z_*.png\" }\n")),
+              manifest + "16: error: 'levels' pattern 'ct/z_*.png' has no number 0 (z_0.png), but has 'z_01.png'");
+    EXPECT_EQ(message_of(load(folder, head + "t = { levels = [] }\n")),
+              manifest + "16: error: 'levels' must list 1 to 16 image paths, got 0");
+    EXPECT_EQ(message_of(load(folder, head + "t = { slices = [\"ct/z_01.png\", \"ct/z_03.png\"] }\n")),
+              manifest + "32: error: file 'ct/z_03.png' does not exist");
 }
 
 // ---- Asset folders ----

@@ -76,7 +76,8 @@ std::string round_trip(const Folder& folder, const std::string& name) {
 
 const char* k_shader_files[] = {"common.vert", "main.vert", "main.frag", "media/model.obj", "quad.obj",
                                 "tex.png", "px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png",
-                                "env.dds", "cross.png", "sky.hdr"};
+                                "env.dds", "cross.png", "sky.hdr", "l0.png", "l1.png", "vol.dds", "s/z_1.png",
+                                "s/z_2.png"};
 
 void write_files(const Folder& folder) {
     for (const char* file : k_shader_files) folder.write(file, "x");
@@ -138,6 +139,9 @@ d = { cross = "cross.png" }
 e = { equirect = "sky.hdr", face_size = 128 }
 f = { generate = "environment", layout = "cube", size = 64 }
 g = { generate = "checker", size = 32, cells = 4, filter = "nearest", wrap = "clamp" }
+i = { levels = ["l0.png", "l1.png"], filter = "nearest_mipmap_nearest" }
+j = { volume = "vol.dds", wrap = ["clamp", "clamp", "mirror"] }
+k = { slices = "s/z_*.png" }
 h = { generate = "noise", size = 16, filter = "nearest_mipmap_linear", wrap = ["border", "repeat", "clamp"], border_color = [1, 0, 0, 1], base_level = 1, max_level = 3, min_lod = 0.5, max_lod = 2.5 }
 
 [technique.uniforms]
