@@ -223,8 +223,11 @@ Expected<Image> load_image_source(const TextureSource& source, const ImageLimits
                        : generate_sphere_map(radiance, source.eye_to_world, generator->size);
         });
     }
-    if (const auto* image_file = std::get_if<texture_origin::File>(&source.origin)) {
-        const auto& file = image_file->file;
+    const auto* image_file = std::get_if<texture_origin::File>(&source.origin);
+    const auto* own_levels = std::get_if<texture_origin::Levels>(&source.origin);
+    if (image_file || (own_levels && !own_levels->levels.empty())) {
+        // Levels: the picture is level 0 (what bench's CPU reference samples).
+        const auto& file = image_file ? image_file->file : own_levels->levels[0];
         ImageLimits confined = limits;
         confined.roots = source.roots;
         auto image = load_image(file, confined, source.encoding);

@@ -10,6 +10,7 @@
 
 namespace tamarin {
 
+// A 2D source's picture: a file's (level 0 of a DDS chain), level 0 of `levels`, or a generator's.
 Expected<Image> load_image_source(const TextureSource& source, const ImageLimits& limits = {});
 Expected<CubeImage> load_cube_source(const TextureSource& source, const ImageLimits& limits = {});
 
