@@ -66,14 +66,17 @@ ProgramReflection reflect_program(GLuint program) {
     glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
     for (GLint i = 0; i < count; ++i) {
         const GLenum props[] = {GL_NAME_LENGTH, GL_TYPE, GL_ARRAY_SIZE, GL_LOCATION, GL_BLOCK_INDEX,
-                                GL_REFERENCED_BY_VERTEX_SHADER, GL_REFERENCED_BY_FRAGMENT_SHADER};
-        GLint values[7] = {0, 0, 1, -1, -1, 0, 0};
-        glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 7, props, 7, nullptr,
+                                GL_REFERENCED_BY_VERTEX_SHADER, GL_REFERENCED_BY_FRAGMENT_SHADER,
+                                GL_REFERENCED_BY_GEOMETRY_SHADER, GL_REFERENCED_BY_TESS_CONTROL_SHADER,
+                                GL_REFERENCED_BY_TESS_EVALUATION_SHADER};
+        GLint values[10] = {0, 0, 1, -1, -1, 0, 0, 0, 0, 0};
+        glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 10, props, 10, nullptr,
                                values);
         if (values[4] != -1) continue;  // uniform blocks are bound as blocks, not here
         const std::string name = resource_name(program, GL_UNIFORM, static_cast<GLuint>(i), values[0]);
         out.uniforms.push_back({strip_array_suffix(name), static_cast<GLenum>(values[1]), values[2], values[3],
-                                has_array_suffix(name), values[5] != 0, values[6] != 0});
+                                has_array_suffix(name), values[5] != 0, values[6] != 0, values[7] != 0,
+                                values[8] != 0, values[9] != 0});
     }
     return out;
 }

@@ -25,6 +25,9 @@ struct ActiveUniform {
     bool is_array = false;     // declared as an array (GL names it "a[0]"), even of one active element
     bool in_vertex = false;    // referenced by the vertex stage (messages name that file)
     bool in_fragment = false;
+    bool in_geometry = false;
+    bool in_tess_control = false;
+    bool in_tess_evaluation = false;
     bool is_builtin() const { return name.rfind("gl_", 0) == 0; }
 };
 

@@ -137,7 +137,8 @@
     X(pass, "array of tables", "the plugin's passes", "[[technique.pass]]: passes as data")                          \
     X(target, "array of tables", "-", "[[technique.target]]: render targets as data")                                \
     X(widgets, "table: uniform = { ... }", "-", "[technique.widgets]: how the window's panel edits a uniform")       \
-    X(texture_matrices, "table: unit = matrix or { ... }", "identity", "[technique.texture_matrices]: gl_TextureMatrix[0..7]")
+    X(texture_matrices, "table: unit = matrix or { ... }", "identity", "[technique.texture_matrices]: gl_TextureMatrix[0..7]") \
+    X(blocks, "table: block = { member = value }", "zeros", "[technique.blocks.B]: uniform block members, by name (std140 offsets reflected)")
 
 #define TAMARIN_TEXTURE_KEYS(X)                                                                                       \
     X(file, "path", "-", "a 2D image")                                                                                \
@@ -201,7 +202,13 @@
     X(viewport, "array of 4 integers (x, y, width, height)", "the target", "where the pass draws")                   \
     X(geometry, "\"mesh\" | \"fullscreen\" | \"plane\" | \"cube\" | \"uv_sphere\" | \"torus\" | model path", "\"mesh\"", \
       "what the pass draws")                                                                                          \
-    X(samplers, "table: sampler = \"target\" or \"target.i\"", "-", "samplers that read render targets")
+    X(samplers, "table: sampler = \"target\" or \"target.i\"", "-", "samplers that read render targets")          \
+    X(geometry_shader, "path or array of 1 to 16 paths", "none", "geometry shader file(s) (GLSL 150 or later)")        \
+    X(tess_control, "path or array of 1 to 16 paths", "none", "tessellation control shader file(s) (GLSL 400)")       \
+    X(tess_evaluation, "path or array of 1 to 16 paths", "none", "tessellation evaluation shader file(s): draws patches") \
+    X(patch_vertices, "integer 1..32", "3", "vertices per patch (glPatchParameteri), with tess_evaluation")         \
+    X(tess_outer, "array of 4 numbers in [1, 64]", "[1, 1, 1, 1]", "outer levels without a tess_control shader")    \
+    X(tess_inner, "array of 2 numbers in [1, 64]", "[1, 1]", "inner levels without a tess_control shader")
 
 #define TAMARIN_BLEND_KEYS(X)                                                                                         \
     X(src, "blend factor", "- (required)", "source factor (one, src_alpha, one_minus_src_alpha, ...)")               \

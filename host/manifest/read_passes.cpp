@@ -13,6 +13,7 @@
 #include "manifest/manifest_reader.h"
 #include "manifest/nearest_word.h"
 #include "manifest/path_guard.h"
+#include "manifest/read_pass_stages.h"
 
 namespace tamarin {
 
@@ -209,7 +210,12 @@ void read_pass(TomlReader& r, const toml::table& t, const fs::path& root, const 
             else if (v == "cube") g.builtin = MeshKind::cube;
             else if (v == "uv_sphere") g.builtin = MeshKind::uv_sphere;
             else if (v == "torus") g.builtin = MeshKind::torus;
-            else if (v.find('.') != std::string::npos || v.find('/') != std::string::npos) {
+            else if (const auto key = shader_key_for_file(v)) {
+                // `geometry` names the mesh; a shader given to it would reach the model reader.
+                r.error(*n, "'geometry' names what the pass draws (a mesh or a model file); '" + v +
+                                "' is a shader: write " + *key + " = \"" + v + "\"");
+                return;
+            } else if (v.find('.') != std::string::npos || v.find('/') != std::string::npos) {
                 if (auto file = shader_file(r, *n, "geometry", root, assets)) {
                     g.model = file->value;
                     // Read through the same confinement as the scene's model (its .mtl, .bin too).
@@ -228,6 +234,8 @@ void read_pass(TomlReader& r, const toml::table& t, const fs::path& root, const 
             pass.geometry = Located<PassGeometry>{g, r.where(*n)};
         }
     }
+    read_pass_stages(r, t, [&](const toml::node& node, const std::string& key) { return shader_file(r, node, key, root); },
+                     pass);
     if (const auto* n = field(t, PassKey::samplers)) {
         const auto* table = n->as_table();
         if (!table) {

@@ -168,6 +168,14 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
         if (const auto* t = table_value(*node, "textures")) read_textures(*t, technique.textures);
     if (const auto* node = field(table, TechniqueKey::uniforms))
         if (const auto* t = table_value(*node, "uniforms")) read_uniforms(*t, technique.uniforms);
+    if (const auto* node = field(table, TechniqueKey::blocks))
+        if (const auto* t = table_value(*node, "blocks"))
+            for (const auto& [key, block_node] : in_file_order(*t)) {
+                UniformBlockSetting block{std::string(key->str()), location(pos_of(key->source())), {}};
+                if (const auto* members = table_value(*block_node, "blocks." + block.block))
+                    read_uniforms(*members, block.members);
+                technique.blocks.push_back(std::move(block));
+            }
     if (const auto* node = field(table, TechniqueKey::semantics))
         if (const auto* t = table_value(*node, "semantics")) read_semantics(*t, technique.semantics);
     if (const auto* node = field(table, TechniqueKey::widgets))

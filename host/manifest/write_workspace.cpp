@@ -362,6 +362,17 @@ void write_pass(std::string& out, const PassEntry& pass, const PathWriter& path)
             samplers += (samplers.empty() ? "" : ", ") + toml_key(sampler) + " = " + name_text(target.value);
         lines.set("samplers", "{ " + samplers + " }");
     }
+    const auto files = [&](const char* key, const std::vector<Located<fs::path>>& stage) {
+        std::vector<fs::path> list;
+        for (const auto& f : stage) list.push_back(f.value);
+        if (!list.empty()) lines.set(key, path.list(list));
+    };
+    files("geometry_shader", pass.geometry_shader);
+    files("tess_control", pass.tess_control);
+    files("tess_evaluation", pass.tess_evaluation);
+    if (pass.patch_vertices) lines.set("patch_vertices", std::to_string(pass.patch_vertices->value));
+    if (pass.tess_outer) lines.set("tess_outer", toml_numbers({pass.tess_outer->begin(), pass.tess_outer->end()}));
+    if (pass.tess_inner) lines.set("tess_inner", toml_numbers({pass.tess_inner->begin(), pass.tess_inner->end()}));
     out += "\n[[technique.pass]]\n" + lines.text();
 }
 
@@ -421,6 +432,11 @@ void write_technique(std::string& out, const TechniqueDesc& t, const PathWriter&
     table(out, "technique.attributes", attributes);
     table(out, "technique.material", material, t.material.declared);
     table(out, "technique.texture_matrices", matrices);
+    for (const auto& block : t.blocks) {
+        Lines members;
+        for (const auto& u : block.members) members.set(u.name, uniform_value(u.values, u.shape));
+        table(out, "technique.blocks." + toml_key(block.block), members, true);
+    }
     for (const auto& target : t.targets) write_target(out, target);
     for (const auto& pass : t.passes) write_pass(out, pass, path);
 }

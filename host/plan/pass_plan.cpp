@@ -178,6 +178,7 @@ std::vector<const gl::ShaderSource*> PassPlan::sources() const {
     for (const auto& s : extra_vertex) out.push_back(&s);
     out.push_back(&fragment);
     for (const auto& s : extra_fragment) out.push_back(&s);
+    stages.append_sources(out);
     return out;
 }
 

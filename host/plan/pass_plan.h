@@ -12,6 +12,7 @@
 
 #include "core/expected.h"
 #include "plan/description_index.h"
+#include "plan/pass_stages.h"
 #include "plan/shader_source.h"
 #include "plan/texture_source.h"
 #include "plugin/technique_description.h"
@@ -47,6 +48,7 @@ struct PassPlan {
     std::vector<gl::ShaderSource> extra_vertex;
     std::vector<gl::ShaderSource> extra_fragment;
     std::vector<const gl::ShaderSource*> sources() const;  // every one of them, vertex first
+    PassStages stages;  // geometry and tessellation shaders, if the pass has them
 };
 
 // Applies `entry.passes` and `entry.targets` to `description` (a plugin's, or empty for a

@@ -206,6 +206,14 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
         } else if (auto s = load(laid->fragment[i], pass.fragment_shader, "fragment_shader", pass_plan.fragment); !s) {
             return s.error();
         }
+        if (auto s = plan_pass_stages(pass, laid->entries[i], plugin_file,
+                                      [&](const std::optional<fs::path>& file, const std::string& library_file,
+                                          const std::string& field, gl::ShaderSource& out) {
+                                          return load(file, library_file, field.c_str(), out);
+                                      },
+                                      pass_plan.stages);
+            !s)
+            return s.error();
         if (const PassEntry* e = laid->entries[i]) {
             auto mesh = pass_mesh(*e);
             if (!mesh) return mesh.error();

@@ -71,6 +71,36 @@ constexpr GeneratorInfo k_generators[] = {
 };
 static_assert(std::size(k_generators) == TAM_GENERATOR_COUNT_);
 
+// The stages appended to tam_pass_desc on 2026-12-25: shader paths (0 = none) and the patch.
+Status pass_stages(const tam_pass_desc& p, uint32_t i, const Validator& v, PassDescription& pass) {
+    const auto path = [&](const char* value, const char* field, std::string& out) -> Status {
+        if (value == nullptr) return ok_status();
+        if (*value == '\0') return v.fail(indexed("passes", i, field), "expected a shader path or NULL, got \"\"");
+        out = value;
+        return ok_status();
+    };
+    if (auto s = path(p.geometry_shader, "geometry_shader", pass.geometry_shader); !s) return s;
+    if (auto s = path(p.tess_control_shader, "tess_control_shader", pass.tess_control_shader); !s) return s;
+    if (auto s = path(p.tess_evaluation_shader, "tess_evaluation_shader", pass.tess_evaluation_shader); !s) return s;
+    if (!pass.tess_control_shader.empty() && pass.tess_evaluation_shader.empty())
+        return v.fail(indexed("passes", i, "tess_control_shader"), "expected a tess_evaluation_shader beside it");
+    if (p.patch_vertices > 32)
+        return v.fail(indexed("passes", i, "patch_vertices"), "expected 0 (3) or 1..32, got " + std::to_string(p.patch_vertices));
+    pass.patch_vertices = p.patch_vertices == 0 ? 3u : p.patch_vertices;
+    const auto level = [&](float value, const char* field, float& out) -> Status {
+        if (value == 0.0f) return ok_status();  // GL's default, 1
+        if (!(value >= 1.0f && value <= 64.0f))
+            return v.fail(indexed("passes", i, field), "expected 0 (1) or a level in [1, 64], got " + std::to_string(value));
+        out = value;
+        return ok_status();
+    };
+    for (std::size_t k = 0; k < 4; ++k)
+        if (auto s = level(p.tess_outer[k], "tess_outer", pass.tess_outer[k]); !s) return s;
+    for (std::size_t k = 0; k < 2; ++k)
+        if (auto s = level(p.tess_inner[k], "tess_inner", pass.tess_inner[k]); !s) return s;
+    return ok_status();
+}
+
 // The fields appended to tam_pass_desc on 2026-12-21, checked and resolved over the v1
 // shorthands: each 0 keeps what blend, depth and cull said.
 Status pass_state(const tam_pass_desc& p, uint32_t i, const Validator& v, PassDescription& pass) {
@@ -129,7 +159,7 @@ Status pass_state(const tam_pass_desc& p, uint32_t i, const Validator& v, PassDe
                           "expected x, y >= 0 and a width and height of 1..16384 pixels");
         pass.viewport = std::array<int, 4>{vp[0], vp[1], vp[2], vp[3]};
     }
-    return ok_status();
+    return pass_stages(p, i, v, pass);
 }
 
 }  // namespace

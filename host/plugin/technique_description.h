@@ -35,6 +35,11 @@ struct PassDescription {
     std::optional<std::array<int, 4>> viewport;      // unset = the whole target
     std::string target;           // "" = the frame
     tam_geometry geometry = TAM_GEOMETRY_MESH;
+    // The stages between vertex and fragment ("" = none), and the patch tessellation draws.
+    std::string geometry_shader, tess_control_shader, tess_evaluation_shader;
+    unsigned patch_vertices = 3;
+    std::array<float, 4> tess_outer{1.0f, 1.0f, 1.0f, 1.0f};  // GL's default levels
+    std::array<float, 2> tess_inner{1.0f, 1.0f};
 };
 
 DepthState depth_state_of(tam_depth depth);

@@ -408,9 +408,10 @@ void set_constant_inputs(const std::vector<ConstantInput>& inputs, bool reset) {
     }
 }
 
-void GpuMesh::draw(const gl::VertexArray& vao) const {
+void GpuMesh::draw(const gl::VertexArray& vao) const { draw(vao, gl_primitive(m_source.primitive)); }
+
+void GpuMesh::draw(const gl::VertexArray& vao, GLenum mode) const {
     glBindVertexArray(vao.name());
-    const GLenum mode = gl_primitive(m_source.primitive);
     if (m_indices) glDrawElements(mode, m_index_count, GL_UNSIGNED_INT, nullptr);
     else glDrawArrays(mode, 0, static_cast<GLsizei>(m_source.vertex_count()));
     glBindVertexArray(0);

@@ -51,6 +51,9 @@ public:
                                       const std::map<std::string, std::string>& streams = {},
                                       const std::vector<ConstantInput>& constants = {}) const;
     void draw(const gl::VertexArray& vao) const;
+    // The same vertices as another primitive: GL_PATCHES for a tessellated pass.
+    void draw(const gl::VertexArray& vao, GLenum mode) const;
+    Primitive primitive() const { return m_source.primitive; }
     GLsizei index_count() const { return m_index_count; }
 
     // The input names the host supplies, for messages and documentation.

@@ -11,6 +11,8 @@
 #include "gl/program_reflection.h"
 #include "plugin/technique_description.h"
 #include "render/gpu_mesh.h"
+#include "render/program_stages.h"
+#include "render/uniform_block.h"
 #include "render/render_target.h"
 
 namespace tamarin {
@@ -58,6 +60,8 @@ struct TechniquePass {
     int index = 0;                   // in the technique's pass order: the pass_index semantic
     const GpuMesh* geometry = nullptr;
     std::unique_ptr<GpuMesh> own_mesh;  // geometry of its own (a built-in kind, a model)
+    PatchDraw patch;                    // tessellated: drawn as patches
+    std::vector<UniformBlockBuffer> blocks;  // [technique.blocks.*], one buffer per active block
 };
 
 }  // namespace tamarin

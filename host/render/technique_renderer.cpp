@@ -16,6 +16,7 @@
 #include "gl/pass_state.h"
 #include "gl/program_builder.h"
 #include "render/program_binding.h"
+#include "render/program_stages.h"
 #include "render/render_target.h"
 #include "plugin/uniform_type.h"
 #include "plan/semantic_value.h"
@@ -49,6 +50,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     bool ok = true;
     GLint next_unit = 0;
     const bool compatibility = gl::compatibility_context();
+    std::vector<std::string> block_names;  // every pass's uniform blocks
 
     for (const auto& desc : p.description.render_targets)
         renderer->m_targets.push_back(make_render_target(desc, p.color, shared.frame_width, shared.frame_height));
@@ -63,6 +65,11 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         for (const auto& s : pass_plan.extra_vertex) stages.push_back({GL_VERTEX_SHADER, s});
         stages.push_back({GL_FRAGMENT_SHADER, pass_plan.fragment});
         for (const auto& s : pass_plan.extra_fragment) stages.push_back({GL_FRAGMENT_SHADER, s});
+        if (auto s = append_pass_stages(pass_plan.stages, p.source_file(), stages); !s) {
+            report.add(s.error());
+            ok = false;
+            continue;
+        }
         auto build = gl::build_program(stages);
         report.append(build.diagnostics);
         if (!build.ok()) {
@@ -82,6 +89,14 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         } else {
             pass->geometry = pass->desc.geometry == TAM_GEOMETRY_FULLSCREEN ? &shared.fullscreen : &shared.mesh;
         }
+        if (auto s = check_geometry_input(pass->program.name(), pass_plan.stages, pass->geometry->primitive(),
+                                          p.source_file());
+            !s) {
+            report.add(s.error());
+            ok = false;
+            continue;
+        }
+        pass->patch = patch_draw(pass_plan.stages);
         pass->constants = constant_inputs(pass->reflection, p.entry.constant_attributes, pass_plan.vertex.files[0], report);
         pass->vao = pass->geometry->make_vertex_array(pass->reflection, pass_plan.vertex.files[0], report,
                                                         p.entry.attributes, pass->constants);
@@ -128,8 +143,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                 continue;
             }
             // Messages name the file that declares it: the vertex shader's when only it reads it.
-            const std::string& declaring = active.in_vertex && !active.in_fragment ? pass->vertex_display
-                                                                                   : pass->display;
+            const std::string declaring = declaring_file(active, pass_plan, pass->vertex_display, pass->display);
             auto slots = bind_uniform(active, pass->program.name(), p, report, declaring);
             if (!slots) {
                 report.add(slots.error());
@@ -145,12 +159,21 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
                 pass->uniforms.push_back(std::move(slot));
             }
         }
+        if (auto blocks = bind_uniform_blocks(pass->program.name(), p.entry, pass->display, report)) {
+            for (const auto& b : *blocks) block_names.push_back(b.block);
+            pass->blocks = std::move(*blocks);
+        } else {
+            report.add(blocks.error());
+            ok = false;
+            continue;
+        }
         pass->index = static_cast<int>(renderer->m_passes.size());
         renderer->m_passes.push_back(std::move(pass));
     }
     if (!ok) return nullptr;
 
     report_unused_declarations(p, renderer->m_passes, report);
+    report_unknown_blocks(p.entry, block_names, report);
 
     if (p.plugin) {
         auto instance = PluginInstance::create(p.plugin, renderer->m_plan.description);
@@ -291,9 +314,10 @@ void TechniqueRenderer::draw_pass(TechniquePass& pass, const FrameMatrices& matr
     }
     for (const auto& sampler : pass.samplers)
         glBindTextureUnit(static_cast<GLuint>(sampler.unit), sampler.texture);
+    bind_uniform_block_buffers(pass.blocks);
     glUseProgram(pass.program.name());
     set_constant_inputs(pass.constants, false);
-    pass.geometry->draw(pass.vao);
+    draw_mesh(*pass.geometry, pass.vao, pass.patch);
     set_constant_inputs(pass.constants, true);  // another pass or technique starts from GL's values
 }
 

@@ -74,6 +74,14 @@ struct PassEntry {
     std::optional<Located<PassGeometry>> geometry;
     // sampler -> render target ("name" or "name.i" for colour attachment i), for this pass.
     std::map<std::string, Located<std::string>> samplers;
+    // The stages between vertex and fragment (geometry_shader, tess_control, tess_evaluation),
+    // each one or more files of that stage linked into the pass's program, and the patch the
+    // tessellator is given (tess_outer / tess_inner: GL's default levels, used without a
+    // control shader).
+    std::vector<Located<std::filesystem::path>> geometry_shader, tess_control, tess_evaluation;
+    std::optional<Located<int>> patch_vertices;
+    std::optional<std::array<float, 4>> tess_outer;
+    std::optional<std::array<float, 2>> tess_inner;
     bool operator==(const PassEntry&) const = default;
 };
 

@@ -197,6 +197,16 @@ struct UniformSetting {
     bool operator==(const UniformSetting&) const = default;
 };
 
+// [technique.blocks.Lights]: the members of one uniform block by name, as [technique.uniforms]
+// writes values ("colour", "colour[2]", "s.inner.b", "arr[1].x"), laid out by the program's
+// reflection (std140 or any other layout the shader declares).
+struct UniformBlockSetting {
+    std::string block;                   // the block's name in GLSL (not its instance name)
+    SourceLocation where;
+    std::vector<UniformSetting> members;
+    bool operator==(const UniformBlockSetting&) const = default;
+};
+
 // How the window's panel edits one uniform ([technique.widgets] name = { color = true, min = 0,
 // max = 2, step = 0.01, log = true, hidden = true }): each field set overrides the plugin's hint.
 struct WidgetSetting {
@@ -271,6 +281,7 @@ struct TechniqueDesc {
     std::optional<Located<ColorMode>> color;
     std::vector<PassEntry> passes;       // [[technique.pass]], in file order
     std::vector<TargetEntry> targets;    // [[technique.target]]
+    std::vector<UniformBlockSetting> blocks;  // [technique.blocks.Name]
     bool operator==(const TechniqueDesc&) const = default;
 };
 

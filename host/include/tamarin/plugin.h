@@ -507,6 +507,16 @@ typedef struct tam_pass_desc {
     uint32_t color_mask_off;
     /* x, y, width, height in the target's pixels, origin lower left; all 0 = the whole target. */
     int32_t viewport[4];
+    /* The tail padding after viewport, named so the pointers below start past that sizeof. */
+    uint32_t reserved1;
+    /* Appended 2026-12-25 (issue 24): the stages between vertex and fragment, found as
+     * vertex_shader is; 0 = none. Geometry needs GLSL 150, tessellation GLSL 400. */
+    const char* geometry_shader;
+    const char* tess_control_shader;    /* needs tess_evaluation_shader */
+    const char* tess_evaluation_shader; /* the pass then draws GL_PATCHES */
+    uint32_t patch_vertices;            /* vertices per patch, 1..32; 0 = 3 */
+    float tess_outer[4];                /* levels without a control shader, 1..64; 0 = 1 (GL's) */
+    float tess_inner[2];
 } tam_pass_desc;
 
 /* The size of each element struct as ABI v1 first shipped it: what the host assumes for an
@@ -732,6 +742,12 @@ typedef const tam_plugin* (*tam_get_plugin_fn)(uint32_t host_abi_version);
  *             inputs: resolution_aspect, frame_rate, mouse, date, sample_rate, and the
  *             per-channel arrays channel_time and channel_resolution (up to 4 elements).
  *             Existing values unchanged.
+ * 2026-12-25  v1 kept, appended only: tam_pass_desc: reserved1 (the tail padding after
+ *             viewport), then geometry_shader, tess_control_shader, tess_evaluation_shader,
+ *             patch_vertices, tess_outer, tess_inner (issue 24). 0 = no such stage, as before.
+ *             Before: a pass was a vertex and a fragment shader.
+ *             After:  .geometry_shader = "fur.geom", or .tess_evaluation_shader = "terrain.tese",
+ *                     .patch_vertices = 3, .tess_outer = {8, 8, 8}, .tess_inner = {8}.
  *
  * [SECTION] How to append a field
  * 1. Add it at the end of the struct, with its default for 0 written beside it. Never reorder,
