@@ -88,6 +88,14 @@ void print_details(const PluginLibrary& library, const TechniqueDescription& d) 
                     p.target.empty() ? "the frame" : ("'" + p.target + "'").c_str(),
                     p.geometry == TAM_GEOMETRY_FULLSCREEN ? "fullscreen triangle" : "the scene's mesh",
                     clear_name(p.clear), depth_name(p.depth).c_str(), blend_name(p.blend).c_str(), cull_name(p.cull));
+        // The stages between vertex and fragment, as the manifest's keys name them.
+        std::string stages;
+        for (const auto& [key, file] : {std::pair{"geometry_shader", &p.geometry_shader},
+                                        std::pair{"tess_control", &p.tess_control_shader},
+                                        std::pair{"tess_evaluation", &p.tess_evaluation_shader}})
+            if (!file->empty()) stages += (stages.empty() ? "" : ", ") + std::string(key) + " " + *file;
+        if (!p.tess_evaluation_shader.empty()) stages += " (patches of " + std::to_string(p.patch_vertices) + ")";
+        if (!stages.empty()) std::printf("      stages: %s\n", stages.c_str());
     }
     if (!d.uniforms.empty()) std::printf("  uniforms:\n");
     for (const auto& u : d.uniforms) {

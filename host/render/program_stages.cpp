@@ -111,6 +111,9 @@ std::string declaring_file(const gl::ActiveUniform& active, const PassPlan& pass
     const PlannedStage& stage = active.in_geometry        ? pass.stages.geometry
                                 : active.in_tess_control ? pass.stages.tess_control
                                                          : pass.stages.tess_evaluation;
+    // Of a stage of several files, the one that names it (the first, if none does).
+    for (const auto& source : stage.sources)
+        if (!source.files.empty() && source.text.find(active.name) != std::string::npos) return source.files.front();
     const std::string file = first_file(stage);
     return file.empty() ? fragment_display : file;
 }

@@ -85,6 +85,45 @@ TEST_F(PluginDescriptor, APassOfV1SizeNeverReadsTheAppendedFields) {
     EXPECT_EQ(result->passes[0].polygon, TAM_POLYGON_FILL);
 }
 
+TEST_F(PluginDescriptor, APassNamesGeometryAndTessellationShaders) {
+    pass.geometry_shader = "fur.geom";
+    pass.tess_control_shader = "terrain.tesc";
+    pass.tess_evaluation_shader = "terrain.tese";
+    pass.patch_vertices = 4;
+    pass.tess_outer[0] = 8.0f;
+    pass.tess_inner[1] = 2.5f;
+    auto result = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    const PassDescription& p = result->passes[0];
+    EXPECT_EQ(p.geometry_shader, "fur.geom");
+    EXPECT_EQ(p.tess_control_shader, "terrain.tesc");
+    EXPECT_EQ(p.tess_evaluation_shader, "terrain.tese");
+    EXPECT_EQ(p.patch_vertices, 4u);
+    EXPECT_EQ(p.tess_outer, (std::array<float, 4>{8.0f, 1.0f, 1.0f, 1.0f}));  // 0 = GL's default 1
+    EXPECT_EQ(p.tess_inner, (std::array<float, 2>{1.0f, 2.5f}));
+    // A pass as the previous header wrote it (ending at viewport) has none of them.
+    desc.pass_size = static_cast<uint32_t>(offsetof(tam_pass_desc, geometry_shader));  // its sizeof, padding included
+    auto older = validate_description(desc, "p", "p.so");
+    ASSERT_TRUE(older.ok()) << older.error().message;
+    EXPECT_EQ(older->passes[0].geometry_shader, "");
+    EXPECT_EQ(older->passes[0].tess_evaluation_shader, "");
+    EXPECT_EQ(older->passes[0].patch_vertices, 3u);
+}
+
+TEST_F(PluginDescriptor, StageFieldsAreValidated) {
+    pass.tess_control_shader = "t.tesc";
+    EXPECT_EQ(error(), "plugin 'p': passes[0].tess_control_shader: expected a tess_evaluation_shader beside it");
+    pass.tess_control_shader = nullptr;
+    pass.geometry_shader = "";
+    EXPECT_EQ(error(), "plugin 'p': passes[0].geometry_shader: expected a shader path or NULL, got \"\"");
+    pass.geometry_shader = nullptr;
+    pass.patch_vertices = 33;
+    EXPECT_EQ(error(), "plugin 'p': passes[0].patch_vertices: expected 0 (3) or 1..32, got 33");
+    pass.patch_vertices = 0;
+    pass.tess_outer[2] = 65.0f;
+    EXPECT_NE(error().find("passes[0].tess_outer: expected 0 (1) or a level in [1, 64]"), std::string::npos);
+}
+
 TEST_F(PluginDescriptor, ATargetsScaleAndAttachments) {
     tam_render_target_desc target{};
     target.name = "half";

@@ -40,7 +40,10 @@ INSTANTIATE_TEST_SUITE_P(
                                  "cube_map_phong_glsl110", "dynamic_cube_map"},
         // Passes, state and targets as workspace data (pixel checks: render/pass_table_gl_test).
         std::vector<std::string>{"effects", "reflect_refract", "render_to_texture", "glass", "wireframe",
-                                 "culling"}),
+                                 "culling"},
+        // Geometry and tessellation stages (pixel and primitive-count checks: render/pass_stages_gl_test).
+        std::vector<std::string>{"normals", "normals", "fur"},
+        std::vector<std::string>{"terrain", "terrain", "terrain_wire"}),
     [](const auto& param_info) { return param_info.param[0]; });
 
 TEST_F(ReplayGolden, GalleryWritesALabelledContactSheetOfEveryTechnique) {

@@ -179,6 +179,31 @@ TEST_F(Watch, ABrokenShaderKeepsTheLastImageAndAFixRecovers) {
     EXPECT_TRUE(shows("a", k_green));
 }
 
+// A pass's geometry shader is a dependency like its vertex and fragment shaders: a save
+// rebuilds the technique, and an error points into the geometry shader's own file.
+TEST_F(Watch, AGeometryShaderIsWatchedAndItsErrorsPointIntoIt) {
+    const auto geometry = [](const std::string& rgb, const std::string& extra = "") {
+        return "#version 450 core\nlayout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\n"
+               "out vec3 g_colour;\nvoid main() {\n    for (int i = 0; i < 3; ++i) {\n"
+               "        gl_Position = gl_in[i].gl_Position;\n        g_colour = vec3(" + rgb + ")" + extra + ";\n"
+               "        EmitVertex();\n    }\n}\n";
+    };
+    workspace("[[technique]]\nname = \"g\"\n[[technique.pass]]\nvertex = \"fullscreen.vert\"\n"
+              "geometry_shader = \"g.geom\"\nfragment = \"g.frag\"\ngeometry = \"fullscreen\"\n");
+    write("ws/g.frag", "#version 450 core\nin vec3 g_colour;\nout vec4 c;\nvoid main() { c = vec4(g_colour, 1.0); }\n");
+    write("ws/g.geom", geometry(k_red_rgb));
+    ASSERT_NO_FATAL_FAILURE(start());
+    ASSERT_TRUE(shows("g", k_red));
+
+    write("ws/g.geom", geometry(k_blue_rgb));
+    ASSERT_TRUE(shows("g", k_blue));
+    write("ws/g.geom", geometry(k_blue_rgb, " * missing"));
+    ASSERT_TRUE(said(ws("g.geom").string() + ":8:"));
+    EXPECT_NE(output().find("error: `missing' undeclared"), std::string::npos) << output();
+    write("ws/g.geom", geometry(k_green_rgb));
+    EXPECT_TRUE(shows("g", k_green));
+}
+
 TEST_F(Watch, AnErrorInsideAnIncludePointsIntoTheInclude) {
     workspace(technique("a", "a.frag"));
     write("ws/a.frag", "#version 450 core\n#include \"lib/common.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");

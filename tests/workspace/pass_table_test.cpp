@@ -79,6 +79,49 @@ attachments = 2
     EXPECT_EQ(t.targets[0].color_attachments, 2);
 }
 
+TEST(PassTable, ReadsGeometryAndTessellationStages) {
+    testing::TempFolder folder;
+    folder.write("common.glsl", "float f();");
+    folder.write("a.geom", "void main() {}");
+    folder.write("a.tesc", "void main() {}");
+    folder.write("a.tese", "void main() {}");
+    const auto w = load(folder, R"([[technique.pass]]
+vertex = "a.vert"
+fragment = "a.frag"
+geometry_shader = ["common.glsl", "a.geom"]
+tess_control = "a.tesc"
+tess_evaluation = "a.tese"
+patch_vertices = 4
+)");
+    ASSERT_TRUE(w.ok()) << format_diagnostic(w.error());
+    const PassEntry& p = w->techniques[0].passes[0];
+    ASSERT_EQ(p.geometry_shader.size(), 2u);
+    EXPECT_EQ(p.geometry_shader[0].value.filename(), "common.glsl");
+    EXPECT_EQ(p.geometry_shader[1].value.filename(), "a.geom");
+    EXPECT_EQ(p.geometry_shader[1].where.line, 6);
+    ASSERT_EQ(p.tess_control.size(), 1u);
+    ASSERT_EQ(p.tess_evaluation.size(), 1u);
+    EXPECT_EQ(p.patch_vertices->value, 4);
+    EXPECT_FALSE(p.tess_outer.has_value());
+}
+
+TEST(PassTable, TessellationKeysWithoutAnEvaluationShaderOrWithAControlShadersLevelsAreRefused) {
+    testing::TempFolder folder;
+    folder.write("a.tesc", "void main() {}");
+    folder.write("a.tese", "void main() {}");
+    EXPECT_EQ(error_at(load(folder, "[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"a.frag\"\npatch_vertices = 4\n"), 6, 18),
+              "'patch_vertices' needs a tessellation evaluation shader in the same pass: add tess_evaluation = \"x.tese\"");
+    EXPECT_EQ(error_at(load(folder, "[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"a.frag\"\ntess_control = \"a.tesc\"\n"
+                                    "tess_evaluation = \"a.tese\"\ntess_outer = [2, 2, 2, 2]\n"),
+                       6, 16),
+              "a pass with a tess_control shader gets its levels from it (gl_TessLevelOuter/Inner): leave out tess_outer "
+              "and tess_inner");
+    EXPECT_EQ(error_at(load(folder, "[[technique.pass]]\nvertex = \"a.vert\"\nfragment = \"a.frag\"\ntess_evaluation = "
+                                    "\"a.tese\"\ntess_inner = [0.5, 2]\n"),
+                       7, 15),
+              "'tess_inner[0]' must be a number in [1, 64], got 0.5");
+}
+
 TEST(PassTable, UnsetFieldsStayUnsetSoThePluginsValuesShowThrough) {
     testing::TempFolder folder;
     const auto w = load(folder, "plugin = \"basic_texture\"\n[[technique.pass]]\nindex = 0\ncull = \"none\"\n");

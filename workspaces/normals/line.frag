@@ -1,0 +1,4 @@
+#version 450 core
+uniform vec3 u_color;
+out vec4 frag_color;
+void main() { frag_color = vec4(u_color, 1.0); }
