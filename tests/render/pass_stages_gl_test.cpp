@@ -126,16 +126,7 @@ protected:
         m_folder.write("workspace.toml", scene + "\n[[technique]]\nname = \"t\"\n"
                                                  "[[technique.pass]]\nvertex = \"p.vert\"\nfragment = \"p.frag\"\n" +
                                              pass);
-        auto workspace = load_workspace(m_folder.path());
-        if (!workspace) return format_diagnostic(workspace.error());
-        PluginRegistry plugins({}, nullptr);
-        auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
-        if (!plan) return format_diagnostic(plan.error());
-        Diagnostics report;
-        auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::float32, report);
-        for (const auto& d : report)
-            if (d.severity == Severity::error) return format_diagnostic(d);
-        return "";
+        return testing::build_folder(m_folder.path(), k_size, FramePrecision::float32).first_problem;
     }
     static float red(const Image& image, int x, int y) {  // y from the bottom, as GL counts
         const auto* p = reinterpret_cast<const float*>(image.pixels.data());

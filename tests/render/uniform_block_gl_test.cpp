@@ -55,24 +55,16 @@ arr = [{ a = [0, 0, 0] }, { a = [0.3333333333333333, 31, 32], inner = { c = [0, 
 
 class UniformBlocks : public testing::HeadlessGl {
 protected:
-    // The workspace's first error (planning or building), or "" with the frame in m_image.
+    // The first error or warning of loading, planning or building, or "" with the frame in m_image.
     std::string render(const std::string& frag, const std::string& blocks) {
         m_folder.write("f.vert", k_fullscreen_vert);
         m_folder.write("b.frag", frag);
         m_folder.write("workspace.toml", "[[technique]]\nname = \"t\"\n[[technique.pass]]\nvertex = \"f.vert\"\n"
                                          "fragment = \"b.frag\"\ngeometry = \"fullscreen\"\n" +
                                              blocks + "[replay]\nsize = [64, 64]\n");
-        auto workspace = load_workspace(m_folder.path());
-        if (!workspace) return format_diagnostic(workspace.error());
-        PluginRegistry plugins({}, nullptr);
-        auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), "");
-        if (!plan) return format_diagnostic(plan.error());
-        Diagnostics report;
-        auto renderer = WorkspaceRenderer::create(std::move(*plan), k_size, k_size, FramePrecision::float32, report);
-        for (const auto& d : report)
-            if (d.severity != Severity::note) return format_diagnostic(d);
-        if (!renderer) return "no renderer";
-        auto image = renderer->render_image(0, {});
+        auto built = testing::build_folder(m_folder.path(), k_size, FramePrecision::float32, Severity::warning);
+        if (!built.renderer) return built.first_problem;
+        auto image = built.renderer->render_image(0, {});
         if (!image) return format_diagnostic(image.error());
         m_image = std::move(*image);
         return "";

@@ -49,6 +49,13 @@ void forget_locations(Workspace& w) {
             if (p.target) p.target->where = {};
             if (p.geometry) p.geometry->where = {};
             for (auto& [name, target] : p.samplers) target.where = {};
+            for (auto* stage : {&p.geometry_shader, &p.tess_control, &p.tess_evaluation})
+                for (auto& file : *stage) file.where = {};
+            if (p.patch_vertices) p.patch_vertices->where = {};
+        }
+        for (auto& b : t.blocks) {
+            b.where = {};
+            for (auto& m : b.members) m.where = {};
         }
     }
 }
@@ -74,7 +81,7 @@ std::string round_trip(const Folder& folder, const std::string& name) {
     return text;
 }
 
-const char* k_shader_files[] = {"common.vert", "main.vert", "main.frag", "media/model.obj", "quad.obj",
+const char* k_shader_files[] = {"common.vert", "main.vert", "main.frag", "main.geom", "main.tesc", "main.tese", "media/model.obj", "quad.obj",
                                 "tex.png", "px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png",
                                 "env.dds", "cross.png", "sky.hdr"};
 
@@ -199,6 +206,8 @@ point_size = 3
 color_mask = [true, false, true, false]
 viewport = [0, 0, 32, 16]
 geometry = "fullscreen"
+tess_control = "main.tesc"
+tess_evaluation = "main.tese"
 
 [[technique.pass]]
 name = "second"
@@ -258,6 +267,16 @@ blend = { src = "one", dst = "one" }
 depth = { test = false, write = true }
 geometry = "torus"
 target = "frame"
+geometry_shader = ["common.vert", "main.geom"]
+tess_evaluation = "main.tese"
+patch_vertices = 4
+tess_outer = [2, 3, 4, 5]
+tess_inner = [6, 7.5]
+
+[technique.blocks.Lights]
+colour = [[1, 0, 0], [0, 1, 0]]
+"s.a" = 0.5
+"arr[1].b" = [1, 2]
 )";
 
 const char* k_everything_c = R"([scene.mesh]
@@ -324,7 +343,8 @@ TEST(WriteWorkspace, TheManifestsAboveWriteEveryKeyOfTheSchema) {
     folder.write("v.toml", "[scene.mesh]\nvertices = \"quad.toml\"\n[[technique]]\nplugin = \"basic_texture\"\n");
     all += write_workspace(loaded(folder.path() / "v.toml"));
     const auto written = [&](const std::string& key) {
-        for (const std::string& form : {key + " = ", "." + key + "]", "[" + key + "]"})
+        // The last form: a table of tables ([technique.blocks.Lights]).
+        for (const std::string& form : {key + " = ", "." + key + "]", "[" + key + "]", "[technique." + key + "."})
             if (all.find(form) != std::string::npos) return true;
         return false;
     };
