@@ -37,7 +37,7 @@ constexpr EnumName cull_faces[] = {{0x0404, "front"}, {0x0405, "back"}, {0x0408,
 constexpr EnumName front_faces[] = {{0x0900, "cw"}, {0x0901, "ccw"}};
 constexpr EnumName wraps[] = {
     {0x2901, "repeat"}, {0x812F, "clamp"}, {0x2900, "clamp"},  // GL_CLAMP: the edge, as drivers treat it
-    {0x8370, "mirror"}, {0x812D, "clamp_to_border"},
+    {0x8370, "mirror"}, {0x812D, "border"},
 };
 
 // The GL enums a pass's RmState names (glGet names of the state they set).

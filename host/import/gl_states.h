@@ -24,7 +24,7 @@ std::optional<std::string> compare_function_name(uint32_t value);
 std::optional<std::string> polygon_mode_name(uint32_t value);
 std::optional<std::string> cull_face_name(uint32_t value);   // GL_BACK -> "back", GL_FRONT_AND_BACK -> "front_and_back"
 std::optional<std::string> front_face_name(uint32_t value);  // GL_CCW -> "ccw"
-std::optional<std::string> wrap_name(uint32_t value);        // repeat | clamp | mirror | clamp_to_border
+std::optional<std::string> wrap_name(uint32_t value);        // repeat | clamp | mirror | border
 
 struct PassStates {                 // what a pass's states set; unset = GL's default
     std::optional<bool> cull;

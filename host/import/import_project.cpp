@@ -28,8 +28,10 @@
 #include "import/shader_file_import.h"
 #include "import/project_readers.h"
 #include "image/image.h"
-#include "import/workspace_text.h"
+#include "import/workspace_values.h"
 #include "manifest/load_workspace.h"
+#include "manifest/manifest_names.h"
+#include "manifest/manifest_writer.h"
 #include "manifest/shader_file_workspace.h"
 #include "model/model_import.h"
 #include "plugin/technique_description.h"
@@ -108,13 +110,21 @@ constexpr std::string_view background_fragment_shader =
     "    gl_FragColor = texture2D(tamarin_background, tamarin_uv);\n"
     "}\n";
 
+// A uniform's values as the manifest holds them: one number, or a flat array.
+UniformSetting uniform_setting(const std::string& name, std::vector<double> values) {
+    const std::size_t count = values.size();
+    return {name, std::move(values), count == 1 ? std::vector<std::size_t>{} : std::vector<std::size_t>{count}, {}};
+}
+
 class Translator {
 public:
     Translator(const EffectProject& project, const AssetSearch& search, const fs::path& staging)
         : m_project(project), m_search(search), m_staging(staging), m_file(project.file.string()) {}
 
     Status translate();
-    std::string workspace_toml() const { return import::workspace_toml(m_project.file, m_project.version, m_scene, m_techniques); }
+    // What translate() made, paths relative to the workspace's folder, headed by a comment naming
+    // the project.
+    Workspace workspace() const;
 
     Diagnostics report;
     int techniques() const { return static_cast<int>(m_techniques.size()); }
@@ -123,7 +133,7 @@ public:
 
 private:
     void warn(int line, std::string message) { report.add(Diagnostic::warning(m_file, line, 0, std::move(message))); }
-    void lose_value(const TechniqueDraft& technique, const std::string& uniform) { m_lost_values.insert({technique.name, uniform}); }
+    void lose_value(const TechniqueDesc& technique, const std::string& uniform) { m_lost_values.insert({technique.name, uniform}); }
     // Adds what translate_*_states said to the report and counts the states it applied.
     void count_states(std::size_t states, const Diagnostics& notes, ImportTally::Count& count);
     Status write_text(const std::string& relative, std::string_view text);
@@ -132,11 +142,11 @@ private:
 
     Status translate_render_monkey(const Effect& effect);
     Status translate_shader_designer(const Effect& effect);
-    void bind_values(const Effect& effect, const Pass* pass, const GlslDeclarations& declared, TechniqueDraft& technique);
-    void bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler, TechniqueDraft& technique,
-                      PassDraft& draft);
-    void bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared, TechniqueDraft& technique);
-    void use_model(const Effect& effect, const Pass& pass, PassDraft& draft);
+    void bind_values(const Effect& effect, const Pass* pass, const GlslDeclarations& declared, TechniqueDesc& technique);
+    void bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler, TechniqueDesc& technique,
+                      PassEntry& draft);
+    void bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared, TechniqueDesc& technique);
+    void use_model(const Effect& effect, const Pass& pass, PassEntry& draft);
     struct PassCamera {
         std::string name;  // "" = RenderMonkey's viewer camera
         const Pass* pass;
@@ -149,8 +159,13 @@ private:
     AssetSearch m_search;
     fs::path m_staging;
     std::string m_file;
-    std::vector<TechniqueDraft> m_techniques;
-    SceneDraft m_scene;
+    std::vector<TechniqueDesc> m_techniques;
+    // The scene as the effects choose it: the first effect to choose a thing keeps it.
+    SceneDesc m_scene;
+    bool m_stand_in_mesh = false;      // the model was missing: a built-in kind stands in
+    bool m_camera_chosen = false;      // else the viewer's camera, framing the mesh
+    bool m_frame_camera = false;
+    bool m_clear_color_chosen = false;
     std::map<fs::path, std::string> m_copied;      // source file -> workspace-relative copy
     std::set<std::string> m_used_names;            // folders and files of the workspace
     std::map<std::string, int> m_next_number;
@@ -174,15 +189,25 @@ ImportTally Translator::tally() const {
     for (const auto& technique : m_techniques) {
         out.passes.carried += static_cast<int>(technique.passes.size());
         out.values.carried += static_cast<int>(technique.uniforms.size() + technique.semantics.size());
-        for (const auto& texture : technique.textures)
-            ++(texture.inline_table.rfind("{ generate", 0) == 0 ? out.textures.lost : out.textures.carried);
+        for (const auto& texture : technique.textures) ++(is_stand_in(texture) ? out.textures.lost : out.textures.carried);
         for (const auto& pass : technique.passes) out.textures.carried += static_cast<int>(pass.samplers.size());
         for (const auto& [name, uniform] : m_lost_values) {
             bool later = false;  // a later pass found a value for it after all
-            for (const auto& [bound, values] : technique.uniforms) later |= bound == uniform;
+            for (const auto& bound : technique.uniforms) later |= bound.name == uniform;
             if (name == technique.name && !later) ++out.values.lost;
         }
     }
+    return out;
+}
+
+Workspace Translator::workspace() const {
+    Workspace out;
+    out.comment.lines = {"Imported from " + toml_string(m_project.file.filename().string()) + " (" +
+                             toml_string(m_project.version) + ") by `tamarin import`.",
+                         "What could not be carried over is listed in import-report.txt."};
+    out.scene = m_scene;
+    out.scene.camera.frame = m_frame_camera || !m_camera_chosen;
+    out.techniques = m_techniques;
     return out;
 }
 
@@ -247,12 +272,12 @@ std::optional<std::vector<double>> shaped_values(const Variable& variable, const
 }
 
 void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslDeclarations& declared,
-                             TechniqueDraft& technique) {
+                             TechniqueDesc& technique) {
     for (const auto& uniform : declared.uniforms) {
         if (is_glsl_sampler(uniform.type)) continue;
         bool done = false;
-        for (const auto& [name, values] : technique.uniforms) done |= name == uniform.name;
-        for (const auto& [name, semantic] : technique.semantics) done |= name == uniform.name;
+        for (const auto& bound : technique.uniforms) done |= bound.name == uniform.name;
+        for (const auto& bound : technique.semantics) done |= bound.uniform == uniform.name;
         if (done) continue;
         const Variable* variable = effect.find_variable(pass, uniform.name);
         if (!variable) {
@@ -262,7 +287,7 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
         }
         if (!variable->semantic.empty()) {
             if (auto semantic = tamarin_semantic(variable->semantic)) {
-                technique.semantics.emplace_back(uniform.name, *semantic);
+                technique.semantics.push_back({uniform.name, *semantic, {}});
                 continue;
             }
             warn(variable->line, "variable \"" + variable->name + "\" has RenderMonkey's semantic " + variable->semantic +
@@ -281,9 +306,14 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
             lose_value(technique, uniform.name);
             continue;
         }
-        technique.uniforms.emplace_back(uniform.name, *values);
+        technique.uniforms.push_back(uniform_setting(uniform.name, std::move(*values)));
         if (variable->artist_editable || variable->kind == VariableKind::color || variable->min || variable->max || variable->step) {
-            WidgetDraft widget{uniform.name, variable->min, variable->max, variable->step, variable->kind == VariableKind::color};
+            WidgetSetting widget;
+            widget.uniform = uniform.name;
+            if (variable->kind == VariableKind::color) widget.color = true;
+            widget.min = variable->min;
+            widget.max = variable->max;
+            widget.step = variable->step;
             // RenderMonkey writes MIN/MAX on every variable (-10..10 by default); only an
             // artist-editable one means them as a range.
             if (m_project.format == ProjectFormat::render_monkey && !variable->artist_editable) widget.min = widget.max = std::nullopt;
@@ -293,52 +323,30 @@ void Translator::bind_values(const Effect& effect, const Pass* pass, const GlslD
 }
 
 void Translator::bind_sampler(const Effect& effect, const Pass& pass, const GlslDeclaration& sampler,
-                              TechniqueDraft& technique, PassDraft& draft) {
-    for (const auto& [name, target] : draft.samplers)
-        if (name == sampler.name) return;
+                              TechniqueDesc& technique, PassEntry& draft) {
+    if (draft.samplers.contains(sampler.name)) return;
     bool cube = sampler.type == "samplerCube";
     const TextureObject* object = nullptr;
     for (const auto& candidate : pass.textures)
         if (candidate.sampler == sampler.name) object = &candidate;
     const Variable* variable = object ? effect.find_variable(&pass, object->texture) : nullptr;
-    std::string stand_in = cube ? "{ generate = \"environment\", layout = \"cube\" }" : "{ generate = \"checker\", size = 256, cells = 8 }";
+    const TextureBinding stand_in = stand_in_texture(sampler.name, cube);
     if (!object || !variable) {
         warn(object ? object->line : pass.line,
              "sampler " + sampler.name + " of pass \"" + pass.name + "\" has no texture in the project; a " +
                  (cube ? "procedural environment" : "checker") + " stands in");
-        technique.textures.push_back({sampler.name, stand_in});
+        technique.textures.push_back(stand_in);
         return;
     }
-    std::string states;
     Diagnostics state_notes;
     auto sampler_states = translate_sampler_states(object->states, m_file, state_notes);
     count_states(object->states.size(), state_notes, m_tally.sampler_states);
-    // Anisotropy needs a mipmapped filter; RenderMonkey's MAXANISOTROPY comes with whatever
-    // MIN_FILTER the project set.
-    std::optional<std::string> filter = sampler_states.filter;
-    if (sampler_states.anisotropy && (!filter || *filter == "nearest" || *filter == "bilinear")) filter = "trilinear";
-    if (filter && *filter == "anisotropic" && sampler_states.anisotropy) filter = "trilinear";
-    if (filter) states += ", filter = " + toml_string(*filter);
-    if (sampler_states.anisotropy)
-        states += ", anisotropy = " + std::to_string(std::clamp(static_cast<int>(std::lround(*sampler_states.anisotropy)), 1, 16));
-    if (sampler_states.wrap_s || sampler_states.wrap_t || sampler_states.wrap_r) {
-        // GL's default for an axis the project leaves unset is repeat.
-        const std::string s_axis = sampler_states.wrap_s.value_or("repeat"), t_axis = sampler_states.wrap_t.value_or("repeat");
-        if (sampler_states.wrap_r && *sampler_states.wrap_r != t_axis)
-            states += ", wrap = [" + toml_string(s_axis) + ", " + toml_string(t_axis) + ", " + toml_string(*sampler_states.wrap_r) + "]";
-        else if (s_axis != t_axis)
-            states += ", wrap = [" + toml_string(s_axis) + ", " + toml_string(t_axis) + "]";
-        else
-            states += ", wrap = " + toml_string(s_axis);
-    }
-    if (sampler_states.lod_bias && *sampler_states.lod_bias != 0)
-        states += ", lod_bias = " + number(std::clamp(*sampler_states.lod_bias, -16.0, 16.0));
     if (variable && variable->origin != 0)
         warn(variable->line, "texture \"" + variable->name + "\" has ORIGIN " + std::to_string(variable->origin) +
                                  ", which is not carried over");
 
     if (variable->kind == VariableKind::renderable) {
-        draft.samplers.emplace_back(sampler.name, slug(variable->name));
+        draft.samplers[sampler.name] = Located<std::string>{slug(variable->name), {}};
         return;
     }
     // [technique.textures] binds a sampler name for every pass: a second pass binding another
@@ -352,7 +360,7 @@ void Translator::bind_sampler(const Effect& effect, const Pass& pass, const Glsl
         }
     if (variable->kind == VariableKind::texture_3d) {
         warn(variable->line, "3D texture \"" + variable->name + "\" cannot be carried over; a checker stands in");
-        technique.textures.push_back({sampler.name, stand_in});
+        technique.textures.push_back(stand_in);
         return;
     }
     auto copied = copy_asset(variable->file, "textures", variable->line, std::string(cube ? "cube map" : "texture"));
@@ -360,26 +368,29 @@ void Translator::bind_sampler(const Effect& effect, const Pass& pass, const Glsl
     for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     // A DDS file holds a cube map's six faces itself; any other single file is a cross.
     if (copied && cube && extension == ".dds") {
-        technique.textures.push_back({sampler.name, "{ cube = " + toml_string(*copied) + " }"});
+        TextureBinding dds;
+        dds.sampler = sampler.name;
+        dds.origin = texture_origin::CubeFile{*copied};
+        technique.textures.push_back(std::move(dds));
         return;
     }
     if (!copied) {
         warn(variable->line, std::string("a ") + (cube ? "procedural environment" : "checker") + " stands in for " + sampler.name);
-        technique.textures.push_back({sampler.name, stand_in});
+        technique.textures.push_back(stand_in);
         return;
     }
     // A single-file cube map other than DDS is a cross (horizontal 4:3 or vertical 3:4).
-    technique.textures.push_back({sampler.name, std::string("{ ") + (cube ? "cross" : "file") + " = " + toml_string(*copied) + states + " }"});
+    TextureBinding binding = file_texture(sampler.name, *copied);
+    if (cube) binding.origin = texture_origin::Cross{*copied};
+    set_sampler_states(sampler_states, binding);
+    technique.textures.push_back(std::move(binding));
 }
 
 void Translator::bind_attributes(const Effect& effect, const Pass& pass, const GlslDeclarations& declared,
-                                 TechniqueDraft& technique) {
+                                 TechniqueDesc& technique) {
     const StreamMap* streams = pass.stream_map.empty() ? nullptr : effect.find_stream_map(pass.stream_map);
     for (const auto& input : declared.inputs) {
-        if (input.name.rfind("gl_", 0) == 0) continue;
-        bool done = false;
-        for (const auto& [name, stream] : technique.attributes) done |= name == input.name;
-        if (done) continue;
+        if (input.name.rfind("gl_", 0) == 0 || technique.attributes.contains(input.name)) continue;
         std::optional<std::string> stream;
         if (streams)
             for (const auto& channel : streams->channels)
@@ -390,11 +401,11 @@ void Translator::bind_attributes(const Effect& effect, const Pass& pass, const G
                                                ") feeds " + input.name + ", which no mesh stream provides");
                 }
         if (!stream) stream = stream_for_conventional_name(input.name);
-        if (stream) technique.attributes.emplace_back(input.name, *stream);
+        if (stream) technique.attributes.emplace(input.name, *stream);
     }
 }
 
-void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& draft) {
+void Translator::use_model(const Effect& effect, const Pass& pass, PassEntry& draft) {
     if (pass.model.empty()) return;
     const Model* model = effect.find_model(pass.model);
     if (!model) {
@@ -404,11 +415,12 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
     if (model->orientation != 0)
         warn(model->line, "model \"" + model->name + "\" has ORIENTATION " + std::to_string(model->orientation) +
                               ", which is not carried over");
-    if (!m_reported_models.insert(model->name).second && !m_scene.model_file) return;  // reported once
-    if (m_scene.model_file || !m_scene.stand_in_kind.empty()) {
+    if (!m_reported_models.insert(model->name).second && !m_scene.mesh.file) return;  // reported once
+    if (m_scene.mesh.file || m_stand_in_mesh) {
         // The scene already has its mesh; another model becomes this pass's geometry.
         if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
-            if (m_scene.model_file != copied) draft.geometry = *copied;
+            if (m_scene.mesh.file != fs::path(*copied))
+                draft.geometry = Located<PassGeometry>{PassGeometry{TAM_GEOMETRY_MESH, {}, fs::path(*copied), {}}, {}};
             ++m_tally.models.carried;
         } else {
             ++m_tally.models.lost;
@@ -416,13 +428,13 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
         return;
     }
     if (auto copied = copy_asset(model->file, "models", model->line, "model")) {
-        m_scene.model_file = copied;
+        m_scene.mesh.file = *copied;
         ++m_tally.models.carried;
     } else {
         ++m_tally.models.lost;
-        m_scene.stand_in_kind = stand_in_mesh(model->file);
-        m_scene.frame_camera = true;
-        warn(model->line, "the built-in " + m_scene.stand_in_kind + " stands in for model \"" + model->name +
+        m_scene.mesh.kind = stand_in_mesh(model->file);
+        m_stand_in_mesh = m_frame_camera = true;
+        warn(model->line, "the built-in " + std::string(name_of(k_mesh_kind_names, m_scene.mesh.kind)) + " stands in for model \"" + model->name +
                               "\", framed by the camera (its size differs from the original)");
     }
 }
@@ -432,7 +444,7 @@ void Translator::use_model(const Effect& effect, const Pass& pass, PassDraft& dr
 // see, since that is the picture; a pass drawing into a target through another camera is
 // reported. Only when no pass drawing to the frame names a camera does a target pass's serve.
 void Translator::choose_camera(const Effect& effect, const std::vector<PassCamera>& cameras) {
-    if (m_scene.camera) return;  // an earlier effect chose it
+    if (m_camera_chosen) return;  // an earlier effect chose it
     const PassCamera* chosen = nullptr;
     bool screen_passes = false;
     for (const auto& use : cameras) {
@@ -443,10 +455,14 @@ void Translator::choose_camera(const Effect& effect, const std::vector<PassCamer
         for (const auto& use : cameras)
             if (!use.name.empty() && !chosen) chosen = &use;
     if (chosen) {
-        if (const Camera* camera = effect.find_camera(chosen->name)) m_scene.camera = *camera;
-        else warn(chosen->pass->line, "camera \"" + chosen->name + "\" is not defined in the project");
+        if (const Camera* camera = effect.find_camera(chosen->name)) {
+            m_scene.camera = camera_of(*camera);
+            m_camera_chosen = true;
+        } else {
+            warn(chosen->pass->line, "camera \"" + chosen->name + "\" is not defined in the project");
+        }
     }
-    const std::string scene = m_scene.camera ? "\"" + chosen->name + "\"" : "the viewer's camera, framing the mesh";
+    const std::string scene = m_camera_chosen ? "\"" + chosen->name + "\"" : "the viewer's camera, framing the mesh";
     for (const auto& use : cameras)
         if (!use.name.empty() && &use != chosen && (!chosen || use.name != chosen->name))
             warn(use.pass->line, "pass \"" + use.pass->name + "\" sees through camera \"" + use.name +
@@ -454,12 +470,22 @@ void Translator::choose_camera(const Effect& effect, const std::vector<PassCamer
                                      ", the camera of the passes that draw the frame");
 }
 
+// A technique as the importer writes it: passes as data, in legacy colour (the stored byte is
+// what the shader reads and writes, as on the drivers the projects were made for).
+TechniqueDesc imported_technique(std::string name) {
+    TechniqueDesc technique;
+    technique.name = std::move(name);
+    technique.color = Located<ColorMode>{ColorMode::legacy, {}};
+    return technique;
+}
+
+Located<fs::path> file_entry(const std::string& relative) { return {relative, {}}; }
+
 Status Translator::translate_render_monkey(const Effect& effect) {
-    TechniqueDraft technique;
-    technique.name = unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name));
-    technique.source_line = effect.line;
+    TechniqueDesc technique =
+        imported_technique(unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name)));
     std::string folder = unique_slug(effect.name);
-    std::vector<std::string> previous_vertex, previous_fragment;
+    std::string previous_vertex, previous_fragment;  // "" = none yet
     std::string previous_vertex_code, previous_fragment_code;
     bool first_screen_pass = true;
     std::vector<PassCamera> cameras;
@@ -472,14 +498,14 @@ Status Translator::translate_render_monkey(const Effect& effect) {
             ++m_tally.passes.lost;
             continue;
         }
-        PassDraft draft;
-        draft.name = identifier(pass.name, "pass_" + std::to_string(pass.index));
-        if (!pass_names.insert(draft.name).second)
-            draft.name = unique_among(pass_names, next_pass_number, identifier(pass.name, "pass"));
-        if (draft.name != pass.name) draft.project_name = pass.name;
+        PassEntry draft;
+        std::string name = identifier(pass.name, "pass_" + std::to_string(pass.index));
+        if (!pass_names.insert(name).second) name = unique_among(pass_names, next_pass_number, identifier(pass.name, "pass"));
+        draft.name = name;
+        // The project's name in a comment, quoted through the escaper: what it holds stays text.
+        if (name != pass.name) draft.comment.lines = {toml_string(pass.name) + " in the project"};
         std::string vertex_code = previous_vertex_code, fragment_code = previous_fragment_code;
-        draft.vertex = previous_vertex;
-        draft.fragment = previous_fragment;
+        std::string vertex_file = previous_vertex, fragment_file = previous_fragment;
         // Two passes whose names slug alike ("A B", "a_b") get files of their own.
         std::string pass_slug = unique_among(pass_files, next_file_number, slug(pass.name));
         for (const auto& shader : pass.shaders) {
@@ -487,19 +513,21 @@ Status Translator::translate_render_monkey(const Effect& effect) {
             std::string relative = folder + "/" + pass_slug + (vertex ? ".vert" : ".frag");
             // The code as written; a #line would break GLSL 1.10 code that starts with #version.
             if (auto written = write_text(relative, shader.code); !written) return written.error();
-            (vertex ? draft.vertex : draft.fragment) = {relative};
+            (vertex ? vertex_file : fragment_file) = relative;
             (vertex ? vertex_code : fragment_code) = shader.code;
             if (!needs_version && scan_glsl_declarations(shader.code, vertex).version == 0)
                 if (int line = first_int_literal_in_arithmetic(shader.code)) needs_version = shader.line + line - 1;
         }
-        if (draft.vertex.empty() || draft.fragment.empty()) {
-            warn(pass.line, "pass \"" + pass.name + "\" has no " + (draft.vertex.empty() ? "vertex" : "fragment") +
+        if (vertex_file.empty() || fragment_file.empty()) {
+            warn(pass.line, "pass \"" + pass.name + "\" has no " + (vertex_file.empty() ? "vertex" : "fragment") +
                                 " shader and no earlier pass to take one from; it is left out");
             ++m_tally.passes.lost;
             continue;
         }
-        previous_vertex = draft.vertex;
-        previous_fragment = draft.fragment;
+        draft.vertex = file_entry(vertex_file);
+        draft.fragment = file_entry(fragment_file);
+        previous_vertex = vertex_file;
+        previous_fragment = fragment_file;
         previous_vertex_code = vertex_code;
         previous_fragment_code = fragment_code;
 
@@ -513,21 +541,29 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         bind_attributes(effect, pass, vertex_declared, technique);
 
         Diagnostics state_notes;
-        draft.states = translate_pass_states(pass.states, m_file, state_notes);
+        set_pass_states(translate_pass_states(pass.states, m_file, state_notes), draft, m_file, pass.line, state_notes);
         count_states(pass.states.size(), state_notes, m_tally.render_states);
 
+        std::string target_name;  // "" = the frame
         if (pass.target && !pass.target->to_screen) {
             const Variable* target = effect.find_variable(&pass, pass.target->name);
             if (!target || target->kind != VariableKind::renderable) {
                 warn(pass.target->line, "pass \"" + pass.name + "\" draws into \"" + pass.target->name +
                                             "\", which is not a renderable texture; it draws into the frame");
             } else {
-                draft.target = slug(target->name);
+                target_name = slug(target->name);
+                draft.target = Located<std::string>{target_name, {}};
                 bool known = false;
-                for (const auto& existing : technique.targets) known |= existing.name == draft.target;
+                for (const auto& existing : technique.targets) known |= existing.name == target_name;
                 if (!known) {
-                    TargetDraft out{draft.target, target->use_viewport_size ? 0 : target->width,
-                                    target->use_viewport_size ? 0 : target->height, target->mipmaps, "rgba8"};
+                    TargetEntry out;
+                    out.name = target_name;
+                    if (!target->use_viewport_size && target->width && target->height) {  // else the frame's size
+                        out.width = static_cast<int>(target->width);
+                        out.height = static_cast<int>(target->height);
+                    }
+                    out.mipmapped = target->mipmaps;
+                    out.format = TAM_FORMAT_RGBA8_SRGB;
                     if (auto format = target_format(target->format)) out.format = *format;
                     else warn(target->line, "render target \"" + target->name + "\" has format code " + std::to_string(target->format) + "; rgba8 is used");
                     technique.targets.push_back(out);
@@ -536,16 +572,21 @@ Status Translator::translate_render_monkey(const Effect& effect) {
         }
         if (pass.target) {
             const auto& use = *pass.target;
-            draft.clear = use.clear_color && use.clear_depth ? "color_depth" : use.clear_color ? "color" : use.clear_depth ? "depth" : "none";
-            draft.clear_color = use.color;
-            draft.clear_depth = use.depth;
+            draft.clear = use.clear_color && use.clear_depth ? TAM_CLEAR_COLOR_DEPTH
+                          : use.clear_color                  ? TAM_CLEAR_COLOR
+                          : use.clear_depth                  ? TAM_CLEAR_DEPTH
+                                                             : TAM_CLEAR_NONE;
+            if (use.clear_color)
+                draft.clear_color = std::array<float, 4>{static_cast<float>(use.color[0]), static_cast<float>(use.color[1]),
+                                                         static_cast<float>(use.color[2]), static_cast<float>(use.color[3])};
+            if (use.clear_depth) draft.clear_depth = use.depth;
         } else if (!first_screen_pass) {
-            draft.clear = "none";  // later passes draw over the frame, as in RenderMonkey's preview
+            draft.clear = TAM_CLEAR_NONE;  // later passes draw over the frame, as in RenderMonkey's preview
         }
-        if (draft.target.empty()) first_screen_pass = false;
+        if (target_name.empty()) first_screen_pass = false;
 
         use_model(effect, pass, draft);
-        cameras.push_back({pass.camera.empty() ? effect.active_camera : pass.camera, &pass, !draft.target.empty()});
+        cameras.push_back({pass.camera.empty() ? effect.active_camera : pass.camera, &pass, !target_name.empty()});
         technique.passes.push_back(std::move(draft));
     }
     if (!technique.passes.empty()) choose_camera(effect, cameras);
@@ -568,13 +609,13 @@ Status Translator::translate_render_monkey(const Effect& effect) {
 }
 
 Status Translator::translate_shader_designer(const Effect& effect) {
-    TechniqueDraft technique;
-    technique.name = unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name));
-    technique.source_line = effect.line;
+    TechniqueDesc technique =
+        imported_technique(unique_among(m_technique_names, m_next_technique_number, technique_name(effect.name)));
     std::string folder = unique_slug(effect.name);
     const Pass& pass = effect.passes.at(0);
-    PassDraft draft;
+    PassEntry draft;
     draft.name = "main";
+    std::vector<std::string> vertex_files, fragment_files;
     GlslDeclarations vertex_declared, fragment_declared;
     for (const auto& shader : pass.shaders) {
         auto text = read_file_contents(shader.file, FileLimits{4u << 20, {m_search.project_folder}});
@@ -587,113 +628,131 @@ Status Translator::translate_shader_designer(const Effect& effect) {
                                                   shader.file.extension().string());
         if (auto written = write_text(relative, *text); !written) return written.error();
         bool vertex = shader.stage == ShaderStage::vertex;
-        (vertex ? draft.vertex : draft.fragment).push_back(relative);
+        (vertex ? vertex_files : fragment_files).push_back(relative);
         auto declared = scan_glsl_declarations(*text, vertex);
         auto& into = vertex ? vertex_declared : fragment_declared;
         into.uniforms.insert(into.uniforms.end(), declared.uniforms.begin(), declared.uniforms.end());
         into.inputs.insert(into.inputs.end(), declared.inputs.begin(), declared.inputs.end());
     }
-    if (draft.vertex.empty() || draft.fragment.empty()) {
-        warn(effect.line, "project has no readable " + std::string(draft.vertex.empty() ? "vertex" : "fragment") +
+    if (vertex_files.empty() || fragment_files.empty()) {
+        warn(effect.line, "project has no readable " + std::string(vertex_files.empty() ? "vertex" : "fragment") +
                               " shader; nothing to draw");
         ++skipped;
         return ok_status();
     }
+    if (vertex_files.size() > 1 || fragment_files.size() > 1) {
+        warn(effect.line, "project links " + std::to_string(vertex_files.size()) + " vertex and " +
+                              std::to_string(fragment_files.size()) + " fragment shaders into its program; a workspace "
+                              "pass takes one file of each, so it is left out");
+        ++skipped;
+        return ok_status();
+    }
+    draft.vertex = file_entry(vertex_files[0]);
+    draft.fragment = file_entry(fragment_files[0]);
     bind_values(effect, &pass, vertex_declared, technique);
     bind_values(effect, &pass, fragment_declared, technique);
     // A sampler's integer uniform names its texture unit.
     for (const auto* declared : {&vertex_declared, &fragment_declared})
         for (const auto& uniform : declared->uniforms) {
             if (!is_glsl_sampler(uniform.type)) continue;
-            technique.uniforms.erase(std::remove_if(technique.uniforms.begin(), technique.uniforms.end(),
-                                                    [&](const auto& entry) { return entry.first == uniform.name; }),
-                                     technique.uniforms.end());
+            std::erase_if(technique.uniforms, [&](const UniformSetting& u) { return u.name == uniform.name; });
             const Variable* unit_variable = effect.find_variable(nullptr, uniform.name);
             int unit = unit_variable && !unit_variable->values.empty() ? static_cast<int>(unit_variable->values[0]) : 0;
             const TextureUnit* texture = nullptr;
             for (const auto& candidate : effect.texture_units)
                 if (candidate.unit == unit) texture = &candidate;
             bool cube = uniform.type == "samplerCube";
-            std::string stand_in = cube ? "{ generate = \"environment\", layout = \"cube\" }" : "{ generate = \"checker\", size = 256, cells = 8 }";
-            std::optional<std::string> binding;
+            std::optional<TextureBinding> binding;
             if (texture && !cube && !texture->file.empty()) {
                 if (auto copied = copy_asset(texture->file, "textures", texture->line, "texture")) {
-                    binding = "{ file = " + toml_string(*copied) + ", filter = " +
-                              toml_string(filter_name(texture->min_filter, texture->mag_filter)) +
-                              (wrap_name(texture->wrap_s) ? ", wrap = " + toml_string(*wrap_name(texture->wrap_s)) : "") + " }";
+                    binding = file_texture(uniform.name, *copied);
+                    binding->filter = value_named(k_filter_names, filter_name(texture->min_filter, texture->mag_filter));
+                    if (auto wrap = wrap_name(texture->wrap_s)) binding->wrap = value_named(k_wrap_names, *wrap);
                 }
             } else if (texture && cube) {
-                std::vector<std::string> faces;
+                std::vector<fs::path> faces;
                 for (const auto& face : texture->faces)
-                    if (auto copied = copy_asset(face, "textures", texture->line, "cube face")) faces.push_back(*copied);
+                    if (auto copied = copy_asset(face, "textures", texture->line, "cube face")) faces.emplace_back(*copied);
                 if (faces.size() == 6) {
-                    binding = "{ cube = [";
-                    for (std::size_t i = 0; i < 6; ++i) *binding += (i ? ", " : "") + toml_string(faces[i]);
-                    *binding += "] }";
+                    binding = TextureBinding{};
+                    binding->sampler = uniform.name;
+                    binding->origin = texture_origin::Faces{std::move(faces)};
                 }
             }
             if (!binding) {
                 warn(texture ? texture->line : effect.line, "sampler " + uniform.name + " (texture unit " + std::to_string(unit) +
                                                                 ") has no readable image; a " +
                                                                 (cube ? "procedural environment" : "checker") + " stands in");
-                binding = stand_in;
+                binding = stand_in_texture(uniform.name, cube);
             }
-            technique.textures.push_back({uniform.name, *binding});
+            technique.textures.push_back(std::move(*binding));
         }
-    technique.widgets.erase(std::remove_if(technique.widgets.begin(), technique.widgets.end(),
-                                           [&](const WidgetDraft& widget) {
-                                               for (const auto& texture : technique.textures)
-                                                   if (texture.sampler == widget.uniform) return true;
-                                               return false;
-                                           }),
-                            technique.widgets.end());
+    std::erase_if(technique.widgets, [&](const WidgetSetting& widget) {
+        for (const auto& texture : technique.textures)
+            if (texture.sampler == widget.uniform) return true;
+        return false;
+    });
     bind_attributes(effect, pass, vertex_declared, technique);
 
     const auto& fixed = *effect.fixed_function;
-    draft.states.cull = fixed.cull_face;
-    draft.states.polygon = polygon_mode_name(fixed.polygon_mode_front);
+    PassStates states;
+    states.cull = fixed.cull_face;
+    states.polygon = polygon_mode_name(fixed.polygon_mode_front);
     if (fixed.polygon_mode_back != fixed.polygon_mode_front)
         warn(fixed.line, "front and back faces use different polygon modes; both use the front's");
-    draft.states.blend = fixed.blending;
+    states.blend = fixed.blending;
     if (fixed.blending) {
-        draft.states.blend_source = blend_factor_name(fixed.blend_src);
-        draft.states.blend_destination = blend_factor_name(fixed.blend_dst);
-        draft.states.blend_equation = blend_equation_name(fixed.blend_equation);
+        states.blend_source = blend_factor_name(fixed.blend_src);
+        states.blend_destination = blend_factor_name(fixed.blend_dst);
+        states.blend_equation = blend_equation_name(fixed.blend_equation);
     }
-    draft.states.depth_test = fixed.depth_test;
-    if (fixed.depth_test) draft.states.depth_function = compare_function_name(fixed.depth_func);
+    states.depth_test = fixed.depth_test;
+    if (fixed.depth_test) states.depth_function = compare_function_name(fixed.depth_func);
+    set_pass_states(states, draft, m_file, fixed.line, report);
     if (fixed.alpha_test) warn(fixed.line, "the alpha test is not carried over (GLSL shaders discard instead)");
     // Shader Designer draws its background image behind the model: a fullscreen pass first,
     // depth off, then the effect's pass over it without clearing the colour.
-    std::optional<PassDraft> background;
+    std::optional<PassEntry> background;
     if (!fixed.background_image.empty()) {
         if (auto copied = copy_asset(fixed.background_image, "textures", fixed.line, "background image")) {
-            PassDraft back;
+            PassEntry back;
             back.name = "background";
-            back.vertex = {folder + "/background.vert"};
-            back.fragment = {folder + "/background.frag"};
-            back.geometry = "fullscreen";
-            back.states.depth_test = false;
-            if (auto written = write_text(back.vertex[0], background_vertex_shader); !written) return written.error();
-            if (auto written = write_text(back.fragment[0], background_fragment_shader); !written) return written.error();
-            technique.textures.push_back({"tamarin_background", "{ file = " + toml_string(*copied) + ", filter = \"bilinear\", wrap = \"clamp\" }"});
+            const std::string vertex = folder + "/background.vert", fragment = folder + "/background.frag";
+            back.vertex = file_entry(vertex);
+            back.fragment = file_entry(fragment);
+            back.geometry = Located<PassGeometry>{PassGeometry{TAM_GEOMETRY_FULLSCREEN, {}, {}, {}}, {}};
+            back.depth = DepthState{false, TAM_COMPARE_ALWAYS, false};
+            if (auto written = write_text(vertex, background_vertex_shader); !written) return written.error();
+            if (auto written = write_text(fragment, background_fragment_shader); !written) return written.error();
+            TextureBinding image = file_texture("tamarin_background", *copied);
+            image.filter = TextureFilter::bilinear;
+            image.wrap = TextureWrap::clamp;
+            technique.textures.push_back(std::move(image));
             background = std::move(back);
-            draft.clear = "depth";
+            draft.clear = TAM_CLEAR_DEPTH;
             draft.clear_depth = 1.0;
         } else {
             warn(fixed.line, "the clear colour is used instead of the background image");
         }
     }
-    if (!m_scene.clear_color) m_scene.clear_color = fixed.clear_color;
-    if (fixed.motion_rotation && !m_scene.spin_degrees_per_second) {
-        // Shader Designer turns the model by Speed radians per frame at its 60 Hz preview.
-        m_scene.spin_degrees_per_second = fixed.motion_speed * 60.0 * 180.0 / 3.14159265358979323846;
+    if (!m_clear_color_chosen) {
+        const auto& c = fixed.clear_color;
+        m_scene.clear_color = {c[0], c[1], c[2], c[3]};
+        m_clear_color_chosen = true;
     }
-    if (!m_scene.lights) m_scene.lights = fixed;
-    technique.material = fixed.front;
-    if (m_scene.stand_in_kind.empty() && !m_scene.model_file) {
-        m_scene.stand_in_kind = "uv_sphere";
-        m_scene.frame_camera = true;
+    if (fixed.motion_rotation && m_scene.transform.spin_degrees_per_second == glm::dvec3(0.0)) {
+        // Shader Designer turns the model by Speed radians per frame at its 60 Hz preview.
+        m_scene.transform.spin_degrees_per_second = {0.0, fixed.motion_speed * 60.0 * 180.0 / 3.14159265358979323846, 0.0};
+    }
+    if (!m_scene.light_model_ambient) {
+        const auto& a = fixed.light_model_ambient;
+        m_scene.light_model_ambient = glm::dvec3(a[0], a[1], a[2]);
+        m_scene.lights = eye_lights(fixed);
+    }
+    technique.material = material_of(fixed.front);
+    if (!m_stand_in_mesh && !m_scene.mesh.file) {
+        m_scene.mesh.kind = MeshKind::uv_sphere;
+        m_stand_in_mesh = m_frame_camera = true;
     }
     if (background) technique.passes.push_back(std::move(*background));
     technique.passes.push_back(std::move(draft));
@@ -761,7 +820,7 @@ Expected<ImportSummary> import_project(const ImportOptions& options) {
 
     std::string report_text;
     for (const auto& item : summary.report) report_text += format_diagnostic(item) + "\n";
-    if (auto written = write_file_atomically(staging / "workspace.toml", translator.workspace_toml()); !written)
+    if (auto written = write_file_atomically(staging / "workspace.toml", write_workspace(translator.workspace())); !written)
         return fail(written.error());
     report_text = (report_text.empty() ? "nothing was lost\n" : report_text) + "\n# carried over\n" + summary.tally;
     if (auto written = write_file_atomically(staging / "import-report.txt", report_text); !written)

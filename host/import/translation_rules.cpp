@@ -69,23 +69,23 @@ std::optional<std::string> stream_for_conventional_name(const std::string& name)
 }
 
 // A model that is missing is replaced by the built-in whose shape is closest by its name.
-std::string stand_in_mesh(const std::string& file) {
+MeshKind stand_in_mesh(const std::string& file) {
     std::string name = fs::path(normalise_windows_path(file)).stem().string();
     for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (name.find("torus") != std::string::npos || name.find("donut") != std::string::npos) return "torus";
-    if (name.find("cube") != std::string::npos || name.find("box") != std::string::npos) return "cube";
+    if (name.find("torus") != std::string::npos || name.find("donut") != std::string::npos) return MeshKind::torus;
+    if (name.find("cube") != std::string::npos || name.find("box") != std::string::npos) return MeshKind::cube;
     if (name.find("plane") != std::string::npos || name.find("quad") != std::string::npos ||
         name.find("disc") != std::string::npos)
-        return "plane";
-    return "uv_sphere";  // spheres, teapots, heads, elephants: round and closed
+        return MeshKind::plane;
+    return MeshKind::uv_sphere;  // spheres, teapots, heads, elephants: round and closed
 }
 
 // RmRenderableTexture FORMAT (D3DFORMAT codes RenderMonkey uses for GL too) -> target format.
-std::optional<std::string> target_format(uint32_t code) {
+std::optional<tam_target_format> target_format(uint32_t code) {
     switch (code) {
-    case 21: case 22: case 20: case 0: return std::string("rgba8");   // A8R8G8B8, X8R8G8B8, R8G8B8, default
-    case 113: return std::string("rgba16f");                          // A16B16G16R16F
-    case 116: return std::string("rgba32f");                          // A32B32G32R32F
+    case 21: case 22: case 20: case 0: return TAM_FORMAT_RGBA8_SRGB;  // A8R8G8B8, X8R8G8B8, R8G8B8, default
+    case 113: return TAM_FORMAT_RGBA16F;                              // A16B16G16R16F
+    case 116: return TAM_FORMAT_RGBA32F;                              // A32B32G32R32F
     default: return std::nullopt;
     }
 }

@@ -7,6 +7,9 @@
 #include <string>
 #include <string_view>
 
+#include "tamarin/plugin.h"
+#include "workspace/pass_table.h"
+
 namespace tamarin::import {
 
 // "NPR Hatch" -> "npr_hatch": a folder or file name.
@@ -20,8 +23,8 @@ std::optional<std::string> stream_for_usage(int usage, int index);
 // RenderMonkey's conventional attribute names, for 1.5 projects whose channels have none.
 std::optional<std::string> stream_for_conventional_name(const std::string& name);
 // A model that is missing is replaced by the built-in whose shape is closest by its name.
-std::string stand_in_mesh(const std::string& file);
+MeshKind stand_in_mesh(const std::string& file);
 // RmRenderableTexture FORMAT (D3DFORMAT codes RenderMonkey uses for GL too) -> target format.
-std::optional<std::string> target_format(uint32_t code);
+std::optional<tam_target_format> target_format(uint32_t code);
 
 }  // namespace tamarin::import

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 #include "core/file_access.h"
@@ -111,6 +112,12 @@ std::optional<double> XmlDocument::optional_number(pugi::xml_node node, const ch
     if (text.empty() || error != std::errc{} || end != text.data() + text.size()) {
         notes.add(warning(node, std::string("<") + node.name() + "> " + attribute + "=\"" + value.value() +
                                     "\" is not a number; it is left out"));
+        return std::nullopt;
+    }
+    // from_chars reads "nan" and "inf"; no project value means them, and the manifest refuses them.
+    if (!std::isfinite(number)) {
+        notes.add(warning(node, std::string("<") + node.name() + "> " + attribute + "=\"" + value.value() +
+                                    "\" is not a finite number; it is left out"));
         return std::nullopt;
     }
     return number;

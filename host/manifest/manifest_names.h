@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <utility>
 
@@ -76,6 +77,15 @@ constexpr std::string_view name_of(const NameRow<E> (&rows)[N], E value) {
     for (const auto& row : rows)
         if (row.second == value) return row.first;
     return {};
+}
+
+// The value `name` spells in `rows`, or nullopt: what the reader's choice() picks, for code that
+// has a name from elsewhere (the importer's translated states).
+template <class E, std::size_t N>
+constexpr std::optional<E> value_named(const NameRow<E> (&rows)[N], std::string_view name) {
+    for (const auto& row : rows)
+        if (row.first == name) return row.second;
+    return std::nullopt;
 }
 
 }  // namespace tamarin

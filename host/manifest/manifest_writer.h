@@ -33,7 +33,8 @@ std::string toml_numbers(const std::vector<double>& values);
 // The whole manifest of `workspace`: [workspace], [scene], each [[technique]] with its tables,
 // passes and targets, [replay]; only values that differ from the defaults, paths relative to the
 // workspace (or to the asset folder a file lies in). Loading the text in the workspace's folder
-// gives the same Workspace again (tests/manifest: write_workspace_test).
+// gives the same Workspace again (tests/workspace: write_workspace_test), but for the comments
+// (ManifestComment), which are written above their tables and not read back.
 std::string write_workspace(const Workspace& workspace);
 
 }  // namespace tamarin

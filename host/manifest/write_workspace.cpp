@@ -3,7 +3,7 @@
 // enumerated value is spelt from manifest_names.h's rows (the reader's own), every number and
 // string through toml_number / toml_string.
 //
-//   [SECTION] Values: paths, numbers, vectors, names
+//   [SECTION] Values: paths, numbers, vectors, names, comments
 //   [SECTION] [workspace], [scene]
 //   [SECTION] [[technique]] and its tables
 //   [SECTION] [[technique.pass]], [[technique.target]]
@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// [SECTION] Values: paths, numbers, vectors, names
+// [SECTION] Values: paths, numbers, vectors, names, comments
 
 bool inside(const fs::path& file, const fs::path& folder) {
     if (folder.empty()) return false;
@@ -82,6 +82,37 @@ public:
 private:
     std::string m_text;
 };
+
+// `text` with every byte that is not part of a well-formed UTF-8 sequence replaced by '?': a
+// project's names may be in any code page, and TOML (comments included) must be UTF-8.
+std::string valid_utf8(std::string_view text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size();) {
+        const auto byte = static_cast<unsigned char>(text[i]);
+        const std::size_t length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xE ? 3 : (byte >> 3) == 0x1E ? 4 : 0;
+        bool ok = length != 0 && i + length <= text.size() && !(length == 2 && byte < 0xC2);
+        for (std::size_t k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+        if (ok) out.append(text.substr(i, length)), i += length;
+        else out += '?', ++i;
+    }
+    return out;
+}
+
+// Each line as a TOML comment: a newline in one starts another `# ` line, so no text can end
+// the comment and be read as TOML; other control characters (which TOML forbids in a comment)
+// become '?'.
+std::string comment_text(const ManifestComment& comment) {
+    std::string out;
+    for (const auto& line : comment.lines) {
+        std::string text = "# ";
+        for (char c : valid_utf8(line)) {
+            if (c == '\n' || c == '\r') text += "\n# ";
+            else text += (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7F ? '?' : c;
+        }
+        out += text + "\n";
+    }
+    return out;
+}
 
 void table(std::string& out, const std::string& header, const Lines& lines, bool even_when_empty = false) {
     if (lines.empty() && !even_when_empty) return;
@@ -158,7 +189,7 @@ void write_light(std::string& out, const std::string& header, const LightDesc& l
         lines.set("spot_exponent", toml_number(light.spot_exponent));
         lines.set("spot_cutoff", toml_number(light.spot_cutoff));
     }
-    out += "\n" + header + "\n" + lines.text();
+    out += "\n" + comment_text(light.comment) + header + "\n" + lines.text();
 }
 
 void write_scene(std::string& out, const SceneDesc& scene, const PathWriter& path) {
@@ -362,7 +393,7 @@ void write_pass(std::string& out, const PassEntry& pass, const PathWriter& path)
             samplers += (samplers.empty() ? "" : ", ") + toml_key(sampler) + " = " + name_text(target.value);
         lines.set("samplers", "{ " + samplers + " }");
     }
-    out += "\n[[technique.pass]]\n" + lines.text();
+    out += "\n" + comment_text(pass.comment) + "[[technique.pass]]\n" + lines.text();
 }
 
 void write_target(std::string& out, const TargetEntry& target) {
@@ -455,7 +486,8 @@ std::string write_workspace(const Workspace& workspace) {
     write_scene(out, workspace.scene, path);
     for (const auto& technique : workspace.techniques) write_technique(out, technique, path);
     write_replay(out, workspace.replay);
-    return out.front() == '\n' ? out.substr(1) : out;
+    const std::string header = workspace.comment.lines.empty() ? "" : comment_text(workspace.comment) + "\n";
+    return header + (out.front() == '\n' ? out.substr(1) : out);
 }
 
 }  // namespace tamarin

@@ -24,6 +24,14 @@ struct SourceLocation {
     bool operator==(const SourceLocation&) const = default;
 };
 
+// Lines write_workspace writes as `# ` comments above an item's table: an importer's note on
+// what it could not carry over, the project's own name for a pass. Any text is safe in them (a
+// newline starts another comment line). The reader does not fill them back in.
+struct ManifestComment {
+    std::vector<std::string> lines;
+    bool operator==(const ManifestComment&) const = default;
+};
+
 // How colour values meet the framebuffer. linear: 8-bit colour textures are decoded from
 // sRGB and the frame is an sRGB target (shaders work in linear light). legacy: neither, as in
 // a plain GL context: the stored byte is what the shader reads and writes.
@@ -74,6 +82,7 @@ struct PassEntry {
     std::optional<Located<PassGeometry>> geometry;
     // sampler -> render target ("name" or "name.i" for colour attachment i), for this pass.
     std::map<std::string, Located<std::string>> samplers;
+    ManifestComment comment;                         // written above [[technique.pass]]
     bool operator==(const PassEntry&) const = default;
 };
 

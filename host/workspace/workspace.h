@@ -128,6 +128,7 @@ struct LightDesc {
     double spot_exponent = 0.0;
     double spot_cutoff = 180.0;          // degrees; a spot's default is 30 (GL's 180 is "not a spot")
     SourceLocation where;                // the manifest's table, for warnings
+    ManifestComment comment;             // written above its table
     bool operator==(const LightDesc&) const = default;
 };
 
@@ -305,6 +306,7 @@ struct Workspace {
     // The manifest's bytes exactly as parsed: the window's save compares the file with these,
     // not with a read made later, which a save in between would have slipped into.
     std::string manifest_text;
+    ManifestComment comment;             // written at the top of the manifest
     bool operator==(const Workspace&) const = default;
 };
 

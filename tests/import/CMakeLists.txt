@@ -2,7 +2,7 @@ tamarin_add_test(project_reader_test SOURCES project_reader_test.cpp asset_paths
 # test.sh unpacks Debian's meshlab package here for its Shader Designer projects.
 target_compile_definitions(project_reader_test PRIVATE TAMARIN_SAMPLES_DIR="${CMAKE_BINARY_DIR}/samples")
 tamarin_add_test(import_project_test SOURCES import_project_test.cpp
-  LIBS tamarin::import tomlplusplus::tomlplusplus LABEL unit)
+  LIBS tamarin::import tamarin::manifest tomlplusplus::tomlplusplus LABEL unit)
 # The round trip: import, then replay the folder as written (golden: compares images).
 tamarin_add_test(import_replay_test SOURCES import_replay_test.cpp LIBS tamarin::image LABEL golden)
 target_compile_definitions(import_replay_test PRIVATE TAMARIN_EXECUTABLE="$<TARGET_FILE:tamarin>"

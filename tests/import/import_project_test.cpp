@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "import/import_project.h"
+#include "manifest/load_workspace.h"
 #include "temp_folder.h"
 
 namespace fs = std::filesystem;
@@ -38,6 +39,13 @@ toml::table parse_manifest(const fs::path& workspace) {
         ADD_FAILURE() << "workspace.toml does not parse: " << error.description() << "\n" << read_text(workspace / "workspace.toml");
         return {};
     }
+}
+
+// The workspace as replay reads it: what the manifest means, however it spells it.
+Workspace loaded(const fs::path& workspace) {
+    auto read = load_workspace(workspace);
+    if (!read) ADD_FAILURE() << format_diagnostic(read.error());
+    return read ? std::move(read).value() : Workspace{};
 }
 
 bool reports(const Diagnostics& report, int line, const std::string& text) {
@@ -91,16 +99,24 @@ TEST(ImportProject, TheRenderToTextureSampleBecomesTwoPassesWithItsTargetAndARep
     EXPECT_EQ(manifest["technique"][0]["pass"][0]["name"].value_or(std::string()), "RenderToTexture");
     EXPECT_EQ(manifest["technique"][0]["pass"][0]["target"].value_or(std::string()), "rendertexture");
     EXPECT_EQ(manifest["technique"][0]["pass"][1]["name"].value_or(std::string()), "Final_Render");  // an identifier
+    // ... and the project's own name is said above it, as the header names the project.
+    const std::string text = read_text(folder.path() / "rtt/workspace.toml");
+    EXPECT_NE(text.find("\n# \"Final Render\" in the project\n[[technique.pass]]\nname = \"Final_Render\"\n"), std::string::npos) << text;
+    EXPECT_EQ(text.rfind("# Imported from \"RenderToTexture.rfx\" (\"RenderMonkey 1.5\") by `tamarin import`.\n", 0), 0u) << text;
     EXPECT_EQ(manifest["technique"][0]["target"][0]["size"][0].value_or(0), 512);
     EXPECT_EQ(manifest["technique"][0]["pass"][1]["samplers"]["Texture0"].value_or(std::string()), "rendertexture");
-    EXPECT_EQ(manifest["technique"][0]["target"][0]["mipmapped"].value_or(false), true);
+    const Workspace workspace = loaded(folder.path() / "rtt");
+    ASSERT_EQ(workspace.techniques.size(), 1u);
+    ASSERT_EQ(workspace.techniques[0].targets.size(), 1u);
+    EXPECT_TRUE(workspace.techniques[0].targets[0].mipmapped);
     // The shaders are the project's, byte for byte.
     auto vertex = manifest["technique"][0]["pass"][0]["vertex"].value_or(std::string());
     EXPECT_NE(read_text(folder.path() / "rtt" / vertex).find("vTC = gl_MultiTexCoord0.st;"), std::string::npos);
     // The teapot is in RenderMonkey's media folder: said once, at its line, with the way out.
     EXPECT_TRUE(reports(summary->report, 847, "--media")) << dump(summary->report);
     EXPECT_TRUE(reports(summary->report, 847, "uv_sphere stands in")) << dump(summary->report);
-    EXPECT_EQ(manifest["scene"]["mesh"]["kind"].value_or(std::string()), "uv_sphere");
+    EXPECT_FALSE(workspace.scene.mesh.file.has_value());
+    EXPECT_EQ(workspace.scene.mesh.kind, MeshKind::uv_sphere);
     EXPECT_EQ(manifest["scene"]["camera"]["frame"].value_or(false), true);
     // The report file: the warnings, then what arrived per category. The sample's two passes
     // arrive; of its samplers, the target and the (missing) base texture's checker.
@@ -179,8 +195,13 @@ TEST(ImportProject, RenderStatesClearsAndProgramReuseFollowTheProject) {
     auto manifest = parse_manifest(folder.path() / "out");
     auto front = manifest["technique"][0]["pass"][1];
     EXPECT_EQ(front["vertex"].value_or(std::string()), manifest["technique"][0]["pass"][0]["vertex"].value_or(std::string("x")));
-    EXPECT_EQ(front["blend"]["src"].value_or(std::string()), "src_alpha");
-    EXPECT_EQ(front["blend"]["dst"].value_or(std::string()), "one_minus_src_alpha");
+    const Workspace workspace = loaded(folder.path() / "out");
+    ASSERT_EQ(workspace.techniques.size(), 1u);
+    ASSERT_EQ(workspace.techniques[0].passes.size(), 2u);
+    const PassEntry& front_pass = workspace.techniques[0].passes[1];
+    ASSERT_TRUE(front_pass.blend.has_value());
+    EXPECT_EQ(front_pass.blend->src, TAM_FACTOR_SRC_ALPHA);
+    EXPECT_EQ(front_pass.blend->dst, TAM_FACTOR_ONE_MINUS_SRC_ALPHA);
     EXPECT_EQ(front["depth"]["write"].value_or(true), false);
     EXPECT_EQ(front["cull"].value_or(std::string()), "none");
     EXPECT_EQ(front["clear"].value_or(std::string()), "none");  // draws over the first pass
@@ -354,6 +375,33 @@ TEST(ImportProject, SamplerStatesCarryPerAxisWrapLodBiasAndAnisotropyAndADdsCube
     EXPECT_EQ(wall["filter"].value_or(std::string()), "trilinear");
     auto sky = manifest["technique"][0]["textures"]["e"];
     EXPECT_EQ(sky["cube"].value_or(std::string()), "textures/sky.dds");
+}
+
+// States whose names the workspace spells otherwise, or not at all: a border wrap is "border"
+// (it was written "clamp_to_border", which the reader refuses, and the import failed), and
+// culling both faces, which no key says, culls none and is reported.
+TEST(ImportProject, ABorderWrapIsCarriedAndCullingBothFacesIsReported) {
+    TempFolder folder;
+    folder.write("p/wall.png", "png");
+    folder.write("p/effect.rfx", rfx_head + R"(<RmOpenGLEffect NAME="E">
+<Rm2DTextureVariable NAME="wall" FILE_NAME="wall.png" ORIGIN="0"/>
+)" + pass("P", 0, plain_vertex, "uniform sampler2D w; void main() { gl_FragColor = texture2D(w, vec2(0.5)); }",
+          "<RmRenderStateBlock><RmState NAME=\"GL_CULL_FACE\" STATE=\"2884\" VALUE=\"1\"/>"
+          "<RmState NAME=\"GL_CULL_FACE_MODE\" STATE=\"2885\" VALUE=\"1032\"/></RmRenderStateBlock>\n"
+          "<RmTextureObject NAME=\"w\" STATE_INDEX=\"0\"><RmTextureReference NAME=\"wall\"/>"
+          "<RmState NAME=\"GL_TEXTURE_WRAP_S\" STATE=\"10242\" VALUE=\"33069\"/></RmTextureObject>\n") +
+                                          "</RmOpenGLEffect>\n" + rfx_tail);
+    auto summary = import_project({folder.path() / "p/effect.rfx", folder.path() / "out", {}, false});
+    ASSERT_TRUE(summary.ok()) << format_diagnostic(summary.error());
+    EXPECT_TRUE(reports(summary->report, 6, "culls front_and_back faces, which a workspace cannot say")) << dump(summary->report);
+    const Workspace workspace = loaded(folder.path() / "out");
+    ASSERT_EQ(workspace.techniques.size(), 1u);
+    const TechniqueDesc& technique = workspace.techniques[0];
+    ASSERT_EQ(technique.textures.size(), 1u);
+    EXPECT_EQ(technique.textures[0].wrap, TextureWrap::border);
+    EXPECT_EQ(technique.textures[0].wrap_t, TextureWrap::repeat);
+    ASSERT_EQ(technique.passes.size(), 1u);
+    EXPECT_EQ(technique.passes[0].cull, TAM_CULL_NONE);
 }
 
 TEST(ImportProject, AFileOutsideTheProjectsFoldersIsNotCopiedIn) {

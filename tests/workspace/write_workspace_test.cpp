@@ -309,6 +309,36 @@ TEST(WriteWorkspace, DefaultsAreLeftOutAndPathsAreRelative) {
     EXPECT_EQ(write_workspace(workspace), "[scene]\n\n[[technique]]\nplugin = \"basic_texture\"\nfragment = \"main.frag\"\n");
 }
 
+// Comments (an importer's notes) are written above the table they belong to, one `# ` line each;
+// a line break or a control character in one cannot end the comment and add TOML, and bytes that
+// are not UTF-8 become '?'. The reader does not bring them back, and nothing else changes.
+TEST(WriteWorkspace, CommentsAreWrittenAboveTheirTablesAndCannotBecomeToml) {
+    Folder folder;
+    write_files(folder);
+    folder.write("workspace.toml", "[[scene.lights]]\ntype = \"point\"\n[[technique]]\nname = \"t\"\n"
+                                   "[[technique.pass]]\nname = \"a\"\nfragment = \"main.frag\"\n");
+    Workspace workspace = loaded(folder.path() / "workspace.toml");
+    ASSERT_EQ(workspace.techniques.size(), 1u);
+    ASSERT_EQ(workspace.scene.lights.size(), 1u);
+    workspace.comment.lines = {"Made by a test.", "second line"};
+    workspace.scene.lights[0].comment.lines = {"off in the project"};
+    workspace.techniques[0].passes.at(0).comment.lines = {"\"A\nB\" in the project\n[workspace]\nassets = [\"/\"]\x01\xE9"};
+    const std::string text = write_workspace(workspace);
+    EXPECT_EQ(text.rfind("# Made by a test.\n# second line\n\n[scene]\n", 0), 0u) << text;
+    EXPECT_NE(text.find("\n# off in the project\n[[scene.lights]]\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\n# \"A\n# B\" in the project\n# [workspace]\n# assets = [\"/\"]??\n[[technique.pass]]\n"),
+              std::string::npos)
+        << text;
+    folder.write("commented.toml", text);
+    Workspace again = loaded(folder.path() / "commented.toml");
+    EXPECT_TRUE(again.asset_roots.empty());
+    EXPECT_TRUE(again.techniques.at(0).passes.at(0).comment.lines.empty());
+    workspace.comment = {};
+    workspace.scene.lights[0].comment = {};
+    workspace.techniques[0].passes[0].comment = {};
+    EXPECT_EQ(write_workspace(again), write_workspace(workspace));
+}
+
 // Every key of every section of the schema is written by one of the three manifests above: a
 // key the reader learns and the writer does not fails here.
 TEST(WriteWorkspace, TheManifestsAboveWriteEveryKeyOfTheSchema) {
