@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 
 #include "core/file_access.h"
+#include "image/image.h"
+#include "model/model_import.h"
 
 namespace fs = std::filesystem;
 
@@ -175,5 +178,26 @@ FoundAsset find_unconfined(const std::string& written, const AssetSearch& search
 }
 
 }  // namespace
+
+std::string plain(std::string name) {
+    for (char& c : name)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '_';
+    return name;
+}
+
+std::string copyable(const fs::path& file, bool model) {
+    static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".tga", ".bmp", ".dds", ".hdr", ".exr",
+                                              ".tif", ".tiff", ".gif", ".psd", ".ppm", ".pgm", ".pnm", ".pic"};
+    static const std::set<std::string> models{".3ds", ".obj", ".x", ".fbx", ".off", ".ply", ".gltf", ".glb", ".dae",
+                                              ".stl", ".lwo", ".ms3d", ".md2", ".md3", ".ase", ".ac", ".nff", ".raw"};
+    std::string extension = file.extension().string();
+    for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!(model ? models : images).contains(extension))
+        return "'" + file.extension().string() + "' is not " + (model ? "a model" : "an image") + " type Tamarin reads";
+    const std::uint64_t limit = model ? k_max_model_file_bytes : ImageLimits{}.max_file_bytes;
+    auto readable = check_readable_file(file, FileLimits{limit, {}});
+    if (!readable) return readable.error().message;
+    return "";
+}
 
 }  // namespace tamarin::import

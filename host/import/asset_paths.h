@@ -41,4 +41,12 @@ std::string render_monkey_media_part(const std::string& normalised);
 // Windows would have found it.
 FoundAsset find_asset(const std::string& written, const AssetSearch& search);
 
+// A file name the workspace gives a copy: printable ASCII, whatever the project's code page
+// (the manifest must be UTF-8, and a newline in a path would split a diagnostic's line).
+std::string plain(std::string name);
+
+// Why a file the project names is not copied in, or "" when it may be: only the types a
+// texture or a model can be, within replay's size limits (a FIFO or a device is refused too).
+std::string copyable(const std::filesystem::path& file, bool model);
+
 }  // namespace tamarin::import

@@ -11,11 +11,8 @@
 #include "import/import_project.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <map>
 #include <set>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/file_access.h"
@@ -27,13 +24,11 @@
 #include "import/translation_rules.h"
 #include "import/shader_file_import.h"
 #include "import/project_readers.h"
-#include "image/image.h"
 #include "import/workspace_values.h"
 #include "manifest/load_workspace.h"
 #include "manifest/manifest_names.h"
 #include "manifest/manifest_writer.h"
 #include "manifest/shader_file_workspace.h"
-#include "model/model_import.h"
 #include "plugin/technique_description.h"
 
 namespace fs = std::filesystem;
@@ -55,31 +50,6 @@ std::string unique_among(std::set<std::string>& used, std::map<std::string, int>
     }
 }
 
-// A file name the workspace gives a copy: printable ASCII, whatever the project's code page
-// (the manifest must be UTF-8, and a newline in a path would split a diagnostic's line).
-std::string plain(std::string name) {
-    for (char& c : name)
-        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '_';
-    return name;
-}
-
-// Why a file the project names is not copied in, or "" when it may be: only the types a
-// texture or a model can be, within replay's size limits (a FIFO or a device is refused too).
-std::string copyable(const fs::path& file, bool model) {
-    static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".tga", ".bmp", ".dds", ".hdr", ".exr",
-                                              ".tif", ".tiff", ".gif", ".psd", ".ppm", ".pgm", ".pnm", ".pic"};
-    static const std::set<std::string> models{".3ds", ".obj", ".x", ".fbx", ".off", ".ply", ".gltf", ".glb", ".dae",
-                                              ".stl", ".lwo", ".ms3d", ".md2", ".md3", ".ase", ".ac", ".nff", ".raw"};
-    std::string extension = file.extension().string();
-    for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (!(model ? models : images).contains(extension))
-        return "'" + file.extension().string() + "' is not " + (model ? "a model" : "an image") + " type Tamarin reads";
-    const std::uint64_t limit = model ? k_max_model_file_bytes : ImageLimits{}.max_file_bytes;
-    auto readable = check_readable_file(file, FileLimits{limit, {}});
-    if (!readable) return readable.error().message;
-    return "";
-}
-
 // RenderMonkey's semantics (VARIABLE_SEMANTIC) that Tamarin computes, by Tamarin's name: the
 // host's semantic table knows each one's RenderMonkey names.
 std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
@@ -91,24 +61,6 @@ std::optional<std::string> tamarin_semantic(const std::string& render_monkey) {
 // "5 * PI" is an error to Mesa. The drivers RenderMonkey ran on (ATI's, NVIDIA's of 2004–2008)
 // accepted it, as 1.20 does; 1.20 keeps 1.10's built-ins, so such code is compiled as 1.20.
 constexpr int render_monkey_glsl_version = 120;
-
-// The background pass's shaders (GLSL 1.10, like the projects they join): the image stretched
-// over the frame, as Shader Designer showed it.
-constexpr std::string_view background_vertex_shader =
-    "// Written by tamarin import: Shader Designer's background image, behind the model.\n"
-    "attribute vec3 a_position;  // geometry = \"fullscreen\": already in clip space\n"
-    "varying vec2 tamarin_uv;\n"
-    "void main() {\n"
-    "    gl_Position = vec4(a_position.xy, 0.0, 1.0);\n"
-    "    tamarin_uv = a_position.xy * 0.5 + 0.5;\n"
-    "}\n";
-constexpr std::string_view background_fragment_shader =
-    "// Written by tamarin import: Shader Designer's background image, behind the model.\n"
-    "uniform sampler2D tamarin_background;\n"
-    "varying vec2 tamarin_uv;\n"
-    "void main() {\n"
-    "    gl_FragColor = texture2D(tamarin_background, tamarin_uv);\n"
-    "}\n";
 
 // A uniform's values as the manifest holds them: one number, or a flat array.
 UniformSetting uniform_setting(const std::string& name, std::vector<double> values) {
@@ -715,15 +667,9 @@ Status Translator::translate_shader_designer(const Effect& effect) {
     std::optional<PassEntry> background;
     if (!fixed.background_image.empty()) {
         if (auto copied = copy_asset(fixed.background_image, "textures", fixed.line, "background image")) {
-            PassEntry back;
-            back.name = "background";
-            const std::string vertex = folder + "/background.vert", fragment = folder + "/background.frag";
-            back.vertex = file_entry(vertex);
-            back.fragment = file_entry(fragment);
-            back.geometry = Located<PassGeometry>{PassGeometry{TAM_GEOMETRY_FULLSCREEN, {}, {}, {}}, {}};
-            back.depth = DepthState{false, TAM_COMPARE_ALWAYS, false};
-            if (auto written = write_text(vertex, background_vertex_shader); !written) return written.error();
-            if (auto written = write_text(fragment, background_fragment_shader); !written) return written.error();
+            PassEntry back = background_pass(folder);
+            if (auto written = write_text(back.vertex->value, k_background_vertex_shader); !written) return written.error();
+            if (auto written = write_text(back.fragment->value, k_background_fragment_shader); !written) return written.error();
             TextureBinding image = file_texture("tamarin_background", *copied);
             image.filter = TextureFilter::bilinear;
             image.wrap = TextureWrap::clamp;

@@ -157,4 +157,31 @@ MaterialDesc material_of(const FixedMaterial& material) {
     return out;
 }
 
+// The image stretched over the frame, as Shader Designer showed it.
+const std::string_view k_background_vertex_shader =
+    "// Written by tamarin import: Shader Designer's background image, behind the model.\n"
+    "attribute vec3 a_position;  // geometry = \"fullscreen\": already in clip space\n"
+    "varying vec2 tamarin_uv;\n"
+    "void main() {\n"
+    "    gl_Position = vec4(a_position.xy, 0.0, 1.0);\n"
+    "    tamarin_uv = a_position.xy * 0.5 + 0.5;\n"
+    "}\n";
+const std::string_view k_background_fragment_shader =
+    "// Written by tamarin import: Shader Designer's background image, behind the model.\n"
+    "uniform sampler2D tamarin_background;\n"
+    "varying vec2 tamarin_uv;\n"
+    "void main() {\n"
+    "    gl_FragColor = texture2D(tamarin_background, tamarin_uv);\n"
+    "}\n";
+
+PassEntry background_pass(const std::string& folder) {
+    PassEntry back;
+    back.name = "background";
+    back.vertex = Located<std::filesystem::path>{folder + "/background.vert", {}};
+    back.fragment = Located<std::filesystem::path>{folder + "/background.frag", {}};
+    back.geometry = Located<PassGeometry>{PassGeometry{TAM_GEOMETRY_FULLSCREEN, {}, {}, {}}, {}};
+    back.depth = DepthState{false, TAM_COMPARE_ALWAYS, false};
+    return back;
+}
+
 }  // namespace tamarin::import

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/diagnostic.h"
@@ -39,5 +40,11 @@ CameraDesc camera_of(const Camera& camera);
 std::vector<LightDesc> eye_lights(const FixedFunctionState& state);
 
 MaterialDesc material_of(const FixedMaterial& material);
+
+// Shader Designer's background image, behind the model: a fullscreen pass with depth off whose
+// shaders are `folder`/background.vert and .frag, of these texts (GLSL 1.10, like the projects
+// they join), which the caller writes there.
+PassEntry background_pass(const std::string& folder);
+extern const std::string_view k_background_vertex_shader, k_background_fragment_shader;
 
 }  // namespace tamarin::import
