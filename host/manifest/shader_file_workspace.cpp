@@ -6,7 +6,8 @@
 
 #include "core/data_dirs.h"
 #include "core/file_access.h"
-#include "workspace/shadertoy_inputs.h"
+#include "plugin/semantic_table.h"
+#include "workspace/conventional_names.h"
 
 namespace tamarin {
 
@@ -82,7 +83,9 @@ std::pair<int, int> line_column(const std::string& code, std::size_t offset) {
 
 bool is_precision_qualifier(const std::string& w) { return w == "highp" || w == "mediump" || w == "lowp"; }
 
-// `uniform [precision] type name` declarations whose names are inputs the host feeds.
+// `uniform [precision] type name` declarations of conventional names (Shadertoy's, glslViewer's,
+// Tamarin's: workspace/conventional_names.h), bound to their semantic at the declaration, so that
+// the workspace says what feeds them (and `tamarin import` writes it).
 void bind_named_uniforms(const std::string& code, const std::string& display, TechniqueDesc& technique) {
     each_word(code, "uniform", [&](std::size_t, std::size_t end) {
         std::size_t at = end;
@@ -90,12 +93,12 @@ void bind_named_uniforms(const std::string& code, const std::string& display, Te
         if (is_precision_qualifier(type)) type = next_word(code, at);
         const std::size_t name_at = skip_blanks(code, at);
         const std::string name = next_word(code, at);
-        const NamedInput* input = named_input(name);
-        if (type.empty() || !input) return;
+        const auto conventional = conventional_name(name);
+        if (type.empty() || !conventional) return;
         for (const auto& bound : technique.semantics)
             if (bound.uniform == name) return;
         const auto [line, column] = line_column(code, name_at);
-        technique.semantics.push_back({name, input->semantic, SourceLocation{display, line, column}});
+        technique.semantics.push_back({name, semantic_info(conventional->semantic)->name, SourceLocation{display, line, column}});
     });
 }
 

@@ -1,7 +1,7 @@
 // One fragment shader given where a workspace is expected (`tamarin replay shader.frag`): the
 // workspace it stands for, made in memory. A file that defines mainImage(out vec4, in vec2)
 // and no main is a Shadertoy shader (a `shadertoy = true` pass); one with main is a plain
-// fragment shader drawn over the frame, its uniforms bound by name (workspace/shadertoy_inputs.h).
+// fragment shader drawn over the frame, its uniforms bound by name (workspace/conventional_names.h).
 #pragma once
 
 #include <filesystem>

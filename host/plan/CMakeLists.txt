@@ -4,5 +4,5 @@
 # bench/'s CPU reference reads the same plan.
 tamarin_add_module(plan
   SOURCES technique_plan.cpp pass_plan.cpp uniform_plan.cpp texture_source.cpp semantic_value.cpp
-          shader_source.cpp shadertoy_source.cpp description_index.cpp texture_pixels.cpp conventional_names.cpp
+          shader_source.cpp shadertoy_source.cpp description_index.cpp texture_pixels.cpp
   PUBLIC_LIBS tamarin::plugin tamarin::manifest tamarin::scene tamarin::model tamarin::image tamarin::core)

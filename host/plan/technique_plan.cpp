@@ -144,8 +144,7 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
     if (std::any_of(entry.passes.begin(), entry.passes.end(), [](const PassEntry& e) { return e.shadertoy; }))
         for (const auto& input : k_shadertoy_inputs)
             if (!plan.find_semantic(input.uniform))
-                if (const auto semantic = semantic_from_name(input.semantic))
-                    plan.semantics.push_back({input.uniform, *semantic, input.semantic, {}});
+                plan.semantics.push_back({input.uniform, input.semantic, semantic_name(input.semantic), {}});
 
     const std::string plugin_label = plan.plugin ? "plugin '" + plan.plugin->name() + "'" : "the technique";
     auto laid = lay_pass_table(entry, plugin_label, plan.description);

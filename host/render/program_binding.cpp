@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "plan/conventional_names.h"
+#include "workspace/conventional_names.h"
 #include "plan/semantic_value.h"
 #include "plugin/uniform_type.h"
 #include "render/uniform_upload.h"

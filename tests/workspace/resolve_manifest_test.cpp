@@ -5,6 +5,7 @@
 
 #include "manifest/load_workspace.h"
 #include "manifest/shader_file_workspace.h"
+#include "workspace/conventional_names.h"
 #include "temp_folder.h"
 
 namespace tamarin {
@@ -97,6 +98,26 @@ TEST(ShaderFile, APlainShadersNamedUniformsAreBoundWhereTheyAreDeclared) {
     EXPECT_EQ(semantics[1].uniform, "iTime");
     EXPECT_EQ(semantics[1].semantic, "time");
     EXPECT_FALSE(workspace->techniques[0].passes.at(0).shadertoy);
+}
+
+// The names bound are the conventional ones (workspace/conventional_names.h): Shadertoy's,
+// glslViewer's (u_mouse too) and Tamarin's own, each to its semantic; any other name is not.
+TEST(ShaderFile, ShadertoysGlslViewersAndTamarinsNamesAreTheConventionalOnes) {
+    testing::TempFolder folder;
+    folder.write("plain.frag", "uniform vec2 u_mouse;\nuniform vec4 iMouse;\nuniform vec4 iDate;\nuniform int iFrame;\n"
+                               "uniform mat4 u_model_view_projection;\nuniform float mine;\nvoid main() {}\n");
+    auto workspace = load_workspace(folder.path() / "plain.frag");
+    ASSERT_TRUE(workspace.ok()) << format_diagnostic(workspace.error());
+    std::vector<std::pair<std::string, std::string>> bound;
+    for (const auto& s : workspace->techniques.at(0).semantics) bound.emplace_back(s.uniform, s.semantic);
+    const std::vector<std::pair<std::string, std::string>> expected = {
+        {"u_mouse", "mouse"}, {"iMouse", "mouse"}, {"iDate", "date"}, {"iFrame", "frame"},
+        {"u_model_view_projection", "model_view_projection"}};
+    EXPECT_EQ(bound, expected);
+    ASSERT_TRUE(conventional_name("iTimeDelta").has_value());
+    EXPECT_EQ(conventional_name("iTimeDelta")->semantic, TAM_SEMANTIC_TIME_DELTA);
+    EXPECT_EQ(conventional_name("iTimeDelta")->convention, "Shadertoy's");
+    EXPECT_FALSE(conventional_name("mine").has_value());
 }
 
 }  // namespace

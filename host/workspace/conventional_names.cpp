@@ -1,4 +1,6 @@
-#include "plan/conventional_names.h"
+#include "workspace/conventional_names.h"
+
+#include "workspace/shadertoy_inputs.h"
 
 namespace tamarin {
 
@@ -17,6 +19,7 @@ constexpr ConventionalName k_conventional_names[] = {
     {"u_normalMatrix", TAM_SEMANTIC_NORMAL_MATRIX, "glslViewer's"},
     {"u_camera", TAM_SEMANTIC_CAMERA_POSITION, "glslViewer's"},
     {"u_light", TAM_SEMANTIC_LIGHT_POSITION, "glslViewer's"},
+    {"u_mouse", TAM_SEMANTIC_MOUSE, "glslViewer's"},
     // Tamarin's own: the seed plugins', tamarin new's and workspaces/effects' names.
     {"u_model_view_projection", TAM_SEMANTIC_MODEL_VIEW_PROJECTION, "Tamarin's"},
     {"u_model", TAM_SEMANTIC_MODEL, "Tamarin's"},
@@ -33,6 +36,8 @@ constexpr ConventionalName k_conventional_names[] = {
 }  // namespace
 
 std::optional<ConventionalName> conventional_name(std::string_view uniform) {
+    for (const auto& input : k_shadertoy_inputs)
+        if (input.uniform == uniform) return ConventionalName{input.uniform, input.semantic, "Shadertoy's"};
     for (const auto& row : k_conventional_names)
         if (row.uniform == uniform) return row;
     return std::nullopt;
