@@ -69,5 +69,23 @@ TEST_F(ConventionalNames, GlslViewerNamesBindThemselvesAndTheUnfedOneIsToldItsLi
     EXPECT_EQ(channel(m_dir / "out2/toy/frame_0001.png", 2), 255);
 }
 
+// Shadertoy's names are conventional names too: a shader reading iTime and iResolution in an
+// ordinary workspace (no `shadertoy = true`) gets them fed, as glslViewer's are.
+TEST_F(ConventionalNames, ShadertoysNamesBindThemselvesInAnyWorkspace) {
+    write("quad.vert", k_vertex);
+    write("toy.frag", R"(#version 450 core
+uniform float iTime;
+uniform vec3 iResolution;
+out vec4 colour;
+void main() { colour = vec4(fract(iTime), iResolution == vec3(16.0, 8.0, 1.0) ? 1.0 : 0.0, 0.0, 1.0); }
+)");
+    write("workspace.toml", manifest(""));
+    RunResult r = run_tamarin("replay " + quoted(m_dir) + " --out " + quoted(m_dir / "out"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("has no source"), std::string::npos) << r.output;
+    EXPECT_NEAR(channel(m_dir / "out/toy/frame_0001.png", 0), 64, 1);
+    EXPECT_EQ(channel(m_dir / "out/toy/frame_0001.png", 1), 255);
+}
+
 }  // namespace
 }  // namespace tamarin::testing
