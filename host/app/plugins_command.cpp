@@ -62,6 +62,8 @@ const char* format_name(tam_target_format f) {
     switch (f) {
         case TAM_FORMAT_RGBA8_SRGB: return "rgba8_srgb";
         case TAM_FORMAT_RGBA32F: return "rgba32f";
+        case TAM_FORMAT_R32UI: return "r32ui";
+        case TAM_FORMAT_R32F: return "r32f";
         default: return "rgba16f";
     }
 }

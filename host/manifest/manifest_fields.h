@@ -136,6 +136,7 @@
     X(color, "\"linear\" | \"legacy\"", "by the shaders", "how colour meets the framebuffer")                        \
     X(pass, "array of tables", "the plugin's passes", "[[technique.pass]]: passes as data")                          \
     X(target, "array of tables", "-", "[[technique.target]]: render targets as data")                                \
+    X(buffer, "array of tables", "-", "[[technique.buffer]]: storage and atomic-counter buffers")                   \
     X(widgets, "table: uniform = { ... }", "-", "[technique.widgets]: how the window's panel edits a uniform")       \
     X(texture_matrices, "table: unit = matrix or { ... }", "identity", "[technique.texture_matrices]: gl_TextureMatrix[0..7]")
 
@@ -201,7 +202,35 @@
     X(viewport, "array of 4 integers (x, y, width, height)", "the target", "where the pass draws")                   \
     X(geometry, "\"mesh\" | \"fullscreen\" | \"plane\" | \"cube\" | \"uv_sphere\" | \"torus\" | model path", "\"mesh\"", \
       "what the pass draws")                                                                                          \
-    X(samplers, "table: sampler = \"target\" or \"target.i\"", "-", "samplers that read render targets")
+    X(samplers, "table: sampler = \"target\" or \"target.i\"", "-", "samplers that read render targets")        \
+    X(compute, "path or array of paths", "-", "a compute pass: its shader (no vertex, fragment or target)")           \
+    X(dispatch, "[x, y, z] groups or { target | buffer | indirect = name }", "- (required with compute)",          \
+      "work groups: given, or covering a target's texels / a buffer's elements with the shader's local_size")     \
+    X(run, "\"every_frame\" | \"once\"", "\"every_frame\"", "once: the first frame only (set-up work)")               \
+    X(images, "table: uniform = \"target\" or { target, access }", "-", "image uniforms bound to render targets")    \
+    X(swap, "array of 2 names (buffers or targets)", "-", "after the pass, the two resources change places (ping-pong)")
+
+#define TAMARIN_IMAGE_KEYS(X)                                                                                         \
+    X(target, "string", "- (required)", "the render target whose level 0 the image uniform reads or writes")         \
+    X(access, "\"read\" | \"write\" | \"read_write\"", "\"read_write\"", "how the shader uses it (binding and barriers)")
+
+#define TAMARIN_DISPATCH_KEYS(X)                                                                                      \
+    X(target, "string", "-", "groups covering the target's width × height with local_size")                         \
+    X(buffer, "string", "-", "groups covering the buffer's elements with local_size_x")                             \
+    X(indirect, "string", "-", "glDispatchComputeIndirect: three uints at the start of this buffer")
+
+#define TAMARIN_BUFFER_KEYS(X)                                                                                        \
+    X(name, "identifier", "- (required)", "the shader's block name (buffer Name { ... }), or the counters' name")     \
+    X(type, "\"float\" | \"vec2\" | \"vec4\" | \"int\" | \"ivec2\" | \"ivec4\" | \"uint\" | \"uvec2\" | \"uvec4\"", "\"uint\"",  \
+      "the element type count, data and generators are in (std430: 4, 8 or 16 bytes)")                           \
+    X(count, "integer >= 1", "from data or size", "elements of type")                                              \
+    X(size, "integer >= 4 (bytes)", "count × the type's size", "bytes")                                             \
+    X(data, "array of numbers", "-", "initial elements, inline (integers exactly)")                                 \
+    X(file, "path", "-", "initial bytes, raw, from a file inside the workspace")                                   \
+    X(generate, "\"zeros\" | \"index\" | \"random\"", "\"zeros\"", "initial elements: 0, 0 1 2 …, or seeded random")   \
+    X(seed, "integer >= 0", "0", "generate = \"random\": the seed (the same seed, the same bytes)")                   \
+    X(range, "[low, high]", "[0, 1]", "generate = \"random\": floats in [low, high), integers in [low, high]")          \
+    X(atomic_binding, "integer 0..7", "-", "an atomic-counter buffer at this binding instead of a storage block")
 
 #define TAMARIN_BLEND_KEYS(X)                                                                                         \
     X(src, "blend factor", "- (required)", "source factor (one, src_alpha, one_minus_src_alpha, ...)")               \
@@ -224,7 +253,8 @@
     X(kind, "\"2d\" | \"cube\"", "\"2d\"", "a 2D texture or a cube map")                                              \
     X(size, "integer or [width, height] (1..8192)", "the frame's size times scale", "size in pixels")                \
     X(scale, "number in [1/64, 4]", "1", "2D: the frame's size times this")                                          \
-    X(format, "\"rgba8\" | \"rgba16f\" | \"rgba32f\"", "\"rgba16f\"", "texel format")                                  \
+    X(format, "\"rgba8\" | \"rgba16f\" | \"rgba32f\" | \"r32ui\" | \"r32f\"", "\"rgba16f\"",                                   \
+      "texel format (r32ui, r32f: one channel, for images; never mipmapped)")                                  \
     X(mipmapped, "boolean", "true", "mipmaps generated after drawing")                                                \
     X(depth, "boolean", "true", "a depth buffer of its own")                                                          \
     X(attachments, "integer 1..8", "1", "colour attachments (2D)")
@@ -286,6 +316,11 @@ TAMARIN_MANIFEST_SECTION(Blend, blend, "[[technique.pass]] blend = { ... }", "in
 TAMARIN_MANIFEST_SECTION(Depth, depth, "[[technique.pass]] depth = { ... }", "in a pass's depth", TAMARIN_DEPTH_KEYS)
 TAMARIN_MANIFEST_SECTION(Clear, clear, "[[technique.pass]] clear = { ... }", "in a pass's clear", TAMARIN_CLEAR_KEYS)
 TAMARIN_MANIFEST_SECTION(Target, target, "[[technique.target]]", "in [[technique.target]]", TAMARIN_TARGET_KEYS)
+TAMARIN_MANIFEST_SECTION(Image, image, "[[technique.pass]] images = { uniform = { ... } }", "in a pass's image",
+                         TAMARIN_IMAGE_KEYS)
+TAMARIN_MANIFEST_SECTION(Dispatch, dispatch, "[[technique.pass]] dispatch = { ... }", "in a pass's dispatch",
+                         TAMARIN_DISPATCH_KEYS)
+TAMARIN_MANIFEST_SECTION(Buffer, buffer, "[[technique.buffer]]", "in [[technique.buffer]]", TAMARIN_BUFFER_KEYS)
 
 #undef TAMARIN_MANIFEST_SECTION
 #undef TAMARIN_MANIFEST_FIELD_ROW
@@ -297,7 +332,8 @@ inline constexpr const ManifestSection* k_manifest_sections[] = {
     &k_attribute_section, &k_vertices_file_section, &k_transform_section, &k_camera_section,
     &k_light_section,     &k_technique_section, &k_texture_section,    &k_material_section,
     &k_widget_section,    &k_texture_matrix_section, &k_pass_section,   &k_blend_section,
-    &k_depth_section,     &k_clear_section,     &k_target_section,     &k_replay_section,
+    &k_depth_section,     &k_clear_section,     &k_target_section,     &k_image_section,
+    &k_dispatch_section,  &k_buffer_section,    &k_replay_section,
 };
 
 // `tamarin help manifest`: every section's keys with their type, default and help.

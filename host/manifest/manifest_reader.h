@@ -88,5 +88,15 @@ void read_pass_entries(const toml::node& node, const std::string& file, const st
                        std::vector<PassEntry>& out);
 void read_target_entries(const toml::node& node, const std::string& file, std::vector<Diagnostic>& errors,
                          std::vector<TargetEntry>& out);
+bool is_identifier(const std::string& s);  // [A-Za-z_][A-Za-z0-9_]*
+// A file a pass names, resolved inside the workspace (and with `assets` its asset folders).
+std::optional<Located<std::filesystem::path>> shader_file(TomlReader& r, const toml::node& node, const std::string& key,
+                                                          const std::filesystem::path& root,
+                                                          const std::vector<std::filesystem::path>& assets = {});
+
+// read_compute.cpp: a pass's compute, dispatch, run, images and swap keys; [[technique.buffer]].
+void read_pass_resources(TomlReader& r, const toml::table& table, const std::filesystem::path& root, PassEntry& pass);
+void read_buffer_entries(const toml::node& node, const std::string& file, const std::filesystem::path& root,
+                         std::vector<Diagnostic>& errors, std::vector<BufferEntry>& out);
 
 }  // namespace tamarin

@@ -18,12 +18,12 @@ namespace tamarin {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 bool is_identifier(const std::string& s) {
     if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
     return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
+
+namespace {
 
 // [SECTION] [[technique.pass]]
 
@@ -136,10 +136,12 @@ void read_clear(TomlReader& r, const toml::node& node, PassEntry& pass) {
                                             : TAM_CLEAR_NONE;
 }
 
+}  // namespace
+
 // A shader (inside the workspace), or with `assets` a model file, which may also come from the
 // workspace's asset folders, as [scene.mesh] file does.
 std::optional<Located<fs::path>> shader_file(TomlReader& r, const toml::node& node, const std::string& key,
-                                             const fs::path& root, const std::vector<fs::path>& assets = {}) {
+                                             const fs::path& root, const std::vector<fs::path>& assets) {
     const auto relative = r.string_value(node, key);
     if (!relative) return std::nullopt;
     auto resolved = resolve_asset(root, assets, *relative, r.where(node));
@@ -155,6 +157,8 @@ std::optional<Located<fs::path>> shader_file(TomlReader& r, const toml::node& no
     }
     return Located<fs::path>{*resolved, r.where(node)};
 }
+
+namespace {
 
 void read_pass(TomlReader& r, const toml::table& t, const fs::path& root, const std::vector<fs::path>& assets,
                PassEntry& pass) {
@@ -238,6 +242,7 @@ void read_pass(TomlReader& r, const toml::table& t, const fs::path& root, const 
             if (auto s = r.string_value(value, "samplers." + std::string(key.str())))
                 pass.samplers[std::string(key.str())] = Located<std::string>{*s, r.where(value)};
     }
+    read_pass_resources(r, t, root, pass);  // read_compute.cpp: compute, dispatch, run, images, swap
 }
 
 }  // namespace

@@ -69,6 +69,7 @@ bool ManifestReader::read_technique(const toml::table& table, TechniqueDesc& tec
     // Passes and targets as data (pass_table.cpp); with passes, the plugin is optional.
     if (const auto* node = field(table, TechniqueKey::pass)) read_pass_entries(*node, m_file, m_root, m_assets, m_errors, technique.passes);
     if (const auto* node = field(table, TechniqueKey::target)) read_target_entries(*node, m_file, m_errors, technique.targets);
+    if (const auto* node = field(table, TechniqueKey::buffer)) read_buffer_entries(*node, m_file, m_root, m_errors, technique.buffers);
     if (const auto* node = field(table, TechniqueKey::color))
         if (const auto mode = choice<ColorMode>(*node, "color", k_color_mode_names))
             technique.color = Located<ColorMode>{*mode, location(pos_of(node->source()))};

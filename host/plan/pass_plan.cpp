@@ -36,7 +36,7 @@ RenderTargetDescription target_from(const TargetEntry& t) {
     out.height = static_cast<uint32_t>(t.kind == TAM_TARGET_CUBE ? out.width : t.height);
     out.scale = t.scale;
     out.format = t.format;
-    out.mipmapped = t.mipmapped;
+    out.mipmapped = t.mipmapped && t.format != TAM_FORMAT_R32UI && t.format != TAM_FORMAT_R32F;  // image formats
     out.depth = t.depth;
     out.color_attachments = static_cast<uint32_t>(t.color_attachments);
     return out;
@@ -220,7 +220,9 @@ Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::strin
     for (const auto& p : description.passes) plugin_pass_names += (plugin_pass_names.empty() ? "" : ", ") + p.name;
 
     std::vector<bool> overridden(plugin_passes, false);
+    laid.plugin_passes = plugin_passes;
     for (const PassEntry& e : entry.passes) {
+        if (e.resources.is_compute()) continue;  // compute passes: plan/resource_plan.cpp
         std::optional<std::size_t> slot;
         if (e.index) {
             if (static_cast<std::size_t>(*e.index) >= plugin_passes)

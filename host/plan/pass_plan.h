@@ -57,6 +57,7 @@ struct LaidPasses {
     std::vector<SourceLocation> origins;
     std::vector<std::optional<std::filesystem::path>> vertex, fragment;
     std::vector<const PassEntry*> entries;  // null where the plugin's pass is kept
+    std::size_t plugin_passes = 0;          // the passes before the first new one
 };
 Expected<LaidPasses> lay_pass_table(const TechniqueDesc& entry, const std::string& plugin_label,
                                     TechniqueDescription& description);

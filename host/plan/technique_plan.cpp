@@ -150,7 +150,9 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
     const std::string plugin_label = plan.plugin ? "plugin '" + plan.plugin->name() + "'" : "the technique";
     auto laid = lay_pass_table(entry, plugin_label, plan.description);
     if (!laid) return laid.error();
-    if (plan.description.passes.empty())
+    const bool computes = std::any_of(entry.passes.begin(), entry.passes.end(),
+                                      [](const PassEntry& e) { return e.resources.is_compute(); });
+    if (plan.description.passes.empty() && !computes)
         return Diagnostic::error(entry.where.file, entry.where.line, entry.where.column,
                                  "technique '" + entry.name + "' has no passes: name a plugin or add a [[technique.pass]]");
 
@@ -232,6 +234,12 @@ Expected<TechniquePlan> plan_technique(const TechniqueDesc& entry, const Workspa
     }
     if (auto s = plan_sampler_sources(entry, index, *laid, plan.color, workspace, plan.passes); !s)
         return s.error();
+    auto resources = plan_resources(entry, index, *laid, [&](const fs::path& file) {
+        return gl::load_shader_source(file, display_path(file), shader_dirs, entry.assume_version, roots,
+                                      entry.assume_compatibility);
+    });
+    if (!resources) return resources.error();
+    plan.resources = std::move(*resources);
     return plan;
 }
 

@@ -12,6 +12,7 @@
 
 #include "plugin/plugin_registry.h"
 #include "plan/pass_plan.h"
+#include "plan/resource_plan.h"
 #include "plan/uniform_plan.h"
 #include "workspace/workspace.h"
 
@@ -40,6 +41,7 @@ struct TechniquePlan {
     ColorMode color = ColorMode::linear;    // resolved: the manifest's, else by the shaders' GLSL
     std::vector<PlannedValue> values;       // every value uniform's resolved value
     std::vector<PlannedSemantic> semantics; // every uniform a semantic feeds
+    ResourcePlan resources;                 // buffers, compute passes, images (resource_plan.h)
 
     const PlannedValue* find_value(const std::string& name) const;
     const PlannedSemantic* find_semantic(const std::string& uniform) const;

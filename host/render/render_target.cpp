@@ -11,6 +11,8 @@ GLenum target_format(tam_target_format format, ColorMode color) {
     switch (format) {
         case TAM_FORMAT_RGBA8_SRGB: return color == ColorMode::legacy ? GL_RGBA8 : GL_SRGB8_ALPHA8;
         case TAM_FORMAT_RGBA32F: return GL_RGBA32F;
+        case TAM_FORMAT_R32UI: return GL_R32UI;
+        case TAM_FORMAT_R32F: return GL_R32F;
         default: return GL_RGBA16F;
     }
 }
@@ -37,8 +39,10 @@ std::unique_ptr<RenderTarget> make_render_target(const RenderTargetDescription& 
     for (uint32_t a = 0; a < desc.color_attachments; ++a) {
         gl::Texture color = gl::Texture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
         glTextureStorage2D(color.name(), levels, target_format(desc.format, mode), target->width, target->height);
-        glTextureParameteri(color.name(), GL_TEXTURE_MIN_FILTER, desc.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-        glTextureParameteri(color.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        // An integer texture filters only with nearest (linear leaves it incomplete: it samples 0).
+        const GLenum linear = desc.format == TAM_FORMAT_R32UI ? GL_NEAREST : GL_LINEAR;
+        glTextureParameteri(color.name(), GL_TEXTURE_MIN_FILTER, desc.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : linear);
+        glTextureParameteri(color.name(), GL_TEXTURE_MAG_FILTER, linear);
         for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
             glTextureParameteri(color.name(), wrap, GL_CLAMP_TO_EDGE);
         target->colors.push_back(std::move(color));

@@ -12,6 +12,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/technique_stage.h"
+#include "render/compute_resources.h"
+#include "gl/block_reflection.h"
 #include "gl/info_log.h"
 #include "gl/pass_state.h"
 #include "gl/program_builder.h"
@@ -52,6 +54,12 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
 
     for (const auto& desc : p.description.render_targets)
         renderer->m_targets.push_back(make_render_target(desc, p.color, shared.frame_width, shared.frame_height));
+    renderer->m_resources = ComputeResources::create(p, renderer->m_targets, report);
+    if (!renderer->m_resources) return nullptr;
+    renderer->m_resources->on_texture_swap = [r = renderer.get()](GLuint a, GLuint b) {
+        for (auto& pass : r->m_passes)  // a swap of targets: samplers follow their names
+            for (auto& sampler : pass->samplers) sampler.texture = sampler.texture == a ? b : sampler.texture == b ? a : sampler.texture;
+    };
     const auto find_target = [&](const std::string& name) -> RenderTarget* {
         for (auto& t : renderer->m_targets)
             if (t->desc.name == name) return t.get();
@@ -99,8 +107,10 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         for (const auto& t : p.entry.texture_matrices)
             if (pass->legacy_matrices && t.animated()) renderer->m_time_dependent = true;
 
+        if (!renderer->m_resources->bind_draw_pass(renderer->m_passes.size(), *pass, pass_plan, report)) ok = false;
         for (const auto& active : pass->reflection.uniforms) {
-            if (active.is_builtin()) continue;
+            if (active.is_builtin() || gl::is_image_type(active.type) || active.type == GL_UNSIGNED_INT_ATOMIC_COUNTER)
+                continue;  // bound by compute_resources
             if (gl::is_sampler_type(active.type)) {
                 // A sampler array binds each element by its own name ("tex[1]"); element 0 and
                 // a plain sampler also by the array's name.
@@ -149,6 +159,8 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
         renderer->m_passes.push_back(std::move(pass));
     }
     if (!ok) return nullptr;
+    renderer->m_resources->plan_steps(p);
+    if (renderer->m_resources->evolves()) renderer->m_time_dependent = true;
 
     report_unused_declarations(p, renderer->m_passes, report);
 
@@ -266,29 +278,7 @@ void TechniqueRenderer::draw_pass(TechniquePass& pass, const FrameMatrices& matr
                                   lights,
                                   m_plan.entry.material,
                                   scene.time_cycle};
-    std::vector<double> value;
-    for (auto& slot : pass.uniforms) {
-        if (slot.source == UniformSlot::Source::semantic) {
-            semantic_value(slot.semantic, context, slot.type, static_cast<unsigned>(slot.elements), value);
-            if (slot.semantic == TAM_SEMANTIC_TIME && slot.period > 0.0)
-                value[0] = reduce_periodic(frame.time, slot.period);
-        } else {
-            value = slot.value;
-            if (slot.plugin_driven) {
-                const auto& set = m_instance->values();
-                if (auto it = set.find(slot.name); it != set.end()) {
-                    std::copy_n(it->second.begin(), std::min(value.size(), it->second.size()), value.begin());
-                    if (slot.period > 0.0)
-                        for (double& v : value) v = reduce_periodic(v, slot.period);
-                }
-            }
-        }
-        if (slot.uploaded && value == slot.last) continue;
-        upload_uniform(pass.program.name(), slot.location, slot.type, slot.elements, value.data());
-        slot.last = value;
-        slot.uploaded = true;
-        ++m_uniform_uploads;
-    }
+    m_uniform_uploads += upload_uniform_slots(pass.program.name(), pass.uniforms, context, m_instance.get(), frame.time);
     for (const auto& sampler : pass.samplers)
         glBindTextureUnit(static_cast<GLuint>(sampler.unit), sampler.texture);
     glUseProgram(pass.program.name());
@@ -315,11 +305,22 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
 
+    const ComputeFrame compute{matrices, frame.index, frame.time, frame.time_delta, *m_workspace, m_plan.entry.material,
+                               m_instance.get()};
+    if (m_passes.empty()) {  // compute passes alone: the frame shows the clear colour
+        target.bind();
+        const glm::dvec4& c = m_workspace->scene.clear_color;
+        glClearColor(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), static_cast<float>(c.a));
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
     for (auto& pass_ptr : m_passes) {
         TechniquePass& pass = *pass_ptr;
+        const auto draw_index = static_cast<std::size_t>(pass.index);
+        m_resources->before_draw(draw_index, compute);
         if (!pass.target) {
             target.bind();
             draw_pass(pass, matrices, frame, target.width(), target.height());
+            m_resources->after_draw(draw_index);
             continue;
         }
         RenderTarget& rt = *pass.target;
@@ -350,7 +351,9 @@ Status TechniqueRenderer::render(const FrameInfo& frame, const FrameTarget& targ
         }
         if (rt.desc.mipmapped)
             for (const auto& color : rt.colors) glGenerateTextureMipmap(color.name());
+        m_resources->after_draw(draw_index);
     }
+    m_resources->end_frame(compute);
     glUseProgram(0);
     gl::restore_default_state();
     glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // leave GL's default for others

@@ -20,6 +20,7 @@
 
 namespace tamarin {
 
+class ComputeResources;
 struct RenderTarget;
 struct SamplerSlot;
 struct TechniquePass;
@@ -95,6 +96,9 @@ public:
     };
     std::vector<TextureView> texture_views() const;
 
+    // Buffers, compute passes and images (compute_resources.h): read back for dumps and tests.
+    ComputeResources& resources() const { return *m_resources; }
+
 private:
     TechniqueRenderer() = default;
     void draw_pass(TechniquePass& pass, const FrameMatrices& matrices, const FrameInfo& frame, int width,
@@ -105,6 +109,7 @@ private:
     std::vector<std::unique_ptr<RenderTarget>> m_targets;
     std::vector<std::unique_ptr<TechniquePass>> m_passes;
     std::unique_ptr<PluginInstance> m_instance;
+    std::unique_ptr<ComputeResources> m_resources;
     StageReporter m_stages;
     bool m_time_dependent = false;
     std::size_t m_uniform_uploads = 0;

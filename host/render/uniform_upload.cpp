@@ -1,10 +1,15 @@
 #include "render/uniform_upload.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "plan/semantic_value.h"
+#include "plan/uniform_plan.h"
+#include "plugin/plugin_instance.h"
 #include "plugin/uniform_type.h"
+#include "render/technique_pass.h"
 
 namespace tamarin {
 
@@ -137,6 +142,34 @@ void upload_uniform(GLuint program, GLint location, tam_uniform_type type, GLsiz
             return;
         }
     }
+}
+
+std::size_t upload_uniform_slots(GLuint program, std::vector<UniformSlot>& slots, const SemanticContext& context,
+                                 const PluginInstance* instance, double time) {
+    std::size_t uploads = 0;
+    std::vector<double> value;
+    for (auto& slot : slots) {
+        if (slot.source == UniformSlot::Source::semantic) {
+            semantic_value(slot.semantic, context, slot.type, static_cast<unsigned>(slot.elements), value);
+            if (slot.semantic == TAM_SEMANTIC_TIME && slot.period > 0.0) value[0] = reduce_periodic(time, slot.period);
+        } else {
+            value = slot.value;
+            if (slot.plugin_driven && instance) {
+                const auto& set = instance->values();
+                if (auto it = set.find(slot.name); it != set.end()) {
+                    std::copy_n(it->second.begin(), std::min(value.size(), it->second.size()), value.begin());
+                    if (slot.period > 0.0)
+                        for (double& v : value) v = reduce_periodic(v, slot.period);
+                }
+            }
+        }
+        if (slot.uploaded && value == slot.last) continue;
+        upload_uniform(program, slot.location, slot.type, slot.elements, value.data());
+        slot.last = value;
+        slot.uploaded = true;
+        ++uploads;
+    }
+    return uploads;
 }
 
 }  // namespace tamarin

@@ -13,16 +13,11 @@
 #include <vector>
 
 #include "core/render_state.h"
+#include "workspace/resource_table.h"
+#include "workspace/source_location.h"
 #include "tamarin/plugin.h"
 
 namespace tamarin {
-
-struct SourceLocation {
-    std::string file;  // the manifest path as given by the user (for diagnostics)
-    int line = 0;
-    int column = 0;
-    bool operator==(const SourceLocation&) const = default;
-};
 
 // How colour values meet the framebuffer. linear: 8-bit colour textures are decoded from
 // sRGB and the frame is an sRGB target (shaders work in linear light). legacy: neither, as in
@@ -42,13 +37,6 @@ struct PassGeometry {
     std::optional<std::filesystem::path> model;      // resolved inside the workspace or its asset folders
     std::vector<std::filesystem::path> read_roots;   // where the model and the files it names may be read
     bool operator==(const PassGeometry&) const = default;
-};
-
-template <class T>
-struct Located {
-    T value{};
-    SourceLocation where;
-    bool operator==(const Located&) const = default;
 };
 
 struct PassEntry {
@@ -74,6 +62,7 @@ struct PassEntry {
     std::optional<Located<PassGeometry>> geometry;
     // sampler -> render target ("name" or "name.i" for colour attachment i), for this pass.
     std::map<std::string, Located<std::string>> samplers;
+    PassResources resources;                         // compute, dispatch, run, images, swap
     bool operator==(const PassEntry&) const = default;
 };
 

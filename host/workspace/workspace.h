@@ -14,6 +14,7 @@
 
 #include "core/expected.h"
 #include "core/png_compression.h"
+#include "workspace/attribute_type.h"
 #include "workspace/pass_table.h"
 #include "workspace/texture_origin.h"
 
@@ -25,15 +26,6 @@ namespace tamarin {
 enum class Primitive { points, lines, line_strip, line_loop, triangles, triangle_strip, triangle_fan, quads, quad_strip };
 inline bool needs_compatibility(Primitive p) { return p == Primitive::quads || p == Primitive::quad_strip; }
 
-// The GLSL type of a vertex attribute given in the workspace: float, vec2…vec4 (uploaded as
-// floats), int, ivec2…4 or uint, uvec2…4 (uploaded as integers: they arrive exactly).
-enum class AttributeScalar { f32, i32, u32 };
-struct AttributeType {
-    AttributeScalar scalar = AttributeScalar::f32;
-    int components = 1;  // 1…4
-    bool operator==(const AttributeType&) const = default;
-};
-const char* attribute_type_name(AttributeType type);  // "vec3", "ivec2", "uint" …
 
 // [scene.mesh.attributes] a_position = { type = "vec3", data = [...] }: one named stream.
 struct InlineAttribute {
@@ -271,6 +263,7 @@ struct TechniqueDesc {
     std::optional<Located<ColorMode>> color;
     std::vector<PassEntry> passes;       // [[technique.pass]], in file order
     std::vector<TargetEntry> targets;    // [[technique.target]]
+    std::vector<BufferEntry> buffers;    // [[technique.buffer]]
     bool operator==(const TechniqueDesc&) const = default;
 };
 

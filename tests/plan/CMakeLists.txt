@@ -5,3 +5,6 @@ add_dependencies(pass_plan_test tamarin_plugins)
 
 # The plan's value resolution.
 tamarin_add_test(uniform_plan_test SOURCES uniform_plan_test.cpp description_index_test.cpp LIBS tamarin::plan LABEL unit)
+
+# Compute passes, buffers and barriers, planned without GL.
+tamarin_add_test(resource_plan_test SOURCES resource_plan_test.cpp LIBS tamarin::plan LABEL unit)

@@ -354,6 +354,10 @@ typedef enum tam_target_format {
     TAM_FORMAT_RGBA8_SRGB,
     TAM_FORMAT_RGBA16F,
     TAM_FORMAT_RGBA32F,
+    /* Appended (2026-12-25): one channel, for compute images (r32ui: uimage2D, usampler2D;
+     * sampled with nearest filtering, never mipmapped). */
+    TAM_FORMAT_R32UI,
+    TAM_FORMAT_R32F,
     TAM_FORMAT_COUNT_
 } tam_target_format;
 

@@ -1,0 +1,146 @@
+// Compute passes and storage buffers (workspaces/compute), each result checked against the same
+// job done on the CPU: the Game of Life bit for bit, a prefix sum and a histogram exactly. The
+// inputs are the plan's own bytes (plan_buffer) or a hash both sides compute, so nothing here
+// restates a result; the GPU's answers are read back through ComputeResources, as
+// `replay --dump-buffers` reads them.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "headless_gl.h"
+#include "plan_folder.h"
+#include "render/compute_resources.h"
+#include "render/workspace_renderer.h"
+#include "temp_folder.h"
+
+namespace tamarin {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path k_workspace = fs::path(TAMARIN_SOURCE_DIR) / "workspaces/compute";
+
+std::vector<std::uint32_t> as_uints(const std::vector<std::uint8_t>& bytes) {
+    std::vector<std::uint32_t> out(bytes.size() / 4);
+    std::memcpy(out.data(), bytes.data(), out.size() * 4);
+    return out;
+}
+
+class Compute : public testing::HeadlessGl {
+protected:
+    // The one technique `name` of the workspace at `folder`, built, with `frames` frames drawn.
+    TechniqueRenderer* run(const std::string& name, int frames, const fs::path& folder = k_workspace) {
+        auto workspace = load_workspace(folder);
+        EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
+        if (!workspace) return nullptr;
+        PluginRegistry plugins({}, nullptr);
+        auto plan = plan_workspace(std::move(*workspace), plugins, ShaderLibrary::default_library(), name);
+        EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
+        if (!plan) return nullptr;
+        m_report = Diagnostics{};
+        m_renderer = WorkspaceRenderer::create(std::move(*plan), 64, 64, FramePrecision::srgb8, m_report);
+        for (const auto& d : m_report) EXPECT_NE(d.severity, Severity::error) << format_diagnostic(d);
+        if (!m_renderer) return nullptr;
+        for (int f = 0; f < frames; ++f) {
+            auto image = m_renderer->render_image(0, {static_cast<std::uint32_t>(f), f / 60.0, f ? 1 / 60.0 : 0.0});
+            EXPECT_TRUE(image.ok()) << (image.ok() ? "" : format_diagnostic(image.error()));
+        }
+        return &m_renderer->technique(0);
+    }
+    const BufferPlan& planned(const std::string& buffer) {
+        const BufferPlan* b = m_renderer->technique(0).plan().resources.buffer(buffer);
+        EXPECT_NE(b, nullptr) << buffer;
+        static const BufferPlan none;
+        return b ? *b : none;
+    }
+    Diagnostics m_report;
+    std::unique_ptr<WorkspaceRenderer> m_renderer;
+};
+
+// The seeding pass's hash (life_seed.comp), and B3/S23 on a torus.
+std::uint32_t lowbias32(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+std::vector<std::uint32_t> life_on_cpu(int size, int generations) {
+    std::vector<std::uint32_t> now(static_cast<std::size_t>(size * size)), next(now.size());
+    for (int i = 0; i < size * size; ++i) now[static_cast<std::size_t>(i)] = lowbias32(static_cast<std::uint32_t>(i)) < 0x55555555u;
+    for (int g = 0; g < generations; ++g) {
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                int n = 0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx)
+                        if (dx || dy) n += static_cast<int>(now[static_cast<std::size_t>(((y + dy + size) % size) * size + (x + dx + size) % size)]);
+                const std::uint32_t alive = now[static_cast<std::size_t>(y * size + x)];
+                next[static_cast<std::size_t>(y * size + x)] = n == 3 || (alive && n == 2);
+            }
+        std::swap(now, next);
+    }
+    return now;
+}
+
+TEST_F(Compute, GameOfLifeAfter64PingPongGenerationsEqualsTheCpuBitForBit) {
+    TechniqueRenderer* life = run("life", 64);  // frame f runs generation f + 1 (the seed in frame 0)
+    ASSERT_NE(life, nullptr);
+    const auto cells = life->resources().read_target("cells");
+    ASSERT_TRUE(cells.has_value());
+    const std::vector<std::uint32_t> gpu = as_uints(*cells);
+    const std::vector<std::uint32_t> cpu = life_on_cpu(64, 64);
+    ASSERT_EQ(gpu.size(), cpu.size());
+    std::size_t differing = 0, alive = 0;
+    for (std::size_t i = 0; i < cpu.size(); ++i) {
+        differing += gpu[i] != cpu[i];
+        alive += cpu[i];
+    }
+    EXPECT_EQ(differing, 0u) << "of " << cpu.size() << " cells";
+    // A board that died out, or stood still, would prove little about the ping-pong.
+    EXPECT_GT(alive, 100u);
+    EXPECT_NE(life_on_cpu(64, 63), cpu);
+}
+
+TEST_F(Compute, PrefixSumOf2To20UintsEqualsTheCpuExactly) {
+    TechniqueRenderer* scan = run("prefix_sum", 1);
+    ASSERT_NE(scan, nullptr);
+    const std::vector<std::uint32_t> input = as_uints(planned("Values").bytes);
+    ASSERT_EQ(input.size(), 1u << 20);
+    const auto values = scan->resources().read_buffer("Values");
+    ASSERT_TRUE(values.has_value());
+    const std::vector<std::uint32_t> gpu = as_uints(*values);
+    ASSERT_EQ(gpu.size(), input.size());
+    std::uint32_t sum = 0;
+    std::size_t first_wrong = input.size();
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        sum += input[i];
+        if (gpu[i] != sum && first_wrong == input.size()) first_wrong = i;
+    }
+    EXPECT_EQ(first_wrong, input.size()) << "first wrong element " << first_wrong;
+    EXPECT_GT(sum, 1u << 20);  // the random input is not all zeros
+}
+
+TEST_F(Compute, AtomicHistogramAndCounterEqualTheCpus) {
+    TechniqueRenderer* histogram = run("histogram", 1);
+    ASSERT_NE(histogram, nullptr);
+    const std::vector<std::uint32_t> samples = as_uints(planned("Samples").bytes);
+    std::vector<std::uint32_t> bins(16, 0);
+    std::uint32_t high = 0;
+    for (const auto s : samples) {
+        ++bins[s >> 28];
+        high += s >= 0x80000000u;
+    }
+    const auto gpu_bins = histogram->resources().read_buffer("Bins");
+    const auto gpu_high = histogram->resources().read_buffer("high_values");
+    ASSERT_TRUE(gpu_bins && gpu_high);
+    EXPECT_EQ(as_uints(*gpu_bins), bins);
+    EXPECT_EQ(as_uints(*gpu_high), std::vector<std::uint32_t>{high});
+    EXPECT_GT(high, 0u);
+    EXPECT_LT(high, samples.size());
+}
+
+}  // namespace
+}  // namespace tamarin
