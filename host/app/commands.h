@@ -39,6 +39,8 @@ struct ReplayOptions {
     std::string device;                // "" | "N" (an EGL device index) | "auto"
     bool progress = true;              // done, left, time left on stderr for suites
     std::optional<FlipThresholds> flip;  // --metric flip
+    bool dump_buffers = false;           // every declared buffer after every frame (buffer_dump.h)
+    double buffer_tolerance = 1e-5;      // --compare of buffers: floats within this (relative above 1)
 };
 
 // replay_suite.cpp: every form of `tamarin replay`.

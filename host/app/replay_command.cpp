@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "app/buffer_dump.h"
 #include "app/commands.h"
 #include "app/compare_report.h"
 #include "app/frame_output_flags.h"
@@ -141,7 +142,7 @@ void fail_every_frame(const std::string& technique, const WorkspaceRun& run, con
 bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
                       const WorkspaceRun& run, const FrameTimes& times, FrameSink& sink,
                       std::vector<std::shared_ptr<Image>>& pool, std::vector<LabeledImage>& first_frames,
-                      std::vector<FrameComparison>& results, const std::string& device) {
+                      std::vector<FrameComparison>& results, const std::string& device, const fs::path& out) {
     TechniqueRenderer& technique = renderer.technique(t);
     const Workspace& workspace = renderer.workspace();
     const bool static_scene = !technique.is_time_dependent();
@@ -198,8 +199,19 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
             }
         }
         result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const FrameComparison frame_entry = result;
         results.push_back(std::move(result));
         if (run.on_frame) run.on_frame(results.back());
+        if (options.dump_buffers && image) {
+            BufferDumpOptions dump{out, std::nullopt, std::nullopt, options.buffer_tolerance};
+            if (options.compare) dump.compare = *options.compare / run.golden_subfolder;
+            if (options.update_goldens)
+                dump.goldens = (options.goldens_per_device ? *options.update_goldens / device : *options.update_goldens) /
+                               run.golden_subfolder;
+            const std::size_t first = results.size();
+            if (!dump_buffers(technique, f, dump, frame_entry, results)) all_written = false;
+            for (std::size_t k = first; run.on_frame && k < results.size(); ++k) run.on_frame(results[k]);
+        }
     }
     if (auto ended = sink.end_technique(all_written); !ended) {
         print_diagnostic(ended.error());
@@ -279,7 +291,7 @@ WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRu
         writes_images = (*sink)->writes_image_files();
         std::vector<std::shared_ptr<Image>> pool;  // at most the sink's queue and threads, plus two
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            if (!replay_technique(renderer, t, options, run, times, **sink, pool, first_frames, report.frames, device))
+            if (!replay_technique(renderer, t, options, run, times, **sink, pool, first_frames, report.frames, device, out))
                 incomplete.push_back(renderer.technique(t).name());
         if (auto written = (*sink)->finish(); !written) {
             print_diagnostic(written.error());
@@ -365,6 +377,13 @@ void add_replay_options(CLI::App& command) {
     auto* update_goldens = command.add_option("--update-goldens", replay.update_goldens,
                                               "Write the rendered frames into this folder as the goldens");
     update_goldens->excludes(command.get_option("--compare"));
+    command.add_flag("--dump-buffers", replay.dump_buffers,
+                     "Write every declared buffer after every frame (raw .bin and typed .txt, under "
+                     "OUT/<technique>/buffers/<name>/); with --compare, compare them with the goldens'");
+    command.add_option("--buffer-tolerance", replay.buffer_tolerance,
+                       "--compare of buffers: floats agree within this (relative above 1; integers exactly; "
+                       "default 1e-5)")
+        ->check(CLI::Range(0.0, 1.0));
     add_frame_output_options(command, replay.output);
     command.get_option("--video")->excludes(update_goldens)->excludes(command.get_option("--compare"));
     add_scale_options(command, replay, g_flip_flags);

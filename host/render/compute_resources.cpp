@@ -251,15 +251,23 @@ bool ComputeResources::bind_program(GLuint program, const gl::ProgramReflection&
         const std::size_t size = b.bytes.size();
         const std::size_t fixed = static_cast<std::size_t>(block.runtime_array ? block.array_offset : block.data_size);
         const std::size_t stride = static_cast<std::size_t>(block.array_stride);
+        // A fixed block: at least where its last member ends, at most its (padded) data size.
+        std::size_t extent = 0;
+        for (const auto& m : block.members)
+            extent = std::max(extent, static_cast<std::size_t>(m.offset) +
+                                          static_cast<std::size_t>(std::max(m.array_size, 1) - 1) *
+                                              static_cast<std::size_t>(m.array_stride) +
+                                          static_cast<std::size_t>(std::max(gl::scalar_count(m.type), 1)) * 4);
         const bool fits = block.runtime_array ? size >= fixed && stride > 0 && (size - fixed) % stride == 0 && size > fixed
-                                              : size == static_cast<std::size_t>(block.data_size);
+                                              : size >= extent && size <= static_cast<std::size_t>(block.data_size);
         if (!fits) {
             report.add(at(b.size_where,
                           "buffer '" + b.name + "' is " + std::to_string(size) + " bytes, which does not match block '" +
                               block.name + "' of pass '" + pass + "' (" + file + "): " +
                               (block.runtime_array ? std::to_string(fixed) + " bytes then whole elements of " +
                                                          std::to_string(stride) + " bytes"
-                                                   : "it is " + std::to_string(block.data_size) + " bytes")));
+                                                   : "it is " + std::to_string(extent) + " bytes (" +
+                                                         std::to_string(block.data_size) + " with its padding)")));
             ok = false;
             continue;
         }
