@@ -40,7 +40,10 @@ INSTANTIATE_TEST_SUITE_P(
                                  "cube_map_phong_glsl110", "dynamic_cube_map"},
         // Passes, state and targets as workspace data (pixel checks: render/pass_table_gl_test).
         std::vector<std::string>{"effects", "reflect_refract", "render_to_texture", "glass", "wireframe",
-                                 "culling"}),
+                                 "culling"},
+        // Compute passes and buffers (results checked against the CPU: render/compute_gl_test);
+        // the Game of Life's frame is its first generation, one flat colour per cell.
+        std::vector<std::string>{"compute", "life", "prefix_sum", "histogram"}),
     [](const auto& param_info) { return param_info.param[0]; });
 
 TEST_F(ReplayGolden, GalleryWritesALabelledContactSheetOfEveryTechnique) {
