@@ -208,7 +208,9 @@
       "work groups: given, or covering a target's texels / a buffer's elements with the shader's local_size")     \
     X(run, "\"every_frame\" | \"once\"", "\"every_frame\"", "once: the first frame only (set-up work)")               \
     X(images, "table: uniform = \"target\" or { target, access }", "-", "image uniforms bound to render targets")    \
-    X(swap, "array of 2 names (buffers or targets)", "-", "after the pass, the two resources change places (ping-pong)")
+    X(swap, "array of 2 names (buffers or targets)", "-", "after the pass, the two resources change places (ping-pong)") \
+    X(draw, "{ buffer = name } or { count = N }, + primitive", "-",                                                    \
+      "draw that many vertices with no vertex arrays: the vertex shader pulls them from a buffer by gl_VertexID")
 
 #define TAMARIN_IMAGE_KEYS(X)                                                                                         \
     X(target, "string", "- (required)", "the render target whose level 0 the image uniform reads or writes")         \
@@ -218,6 +220,12 @@
     X(target, "string", "-", "groups covering the target's width × height with local_size")                         \
     X(buffer, "string", "-", "groups covering the buffer's elements with local_size_x")                             \
     X(indirect, "string", "-", "glDispatchComputeIndirect: three uints at the start of this buffer")
+
+#define TAMARIN_DRAW_KEYS(X)                                                                                          \
+    X(buffer, "string", "-", "one vertex per element of this buffer's block (its runtime array)")                  \
+    X(count, "integer >= 1", "-", "this many vertices")                                                           \
+    X(primitive, "\"points\" | \"lines\" | \"line_strip\" | \"triangles\" | \"triangle_strip\"", "\"points\"",       \
+      "what the vertices make")
 
 #define TAMARIN_BUFFER_KEYS(X)                                                                                        \
     X(name, "identifier", "- (required)", "the shader's block name (buffer Name { ... }), or the counters' name")     \
@@ -320,6 +328,7 @@ TAMARIN_MANIFEST_SECTION(Image, image, "[[technique.pass]] images = { uniform = 
                          TAMARIN_IMAGE_KEYS)
 TAMARIN_MANIFEST_SECTION(Dispatch, dispatch, "[[technique.pass]] dispatch = { ... }", "in a pass's dispatch",
                          TAMARIN_DISPATCH_KEYS)
+TAMARIN_MANIFEST_SECTION(Draw, draw, "[[technique.pass]] draw = { ... }", "in a pass's draw", TAMARIN_DRAW_KEYS)
 TAMARIN_MANIFEST_SECTION(Buffer, buffer, "[[technique.buffer]]", "in [[technique.buffer]]", TAMARIN_BUFFER_KEYS)
 
 #undef TAMARIN_MANIFEST_SECTION
@@ -333,7 +342,7 @@ inline constexpr const ManifestSection* k_manifest_sections[] = {
     &k_light_section,     &k_technique_section, &k_texture_section,    &k_material_section,
     &k_widget_section,    &k_texture_matrix_section, &k_pass_section,   &k_blend_section,
     &k_depth_section,     &k_clear_section,     &k_target_section,     &k_image_section,
-    &k_dispatch_section,  &k_buffer_section,    &k_replay_section,
+    &k_dispatch_section,  &k_draw_section,      &k_buffer_section,    &k_replay_section,
 };
 
 // `tamarin help manifest`: every section's keys with their type, default and help.

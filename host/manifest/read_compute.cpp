@@ -144,6 +144,46 @@ void read_swap(TomlReader& r, const toml::node& node, PassResources& out) {
     out.swap = names;
 }
 
+void read_draw(TomlReader& r, const toml::node& node, PassResources& out) {
+    const auto* t = node.as_table();
+    if (!t) {
+        r.error(node, std::string("'draw' must be a table { buffer = \"name\" } or { count = N }, got ") + r.type_of(node));
+        return;
+    }
+    r.check_keys(*t, k_draw_section);
+    DrawEntry d;
+    d.where = r.where(node);
+    const toml::node* buffer = field(*t, DrawKey::buffer);
+    const toml::node* count = field(*t, DrawKey::count);
+    if ((buffer != nullptr) == (count != nullptr)) {
+        r.error(node, "a pass's draw table names one of 'buffer' (a vertex per element) or 'count'");
+        return;
+    }
+    if (buffer) {
+        auto s = r.string_value(*buffer, "draw.buffer");
+        if (!s) return;
+        d.buffer = *s;
+    } else {
+        const auto* i = count->as_integer();
+        if (!i || i->get() < 1 || i->get() > 0x7fffffff) {
+            r.error(*count, "'draw.count' must be an integer in 1..2147483647");
+            return;
+        }
+        d.count = static_cast<std::uint64_t>(i->get());
+    }
+    if (const auto* p = field(*t, DrawKey::primitive)) {
+        auto primitive = r.choice<DrawPrimitive>(*p, "draw.primitive",
+                                                 {{"points", DrawPrimitive::points},
+                                                  {"lines", DrawPrimitive::lines},
+                                                  {"line_strip", DrawPrimitive::line_strip},
+                                                  {"triangles", DrawPrimitive::triangles},
+                                                  {"triangle_strip", DrawPrimitive::triangle_strip}});
+        if (!primitive) return;
+        d.primitive = *primitive;
+    }
+    out.draw = d;
+}
+
 }  // namespace
 
 void read_pass_resources(TomlReader& r, const toml::table& t, const fs::path& root, PassEntry& pass) {
@@ -154,6 +194,11 @@ void read_pass_resources(TomlReader& r, const toml::table& t, const fs::path& ro
         if (auto once = r.choice<bool>(*n, "run", {{"every_frame", false}, {"once", true}})) out.run_once = *once;
     if (const auto* n = field(t, PassKey::images)) read_images(r, *n, out);
     if (const auto* n = field(t, PassKey::swap)) read_swap(r, *n, out);
+    if (const auto* n = field(t, PassKey::draw)) {
+        read_draw(r, *n, out);
+        if (const auto* g = field(t, PassKey::geometry))
+            r.error(*g, "a pass with 'draw' pulls its vertices from a buffer, so 'geometry' does not apply");
+    }
     const toml::node* compute = field(t, PassKey::compute);
     if (!compute) {
         if (const auto* n = field(t, PassKey::dispatch))
@@ -164,7 +209,7 @@ void read_pass_resources(TomlReader& r, const toml::table& t, const fs::path& ro
     for (const PassKey key : {PassKey::vertex, PassKey::fragment, PassKey::shadertoy, PassKey::target, PassKey::clear,
                               PassKey::blend, PassKey::depth, PassKey::cull, PassKey::front_face, PassKey::polygon,
                               PassKey::line_width, PassKey::point_size, PassKey::color_mask, PassKey::viewport,
-                              PassKey::geometry, PassKey::samplers})
+                              PassKey::geometry, PassKey::samplers, PassKey::draw})
         if (const auto* n = field(t, key))
             r.error(*n, "a compute pass draws nothing, so '" + std::string(key_text(key)) +
                             "' does not apply; write it in a draw pass (one with vertex and fragment)");

@@ -215,7 +215,10 @@ Expected<ResourcePlan> plan_resources(const TechniqueDesc& entry, const Descript
         file_index[i] = static_cast<std::size_t>(e - entry.passes.data());
         if (auto s = check_images(e->resources.images, index, index.description().passes[i].name); !s) return s.error();
         if (auto s = check_swap(e->resources.swap, entry, index, index.description().passes[i].name); !s) return s.error();
-        plan.draw[i] = {e->resources.images, swap_names(e->resources.swap), e->where};
+        plan.draw[i] = {e->resources.images, swap_names(e->resources.swap), e->resources.draw, e->where};
+        if (const auto& d = e->resources.draw; d && !d->buffer.empty() && !plan.buffer(d->buffer))
+            return at(d->where, "pass '" + index.description().passes[i].name + "' draws the elements of no buffer named '" +
+                                    d->buffer + "' (declare it as a [[technique.buffer]])");
     }
     std::set<std::string> names;
     for (const auto& p : index.description().passes) names.insert(p.name);

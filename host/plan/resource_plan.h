@@ -53,6 +53,7 @@ struct ComputePassPlan {
 struct DrawResources {
     std::vector<ImageEntry> images;
     std::optional<std::array<std::string, 2>> swap;
+    std::optional<DrawEntry> draw;  // vertices pulled from a buffer instead of the pass's geometry
     SourceLocation where;
 };
 

@@ -358,6 +358,22 @@ bool ComputeResources::bind_draw_pass(std::size_t draw, const TechniquePass& pas
     const bool ok = bind_program(pass.program.name(), pass.reflection, declared.images, pass.desc.name, pass.display,
                                  where, *bindings, report);
     if (m_draw.size() <= draw) m_draw.resize(draw + 1);
+    if (m_pulled.size() <= draw) m_pulled.resize(draw + 1);
+    if (declared.draw) {
+        const DrawEntry& d = *declared.draw;
+        std::uint64_t count = d.count.value_or(0);
+        if (!d.buffer.empty()) {
+            const BufferPlan* b = m_plan->resources.buffer(d.buffer);
+            count = b->elements();
+            for (const auto& block : m_blocks.back())  // this program's: one vertex per element of its array
+                if (block.name == d.buffer && block.runtime_array && block.array_stride > 0)
+                    count = (b->bytes.size() - static_cast<std::size_t>(block.array_offset)) /
+                            static_cast<std::size_t>(block.array_stride);
+        }
+        static constexpr GLenum modes[] = {GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP};
+        m_pulled[draw] = PulledDraw{modes[static_cast<int>(d.primitive)], static_cast<GLsizei>(count)};
+        if (!m_empty_vao) m_empty_vao = gl::VertexArray::create();
+    }
     m_draw[draw] = std::move(bindings);
     return ok;
 }
@@ -406,6 +422,12 @@ void ComputeResources::plan_steps(const TechniquePlan& plan) {
     const BarrierPlan barriers = plan_barriers(steps);
     for (std::size_t k = 0; k < m_steps.size(); ++k) m_steps[k].barrier = barriers.before[k];
     m_readback_barrier = barriers.before_readback;
+}
+
+std::vector<const gl::ProgramReflection*> ComputeResources::compute_reflections() const {
+    std::vector<const gl::ProgramReflection*> out;
+    for (const auto& c : m_compute) out.push_back(&c->reflection);
+    return out;
 }
 
 bool ComputeResources::evolves() const {
@@ -522,6 +544,14 @@ void ComputeResources::end_frame(const ComputeFrame& frame) {
     glUseProgram(0);
     m_next_step = 0;
     m_first_frame = false;
+}
+
+bool ComputeResources::draw_pulled(std::size_t draw) const {
+    if (draw >= m_pulled.size() || !m_pulled[draw]) return false;
+    glBindVertexArray(m_empty_vao.name());
+    glDrawArrays(m_pulled[draw]->mode, 0, m_pulled[draw]->count);
+    glBindVertexArray(0);
+    return true;
 }
 
 // [SECTION] Read back

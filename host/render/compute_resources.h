@@ -58,9 +58,13 @@ public:
     void before_draw(std::size_t draw, const ComputeFrame& frame);
     void after_draw(std::size_t draw);
     void end_frame(const ComputeFrame& frame);
+    // Draws draw pass `draw`'s pulled vertices (`draw = { … }`) with no vertex arrays; false
+    // when the pass draws its geometry instead.
+    bool draw_pulled(std::size_t draw) const;
 
     // True when a frame changes what the next one sees (a pass that runs every frame, a swap).
     bool evolves() const;
+    std::vector<const gl::ProgramReflection*> compute_reflections() const;
     bool empty() const { return m_buffers.empty() && m_compute.empty() && m_draw_images_used == 0; }
     // Called with the two textures' names when two targets swap, so samplers that cached them follow.
     std::function<void(GLuint, GLuint)> on_texture_swap;
@@ -102,6 +106,12 @@ private:
     std::vector<std::unique_ptr<ProgramBindings>> m_draw; // per draw pass
     std::vector<std::vector<gl::StorageBlock>> m_blocks;  // every program's blocks, for buffer_views
     std::size_t m_draw_images_used = 0;
+    struct PulledDraw {
+        GLenum mode = GL_POINTS;
+        GLsizei count = 0;
+    };
+    std::vector<std::optional<PulledDraw>> m_pulled;  // per draw pass
+    gl::VertexArray m_empty_vao;                      // core profile: a draw needs a vertex array
 
     struct Step {
         bool compute = false;

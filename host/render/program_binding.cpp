@@ -236,13 +236,14 @@ Expected<SamplerSlot> bind_sampler(const gl::ActiveUniform& active, const std::s
 // [SECTION] Declarations no program uses
 
 void report_unused_declarations(const TechniquePlan& p, const std::vector<std::unique_ptr<TechniquePass>>& passes,
-                                Diagnostics& report) {
+                                Diagnostics& report, std::vector<const gl::ProgramReflection*> more) {
+    for (const auto& pass : passes) more.push_back(&pass->reflection);
     const auto active_anywhere = [&](const std::string& name) {
-        for (const auto& pass : passes) {
-            if (pass->reflection.find_uniform(name)) return true;
+        for (const auto* reflection : more) {
+            if (reflection->find_uniform(name)) return true;
             // An element "Offset[2]" of an active array.
             if (const std::size_t open = name.rfind('['); open != std::string::npos && name.back() == ']')
-                if (const auto* array = pass->reflection.find_uniform(name.substr(0, open)))
+                if (const auto* array = reflection->find_uniform(name.substr(0, open)))
                     if (array->is_array && std::atoi(name.c_str() + open + 1) < array->array_size) return true;
         }
         return false;
@@ -250,8 +251,8 @@ void report_unused_declarations(const TechniquePlan& p, const std::vector<std::u
     // "did you mean": the nearest name the programs do use, so a typo is named as one.
     const auto nearest_active = [&](const std::string& name) {
         std::vector<std::string> names;
-        for (const auto& pass : passes)
-            for (const auto& u : pass->reflection.uniforms)
+        for (const auto* reflection : more)
+            for (const auto& u : reflection->uniforms)
                 if (!u.is_builtin()) names.push_back(u.name);
         const std::string hint = nearest_word(name, names);
         return hint.empty() ? std::string() : "; did you mean '" + hint + "'?";

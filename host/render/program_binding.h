@@ -36,7 +36,8 @@ Expected<SamplerSlot> bind_sampler(const gl::ActiveUniform& active, const std::s
 
 // What the plugin or the manifest declares that no pass's program uses: the plugin and its
 // shaders disagree, the shader changed, or a name is mistyped ("did you mean").
+// `more`: the programs of compute passes, which use declarations too.
 void report_unused_declarations(const TechniquePlan& p, const std::vector<std::unique_ptr<TechniquePass>>& passes,
-                                Diagnostics& report);
+                                Diagnostics& report, std::vector<const gl::ProgramReflection*> more = {});
 
 }  // namespace tamarin

@@ -162,7 +162,7 @@ std::unique_ptr<TechniqueRenderer> TechniqueRenderer::create(TechniquePlan plan,
     renderer->m_resources->plan_steps(p);
     if (renderer->m_resources->evolves()) renderer->m_time_dependent = true;
 
-    report_unused_declarations(p, renderer->m_passes, report);
+    report_unused_declarations(p, renderer->m_passes, report, renderer->m_resources->compute_reflections());
 
     if (p.plugin) {
         auto instance = PluginInstance::create(p.plugin, renderer->m_plan.description);
@@ -283,7 +283,7 @@ void TechniqueRenderer::draw_pass(TechniquePass& pass, const FrameMatrices& matr
         glBindTextureUnit(static_cast<GLuint>(sampler.unit), sampler.texture);
     glUseProgram(pass.program.name());
     set_constant_inputs(pass.constants, false);
-    pass.geometry->draw(pass.vao);
+    if (!m_resources->draw_pulled(static_cast<std::size_t>(pass.index))) pass.geometry->draw(pass.vao);
     set_constant_inputs(pass.constants, true);  // another pass or technique starts from GL's values
 }
 

@@ -64,6 +64,18 @@ struct DispatchEntry {
     bool operator==(const DispatchEntry&) const = default;
 };
 
+// `draw = { buffer = "Particles" }` or `{ count = N }`: a draw pass that draws that many
+// vertices with no vertex arrays (one per element of the buffer's block), its vertex shader
+// pulling each from a storage buffer by gl_VertexID.
+enum class DrawPrimitive { points, lines, line_strip, triangles, triangle_strip };
+struct DrawEntry {
+    std::optional<std::uint64_t> count;
+    std::string buffer;
+    DrawPrimitive primitive = DrawPrimitive::points;
+    SourceLocation where;
+    bool operator==(const DrawEntry&) const = default;
+};
+
 // What a [[technique.pass]] says about compute and resources (empty for a plain draw pass).
 struct PassResources {
     std::vector<Located<std::filesystem::path>> compute;  // compute = "x.comp" or a list
@@ -72,6 +84,7 @@ struct PassResources {
     std::vector<ImageEntry> images;
     // swap = ["a", "b"]: after the pass, the two resources (buffers or targets) change places.
     std::optional<std::array<Located<std::string>, 2>> swap;
+    std::optional<DrawEntry> draw;           // vertex pulling instead of the pass's geometry
     bool is_compute() const { return !compute.empty(); }
     bool operator==(const PassResources&) const = default;
 };

@@ -5,6 +5,9 @@
 // `replay --dump-buffers` reads them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstring>
 
 #include "headless_gl.h"
@@ -28,8 +31,9 @@ std::vector<std::uint32_t> as_uints(const std::vector<std::uint8_t>& bytes) {
 
 class Compute : public testing::HeadlessGl {
 protected:
-    // The one technique `name` of the workspace at `folder`, built, with `frames` frames drawn.
-    TechniqueRenderer* run(const std::string& name, int frames, const fs::path& folder = k_workspace) {
+    // The one technique `name` of workspaces/compute, built at size², with `frames` frames drawn.
+    TechniqueRenderer* run(const std::string& name, int frames, int size = 64) {
+        const fs::path& folder = k_workspace;
         auto workspace = load_workspace(folder);
         EXPECT_TRUE(workspace.ok()) << (workspace.ok() ? "" : format_diagnostic(workspace.error()));
         if (!workspace) return nullptr;
@@ -38,7 +42,7 @@ protected:
         EXPECT_TRUE(plan.ok()) << (plan.ok() ? "" : format_diagnostic(plan.error()));
         if (!plan) return nullptr;
         m_report = Diagnostics{};
-        m_renderer = WorkspaceRenderer::create(std::move(*plan), 64, 64, FramePrecision::srgb8, m_report);
+        m_renderer = WorkspaceRenderer::create(std::move(*plan), size, size, FramePrecision::srgb8, m_report);
         for (const auto& d : m_report) EXPECT_NE(d.severity, Severity::error) << format_diagnostic(d);
         if (!m_renderer) return nullptr;
         for (int f = 0; f < frames; ++f) {
@@ -140,6 +144,55 @@ TEST_F(Compute, AtomicHistogramAndCounterEqualTheCpus) {
     EXPECT_EQ(as_uints(*gpu_high), std::vector<std::uint32_t>{high});
     EXPECT_GT(high, 0u);
     EXPECT_LT(high, samples.size());
+}
+
+// The compute pass's scheme (particles_step.comp) in double: semi-implicit Euler of a damped
+// spring, v += (-k p - c v) dt, p += v dt, from the same first bytes.
+TEST_F(Compute, ParticlesIntegratedOnTheGpuStayWithinABoundOfADoubleIntegrationAndAreDrawnFromTheBuffer) {
+    constexpr int k_steps = 100;  // one per frame
+    TechniqueRenderer* particles = run("particles", k_steps, 256);
+    ASSERT_NE(particles, nullptr);
+    const auto& start = planned("Particles").bytes;
+    ASSERT_EQ(start.size(), 1024u * 32u);
+    std::vector<float> first(start.size() / 4);
+    std::memcpy(first.data(), start.data(), start.size());
+    const auto gpu_bytes = particles->resources().read_buffer("Particles");
+    ASSERT_TRUE(gpu_bytes.has_value());
+    std::vector<float> gpu(gpu_bytes->size() / 4);
+    std::memcpy(gpu.data(), gpu_bytes->data(), gpu_bytes->size());
+    const double dt = 0.01, k = 4.0, c = 0.5;  // the workspace's u_dt, u_stiffness, u_damping
+    double worst = 0.0, moved = 0.0;
+    for (std::size_t i = 0; i < 1024; ++i) {
+        double p[3], v[3];
+        for (int a = 0; a < 3; ++a) {
+            p[a] = first[i * 8 + static_cast<std::size_t>(a)];
+            v[a] = first[i * 8 + 4 + static_cast<std::size_t>(a)];
+        }
+        for (int step = 0; step < k_steps; ++step)
+            for (int a = 0; a < 3; ++a) {
+                v[a] += (-k * p[a] - c * v[a]) * dt;
+                p[a] += v[a] * dt;
+            }
+        for (int a = 0; a < 3; ++a) {
+            worst = std::max(worst, std::fabs(gpu[i * 8 + static_cast<std::size_t>(a)] - p[a]));
+            moved = std::max(moved, std::fabs(first[i * 8 + static_cast<std::size_t>(a)] - p[a]));
+        }
+    }
+    // 100 float steps of values below 3 round to about 100 × 3 × 2^-24 ≈ 2e-5 at worst; the
+    // bound is five times that. The particles did move: by far more than the bound.
+    EXPECT_LT(worst, 1e-4);
+    EXPECT_GT(moved, 0.1);
+    // The draw pass pulls every particle from the same buffer: lit points on the background.
+    auto frame = m_renderer->render_image(0, {k_steps, k_steps / 60.0, 1 / 60.0});
+    ASSERT_TRUE(frame.ok());
+    std::array<std::size_t, 256> reds{};  // the background is the commonest red
+    for (std::size_t p = 0; p < frame->pixels.size(); p += 3) ++reds[frame->pixels[p]];
+    const std::size_t background = static_cast<std::size_t>(std::max_element(reds.begin(), reds.end()) - reds.begin());
+    std::size_t lit = 0;
+    for (std::size_t p = 0; p < frame->pixels.size(); p += 3) lit += frame->pixels[p] > background + 20;
+    // 1024 points of 3 × 3 pixels at most (some overlap or leave the view), not a surface.
+    EXPECT_GT(lit, 300u) << "of " << frame->pixels.size() / 3 << " pixels lit by particles";
+    EXPECT_LE(lit, 1024u * 9u) << "of " << frame->pixels.size() / 3 << " pixels: more than the points cover";
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ INSTANTIATE_TEST_SUITE_P(
                                  "culling"},
         // Compute passes and buffers (results checked against the CPU: render/compute_gl_test);
         // the Game of Life's frame is its first generation, one flat colour per cell.
-        std::vector<std::string>{"compute", "life", "prefix_sum", "histogram"}),
+        std::vector<std::string>{"compute", "life", "prefix_sum", "histogram", "particles"}),
     [](const auto& param_info) { return param_info.param[0]; });
 
 TEST_F(ReplayGolden, GalleryWritesALabelledContactSheetOfEveryTechnique) {
