@@ -4,6 +4,10 @@
 // reader (toml_reader.h) as what was meant.
 #pragma once
 
+#include <functional>
+#include <utility>
+#include <vector>
+
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,5 +39,11 @@ std::string toml_numbers(const std::vector<double>& values);
 // workspace (or to the asset folder a file lies in). Loading the text in the workspace's folder
 // gives the same Workspace again (tests/manifest: write_workspace_test).
 std::string write_workspace(const Workspace& workspace);
+
+// write_compute.cpp: a pass's compute and resource keys as (key, value) lines, and one
+// [[technique.buffer]] table; `path` writes a resolved path as the manifest names it.
+std::vector<std::pair<std::string, std::string>> pass_resource_lines(
+    const PassResources& resources, const std::function<std::string(const std::filesystem::path&)>& path);
+std::string buffer_table(const BufferEntry& buffer, const std::function<std::string(const std::filesystem::path&)>& path);
 
 }  // namespace tamarin

@@ -362,6 +362,7 @@ void write_pass(std::string& out, const PassEntry& pass, const PathWriter& path)
             samplers += (samplers.empty() ? "" : ", ") + toml_key(sampler) + " = " + name_text(target.value);
         lines.set("samplers", "{ " + samplers + " }");
     }
+    for (const auto& [key, value] : pass_resource_lines(pass.resources, path)) lines.set(key, value);
     out += "\n[[technique.pass]]\n" + lines.text();
 }
 
@@ -422,6 +423,7 @@ void write_technique(std::string& out, const TechniqueDesc& t, const PathWriter&
     table(out, "technique.material", material, t.material.declared);
     table(out, "technique.texture_matrices", matrices);
     for (const auto& target : t.targets) write_target(out, target);
+    for (const auto& buffer : t.buffers) out += buffer_table(buffer, path);
     for (const auto& pass : t.passes) write_pass(out, pass, path);
 }
 

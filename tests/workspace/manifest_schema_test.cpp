@@ -86,6 +86,10 @@ TEST(ManifestSchema, EveryKeyTheReaderAcceptsIsPrintedUnderItsSectionAndNoOther)
         {std::string(k_depth_section.title), pass + "depth = { zzzz = 1 }\n"},
         {std::string(k_clear_section.title), pass + "clear = { color = true, zzzz = 1 }\n"},
         {std::string(k_target_section.title), pass + "[[technique.target]]\nname = \"a\"\nzzzz = 1\n"},
+        {std::string(k_image_section.title), pass + "images = { u = { target = \"a\", zzzz = 1 } }\n"},
+        {std::string(k_dispatch_section.title), pass + "dispatch = { target = \"a\", zzzz = 1 }\ncompute = \"x.comp\"\n"},
+        {std::string(k_draw_section.title), pass + "draw = { count = 1, zzzz = 1 }\n"},
+        {std::string(k_buffer_section.title), pass + "[[technique.buffer]]\nname = \"a\"\ncount = 1\nzzzz = 1\n"},
         {std::string(k_replay_section.title), technique + "[replay]\nzzzz = 1\n"},
     };
     const auto printed = printed_schema();

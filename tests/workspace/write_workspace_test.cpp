@@ -49,7 +49,14 @@ void forget_locations(Workspace& w) {
             if (p.target) p.target->where = {};
             if (p.geometry) p.geometry->where = {};
             for (auto& [name, target] : p.samplers) target.where = {};
+            for (auto& c : p.resources.compute) c.where = {};
+            if (p.resources.dispatch) p.resources.dispatch->where = {};
+            for (auto& i : p.resources.images) i.where = {};
+            if (p.resources.swap)
+                for (auto& side : *p.resources.swap) side.where = {};
+            if (p.resources.draw) p.resources.draw->where = {};
         }
+        for (auto& b : t.buffers) b.where = b.size_where = b.data_where = b.file_where = {};
     }
 }
 
@@ -76,7 +83,7 @@ std::string round_trip(const Folder& folder, const std::string& name) {
 
 const char* k_shader_files[] = {"common.vert", "main.vert", "main.frag", "media/model.obj", "quad.obj",
                                 "tex.png", "px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png",
-                                "env.dds", "cross.png", "sky.hdr"};
+                                "env.dds", "cross.png", "sky.hdr", "x.comp"};
 
 void write_files(const Folder& folder) {
     for (const char* file : k_shader_files) folder.write(file, "x");
@@ -273,6 +280,67 @@ projection = "orthographic"
 
 [[technique]]
 plugin = "basic_texture"
+
+[[technique]]
+name = "compute"
+[[technique.target]]
+name = "a"
+format = "r32ui"
+[[technique.target]]
+name = "b"
+format = "r32f"
+[[technique.buffer]]
+name = "Data"
+type = "vec4"
+count = 8
+generate = "random"
+seed = 3
+range = [-1, 2]
+[[technique.buffer]]
+name = "Bytes"
+size = 16
+[[technique.buffer]]
+name = "Inline"
+type = "int"
+data = [1, -2, 3]
+[[technique.buffer]]
+name = "Raw"
+file = "tex.png"
+[[technique.buffer]]
+name = "Counters"
+count = 2
+generate = "index"
+atomic_binding = 1
+[[technique.pass]]
+name = "seed"
+compute = "x.comp"
+run = "once"
+dispatch = { target = "a" }
+images = { u_out = { target = "a", access = "write" } }
+[[technique.pass]]
+name = "step"
+compute = ["x.comp", "x.comp"]
+dispatch = { buffer = "Data" }
+swap = ["a", "b"]
+[[technique.pass]]
+name = "more"
+compute = "x.comp"
+dispatch = { indirect = "Bytes" }
+[[technique.pass]]
+name = "fixed"
+compute = "x.comp"
+dispatch = [2, 3, 4]
+[[technique.pass]]
+name = "show"
+vertex = "main.vert"
+fragment = "main.frag"
+draw = { buffer = "Data", primitive = "lines" }
+[[technique.pass]]
+name = "count"
+vertex = "main.vert"
+fragment = "main.frag"
+draw = { count = 6 }
+images = { u_in = "a" }
 )";
 
 const char* k_vertices_file = R"(primitive = "lines"
