@@ -98,7 +98,7 @@
     X(near, "number (> 0 for perspective)", "0.1", "near plane distance")                                            \
     X(far, "number > near", "100", "far plane distance")                                                              \
     X(depth, "\"standard\" | \"reversed\"", "\"standard\"", "depth convention (reversed: float depth, 1 at near)")    \
-    X(frame, "boolean", "false", "aim at the mesh's bounding sphere and fit it in view")
+    X(frame, "boolean", "false", "aim at the mesh's bounding sphere and fit it in view; a given near/far is kept (widened to hold the mesh)")
 
 #define TAMARIN_LIGHT_KEYS(X)                                                                                         \
     X(type, "\"point\" | \"directional\" | \"spot\"", "\"point\"", "the kind of light")                               \
@@ -145,6 +145,11 @@
     X(cube, "6 paths, a DDS file, a folder or a pattern", "-", "a cube map (+X, -X, +Y, -Y, +Z, -Z)")                  \
     X(cross, "path", "-", "a cube map as one cross image")                                                            \
     X(equirect, "path", "-", "a cube map from an equirectangular image")                                             \
+    X(levels, "array of paths, or a pattern \"a_*.png\"", "-",                                                     \
+      "a 2D texture's own mip levels, level 0 first, one image each (* = the level: 0, 1, …)")                      \
+    X(volume, "path (DDS)", "-", "a 3D texture from a DDS volume, with the levels it stores")                      \
+    X(slices, "array of paths, or a pattern \"s_*.png\"", "-",                                                     \
+      "a 3D texture's slices, r = 0 first, one image each (* = the slice's number, from the lowest)")               \
     X(face_size, "integer 1..2048", "256", "equirect and generated cube maps: pixels per face side")                 \
     X(generate, "\"checker\" | \"gradient\" | \"environment\" | \"noise\"", "-",                                     \
       "a generated image (noise: a size³ volume for a sampler3D)")                                               \

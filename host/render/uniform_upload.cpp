@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "plan/semantic_value.h"
@@ -144,6 +145,16 @@ void upload_uniform(GLuint program, GLint location, tam_uniform_type type, GLsiz
     }
 }
 
+namespace {
+
+// Whether a value is the one uploaded last, bit for bit: a NaN given on purpose equals itself
+// here (as `==` would not, re-uploading it every frame), and -0 differs from 0, as GL sees it.
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+}  // namespace
+
 std::size_t upload_uniform_slots(GLuint program, std::vector<UniformSlot>& slots, const SemanticContext& context,
                                  const PluginInstance* instance, double time) {
     std::size_t uploads = 0;
@@ -163,7 +174,7 @@ std::size_t upload_uniform_slots(GLuint program, std::vector<UniformSlot>& slots
                 }
             }
         }
-        if (slot.uploaded && value == slot.last) continue;
+        if (slot.uploaded && same_bits(value, slot.last)) continue;
         upload_uniform(program, slot.location, slot.type, slot.elements, value.data());
         slot.last = value;
         slot.uploaded = true;
