@@ -184,8 +184,12 @@ namespace {
 // the sampler takes), or nullopt when it can. Tamarin's textures and targets are 2D, cube or 3D,
 // of normalised or float texels: GL would sample anything else as an incomplete texture (zero)
 // or, for an integer sampler, as undefined values, without a word.
-std::optional<std::string> sampler_mismatch(GLenum type, GLenum target) {
+std::optional<std::string> sampler_mismatch(GLenum type, GLenum target, bool uint_texels = false) {
     const GLenum wanted = gl::sampler_target(type);
+    // An r32ui target (compute images) holds unsigned integers: a usampler2D reads them, nothing else.
+    if (uint_texels && type != GL_UNSIGNED_INT_SAMPLER_2D)
+        return std::string("; an r32ui target holds unsigned integers: declare it usampler2D");
+    if (uint_texels) return std::nullopt;
     if (gl::is_integer_sampler_type(type))
         return std::string("; an integer sampler reads integer texels, and Tamarin's textures and targets are "
                            "normalised or float: declare it sampler") +
@@ -233,7 +237,7 @@ Expected<SamplerSlot> bind_sampler(const gl::ActiveUniform& active, const std::s
                                      "' (sampler '" + sampler_name + "' in " + pass.display + ") while drawing into it");
         }
         const GLenum target_target = target->desc.kind == TAM_TARGET_CUBE ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
-        if (const auto mismatch = sampler_mismatch(active.type, target_target)) {
+        if (const auto mismatch = sampler_mismatch(active.type, target_target, target->desc.format == TAM_FORMAT_R32UI)) {
             return at(where, "sampler '" + sampler_name + "' of pass '" + pass.desc.name + "' is a " +
                                  gl::glsl_type_name(active.type) + " in " + pass.display + " but render target '" +
                                  target->desc.name + "' is " + (target_target == GL_TEXTURE_CUBE_MAP ? "a cube" : "2D") +
