@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <deque>
 
+#include "app/buffer_dump.h"
 #include "app/commands.h"
 #include "app/compare_report.h"
 #include "app/frame_output_flags.h"
@@ -153,7 +154,7 @@ struct FrameInFlight {
 bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOptions& options,
                       const WorkspaceRun& run, const FrameTimes& times, FrameSink& sink,
                       std::vector<std::shared_ptr<Image>>& pool, std::vector<LabeledImage>& first_frames,
-                      std::vector<FrameComparison>& results, const std::string& device) {
+                      std::vector<FrameComparison>& results, const std::string& device, const fs::path& out) {
     TechniqueRenderer& technique = renderer.technique(t);
     const Workspace& workspace = renderer.workspace();
     const bool static_scene = !technique.is_time_dependent();
@@ -203,6 +204,16 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         if (run.on_frame) run.on_frame(results.back());
     };
 
+    // --dump-buffers: the buffers as this frame's draw left them, before the next one draws.
+    const auto dump_frame_buffers = [&](const FrameComparison& entry) {
+        BufferDumpOptions dump{out, std::nullopt, std::nullopt, options.buffer_tolerance};
+        if (options.compare) dump.compare = *options.compare / run.golden_subfolder;
+        if (options.update_goldens)
+            dump.goldens = (options.goldens_per_device ? *options.update_goldens / device : *options.update_goldens) /
+                           run.golden_subfolder;
+        if (!dump_buffers(technique, entry.frame, dump, entry, results)) all_written = false;
+    };
+
     for (int f = times.first; f < times.end; ++f) {
         const long item = run.item ? run.item(technique.name(), f) : -1;
         if (run.item && item < 0) continue;  // another shard's frame
@@ -234,6 +245,7 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
                 frame.error = queued.error();
             }
         }
+        if (options.dump_buffers && frame.state != FrameInFlight::State::failed) dump_frame_buffers(frame.result);
         const bool waits_for_pixels = frame.state == FrameInFlight::State::queued && !static_scene;
         in_flight.push_back(std::move(frame));
         // A frame that reads no new pixels waits for nothing: finish it, and what is before it.
@@ -327,7 +339,7 @@ WorkspaceResult replay_workspace(const ReplayOptions& options, const WorkspaceRu
         writes_images = (*sink)->writes_image_files();
         std::vector<std::shared_ptr<Image>> pool;  // at most the sink's queue and threads, plus two
         for (std::size_t t = 0; t < renderer.technique_count(); ++t)
-            if (!replay_technique(renderer, t, options, run, times, **sink, pool, first_frames, report.frames, device))
+            if (!replay_technique(renderer, t, options, run, times, **sink, pool, first_frames, report.frames, device, out))
                 incomplete.push_back(renderer.technique(t).name());
         if (auto written = (*sink)->finish(); !written) {
             print_diagnostic(written.error());
@@ -417,6 +429,13 @@ void add_replay_options(CLI::App& command) {
     auto* update_goldens = command.add_option("--update-goldens", replay.update_goldens,
                                               "Write the rendered frames into this folder as the goldens");
     update_goldens->excludes(command.get_option("--compare"));
+    command.add_flag("--dump-buffers", replay.dump_buffers,
+                     "Write every declared buffer after every frame (raw .bin and typed .txt, under "
+                     "OUT/<technique>/buffers/<name>/); with --compare, compare them with the goldens'");
+    command.add_option("--buffer-tolerance", replay.buffer_tolerance,
+                       "--compare of buffers: floats agree within this (relative above 1; integers exactly; "
+                       "default 1e-5)")
+        ->check(CLI::Range(0.0, 1.0));
     add_frame_output_options(command, replay.output);
     command.get_option("--video")->excludes(update_goldens)->excludes(command.get_option("--compare"));
     add_scale_options(command, replay, g_flip_flags);

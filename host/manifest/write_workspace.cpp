@@ -407,6 +407,7 @@ void write_pass(std::string& out, const PassEntry& pass, const PathWriter& path)
     if (pass.patch_vertices) lines.set("patch_vertices", std::to_string(pass.patch_vertices->value));
     if (pass.tess_outer) lines.set("tess_outer", toml_numbers({pass.tess_outer->begin(), pass.tess_outer->end()}));
     if (pass.tess_inner) lines.set("tess_inner", toml_numbers({pass.tess_inner->begin(), pass.tess_inner->end()}));
+    for (const auto& [key, value] : pass_resource_lines(pass.resources, path)) lines.set(key, value);
     out += "\n" + comment_text(pass.comment) + "[[technique.pass]]\n" + lines.text();
 }
 
@@ -472,6 +473,7 @@ void write_technique(std::string& out, const TechniqueDesc& t, const PathWriter&
         table(out, "technique.blocks." + toml_key(block.block), members, true);
     }
     for (const auto& target : t.targets) write_target(out, target);
+    for (const auto& buffer : t.buffers) out += buffer_table(buffer, path);
     for (const auto& pass : t.passes) write_pass(out, pass, path);
 }
 

@@ -13,16 +13,11 @@
 #include <vector>
 
 #include "core/render_state.h"
+#include "workspace/resource_table.h"
+#include "workspace/source_location.h"
 #include "tamarin/plugin.h"
 
 namespace tamarin {
-
-struct SourceLocation {
-    std::string file;  // the manifest path as given by the user (for diagnostics)
-    int line = 0;
-    int column = 0;
-    bool operator==(const SourceLocation&) const = default;
-};
 
 // Lines write_workspace writes as `# ` comments above an item's table: an importer's note on
 // what it could not carry over, the project's own name for a pass. Any text is safe in them (a
@@ -50,13 +45,6 @@ struct PassGeometry {
     std::optional<std::filesystem::path> model;      // resolved inside the workspace or its asset folders
     std::vector<std::filesystem::path> read_roots;   // where the model and the files it names may be read
     bool operator==(const PassGeometry&) const = default;
-};
-
-template <class T>
-struct Located {
-    T value{};
-    SourceLocation where;
-    bool operator==(const Located&) const = default;
 };
 
 struct PassEntry {
@@ -91,6 +79,7 @@ struct PassEntry {
     std::optional<std::array<float, 4>> tess_outer;
     std::optional<std::array<float, 2>> tess_inner;
     ManifestComment comment;                         // written above [[technique.pass]]
+    PassResources resources;                         // compute, dispatch, run, images, swap
     bool operator==(const PassEntry&) const = default;
 };
 

@@ -43,7 +43,10 @@ INSTANTIATE_TEST_SUITE_P(
                                  "culling"},
         // Geometry and tessellation stages (pixel and primitive-count checks: render/pass_stages_gl_test).
         std::vector<std::string>{"normals", "normals", "fur"},
-        std::vector<std::string>{"terrain", "terrain", "terrain_wire"}),
+        std::vector<std::string>{"terrain", "terrain", "terrain_wire"},
+        // Compute passes and buffers (results checked against the CPU: render/compute_gl_test);
+        // the Game of Life's frame is its first generation, one flat colour per cell.
+        std::vector<std::string>{"compute", "life", "prefix_sum", "histogram", "particles"}),
     [](const auto& param_info) { return param_info.param[0]; });
 
 TEST_F(ReplayGolden, GalleryWritesALabelledContactSheetOfEveryTechnique) {
