@@ -6,7 +6,7 @@
 
 #include "core/data_dirs.h"
 #include "core/file_access.h"
-#include "plugin/semantic_table.h"
+#include "workspace/semantic_table.h"
 #include "workspace/conventional_names.h"
 
 namespace tamarin {

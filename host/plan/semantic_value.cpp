@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "plugin/semantic_table.h"
+#include "workspace/semantic_table.h"
 #include "plugin/uniform_type.h"
 
 namespace tamarin {

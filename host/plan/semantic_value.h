@@ -1,4 +1,4 @@
-// The values of the semantics (plugin/semantic_table.h's value column), in double precision;
+// The values of the semantics (workspace/semantic_table.h's value column), in double precision;
 // upload_uniform converts them to float once. No GL: the lights GL's fixed function reads are
 // resolved here too, so gl_LightSource and the light_* semantics follow one rule.
 #pragma once

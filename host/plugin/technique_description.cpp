@@ -1,6 +1,6 @@
 #include "plugin/technique_description.h"
 
-#include "plugin/semantic_table.h"
+#include "workspace/semantic_table.h"
 #include "plugin/uniform_type.h"
 
 #include <algorithm>
