@@ -2,21 +2,9 @@
 
 #include <algorithm>
 
+#include "gl/program_reflection.h"
+
 namespace tamarin::gl {
-
-namespace {
-
-std::string resource_name(GLuint program, GLenum interface, GLuint index) {
-    GLint length = 0;
-    const GLenum property = GL_NAME_LENGTH;
-    glGetProgramResourceiv(program, interface, index, 1, &property, 1, nullptr, &length);
-    std::string name(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetProgramResourceName(program, interface, index, length, nullptr, name.data());
-    name.resize(name.find('\0') == std::string::npos ? name.size() : name.find('\0'));
-    return name;
-}
-
-}  // namespace
 
 std::vector<StorageBlock> reflect_storage_blocks(GLuint program) {
     std::vector<StorageBlock> blocks;

@@ -19,7 +19,13 @@ constexpr const char* k_legacy_state_prefixes[] = {
     "gl_BackLightModelProduct", "gl_FrontLightProduct", "gl_BackLightProduct",
 };
 
+}  // namespace
+
 std::string resource_name(GLuint program, GLenum interface, GLuint index, GLint length) {
+    if (length < 0) {
+        const GLenum property = GL_NAME_LENGTH;
+        glGetProgramResourceiv(program, interface, index, 1, &property, 1, nullptr, &length);
+    }
     std::string name(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
     GLsizei written = 0;
     glGetProgramResourceName(program, interface, index, static_cast<GLsizei>(name.size()), &written,
@@ -27,8 +33,6 @@ std::string resource_name(GLuint program, GLenum interface, GLuint index, GLint 
     name.resize(static_cast<std::size_t>(written));
     return name;
 }
-
-}  // namespace
 
 const ActiveUniform* ProgramReflection::find_uniform(const std::string& name) const {
     for (const auto& u : uniforms)

@@ -10,6 +10,10 @@
 
 namespace tamarin::gl {
 
+// A program resource's name (glGetProgramResourceName); `length` is its GL_NAME_LENGTH, asked
+// for when not given. Every reflection here and in render/ reads names through this.
+std::string resource_name(GLuint program, GLenum interface, GLuint index, GLint length = -1);
+
 struct ActiveInput {
     std::string name;   // "a_position", or a built-in such as "gl_Vertex"
     GLenum type = 0;

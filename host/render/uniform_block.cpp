@@ -34,14 +34,6 @@ struct ReflectedBlock {
     std::vector<BlockMember> members;
 };
 
-std::string resource_name(GLuint program, GLenum interface, GLuint index, GLint length) {
-    std::string name(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    GLsizei written = 0;
-    glGetProgramResourceName(program, interface, index, length, &written, name.data());
-    name.resize(static_cast<std::size_t>(written));
-    return name;
-}
-
 std::vector<ReflectedBlock> reflect_blocks(GLuint program) {
     std::vector<ReflectedBlock> blocks;
     GLint count = 0;
@@ -51,7 +43,7 @@ std::vector<ReflectedBlock> reflect_blocks(GLuint program) {
         const GLenum props[] = {GL_NAME_LENGTH, GL_BUFFER_DATA_SIZE, GL_NUM_ACTIVE_VARIABLES};
         GLint values[3] = {0, 0, 0};
         glGetProgramResourceiv(program, GL_UNIFORM_BLOCK, index, 3, props, 3, nullptr, values);
-        ReflectedBlock block{resource_name(program, GL_UNIFORM_BLOCK, index, values[0]), index, values[1], {}};
+        ReflectedBlock block{gl::resource_name(program, GL_UNIFORM_BLOCK, index, values[0]), index, values[1], {}};
         std::vector<GLint> variables(static_cast<std::size_t>(values[2]));
         const GLenum active = GL_ACTIVE_VARIABLES;
         if (!variables.empty())
@@ -62,7 +54,7 @@ std::vector<ReflectedBlock> reflect_blocks(GLuint program) {
             GLint m[7] = {0, 0, 1, 0, 0, 0, 0};
             glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(variable), 7, member_props, 7, nullptr, m);
             BlockMember member;
-            member.name = resource_name(program, GL_UNIFORM, static_cast<GLuint>(variable), m[0]);
+            member.name = gl::resource_name(program, GL_UNIFORM, static_cast<GLuint>(variable), m[0]);
             // A block with an instance name lists its members as "Block.member".
             if (member.name.rfind(block.name + ".", 0) == 0) member.name.erase(0, block.name.size() + 1);
             if (member.name.size() > 3 && member.name.ends_with("[0]")) {
