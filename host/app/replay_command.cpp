@@ -214,6 +214,14 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         if (!dump_buffers(technique, entry.frame, dump, entry, results)) all_written = false;
     };
 
+    auto finish_oldest = [&] {
+        finish(in_flight.front());
+        in_flight.pop_front();
+    };
+    auto finish_all = [&] {
+        while (!in_flight.empty()) finish_oldest();
+    };
+
     for (int f = times.first; f < times.end; ++f) {
         const long item = run.item ? run.item(technique.name(), f) : -1;
         if (run.item && item < 0) continue;  // another shard's frame
@@ -235,10 +243,7 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         if (!draw) {
             frame.state = FrameInFlight::State::reused;
         } else {
-            if (renderer.read_queue_full()) {
-                finish(in_flight.front());
-                in_flight.pop_front();
-            }
+            if (renderer.read_queue_full()) finish_oldest();
             FrameInfo info{static_cast<std::uint32_t>(f), times.time(f), f == 0 ? 0.0 : times.step};
             if (auto queued = renderer.queue_frame(t, info); !queued) {
                 frame.state = FrameInFlight::State::failed;
@@ -249,17 +254,9 @@ bool replay_technique(WorkspaceRenderer& renderer, std::size_t t, const ReplayOp
         const bool waits_for_pixels = frame.state == FrameInFlight::State::queued && !static_scene;
         in_flight.push_back(std::move(frame));
         // A frame that reads no new pixels waits for nothing: finish it, and what is before it.
-        if (!waits_for_pixels) {
-            while (!in_flight.empty()) {
-                finish(in_flight.front());
-                in_flight.pop_front();
-            }
-        }
+        if (!waits_for_pixels) finish_all();
     }
-    while (!in_flight.empty()) {
-        finish(in_flight.front());
-        in_flight.pop_front();
-    }
+    finish_all();
     if (auto ended = sink.end_technique(all_written); !ended) {
         print_diagnostic(ended.error());
         all_written = false;
